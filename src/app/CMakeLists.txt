@@ -1,0 +1,20 @@
+# relievo: the command-line tool. Each subcommand lives in its own <name>_command.cpp.
+set(stage_libraries)
+foreach(stage ${RELIEVO_STAGES})
+  if(TARGET relievo_${stage} AND NOT stage STREQUAL "view")
+    list(APPEND stage_libraries relievo_${stage})
+  endif()
+endforeach()
+
+file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_command.cpp)
+add_executable(relievo main.cpp commands.cpp ${command_sources})
+target_include_directories(relievo PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(relievo PRIVATE ${stage_libraries} CLI11::CLI11 relievo_warnings)
+target_compile_definitions(relievo PRIVATE RELIEVO_VERSION="${PROJECT_VERSION}")
+
+if(TARGET relievo_view AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/view_main.cpp)
+  add_executable(relievo-view view_main.cpp)
+  target_include_directories(relievo-view PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(relievo-view PRIVATE relievo_view ${stage_libraries} CLI11::CLI11 relievo_warnings)
+  target_compile_definitions(relievo-view PRIVATE RELIEVO_VERSION="${PROJECT_VERSION}")
+endif()

@@ -1,0 +1,42 @@
+// relievo: the command-line tool. Parses the command line, runs one subcommand and maps every failure to
+// a one-line message and an exit code: 0 success, 1 usage error, 2 bad input, 3 any other failure.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <new>
+
+#include "app/commands.h"
+#include "core/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Relievo: turns a vertex-painted 3D model into painterly strokes with real volume", "relievo"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(RELIEVO_VERSION));
+  try {
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+      std::fputs(app.help().c_str(), stdout);
+      return relievo::kExitSuccess;
+    } catch (const CLI::CallForAllHelp&) {
+      std::fputs(app.help("", CLI::AppFormatMode::All).c_str(), stdout);
+      return relievo::kExitSuccess;
+    } catch (const CLI::CallForVersion&) {
+      std::printf("relievo %s\n", RELIEVO_VERSION);
+      return relievo::kExitSuccess;
+    } catch (const CLI::ParseError& e) {
+      throw relievo::UsageError(std::string(e.what()) + " (run with --help for usage)");
+    }
+  } catch (const relievo::Error& e) {
+    std::fprintf(stderr, "relievo: error: %s\n", e.what());
+    return e.exit_code();
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "relievo: error: out of memory\n");
+    return relievo::kExitFailure;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "relievo: error: %s\n", e.what());
+    return relievo::kExitFailure;
+  }
+  return relievo::kExitSuccess;
+}

@@ -1,0 +1,1 @@
+# Stage 'canvas': filled in by its implementation.

@@ -1,0 +1,1 @@
+# Stage 'compose': filled in by its implementation.

@@ -1,0 +1,1 @@
+# Stage 'mesh': filled in by its implementation.

@@ -1,0 +1,1 @@
+# Stage 'relief': filled in by its implementation.

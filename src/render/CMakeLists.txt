@@ -1,0 +1,1 @@
+# Stage 'render': filled in by its implementation.

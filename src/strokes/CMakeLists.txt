@@ -1,0 +1,1 @@
+# Stage 'strokes': filled in by its implementation.

@@ -1,0 +1,1 @@
+# Stage 'view': filled in by its implementation.
