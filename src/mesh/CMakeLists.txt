@@ -1,1 +1,3 @@
-# Stage 'mesh': filled in by its implementation.
+relievo_add_library(mesh
+  SOURCES mesh.cpp
+  DEPENDS relievo_core glm::glm)
