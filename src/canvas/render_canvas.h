@@ -1,0 +1,61 @@
+// render_canvas: rasterizes a painted mesh into the Canvas G-buffer (canvas.h) on the CPU: visibility
+// pass (z-buffer, perspective-correct barycentrics, top-left rule), attribute resolve, silhouettes, exact
+// distance transform to the silhouettes, its gradient and the contour tangent field.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "canvas/camera.h"
+#include "canvas/canvas.h"
+#include "mesh/mesh.h"
+
+namespace relievo {
+
+struct CanvasParams {
+  int width = 1024;                        ///< canvas width, pixels
+  int height = 0;                          ///< canvas height, pixels; 0 = width
+  FramingParams framing;                   ///< auto-framing (its width/height are replaced by the above)
+  std::optional<Camera> camera;            ///< when set, used as is instead of framing (and its width/height
+                                           ///< replace the above)
+  std::optional<glm::vec3> light_position; ///< view-space point light position (camera units), or with
+                                           ///< directional_light the view-space direction toward the light;
+                                           ///< default: a key light above-left of the camera, at
+                                           ///< d * (-0.5, 0.7, 0.2) for a camera-to-target distance d
+  bool directional_light = false;          ///< treat light_position as a direction (default: toward the
+                                           ///< default point light from the target)
+  float ambient = 0.25f;                   ///< ambient term of the shade, in [0, 1]
+  float diffuse = 0.75f;                   ///< weight of the Lambert term: shade = albedo × (ambient + diffuse·N·L)
+  bool cull_back_faces = true;             ///< skip back faces (off: two-sided, normals flipped toward the eye)
+  const std::vector<glm::vec3>* principal_directions = nullptr;  ///< optional #V model-space directions
+                                           ///< (sign-free), projected into Canvas::principal_direction
+  float depth_discontinuity = 0.05f;       ///< relative depth jump between neighbours that is a silhouette
+};
+
+/// Diagnostics of one render.
+struct CanvasReport {
+  size_t covered_pixels = 0;     ///< pixels showing the model
+  size_t silhouette_pixels = 0;  ///< pixels marked as silhouette
+  size_t triangles_drawn = 0;    ///< triangles scanned (not culled, not outside the view)
+  size_t triangles_culled = 0;   ///< back faces skipped
+  size_t triangles_clipped = 0;  ///< triangles entirely outside the view volume or degenerate on screen
+  double raster_ms = 0.0;        ///< transform, visibility pass, attribute resolve and silhouettes
+  double distance_ms = 0.0;      ///< distance transform, gradient and tangent
+};
+
+struct CanvasResult {
+  Canvas canvas;
+  Camera camera;  ///< the camera used (auto-framed unless given)
+  CanvasReport report;
+};
+
+/// Renders the G-buffer of a mesh. Missing colours count as grey 0.5 (detail 0.5); missing or mis-sized
+/// normals are replaced by face normals.
+/// @throws InputError for an empty mesh, out-of-range indices, a zero-radius bounding sphere, a bad size
+///         or a mis-sized principal_directions, and when the model covers no pixel of the canvas.
+CanvasResult render_canvas(const Mesh& mesh, const CanvasParams& params = {});
+
+}  // namespace relievo
