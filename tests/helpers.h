@@ -101,4 +101,15 @@ inline Mesh make_bow_tie() {
   return m;
 }
 
+/// The square [-h, h]^2 in the z = 0 plane, facing +z: two counter-clockwise triangles sharing the
+/// diagonal from (-h, -h) to (h, h); colour opaque white.
+inline Mesh make_quad(float h = 1.0f) {
+  Mesh m;
+  m.positions = {{-h, -h, 0}, {h, -h, 0}, {h, h, 0}, {-h, h, 0}};
+  m.triangles = {{0, 1, 2}, {0, 2, 3}};
+  m.normals.assign(4, glm::vec3(0, 0, 1));
+  m.colors.assign(4, glm::vec4(1.0f));
+  return m;
+}
+
 }  // namespace relievo::test
