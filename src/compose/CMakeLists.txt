@@ -1,1 +1,4 @@
-# Stage 'compose': filled in by its implementation.
+# Stage 'compose': painter's-order placement of the stroke meshes, the combined height field, relief maps.
+relievo_add_library(compose
+  SOURCES compose.cpp bake.cpp
+  DEPENDS relievo_canvas relievo_core glm::glm)

@@ -1,0 +1,132 @@
+#include "compose/compose.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+#include "canvas/raster.h"
+#include "core/error.h"
+#include "core/report.h"
+
+namespace relievo {
+namespace {
+
+void check_mesh(const StrokeMesh& mesh, size_t index) {
+  const size_t n = mesh.positions.size();
+  const auto fail = [&](const std::string& why) {
+    throw InputError("stroke mesh " + std::to_string(index), why);
+  };
+  if (mesh.normals.size() != n || mesh.colors.size() != n) fail("positions, normals and colours differ in count");
+  for (const glm::uvec3& t : mesh.triangles)
+    if (t.x >= n || t.y >= n || t.z >= n) fail("triangle index out of range");
+  for (const glm::vec3& p : mesh.positions)
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) fail("non-finite position");
+}
+
+// Twice the signed area of (a, b, c); the edge function of edge a→b at c.
+inline float edge(glm::vec2 a, glm::vec2 b, glm::vec2 c) {
+  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
+
+// Writes one triangle (vertices in height-field pixel coordinates, heights z, colours) into the field at
+// the pixel centres it covers (the canvas rasterizer's top-left rule, orthographic: affine weights).
+// Keeps the maximum height and the colour of the highest paint.
+void rasterize_triangle(const glm::vec2 p[3], const float z[3], const glm::vec3 c[3], Image<float>& depth,
+                        Relief* relief) {
+  const std::array<ScreenVertex, 3> v = {ScreenVertex{p[0], 0.0f, 1.0f}, ScreenVertex{p[1], 0.0f, 1.0f},
+                                         ScreenVertex{p[2], 0.0f, 1.0f}};
+  constexpr RasterOptions kOptions{CullMode::none, DepthTest::always, false};
+  rasterize_screen_triangle(v, depth, kOptions, [&](const Fragment& f) {
+    const glm::vec3 b = f.barycentric;
+    const float height = b.x * z[0] + b.y * z[1] + b.z * z[2];
+    const size_t k = relief->height.index(f.x, f.y);
+    if (relief->painted.pixels[k] && height < relief->height.pixels[k]) return;
+    relief->height.pixels[k] = std::max(height, relief->height.pixels[k]);
+    relief->color.pixels[k] = b.x * c[0] + b.y * c[1] + b.z * c[2];
+    relief->painted.pixels[k] = 1;
+  });
+}
+
+}  // namespace
+
+std::vector<uint32_t> painters_order(std::span<const StrokeMesh> meshes) {
+  std::vector<uint32_t> order(meshes.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+    if (meshes[a].weight != meshes[b].weight) return meshes[a].weight > meshes[b].weight;
+    if (meshes[a].group != meshes[b].group) return meshes[a].group < meshes[b].group;
+    return a < b;
+  });
+  return order;
+}
+
+Relief compose(std::span<const StrokeMesh> meshes, CanvasSize canvas, const ComposeParams& params) {
+  Stopwatch clock;
+  if (canvas.width <= 0 || canvas.height <= 0)
+    throw InputError("compose", "empty canvas (" + std::to_string(canvas.width) + "x" +
+                                    std::to_string(canvas.height) + ")");
+  if (params.resolution < 0) throw InputError("compose", "negative height-field resolution");
+  for (size_t m = 0; m < meshes.size(); ++m) check_mesh(meshes[m], m);
+
+  Relief relief;
+  const int w = params.resolution > 0 ? params.resolution : canvas.width;
+  relief.aspect = float(canvas.height) / float(canvas.width);
+  const int h = std::max(1, int(std::lround(double(w) * double(canvas.height) / double(canvas.width))));
+  relief.cell = 1.0f / float(w);
+  relief.height = Image<float>(w, h, 0.0f);
+  relief.color = Image<glm::vec3>(w, h, params.canvas_color);
+  relief.painted = Image<uint8_t>(w, h, 0);
+  relief.order = painters_order(meshes);
+  relief.meshes.reserve(meshes.size());
+  Image<float> depth(w, h, 1.0f);  // the rasterizer's viewport; no depth test here
+
+  for (uint32_t index : relief.order) {
+    StrokeMesh placed = meshes[index];
+    std::vector<glm::vec2> pixel(placed.positions.size());
+    for (size_t v = 0; v < placed.positions.size(); ++v) {
+      glm::vec3& position = placed.positions[v];
+      pixel[v] = relief.relief_to_pixel({position.x, position.y});
+      if (params.pile) position.z += sample_bilinear(relief.height, pixel[v]);
+    }
+    for (const glm::uvec3& t : placed.triangles) {
+      const glm::vec2 p[3] = {pixel[t.x], pixel[t.y], pixel[t.z]};
+      const float z[3] = {placed.positions[t.x].z, placed.positions[t.y].z, placed.positions[t.z].z};
+      const glm::vec3 c[3] = {placed.colors[t.x], placed.colors[t.y], placed.colors[t.z]};
+      rasterize_triangle(p, z, c, depth, &relief);
+    }
+    relief.report.vertices += placed.positions.size();
+    relief.report.triangles += placed.triangles.size();
+    relief.meshes.push_back(std::move(placed));
+  }
+
+  double sum = 0.0;
+  for (size_t k = 0; k < relief.height.pixels.size(); ++k) {
+    relief.report.height_max = std::max(relief.report.height_max, relief.height.pixels[k]);
+    if (!relief.painted.pixels[k]) continue;
+    ++relief.report.painted_pixels;
+    sum += relief.height.pixels[k];
+  }
+  relief.report.meshes = relief.meshes.size();
+  relief.report.height_mean = relief.report.painted_pixels ? float(sum / double(relief.report.painted_pixels)) : 0.0f;
+  relief.report.ms = clock.elapsed_ms();
+  return relief;
+}
+
+float surface_height(const StrokeMesh& mesh, glm::vec2 xy) {
+  float best = -1.0f;
+  for (const glm::uvec3& t : mesh.triangles) {
+    const glm::vec3 &a = mesh.positions[t.x], &b = mesh.positions[t.y], &c = mesh.positions[t.z];
+    const glm::vec2 a2(a), b2(b), c2(c);
+    const float area = edge(a2, b2, c2);
+    if (!(std::abs(area) > 0.0f)) continue;
+    const float w0 = edge(b2, c2, xy) / area, w1 = edge(c2, a2, xy) / area, w2 = edge(a2, b2, xy) / area;
+    constexpr float kSlack = -1e-6f;
+    if (w0 < kSlack || w1 < kSlack || w2 < kSlack) continue;
+    best = std::max(best, w0 * a.z + w1 * b.z + w2 * c.z);
+  }
+  return best;
+}
+
+}  // namespace relievo

@@ -1,0 +1,82 @@
+// compose: lays the volumetric stroke meshes onto the canvas in painter's order and builds the combined
+// height field of the relief (volumetric-strokes.txt §2.2: painters work from the outside in).
+//
+// Relief space (shared with StrokeMesh): x right, y up, z up out of the canvas, canvas width = 1, so a
+// canvas of W×H pixels spans x ∈ [0, 1], y ∈ [0, H/W]. Canvas pixel (px, py) (origin top-left, y down)
+// is relief (px / W, (H − py) / W).
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/image.h"
+#include "relief/stroke_mesh.h"
+
+namespace relievo {
+
+/// The canvas the strokes were painted on, in pixels.
+struct CanvasSize {
+  int width = 0;
+  int height = 0;
+};
+
+struct ComposeParams {
+  int resolution = 0;                         ///< height-field width in pixels; 0 = the canvas width.
+                                              ///< The field's height follows the canvas aspect (rounded).
+  bool pile = true;                           ///< a later stroke sits on the paint beneath it (its base
+                                              ///< follows the height already there); false = every stroke
+                                              ///< stands on the bare canvas (heights combine by max)
+  glm::vec3 canvas_color{0.86f, 0.83f, 0.76f};///< linear RGB of unpainted canvas in Relief::color
+};
+
+struct ComposeReport {
+  size_t meshes = 0;          ///< stroke meshes placed
+  size_t vertices = 0;        ///< over all placed meshes
+  size_t triangles = 0;       ///< over all placed meshes
+  size_t painted_pixels = 0;  ///< height-field pixels covered by at least one stroke
+  float height_mean = 0.0f;   ///< mean of the height field over painted pixels, relief units
+  float height_max = 0.0f;    ///< maximum of the height field, relief units
+  double ms = 0.0;            ///< wall time of compose
+};
+
+/// The composed relief: placed meshes and the combined height field.
+struct Relief {
+  std::vector<StrokeMesh> meshes;  ///< the input meshes in painter's order, z lifted onto the paint beneath
+  std::vector<uint32_t> order;     ///< order[k] = index in the input of meshes[k]
+  /// Height field, W'×H' (W' = resolution), relief units, ≥ 0 (0 = bare canvas). Pixel (i, j) (origin
+  /// top-left) has its centre at relief (pixel_to_relief({i + 0.5, j + 0.5})); the value there is the
+  /// highest placed-mesh surface over that point.
+  Image<float> height;
+  Image<glm::vec3> color;  ///< linear RGB of the top-most paint at each pixel centre (canvas colour if none)
+  Image<uint8_t> painted;  ///< 1 where a stroke covers the pixel centre
+  float cell = 0.0f;       ///< relief units per height-field pixel (1 / W')
+  float aspect = 0.0f;     ///< relief-space canvas height (canvas H / W); the canvas spans [0,1]×[0,aspect]
+  ComposeReport report;
+
+  /// Relief-space xy of a continuous height-field pixel position (pixel (i, j) spans [i, i+1]×[j, j+1]).
+  glm::vec2 pixel_to_relief(glm::vec2 pixel) const { return {pixel.x * cell, aspect - pixel.y * cell}; }
+  /// The continuous height-field pixel position of a relief-space point.
+  glm::vec2 relief_to_pixel(glm::vec2 relief) const { return {relief.x / cell, (aspect - relief.y) / cell}; }
+};
+
+/// The painter's order: indices of `meshes` sorted by weight, heaviest (closest to a silhouette, the
+/// outside) first; ties by group, then by input index, so the order is total and deterministic.
+std::vector<uint32_t> painters_order(std::span<const StrokeMesh> meshes);
+
+/// Places every mesh in painter's order. With params.pile, each vertex of a mesh is lifted by the height
+/// field left by the meshes before it (bilinear at the vertex), so impasto piles up; the mesh is then
+/// rasterized into the field at pixel centres (orthographic, from +z), keeping the maximum height, and
+/// the top-most paint's colour. Meshes outside the canvas are clipped, not rejected.
+/// @throws InputError when canvas is empty or a mesh's arrays disagree in size or index out of range.
+Relief compose(std::span<const StrokeMesh> meshes, CanvasSize canvas, const ComposeParams& params = {});
+
+/// The height of a placed mesh's surface over relief point xy (barycentric interpolation in the triangle
+/// containing xy, the highest when several do), or a negative value when no triangle contains it.
+/// Brute force over the triangles: for tests and probes, not for bulk use.
+float surface_height(const StrokeMesh& mesh, glm::vec2 xy);
+
+}  // namespace relievo

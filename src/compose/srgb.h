@@ -1,0 +1,41 @@
+// The sRGB transfer function (IEC 61966-2-1), exactly as GLSL code must write it to match:
+//   encode(c) = c ≤ 0.0031308 ? 12.92·c : 1.055·c^(1/2.4) − 0.055
+//   decode(s) = s ≤ 0.04045   ? s / 12.92 : ((s + 0.055) / 1.055)^2.4
+// Colour images Relievo writes for people and for glTF (albedo.png, preview.png, outline.png) are
+// sRGB-encoded; every computation happens on linear values.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/png.h"
+
+namespace relievo {
+
+/// Linear [0, 1] → sRGB-encoded [0, 1] (input clamped).
+inline float srgb_encode(float linear) {
+  const float c = std::clamp(linear, 0.0f, 1.0f);
+  return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+}
+
+/// sRGB-encoded [0, 1] → linear [0, 1] (input clamped).
+inline float srgb_decode(float encoded) {
+  const float s = std::clamp(encoded, 0.0f, 1.0f);
+  return s <= 0.04045f ? s / 12.92f : std::pow((s + 0.055f) / 1.055f, 2.4f);
+}
+
+inline glm::vec3 srgb_encode(glm::vec3 linear) {
+  return {srgb_encode(linear.r), srgb_encode(linear.g), srgb_encode(linear.b)};
+}
+inline glm::vec3 srgb_decode(glm::vec3 encoded) {
+  return {srgb_decode(encoded.r), srgb_decode(encoded.g), srgb_decode(encoded.b)};
+}
+
+/// Linear RGB → 8-bit sRGB, rounded: to_unorm8(srgb_encode(c)) per channel.
+inline Rgb8 to_srgb8(glm::vec3 linear) { return to_rgb8(srgb_encode(linear)); }
+/// 8-bit sRGB → linear RGB.
+inline glm::vec3 from_srgb8(Rgb8 encoded) { return srgb_decode(glm::vec3(encoded) / 255.0f); }
+
+}  // namespace relievo

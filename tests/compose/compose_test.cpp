@@ -1,0 +1,150 @@
+#include "compose/compose.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "compose/stroke_domes.h"
+#include "core/error.h"
+#include "core/rng.h"
+
+namespace relievo {
+namespace {
+
+// The highest placed-mesh surface over a relief point, or 0 (bare canvas).
+float brute_force_height(const Relief& relief, glm::vec2 xy) {
+  float best = 0.0f;
+  for (const StrokeMesh& m : relief.meshes) best = std::max(best, surface_height(m, xy));
+  return best;
+}
+
+TEST(PaintersOrder, HeaviestFirstAndTotal) {
+  std::vector<StrokeMesh> meshes = test::make_random_domes(50, 3);
+  meshes[7].weight = meshes[8].weight;  // a tie, broken by group
+  const std::vector<uint32_t> order = painters_order(meshes);
+  ASSERT_EQ(order.size(), meshes.size());
+  std::vector<int> seen(meshes.size(), 0);
+  for (size_t k = 0; k < order.size(); ++k) {
+    ++seen[order[k]];
+    if (k > 0) {
+      const StrokeMesh &a = meshes[order[k - 1]], &b = meshes[order[k]];
+      EXPECT_TRUE(a.weight > b.weight || (a.weight == b.weight && a.group < b.group));
+    }
+  }
+  for (int s : seen) EXPECT_EQ(s, 1);
+}
+
+TEST(Compose, FieldEqualsMeshSurfaceAtPixelCentres) {
+  const std::vector<StrokeMesh> meshes = test::make_random_domes(40, 11, 0.75f);
+  const Relief relief = compose(meshes, {200, 150});
+  ASSERT_EQ(relief.height.width, 200);
+  ASSERT_EQ(relief.height.height, 150);
+  EXPECT_FLOAT_EQ(relief.cell, 1.0f / 200.0f);
+  Rng rng(5);
+  int compared = 0;
+  for (int n = 0; n < 2000; ++n) {
+    const int i = int(rng.below(200)), j = int(rng.below(150));
+    const glm::vec2 xy = relief.pixel_to_relief({float(i) + 0.5f, float(j) + 0.5f});
+    const float expected = brute_force_height(relief, xy);
+    // Vertices snap to 1/256 pixel in the rasterizer; slopes here stay below 2, so 0.01 px of slack.
+    EXPECT_NEAR(relief.height(i, j), expected, 2.0f * relief.cell / 100.0f) << i << "," << j;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 2000);
+}
+
+TEST(Compose, SingleDomeCoversItsDiscAndReachesItsHeight) {
+  const float radius = 0.2f, height = 0.03f;
+  const std::vector<StrokeMesh> meshes = {test::make_dome({0.5f, 0.5f}, radius, height, glm::vec3(0.2f), 24, 96)};
+  const Relief relief = compose(meshes, {400, 400});
+  const double disc_pixels = std::numbers::pi * double(radius * radius) / double(relief.cell * relief.cell);
+  // A 96-gon inscribed in the circle has 0.07% less area; the rest is pixel discretisation.
+  EXPECT_NEAR(double(relief.report.painted_pixels), disc_pixels, 0.01 * disc_pixels);
+  EXPECT_NEAR(relief.report.height_max, height, 0.01f * height);
+  EXPECT_GT(relief.report.height_mean, 0.5f * height);
+  EXPECT_LT(relief.report.height_mean, height);
+  EXPECT_EQ(relief.report.meshes, 1u);
+  EXPECT_EQ(relief.report.triangles, meshes[0].triangles.size());
+  // Unpainted pixels are bare canvas.
+  EXPECT_EQ(relief.height(2, 2), 0.0f);
+  EXPECT_EQ(relief.painted(2, 2), 0);
+  EXPECT_EQ(relief.painted(200, 200), 1);
+}
+
+TEST(Compose, LaterStrokeSitsOnThePaintBeneath) {
+  // A heavy wide dome (painted first) and a light small dome on top of its crest.
+  const glm::vec2 c(0.5f, 0.5f);
+  const float h1 = 0.02f, h2 = 0.005f;
+  const std::vector<StrokeMesh> meshes = {test::make_dome(c, 0.05f, h2, glm::vec3(0, 0, 1), 8, 32, 1.0f, 1),
+                                          test::make_dome(c, 0.3f, h1, glm::vec3(1, 0, 0), 16, 64, 5.0f, 0)};
+  const Relief piled = compose(meshes, {300, 300});
+  ASSERT_EQ(piled.order[0], 1u);  // the heavy one first
+  const int centre = 150;
+  EXPECT_NEAR(piled.height(centre, centre), h1 + h2, 0.02f * (h1 + h2));
+  // The top-most paint is the small blue dome.
+  EXPECT_NEAR(piled.color(centre, centre).b, 1.0f, 1e-5f);
+  // Its base ring follows the big dome: lifted by the big dome's height there.
+  const StrokeMesh& small = piled.meshes[1];
+  for (size_t v = 0; v < small.positions.size(); ++v) {
+    if (small.boundary[v]) {
+      EXPECT_GT(small.positions[v].z, 0.9f * h1);
+    }
+  }
+
+  ComposeParams flat;
+  flat.pile = false;
+  const Relief stood = compose(meshes, {300, 300}, flat);
+  EXPECT_NEAR(stood.height(centre, centre), h1, 0.02f * h1);
+  EXPECT_GT(piled.report.height_mean, stood.report.height_mean);
+}
+
+TEST(Compose, ImpastoPilesUpWithMoreLayers) {
+  float previous = 0.0f;
+  for (int layers = 1; layers <= 4; ++layers) {
+    std::vector<StrokeMesh> meshes;
+    for (int k = 0; k < layers; ++k)
+      meshes.push_back(test::make_dome({0.5f, 0.5f}, 0.2f - 0.03f * float(k), 0.01f, glm::vec3(0.5f), 12, 48,
+                                       float(10 - k), uint32_t(k)));
+    const Relief relief = compose(meshes, {128, 128});
+    EXPECT_GT(relief.report.height_max, previous + 0.009f);
+    previous = relief.report.height_max;
+  }
+}
+
+TEST(Compose, ResolutionScalesTheField) {
+  const std::vector<StrokeMesh> meshes = test::make_random_domes(10, 2, 0.5f);
+  ComposeParams params;
+  params.resolution = 64;
+  const Relief relief = compose(meshes, {512, 256}, params);
+  EXPECT_EQ(relief.height.width, 64);
+  EXPECT_EQ(relief.height.height, 32);
+  EXPECT_FLOAT_EQ(relief.aspect, 0.5f);
+}
+
+TEST(Compose, Deterministic) {
+  const std::vector<StrokeMesh> meshes = test::make_random_domes(60, 9);
+  const Relief a = compose(meshes, {128, 128}), b = compose(meshes, {128, 128});
+  EXPECT_EQ(a.height.pixels, b.height.pixels);
+  EXPECT_EQ(a.order, b.order);
+}
+
+TEST(Compose, RejectsBadInput) {
+  std::vector<StrokeMesh> meshes = {test::make_dome({0.5f, 0.5f}, 0.1f, 0.01f)};
+  EXPECT_THROW(compose(meshes, {0, 10}), InputError);
+  meshes[0].triangles.push_back({0, 1, 100000});
+  EXPECT_THROW(compose(meshes, {10, 10}), InputError);
+  meshes[0].triangles.pop_back();
+  meshes[0].colors.pop_back();
+  EXPECT_THROW(compose(meshes, {10, 10}), InputError);
+}
+
+TEST(Compose, EmptyListGivesBareCanvas) {
+  const Relief relief = compose({}, {32, 16});
+  EXPECT_EQ(relief.report.painted_pixels, 0u);
+  EXPECT_EQ(relief.report.height_max, 0.0f);
+  EXPECT_EQ(relief.height.height, 16);
+}
+
+}  // namespace
+}  // namespace relievo
