@@ -1,1 +1,6 @@
-# Stage 'export': filled in by its implementation.
+# Stage 'export': glTF (tinygltf, only in glb_builder.cpp) of the relief, its print solid and the outlined
+# model; the whole `generate` job and its style presets.
+relievo_add_library(export
+  SOURCES glb_builder.cpp relief_glb.cpp outline_glb.cpp solid.cpp
+  DEPENDS relievo_render relievo_compose relievo_canvas relievo_mesh relievo_core glm::glm)
+target_link_libraries(relievo_export PRIVATE TinyGLTF::TinyGLTF)

@@ -1,0 +1,83 @@
+// GlbBuilder: assembles a binary glTF 2.0 file (GLB) from plain arrays — meshes, PBR or unlit materials,
+// PNG textures, a node tree — and encodes it through tinygltf, so no tinygltf type leaves export/.
+// Every vertex attribute gets its own tightly packed, 4-byte aligned buffer view in the single binary
+// buffer; POSITION accessors carry min/max; images live in buffer views (image/png).
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace relievo {
+
+struct GlbMaterial {
+  std::string name;
+  glm::vec4 base_color{1.0f};   ///< linear RGBA baseColorFactor (multiplied by COLOR_0 and the texture)
+  float metallic = 0.0f;        ///< metallicFactor in [0, 1]
+  float roughness = 1.0f;       ///< roughnessFactor in [0, 1]
+  bool unlit = false;           ///< KHR_materials_unlit: base colour only, no lighting
+  bool double_sided = false;
+  int base_color_texture = -1;  ///< index from add_png_texture (sRGB PNG), or −1
+  int normal_texture = -1;      ///< index from add_png_texture (tangent-space normal PNG), or −1
+};
+
+/// One triangle list. Optional arrays are empty or have one entry per position.
+struct GlbPrimitive {
+  std::span<const glm::vec3> positions;  ///< POSITION (required, non-empty)
+  std::span<const glm::vec3> normals;    ///< NORMAL, unit length
+  std::span<const glm::vec4> tangents;   ///< TANGENT (xyz unit, w = ±1 handedness)
+  std::span<const glm::vec3> colors;     ///< COLOR_0, linear RGB in [0, 1] (clamped on write)
+  std::span<const glm::vec2> texcoords;  ///< TEXCOORD_0
+  std::span<const uint32_t> indices;     ///< 3 per triangle, counter-clockwise front faces
+  int material = -1;                     ///< index from add_material, or −1 (glTF default material)
+};
+
+/// What one exported file holds.
+struct GlbReport {
+  size_t nodes = 0;
+  size_t meshes = 0;
+  size_t vertices = 0;   ///< over all primitives
+  size_t triangles = 0;  ///< over all primitives
+  size_t bytes = 0;      ///< file size
+  double ms = 0.0;       ///< build + encode + write
+};
+
+class GlbBuilder {
+ public:
+  GlbBuilder();
+  ~GlbBuilder();
+  GlbBuilder(const GlbBuilder&) = delete;
+  GlbBuilder& operator=(const GlbBuilder&) = delete;
+
+  /// @returns the material index
+  int add_material(const GlbMaterial& material);
+  /// Embeds PNG bytes as an image with a linear-filtered, edge-clamped sampler. @returns the texture index
+  int add_png_texture(std::span<const uint8_t> png, const std::string& name);
+  /// @returns the mesh index. @throws GeometryError for mis-sized arrays or out-of-range indices.
+  int add_mesh(const std::string& name, std::span<const GlbPrimitive> primitives);
+  /// A node showing `mesh` (−1: none) at `translation`, with the given child nodes. @returns its index
+  int add_node(const std::string& name, int mesh = -1, glm::vec3 translation = glm::vec3(0.0f),
+               std::span<const int> children = {});
+  /// Puts a node into the default scene's roots.
+  void add_root(int node);
+
+  /// Counts of what was added so far (nodes, meshes, vertices, triangles).
+  GlbReport counts() const;
+
+  /// The GLB bytes. @throws IoError when tinygltf cannot serialise the model.
+  std::vector<uint8_t> encode() const;
+  /// encode() written atomically to path; returns the file size. @throws IoError
+  size_t write(const std::filesystem::path& path) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace relievo

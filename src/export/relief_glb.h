@@ -1,0 +1,40 @@
+// write_relief_glb: the composed relief as glTF (relief.glb) — the placed stroke meshes (POSITION, NORMAL,
+// COLOR_0, indices) with the style's PBR metallic-roughness material, a backing canvas plane, optionally
+// one node per group, and optionally a flat relief plane carrying the baked maps (normalTexture +
+// baseColorTexture) for viewers too light for the meshes.
+//
+// Scene: relief space maps to glTF as is (x right, y up, z toward the viewer; canvas width = 1 m), the
+// root node "relief" translated by (−0.5, −aspect / 2, 0) so the canvas is centred on the origin. The
+// maps plane, when present, stands beside the canvas (+1.1 in x).
+// write_solid_glb: the watertight print solid (export/solid.h) as glTF, in metres.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <filesystem>
+
+#include "compose/bake.h"
+#include "compose/compose.h"
+#include "export/glb_builder.h"
+#include "export/solid.h"
+#include "render/material.h"
+
+namespace relievo {
+
+struct ReliefGlbParams {
+  bool split_groups = false;                    ///< one node per stroke group (else one merged mesh)
+  glm::vec3 canvas_color{0.86f, 0.83f, 0.76f};  ///< linear RGB of the backing canvas plane
+  float canvas_depth = 2e-4f;                   ///< the plane lies this far below z = 0 (relief units),
+                                                ///< so stroke bases do not fight it for depth
+  float maps_offset = 1.1f;                     ///< x offset of the maps plane from the canvas, relief units
+};
+
+/// Writes relief.glb atomically. `maps` (optional) adds the textured relief plane.
+/// @throws GeometryError for inconsistent meshes, IoError when writing fails.
+GlbReport write_relief_glb(const std::filesystem::path& path, const Relief& relief, const MaterialPreset& material,
+                           const ReliefMaps* maps = nullptr, const ReliefGlbParams& params = {});
+
+/// Writes the solid as one mesh (POSITION, indices) with the style's material. Throws IoError.
+GlbReport write_solid_glb(const std::filesystem::path& path, const SolidMesh& solid, const MaterialPreset& material);
+
+}  // namespace relievo

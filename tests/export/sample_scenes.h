@@ -1,0 +1,28 @@
+// Small reliefs and models built in code, exported by the round-trip tests and by the validator samples.
+#pragma once
+
+#include "compose/bake.h"
+#include "compose/compose.h"
+#include "compose/stroke_domes.h"
+#include "helpers.h"
+#include "mesh/mesh.h"
+
+namespace relievo::test {
+
+inline Relief sample_relief() { return compose(make_random_domes(25, 17, 0.75f), {160, 120}); }
+
+/// A sphere painted red on one half, with a split-normal cube beside it (hard edges for the hull).
+inline Mesh sample_model() {
+  Mesh m = make_sphere(1.0f, 16, 32, true);
+  const Mesh cube = make_cube(0.4f);
+  const unsigned base = unsigned(m.positions.size());
+  for (size_t i = 0; i < cube.positions.size(); ++i) {
+    m.positions.push_back(cube.positions[i] + glm::vec3(1.8f, 0.0f, 0.0f));
+    m.normals.push_back(cube.normals[i]);
+    m.colors.push_back(glm::vec4(0.3f, 0.2f, 0.9f, 1.0f));
+  }
+  for (const glm::uvec3& t : cube.triangles) m.triangles.push_back(t + base);
+  return m;
+}
+
+}  // namespace relievo::test
