@@ -1,3 +1,7 @@
+# relievo_mesh: the painted mesh (load, save, normals, curvature, vertex painting).
+# OpenMesh is confined to load_openmesh.cpp and tinygltf to load_gltf.cpp / save_glb.cpp.
 relievo_add_library(mesh
-  SOURCES mesh.cpp
+  SOURCES mesh.cpp normals.cpp polygon_soup.cpp load.cpp load_openmesh.cpp load_ply.cpp load_off.cpp load_stl.cpp
+          load_gltf.cpp save.cpp save_glb.cpp
   DEPENDS relievo_core glm::glm)
+target_link_libraries(relievo_mesh PRIVATE OpenMeshCore TinyGLTF::TinyGLTF)

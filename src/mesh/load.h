@@ -2,8 +2,10 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "mesh/mesh.h"
 
@@ -18,6 +20,9 @@ struct LoadReport {
   size_t faces_dropped = 0;           ///< zero-area (degenerate) triangles removed
   bool had_colors = false;            ///< the file carried vertex colours (else detail 0.5 everywhere)
   bool had_normals = false;           ///< the file carried vertex normals (else computed, angle-weighted)
+  size_t vertices_removed = 0;        ///< vertices no kept face refers to, removed
+  uint32_t objects = 1;               ///< scene objects (glTF node/mesh instances; 1 for other formats)
+  std::vector<std::string> warnings;  ///< non-fatal problems the reader reported, one line each
 };
 
 struct LoadedMesh {
@@ -27,8 +32,17 @@ struct LoadedMesh {
 
 /// Loads a mesh; colours become linear RGBA in [0, 1] (grey 0.5 with red 0.5 when absent), normals are
 /// computed when absent, polygons are triangulated, zero-area faces dropped and counted.
+/// The format follows the extension (case-insensitive): .obj (`v x y z [r g b]`, polygons), .ply (ASCII
+/// and binary), .off (OFF/COFF/NOFF/CNOFF), .stl (ASCII and binary; vertices welded), .gltf/.glb (every
+/// triangle primitive of the default scene, node transforms applied, one object per node instance).
+/// 8-bit colours (PLY, COFF, OBJ written as 0..255) are taken as stored value / 255 without an sRGB
+/// decode: painted detail is authored as a plain number, so the stored number is what the painter meant.
+/// Polygons are split as fans from their first corner (exact for convex polygons).
 /// @throws InputError naming the file and the reason: missing, empty, truncated or garbled file, unknown
-///         extension, NaN/Inf coordinates, out-of-range face indices, no faces.
+///         extension, NaN/Inf coordinates, out-of-range face indices, no faces (or only degenerate ones).
 LoadedMesh load_mesh(const std::filesystem::path& path);
+
+/// The one-line warning a command prints when a model has no vertex colours (report.had_colors false).
+std::string missing_colors_warning(const std::filesystem::path& path);
 
 }  // namespace relievo

@@ -1,1 +1,4 @@
 # Tests of stage 'mesh'.
+relievo_add_test(relievo_mesh_test
+  SOURCES load_test.cpp
+  DEPENDS relievo_mesh)
