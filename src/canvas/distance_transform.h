@@ -17,6 +17,9 @@ Image<float> squared_distance_transform(const Image<uint8_t>& seeds);
 /// Euclidean distance (pixels) to the nearest seed pixel: the square root of squared_distance_transform.
 Image<float> distance_transform(const Image<uint8_t>& seeds);
 
+/// The same into `result`, reusing its storage (`squared` selects squared_distance_transform's output).
+void distance_transform(const Image<uint8_t>& seeds, Image<float>* result, bool squared = false);
+
 /// The 1-D lower envelope step of Felzenszwalb–Huttenlocher: out[q] = min_p (q - p)² + f[p] over the
 /// samples with finite f[p] (+inf when none is finite). `out` has f's size and may not alias it.
 void squared_distance_transform_1d(std::span<const float> f, std::span<float> out);

@@ -22,9 +22,15 @@ namespace {
 constexpr int64_t kOne = int64_t(1) << kSubpixelBits;  // one pixel in fixed point
 constexpr int64_t kHalf = kOne / 2;
 constexpr float kMaxCoordinate = float(1 << 20);  // keeps edge products far inside int64
-constexpr float kGuardBand = 8.0f;                // clip x, y only beyond 8 × the view (in NDC)
 
 int64_t floor_shift(int64_t value) { return value >> kSubpixelBits; }  // arithmetic: floor(value / kOne)
+
+// Rounds to the nearest sub-pixel step (|pixel| < kMaxCoordinate): shifting to positive values first makes
+// the truncating conversion a floor, which compiles to one instruction, unlike llround.
+int64_t to_fixed(float pixel) {
+  constexpr double kOffset = double(kMaxCoordinate) * double(kOne);
+  return int64_t(double(pixel) * double(kOne) + (kOffset + 0.5)) - int64_t(kOffset);
+}
 
 }  // namespace
 
@@ -34,8 +40,8 @@ RasterOutcome setup_triangle(const std::array<ScreenVertex, 3>& input, int width
   for (int i = 0; i < 3; ++i) {
     const glm::vec2 p = input[i].pixel;
     if (!(std::abs(p.x) < kMaxCoordinate && std::abs(p.y) < kMaxCoordinate)) return RasterOutcome::clipped;
-    X[i] = std::llround(double(p.x) * double(kOne));
-    Y[i] = std::llround(double(p.y) * double(kOne));
+    X[i] = to_fixed(p.x);
+    Y[i] = to_fixed(p.y);
   }
   int64_t area = (X[1] - X[0]) * (Y[2] - Y[0]) - (Y[1] - Y[0]) * (X[2] - X[0]);
   if (area == 0) return RasterOutcome::degenerate;
@@ -88,8 +94,10 @@ bool front_facing(const std::array<glm::vec4, 3>& c) {
 namespace {
 
 constexpr int kPlanes = 6;
+constexpr unsigned kPlaneBit[kPlanes] = {1u << 0, 1u << 1, 1u << 6, 1u << 7, 1u << 8, 1u << 9};  // see outcode
 
-float plane_distance(int plane, const glm::vec4& c, float guard) {
+float plane_distance(int plane, const glm::vec4& c) {
+  const float guard = kGuardBand;
   switch (plane) {
     case 0: return c.z + c.w;  // near
     case 1: return c.w - c.z;  // far
@@ -102,34 +110,21 @@ float plane_distance(int plane, const glm::vec4& c, float guard) {
 
 }  // namespace
 
-bool clip_triangle(const std::array<glm::vec4, 3>& clip, ClippedPolygon* polygon, bool* needs_clipping) {
-  unsigned clip_mask = 0;
-  for (int plane = 0; plane < kPlanes; ++plane) {
-    int outside_view = 0, outside_guard = 0;
-    for (const glm::vec4& c : clip) {
-      outside_view += !(plane_distance(plane, c, 1.0f) >= 0.0f);
-      outside_guard += !(plane_distance(plane, c, kGuardBand) >= 0.0f);
-    }
-    if (outside_view == 3) return false;  // entirely on the outer side of one frustum plane
-    if (outside_guard > 0) clip_mask |= 1u << plane;
-  }
+bool clip_triangle(const std::array<glm::vec4, 3>& clip, unsigned planes, ClippedPolygon* polygon) {
   polygon->count = 3;
   for (int i = 0; i < 3; ++i) {
     polygon->clip[i] = clip[i];
     polygon->barycentric[i] = glm::vec3(0.0f);
     polygon->barycentric[i][i] = 1.0f;
   }
-  *needs_clipping = clip_mask != 0;
-  if (!*needs_clipping) return true;
-
   ClippedPolygon next;
   for (int plane = 0; plane < kPlanes; ++plane) {
-    if (!(clip_mask & (1u << plane))) continue;
+    if (!(planes & kPlaneBit[plane])) continue;
     next.count = 0;
     for (int i = 0; i < polygon->count; ++i) {
       const int j = (i + 1) % polygon->count;
       const glm::vec4 &a = polygon->clip[i], &b = polygon->clip[j];
-      const float da = plane_distance(plane, a, kGuardBand), db = plane_distance(plane, b, kGuardBand);
+      const float da = plane_distance(plane, a), db = plane_distance(plane, b);
       const bool a_in = da >= 0.0f, b_in = db >= 0.0f;
       if (a_in) {
         next.clip[next.count] = a;

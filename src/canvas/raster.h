@@ -97,9 +97,24 @@ struct ClippedPolygon {
 /// True when the clip-space triangle is counter-clockwise in NDC, i.e. faces the camera.
 bool front_facing(const std::array<glm::vec4, 3>& clip);
 
-/// Clips against the near and far planes and a guard band; returns false when nothing is left.
-/// `needs_clipping` is set when the polygon differs from the input triangle.
-bool clip_triangle(const std::array<glm::vec4, 3>& clip, ClippedPolygon* polygon, bool* needs_clipping);
+inline constexpr float kGuardBand = 8.0f;  ///< x and y are clipped only beyond 8 × the view (in NDC)
+
+/// Outcode of a clip-space vertex: bits 0-5 outside the near, far, x and y planes of the view volume,
+/// bits 6-9 outside the guard-band x and y planes. NaN counts as outside everything.
+inline unsigned outcode(const glm::vec4& c) {
+  const float g = kGuardBand * c.w;
+  return unsigned(!(c.z + c.w >= 0.0f)) | unsigned(!(c.w - c.z >= 0.0f)) << 1 |
+         unsigned(!(c.w - c.x >= 0.0f)) << 2 | unsigned(!(c.w + c.x >= 0.0f)) << 3 |
+         unsigned(!(c.w - c.y >= 0.0f)) << 4 | unsigned(!(c.w + c.y >= 0.0f)) << 5 |
+         unsigned(!(g - c.x >= 0.0f)) << 6 | unsigned(!(g + c.x >= 0.0f)) << 7 |
+         unsigned(!(g - c.y >= 0.0f)) << 8 | unsigned(!(g + c.y >= 0.0f)) << 9;
+}
+inline constexpr unsigned kViewPlanes = 0x3fu;         ///< trivial reject when all three share one
+inline constexpr unsigned kClipPlanes = 0x3u | 0x3c0u;  ///< planes actually clipped against
+
+/// Clips against the planes in `planes` (kClipPlanes bits: near, far, guard band); returns false when
+/// nothing is left.
+bool clip_triangle(const std::array<glm::vec4, 3>& clip, unsigned planes, ClippedPolygon* polygon);
 
 template <class Fn>
 inline bool emit(Fn& fn, const Fragment& fragment) {
@@ -112,37 +127,46 @@ inline bool emit(Fn& fn, const Fragment& fragment) {
 }
 
 /// Scans a set-up triangle; `to_input` maps sub-triangle weights to the input triangle's (clipping).
-template <bool kMapped, class Fn>
-void scan(const Setup& s, Image<float>& depth, const RasterOptions& options, const glm::mat3& to_input, Fn& fn) {
+template <bool kMapped, DepthTest kTest, class Fn>
+void scan(const Setup& s, Image<float>& depth, bool depth_write, const glm::mat3& to_input, Fn& fn) {
   int64_t row0 = s.edge[0], row1 = s.edge[1], row2 = s.edge[2];
-  const int stride = depth.width;
-  for (int y = s.y0; y <= s.y1; ++y) {
+  const size_t stride = size_t(depth.width);
+  float* depth_row = depth.pixels.data() + size_t(s.y0) * stride;
+  for (int y = s.y0; y <= s.y1; ++y, depth_row += stride) {
     int64_t e0 = row0, e1 = row1, e2 = row2;
-    float* depth_row = depth.pixels.data() + size_t(y) * size_t(stride);
-    bool entered = false;
-    for (int x = s.x0; x <= s.x1; ++x, e0 += s.step_x[0], e1 += s.step_x[1], e2 += s.step_x[2]) {
-      if ((e0 | e1 | e2) < 0) {
-        if (entered) break;  // convex: the row's covered span has ended
-        continue;
-      }
-      entered = true;
-      const float l1 = float(e1) * s.inv_area, l2 = float(e2) * s.inv_area;
-      const float l0 = 1.0f - l1 - l2;
-      const float z = s.depth0 + l1 * s.depth_d1 + l2 * s.depth_d2;
-      float& stored = depth_row[x];
-      if (options.depth_test == DepthTest::less ? !(z < stored)
-          : options.depth_test == DepthTest::less_equal ? !(z <= stored)
-                                                        : false)
-        continue;
-      const float p0 = l0 * s.inv_w[0], p1 = l1 * s.inv_w[1], p2 = l2 * s.inv_w[2];
-      const float norm = 1.0f / (p0 + p1 + p2);
-      glm::vec3 b = s.swapped ? glm::vec3(p0, p2, p1) * norm : glm::vec3(p0, p1, p2) * norm;
-      if constexpr (kMapped) b = to_input * b;
-      if (emit(fn, Fragment{x, y, z, b}) && options.depth_write) stored = z;
-    }
     row0 += s.step_y[0];
     row1 += s.step_y[1];
     row2 += s.step_y[2];
+    int x = s.x0;
+    // Skip to the row's covered span, then fill it: the triangle is convex.
+    for (; x <= s.x1 && (e0 | e1 | e2) < 0; ++x, e0 += s.step_x[0], e1 += s.step_x[1], e2 += s.step_x[2]) {
+    }
+    for (; x <= s.x1 && (e0 | e1 | e2) >= 0; ++x, e0 += s.step_x[0], e1 += s.step_x[1], e2 += s.step_x[2]) {
+      const float l1 = float(e1) * s.inv_area, l2 = float(e2) * s.inv_area;
+      const float z = s.depth0 + l1 * s.depth_d1 + l2 * s.depth_d2;
+      float& stored = depth_row[x];
+      if constexpr (kTest == DepthTest::less) {
+        if (!(z < stored)) continue;
+      } else if constexpr (kTest == DepthTest::less_equal) {
+        if (!(z <= stored)) continue;
+      }
+      const float p0 = (1.0f - l1 - l2) * s.inv_w[0], p1 = l1 * s.inv_w[1], p2 = l2 * s.inv_w[2];
+      const float norm = 1.0f / (p0 + p1 + p2);
+      glm::vec3 b = s.swapped ? glm::vec3(p0, p2, p1) * norm : glm::vec3(p0, p1, p2) * norm;
+      if constexpr (kMapped) b = to_input * b;
+      if (emit(fn, Fragment{x, y, z, b}) && depth_write) stored = z;
+    }
+  }
+}
+
+template <bool kMapped, class Fn>
+void scan(const Setup& s, Image<float>& depth, const RasterOptions& options, const glm::mat3& to_input, Fn& fn) {
+  switch (options.depth_test) {
+    case DepthTest::less: scan<kMapped, DepthTest::less>(s, depth, options.depth_write, to_input, fn); break;
+    case DepthTest::less_equal:
+      scan<kMapped, DepthTest::less_equal>(s, depth, options.depth_write, to_input, fn);
+      break;
+    case DepthTest::always: scan<kMapped, DepthTest::always>(s, depth, options.depth_write, to_input, fn); break;
   }
 }
 
@@ -171,11 +195,11 @@ RasterOutcome rasterize_triangle(const std::array<glm::vec4, 3>& clip, Image<flo
   using namespace raster_detail;
   if (options.cull != CullMode::none && front_facing(clip) == (options.cull == CullMode::front))
     return RasterOutcome::culled;
-  ClippedPolygon polygon;
-  bool needs_clipping = false;
-  if (!clip_triangle(clip, &polygon, &needs_clipping)) return RasterOutcome::clipped;
+  const unsigned c0 = outcode(clip[0]), c1 = outcode(clip[1]), c2 = outcode(clip[2]);
+  if (c0 & c1 & c2 & kViewPlanes) return RasterOutcome::clipped;  // all outside one plane
   const int w = depth.width, h = depth.height;
-  if (!needs_clipping) {
+  const unsigned planes = (c0 | c1 | c2) & kClipPlanes;
+  if (planes == 0) {
     const std::array<ScreenVertex, 3> v = {to_screen(clip[0], w, h), to_screen(clip[1], w, h),
                                            to_screen(clip[2], w, h)};
     Setup setup;
@@ -183,6 +207,8 @@ RasterOutcome rasterize_triangle(const std::array<glm::vec4, 3>& clip, Image<flo
     if (outcome == RasterOutcome::drawn) scan<false>(setup, depth, options, glm::mat3(1.0f), fn);
     return outcome;
   }
+  ClippedPolygon polygon;
+  if (!clip_triangle(clip, planes, &polygon)) return RasterOutcome::clipped;
   RasterOutcome result = RasterOutcome::clipped;
   const ScreenVertex first = to_screen(polygon.clip[0], w, h);
   for (int i = 1; i + 1 < polygon.count; ++i) {

@@ -4,7 +4,9 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <cstring>
 #include <string>
+#include <type_traits>
 
 #include "canvas/contour_field.h"
 #include "canvas/distance_transform.h"
@@ -57,6 +59,24 @@ Camera choose_camera(const Mesh& mesh, const CanvasParams& params) {
   return camera;
 }
 
+// Resizes an image to w × h filled with `value`, keeping its storage.
+template <class T>
+void reset(Image<T>* image, int w, int h, const T& value) {
+  image->width = w;
+  image->height = h;
+  image->pixels.assign(size_t(w) * size_t(h), value);
+}
+
+// Resizes an image to w × h of zeros (all bits zero is 0.0f), keeping its storage.
+template <class T>
+void clear(Image<T>* image, int w, int h) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  image->width = w;
+  image->height = h;
+  image->pixels.resize(size_t(w) * size_t(h));
+  std::memset(static_cast<void*>(image->pixels.data()), 0, image->pixels.size() * sizeof(T));
+}
+
 // Direction in pixel space of the model-space direction d at model point p (the projection's derivative).
 glm::vec2 project_direction(const glm::mat4& view_projection, glm::vec3 p, glm::vec3 d, int width, int height) {
   const glm::vec4 c = view_projection * glm::vec4(p, 1.0f), dc = view_projection * glm::vec4(d, 0.0f);
@@ -69,97 +89,129 @@ glm::vec2 project_direction(const glm::mat4& view_projection, glm::vec3 p, glm::
 }  // namespace
 
 CanvasResult render_canvas(const Mesh& mesh, const CanvasParams& params) {
-  validate(mesh, params);
   CanvasResult result;
-  result.camera = choose_camera(mesh, params);
-  const Camera& camera = result.camera;
+  CanvasRenderer().render(mesh, params, &result);
+  return result;
+}
+
+void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, CanvasResult* result) {
+  validate(mesh, params);
+  result->camera = choose_camera(mesh, params);
+  result->report = CanvasReport{};
+  const Camera& camera = result->camera;
   const int w = camera.width, h = camera.height;
   Stopwatch clock;
 
   const glm::mat4 view = camera.view(), view_projection = camera.projection() * view;
   const glm::mat3 view_rotation(view);  // lookAt is rigid: normals transform like directions
   const size_t n = mesh.positions.size();
-  std::vector<glm::vec4> clip(n);
-  std::vector<glm::vec3> view_position(n);
+  const bool vertex_normals = mesh.normals.size() == n, vertex_colors = mesh.colors.size() == n;
+  std::vector<glm::vec4>& clip = clip_;
+  std::vector<glm::vec3>& view_position = view_position_;
+  std::vector<glm::vec3>& view_normal = view_normal_;
+  clip.resize(n);
+  view_position.resize(n);
+  view_normal.resize(vertex_normals ? n : 0);
   for (size_t i = 0; i < n; ++i) {
     clip[i] = view_projection * glm::vec4(mesh.positions[i], 1.0f);
     view_position[i] = glm::vec3(view * glm::vec4(mesh.positions[i], 1.0f));
+    if (vertex_normals) view_normal[i] = view_rotation * mesh.normals[i];
   }
 
-  // Visibility pass. To touch no extra memory, the layers double as its buffers: depth holds the window
-  // depth, object_id the triangle index and normal the barycentric weights until the resolve below.
-  Canvas& canvas = result.canvas;
+  Canvas& canvas = result->canvas;
   canvas.width = w;
   canvas.height = h;
-  canvas.depth = Image<float>(w, h, std::numeric_limits<float>::infinity());
-  canvas.object_id = Image<int32_t>(w, h, kBackground);
-  canvas.normal = Image<glm::vec3>(w, h, glm::vec3(0.0f));
-  RasterOptions options;
-  options.cull = params.cull_back_faces ? CullMode::back : CullMode::none;
-  CanvasReport& report = result.report;
-  int32_t* triangle_of = canvas.object_id.pixels.data();
-  glm::vec3* weights_of = canvas.normal.pixels.data();
-  for (size_t f = 0; f < mesh.triangles.size(); ++f) {
-    const glm::uvec3 t = mesh.triangles[f];
-    const RasterOutcome outcome =
-        rasterize_triangle({clip[t.x], clip[t.y], clip[t.z]}, canvas.depth, options, [&](const Fragment& fragment) {
-          const size_t i = size_t(fragment.y) * size_t(w) + size_t(fragment.x);
-          triangle_of[i] = int32_t(f);
-          weights_of[i] = fragment.barycentric;
-        });
-    if (outcome == RasterOutcome::drawn) ++report.triangles_drawn;
-    else if (outcome == RasterOutcome::culled) ++report.triangles_culled;
-    else ++report.triangles_clipped;
-  }
-
-  // Resolve: interpolate the attributes of the visible triangle at every covered pixel.
-  canvas.shade = Image<glm::vec3>(w, h, glm::vec3(0.0f));
-  canvas.albedo = Image<glm::vec3>(w, h, glm::vec3(0.0f));
-  canvas.detail = Image<float>(w, h, 0.0f);
+  reset(&canvas.depth, w, h, std::numeric_limits<float>::infinity());  // window depth until converted below
+  reset(&canvas.object_id, w, h, kBackground);
+  clear(&canvas.normal, w, h);
+  clear(&canvas.shade, w, h);
+  clear(&canvas.albedo, w, h);
+  clear(&canvas.detail, w, h);
   const bool principal = params.principal_directions != nullptr;
-  if (principal) canvas.principal_direction = Image<glm::vec2>(w, h, glm::vec2(0.0f));
-  const bool vertex_normals = mesh.normals.size() == n, vertex_colors = mesh.colors.size() == n;
+  if (principal)
+    clear(&canvas.principal_direction, w, h);
+  else
+    canvas.principal_direction = Image<glm::vec2>();
+
   const float distance = glm::length(camera.eye - camera.target);
   const glm::vec3 default_light = distance * glm::vec3(-0.5f, 0.7f, 0.2f);
   const glm::vec3 light = params.light_position.value_or(default_light);
-  const glm::vec3 light_direction = glm::normalize(
-      params.light_position ? light : default_light - glm::vec3(0.0f, 0.0f, -distance));
-  for (size_t i = 0; i < canvas.object_id.pixels.size(); ++i) {
-    const int32_t f = canvas.object_id.pixels[i];
-    if (f < 0) continue;
-    ++report.covered_pixels;
-    const glm::uvec3 t = mesh.triangles[size_t(f)];
-    const glm::vec3 b = canvas.normal.pixels[i];
-    const glm::vec3 p = b.x * view_position[t.x] + b.y * view_position[t.y] + b.z * view_position[t.z];
-    const glm::vec3 face = glm::cross(view_position[t.y] - view_position[t.x], view_position[t.z] - view_position[t.x]);
-    glm::vec3 normal = vertex_normals ? view_rotation * (b.x * mesh.normals[t.x] + b.y * mesh.normals[t.y] +
-                                                         b.z * mesh.normals[t.z])
-                                      : face;
-    const float normal_length = glm::length(normal);
-    normal = normal_length > 0.0f ? normal / normal_length : glm::normalize(face);
-    if (!params.cull_back_faces && glm::dot(face, p) > 0.0f) normal = -normal;  // back face: two-sided
-    const glm::vec4 color = vertex_colors ? b.x * mesh.colors[t.x] + b.y * mesh.colors[t.y] + b.z * mesh.colors[t.z]
-                                          : glm::vec4(0.5f, 0.5f, 0.5f, 1.0f);
-    const glm::vec3 albedo = glm::clamp(glm::vec3(color), 0.0f, 1.0f);
-    const glm::vec3 to_light = params.directional_light ? light_direction : glm::normalize(light - p);
-    const float lambert = std::max(0.0f, glm::dot(normal, to_light));
-    canvas.normal.pixels[i] = normal;
-    canvas.depth.pixels[i] = -p.z;
-    canvas.albedo.pixels[i] = albedo;
-    canvas.shade.pixels[i] = albedo * (params.ambient + params.diffuse * lambert);
-    canvas.detail.pixels[i] = std::clamp(color.r, 0.0f, 1.0f);
-    canvas.object_id.pixels[i] = int32_t(mesh.object_of(size_t(f)));
+  const glm::vec3 light_direction =
+      glm::normalize(params.light_position ? light : default_light - glm::vec3(0.0f, 0.0f, -distance));
+  const glm::vec4 grey(0.5f, 0.5f, 0.5f, 1.0f);
+  const bool two_sided = !params.cull_back_faces;
+
+  // Triangles are drawn in screen-tile order, so the frame buffer and the vertices are visited coherently
+  // whatever the mesh's face order; back faces are culled there already.
+  CanvasReport& report = result->report;
+  const std::vector<uint32_t>& order = order_.sort(mesh.triangles, clip, w, h, two_sided);
+  report.triangles_culled = order_.culled();
+
+  // One pass: the z-buffer keeps the nearest fragment, which writes every layer (the bunny overdraws by
+  // about 1%, so shading as we go costs less than a second pass gathering vertex data per pixel).
+  RasterOptions options;
+  options.cull = CullMode::none;
+  for (const uint32_t f : order) {
+    const glm::uvec3 t = mesh.triangles[f];
+    const std::array<glm::vec4, 3> triangle_clip = {clip[t.x], clip[t.y], clip[t.z]};
+    const bool front = raster_detail::front_facing(triangle_clip);
+    const glm::vec3 p0 = view_position[t.x], p1 = view_position[t.y], p2 = view_position[t.z];
+    const glm::vec3 face = glm::cross(p1 - p0, p2 - p0);
+    const float face_length = glm::length(face);
+    // Two-sided lighting: a back face is lit on its other side.
+    const glm::vec3 face_normal = (front ? 1.0f : -1.0f) * (face_length > 0.0f ? face / face_length : face);
+    const float flip = front ? 1.0f : -1.0f;
+    const glm::vec3 n0 = vertex_normals ? flip * view_normal[t.x] : face_normal;
+    const glm::vec3 n1 = vertex_normals ? flip * view_normal[t.y] : face_normal;
+    const glm::vec3 n2 = vertex_normals ? flip * view_normal[t.z] : face_normal;
+    const glm::vec4 c0 = vertex_colors ? mesh.colors[t.x] : grey, c1 = vertex_colors ? mesh.colors[t.y] : grey,
+                    c2 = vertex_colors ? mesh.colors[t.z] : grey;
+    const int32_t object = int32_t(mesh.object_of(f));
+    glm::vec3 d0(0.0f), d1(0.0f), d2(0.0f);
     if (principal) {
-      const std::vector<glm::vec3>& d = *params.principal_directions;
       // Directions are sign-free: align the corners with the first before blending.
-      const glm::vec3 d0 = d[t.x];
-      const glm::vec3 d1 = glm::dot(d[t.y], d0) < 0.0f ? -d[t.y] : d[t.y];
-      const glm::vec3 d2 = glm::dot(d[t.z], d0) < 0.0f ? -d[t.z] : d[t.z];
-      const glm::vec3 model_point =
-          b.x * mesh.positions[t.x] + b.y * mesh.positions[t.y] + b.z * mesh.positions[t.z];
-      canvas.principal_direction.pixels[i] =
-          project_direction(view_projection, model_point, b.x * d0 + b.y * d1 + b.z * d2, w, h);
+      const std::vector<glm::vec3>& d = *params.principal_directions;
+      d0 = d[t.x];
+      d1 = glm::dot(d[t.y], d0) < 0.0f ? -d[t.y] : d[t.y];
+      d2 = glm::dot(d[t.z], d0) < 0.0f ? -d[t.z] : d[t.z];
     }
+    const RasterOutcome outcome =
+        rasterize_triangle(triangle_clip, canvas.depth, options, [&](const Fragment& fragment) {
+          const size_t i = size_t(fragment.y) * size_t(w) + size_t(fragment.x);
+          const glm::vec3 b = fragment.barycentric;
+          const glm::vec3 p = b.x * p0 + b.y * p1 + b.z * p2;
+          glm::vec3 normal = b.x * n0 + b.y * n1 + b.z * n2;
+          const float normal_squared = glm::dot(normal, normal);
+          normal = normal_squared > 0.0f ? normal * (1.0f / std::sqrt(normal_squared)) : face_normal;
+          const glm::vec4 color = b.x * c0 + b.y * c1 + b.z * c2;
+          const glm::vec3 albedo = glm::clamp(glm::vec3(color), 0.0f, 1.0f);
+          const glm::vec3 to_light = params.directional_light ? light_direction : glm::normalize(light - p);
+          const float lambert = std::max(0.0f, glm::dot(normal, to_light));
+          canvas.object_id.pixels[i] = object;
+          canvas.normal.pixels[i] = normal;
+          canvas.albedo.pixels[i] = albedo;
+          canvas.shade.pixels[i] = albedo * (params.ambient + params.diffuse * lambert);
+          canvas.detail.pixels[i] = albedo.r;
+          if (principal)
+            canvas.principal_direction.pixels[i] = project_direction(
+                view_projection, b.x * mesh.positions[t.x] + b.y * mesh.positions[t.y] + b.z * mesh.positions[t.z],
+                b.x * d0 + b.y * d1 + b.z * d2, w, h);
+        });
+    if (outcome == RasterOutcome::drawn)
+      ++report.triangles_drawn;
+    else if (outcome == RasterOutcome::culled)
+      ++report.triangles_culled;
+    else
+      ++report.triangles_clipped;
+  }
+
+  // Window depth → view depth: ndc z = (f + n) / (f - n) - 2 f n / ((f - n) w), solved for w.
+  const float near = camera.near_plane, far = camera.far_plane;
+  for (size_t i = 0; i < canvas.depth.pixels.size(); ++i) {
+    if (canvas.object_id.pixels[i] == kBackground) continue;
+    ++report.covered_pixels;
+    const float ndc = 2.0f * canvas.depth.pixels[i] - 1.0f;
+    canvas.depth.pixels[i] = 2.0f * far * near / ((far + near) - ndc * (far - near));
   }
   if (report.covered_pixels == 0)
     throw InputError("the model covers no pixel of the canvas (" + std::to_string(w) + "x" + std::to_string(h) +
@@ -169,15 +221,14 @@ CanvasResult render_canvas(const Mesh& mesh, const CanvasParams& params) {
 
   SilhouetteParams silhouette;
   silhouette.depth_discontinuity = params.depth_discontinuity;
-  canvas.silhouette = silhouette_pixels(canvas.object_id, canvas.depth, silhouette);
+  silhouette_pixels(canvas.object_id, canvas.depth, silhouette, &canvas.silhouette);
   for (uint8_t s : canvas.silhouette.pixels) report.silhouette_pixels += s;
   report.raster_ms = clock.lap_ms();
 
-  canvas.silhouette_distance = distance_transform(canvas.silhouette);
-  canvas.distance_gradient = unit_gradient(canvas.silhouette_distance);
-  canvas.tangent = contour_tangent(canvas.distance_gradient);
+  distance_transform(canvas.silhouette, &canvas.silhouette_distance);
+  unit_gradient(canvas.silhouette_distance, &canvas.distance_gradient);
+  contour_tangent(canvas.distance_gradient, &canvas.tangent);
   report.distance_ms = clock.lap_ms();
-  return result;
 }
 
 }  // namespace relievo

@@ -11,6 +11,7 @@
 
 #include "canvas/camera.h"
 #include "canvas/canvas.h"
+#include "canvas/tile_order.h"
 #include "mesh/mesh.h"
 
 namespace relievo {
@@ -57,5 +58,20 @@ struct CanvasResult {
 /// @throws InputError for an empty mesh, out-of-range indices, a zero-radius bounding sphere, a bad size
 ///         or a mis-sized principal_directions, and when the model covers no pixel of the canvas.
 CanvasResult render_canvas(const Mesh& mesh, const CanvasParams& params = {});
+
+/// Renders canvases one after another, keeping its working memory (transformed vertices, draw order)
+/// between calls and reusing the layers of the result it is given: re-rendering at the same size (a
+/// viewer following the camera) allocates nothing after the first frame.
+class CanvasRenderer {
+ public:
+  /// As render_canvas, into `result` (its layers are resized and overwritten). On an exception `result`
+  /// holds no valid canvas.
+  void render(const Mesh& mesh, const CanvasParams& params, CanvasResult* result);
+
+ private:
+  std::vector<glm::vec4> clip_;
+  std::vector<glm::vec3> view_position_, view_normal_;
+  ScreenTileOrder order_;
+};
 
 }  // namespace relievo

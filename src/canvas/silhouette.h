@@ -21,5 +21,8 @@ struct SilhouetteParams {
 /// @param depth      W×H view depth (camera units), ignored on background
 Image<uint8_t> silhouette_pixels(const Image<int32_t>& object_id, const Image<float>& depth,
                                  const SilhouetteParams& params = {});
+/// The same into `result`, reusing its storage.
+void silhouette_pixels(const Image<int32_t>& object_id, const Image<float>& depth, const SilhouetteParams& params,
+                       Image<uint8_t>* result);
 
 }  // namespace relievo
