@@ -1,6 +1,7 @@
 // GLB writer over tinygltf (Debian's shared library; no TINYGLTF_IMPLEMENTATION here).
 #include <tiny_gltf.h>
 
+#include <algorithm>
 #include <cstring>
 #include <sstream>
 
@@ -89,28 +90,32 @@ std::vector<uint8_t> encode_glb(const Mesh& mesh) {
   const CompleteMesh complete = complete_mesh(mesh);
   if (mesh.triangles.empty()) throw GeometryError("cannot save a mesh without faces as GLB");
   GlbBuilder builder;
-  // One mesh per object, with its own compact vertex range (a vertex shared by two objects is repeated).
+  // One mesh per object over the vertices its faces use, kept in their original order (a vertex shared by
+  // two objects is repeated).
+  std::vector<std::vector<size_t>> faces_of(mesh.object_count());
+  for (size_t f = 0; f < mesh.triangles.size(); ++f) faces_of[mesh.object_of(f)].push_back(f);
   std::vector<uint32_t> local(mesh.positions.size());
-  std::vector<uint32_t> stamp(mesh.positions.size(), UINT32_MAX);
-  for (uint32_t object = 0; object < mesh.object_count(); ++object) {
+  for (const std::vector<size_t>& faces : faces_of) {
+    if (faces.empty()) continue;
+    std::vector<uint32_t> used;
+    used.reserve(faces.size() * 3);
+    for (size_t f : faces)
+      for (int k = 0; k < 3; ++k) used.push_back(mesh.triangles[f][k]);
+    std::sort(used.begin(), used.end());
+    used.erase(std::unique(used.begin(), used.end()), used.end());
     std::vector<glm::vec3> positions, normals;
     std::vector<glm::vec4> colors;
-    std::vector<uint32_t> indices;
-    for (size_t f = 0; f < mesh.triangles.size(); ++f) {
-      if (mesh.object_of(f) != object) continue;
-      for (int k = 0; k < 3; ++k) {
-        const uint32_t v = mesh.triangles[f][k];
-        if (stamp[v] != object) {
-          stamp[v] = object;
-          local[v] = uint32_t(positions.size());
-          positions.push_back(mesh.positions[v]);
-          normals.push_back(complete.normals[v]);
-          colors.push_back(glm::clamp(complete.colors[v], 0.0f, 1.0f));
-        }
-        indices.push_back(local[v]);
-      }
+    for (uint32_t v : used) {
+      local[v] = uint32_t(positions.size());
+      positions.push_back(mesh.positions[v]);
+      normals.push_back(complete.normals[v]);
+      colors.push_back(glm::clamp(complete.colors[v], 0.0f, 1.0f));
     }
-    if (!indices.empty()) builder.add_object(positions, normals, colors, indices);
+    std::vector<uint32_t> indices;
+    indices.reserve(faces.size() * 3);
+    for (size_t f : faces)
+      for (int k = 0; k < 3; ++k) indices.push_back(local[mesh.triangles[f][k]]);
+    builder.add_object(positions, normals, colors, indices);
   }
   return builder.encode();
 }
