@@ -1,0 +1,78 @@
+// sample_poisson: variable-radius Poisson disk sampling of a canvas (Bridson 2007, with the radius read
+// from a detail image as in the adaptive-stylization dissertation §4.1.2.2).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/image.h"
+#include "strokes/stroke.h"
+
+namespace relievo {
+
+struct SamplerParams {
+  float r_min = 2.0f;  ///< pixels: disk radius where detail = 1 (dense); > 0
+  float r_max = 8.0f;  ///< pixels: disk radius where detail = 0 (sparse); >= r_min
+  int k = 30;          ///< candidates each active sample throws into its annulus [r', 2r']; >= 1
+  uint64_t seed = 1;   ///< the random stream; same inputs + seed give the same samples
+  /// Pixels, 0 = off. When > 0, pixels with mask 0 may be sampled too, with this fixed radius (sparse
+  /// background strokes); it must be >= r_min.
+  float background_radius = 0.0f;
+  /// Whether to run the gap-filling pass after the Bridson front stops (see sample_poisson).
+  bool fill_gaps = true;
+};
+
+struct SampleReport {
+  size_t samples = 0;     ///< seeds returned
+  size_t candidates = 0;  ///< annulus candidates tested
+  size_t restarts = 0;    ///< Bridson fronts started (the first one included)
+  double ms = 0.0;        ///< wall time of the whole call
+};
+
+struct SampleResult {
+  std::vector<Seed> seeds;  ///< in insertion order
+  SampleReport report;
+};
+
+/// The radius r(x) at a pixel: lerp(r_max, r_min, clamp(detail, 0, 1)); high detail = small radius.
+inline float sample_radius(float detail, const SamplerParams& params) {
+  const float d = detail < 0.0f ? 0.0f : (detail > 1.0f ? 1.0f : detail);
+  return params.r_max + (params.r_min - params.r_max) * d;
+}
+
+/// Variable-radius Poisson disk samples on the pixels where `mask` is nonzero.
+///
+/// Definitions: a position x (continuous, pixels, origin top-left) lies in pixel (⌊x⌋, ⌊y⌋); its radius
+/// r(x) is sample_radius(detail at that pixel) on mask pixels, params.background_radius on the others
+/// when that is > 0; other pixels are not samplable.
+///
+/// Algorithm: Bridson's active list over a background grid of cell r_min/√2 (so a cell holds at most one
+/// sample). A uniformly random active sample p with radius r' = r(p) throws k candidates c, uniform in
+/// angle and in distance over the annulus [r', 2r'], then leaves the list. A candidate is accepted when it
+/// lies on a samplable pixel and no sample q has |c − q| < r(c). The grid cells searched are exactly
+/// those that can hold a point closer than r(c) ≤ r_max, at most ⌈r(c) / (r_min/√2)⌉ cells away (the
+/// dissertation's ⌈r'/(r_min/√2)⌉ + 1 bound, tightened to the exact set); the check uses the candidate's
+/// own radius, not r', which is what makes the spacing guarantee hold where the radius varies. When the
+/// front dies out, a raster scan looks for samplable pixels that no seed's disk (radius r(q)) covers and
+/// starts a new front from a point jittered inside each one whose own disk is empty: every connected
+/// region gets samples, whatever its shape.
+///
+/// Guarantees (up to float rounding, 1e-4 px):
+///  - spacing: every pair of seeds p ≠ q has |p − q| ≥ min(r(p), r(q)); in fact each seed is at least its
+///    own radius away from every seed inserted before it;
+///  - every seed lies on a samplable pixel; Seed::radius = r(position), Seed::detail = clamped detail;
+///  - coverage (fill_gaps): every samplable pixel centre x has a seed q with |x − q| < max(r(q), r(x) + 0.36),
+///    so no pixel is farther than 2·r(x) from a seed unless the radius halves within r_max of it;
+///  - determinism: the same images and params give the same seeds in the same order.
+/// Cost: k candidate tests per sample, most settled by one branch-free 4×4-cell screen; no allocation
+/// inside the loops.
+///
+/// @param detail  W×H detail in [0, 1] (values outside are clamped)
+/// @param mask    W×H, nonzero = may be sampled (canvas coverage)
+/// @throws InputError when the images differ in size, or r_min ≤ 0, r_max < r_min, k < 1, or a
+///         background_radius in (0, r_min).
+SampleResult sample_poisson(const Image<float>& detail, const Image<uint8_t>& mask,
+                            const SamplerParams& params = {});
+
+}  // namespace relievo

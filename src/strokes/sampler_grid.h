@@ -1,0 +1,104 @@
+// Internal to the Poisson sampler: scratch storage and the nearest-first cell stencils of its grids.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <memory>
+#include <new>
+#include <type_traits>
+#include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+namespace relievo::sampler_detail {
+
+/// Uninitialised storage for n values of a trivially copyable T. Blocks of a MiB or more are aligned to
+/// 2 MiB and advised as transparent huge pages: the sampler touches its grids all over at once, and on
+/// 4 KiB pages the page faults of a fresh 1024² grid can cost more than the sampling itself.
+template <class T>
+class ScratchArray {
+  static_assert(std::is_trivially_copyable_v<T>);
+
+ public:
+  ScratchArray() = default;
+  explicit ScratchArray(size_t n) : size_(n) {
+    constexpr size_t kHuge = size_t(2) << 20;
+    size_t bytes = std::max<size_t>(n * sizeof(T), 1);
+    void* block = nullptr;
+    if (bytes >= kHuge / 2) {
+      bytes = (bytes + kHuge - 1) / kHuge * kHuge;
+      block = std::aligned_alloc(kHuge, bytes);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+      // Advice only: where huge pages are unavailable the call fails and ordinary pages serve.
+      if (block != nullptr) (void)madvise(block, bytes, MADV_HUGEPAGE);
+#endif
+    } else {
+      block = std::malloc(bytes);
+    }
+    if (block == nullptr) throw std::bad_alloc();
+    data_.reset(static_cast<T*>(block));
+  }
+
+  T* data() { return data_.get(); }
+  const T* data() const { return data_.get(); }
+  T& operator[](size_t i) { return data_.get()[i]; }
+  const T& operator[](size_t i) const { return data_.get()[i]; }
+  size_t size() const { return size_; }
+  void fill(const T& value) { std::fill(data(), data() + size_, value); }
+
+ private:
+  struct Free {
+    void operator()(T* p) const { std::free(p); }
+  };
+  std::unique_ptr<T, Free> data_;
+  size_t size_ = 0;
+};
+
+/// Cells of a square grid sorted nearest-first around a centre cell, as index offsets, with a table of how
+/// many of them lie closer than a radius (in steps of 1/kSteps px).
+struct Stencil {
+  static constexpr float kSteps = 16.0f;
+  std::vector<int> offsets;
+  std::vector<uint32_t> prefix;
+
+  Stencil() = default;
+  /// @param cell        cell side, px
+  /// @param reach_px    the largest query radius, px
+  /// @param row_stride  cells per grid row
+  Stencil(float cell, float reach_px, int row_stride) {
+    struct Entry {
+      float min_distance, centre_distance;
+      int offset;
+    };
+    const int reach = int(std::ceil(reach_px / cell));
+    std::vector<Entry> entries;
+    for (int dy = -reach; dy <= reach; ++dy)
+      for (int dx = -reach; dx <= reach; ++dx) {
+        // The smallest distance between a point of the centre cell and a point of cell (dx, dy).
+        const float gx = float(std::max(std::abs(dx) - 1, 0)), gy = float(std::max(std::abs(dy) - 1, 0));
+        const float min_distance = cell * std::sqrt(gx * gx + gy * gy);
+        if (min_distance < reach_px) entries.push_back({min_distance, float(dx * dx + dy * dy), dy * row_stride + dx});
+      }
+    std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+      if (a.min_distance != b.min_distance) return a.min_distance < b.min_distance;
+      if (a.centre_distance != b.centre_distance) return a.centre_distance < b.centre_distance;
+      return a.offset < b.offset;
+    });
+    for (const Entry& e : entries) offsets.push_back(e.offset);
+    prefix.resize(size_t(std::ceil(reach_px * kSteps)) + 3);
+    for (size_t q = 0; q < prefix.size(); ++q) {
+      const float r = float(q) / kSteps;
+      prefix[q] = uint32_t(std::count_if(entries.begin(), entries.end(), [r](const Entry& e) { return e.min_distance < r; }));
+    }
+  }
+  /// Entries to visit for a query of radius r (<= reach_px); one extra step keeps it conservative
+  /// against rounding of cell indices.
+  uint32_t count(float r) const { return prefix[size_t(r * kSteps) + 2]; }
+};
+
+}  // namespace relievo::sampler_detail
