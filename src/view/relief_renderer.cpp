@@ -1,0 +1,102 @@
+#include "view/relief_renderer.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "view/shader_program.h"
+#include "view/textures.h"
+
+namespace relievo::view {
+
+ReliefRenderer::ReliefRenderer(const std::filesystem::path& shader_directory)
+    : program_(std::make_unique<ShaderProgram>("relief.vert", "relief.frag", shader_directory)) {
+  glBindVertexArray(vertex_array_.get());
+  glBindBuffer(GL_ARRAY_BUFFER, vertices_.get());
+  glBufferData(GL_ARRAY_BUFFER, 4 * sizeof(glm::vec3), nullptr, GL_DYNAMIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+  glBindVertexArray(0);
+  check_gl("creating the relief renderer");
+}
+
+ReliefRenderer::~ReliefRenderer() = default;
+
+void ReliefRenderer::upload(const ReliefImages& images) {
+  const glm::ivec2 size(images.height.width, images.height.height);
+  if (images.height.empty()) throw InputError("relief maps", "the height map is empty");
+  if (images.normal.width != size.x || images.normal.height != size.y || images.albedo.width != size.x ||
+      images.albedo.height != size.y)
+    throw InputError("relief maps", "height, normal and albedo maps differ in size");
+  Image<glm::vec3> encoded(size.x, size.y);
+  for (size_t i = 0; i < encoded.pixels.size(); ++i) encoded.pixels[i] = images.normal.pixels[i] * 0.5f + 0.5f;
+  upload_texture(height_, images.height);
+  upload_texture(normal_, encoded);
+  upload_texture(albedo_, images.albedo);
+  size_ = size;
+  extent_ = {1.0f, float(size.y) / float(size.x)};
+  top_ = *std::max_element(images.height.pixels.begin(), images.height.pixels.end());
+  // The quad sits on the slab top; a hair above it so a flat canvas still has a slab to march through.
+  const float z = top_ + 1e-6f;
+  const glm::vec3 corners[4] = {{0, 0, z}, {extent_.x, 0, z}, {0, extent_.y, z}, {extent_.x, extent_.y, z}};
+  glBindBuffer(GL_ARRAY_BUFFER, vertices_.get());
+  glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof corners, corners);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  check_gl("uploading the relief quad");
+}
+
+void ReliefRenderer::draw(const OrbitCamera& camera, float aspect, const ReliefSettings& settings) {
+  if (!ready()) return;
+  ShaderProgram& p = *program_;
+  p.use();
+  p.set("u_view_projection", camera.projection(aspect) * camera.view());
+  p.set("u_extent", extent_);
+  p.set("u_texels", glm::vec2(size_));
+  p.set("u_top", top_ + 1e-6f);
+  p.set("u_eye", camera.eye());
+  const glm::mat4 inverse_view = glm::inverse(camera.view());
+  p.set("u_view_direction", glm::normalize(glm::vec3(inverse_view * glm::vec4(0, 0, -1, 0))));
+  p.set("u_orthographic", camera.orthographic ? 1 : 0);
+  p.set("u_linear_min", std::max(settings.linear_min, 1));
+  p.set("u_linear_max", std::clamp(settings.linear_max, std::max(settings.linear_min, 1), 256));
+  p.set("u_binary_steps", std::clamp(settings.binary_steps, 0, 32));
+  p.set("u_shadow_max", std::clamp(settings.shadow_max, 1, 256));
+  p.set("u_self_shadowing", settings.self_shadowing ? 1 : 0);
+  p.set("u_light", settings.light);
+  p.set(std::string("u_material"), settings.material);
+  p.set("u_background", settings.background);
+  p.set("u_height", 0);
+  p.set("u_normal", 1);
+  p.set("u_albedo", 2);
+  const GLuint textures[3] = {height_.get(), normal_.get(), albedo_.get()};
+  for (int i = 0; i < 3; ++i) {
+    glActiveTexture(GLenum(GL_TEXTURE0 + i));
+    glBindTexture(GL_TEXTURE_2D, textures[i]);
+  }
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_DEPTH_TEST);
+  glBindVertexArray(vertex_array_.get());
+  glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  glBindVertexArray(0);
+  glActiveTexture(GL_TEXTURE0);
+}
+
+OrbitCamera relief_camera(glm::vec2 extent, float aspect) {
+  OrbitCamera camera;
+  camera.orthographic = true;
+  camera.target = glm::vec3(extent * 0.5f, 0.0f);
+  camera.ortho_half_height = std::max(extent.y * 0.5f, extent.x * 0.5f / std::max(aspect, 1e-6f));
+  camera.distance = 2.0f * std::max(extent.x, extent.y);
+  return camera;
+}
+
+glm::vec2 point_on_canvas(const OrbitCamera& camera, glm::vec2 pixel, glm::vec2 viewport, float plane_z) {
+  const Ray ray = camera.ray(pixel, viewport);
+  if (std::abs(ray.direction.z) < 1e-6f) return glm::vec2(camera.target);
+  const float t = (plane_z - ray.origin.z) / ray.direction.z;
+  return t > 0.0f ? glm::vec2(ray.origin + t * ray.direction) : glm::vec2(camera.target);
+}
+
+}  // namespace relievo::view

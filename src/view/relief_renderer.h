@@ -1,0 +1,69 @@
+// ReliefRenderer (mode 2): the baked relief maps on a canvas quad, relief-mapped in relief space with the
+// point light of ReliefSettings (shaders/relief.vert, relief.frag).
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <filesystem>
+#include <memory>
+
+#include "core/image.h"
+#include "view/gl_objects.h"
+#include "render/material.h"
+#include "view/orbit_camera.h"
+
+namespace relievo::view {
+
+class ShaderProgram;
+
+/// The maps the renderer shows; all three the same W×H, origin top-left (image rows), relief space
+/// x right, y up, canvas width = 1.
+struct ReliefImages {
+  Image<float> height;      ///< relief units, >= 0
+  Image<glm::vec3> normal;  ///< unit normals in relief space (z out of the canvas)
+  Image<glm::vec3> albedo;  ///< linear RGB in [0, 1]
+};
+
+struct ReliefSettings {
+  glm::vec3 light{-0.1f, 1.0f, 0.6f};  ///< point light, relief space (canvas width = 1)
+  Material material = material_preset(Style::oil).shading;
+  bool self_shadowing = true;
+  int linear_min = 2;       ///< linear-search steps at least (straight down, no travel)
+  int linear_max = 64;      ///< ... and at most (grazing)
+  int binary_steps = 6;     ///< refinement steps
+  int shadow_max = 64;      ///< shadow-march steps at most (one per texel crossed up to this; the CPU
+                            ///< preview allows 256, so long shadows may differ slightly)
+  glm::vec3 background{0.16f, 0.16f, 0.17f};  ///< outside the canvas, linear RGB
+};
+
+class ReliefRenderer {
+ public:
+  /// @throws GlError when the shaders do not build.
+  explicit ReliefRenderer(const std::filesystem::path& shader_directory);
+  ~ReliefRenderer();
+
+  /// Replaces the maps. @throws InputError when they are empty or their sizes differ.
+  void upload(const ReliefImages& images);
+  bool ready() const { return size_.x > 0; }
+  /// The canvas size in relief units: (1, H / W).
+  glm::vec2 extent() const { return extent_; }
+  /// Draws into the bound framebuffer (viewport already set).
+  void draw(const OrbitCamera& camera, float aspect, const ReliefSettings& settings);
+
+ private:
+  std::unique_ptr<ShaderProgram> program_;
+  VertexArray vertex_array_;
+  Buffer vertices_;
+  Texture height_, normal_, albedo_;
+  glm::ivec2 size_{0};
+  glm::vec2 extent_{1.0f};
+  float top_ = 0.0f;
+};
+
+/// The orthographic top view that shows the whole canvas of `extent` in a viewport of `aspect` (w / h).
+OrbitCamera relief_camera(glm::vec2 extent, float aspect);
+
+/// Where the cursor's ray meets the canvas plane z = `plane_z`; the camera's target when it misses.
+glm::vec2 point_on_canvas(const OrbitCamera& camera, glm::vec2 pixel, glm::vec2 viewport, float plane_z = 0.0f);
+
+}  // namespace relievo::view

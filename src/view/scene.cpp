@@ -1,0 +1,114 @@
+#include "view/scene.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <system_error>
+
+#include "compose/srgb.h"
+#include "core/error.h"
+#include "core/png.h"
+#include "core/report.h"
+#include "mesh/load.h"
+
+namespace relievo::view {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// The first of several JSON paths ("a/b") present in the report, or null.
+const nlohmann::json* find(const nlohmann::json& report, std::initializer_list<const char*> paths) {
+  for (const char* path : paths) {
+    const nlohmann::json* node = &report;
+    std::string rest = path;
+    while (node != nullptr && !rest.empty()) {
+      const size_t slash = rest.find('/');
+      const std::string key = rest.substr(0, slash);
+      rest = slash == std::string::npos ? std::string() : rest.substr(slash + 1);
+      node = node->is_object() && node->contains(key) ? &(*node)[key] : nullptr;
+    }
+    if (node != nullptr && !node->is_null()) return node;
+  }
+  return nullptr;
+}
+
+std::optional<glm::vec3> read_vec3(const nlohmann::json* node) {
+  if (node == nullptr || !node->is_array() || node->size() != 3) return std::nullopt;
+  glm::vec3 v;
+  for (int i = 0; i < 3; ++i) {
+    if (!(*node)[size_t(i)].is_number()) return std::nullopt;
+    v[i] = (*node)[size_t(i)].get<float>();
+  }
+  return v;
+}
+
+Scene load_folder(const fs::path& folder) {
+  for (const char* name : {"height.png", "normal.png", "albedo.png", "report.json"})
+    if (!fs::exists(folder / name))
+      throw InputError(folder.string(), std::string("not a generate output folder (no ") + name + ")");
+  const nlohmann::json report = read_json(folder / "report.json");
+  const nlohmann::json* scale = find(report, {"maps/height_scale", "bake/height_scale", "height_scale"});
+  if (scale == nullptr || !scale->is_number() || !(scale->get<float>() > 0.0f) || !std::isfinite(scale->get<float>()))
+    throw InputError((folder / "report.json").string(), "no positive maps.height_scale");
+  Scene scene;
+  scene.relief = decode_relief_maps(read_png16(folder / "height.png"), scale->get<float>(),
+                                    read_png_rgba(folder / "normal.png"), read_png_rgba(folder / "albedo.png"));
+  scene.canvas_size = {scene.relief.height.width, scene.relief.height.height};
+  if (const auto* style = find(report, {"parameters/style", "style"}); style && style->is_string())
+    scene.style = style->get<std::string>();
+  scene.light = read_vec3(find(report, {"parameters/light", "light"}));
+  if (const auto color = read_vec3(find(report, {"parameters/canvas_color", "canvas_color"}))) scene.canvas_color = *color;
+  const auto* yaw = find(report, {"parameters/yaw", "yaw"});
+  const auto* pitch = find(report, {"parameters/pitch", "pitch"});
+  if (yaw && pitch && yaw->is_number() && pitch->is_number()) scene.camera_angles = glm::vec2(yaw->get<float>(), pitch->get<float>());
+  // The model, when the report names one that is still there (relative paths: to the folder, then cwd).
+  if (const auto* model = find(report, {"input", "model", "parameters/model"}); model && model->is_string()) {
+    fs::path path = model->get<std::string>();
+    std::error_code error;
+    if (path.is_relative() && fs::exists(folder / path, error)) path = folder / path;
+    if (fs::is_regular_file(path, error)) {
+      scene.model = load_mesh(path).mesh;
+      scene.model_path = path;
+    }
+  }
+  return scene;
+}
+
+}  // namespace
+
+glm::vec2 Scene::extent() const {
+  if (has_relief()) return {1.0f, float(relief.height.height) / float(relief.height.width)};
+  if (canvas_size.x > 0) return {1.0f, float(canvas_size.y) / float(canvas_size.x)};
+  return {1.0f, 1.0f};
+}
+
+ReliefImages decode_relief_maps(const Image<uint16_t>& height, float height_scale, const Image<Rgba8>& normal,
+                                const Image<Rgba8>& albedo) {
+  if (height.empty() || normal.width != height.width || normal.height != height.height ||
+      albedo.width != height.width || albedo.height != height.height)
+    throw InputError("relief maps", "height, normal and albedo maps are empty or differ in size");
+  ReliefImages images;
+  images.height = Image<float>(height.width, height.height);
+  images.normal = Image<glm::vec3>(height.width, height.height);
+  images.albedo = Image<glm::vec3>(height.width, height.height);
+  for (size_t i = 0; i < height.pixels.size(); ++i) {
+    images.height.pixels[i] = float(height.pixels[i]) / 65535.0f * height_scale;
+    const glm::vec3 n = glm::vec3(glm::vec3(normal.pixels[i])) / 255.0f * 2.0f - 1.0f;
+    images.normal.pixels[i] = glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 0, 1);
+    images.albedo.pixels[i] = from_srgb8(Rgb8(albedo.pixels[i]));
+  }
+  return images;
+}
+
+Scene load_scene(const fs::path& input) {
+  std::error_code error;
+  if (fs::is_directory(input, error)) return load_folder(input);
+  if (!fs::exists(input, error)) throw InputError(input.string(), "no such file or folder");
+  Scene scene;
+  scene.model = load_mesh(input).mesh;
+  scene.model_path = input;
+  return scene;
+}
+
+}  // namespace relievo::view

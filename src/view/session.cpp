@@ -1,0 +1,319 @@
+#include "view/session.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+
+#include "compose/srgb.h"
+#include "core/error.h"
+#include "core/png.h"
+#include "render/material.h"
+#include "render/preview.h"
+#include "view/gui.h"
+#include "view/shader_source.h"
+
+namespace relievo::view {
+
+namespace {
+
+WindowSettings window_settings(const ViewOptions& options) {
+  WindowSettings settings;
+  settings.width = options.size.x;
+  settings.height = options.size.y;
+  settings.visible = !options.automated();
+  settings.vsync = !options.automated();
+  settings.title = "relievo-view — " + options.input.filename().string();
+  return settings;
+}
+
+void clear_pane(glm::ivec2 origin, glm::ivec2 size, glm::vec3 linear) {
+  const glm::vec3 c = srgb_encode(linear);
+  glViewport(origin.x, origin.y, size.x, size.y);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(origin.x, origin.y, size.x, size.y);
+  glClearColor(c.r, c.g, c.b, 1.0f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
+}
+
+}  // namespace
+
+Session::Session(const ViewOptions& options, Scene scene)
+    : options_(options),
+      window_(window_settings(options)),
+      input_(window_.handle()),
+      gui_(std::make_unique<Gui>(window_.handle())),
+      shader_directory_(shader_directory()),
+      model_renderer_(shader_directory_),
+      relief_renderer_(shader_directory_),
+      mesh_renderer_(shader_directory_),
+      stroke_renderer_(shader_directory_) {
+  // Settings first: the scene's style picks the material, options override.
+  if (!scene.style.empty()) state_.material_style = parse_style(scene.style);
+  pipeline_.style = state_.material_style;
+  if (scene.camera_angles) {
+    pipeline_.yaw_degrees = scene.camera_angles->x;
+    pipeline_.pitch_degrees = scene.camera_angles->y;
+  }
+  apply_material(options.material.empty() ? state_.material_style : parse_style(options.material));
+  if (!options.shading.empty()) {
+    if (options.shading == "toon") state_.model.shading = ModelShading::toon;
+    else if (options.shading == "lambert") state_.model.shading = ModelShading::lambert;
+    else if (options.shading == "colors") state_.model.shading = ModelShading::vertex_colors;
+    else throw UsageError("--shading '" + options.shading + "' is not one of toon, lambert, colors");
+  }
+  state_.relief.self_shadowing = !options.no_shadows;
+  state_.model.look.silhouette_only = options.silhouette_only;
+  state_.model.look.hull.constant_width = options.constant_width;
+  state_.side_by_side = options.side_by_side;
+  state_.show_panel = !options.automated() || options.panel;
+  adopt(std::move(scene));
+  if (!scene_.model_path.empty())
+    state_.save_path = (scene_.model_path.parent_path() / (scene_.model_path.stem().string() + "_painted.ply")).string();
+  state_.mode = options.mode.value_or(available(ViewMode::relief) ? ViewMode::relief : ViewMode::model);
+
+  const glm::vec2 extent = scene_.extent();
+  if (!options.light.empty()) {
+    state_.light_height = parse_light(options.light, state_.light_height).z;
+    state_.relief.light = light_from_offset(parse_light(options.light, state_.light_height), extent.y);
+    state_.light_follows_mouse = false;
+  } else if (scene_.light) {
+    state_.relief.light = *scene_.light;
+    state_.light_height = scene_.light->z;
+  }
+  if (options.automated()) state_.light_follows_mouse = false;
+  update_model_light();
+}
+
+Session::~Session() = default;
+
+bool Session::available(ViewMode mode) const {
+  switch (mode) {
+    case ViewMode::model: return model_renderer_.ready();
+    case ViewMode::relief: return relief_renderer_.ready();
+    case ViewMode::mesh: return mesh_renderer_.ready();
+    case ViewMode::strokes: return stroke_renderer_.ready();
+  }
+  return false;
+}
+
+void Session::apply_material(Style style) {
+  state_.material_style = style;
+  state_.relief.material = material_preset(style).shading;
+}
+
+void Session::adopt(Scene scene) {
+  const bool had[4] = {available(ViewMode::model), available(ViewMode::relief), available(ViewMode::mesh),
+                       available(ViewMode::strokes)};
+  const glm::vec2 extent = scene_.extent();
+  if (scene.has_model()) {
+    model_renderer_.set_mesh(scene.model);
+    painter_.set_mesh(scene.model);
+    scene_.model = std::move(scene.model);
+    scene_.model_path = scene.model_path;
+  }
+  if (scene.has_relief()) {
+    relief_renderer_.upload(scene.relief);
+    scene_.relief = std::move(scene.relief);
+  }
+  scene_.canvas_color = scene.canvas_color;
+  if (scene.canvas_size.x > 0) scene_.canvas_size = scene.canvas_size;
+  if (!scene.stroke_meshes.empty()) {
+    mesh_renderer_.set_meshes(scene.stroke_meshes, scene_.extent(), scene_.canvas_color);
+    scene_.stroke_meshes = std::move(scene.stroke_meshes);
+  }
+  if (!scene.strokes.empty()) {
+    stroke_renderer_.set_strokes(scene.strokes, scene_.canvas_size);
+    scene_.strokes = std::move(scene.strokes);
+  }
+  if (scene.light) scene_.light = scene.light;
+  // Reframe only when something new appears, so a regenerate keeps the user's view.
+  const bool now[4] = {available(ViewMode::model), available(ViewMode::relief), available(ViewMode::mesh),
+                       available(ViewMode::strokes)};
+  if (!std::equal(had, had + 4, now) || extent != scene_.extent()) camera_size_ = glm::ivec2(0);
+}
+
+std::vector<Session::Pane> Session::panes() const {
+  const glm::ivec2 size = glm::max(window_.framebuffer_size(), glm::ivec2(1));
+  if (!state_.side_by_side) return {Pane{glm::ivec2(0), size, state_.mode}};
+  const int half = size.x / 2;
+  return {Pane{glm::ivec2(0), {half, size.y}, ViewMode::model},
+          Pane{glm::ivec2(half, 0), {size.x - half, size.y}, ViewMode::relief}};
+}
+
+std::optional<Session::Pane> Session::pane_under(glm::vec2 cursor) const {
+  const float height = float(window_.framebuffer_size().y);
+  for (const Pane& p : panes()) {
+    const glm::vec2 gl(cursor.x, height - cursor.y);
+    if (gl.x >= float(p.origin.x) && gl.x < float(p.origin.x + p.size.x) && gl.y >= float(p.origin.y) &&
+        gl.y < float(p.origin.y + p.size.y))
+      return p;
+  }
+  return std::nullopt;
+}
+
+OrbitCamera& Session::camera_for(ViewMode mode) {
+  switch (mode) {
+    case ViewMode::relief: return relief_camera_;
+    case ViewMode::mesh: return mesh_camera_;
+    default: return model_camera_;
+  }
+}
+
+void Session::reset_cameras() {
+  const std::vector<Pane> list = panes();
+  const float aspect = list.front().aspect();
+  const glm::vec2 angles = options_.yaw || options_.pitch
+                               ? glm::vec2(options_.yaw.value_or(0.0f), options_.pitch.value_or(0.0f))
+                               : scene_.camera_angles.value_or(glm::vec2(0.0f));
+  if (model_renderer_.ready()) model_camera_ = model_renderer_.default_camera(aspect, angles.x, angles.y);
+  relief_camera_ = relief_camera(scene_.extent(), list.back().aspect());
+  if (mesh_renderer_.ready()) mesh_camera_ = mesh_renderer_.default_camera(aspect);
+  camera_size_ = window_.framebuffer_size();
+}
+
+void Session::update_model_light() {
+  // The viewport stands for the canvas: the light shines from its relief-space point toward the centre.
+  const glm::vec2 centre = 0.5f * scene_.extent();
+  const glm::vec3 light = state_.relief.light;
+  state_.model.look.light_direction = glm::normalize(glm::vec3(light.x - centre.x, light.y - centre.y, std::max(light.z, 1e-3f)));
+}
+
+void Session::draw_scene() {
+  const glm::ivec2 size = window_.framebuffer_size();
+  if (size != camera_size_) reset_cameras();
+  target_.resize(size);
+  target_.bind();
+  for (const Pane& pane : panes()) {
+    const float aspect = pane.aspect();
+    switch (pane.mode) {
+      case ViewMode::model:
+        clear_pane(pane.origin, pane.size, state_.model.look.background);
+        model_renderer_.draw(model_camera_, aspect, state_.model);
+        break;
+      case ViewMode::relief:
+        clear_pane(pane.origin, pane.size, state_.relief.background);
+        relief_renderer_.draw(relief_camera_, aspect, state_.relief);
+        break;
+      case ViewMode::mesh:
+        clear_pane(pane.origin, pane.size, state_.relief.background);
+        mesh_renderer_.draw(mesh_camera_, aspect, state_.relief.light, state_.relief.material);
+        break;
+      case ViewMode::strokes:
+        clear_pane(pane.origin, pane.size, state_.relief.background);
+        stroke_renderer_.draw(aspect, scene_.canvas_color);
+        break;
+    }
+  }
+  check_gl("drawing the scene");
+}
+
+void Session::frame(bool show_gui) {
+  window_.poll_events();
+  poll_worker();
+  if (show_gui) gui_->begin_frame();
+  const FrameInput in = input_.next(window_.cursor());
+  handle_input(in);
+  if (show_gui) {
+    const PanelActions actions = draw_panel(state_, pipeline_, panel_info());
+    if (actions.material_changed) apply_material(state_.material_style);
+    if (actions.reset_camera) reset_cameras();
+    if (actions.regenerate) request_regenerate();
+    if (actions.save) save_model();
+  }
+  update_model_light();
+  draw_scene();
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, window_.framebuffer_size().x, window_.framebuffer_size().y);
+  target_.blit_to_window(glm::ivec2(0));
+  if (show_gui) gui_->end_frame();
+  window_.swap_buffers();
+}
+
+void Session::run_interactive() {
+  Stopwatch clock;
+  while (!window_.should_close()) {
+    frame(state_.show_panel);
+    times_.add(clock.lap_ms());
+    if (times_.ms.size() > 120) times_.ms.erase(times_.ms.begin());
+    if (awaiting_first_frame_) {
+      regenerate_timing_.first_frame_ms = since_request_.elapsed_ms();
+      awaiting_first_frame_ = false;
+    }
+  }
+}
+
+void Session::run_automated() {
+  // A mode the input cannot show directly (mesh or strokes from a model) is regenerated first.
+  const bool needs_relief = state_.side_by_side || state_.mode == ViewMode::relief;
+  if ((!available(state_.mode) || (needs_relief && !available(ViewMode::relief))) && scene_.has_model()) {
+    request_regenerate();
+    wait_for_worker();
+  }
+  for (const Pane& pane : panes())
+    if (!available(pane.mode))
+      throw InputError(options_.input.string(), std::string("has nothing to show in ") + mode_name(pane.mode) +
+                                                   " mode" + (message_.empty() ? "" : " (" + message_ + ")"));
+  const int frames = options_.frame_count();
+  for (int i = 0; i < frames; ++i) {
+    Stopwatch clock;
+    frame(state_.show_panel);
+    glFinish();  // count the whole frame, not just its submission
+    times_.add(clock.elapsed_ms());
+    if (awaiting_first_frame_) {
+      regenerate_timing_.first_frame_ms = since_request_.elapsed_ms();
+      awaiting_first_frame_ = false;
+    }
+  }
+  write_outputs();
+}
+
+PanelInfo Session::panel_info() const {
+  PanelInfo info;
+  info.frame_ms = times_.median_ms();
+  info.renderer = window_.renderer();
+  info.has_model = model_renderer_.ready();
+  info.has_relief = relief_renderer_.ready();
+  info.has_meshes = mesh_renderer_.ready();
+  info.has_strokes = stroke_renderer_.ready();
+  info.model_triangles = scene_.model.face_count();
+  info.smoothed_positions = model_renderer_.smoothed_positions();
+  info.stroke_meshes = scene_.stroke_meshes.size();
+  info.mesh_triangles = mesh_renderer_.triangle_count();
+  info.strokes = scene_.strokes.size();
+  info.regenerating = worker_.busy();
+  info.progress = worker_.progress().fraction();
+  info.stage = worker_.progress().stage_name();
+  info.message = message_;
+  return info;
+}
+
+void Session::write_outputs() const {
+  if (options_.screenshot.empty() && options_.stats.empty()) return;
+  if (!options_.screenshot.empty()) write_png(options_.screenshot, target_.read_rgb());
+  std::filesystem::path stats = options_.stats;
+  if (stats.empty()) stats = std::filesystem::path(options_.screenshot).replace_extension(".json");
+  nlohmann::json j;
+  j["input"] = options_.input.string();
+  j["mode"] = state_.side_by_side ? "side-by-side" : mode_name(state_.mode);
+  j["size"] = {target_.size().x, target_.size().y};
+  j["frames"] = times_.ms.size();
+  j["frame_ms"] = {{"median", times_.median_ms()},
+                   {"min", times_.ms.empty() ? 0.0 : *std::min_element(times_.ms.begin(), times_.ms.end())},
+                   {"max", times_.ms.empty() ? 0.0 : *std::max_element(times_.ms.begin(), times_.ms.end())},
+                   {"all", times_.ms}};
+  j["fps_median"] = times_.median_ms() > 0.0 ? 1000.0 / times_.median_ms() : 0.0;
+  j["renderer"] = window_.renderer();
+  j["shaders"] = shader_directory_.empty() ? std::string("embedded") : shader_directory_.string();
+  j["light"] = {state_.relief.light.x, state_.relief.light.y, state_.relief.light.z};
+  j["regenerate_ms"] = {{"pipeline", regenerate_timing_.pipeline_ms},
+                        {"upload", regenerate_timing_.upload_ms},
+                        {"first_frame", regenerate_timing_.first_frame_ms}};
+  j["model_triangles"] = scene_.model.face_count();
+  j["stroke_meshes"] = scene_.stroke_meshes.size();
+  j["strokes"] = scene_.strokes.size();
+  write_json(stats, j);
+}
+
+}  // namespace relievo::view

@@ -1,0 +1,112 @@
+// Session: one run of relievo-view — the window, the renderers of the four modes, the scene, the view
+// state, the painter and the regenerate worker — and its frame loop. run_viewer (viewer.h) drives it.
+// Internal to the view stage.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/report.h"
+#include "view/frame_times.h"
+#include "view/input.h"
+#include "view/model_renderer.h"
+#include "view/panel.h"
+#include "view/pipeline.h"
+#include "view/planar_stroke_renderer.h"
+#include "view/regenerate_worker.h"
+#include "view/relief_renderer.h"
+#include "view/render_target.h"
+#include "view/scene.h"
+#include "view/stroke_mesh_renderer.h"
+#include "view/vertex_painter.h"
+#include "view/view_options.h"
+#include "view/view_state.h"
+#include "view/window.h"
+
+namespace relievo::view {
+
+class Gui;
+
+/// Timings of the latest regenerate, from the request to the first frame showing its result.
+struct RegenerateTiming {
+  double pipeline_ms = 0.0;     ///< the job on the worker
+  double upload_ms = 0.0;       ///< swapping the scene in and uploading it
+  double first_frame_ms = 0.0;  ///< request → first finished frame with the result
+};
+
+class Session {
+ public:
+  /// Opens the window and uploads the scene. @throws GlError, InputError.
+  Session(const ViewOptions& options, Scene scene);
+  ~Session();
+
+  /// The interactive loop, until the window closes.
+  void run_interactive();
+  /// Renders options.frame_count() frames, then writes the screenshot and the frame-time JSON.
+  void run_automated();
+
+ private:
+  /// A part of the window showing one mode; origin bottom-left (GL), pixels.
+  struct Pane {
+    glm::ivec2 origin{0};
+    glm::ivec2 size{1};
+    ViewMode mode = ViewMode::model;
+    float aspect() const { return float(size.x) / float(std::max(size.y, 1)); }
+  };
+
+  bool available(ViewMode mode) const;
+  std::vector<Pane> panes() const;
+  std::optional<Pane> pane_under(glm::vec2 cursor) const;
+  OrbitCamera& camera_for(ViewMode mode);
+  void reset_cameras();
+  void adopt(Scene scene);
+  void apply_material(Style style);
+
+  void frame(bool show_gui);
+  void handle_input(const FrameInput& in);
+  void handle_key(int key);
+  void paint(const FrameInput& in, const Pane& pane);
+  void follow_light(glm::vec2 cursor);
+  void update_model_light();
+  void request_regenerate();
+  void poll_worker();
+  void wait_for_worker();
+  void save_model();
+  void draw_scene();
+  PanelInfo panel_info() const;
+  void write_outputs() const;
+
+  ViewOptions options_;
+  Window window_;
+  Input input_;
+  std::unique_ptr<Gui> gui_;
+  std::filesystem::path shader_directory_;
+  ModelRenderer model_renderer_;
+  ReliefRenderer relief_renderer_;
+  StrokeMeshRenderer mesh_renderer_;
+  PlanarStrokeRenderer stroke_renderer_;
+  RenderTarget target_;
+
+  Scene scene_;
+  ViewState state_;
+  PipelineSettings pipeline_;
+  OrbitCamera model_camera_, relief_camera_, mesh_camera_;
+  glm::ivec2 camera_size_{0};   ///< the window size the cameras were framed for
+  VertexPainter painter_;
+  glm::vec2 last_dab_{-1e9f};
+  bool painted_since_regenerate_ = false;
+
+  RegenerateWorker worker_;
+  Stopwatch since_request_;
+  bool awaiting_first_frame_ = false;
+  RegenerateTiming regenerate_timing_;
+  FrameTimes times_;
+  std::string message_;
+};
+
+}  // namespace relievo::view

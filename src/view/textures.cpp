@@ -1,0 +1,41 @@
+#include "view/textures.h"
+
+#include <string>
+
+#include "core/error.h"
+
+namespace relievo::view {
+
+namespace {
+
+void upload(const Texture& texture, int width, int height, GLenum internal_format, GLenum format, GLenum type,
+            const void* pixels, TextureOptions options) {
+  if (width <= 0 || height <= 0) throw GlError("cannot upload an empty texture");
+  glBindTexture(GL_TEXTURE_2D, texture.get());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GLint(internal_format), width, height, 0, format, type, pixels);
+  const GLint filter = options.linear ? GL_LINEAR : GL_NEAREST;
+  const GLint wrap = options.repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE;
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  check_gl("uploading a " + std::to_string(width) + "x" + std::to_string(height) + " texture");
+}
+
+}  // namespace
+
+void upload_texture(const Texture& texture, const Image<float>& image, TextureOptions options) {
+  upload(texture, image.width, image.height, GL_R32F, GL_RED, GL_FLOAT, image.pixels.data(), options);
+}
+
+void upload_texture(const Texture& texture, const Image<glm::vec3>& image, TextureOptions options) {
+  upload(texture, image.width, image.height, GL_RGB32F, GL_RGB, GL_FLOAT, image.pixels.data(), options);
+}
+
+void upload_texture(const Texture& texture, const Image<Rgba8>& image, TextureOptions options) {
+  upload(texture, image.width, image.height, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data(), options);
+}
+
+}  // namespace relievo::view

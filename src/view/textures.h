@@ -1,0 +1,25 @@
+// Uploading Image<T> grids into 2-D textures. Row 0 of the image (its top) becomes texture row t = 0, so a
+// shader samples image pixel (x, y) at uv = ((x + 0.5) / W, (y + 0.5) / H).
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "core/image.h"
+#include "core/png.h"
+#include "view/gl_objects.h"
+
+namespace relievo::view {
+
+struct TextureOptions {
+  bool linear = true;  ///< bilinear filtering, else nearest
+  bool repeat = false; ///< wrap, else clamp to edge
+};
+
+/// R32F.
+void upload_texture(const Texture& texture, const Image<float>& image, TextureOptions options = {});
+/// RGB32F (normals, linear colours).
+void upload_texture(const Texture& texture, const Image<glm::vec3>& image, TextureOptions options = {});
+/// RGBA8.
+void upload_texture(const Texture& texture, const Image<Rgba8>& image, TextureOptions options = {});
+
+}  // namespace relievo::view

@@ -1,0 +1,67 @@
+#include "view/view_options.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <vector>
+
+#include "core/error.h"
+
+namespace relievo::view {
+
+namespace {
+
+std::vector<float> parse_numbers(const std::string& text, const std::string& what) {
+  std::vector<float> values;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    char* end = nullptr;
+    const float v = std::strtof(item.c_str(), &end);
+    if (item.empty() || end == item.c_str() || *end != '\0' || !std::isfinite(v))
+      throw UsageError(what + " '" + text + "' is not a list of numbers");
+    values.push_back(v);
+  }
+  return values;
+}
+
+}  // namespace
+
+const char* mode_name(ViewMode mode) {
+  switch (mode) {
+    case ViewMode::model: return "model";
+    case ViewMode::relief: return "relief";
+    case ViewMode::mesh: return "mesh";
+    case ViewMode::strokes: return "strokes";
+  }
+  return "?";
+}
+
+ViewMode parse_mode(const std::string& text) {
+  for (ViewMode m : {ViewMode::model, ViewMode::relief, ViewMode::mesh, ViewMode::strokes})
+    if (text == mode_name(m)) return m;
+  throw UsageError("--mode '" + text + "' is not one of model, relief, mesh, strokes");
+}
+
+glm::vec3 parse_light(const std::string& text, float default_z) {
+  const std::vector<float> v = parse_numbers(text, "--light");
+  if (v.size() != 2 && v.size() != 3) throw UsageError("--light '" + text + "' needs x,y or x,y,z");
+  return {v[0], v[1], v.size() == 3 ? v[2] : default_z};
+}
+
+bool light_has_z(const std::string& text) { return parse_numbers(text, "--light").size() == 3; }
+
+glm::ivec2 parse_size(const std::string& text) {
+  const size_t x = text.find('x');
+  if (x == std::string::npos) throw UsageError("--size '" + text + "' is not WxH");
+  const auto number = [&](const std::string& part) {
+    char* end = nullptr;
+    const long v = std::strtol(part.c_str(), &end, 10);
+    if (part.empty() || *end != '\0' || v < 16 || v > 8192)
+      throw UsageError("--size '" + text + "': each side must be an integer in [16, 8192]");
+    return int(v);
+  };
+  return {number(text.substr(0, x)), number(text.substr(x + 1))};
+}
+
+}  // namespace relievo::view

@@ -1,0 +1,49 @@
+// ViewOptions: what relievo-view was asked to do, and parsing of its option values.
+//   relievo-view INPUT [--mode model|relief|mesh|strokes] [--light x,y[,z]] [--size WxH] [--frames N]
+//                [--screenshot FILE] ...
+// INPUT is a model file (OBJ, PLY, OFF, STL, glTF/GLB) or a `relievo generate` output folder.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace relievo::view {
+
+/// The four modes, numbered as their keys 1–4.
+enum class ViewMode { model = 1, relief = 2, mesh = 3, strokes = 4 };
+
+const char* mode_name(ViewMode mode);
+/// "model", "relief", "mesh" or "strokes". @throws UsageError otherwise.
+ViewMode parse_mode(const std::string& text);
+/// "x,y" or "x,y,z" (finite numbers). @throws UsageError otherwise.
+glm::vec3 parse_light(const std::string& text, float default_z);
+/// True when the text had a third (z) component.
+bool light_has_z(const std::string& text);
+/// "WxH" with 16 <= W, H <= 8192. @throws UsageError otherwise.
+glm::ivec2 parse_size(const std::string& text);
+
+struct ViewOptions {
+  std::filesystem::path input;
+  std::optional<ViewMode> mode;      ///< default: relief for a generate folder, model for a model file
+  std::string light;                 ///< --light as given ("x,y[,z]"), empty = default / from report.json
+  glm::ivec2 size{1280, 800};        ///< framebuffer size, pixels
+  int frames = 0;                    ///< > 0: render this many frames then exit (automation)
+  std::filesystem::path screenshot;  ///< PNG written after the last frame (automation; 1 frame by default)
+  std::filesystem::path stats;       ///< frame-time JSON; default: the screenshot's path with .json
+  bool side_by_side = false;         ///< the outlined model beside its relief
+  bool panel = false;                ///< show the parameter panel in automated runs (always shown otherwise)
+  std::string material;              ///< relief / mesh material preset; empty = the style's
+  std::string shading;               ///< model shading: "toon", "lambert" or "colors"; empty = toon
+  bool no_shadows = false;           ///< relief: self-shadowing off
+  bool silhouette_only = false;      ///< model: depth test off in the hull pass
+  bool constant_width = false;       ///< model: outline width × view distance
+  std::optional<float> yaw, pitch;   ///< model camera, degrees (default: the generate camera or the front)
+
+  bool automated() const { return frames > 0 || !screenshot.empty(); }
+  int frame_count() const { return frames > 0 ? frames : 1; }
+};
+
+}  // namespace relievo::view

@@ -1,0 +1,37 @@
+// ViewState: every setting the user changes while viewing (keys, mouse, the panel). Plain data: the
+// panel edits it, the viewer reads it each frame.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <string>
+
+#include "relief/style.h"
+#include "view/model_renderer.h"
+#include "view/relief_renderer.h"
+#include "view/vertex_brush.h"
+#include "view/view_options.h"
+
+namespace relievo::view {
+
+struct ViewState {
+  ViewMode mode = ViewMode::model;
+  bool side_by_side = false;           ///< model (left) beside relief (right)
+  bool show_panel = true;
+
+  ModelSettings model;                 ///< mode 1
+  ReliefSettings relief;               ///< mode 2 (its light and material serve mode 3 too)
+  Style material_style = Style::oil;   ///< the material preset in relief.material
+
+  // The light: a relief-space point (canvas width = 1). It follows the cursor over the relief / meshes;
+  // model mode turns it into a view-space direction from the canvas centre.
+  bool light_follows_mouse = true;
+  float light_height = 0.6f;           ///< z of the light above the canvas, relief units
+
+  // Vertex painting (model mode).
+  bool painting = false;
+  BrushSettings brush;
+  std::string save_path;               ///< where "Save" writes the painted model (.ply or .glb)
+};
+
+}  // namespace relievo::view

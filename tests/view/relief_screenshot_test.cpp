@@ -1,0 +1,144 @@
+// relievo-view in relief mode, under xvfb-run, on maps baked from stroke meshes built in code.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "compose/bake.h"
+#include "compose/srgb.h"
+#include "compose/stroke_domes.h"
+#include "core/file_io.h"
+#include "core/report.h"
+#include "helpers.h"
+#include "render/material.h"
+#include "render/preview.h"
+#include "viewer_run.h"
+
+namespace relievo {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kWidth = 256, kHeight = 192;
+
+/// Two domes on a 256×192 canvas: a low wide one and a tall narrow one that casts shadows.
+ReliefMaps two_dome_maps() {
+  const float aspect = float(kHeight) / float(kWidth);
+  const std::vector<StrokeMesh> meshes = {
+      test::make_dome({0.32f, 0.5f * aspect}, 0.2f, 0.06f, {0.75f, 0.45f, 0.3f}, 16, 64, 2.0f, 0),
+      test::make_dome({0.75f, 0.5f * aspect}, 0.1f, 0.12f, {0.35f, 0.5f, 0.7f}, 16, 64, 1.0f, 1)};
+  return bake(compose(meshes, {kWidth, kHeight}));
+}
+
+fs::path write_folder(const std::string& name, const ReliefMaps& maps, const std::string& style) {
+  const fs::path dir = test::output_dir(name);
+  write_relief_maps(maps, dir);
+  write_json(dir / "report.json", {{"maps", {{"height_scale", maps.height_scale}}}, {"style", style}});
+  return dir;
+}
+
+Image<Rgba8> screenshot(const fs::path& folder, const std::string& light, const fs::path& png,
+                        const std::string& extra = "") {
+  const test::ViewRun run = test::run_view(test::quoted(folder) + " --mode relief --light " + light + " --size " +
+                                               std::to_string(kWidth) + "x" + std::to_string(kHeight) +
+                                               " --screenshot " + test::quoted(png) + " " + extra,
+                                           png.string() + ".log");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  return read_png_rgba(png);
+}
+
+TEST(ReliefScreenshot, SlopesFacingTheLightAreBrighter) {
+  RELIEVO_REQUIRE_XVFB();
+  const ReliefMaps maps = two_dome_maps();
+  const fs::path folder = write_folder("relief_light_sides", maps, "clay");
+  const Image<Rgba8> left = screenshot(folder, "-0.8,0,0.4", folder / "left.png");
+  const Image<Rgba8> right = screenshot(folder, "0.8,0,0.4", folder / "right.png");
+  ASSERT_EQ(left.width, kWidth);
+  ASSERT_EQ(left.height, kHeight);
+  // The wide dome spans x ∈ [0.12, 0.52] canvas widths, i.e. pixels [31, 133], centre 82.
+  const int cy = kHeight / 2, cx = int(0.32f * kWidth);
+  const float left_lit_west = test::mean_luma(left, cx - 40, cy - 10, cx - 15, cy + 10);
+  const float left_lit_east = test::mean_luma(left, cx + 15, cy - 10, cx + 40, cy + 10);
+  const float right_lit_west = test::mean_luma(right, cx - 40, cy - 10, cx - 15, cy + 10);
+  const float right_lit_east = test::mean_luma(right, cx + 15, cy - 10, cx + 40, cy + 10);
+  EXPECT_GT(left_lit_west, left_lit_east + 15.0f) << "light on the left: the west flank faces it";
+  EXPECT_GT(right_lit_east, right_lit_west + 15.0f) << "light on the right: the east flank faces it";
+  // Moving the light changes each flank the opposite way.
+  EXPECT_GT(left_lit_west, right_lit_west);
+  EXPECT_GT(right_lit_east, left_lit_east);
+}
+
+TEST(ReliefScreenshot, MatchesTheCpuPreviewOnLitPixels) {
+  RELIEVO_REQUIRE_XVFB();
+  const ReliefMaps maps = two_dome_maps();
+  for (const Style style : {Style::clay, Style::oil, Style::bronze}) {
+    const std::string name(style_name(style));
+    const fs::path folder = write_folder("relief_matches_preview_" + name, maps, name);
+    const glm::vec3 offset(-0.5f, 0.3f, 0.35f);
+    PreviewParams params;
+    params.light = light_from_offset(offset, maps.aspect);
+    const Material material = material_preset(style).shading;
+    const Preview preview = render_preview(maps, material, params);
+    write_png(folder / "preview.png", preview.image);
+    const Image<Rgba8> shot = screenshot(folder, "-0.5,0.3,0.35", folder / "relief.png", "--material " + name);
+    ASSERT_EQ(shot.width, preview.image.width);
+    ASSERT_EQ(shot.height, preview.image.height);
+
+    // Lit pixels: facing the light and not in the height field's shadow (the CPU maths, shading.h).
+    Image<float> heights(maps.height.width, maps.height.height);
+    for (int j = 0; j < heights.height; ++j)
+      for (int i = 0; i < heights.width; ++i) heights(i, j) = maps.height_at(i, j);
+    const auto height_at = [&](glm::vec2 xy) {
+      return sample_bilinear(heights, glm::vec2(xy.x / maps.cell, (maps.aspect - xy.y) / maps.cell));
+    };
+    double lit_sum = 0.0, all_sum = 0.0;
+    size_t lit = 0, shadowed = 0;
+    for (int j = 0; j < shot.height; ++j)
+      for (int i = 0; i < shot.width; ++i) {
+        const Rgba8 a = shot(i, j);
+        const Rgb8 b = preview.image(i, j);
+        const double diff = (std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b)) / 3.0;
+        all_sum += diff;
+        const glm::vec3 p((float(i) + 0.5f) * maps.cell, maps.aspect - (float(j) + 0.5f) * maps.cell, heights(i, j));
+        const glm::vec3 n = glm::normalize(glm::vec3(maps.normal(i, j)) / 255.0f * 2.0f - 1.0f);
+        const glm::vec3 l = glm::normalize(params.light - p);
+        if (glm::dot(n, l) <= 0.0f ||
+            light_visibility(height_at, p, params.light, maps.height_scale, maps.cell, params.shadow_max) == 0.0f) {
+          ++shadowed;
+          continue;
+        }
+        lit_sum += diff;
+        ++lit;
+      }
+    ASSERT_GT(lit, size_t(shot.width * shot.height / 2));
+    EXPECT_GT(shadowed, 50u) << "the tall dome should cast a shadow in this set-up";
+    EXPECT_LT(lit_sum / double(lit), 8.0) << name << ": mean abs difference on lit pixels, of 255";
+    EXPECT_LT(all_sum / double(shot.width * shot.height), 8.0) << name << ": over every pixel";
+  }
+}
+
+TEST(ReliefScreenshot, SelfShadowingDarkensTheCanvasBehindTheTallDome) {
+  RELIEVO_REQUIRE_XVFB();
+  const ReliefMaps maps = two_dome_maps();
+  const fs::path folder = write_folder("relief_shadow_toggle", maps, "clay");
+  const Image<Rgba8> shadowed = screenshot(folder, "-1.5,0,0.3", folder / "shadowed.png");
+  const Image<Rgba8> unshadowed = screenshot(folder, "-1.5,0,0.3", folder / "unshadowed.png", "--no-shadows");
+  // Canvas just east of the tall dome (x = 0.75 + 0.1 canvas widths) lies in its shadow; the canvas west of
+  // the wide dome faces the light, lit either way.
+  const int cy = kHeight / 2, east = int(0.88f * kWidth), west = int(0.06f * kWidth);
+  EXPECT_LT(test::mean_luma(shadowed, east - 3, cy - 3, east + 3, cy + 3),
+            test::mean_luma(unshadowed, east - 3, cy - 3, east + 3, cy + 3) - 15.0f);
+  EXPECT_NEAR(test::mean_luma(shadowed, west - 3, cy - 3, west + 3, cy + 3),
+              test::mean_luma(unshadowed, west - 3, cy - 3, west + 3, cy + 3), 1.0f);
+}
+
+TEST(ReliefScreenshot, SameInputGivesTheSameBytes) {
+  RELIEVO_REQUIRE_XVFB();
+  const ReliefMaps maps = two_dome_maps();
+  const fs::path folder = write_folder("relief_determinism", maps, "oil");
+  screenshot(folder, "0.2,0.4", folder / "a.png");
+  screenshot(folder, "0.2,0.4", folder / "b.png");
+  EXPECT_EQ(read_file(folder / "a.png"), read_file(folder / "b.png"));
+}
+
+}  // namespace
+}  // namespace relievo

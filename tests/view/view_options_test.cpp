@@ -1,0 +1,58 @@
+#include "view/view_options.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "view/frame_times.h"
+
+namespace relievo::view {
+namespace {
+
+TEST(ViewOptions, ParsesModes) {
+  EXPECT_EQ(parse_mode("model"), ViewMode::model);
+  EXPECT_EQ(parse_mode("relief"), ViewMode::relief);
+  EXPECT_EQ(parse_mode("mesh"), ViewMode::mesh);
+  EXPECT_EQ(parse_mode("strokes"), ViewMode::strokes);
+  for (ViewMode m : {ViewMode::model, ViewMode::relief, ViewMode::mesh, ViewMode::strokes})
+    EXPECT_EQ(parse_mode(mode_name(m)), m);
+  EXPECT_THROW(parse_mode("Relief"), UsageError);
+  EXPECT_THROW(parse_mode(""), UsageError);
+}
+
+TEST(ViewOptions, ParsesLights) {
+  EXPECT_EQ(parse_light("0.25,-0.5", 0.6f), glm::vec3(0.25f, -0.5f, 0.6f));
+  EXPECT_EQ(parse_light("1,2,3", 0.6f), glm::vec3(1, 2, 3));
+  EXPECT_TRUE(light_has_z("1,2,3"));
+  EXPECT_FALSE(light_has_z("1,2"));
+  for (const char* bad : {"", "1", "1,2,3,4", "a,b", "1,,2", "1,nan", "1,inf", "1;2"})
+    EXPECT_THROW(parse_light(bad, 0.0f), UsageError) << bad;
+}
+
+TEST(ViewOptions, ParsesSizes) {
+  EXPECT_EQ(parse_size("800x600"), glm::ivec2(800, 600));
+  for (const char* bad : {"800", "800x", "x600", "8x600", "800x99999", "800x600x2", "-800x600", "80.5x600"})
+    EXPECT_THROW(parse_size(bad), UsageError) << bad;
+}
+
+TEST(ViewOptions, AutomationDefaults) {
+  ViewOptions options;
+  EXPECT_FALSE(options.automated());
+  options.screenshot = "a.png";
+  EXPECT_TRUE(options.automated());
+  EXPECT_EQ(options.frame_count(), 1);
+  options.frames = 30;
+  EXPECT_EQ(options.frame_count(), 30);
+}
+
+TEST(FrameTimes, Median) {
+  FrameTimes t;
+  EXPECT_EQ(t.median_ms(), 0.0);
+  for (double v : {5.0, 1.0, 9.0}) t.add(v);
+  EXPECT_EQ(t.median_ms(), 5.0);
+  t.add(7.0);
+  EXPECT_EQ(t.median_ms(), 6.0);
+  EXPECT_EQ(t.ms.front(), 5.0) << "frames stay in order";
+}
+
+}  // namespace
+}  // namespace relievo::view
