@@ -59,11 +59,17 @@ RasterOutcome setup_triangle(const std::array<ScreenVertex, 3>& input, int width
   const int64_t min_x = std::min({X[0], X[1], X[2]}), max_x = std::max({X[0], X[1], X[2]});
   const int64_t min_y = std::min({Y[0], Y[1], Y[2]}), max_y = std::max({Y[0], Y[1], Y[2]});
   // Pixels whose centre i * kOne + kHalf lies in [min, max].
-  s->x0 = int(std::max<int64_t>(0, -floor_shift(kHalf - min_x)));
-  s->x1 = int(std::min<int64_t>(width - 1, floor_shift(max_x - kHalf)));
-  s->y0 = int(std::max<int64_t>(0, -floor_shift(kHalf - min_y)));
-  s->y1 = int(std::min<int64_t>(height - 1, floor_shift(max_y - kHalf)));
-  if (s->x0 > s->x1 || s->y0 > s->y1) return RasterOutcome::clipped;
+  const int64_t x0 = -floor_shift(kHalf - min_x), x1 = floor_shift(max_x - kHalf);
+  const int64_t y0 = -floor_shift(kHalf - min_y), y1 = floor_shift(max_y - kHalf);
+  s->x0 = int(std::max<int64_t>(0, x0));
+  s->x1 = int(std::min<int64_t>(width - 1, x1));
+  s->y0 = int(std::max<int64_t>(0, y0));
+  s->y1 = int(std::min<int64_t>(height - 1, y1));
+  if (s->x0 > s->x1 || s->y0 > s->y1) {
+    // A sliver between pixel centres is drawn (covering nothing); one beyond the viewport is clipped.
+    const bool inside = max_x > 0 && min_x < width * kOne && max_y > 0 && min_y < height * kOne;
+    return (x0 > x1 || y0 > y1) && inside ? RasterOutcome::drawn : RasterOutcome::clipped;
+  }
 
   const int64_t px = int64_t(s->x0) * kOne + kHalf, py = int64_t(s->y0) * kOne + kHalf;
   // Edge k is opposite vertex k, so its value is proportional to barycentric weight k.

@@ -1,0 +1,93 @@
+#include "canvas/layer_images.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace relievo {
+
+namespace {
+
+float srgb_encode(float linear) {
+  if (!(linear > 0.0f)) return 0.0f;
+  if (linear >= 1.0f) return 1.0f;
+  return linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
+}
+
+}  // namespace
+
+Image<Rgb8> srgb_image(const Image<glm::vec3>& linear) {
+  // A table over 4096 steps: exact to the 8-bit output and far cheaper than pow per channel.
+  constexpr int kSteps = 4096;
+  uint8_t table[kSteps + 1];
+  for (int i = 0; i <= kSteps; ++i) table[i] = to_unorm8(srgb_encode(float(i) / float(kSteps)));
+  const auto encode = [&](float v) {
+    return table[int(std::clamp(std::isnan(v) ? 0.0f : v, 0.0f, 1.0f) * float(kSteps) + 0.5f)];
+  };
+  Image<Rgb8> result(linear.width, linear.height);
+  for (size_t i = 0; i < linear.pixels.size(); ++i) {
+    const glm::vec3 c = linear.pixels[i];
+    result.pixels[i] = Rgb8(encode(c.r), encode(c.g), encode(c.b));
+  }
+  return result;
+}
+
+Image<Rgb8> normal_image(const Canvas& canvas) {
+  Image<Rgb8> result(canvas.width, canvas.height, Rgb8(0));
+  for (size_t i = 0; i < result.pixels.size(); ++i)
+    if (canvas.object_id.pixels[i] != kBackground)
+      result.pixels[i] = to_rgb8(0.5f + 0.5f * canvas.normal.pixels[i]);
+  return result;
+}
+
+Image<uint16_t> depth_image(const Canvas& canvas, float* nearest, float* farthest) {
+  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+  for (size_t i = 0; i < canvas.depth.pixels.size(); ++i)
+    if (canvas.object_id.pixels[i] != kBackground) {
+      lo = std::min(lo, canvas.depth.pixels[i]);
+      hi = std::max(hi, canvas.depth.pixels[i]);
+    }
+  Image<uint16_t> result(canvas.width, canvas.height, uint16_t(0));
+  if (!(lo <= hi)) lo = hi = 0.0f;  // nothing covered
+  const float range = hi > lo ? hi - lo : 1.0f;
+  for (size_t i = 0; i < result.pixels.size(); ++i)
+    if (canvas.object_id.pixels[i] != kBackground) {
+      const float t = std::clamp((canvas.depth.pixels[i] - lo) / range, 0.0f, 1.0f);
+      result.pixels[i] = uint16_t(std::lround(65535.0f - 65534.0f * t));
+    }
+  *nearest = lo;
+  *farthest = hi;
+  return result;
+}
+
+Image<uint8_t> detail_image(const Canvas& canvas) {
+  Image<uint8_t> result(canvas.width, canvas.height, uint8_t(0));
+  for (size_t i = 0; i < result.pixels.size(); ++i)
+    if (canvas.object_id.pixels[i] != kBackground) result.pixels[i] = to_unorm8(canvas.detail.pixels[i]);
+  return result;
+}
+
+Image<uint8_t> distance_image(const Canvas& canvas, float* scale) {
+  float largest = 0.0f;
+  for (size_t i = 0; i < canvas.silhouette_distance.pixels.size(); ++i)
+    if (canvas.object_id.pixels[i] != kBackground && std::isfinite(canvas.silhouette_distance.pixels[i]))
+      largest = std::max(largest, canvas.silhouette_distance.pixels[i]);
+  if (!(largest > 0.0f)) largest = 1.0f;
+  Image<uint8_t> result(canvas.width, canvas.height, uint8_t(0));
+  for (size_t i = 0; i < result.pixels.size(); ++i)
+    result.pixels[i] = to_unorm8(canvas.silhouette_distance.pixels[i] / largest);
+  *scale = largest;
+  return result;
+}
+
+Image<Rgb8> tangent_image(const Canvas& canvas) {
+  Image<Rgb8> result(canvas.width, canvas.height, Rgb8(0));
+  for (size_t i = 0; i < result.pixels.size(); ++i) {
+    const glm::vec2 t = canvas.tangent.pixels[i];
+    if (canvas.object_id.pixels[i] != kBackground && t != glm::vec2(0.0f))
+      result.pixels[i] = to_rgb8(glm::vec3(0.5f + 0.5f * t.x, 0.5f + 0.5f * t.y, 0.5f));
+  }
+  return result;
+}
+
+}  // namespace relievo
