@@ -21,5 +21,6 @@ void announce(const CommonOptions& options, const std::string& what);
 
 // One registration function per subcommand (in <name>_command.cpp).
 void add_canvas_command(CLI::App& app);
+void add_paint_command(CLI::App& app);
 
 }  // namespace relievo

@@ -12,6 +12,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"Relievo: turns a vertex-painted 3D model into painterly strokes with real volume", "relievo"};
   app.require_subcommand(1);
+  relievo::add_paint_command(app);
   relievo::add_canvas_command(app);
   app.set_version_flag("--version", std::string(RELIEVO_VERSION));
   try {
