@@ -20,6 +20,8 @@ void add_common_options(CLI::App* command, CommonOptions* options);
 void announce(const CommonOptions& options, const std::string& what);
 
 // One registration function per subcommand (in <name>_command.cpp).
+void add_generate_command(CLI::App& app);
+void add_styles_command(CLI::App& app);
 void add_canvas_command(CLI::App& app);
 void add_paint_command(CLI::App& app);
 

@@ -1,7 +1,16 @@
 # Tests of stage 'export'.
 relievo_add_test(relievo_export_test
-  SOURCES export_test.cpp
+  SOURCES export_test.cpp generate_test.cpp
   DEPENDS relievo_export TinyGLTF::TinyGLTF)
+
+# The relievo command line itself: generate and styles (exit codes, one-line errors, quiet runs).
+if(TARGET relievo)
+  relievo_add_test(relievo_generate_cli_test
+    SOURCES generate_cli_test.cpp
+    DEPENDS relievo_core)
+  target_compile_definitions(relievo_generate_cli_test PRIVATE RELIEVO_EXE="$<TARGET_FILE:relievo>")
+  add_dependencies(relievo_generate_cli_test relievo)
+endif()
 
 # Every exported file must pass the Khronos glTF-Validator with 0 errors and 0 warnings.
 add_executable(write_gltf_samples write_gltf_samples.cpp)

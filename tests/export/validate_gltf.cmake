@@ -17,7 +17,8 @@ endif()
 
 if(RELIEVO)
   if(NOT EXISTS "${MODEL}")
-    message(FATAL_ERROR "default model ${MODEL} is missing")
+    message(STATUS "bundled model ${MODEL} is missing: generating from the sample model instead")
+    set(MODEL "${OUT}/samples/model.obj")
   endif()
   foreach(style oil clay)
     execute_process(COMMAND "${RELIEVO}" generate "${MODEL}" -o "${OUT}/${style}" --style ${style} --size 256

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <string>
 
 #include "compose/bake.h"
 #include "core/file_io.h"
@@ -30,6 +31,21 @@ int main(int argc, char** argv) {
     OutlineGlbParams outline;
     outline.vertex_colors = true;
     write_outline_glb(dir / "outline.glb", test::sample_model(), outline);
+    // The sample model as a painted OBJ, for `relievo generate` when the bundled model is absent.
+    const Mesh model = test::sample_model();
+    std::string obj;
+    char line[160];
+    for (size_t i = 0; i < model.positions.size(); ++i) {
+      const glm::vec3 p = model.positions[i];
+      const glm::vec4 c = model.colors[i];
+      std::snprintf(line, sizeof line, "v %.6f %.6f %.6f %.4f %.4f %.4f\n", p.x, p.y, p.z, c.r, c.g, c.b);
+      obj += line;
+    }
+    for (const glm::uvec3& t : model.triangles) {
+      std::snprintf(line, sizeof line, "f %u %u %u\n", t.x + 1, t.y + 1, t.z + 1);
+      obj += line;
+    }
+    write_file_atomic(dir / "model.obj", obj);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "write_gltf_samples: %s\n", e.what());
     return 3;

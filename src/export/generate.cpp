@@ -1,0 +1,235 @@
+#include "export/generate.h"
+
+#include <algorithm>
+#include <string>
+
+#include "compose/bake.h"
+#include "compose/compose.h"
+#include "core/error.h"
+#include "core/file_io.h"
+#include "core/parallel.h"
+#include "core/png.h"
+#include "core/progress.h"
+#include "core/report.h"
+#include "export/outline_glb.h"
+#include "export/relief_glb.h"
+#include "export/solid.h"
+#include "mesh/load.h"
+#include "relief/build_meshes.h"
+#include "render/outline_render.h"
+#include "render/preview.h"
+#include "strokes/make_strokes.h"
+#include "strokes/planar_render.h"
+#include "compose/srgb.h"
+
+#ifndef RELIEVO_VERSION
+#define RELIEVO_VERSION "0.0.0"
+#endif
+
+namespace relievo {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+json vec3_json(glm::vec3 v) { return {v.x, v.y, v.z}; }
+
+void check_params(const GenerateParams& p) {
+  const auto fail = [](const std::string& why) { throw InputError("parameters", why); };
+  if (p.turntable < 0 || p.turntable > 3600) fail("turntable must be in [0, 3600]");
+  if (p.preview.shadow_max < 1) fail("preview.shadow_max must be at least 1");
+  if (p.outline.bands < 2) fail("outline.bands must be at least 2");
+  if (!(p.outline.hull.t_min >= 0.0f) || !(p.outline.hull.t_max >= 0.0f)) fail("outline widths must be non-negative");
+  const Material& m = p.material.shading;
+  if (!(m.shininess > 0.0f) || !(m.ambient >= 0.0f) || !(m.diffuse >= 0.0f) || !(m.specular >= 0.0f))
+    fail("material: shininess must be positive, ambient/diffuse/specular non-negative");
+  if (!(p.material.tint_amount >= 0.0f && p.material.tint_amount <= 1.0f)) fail("material.tint_amount must be in [0, 1]");
+  if (p.compose.resolution < 0 || p.bake.resolution < 0) fail("map resolutions must be non-negative");
+  if (p.solid && (!(p.solid_params.width_mm > 0.0f) || !(p.solid_params.base_mm > 0.0f) ||
+                  !(p.solid_params.relief_scale > 0.0f) || p.solid_params.max_cells < 1))
+    fail("solid: width_mm, base_mm and relief_scale must be positive, solid_cells at least 1");
+}
+
+// Records the wall time of each stage and shows it on the progress line.
+class Stages {
+ public:
+  Stages(Progress* progress) : progress_(progress) {}
+  void begin(const std::string& name) {
+    name_ = name;
+    progress_->stage(name);
+    clock_.lap_ms();
+  }
+  void end() { ms_[name_] = ms_.value(name_, 0.0) + clock_.lap_ms(); }
+  json& ms() { return ms_; }
+
+ private:
+  Progress* progress_;
+  Stopwatch clock_;
+  std::string name_;
+  json ms_ = json::object();
+};
+
+}  // namespace
+
+std::string relievo_version() { return RELIEVO_VERSION; }
+
+GenerateResult generate(const fs::path& model_path, const fs::path& folder, const GenerateParams& params_in,
+                        const GenerateOptions& options) {
+  Stopwatch total;
+  check_params(params_in);
+  GenerateParams params = params_in;
+  params.relief.style = params.style;
+  params.strokes.seed = params.seed;
+  Progress progress("generate", progress_wanted(options.quiet));
+  Stages stages(&progress);
+
+  stages.begin("load");
+  const LoadedMesh loaded = load_mesh(model_path);
+  stages.end();
+
+  stages.begin("canvas");
+  const CanvasResult canvas = render_canvas(loaded.mesh, params.canvas);
+  stages.end();
+  const int width = canvas.canvas.width, height = canvas.canvas.height;
+
+  stages.begin("strokes");
+  const StrokeSet strokes = make_strokes(canvas.canvas, params.strokes);
+  stages.end();
+
+  stages.begin("meshes");
+  MeshingResult meshing = build_stroke_meshes(strokes.strokes, strokes.groups, width, height, params.relief);
+  for (StrokeMesh& mesh : meshing.meshes)
+    for (glm::vec3& c : mesh.colors) c = styled_albedo(params.material, c);
+  stages.end();
+
+  stages.begin("compose");
+  const Relief relief = compose(meshing.meshes, {width, height}, params.compose);
+  meshing.meshes.clear();
+  meshing.meshes.shrink_to_fit();
+  stages.end();
+
+  stages.begin("bake");
+  const ReliefMaps maps = bake(relief, params.bake);
+  stages.end();
+
+  stages.begin("preview");
+  params.preview.light = light_from_offset(params.light_offset, maps.aspect);
+  const Preview preview = render_preview(maps, params.material.shading, params.preview);
+  std::vector<Image<Rgb8>> turntable;
+  for (const glm::vec3& light : turntable_lights(params.preview.light, maps.aspect, params.turntable)) {
+    PreviewParams frame = params.preview;
+    frame.light = light;
+    turntable.push_back(render_preview(maps, params.material.shading, frame).image);
+  }
+  stages.end();
+
+  stages.begin("outline");
+  const OutlineRender outline = render_outline(loaded.mesh, canvas.camera, params.outline);
+  stages.end();
+
+  stages.begin("strokes_render");
+  PlanarParams planar_params = params.planar;
+  planar_params.seed = params.seed;
+  const PlanarRender planar_render = render_planar(strokes.strokes, width, height, planar_params);
+  Image<Rgb8> planar(width, height);
+  for (size_t k = 0; k < planar.pixels.size(); ++k) planar.pixels[k] = to_srgb8(planar_render.color.pixels[k]);
+  stages.end();
+
+  // Everything is computed: write the files (PNG encoding in parallel, each file atomically).
+  stages.begin("write");
+  ensure_directory(folder);
+  GenerateResult result;
+  struct PngJob {
+    std::string name;
+    const Image<Rgb8>* rgb = nullptr;
+    const Image<uint16_t>* grey16 = nullptr;
+  };
+  std::vector<PngJob> pngs = {{"height.png", nullptr, &maps.height}, {"normal.png", &maps.normal, nullptr},
+                              {"albedo.png", &maps.albedo, nullptr}, {"preview.png", &preview.image, nullptr},
+                              {"strokes.png", &planar, nullptr},     {"outline.png", &outline.image, nullptr}};
+  for (size_t k = 0; k < turntable.size(); ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "preview_%03zu.png", k);
+    pngs.push_back({name, &turntable[k], nullptr});
+  }
+  parallel_for(pngs.size(), 0, [&](size_t k) {
+    const PngJob& job = pngs[k];
+    if (job.grey16) {
+      write_png16(folder / job.name, *job.grey16);
+    } else {
+      write_png(folder / job.name, *job.rgb);
+    }
+  });
+  for (const PngJob& job : pngs) result.files.push_back(folder / job.name);
+  stages.end();
+
+  stages.begin("export");
+  ReliefGlbParams relief_glb = params.relief_glb;
+  relief_glb.canvas_color = params.compose.canvas_color;
+  const GlbReport relief_report =
+      write_relief_glb(folder / "relief.glb", relief, params.material, params.maps ? &maps : nullptr, relief_glb);
+  result.files.push_back(folder / "relief.glb");
+  OutlineGlbParams outline_glb;
+  outline_glb.hull = params.outline.hull;
+  outline_glb.surface_color = params.outline.base_color;
+  outline_glb.outline_color = params.outline.outline_color;
+  write_outline_glb(folder / "outline.glb", loaded.mesh, outline_glb);
+  result.files.push_back(folder / "outline.glb");
+  json solid_json = nullptr;
+  if (params.solid) {
+    const SolidMesh solid = relief_solid(relief.height, relief.aspect, params.solid_params);
+    const GlbReport solid_report = write_solid_glb(folder / "relief_solid.glb", solid, params.material);
+    result.files.push_back(folder / "relief_solid.glb");
+    solid_json = {{"vertices", solid.positions.size()}, {"triangles", solid.triangles.size()},
+                  {"volume_mm3", signed_volume(solid) * 1e9}, {"closed", is_closed_manifold(solid)},
+                  {"bytes", solid_report.bytes}};
+  }
+  stages.end();
+  progress.finish();
+
+  json& report = result.report;
+  report["version"] = relievo_version();
+  report["model"] = model_path.string();
+  report["style"] = std::string(style_name(params.style));
+  report["seed"] = params.seed;
+  json skipped = json::object();
+  for (const auto& [reason, count] : meshing.report.skipped) skipped[reason] = count;
+  report["counts"] = {{"model_vertices", loaded.report.vertices},
+                      {"model_faces", loaded.report.faces},
+                      {"seeds", strokes.seeds.size()},
+                      {"strokes", strokes.strokes.size()},
+                      {"groups", strokes.groups.size()},
+                      {"meshed", meshing.report.meshed},
+                      {"meshes", meshing.report.meshes},
+                      {"skipped", skipped},
+                      {"skipped_total", meshing.report.skipped_total()},
+                      {"vertices", relief.report.vertices},
+                      {"triangles", relief.report.triangles},
+                      {"painted_pixels", maps.report.painted_pixels}};
+  report["height"] = {{"mean", maps.report.height_mean}, {"max", maps.report.height_max}};
+  report["maps"] = {{"width", maps.report.width},
+                    {"height", maps.report.height},
+                    {"height_scale", maps.height_scale},
+                    {"pixel_size", maps.cell}};
+  report["preview"] = {{"light_position", vec3_json(params.preview.light)},
+                       {"shadowed_pixels", preview.report.shadowed_pixels},
+                       {"turntable", params.turntable}};
+  report["relief_glb"] = {{"nodes", relief_report.nodes},
+                          {"vertices", relief_report.vertices},
+                          {"triangles", relief_report.triangles},
+                          {"bytes", relief_report.bytes}};
+  if (!solid_json.is_null()) report["solid"] = solid_json;
+  report["parameters"] = params_to_json(params);
+  json files = json::array();
+  for (const fs::path& file : result.files) files.push_back(file.filename().string());
+  files.push_back("report.json");
+  report["files"] = files;
+  stages.ms()["total"] = total.elapsed_ms();
+  report["ms"] = stages.ms();
+  report["peak_memory_mib"] = peak_memory_mib();
+  write_json(folder / "report.json", report);
+  result.files.push_back(folder / "report.json");
+  return result;
+}
+
+}  // namespace relievo
