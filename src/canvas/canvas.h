@@ -26,7 +26,8 @@ struct Canvas {
   Image<float> silhouette_distance;      ///< Euclidean distance (pixels) to the nearest silhouette pixel
   Image<glm::vec2> distance_gradient;    ///< unit gradient of silhouette_distance (zero where undefined)
   Image<glm::vec2> tangent;              ///< unit contour tangent: the gradient turned 90° (zero where undefined)
-  Image<glm::vec2> principal_direction;  ///< optional: projected principal curvature direction (unit, canvas space)
+  Image<glm::vec2> principal_direction;  ///< optional: projected principal curvature direction (unit, canvas space;
+                                         ///< sign-free); empty unless directions were given to the render
 
   bool covered(int x, int y) const { return object_id(x, y) != kBackground; }
 };
