@@ -24,5 +24,6 @@ void add_generate_command(CLI::App& app);
 void add_styles_command(CLI::App& app);
 void add_canvas_command(CLI::App& app);
 void add_paint_command(CLI::App& app);
+void add_strokes_command(CLI::App& app);
 
 }  // namespace relievo

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   relievo::add_paint_command(app);
   relievo::add_canvas_command(app);
+  relievo::add_strokes_command(app);
   relievo::add_generate_command(app);
   relievo::add_styles_command(app);
   app.set_version_flag("--version", std::string(RELIEVO_VERSION));

@@ -50,9 +50,17 @@ glm::vec2 unit_or_x(glm::vec2 v) {
   return length > 0.0f && std::isfinite(length) ? v / length : glm::vec2(1.0f, 0.0f);
 }
 
-// Stroke indices bucketed in square cells (compressed rows: cell c holds items[start[c] .. start[c + 1])).
+// The strokes bucketed in square cells, compressed rows: cell c owns slots [start[c], start[c] + live[c]).
+// A slot holds what the window test needs, so a scan reads contiguous memory; a stroke that joins a group
+// is swapped out of its cell's live range, so later scans never see it again.
 class StrokeGrid {
  public:
+  struct Item {
+    glm::vec2 position, direction;  // direction: unit
+    int32_t object;
+    uint32_t index;
+  };
+
   StrokeGrid(const std::vector<Stroke>& strokes, float cell) : cell_(cell) {
     lo_ = glm::vec2(std::numeric_limits<float>::max());
     glm::vec2 hi(std::numeric_limits<float>::lowest());
@@ -63,19 +71,27 @@ class StrokeGrid {
     if (strokes.empty()) lo_ = hi = glm::vec2(0.0f);
     columns_ = int(std::floor((hi.x - lo_.x) / cell_)) + 1;
     rows_ = int(std::floor((hi.y - lo_.y) / cell_)) + 1;
-    start_.assign(size_t(columns_) * size_t(rows_) + 1, 0);
-    std::vector<uint32_t> cell_of(strokes.size());
+    const size_t cells = size_t(columns_) * size_t(rows_);
+    start_.assign(cells + 1, 0);
+    live_.assign(cells, 0);
+    cell_of_.resize(strokes.size());
     for (size_t i = 0; i < strokes.size(); ++i) {
-      cell_of[i] = uint32_t(cell_index(strokes[i].position));
-      ++start_[cell_of[i] + 1];
+      cell_of_[i] = uint32_t(cell_index(strokes[i].position));
+      ++start_[cell_of_[i] + 1];
+      ++live_[cell_of_[i]];
     }
     std::partial_sum(start_.begin(), start_.end(), start_.begin());
     items_.resize(strokes.size());
+    slot_of_.resize(strokes.size());
     std::vector<uint32_t> fill(start_.begin(), start_.end() - 1);
-    for (size_t i = 0; i < strokes.size(); ++i) items_[fill[cell_of[i]]++] = uint32_t(i);
+    for (size_t i = 0; i < strokes.size(); ++i) {
+      const uint32_t slot = fill[cell_of_[i]]++;
+      items_[slot] = {strokes[i].position, unit_or_x(strokes[i].direction), strokes[i].object, uint32_t(i)};
+      slot_of_[i] = slot;
+    }
   }
 
-  /// Calls f(index) for the strokes in the cells overlapping the box [lo, hi].
+  /// Calls f(item) for the live strokes in the cells overlapping the box [lo, hi].
   template <class F>
   void visit(glm::vec2 lo, glm::vec2 hi, F&& f) const {
     const int x0 = std::max(0, int(std::floor((lo.x - lo_.x) / cell_)));
@@ -85,8 +101,17 @@ class StrokeGrid {
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
         const size_t c = size_t(y) * size_t(columns_) + size_t(x);
-        for (uint32_t k = start_[c]; k < start_[c + 1]; ++k) f(items_[k]);
+        for (uint32_t k = start_[c], end = start_[c] + live_[c]; k < end; ++k) f(items_[k]);
       }
+  }
+
+  /// Takes stroke i out of the live strokes.
+  void remove(uint32_t i) {
+    const uint32_t c = cell_of_[i];
+    const uint32_t slot = slot_of_[i], last = start_[c] + --live_[c];
+    std::swap(items_[slot], items_[last]);
+    slot_of_[items_[slot].index] = slot;
+    slot_of_[i] = last;
   }
 
  private:
@@ -99,11 +124,11 @@ class StrokeGrid {
   float cell_;
   glm::vec2 lo_{0.0f};
   int columns_ = 1, rows_ = 1;
-  std::vector<uint32_t> start_;
-  std::vector<uint32_t> items_;
+  std::vector<uint32_t> start_, live_, cell_of_, slot_of_;
+  std::vector<Item> items_;
 };
 
-Group summarize(std::vector<uint32_t> members, const std::vector<Stroke>& strokes) {
+Group summarize(const std::vector<uint32_t>& members, const std::vector<Stroke>& strokes) {
   Group g;
   glm::vec3 color(0.0f);
   glm::vec2 doubled(0.0f);
@@ -119,7 +144,7 @@ Group summarize(std::vector<uint32_t> members, const std::vector<Stroke>& stroke
                                              : canonical_axis(unit_or_x(strokes[members[0]].direction));
   g.object = strokes[members[0]].object;
   g.weight = strokes[members[0]].weight;
-  g.strokes = std::move(members);
+  g.strokes = members;
   return g;
 }
 
@@ -141,41 +166,46 @@ MergeResult merge_strokes(const std::vector<Stroke>& strokes, const MergeParams&
   const auto window_of = [&](uint32_t i) {
     return Window{strokes[i].position, unit_or_x(strokes[i].direction), half_long, half_short};
   };
-  const StrokeGrid grid(strokes, half_long);
+  StrokeGrid grid(strokes, 0.25f * params.window_length);
   std::vector<uint8_t> checked(n, 0);
   const size_t limit = params.max_group_size == 0 ? n : params.max_group_size;
+  std::vector<uint32_t> members;
 
   for (const uint32_t first : order) {
     if (checked[first]) continue;
     checked[first] = 1;
-    std::vector<uint32_t> members{first};
+    grid.remove(first);
+    members.assign(1, first);
     const Window first_window = window_of(first);
     const int32_t object = strokes[first].object;
     uint32_t centre = first;
     while (members.size() < limit) {
       const Window w = window_of(centre);
+      const glm::vec2 v = w.v();
       const glm::vec2 extent(w.half_long * std::abs(w.u.x) + w.half_short * std::abs(w.u.y),
                              w.half_long * std::abs(w.u.y) + w.half_short * std::abs(w.u.x));
       uint32_t best = 0;
       float best_distance = std::numeric_limits<float>::infinity();
-      grid.visit(w.center - extent, w.center + extent, [&](uint32_t j) {
-        if (checked[j] || strokes[j].object != object || !w.contains(strokes[j].position)) return;
-        if (std::abs(glm::dot(w.u, unit_or_x(strokes[j].direction))) < cos_threshold) return;
-        const glm::vec2 d = strokes[j].position - w.center;
-        const float distance = glm::dot(d, d);
-        if (distance < best_distance || (distance == best_distance && j < best)) {
+      grid.visit(w.center - extent, w.center + extent, [&](const StrokeGrid::Item& item) {
+        const glm::vec2 d = item.position - w.center;
+        const float along = glm::dot(d, w.u), across = glm::dot(d, v);
+        if (std::abs(along) > w.half_long || std::abs(across) > w.half_short || item.object != object) return;
+        if (std::abs(glm::dot(w.u, item.direction)) < cos_threshold) return;
+        const float distance = along * along + across * across;
+        if (distance < best_distance || (distance == best_distance && item.index < best)) {
           best_distance = distance;
-          best = j;
+          best = item.index;
         }
       });
       if (!std::isfinite(best_distance) || !overlap(window_of(best), first_window)) break;
       checked[best] = 1;
+      grid.remove(best);
       members.push_back(best);
       centre = best;
     }
     result.report.singletons += members.size() == 1;
     result.report.largest = std::max(result.report.largest, members.size());
-    result.groups.push_back(summarize(std::move(members), strokes));
+    result.groups.push_back(summarize(members, strokes));
   }
   result.report.groups = result.groups.size();
   result.report.mean_size = result.groups.empty() ? 0.0 : double(n) / double(result.groups.size());

@@ -38,7 +38,7 @@ struct MergeResult {
 /// direction is within angle_threshold of the centre's (undirected), the nearest (ties: lower index)
 /// is the candidate. It joins the group and becomes the next centre if its own window overlaps the
 /// first window; otherwise, or when there is no candidate, or the group has max_group_size members, the
-/// group is closed. A uniform grid of cells window_length / 2 wide finds the strokes in a window, so the
+/// group is closed. A uniform grid of cells window_length / 4 wide finds the strokes in a window, so the
 /// cost is about linear in the number of strokes.
 ///
 /// Properties: every stroke is in exactly one group; members share one object; consecutive members are

@@ -83,6 +83,10 @@ class Shaper {
     luminance_ = Image<float>(canvas.width, canvas.height);
     for (size_t i = 0; i < luminance_.pixels.size(); ++i) luminance_.pixels[i] = luminance(canvas.shade.pixels[i]);
     if (params.blur_radius > 0.0f) blur_.emplace(color_layer(), canvas.object_id);
+    const int r = params.direction_window;
+    const float sigma = std::max(1.0f, 0.5f * float(r));
+    for (int j = -r; j <= r; ++j)
+      for (int i = -r; i <= r; ++i) window_weight_.push_back(std::exp(-float(i * i + j * j) / (2.0f * sigma * sigma)));
   }
 
   Stroke shape(const Seed& seed, size_t* fallbacks) const {
@@ -144,22 +148,35 @@ class Shaper {
     return {0.5f * (at(x + 1, y) - at(x - 1, y)), 0.5f * (at(x, y + 1) - at(x, y - 1))};
   }
 
+  // Sign-blind, Gaussian-weighted average of an axis field over the direction window around (x, y),
+  // restricted to `object`; the bilinear value at p when the window is 0.
+  glm::vec2 axis_smoothed(const Image<glm::vec2>& field, glm::vec2 p, int x, int y, int32_t object) const {
+    const int r = params_.direction_window;
+    if (r == 0) return axis_bilinear(field, p, object);
+    glm::vec2 sum(0.0f);
+    for (int j = -r; j <= r; ++j)
+      for (int i = -r; i <= r; ++i)
+        if (same_object(x + i, y + j, object))
+          sum += window_weight_[size_t((j + r) * (2 * r + 1) + (i + r))] * doubled(field(x + i, y + j));
+    return halved(sum);
+  }
+
   glm::vec2 direction(glm::vec2 p, int x, int y, int32_t object, size_t* fallbacks) const {
     glm::vec2 axis(0.0f);
     if (params_.direction == DirectionSource::gradient) {
       // Structure tensor of the luminance gradient; the stroke runs along the edge, across the gradient.
       glm::vec2 sum(0.0f);
-      const int r = params_.direction_window;
+      const int r = std::max(1, params_.direction_window);
       for (int j = y - r; j <= y + r; ++j)
         for (int i = x - r; i <= x + r; ++i)
           if (same_object(i, j, object)) sum += doubled(luminance_gradient(i, j, object));
       const glm::vec2 across = halved(sum);
       if (glm::length(sum) > 1e-10f) axis = canonical_axis({-across.y, across.x});
     } else if (params_.direction == DirectionSource::curvature) {
-      axis = axis_bilinear(canvas_.principal_direction, p, object);
+      axis = axis_smoothed(canvas_.principal_direction, p, x, y, object);
     }
     if (params_.direction != DirectionSource::contour && axis == glm::vec2(0.0f)) ++*fallbacks;
-    if (axis == glm::vec2(0.0f)) axis = axis_bilinear(canvas_.tangent, p, object);
+    if (axis == glm::vec2(0.0f)) axis = axis_smoothed(canvas_.tangent, p, x, y, object);
     if (axis == glm::vec2(0.0f)) axis = axis_window(canvas_.tangent, x, y, 2, object);
     if (axis == glm::vec2(0.0f) && !canvas_.distance_gradient.empty()) {
       const glm::vec2 g = axis_window(canvas_.distance_gradient, x, y, 2, object);
@@ -183,6 +200,7 @@ class Shaper {
   const ShapeParams& params_;
   Image<float> luminance_;
   std::optional<ColorIntegral> blur_;
+  std::vector<float> window_weight_;  // Gaussian weights of the direction window, row-major
 };
 
 }  // namespace

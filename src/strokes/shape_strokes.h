@@ -29,7 +29,9 @@ struct ShapeParams {
   float size_max = 40.0f;       ///< px: stroke size where detail = 0; >= size_min
   float length_max = 0.8f;      ///< relative length at strong gradients, in [0.5, 1]; width = 1 − length
   float gradient_full = 0.02f;  ///< luminance change per px at which the length reaches length_max; > 0
-  int direction_window = 2;     ///< px: half-size of the window the gradient direction is averaged over
+  /// px: half-size of the window directions are averaged over (Gaussian, σ = max(1, window/2), same-object
+  /// pixels only); it irons out the pixel staircase a distance field has near the silhouette. 0 = bilinear.
+  int direction_window = 4;
   /// px, 0 = off: blur the target image before colours are read, by a box of this radius where
   /// detail = 0 shrinking linearly to none where detail = 1 (detail as the blur mask), so low-detail
   /// regions abstract away. Only covered pixels are averaged, so the background never bleeds in.
@@ -48,8 +50,8 @@ struct ShapeResult {
 };
 
 /// Shapes one stroke per seed, reading the canvas at the seed's pixel:
-///  - direction: a unit axis from `params.direction`. Directions are undirected; tensor (doubled-angle)
-///    averaging makes interpolation sign-blind, and the result is canonical: x > 0, or x = 0 and y > 0.
+///  - direction: a unit axis from `params.direction`, averaged over the direction window. Directions are
+///    undirected; tensor (doubled-angle) averaging makes that sign-blind, and the result is canonical: x > 0, or x = 0 and y > 0.
 ///    Where the chosen field is undefined (zero), the contour tangent is used; where that is undefined
 ///    too, the distance gradient turned 90° averaged over a 5×5 window, else (1, 0).
 ///  - weight = 1 / (ε + silhouette_distance), interpolated bilinearly;

@@ -1,0 +1,230 @@
+// relievo strokes MODEL -o DIR [--seed N] [--size N] [--r-min PX] [--r-max PX] [--k N]
+//   [--direction contour|gradient|curvature] [--angle DEG] [--window PX] [--quiet]
+// Renders the model's canvas, samples, shapes and merges its strokes and writes:
+//   strokes.png  the planar stroke render (sRGB)
+//   seeds.png    the Poisson seeds as dots over the canvas tinted by detail (red = dense)
+//   groups.png   every stroke as a thin dash along its direction, one colour per group
+//   strokes.json {"canvas":{"width","height"}, "seeds":[{"x","y","radius","detail"}],
+//                 "strokes":[{"x","y","dx","dy","length","width","size","weight","object","rgb":[r,g,b]}],
+//                 "groups":[[stroke indices]]} — pixels, origin top-left, y down; length and width are the
+//                 footprint's extents in pixels (relative length × size), rgb linear in [0, 1]
+//   report.json  counts, parameters and timings.
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/commands.h"
+#include "canvas/layer_images.h"
+#include "canvas/render_canvas.h"
+#include "core/error.h"
+#include "core/file_io.h"
+#include "core/png.h"
+#include "core/progress.h"
+#include "core/report.h"
+#include "mesh/curvature.h"
+#include "mesh/load.h"
+#include "strokes/make_strokes.h"
+#include "strokes/planar_render.h"
+
+namespace relievo {
+
+namespace {
+
+struct StrokesOptions {
+  std::string model;
+  std::string output;
+  uint64_t seed = 1;
+  int size = 1024;
+  float r_min = SamplerParams{}.r_min;
+  float r_max = SamplerParams{}.r_max;
+  int k = SamplerParams{}.k;
+  std::string direction = "contour";
+  float angle = MergeParams{}.angle_threshold;
+  float window = MergeParams{}.window_length;
+  CommonOptions common;
+};
+
+// Three decimals are plenty for pixels and colours and keep strokes.json small.
+double rounded(float v) { return std::round(double(v) * 1000.0) / 1000.0; }
+
+// A well-spread colour per group index (golden-angle hue walk).
+glm::vec3 group_color(size_t index) {
+  const float hue = std::fmod(float(index) * 0.618034f, 1.0f) * 6.0f;
+  const float f = hue - std::floor(hue);
+  const float v = 0.85f, s = 0.7f, p = v * (1.0f - s), q = v * (1.0f - s * f), t = v * (1.0f - s * (1.0f - f));
+  switch (int(hue) % 6) {
+    case 0: return {v, t, p};
+    case 1: return {q, v, p};
+    case 2: return {p, v, t};
+    case 3: return {p, q, v};
+    case 4: return {t, p, v};
+    default: return {v, p, q};
+  }
+}
+
+Image<Rgb8> seeds_image(const Canvas& canvas, const std::vector<Seed>& seeds) {
+  Image<Rgb8> image(canvas.width, canvas.height, Rgb8(255));
+  for (int y = 0; y < canvas.height; ++y)
+    for (int x = 0; x < canvas.width; ++x)
+      if (canvas.covered(x, y)) {
+        const float d = std::clamp(canvas.detail(x, y), 0.0f, 1.0f);
+        image(x, y) = to_rgb8(glm::mix(glm::vec3(0.86f), glm::vec3(1.0f, 0.72f, 0.72f), d));
+      }
+  for (const Seed& s : seeds)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int x = int(s.position.x) + dx, y = int(s.position.y) + dy;
+        if (image.contains(x, y) && (dx == 0 || dy == 0)) image(x, y) = Rgb8(20);
+      }
+  return image;
+}
+
+nlohmann::json strokes_json(const Canvas& canvas, const StrokeSet& set) {
+  nlohmann::json seeds = nlohmann::json::array(), strokes = nlohmann::json::array(), groups = nlohmann::json::array();
+  for (const Seed& s : set.seeds)
+    seeds.push_back({{"x", rounded(s.position.x)}, {"y", rounded(s.position.y)}, {"radius", rounded(s.radius)},
+                     {"detail", rounded(s.detail)}});
+  for (const Stroke& s : set.strokes)
+    strokes.push_back({{"x", rounded(s.position.x)},
+                       {"y", rounded(s.position.y)},
+                       {"dx", rounded(s.direction.x)},
+                       {"dy", rounded(s.direction.y)},
+                       {"length", rounded(s.length_px())},
+                       {"width", rounded(s.width_px())},
+                       {"size", rounded(s.size)},
+                       {"weight", rounded(s.weight)},
+                       {"object", s.object},
+                       {"rgb", {rounded(s.color.r), rounded(s.color.g), rounded(s.color.b)}}});
+  for (const Group& g : set.groups) groups.push_back(g.strokes);
+  return {{"canvas", {{"width", canvas.width}, {"height", canvas.height}}},
+          {"seeds", std::move(seeds)},
+          {"strokes", std::move(strokes)},
+          {"groups", std::move(groups)}};
+}
+
+void run_strokes(const StrokesOptions& o) {
+  if (o.r_max < o.r_min) throw UsageError("--r-max must be at least --r-min");
+  const Verbosity verbosity{o.common.quiet};
+  Progress progress("strokes", progress_wanted(o.common.quiet));
+  Stopwatch total, clock;
+
+  progress.stage("load");
+  const LoadedMesh loaded = load_mesh(o.model);
+  if (!loaded.report.had_colors) warn(verbosity, missing_colors_warning(o.model));
+  for (const std::string& warning : loaded.report.warnings) warn(verbosity, o.model + ": " + warning);
+  const double load_ms = clock.lap_ms();
+
+  StrokeParams params;
+  params.seed = o.seed;
+  params.sampler.r_min = o.r_min;
+  params.sampler.r_max = o.r_max;
+  params.sampler.k = o.k;
+  params.shape.direction = o.direction == "gradient"    ? DirectionSource::gradient
+                           : o.direction == "curvature" ? DirectionSource::curvature
+                                                        : DirectionSource::contour;
+  params.merge.angle_threshold = o.angle;
+  params.merge.window_length = o.window;
+
+  CanvasParams canvas_params;
+  canvas_params.width = o.size;
+  std::vector<glm::vec3> directions;
+  if (params.shape.direction == DirectionSource::curvature) {
+    progress.stage("curvature");
+    directions = principal_directions(loaded.mesh);
+    canvas_params.principal_directions = &directions;
+  }
+  progress.stage("rasterize");
+  CanvasResult canvas;
+  try {
+    canvas = render_canvas(loaded.mesh, canvas_params);
+  } catch (const InputError& e) {
+    throw InputError(o.model, e.what());
+  }
+  const double canvas_ms = clock.lap_ms();
+
+  progress.stage("strokes");
+  const StrokeSet set = make_strokes(canvas.canvas, params);
+  progress.stage("render");
+  PlanarParams planar;
+  planar.seed = o.seed;
+  const PlanarRender render = render_planar(set.strokes, canvas.canvas.width, canvas.canvas.height, planar);
+  // groups.png: every stroke as a thin dash along its axis in its group's colour, so both the grouping
+  // and the directions show.
+  std::vector<Stroke> flat = set.strokes;
+  for (size_t g = 0; g < set.groups.size(); ++g)
+    for (const uint32_t i : set.groups[g].strokes) {
+      flat[i].color = group_color(g);
+      flat[i].width = 0.0f;
+    }
+  PlanarParams flat_params = planar;
+  flat_params.jitter = 0.0f;
+  flat_params.min_width_px = 2.0f;
+  const PlanarRender groups = render_planar(flat, canvas.canvas.width, canvas.canvas.height, flat_params);
+  Image<uint8_t> mask(canvas.canvas.width, canvas.canvas.height, 0);
+  for (size_t i = 0; i < mask.pixels.size(); ++i) mask.pixels[i] = canvas.canvas.object_id.pixels[i] != kBackground;
+  const double painted = painted_fraction(render, mask);
+  const double render_ms = clock.lap_ms();
+
+  progress.stage("write");
+  const std::filesystem::path dir(o.output);
+  ensure_directory(dir);
+  write_png(dir / "strokes.png", srgb_image(render.color));
+  write_png(dir / "seeds.png", seeds_image(canvas.canvas, set.seeds));
+  write_png(dir / "groups.png", srgb_image(groups.color));
+  write_file_atomic(dir / "strokes.json", strokes_json(canvas.canvas, set).dump());
+  const double write_ms = clock.lap_ms();
+
+  const StrokeReport& r = set.report;
+  const nlohmann::json report = {
+      {"model", o.model},
+      {"load", {{"format", loaded.report.format}, {"vertices", loaded.report.vertices},
+                {"faces", loaded.report.faces}, {"had_colors", loaded.report.had_colors}}},
+      {"parameters",
+       {{"seed", o.seed}, {"size", o.size}, {"r_min", o.r_min}, {"r_max", o.r_max}, {"k", o.k},
+        {"direction", o.direction}, {"angle_threshold_degrees", o.angle}, {"window_length", o.window},
+        {"window_ratio", params.merge.ratio}, {"max_group_size", params.merge.max_group_size},
+        {"size_min", params.shape.size_min}, {"size_max", params.shape.size_max}}},
+      {"canvas", {{"width", canvas.canvas.width}, {"height", canvas.canvas.height},
+                  {"covered_pixels", canvas.report.covered_pixels}}},
+      {"counts",
+       {{"seeds", r.seeds}, {"strokes", r.strokes}, {"groups", r.groups}, {"singletons", r.singletons},
+        {"largest_group", r.largest_group}, {"mean_group_size", r.groups ? double(r.strokes) / double(r.groups) : 0.0},
+        {"sampler_fronts", r.restarts}, {"fallback_directions", r.fallback_directions},
+        {"painted_fraction", painted}}},
+      {"timings_ms",
+       {{"load", load_ms}, {"canvas", canvas_ms}, {"sample", r.ms_sample}, {"shape", r.ms_shape},
+        {"merge", r.ms_merge}, {"render", render_ms}, {"write", write_ms}, {"total", total.elapsed_ms()}}},
+      {"peak_memory_mib", peak_memory_mib()}};
+  write_json(dir / "report.json", report);
+  progress.finish();
+  announce(o.common, "wrote " + dir.string() + "/{strokes,seeds,groups}.png, strokes.json and report.json (" +
+                         std::to_string(r.strokes) + " strokes in " + std::to_string(r.groups) + " groups)");
+}
+
+}  // namespace
+
+void add_strokes_command(CLI::App& app) {
+  auto o = std::make_shared<StrokesOptions>();
+  CLI::App* cmd = app.add_subcommand("strokes", "Sample, shape and merge a model's painterly strokes; write the planar "
+                                                "stroke render, seeds, groups, strokes.json and report.json");
+  cmd->add_option("MODEL", o->model, "Vertex-painted model (OBJ, PLY, OFF, STL, glTF, GLB)")->required();
+  cmd->add_option("-o,--output", o->output, "Output folder (created when missing)")->required();
+  cmd->add_option("--seed", o->seed, "Seed of every random choice")->capture_default_str();
+  cmd->add_option("--size", o->size, "Canvas width and height, pixels")->check(CLI::Range(16, 8192))->capture_default_str();
+  cmd->add_option("--r-min", o->r_min, "Poisson radius where red = 1 (dense), pixels")
+      ->check(CLI::Range(0.5f, 512.0f))->capture_default_str();
+  cmd->add_option("--r-max", o->r_max, "Poisson radius where red = 0 (sparse), pixels, >= --r-min")
+      ->check(CLI::Range(0.5f, 512.0f))->capture_default_str();
+  cmd->add_option("--k", o->k, "Candidates per active sample")->check(CLI::Range(1, 1000))->capture_default_str();
+  cmd->add_option("--direction", o->direction, "Stroke direction: contour tangent, image gradient or curvature")
+      ->check(CLI::IsMember({"contour", "gradient", "curvature"}))->capture_default_str();
+  cmd->add_option("--angle", o->angle, "Merge angle threshold, degrees")->check(CLI::Range(0.0f, 90.0f))->capture_default_str();
+  cmd->add_option("--window", o->window, "Merge window length, pixels (sides in the golden ratio)")
+      ->check(CLI::Range(0.5f, 4096.0f))->capture_default_str();
+  add_common_options(cmd, &o->common);
+  cmd->callback([o] { run_strokes(*o); });
+}
+
+}  // namespace relievo
