@@ -1,4 +1,14 @@
 # Tests of stage 'strokes'.
 relievo_add_test(relievo_strokes_test
   SOURCES poisson_sampler_test.cpp shape_strokes_test.cpp merge_strokes_test.cpp planar_render_test.cpp
+          make_strokes_test.cpp
   DEPENDS relievo_strokes relievo_canvas)
+
+# `relievo strokes` end to end, against the real binary.
+if(TARGET relievo)
+  relievo_add_test(relievo_strokes_command_test
+    SOURCES strokes_command_test.cpp
+    DEPENDS relievo_core relievo_mesh)
+  target_compile_definitions(relievo_strokes_command_test PRIVATE RELIEVO_BINARY="$<TARGET_FILE:relievo>")
+  add_dependencies(relievo_strokes_command_test relievo)
+endif()
