@@ -77,6 +77,14 @@ void clear(Image<T>* image, int w, int h) {
   std::memset(static_cast<void*>(image->pixels.data()), 0, image->pixels.size() * sizeof(T));
 }
 
+// Resizes an image to w × h keeping its storage; values are unspecified until written.
+template <class T>
+void resize(Image<T>* image, int w, int h) {
+  image->width = w;
+  image->height = h;
+  image->pixels.resize(size_t(w) * size_t(h));
+}
+
 // Direction in pixel space of the model-space direction d at model point p (the projection's derivative).
 glm::vec2 project_direction(const glm::mat4& view_projection, glm::vec3 p, glm::vec3 d, int width, int height) {
   const glm::vec4 c = view_projection * glm::vec4(p, 1.0f), dc = view_projection * glm::vec4(d, 0.0f);
@@ -123,10 +131,11 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
   canvas.height = h;
   reset(&canvas.depth, w, h, std::numeric_limits<float>::infinity());  // window depth until converted below
   reset(&canvas.object_id, w, h, kBackground);
-  clear(&canvas.normal, w, h);
-  clear(&canvas.shade, w, h);
-  clear(&canvas.albedo, w, h);
-  clear(&canvas.detail, w, h);
+  // Covered pixels get every layer from their fragment; the background is cleared after the pass.
+  resize(&canvas.normal, w, h);
+  resize(&canvas.shade, w, h);
+  resize(&canvas.albedo, w, h);
+  resize(&canvas.detail, w, h);
   const bool principal = params.principal_directions != nullptr;
   if (principal)
     clear(&canvas.principal_direction, w, h);
@@ -208,7 +217,13 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
   // Window depth → view depth: ndc z = (f + n) / (f - n) - 2 f n / ((f - n) w), solved for w.
   const float near = camera.near_plane, far = camera.far_plane;
   for (size_t i = 0; i < canvas.depth.pixels.size(); ++i) {
-    if (canvas.object_id.pixels[i] == kBackground) continue;
+    if (canvas.object_id.pixels[i] == kBackground) {
+      canvas.normal.pixels[i] = glm::vec3(0.0f);
+      canvas.shade.pixels[i] = glm::vec3(0.0f);
+      canvas.albedo.pixels[i] = glm::vec3(0.0f);
+      canvas.detail.pixels[i] = 0.0f;
+      continue;
+    }
     ++report.covered_pixels;
     const float ndc = 2.0f * canvas.depth.pixels[i] - 1.0f;
     canvas.depth.pixels[i] = 2.0f * far * near / ((far + near) - ndc * (far - near));
