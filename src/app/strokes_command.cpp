@@ -106,6 +106,7 @@ nlohmann::json strokes_json(const Canvas& canvas, const StrokeSet& set) {
 
 void run_strokes(const StrokesOptions& o) {
   if (o.r_max < o.r_min) throw UsageError("--r-max must be at least --r-min");
+  if (o.r_max > 64.0f * o.r_min) throw UsageError("--r-max must be at most 64 times --r-min");
   const Verbosity verbosity{o.common.quiet};
   Progress progress("strokes", progress_wanted(o.common.quiet));
   Stopwatch total, clock;

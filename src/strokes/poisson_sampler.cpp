@@ -27,6 +27,7 @@ using sampler_detail::Stencil;
 
 constexpr int kDirectionBits = 12;
 constexpr float kEmpty = -1.0e7f;  // empty grid cells hold a position this far away: never a conflict
+constexpr float kMaxRadiusRatio = 64.0f;  // grids and paddings grow with r_max / r_min
 
 struct Point {
   float x, y;
@@ -56,6 +57,9 @@ void validate(const Image<float>& detail, const Image<uint8_t>& mask, const Samp
   if (p.k < 1) throw InputError("sample_poisson: k must be >= 1");
   if (p.background_radius != 0.0f && (!(p.background_radius >= p.r_min) || !std::isfinite(p.background_radius)))
     throw InputError("sample_poisson: background_radius must be 0 (off) or >= r_min");
+  if (std::max(p.r_max, p.background_radius) > kMaxRadiusRatio * p.r_min)
+    throw InputError("sample_poisson: r_max and background_radius must be at most " +
+                     std::to_string(int(kMaxRadiusRatio)) + " r_min");
 }
 
 // All state of one sampling run; buffers are sized once, so the loops never allocate.
@@ -96,7 +100,9 @@ class Sampler {
       const size_t coarse_cells = size_t(coarse_width_) * size_t(coarse_height);
       coarse_count_ = ScratchArray<uint8_t>(coarse_cells);
       coarse_count_.fill(0);
-      coarse_points_ = ScratchArray<Point>(coarse_cells * size_t(factor_ * factor_));
+      // f² fine cells hold at most f² samples; the slack absorbs rounding at the cell borders.
+      coarse_capacity_ = size_t((factor_ + 1) * (factor_ + 1));
+      coarse_points_ = ScratchArray<Point>(coarse_cells * coarse_capacity_);
       coarse_ = Stencil(cell_ * float(factor_), r_largest, coarse_width_);
     }
 
@@ -166,7 +172,7 @@ class Sampler {
       return false;
     }
     const size_t base = size_t(coarse_index(x, y));
-    const size_t capacity = size_t(factor_ * factor_);
+    const size_t capacity = coarse_capacity_;
     const int* offsets = coarse_.offsets.data();
     for (uint32_t j = 0, n = coarse_.count(r); j < n; ++j) {
       const size_t cell = base + size_t(ptrdiff_t(offsets[j]));
@@ -218,13 +224,14 @@ class Sampler {
     if (r <= screen_exact_ ? screen_conflict(x, y, r) : occupied(x, y, r)) return false;
     const size_t cell = size_t(cell_index(x, y));
     if (grid_x_[cell] != kEmpty) return false;  // only under rounding: keep one sample per fine cell
+    size_t coarse = 0;
+    if (factor_ > 1) {
+      coarse = size_t(coarse_index(x, y));
+      if (coarse_count_[coarse] == coarse_capacity_) return false;  // cannot happen; never overflow
+    }
     grid_x_[cell] = x;
     grid_y_[cell] = y;
-    if (factor_ > 1) {
-      const size_t coarse = size_t(coarse_index(x, y));
-      coarse_points_[coarse * size_t(factor_ * factor_) + coarse_count_[coarse]] = {x, y};
-      ++coarse_count_[coarse];
-    }
+    if (factor_ > 1) coarse_points_[coarse * coarse_capacity_ + coarse_count_[coarse]++] = {x, y};
     active_[active_size_++] = uint32_t(seeds_.size());
     const size_t pixel = size_t(int(y)) * size_t(width_) + size_t(int(x));
     seeds_.push_back(Seed{{x, y}, r, std::clamp(detail_.pixels[pixel], 0.0f, 1.0f)});
@@ -339,7 +346,8 @@ class Sampler {
   float inv_coarse_cell_ = 1.0f;
   int coarse_pad_ = 0, coarse_width_ = 0;
   ScratchArray<uint8_t> coarse_count_;
-  ScratchArray<Point> coarse_points_;  // factor_² slots per coarse cell, the first count in use
+  size_t coarse_capacity_ = 0;
+  ScratchArray<Point> coarse_points_;  // coarse_capacity_ slots per coarse cell, the first count in use
   Stencil coarse_;
   ScratchArray<uint8_t> open_;  // fill_gaps: 1 = samplable and not yet inside a disk
   std::vector<Seed> seeds_;

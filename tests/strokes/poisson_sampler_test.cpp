@@ -260,6 +260,11 @@ TEST(SamplePoisson, RejectsBadParameters) {
   p = {};
   p.background_radius = 1.0f;
   EXPECT_THROW(sample_poisson(detail, mask, p), InputError);
+  p = {};
+  p.r_max = 65.0f * p.r_min;
+  EXPECT_THROW(sample_poisson(detail, mask, p), InputError);
+  p.r_max = 64.0f * p.r_min;
+  EXPECT_NO_THROW(sample_poisson(detail, mask, p));
   EXPECT_THROW(sample_poisson(detail, Image<uint8_t>(8, 16, 1)), InputError);
 }
 
