@@ -29,7 +29,8 @@ struct PaintOptions {
 
 void run_paint(const PaintOptions& options) {
   std::string extension = std::filesystem::path(options.output).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
   if (extension != ".ply" && extension != ".glb")
     throw UsageError("-o " + options.output + ": the output must be a .ply or .glb file");
 
@@ -52,9 +53,10 @@ void run_paint(const PaintOptions& options) {
 
   const PaintReport& r = painted.report;
   char summary[160];
-  std::snprintf(summary, sizeof(summary), " (%zu vertices, %zu rules, %d smoothing passes; red %.2f to %.2f, mean %.2f)",
-                painted.mesh.vertex_count(), r.rules_applied, r.smoothing_passes, double(r.red_min), double(r.red_max),
-                double(r.red_mean));
+  std::snprintf(summary, sizeof(summary),
+                " (%zu vertices, %zu rules, %d smoothing passes; red %.2f to %.2f, mean %.2f)",
+                painted.mesh.vertex_count(), r.rules_applied, r.smoothing_passes, double(r.red_min),
+                double(r.red_max), double(r.red_mean));
   announce(options.common, "wrote " + options.output + summary);
 }
 
@@ -62,13 +64,17 @@ void run_paint(const PaintOptions& options) {
 
 void add_paint_command(CLI::App& app) {
   auto options = std::make_shared<PaintOptions>();
-  CLI::App* cmd = app.add_subcommand("paint", "Paint a model's vertex colours (red = detail) by rules from a JSON file "
-                                              "and write it as PLY or GLB");
+  CLI::App* cmd =
+      app.add_subcommand("paint",
+                         "Paint a model's vertex colours (red = detail) by rules from a JSON file "
+                         "and write it as PLY or GLB");
   cmd->add_option("MODEL", options->model, "Mesh file (OBJ, PLY, OFF, STL, glTF, GLB)")->required();
-  cmd->add_option("--rules", options->rules, "Paint rules (JSON; see src/mesh/paint.h or models/README.md)")->required();
+  cmd->add_option("--rules", options->rules, "Paint rules (JSON; see src/mesh/paint.h or models/README.md)")
+      ->required();
   cmd->add_option("-o,--output", options->output, "Painted mesh to write: .ply (binary) or .glb")->required();
-  cmd->add_option("--smooth", options->smooth, "Umbrella smoothing passes of the painted colours (overrides the rules "
-                                               "file's \"smooth\")")
+  cmd->add_option("--smooth", options->smooth,
+                  "Umbrella smoothing passes of the painted colours (overrides the rules "
+                  "file's \"smooth\")")
       ->check(CLI::Range(0, 10000));
   add_common_options(cmd, &options->common);
   cmd->callback([options, cmd] {

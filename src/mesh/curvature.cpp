@@ -87,7 +87,8 @@ VertexCurvature shape_operator(const std::array<double, 5>& q, const glm::dvec3&
   c.k2 = std::abs(ka) >= std::abs(kb) ? kb : ka;
   // Eigenvector of (II - k I) x = 0: the longer of the two rows' null vectors, for numerical safety.
   const glm::dvec2 from_first(M - c.k1 * F, -(L - c.k1 * E)), from_second(N - c.k1 * G, -(M - c.k1 * F));
-  const glm::dvec2 x = glm::dot(from_first, from_first) >= glm::dot(from_second, from_second) ? from_first : from_second;
+  const glm::dvec2 x =
+      glm::dot(from_first, from_first) >= glm::dot(from_second, from_second) ? from_first : from_second;
   glm::dvec3 direction = x.x * (t1 + fu * n) + x.y * (t2 + fv * n);
   direction -= glm::dot(direction, n) * n;
   c.d1 = glm::length(direction) > 1e-12 ? glm::normalize(direction) : t1;
@@ -127,7 +128,8 @@ PrincipalCurvatures principal_curvatures(const Mesh& mesh) {
     if (ring.size() < 3) continue;
     const glm::dvec3 t1 = perpendicular(n), t2 = glm::cross(n, t1);
     double spread = 0.0;
-    for (uint32_t r : ring) spread += glm::length(glm::dvec3(mesh.positions[adjacency.representative[r]]) - p);
+    for (uint32_t r : ring)
+      spread += glm::length(glm::dvec3(mesh.positions[adjacency.representative[r]]) - p);
     spread /= double(ring.size());
     if (!(spread > 0.0)) continue;
     local.clear();
@@ -136,9 +138,11 @@ PrincipalCurvatures principal_curvatures(const Mesh& mesh) {
       local.emplace_back(glm::dot(d, t1), glm::dot(d, t2), glm::dot(d, n));
     }
     std::array<double, 5> q{};
-    const bool fitted = local.size() >= 5 ? fit_quadric<5>(local, &q) || fit_quadric<3>(local, &q) : fit_quadric<3>(local, &q);
+    const bool fitted = local.size() >= 5 ? fit_quadric<5>(local, &q) || fit_quadric<3>(local, &q)
+                                          : fit_quadric<3>(local, &q);
     if (!fitted) continue;
-    for (int k = 0; k < 3; ++k) q[size_t(k)] /= spread;  // back to model units (the linear terms are unitless)
+    for (int k = 0; k < 3; ++k)
+      q[size_t(k)] /= spread;  // back to model units (the linear terms are unitless)
     curvature[g] = shape_operator(q, t1, t2, n);
   }
 
@@ -149,7 +153,8 @@ PrincipalCurvatures principal_curvatures(const Mesh& mesh) {
   result.min_direction.resize(vertex_count);
   for (size_t v = 0; v < vertex_count; ++v) {
     const VertexCurvature& c = curvature[adjacency.group[v]];
-    const glm::dvec3 n = glm::length(glm::dvec3(normals[v])) > 0.0 ? glm::normalize(glm::dvec3(normals[v])) : glm::dvec3(0, 0, 1);
+    const glm::dvec3 n = glm::length(glm::dvec3(normals[v])) > 0.0 ? glm::normalize(glm::dvec3(normals[v]))
+                                                                   : glm::dvec3(0, 0, 1);
     glm::dvec3 d1 = c.fallback ? perpendicular(n) : c.d1;
     d1 -= glm::dot(d1, n) * n;  // tangent to this copy's own normal
     d1 = glm::length(d1) > 1e-12 ? glm::normalize(d1) : perpendicular(n);
@@ -162,7 +167,9 @@ PrincipalCurvatures principal_curvatures(const Mesh& mesh) {
   return result;
 }
 
-std::vector<glm::vec3> principal_directions(const Mesh& mesh) { return principal_curvatures(mesh).max_direction; }
+std::vector<glm::vec3> principal_directions(const Mesh& mesh) {
+  return principal_curvatures(mesh).max_direction;
+}
 
 std::vector<float> mean_curvature(const Mesh& mesh) {
   const PrincipalCurvatures c = principal_curvatures(mesh);

@@ -3,9 +3,8 @@
 // papers/line-art-rendering-3d-models.txt).
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstddef>
+#include <glm/glm.hpp>
 #include <vector>
 
 #include "mesh/mesh.h"
@@ -16,12 +15,12 @@ namespace relievo {
 /// Sign convention: positive where the surface bends away from its normal, i.e. convex for outward normals
 /// (a sphere of radius r with outward normals has both curvatures +1/r).
 struct PrincipalCurvatures {
-  std::vector<float> max_curvature;       ///< #V κ1: the principal curvature of larger magnitude
-  std::vector<float> min_curvature;       ///< #V κ2: the other one (|κ2| <= |κ1|)
-  std::vector<glm::vec3> max_direction;   ///< #V unit direction of κ1, tangent to the vertex normal
-  std::vector<glm::vec3> min_direction;   ///< #V unit direction of κ2 (normal × max_direction)
-  size_t fallback_vertices = 0;           ///< vertices with fewer than 3 distinct neighbours: curvature 0,
-                                          ///< directions an arbitrary tangent frame
+  std::vector<float> max_curvature;      ///< #V κ1: the principal curvature of larger magnitude
+  std::vector<float> min_curvature;      ///< #V κ2: the other one (|κ2| <= |κ1|)
+  std::vector<glm::vec3> max_direction;  ///< #V unit direction of κ1, tangent to the vertex normal
+  std::vector<glm::vec3> min_direction;  ///< #V unit direction of κ2 (normal × max_direction)
+  size_t fallback_vertices = 0;          ///< vertices with fewer than 3 distinct neighbours: curvature 0,
+                                         ///< directions an arbitrary tangent frame
 };
 
 /// Fits w = a u² + b uv + c v² + d u + e v over each vertex's two-ring (vertices welded by position), in

@@ -25,7 +25,8 @@ LoadedMesh load_mesh(const std::filesystem::path& path) {
   const std::string extension = lowercase_extension(path);
   static const char* const known[] = {".obj", ".ply", ".off", ".stl", ".gltf", ".glb"};
   if (std::find(std::begin(known), std::end(known), extension) == std::end(known))
-    throw InputError(file, (extension.empty() ? std::string("no file extension") : "unknown model format '" + extension + "'") +
+    throw InputError(file, (extension.empty() ? std::string("no file extension")
+                                              : "unknown model format '" + extension + "'") +
                                " (expected .obj, .ply, .off, .stl, .gltf or .glb)");
 
   const std::vector<uint8_t> bytes = read_file(path);

@@ -3,15 +3,14 @@
 // buffers, so every accessor read below is bounds-checked first.
 #include <tiny_gltf.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
-
-#include <algorithm>
-#include <cmath>
-#include <filesystem>
-#include <cstring>
 #include <limits>
 
 #include "core/error.h"
@@ -22,7 +21,8 @@ namespace relievo {
 namespace {
 
 // Images are not needed (only vertex colours are), so they are neither decoded nor required.
-bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
+                void*) {
   return true;
 }
 
@@ -34,24 +34,41 @@ std::string one_line(std::string text) {
 
 int component_count(int type) {
   switch (type) {
-    case TINYGLTF_TYPE_SCALAR: return 1;
-    case TINYGLTF_TYPE_VEC2: return 2;
-    case TINYGLTF_TYPE_VEC3: return 3;
-    case TINYGLTF_TYPE_VEC4: return 4;
-    case TINYGLTF_TYPE_MAT2: return 4;
-    case TINYGLTF_TYPE_MAT3: return 9;
-    case TINYGLTF_TYPE_MAT4: return 16;
-    default: return 0;
+    case TINYGLTF_TYPE_SCALAR:
+      return 1;
+    case TINYGLTF_TYPE_VEC2:
+      return 2;
+    case TINYGLTF_TYPE_VEC3:
+      return 3;
+    case TINYGLTF_TYPE_VEC4:
+      return 4;
+    case TINYGLTF_TYPE_MAT2:
+      return 4;
+    case TINYGLTF_TYPE_MAT3:
+      return 9;
+    case TINYGLTF_TYPE_MAT4:
+      return 16;
+    default:
+      return 0;
   }
 }
 
 size_t component_size(int component_type) {
   switch (component_type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE: case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
-    case TINYGLTF_COMPONENT_TYPE_SHORT: case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
-    case TINYGLTF_COMPONENT_TYPE_INT: case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-    case TINYGLTF_COMPONENT_TYPE_DOUBLE: return 8;
-    default: return 0;
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return 1;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      return 2;
+    case TINYGLTF_COMPONENT_TYPE_INT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+      return 4;
+    case TINYGLTF_COMPONENT_TYPE_DOUBLE:
+      return 8;
+    default:
+      return 0;
   }
 }
 
@@ -62,15 +79,32 @@ double decode(const uint8_t* p, int component_type, bool normalized) {
     return value;
   };
   switch (component_type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE: { const double v = load(int8_t()); return normalized ? std::max(v / 127.0, -1.0) : v; }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: { const double v = load(uint8_t()); return normalized ? v / 255.0 : v; }
-    case TINYGLTF_COMPONENT_TYPE_SHORT: { const double v = load(int16_t()); return normalized ? std::max(v / 32767.0, -1.0) : v; }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { const double v = load(uint16_t()); return normalized ? v / 65535.0 : v; }
-    case TINYGLTF_COMPONENT_TYPE_INT: return double(load(int32_t()));
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return double(load(uint32_t()));
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return double(load(float()));
-    case TINYGLTF_COMPONENT_TYPE_DOUBLE: return load(double());
-    default: return 0.0;
+    case TINYGLTF_COMPONENT_TYPE_BYTE: {
+      const double v = load(int8_t());
+      return normalized ? std::max(v / 127.0, -1.0) : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
+      const double v = load(uint8_t());
+      return normalized ? v / 255.0 : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_SHORT: {
+      const double v = load(int16_t());
+      return normalized ? std::max(v / 32767.0, -1.0) : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+      const double v = load(uint16_t());
+      return normalized ? v / 65535.0 : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_INT:
+      return double(load(int32_t()));
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+      return double(load(uint32_t()));
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+      return double(load(float()));
+    case TINYGLTF_COMPONENT_TYPE_DOUBLE:
+      return load(double());
+    default:
+      return 0.0;
   }
 }
 
@@ -81,7 +115,8 @@ class GltfReader {
   PolygonSoup read() {
     const std::vector<int> roots = root_nodes();
     if (model_.nodes.empty() && model_.scenes.empty()) {
-      for (size_t m = 0; m < model_.meshes.size(); ++m) add_mesh(int(m), glm::dmat4(1.0));  // a bare mesh library
+      for (size_t m = 0; m < model_.meshes.size(); ++m)
+        add_mesh(int(m), glm::dmat4(1.0));  // a bare mesh library
     } else {
       for (int root : roots) visit(root, glm::dmat4(1.0), 0);
     }
@@ -96,7 +131,9 @@ class GltfReader {
   // The default scene's nodes, else scene 0's, else every node that is no other node's child.
   std::vector<int> root_nodes() const {
     if (!model_.scenes.empty()) {
-      const int scene = model_.defaultScene >= 0 && size_t(model_.defaultScene) < model_.scenes.size() ? model_.defaultScene : 0;
+      const int scene = model_.defaultScene >= 0 && size_t(model_.defaultScene) < model_.scenes.size()
+                            ? model_.defaultScene
+                            : 0;
       return model_.scenes[size_t(scene)].nodes;
     }
     std::vector<bool> is_child(model_.nodes.size(), false);
@@ -112,15 +149,18 @@ class GltfReader {
   static glm::dmat4 local_transform(const tinygltf::Node& node) {
     if (node.matrix.size() == 16) return glm::make_mat4(node.matrix.data());  // column-major, as glTF
     glm::dmat4 m(1.0);
-    if (node.translation.size() == 3) m = glm::translate(m, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
+    if (node.translation.size() == 3)
+      m = glm::translate(m, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
     if (node.rotation.size() == 4)  // glTF quaternions are (x, y, z, w); glm's constructor takes w first
-      m *= glm::mat4_cast(glm::normalize(glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2])));
+      m *= glm::mat4_cast(
+          glm::normalize(glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2])));
     if (node.scale.size() == 3) m = glm::scale(m, glm::dvec3(node.scale[0], node.scale[1], node.scale[2]));
     return m;
   }
 
   void visit(int index, const glm::dmat4& parent, size_t depth) {
-    if (index < 0 || size_t(index) >= model_.nodes.size()) fail("scene refers to missing node " + std::to_string(index));
+    if (index < 0 || size_t(index) >= model_.nodes.size())
+      fail("scene refers to missing node " + std::to_string(index));
     if (depth > model_.nodes.size()) fail("the node hierarchy has a cycle");
     const tinygltf::Node& node = model_.nodes[size_t(index)];
     const glm::dmat4 world = parent * local_transform(node);
@@ -129,35 +169,42 @@ class GltfReader {
   }
 
   void add_mesh(int mesh_index, const glm::dmat4& world) {
-    if (size_t(mesh_index) >= model_.meshes.size()) fail("node refers to missing mesh " + std::to_string(mesh_index));
+    if (size_t(mesh_index) >= model_.meshes.size())
+      fail("node refers to missing mesh " + std::to_string(mesh_index));
     const uint32_t object = next_object_++;
     const tinygltf::Mesh& mesh = model_.meshes[size_t(mesh_index)];
     for (size_t p = 0; p < mesh.primitives.size(); ++p)
-      add_primitive(mesh.primitives[p], world, object, "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(p));
+      add_primitive(mesh.primitives[p], world, object,
+                    "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(p));
   }
 
-  void add_primitive(const tinygltf::Primitive& primitive, const glm::dmat4& world, uint32_t object, const std::string& what) {
+  void add_primitive(const tinygltf::Primitive& primitive, const glm::dmat4& world, uint32_t object,
+                     const std::string& what) {
     const int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
-    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN)
+    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+        mode != TINYGLTF_MODE_TRIANGLE_FAN)
       return;  // points and lines have no surface
     const auto attribute = [&](const char* name) {
       const auto it = primitive.attributes.find(name);
       return it == primitive.attributes.end() ? -1 : it->second;
     };
     if (attribute("POSITION") < 0) fail(what + " has no POSITION attribute");
-    const std::vector<double> positions = read_accessor(attribute("POSITION"), {3}, false, what + " POSITION");
+    const std::vector<double> positions =
+        read_accessor(attribute("POSITION"), {3}, false, what + " POSITION");
     const size_t count = positions.size() / 3;
     const size_t base = soup_.positions.size();
     const glm::dmat3 normal_matrix = glm::inverseTranspose(glm::dmat3(world));
     for (size_t i = 0; i < count; ++i)
-      soup_.positions.push_back(glm::vec3(world * glm::dvec4(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2], 1.0)));
+      soup_.positions.push_back(
+          glm::vec3(world * glm::dvec4(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2], 1.0)));
 
     if (attribute("NORMAL") >= 0) {
       const std::vector<double> normals = read_accessor(attribute("NORMAL"), {3}, false, what + " NORMAL");
       if (normals.size() != positions.size()) fail(what + ": NORMAL and POSITION counts differ");
       soup_.normals.resize(base);
       for (size_t i = 0; i < count; ++i) {
-        const glm::dvec3 n = normal_matrix * glm::dvec3(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]);
+        const glm::dvec3 n =
+            normal_matrix * glm::dvec3(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]);
         soup_.normals.push_back(glm::vec3(glm::length(n) > 0.0 ? glm::normalize(n) : n));
       }
     } else {
@@ -183,7 +230,8 @@ class GltfReader {
     if (primitive.indices >= 0) {
       for (double value : read_accessor(primitive.indices, {1}, false, what + " indices")) {
         if (!(value >= 0.0) || value >= double(count))
-          fail(what + ": index " + std::to_string(int64_t(value)) + " is out of range (" + std::to_string(count) + " vertices)");
+          fail(what + ": index " + std::to_string(int64_t(value)) + " is out of range (" +
+               std::to_string(count) + " vertices)");
         indices.push_back(uint64_t(value));
       }
     } else {
@@ -201,7 +249,8 @@ class GltfReader {
       for (size_t i = 0; i + 2 < n; i += 3) add(indices[i], indices[i + 1], indices[i + 2]);
     } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
       for (size_t i = 0; i + 2 < n; ++i)
-        i % 2 == 0 ? add(indices[i], indices[i + 1], indices[i + 2]) : add(indices[i + 1], indices[i], indices[i + 2]);
+        i % 2 == 0 ? add(indices[i], indices[i + 1], indices[i + 2])
+                   : add(indices[i + 1], indices[i], indices[i + 2]);
     } else {
       for (size_t i = 1; i + 1 < n; ++i) add(indices[i], indices[i + 1], indices[0]);
     }
@@ -211,59 +260,68 @@ class GltfReader {
   // component counts; integer colours are always read as normalised (the specification requires it).
   std::vector<double> read_accessor(int index, std::initializer_list<int> components, bool force_normalized,
                                     const std::string& what) const {
-    if (index < 0 || size_t(index) >= model_.accessors.size()) fail(what + " refers to missing accessor " + std::to_string(index));
+    if (index < 0 || size_t(index) >= model_.accessors.size())
+      fail(what + " refers to missing accessor " + std::to_string(index));
     const tinygltf::Accessor& accessor = model_.accessors[size_t(index)];
     const int width = component_count(accessor.type);
-    if (std::find(components.begin(), components.end(), width) == components.end()) fail(what + " has the wrong accessor type");
+    if (std::find(components.begin(), components.end(), width) == components.end())
+      fail(what + " has the wrong accessor type");
     const size_t element_size = component_size(accessor.componentType) * size_t(width);
     if (element_size == 0) fail(what + " has an unknown component type");
-    const bool normalized = accessor.normalized || (force_normalized && accessor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT);
+    const bool normalized =
+        accessor.normalized || (force_normalized && accessor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT);
     std::vector<double> values(accessor.count * size_t(width), 0.0);
     if (accessor.bufferView >= 0) {
-      const auto [data, stride] = view_bytes(accessor.bufferView, accessor.byteOffset, accessor.count, element_size, what);
+      const auto [data, stride] =
+          view_bytes(accessor.bufferView, accessor.byteOffset, accessor.count, element_size, what);
       for (size_t i = 0; i < accessor.count; ++i)
         for (int k = 0; k < width; ++k)
           values[i * size_t(width) + size_t(k)] =
-              decode(data + i * stride + size_t(k) * component_size(accessor.componentType), accessor.componentType, normalized);
+              decode(data + i * stride + size_t(k) * component_size(accessor.componentType),
+                     accessor.componentType, normalized);
     }
     if (accessor.sparse.isSparse) apply_sparse(accessor, width, normalized, &values, what);
     return values;
   }
 
-  void apply_sparse(const tinygltf::Accessor& accessor, int width, bool normalized, std::vector<double>* values,
-                    const std::string& what) const {
+  void apply_sparse(const tinygltf::Accessor& accessor, int width, bool normalized,
+                    std::vector<double>* values, const std::string& what) const {
     const auto& sparse = accessor.sparse;
     if (sparse.count < 0) fail(what + ": negative sparse count");
     const size_t count = size_t(sparse.count);
     const size_t index_size = component_size(sparse.indices.componentType);
     const size_t value_size = component_size(accessor.componentType);
     if (index_size == 0) fail(what + ": bad sparse index type");
-    const auto [index_data, index_stride] =
-        view_bytes(sparse.indices.bufferView, size_t(std::max(0, sparse.indices.byteOffset)), count, index_size, what);
+    const auto [index_data, index_stride] = view_bytes(
+        sparse.indices.bufferView, size_t(std::max(0, sparse.indices.byteOffset)), count, index_size, what);
     const auto [value_data, value_stride] =
-        view_bytes(sparse.values.bufferView, size_t(std::max(0, sparse.values.byteOffset)), count, value_size * size_t(width), what);
+        view_bytes(sparse.values.bufferView, size_t(std::max(0, sparse.values.byteOffset)), count,
+                   value_size * size_t(width), what);
     for (size_t i = 0; i < count; ++i) {
       const double target = decode(index_data + i * index_stride, sparse.indices.componentType, false);
       if (!(target >= 0.0) || target >= double(accessor.count)) fail(what + ": sparse index out of range");
       for (int k = 0; k < width; ++k)
-        (*values)[size_t(target) * size_t(width) + size_t(k)] =
-            decode(value_data + i * value_stride + size_t(k) * value_size, accessor.componentType, normalized);
+        (*values)[size_t(target) * size_t(width) + size_t(k)] = decode(
+            value_data + i * value_stride + size_t(k) * value_size, accessor.componentType, normalized);
     }
   }
 
   // The bytes of `count` elements of `element_size` bytes in a buffer view, checked against its buffer.
-  std::pair<const uint8_t*, size_t> view_bytes(int view_index, size_t offset, size_t count, size_t element_size,
-                                               const std::string& what) const {
-    if (view_index < 0 || size_t(view_index) >= model_.bufferViews.size()) fail(what + " refers to a missing buffer view");
+  std::pair<const uint8_t*, size_t> view_bytes(int view_index, size_t offset, size_t count,
+                                               size_t element_size, const std::string& what) const {
+    if (view_index < 0 || size_t(view_index) >= model_.bufferViews.size())
+      fail(what + " refers to a missing buffer view");
     const tinygltf::BufferView& view = model_.bufferViews[size_t(view_index)];
-    if (view.buffer < 0 || size_t(view.buffer) >= model_.buffers.size()) fail(what + " refers to a missing buffer");
+    if (view.buffer < 0 || size_t(view.buffer) >= model_.buffers.size())
+      fail(what + " refers to a missing buffer");
     const std::vector<unsigned char>& buffer = model_.buffers[size_t(view.buffer)].data;
     const size_t stride = view.byteStride > 0 ? view.byteStride : element_size;
     if (stride < element_size) fail(what + ": byte stride smaller than an element");
     if (view.byteOffset > buffer.size() || view.byteLength > buffer.size() - view.byteOffset)
       fail(what + ": buffer view runs past the end of its buffer (truncated file?)");
     const size_t needed = count == 0 ? 0 : offset + (count - 1) * stride + element_size;
-    if (count > 0 && (count - 1 > (std::numeric_limits<size_t>::max() - element_size - offset) / stride || needed > view.byteLength))
+    if (count > 0 && (count - 1 > (std::numeric_limits<size_t>::max() - element_size - offset) / stride ||
+                      needed > view.byteLength))
       fail(what + ": accessor runs past the end of its buffer view (truncated file?)");
     return {buffer.data() + view.byteOffset + offset, stride};
   }
@@ -279,17 +337,25 @@ class GltfReader {
 }  // namespace
 
 PolygonSoup read_gltf(const std::vector<uint8_t>& bytes, const std::string& path, bool binary) {
-  if (bytes.size() > std::numeric_limits<unsigned int>::max()) throw InputError(path, "file too large for the glTF reader");
+  if (bytes.size() > std::numeric_limits<unsigned int>::max())
+    throw InputError(path, "file too large for the glTF reader");
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&skip_image, nullptr);
   tinygltf::Model model;
   std::string error, warning;
   const std::string base_dir = std::filesystem::path(path).parent_path().string();
-  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &error, &warning, bytes.data(), unsigned(bytes.size()), base_dir)
-                         : loader.LoadASCIIFromString(&model, &error, &warning, reinterpret_cast<const char*>(bytes.data()),
+  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &error, &warning, bytes.data(),
+                                                       unsigned(bytes.size()), base_dir)
+                         : loader.LoadASCIIFromString(&model, &error, &warning,
+                                                      reinterpret_cast<const char*>(bytes.data()),
                                                       unsigned(bytes.size()), base_dir);
-  if (!ok) throw InputError(path, std::string(binary ? "invalid GLB" : "invalid glTF") +
-                                      (error.empty() ? std::string() : ": " + one_line(error)));
+  if (!ok)
+    throw InputError(path, std::string(binary ? "invalid GLB" : "invalid glTF") +
+                               (error.empty() ? std::string() : ": " + one_line(error)));
+  // Compressed geometry would read as empty buffers; say so instead of reporting degenerate faces.
+  for (const std::string& extension : model.extensionsRequired)
+    if (extension == "KHR_draco_mesh_compression" || extension == "EXT_meshopt_compression")
+      throw InputError(path, "requires the unsupported glTF extension " + extension);
   PolygonSoup soup = GltfReader(model, path).read();
   if (!warning.empty()) soup.warnings.push_back(one_line(warning));
   return soup;

@@ -28,7 +28,8 @@ class OffLines {
       std::string_view line = text_.substr(position_, end - position_);
       position_ = end + 1;
       ++line_number_;
-      if (const size_t comment = line.find('#'); comment != std::string_view::npos) line = line.substr(0, comment);
+      if (const size_t comment = line.find('#'); comment != std::string_view::npos)
+        line = line.substr(0, comment);
       size_t i = 0;
       while (i < line.size()) {
         while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
@@ -71,7 +72,8 @@ PolygonSoup read_off(const std::vector<uint8_t>& bytes, const std::string& file)
   if (has_colors) keyword.remove_prefix(1);
   const bool has_normals = keyword.starts_with("N");
   if (has_normals) keyword.remove_prefix(1);
-  if (keyword != "OFF") throw InputError(file, "not an OFF file (it does not start with OFF, COFF, NOFF or CNOFF)");
+  if (keyword != "OFF")
+    throw InputError(file, "not an OFF file (it does not start with OFF, COFF, NOFF or CNOFF)");
   if (tokens.size() > 1 && tokens[1] == "BINARY") throw InputError(file, "binary OFF is not supported");
   tokens.erase(tokens.begin());
   if (tokens.empty()) tokens = lines.next();
@@ -80,8 +82,9 @@ PolygonSoup read_off(const std::vector<uint8_t>& bytes, const std::string& file)
   const size_t face_count = number<size_t>(tokens[1], file, "OFF header: ");
   // Each vertex line takes at least six characters ("0 0 0\n"), each face line eight ("3 0 1 2\n").
   if (vertex_count > lines.remaining() / 6 + 1 || face_count > lines.remaining() / 8 + 1)
-    throw InputError(file, "truncated: the header declares " + std::to_string(vertex_count) + " vertices and " +
-                               std::to_string(face_count) + " faces, more than the file can hold");
+    throw InputError(file, "truncated: the header declares " + std::to_string(vertex_count) +
+                               " vertices and " + std::to_string(face_count) +
+                               " faces, more than the file can hold");
 
   PolygonSoup soup;
   soup.positions.reserve(vertex_count);
@@ -90,12 +93,15 @@ PolygonSoup read_off(const std::vector<uint8_t>& bytes, const std::string& file)
     tokens = lines.next();
     const std::string where = "line " + std::to_string(lines.line_number()) + ": ";
     if (tokens.empty())
-      throw InputError(file, "truncated: " + std::to_string(vertex_count) + " vertices declared, " + std::to_string(v) + " found");
-    const size_t color_values = tokens.size() - std::min(tokens.size(), geometry_values + (has_texcoords ? 2 : 0));
+      throw InputError(file, "truncated: " + std::to_string(vertex_count) + " vertices declared, " +
+                                 std::to_string(v) + " found");
+    const size_t color_values =
+        tokens.size() - std::min(tokens.size(), geometry_values + (has_texcoords ? 2 : 0));
     if (tokens.size() < geometry_values || (has_colors && color_values != 3 && color_values != 4))
       throw InputError(file, where + "wrong number of values for a vertex");
     float values[12] = {};
-    for (size_t k = 0; k < std::min<size_t>(tokens.size(), 12); ++k) values[k] = number<float>(tokens[k], file, where);
+    for (size_t k = 0; k < std::min<size_t>(tokens.size(), 12); ++k)
+      values[k] = number<float>(tokens[k], file, where);
     soup.positions.emplace_back(values[0], values[1], values[2]);
     if (has_normals) soup.normals.emplace_back(values[3], values[4], values[5]);
     if (has_colors) {
@@ -107,7 +113,8 @@ PolygonSoup read_off(const std::vector<uint8_t>& bytes, const std::string& file)
   // Colours are floats in [0, 1] or integers 0..255 (all of them, by the format's rule); a colour of three
   // values is opaque.
   bool integer_colors = false;
-  for (const glm::vec4& c : soup.colors) integer_colors = integer_colors || glm::any(glm::greaterThan(c, glm::vec4(1.0f)));
+  for (const glm::vec4& c : soup.colors)
+    integer_colors = integer_colors || glm::any(glm::greaterThan(c, glm::vec4(1.0f)));
   if (integer_colors)
     for (glm::vec4& c : soup.colors) c = glm::vec4(glm::vec3(c) / 255.0f, c.a > 1.0f ? c.a / 255.0f : c.a);
 
@@ -116,9 +123,11 @@ PolygonSoup read_off(const std::vector<uint8_t>& bytes, const std::string& file)
     tokens = lines.next();
     const std::string where = "line " + std::to_string(lines.line_number()) + ": ";
     if (tokens.empty())
-      throw InputError(file, "truncated: " + std::to_string(face_count) + " faces declared, " + std::to_string(f) + " found");
+      throw InputError(file, "truncated: " + std::to_string(face_count) + " faces declared, " +
+                                 std::to_string(f) + " found");
     const size_t size = number<size_t>(tokens[0], file, where);
-    if (tokens.size() < size + 1) throw InputError(file, where + "the face has fewer indices than it declares");
+    if (tokens.size() < size + 1)
+      throw InputError(file, where + "the face has fewer indices than it declares");
     for (size_t k = 1; k <= size; ++k) soup.corners.push_back(number<int64_t>(tokens[k], file, where));
     soup.face_sizes.push_back(uint32_t(size));  // trailing values are a face colour, not used
   }

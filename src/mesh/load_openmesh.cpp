@@ -4,7 +4,6 @@
 // messages, and OpenMesh then reads input known to be well formed.
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
-
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -31,7 +30,9 @@ using ObjMesh = OpenMesh::PolyMesh_ArrayKernelT<ObjTraits>;
 class CapturedOpenMeshMessages {
  public:
   CapturedOpenMeshMessages()
-      : lock_(mutex()), cerr_was_connected_(omerr().disconnect(std::cerr)), log_enabled_(omlog().is_enabled()),
+      : lock_(mutex()),
+        cerr_was_connected_(omerr().disconnect(std::cerr)),
+        log_enabled_(omlog().is_enabled()),
         out_enabled_(omout().is_enabled()) {
     omerr().connect(captured_);
     omlog().disable();
@@ -93,7 +94,8 @@ ObjCounts check_obj_lines(const std::vector<uint8_t>& bytes, const std::string& 
     std::string_view line = text.substr(start, end - start);
     start = end + 1;
     ++line_number;
-    if (const size_t comment = line.find('#'); comment != std::string_view::npos) line = line.substr(0, comment);
+    if (const size_t comment = line.find('#'); comment != std::string_view::npos)
+      line = line.substr(0, comment);
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     const std::vector<std::string_view> tokens = split_tokens(line);
     if (tokens.empty()) continue;
@@ -102,11 +104,13 @@ ObjCounts check_obj_lines(const std::vector<uint8_t>& bytes, const std::string& 
       if (tokens.size() < 4) throw InputError(file, where + "a vertex needs three coordinates");
       for (size_t k = 1; k < tokens.size(); ++k) {
         float value = 0.0f;
-        const auto [end_of_number, error] = std::from_chars(tokens[k].data(), tokens[k].data() + tokens[k].size(), value);
+        const auto [end_of_number, error] =
+            std::from_chars(tokens[k].data(), tokens[k].data() + tokens[k].size(), value);
         if (error != std::errc() || end_of_number != tokens[k].data() + tokens[k].size())
           throw InputError(file, where + "vertex value '" + std::string(tokens[k]) + "' is not a number");
         if (!std::isfinite(value))
-          throw InputError(file, where + "vertex value '" + std::string(tokens[k]) + "' is not a finite number");
+          throw InputError(file,
+                           where + "vertex value '" + std::string(tokens[k]) + "' is not a finite number");
       }
       ++counts.vertices;
     } else if (tokens[0] == "f") {
@@ -114,7 +118,8 @@ ObjCounts check_obj_lines(const std::vector<uint8_t>& bytes, const std::string& 
       for (size_t k = 1; k < tokens.size(); ++k) {
         const std::string_view corner = tokens[k].substr(0, tokens[k].find('/'));
         int64_t index = 0;
-        const auto [end_of_number, error] = std::from_chars(corner.data(), corner.data() + corner.size(), index);
+        const auto [end_of_number, error] =
+            std::from_chars(corner.data(), corner.data() + corner.size(), index);
         if (error != std::errc() || end_of_number != corner.data() + corner.size() || index == 0)
           throw InputError(file, where + "bad face corner '" + std::string(tokens[k]) + "'");
         const int64_t absolute = index < 0 ? int64_t(counts.vertices) + index + 1 : index;
@@ -133,7 +138,8 @@ ObjCounts check_obj_lines(const std::vector<uint8_t>& bytes, const std::string& 
 PolygonSoup read_obj(const std::vector<uint8_t>& bytes, const std::string& file) {
   if (contains_binary_data(bytes)) throw InputError(file, "binary data, not a text OBJ file");
   const ObjCounts counts = check_obj_lines(bytes, file);
-  if (counts.faces == 0) throw InputError(file, counts.vertices == 0 ? "no vertices and no faces: not an OBJ model" : "no faces");
+  if (counts.faces == 0)
+    throw InputError(file, counts.vertices == 0 ? "no vertices and no faces: not an OBJ model" : "no faces");
 
   ObjMesh mesh;
   mesh.request_vertex_colors();
@@ -151,7 +157,8 @@ PolygonSoup read_obj(const std::vector<uint8_t>& bytes, const std::string& file)
   if (mesh.n_vertices() < counts.vertices || mesh.n_faces() > counts.faces)
     throw InputError(file, "unreadable OBJ: " + std::to_string(counts.vertices) + " vertices and " +
                                std::to_string(counts.faces) + " faces in the file, " +
-                               std::to_string(mesh.n_vertices()) + " and " + std::to_string(mesh.n_faces()) + " read");
+                               std::to_string(mesh.n_vertices()) + " and " + std::to_string(mesh.n_faces()) +
+                               " read");
 
   PolygonSoup soup;
   soup.faces_dropped = counts.faces - mesh.n_faces();  // OpenMesh refuses faces that repeat a vertex

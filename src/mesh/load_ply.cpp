@@ -42,10 +42,18 @@ struct PlyHeader {
 
 size_t type_size(PlyType type) {
   switch (type) {
-    case PlyType::int8: case PlyType::uint8: return 1;
-    case PlyType::int16: case PlyType::uint16: return 2;
-    case PlyType::int32: case PlyType::uint32: case PlyType::float32: return 4;
-    case PlyType::float64: return 8;
+    case PlyType::int8:
+    case PlyType::uint8:
+      return 1;
+    case PlyType::int16:
+    case PlyType::uint16:
+      return 2;
+    case PlyType::int32:
+    case PlyType::uint32:
+    case PlyType::float32:
+      return 4;
+    case PlyType::float64:
+      return 8;
   }
   return 0;
 }
@@ -90,10 +98,14 @@ PlyHeader parse_header(std::string_view text, const std::string& file) {
     if (w[0] == "end_header") break;
     if (w[0] == "format") {
       if (w.size() != 3 || w[2] != "1.0") throw InputError(file, where + "expected 'format <type> 1.0'");
-      if (w[1] == "ascii") header.format = PlyFormat::ascii;
-      else if (w[1] == "binary_little_endian") header.format = PlyFormat::binary_little_endian;
-      else if (w[1] == "binary_big_endian") header.format = PlyFormat::binary_big_endian;
-      else throw InputError(file, where + "unknown format '" + std::string(w[1]) + "'");
+      if (w[1] == "ascii")
+        header.format = PlyFormat::ascii;
+      else if (w[1] == "binary_little_endian")
+        header.format = PlyFormat::binary_little_endian;
+      else if (w[1] == "binary_big_endian")
+        header.format = PlyFormat::binary_big_endian;
+      else
+        throw InputError(file, where + "unknown format '" + std::string(w[1]) + "'");
       format_seen = true;
     } else if (w[0] == "element") {
       size_t count = 0;
@@ -142,14 +154,22 @@ class PlyBody {
     const bool file_little = format_ == PlyFormat::binary_little_endian;
     if (file_little != (std::endian::native == std::endian::little)) std::reverse(raw, raw + size);
     switch (type) {
-      case PlyType::int8: return double(static_cast<int8_t>(raw[0]));
-      case PlyType::uint8: return double(raw[0]);
-      case PlyType::int16: return double(load<int16_t>(raw));
-      case PlyType::uint16: return double(load<uint16_t>(raw));
-      case PlyType::int32: return double(load<int32_t>(raw));
-      case PlyType::uint32: return double(load<uint32_t>(raw));
-      case PlyType::float32: return double(load<float>(raw));
-      case PlyType::float64: return load<double>(raw);
+      case PlyType::int8:
+        return double(static_cast<int8_t>(raw[0]));
+      case PlyType::uint8:
+        return double(raw[0]);
+      case PlyType::int16:
+        return double(load<int16_t>(raw));
+      case PlyType::uint16:
+        return double(load<uint16_t>(raw));
+      case PlyType::int32:
+        return double(load<int32_t>(raw));
+      case PlyType::uint32:
+        return double(load<uint32_t>(raw));
+      case PlyType::float32:
+        return double(load<float>(raw));
+      case PlyType::float64:
+        return load<double>(raw);
     }
     return 0.0;
   }
@@ -163,9 +183,11 @@ class PlyBody {
   }
 
   double read_token(const std::string& context) {
-    while (position_ < body_.size() && std::isspace(static_cast<unsigned char>(body_[position_]))) ++position_;
+    while (position_ < body_.size() && std::isspace(static_cast<unsigned char>(body_[position_])))
+      ++position_;
     const size_t start = position_;
-    while (position_ < body_.size() && !std::isspace(static_cast<unsigned char>(body_[position_]))) ++position_;
+    while (position_ < body_.size() && !std::isspace(static_cast<unsigned char>(body_[position_])))
+      ++position_;
     if (position_ == start) throw InputError(file_, "truncated: the data ends inside " + context);
     const std::string_view token = body_.substr(start, position_ - start);
     double value = 0.0;
@@ -185,17 +207,23 @@ class PlyBody {
 size_t minimum_row_size(const PlyElement& element, PlyFormat format) {
   size_t size = 0;
   for (const PlyProperty& property : element.properties)
-    size += format == PlyFormat::ascii ? 2 : type_size(property.is_list ? property.count_type : property.type);
+    size +=
+        format == PlyFormat::ascii ? 2 : type_size(property.is_list ? property.count_type : property.type);
   return size;
 }
 
 float color_scale(PlyType type) {
   switch (type) {
-    case PlyType::uint8: return 1.0f / 255.0f;
-    case PlyType::int8: return 1.0f / 127.0f;
-    case PlyType::uint16: return 1.0f / 65535.0f;
-    case PlyType::int16: return 1.0f / 32767.0f;
-    default: return 1.0f;  // floating point colours are already in [0, 1]; 32-bit integers are not used
+    case PlyType::uint8:
+      return 1.0f / 255.0f;
+    case PlyType::int8:
+      return 1.0f / 127.0f;
+    case PlyType::uint16:
+      return 1.0f / 65535.0f;
+    case PlyType::int16:
+      return 1.0f / 32767.0f;
+    default:
+      return 1.0f;  // floating point colours are already in [0, 1]; 32-bit integers are not used
   }
 }
 
@@ -218,11 +246,14 @@ PolygonSoup read_ply(const std::vector<uint8_t>& bytes, const std::string& file)
   for (const PlyElement& element : header.elements) {
     const size_t minimum = minimum_row_size(element, header.format);
     if (minimum > 0 && element.count > body.remaining() / minimum + 1)
-      throw InputError(file, "truncated: the header declares " + std::to_string(element.count) + " " + element.name +
-                                 " elements, but only " + std::to_string(body.remaining()) + " bytes of data follow");
+      throw InputError(file, "truncated: the header declares " + std::to_string(element.count) + " " +
+                                 element.name + " elements, but only " + std::to_string(body.remaining()) +
+                                 " bytes of data follow");
     const bool is_vertex = element.name == "vertex", is_face = element.name == "face";
-    const int x = property_index(element, {"x"}), y = property_index(element, {"y"}), z = property_index(element, {"z"});
-    const int nx = property_index(element, {"nx"}), ny = property_index(element, {"ny"}), nz = property_index(element, {"nz"});
+    const int x = property_index(element, {"x"}), y = property_index(element, {"y"}),
+              z = property_index(element, {"z"});
+    const int nx = property_index(element, {"nx"}), ny = property_index(element, {"ny"}),
+              nz = property_index(element, {"nz"});
     const int color[4] = {property_index(element, {"red", "r", "diffuse_red"}),
                           property_index(element, {"green", "g", "diffuse_green"}),
                           property_index(element, {"blue", "b", "diffuse_blue"}),
@@ -272,11 +303,13 @@ PolygonSoup read_ply(const std::vector<uint8_t>& bytes, const std::string& file)
       }
       if (!is_vertex) continue;
       soup.positions.emplace_back(float(row[size_t(x)]), float(row[size_t(y)]), float(row[size_t(z)]));
-      if (has_normals) soup.normals.emplace_back(float(row[size_t(nx)]), float(row[size_t(ny)]), float(row[size_t(nz)]));
+      if (has_normals)
+        soup.normals.emplace_back(float(row[size_t(nx)]), float(row[size_t(ny)]), float(row[size_t(nz)]));
       if (has_colors) {
         glm::vec4 c(1.0f);
         for (int k = 0; k < 4; ++k)
-          if (color[k] >= 0) c[k] = float(row[size_t(color[k])]) * color_scale(element.properties[size_t(color[k])].type);
+          if (color[k] >= 0)
+            c[k] = float(row[size_t(color[k])]) * color_scale(element.properties[size_t(color[k])].type);
         soup.colors.push_back(c);
       }
     }

@@ -35,7 +35,8 @@ class VertexWelder {
   };
   struct KeyHash {
     size_t operator()(const Key& k) const {
-      return (size_t(k.bits[0]) * 73856093u) ^ (size_t(k.bits[1]) * 19349663u) ^ (size_t(k.bits[2]) * 83492791u);
+      return (size_t(k.bits[0]) * 73856093u) ^ (size_t(k.bits[1]) * 19349663u) ^
+             (size_t(k.bits[2]) * 83492791u);
     }
   };
   PolygonSoup* soup_;
@@ -43,14 +44,15 @@ class VertexWelder {
 };
 
 PolygonSoup read_binary_stl(const std::vector<uint8_t>& bytes, const std::string& file) {
-  if (bytes.size() < 84) throw InputError(file, "truncated: shorter than the 84-byte header of a binary STL file");
+  if (bytes.size() < 84)
+    throw InputError(file, "truncated: shorter than the 84-byte header of a binary STL file");
   uint32_t triangle_count = 0;
   std::memcpy(&triangle_count, bytes.data() + 80, 4);  // little-endian on every supported platform
   const uint64_t needed = 84 + uint64_t(triangle_count) * 50;
   if (bytes.size() < needed)
-    throw InputError(file, "truncated or not an STL file: the header declares " + std::to_string(triangle_count) +
-                               " triangles (" + std::to_string(needed) + " bytes), the file has " +
-                               std::to_string(bytes.size()) + " bytes");
+    throw InputError(file, "truncated or not an STL file: the header declares " +
+                               std::to_string(triangle_count) + " triangles (" + std::to_string(needed) +
+                               " bytes), the file has " + std::to_string(bytes.size()) + " bytes");
   PolygonSoup soup;
   VertexWelder welder(&soup);
   soup.face_sizes.reserve(triangle_count);
@@ -62,7 +64,8 @@ PolygonSoup read_binary_stl(const std::vector<uint8_t>& bytes, const std::string
     for (int k = 0; k < 3; ++k) {
       const glm::vec3 p(values[3 + 3 * k], values[4 + 3 * k], values[5 + 3 * k]);
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-        throw InputError(file, "triangle " + std::to_string(t) + " has a non-finite coordinate (NaN or infinity)");
+        throw InputError(file,
+                         "triangle " + std::to_string(t) + " has a non-finite coordinate (NaN or infinity)");
       corner[k] = welder.index(p);
     }
     soup.add_face({corner[0], corner[1], corner[2]});
@@ -92,7 +95,8 @@ PolygonSoup read_ascii_stl(const std::vector<uint8_t>& bytes, const std::string&
         if (number.empty()) throw InputError(file, "truncated: the file ends inside a vertex");
         if (error != std::errc() || end != number.data() + number.size())
           throw InputError(file, "vertex coordinate '" + std::string(number) + "' is not a number");
-        if (!std::isfinite(value)) throw InputError(file, "vertex coordinate '" + std::string(number) + "' is not finite");
+        if (!std::isfinite(value))
+          throw InputError(file, "vertex coordinate '" + std::string(number) + "' is not finite");
       }
       loop.push_back(welder.index({c[0], c[1], c[2]}));
     } else if (token == "endloop") {

@@ -37,7 +37,8 @@ RuleField sphere_field(const SphereRule& rule, bool box_units, const Mesh& mesh,
   const glm::vec3 center = box_units ? box.lo + rule.center * (box.hi - box.lo) : rule.center;
   const float radius = box_units ? rule.radius * diagonal : rule.radius;
   const float falloff = box_units ? rule.falloff * diagonal : rule.falloff;
-  RuleField field{std::vector<float>(mesh.vertex_count(), rule.value), std::vector<float>(mesh.vertex_count(), 0.0f)};
+  RuleField field{std::vector<float>(mesh.vertex_count(), rule.value),
+                  std::vector<float>(mesh.vertex_count(), 0.0f)};
   for (size_t v = 0; v < mesh.vertex_count(); ++v) {
     const float d = glm::distance(mesh.positions[v], center);
     if (d <= radius) {
@@ -63,7 +64,9 @@ RuleField gradient_field(const GradientRule& rule, bool box_units, const Mesh& m
   }
   RuleField field{std::vector<float>(mesh.vertex_count()), std::vector<float>(mesh.vertex_count(), 1.0f)};
   for (size_t v = 0; v < mesh.vertex_count(); ++v) {
-    const float s = from == to ? 0.0f : std::clamp((glm::dot(mesh.positions[v], rule.axis) - from) / (to - from), 0.0f, 1.0f);
+    const float s =
+        from == to ? 0.0f
+                   : std::clamp((glm::dot(mesh.positions[v], rule.axis) - from) / (to - from), 0.0f, 1.0f);
     field.value[v] = rule.from_value + s * (rule.to_value - rule.from_value);
   }
   return field;
@@ -72,7 +75,8 @@ RuleField gradient_field(const GradientRule& rule, bool box_units, const Mesh& m
 // The p-th percentile (0 < p <= 100) of the values, by nearest rank.
 float percentile(std::vector<float> values, float p) {
   if (values.empty()) return 0.0f;
-  const size_t rank = std::min(values.size() - 1, size_t(std::ceil(double(p) / 100.0 * double(values.size()))) - 1);
+  const size_t rank =
+      std::min(values.size() - 1, size_t(std::ceil(double(p) / 100.0 * double(values.size()))) - 1);
   std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(rank), values.end());
   return values[rank];
 }
@@ -82,14 +86,15 @@ RuleField curvature_field(const CurvatureRule& rule, const std::vector<float>& m
   for (float h : mean) largest = std::max(largest, std::abs(h));
   std::vector<float> magnitudes;
   for (float h : mean)
-    if (std::abs(h) > 1e-4f * largest) magnitudes.push_back(std::abs(h));  // flat regions do not set the scale
+    if (std::abs(h) > 1e-4f * largest)
+      magnitudes.push_back(std::abs(h));  // flat regions do not set the scale
   const float scale = percentile(std::move(magnitudes), rule.percentile);
   RuleField field{std::vector<float>(mean.size()), std::vector<float>(mean.size(), 1.0f)};
   for (size_t v = 0; v < mean.size(); ++v) {
     const float h = mean[v];
     const float m = rule.measure == CurvatureRule::Measure::convex    ? std::max(h, 0.0f)
-                  : rule.measure == CurvatureRule::Measure::concave ? std::max(-h, 0.0f)
-                                                                    : std::abs(h);
+                    : rule.measure == CurvatureRule::Measure::concave ? std::max(-h, 0.0f)
+                                                                      : std::abs(h);
     const float k = scale > 0.0f ? std::clamp(m / scale, 0.0f, 1.0f) : 0.0f;
     const float ridge = rule.ridges_high ? k : 1.0f - k;
     field.value[v] = rule.low + ridge * (rule.high - rule.low);
@@ -99,12 +104,18 @@ RuleField curvature_field(const CurvatureRule& rule, const std::vector<float>& m
 
 float blend(PaintRule::Blend mode, float old_value, float value) {
   switch (mode) {
-    case PaintRule::Blend::mix: return value;
-    case PaintRule::Blend::max: return std::max(old_value, value);
-    case PaintRule::Blend::min: return std::min(old_value, value);
-    case PaintRule::Blend::add: return old_value + value;
-    case PaintRule::Blend::multiply: return old_value * value;
-    case PaintRule::Blend::subtract: return old_value - value;
+    case PaintRule::Blend::mix:
+      return value;
+    case PaintRule::Blend::max:
+      return std::max(old_value, value);
+    case PaintRule::Blend::min:
+      return std::min(old_value, value);
+    case PaintRule::Blend::add:
+      return old_value + value;
+    case PaintRule::Blend::multiply:
+      return old_value * value;
+    case PaintRule::Blend::subtract:
+      return old_value - value;
   }
   return value;
 }
@@ -115,7 +126,8 @@ PaintResult paint_mesh(const Mesh& mesh, const PaintRules& rules) {
   const Stopwatch clock;
   PaintResult result{mesh, {}};
   Mesh& painted = result.mesh;
-  if (painted.colors.size() != painted.vertex_count()) painted.colors.assign(painted.vertex_count(), glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+  if (painted.colors.size() != painted.vertex_count())
+    painted.colors.assign(painted.vertex_count(), glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
   glm::bvec4 written(false);
   if (rules.albedo)
     for (glm::vec4& c : painted.colors) c = glm::vec4(*rules.albedo, c.a);
@@ -144,7 +156,8 @@ PaintResult paint_mesh(const Mesh& mesh, const PaintRules& rules) {
       for (int k = 0; k < 3; ++k) {
         if (!rule.channels[k]) continue;
         const float old_value = painted.colors[v][k];
-        painted.colors[v][k] = std::clamp(old_value + weight * (blend(rule.blend, old_value, field.value[v]) - old_value), 0.0f, 1.0f);
+        painted.colors[v][k] = std::clamp(
+            old_value + weight * (blend(rule.blend, old_value, field.value[v]) - old_value), 0.0f, 1.0f);
       }
     }
     for (int k = 0; k < 3; ++k) written[k] = written[k] || rule.channels[k];

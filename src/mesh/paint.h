@@ -20,10 +20,9 @@
 // "blue") and an ignored "comment". Unknown fields are errors (they are usually typos).
 #pragma once
 
+#include <filesystem>
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
-
-#include <filesystem>
 #include <optional>
 #include <string>
 #include <variant>

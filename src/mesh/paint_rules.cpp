@@ -20,7 +20,8 @@ class RulesParser {
     throw InputError(source_, where + ": " + what);
   }
 
-  void only_keys(const json& object, const std::string& where, std::initializer_list<const char*> allowed) const {
+  void only_keys(const json& object, const std::string& where,
+                 std::initializer_list<const char*> allowed) const {
     for (const auto& item : object.items()) {
       bool known = false;
       for (const char* key : allowed) known = known || item.key() == key;
@@ -75,50 +76,71 @@ class RulesParser {
     const std::string type = word(object, where, "type", "", {"sphere", "gradient", "curvature"});
     PaintRule rule;
     rule.box_units = word(object, where, "units", "model", {"model", "box"}) == "box";
-    const std::string blend = word(object, where, "blend", "mix", {"mix", "max", "min", "add", "multiply", "subtract"});
-    rule.blend = blend == "mix" ? PaintRule::Blend::mix : blend == "max" ? PaintRule::Blend::max
-               : blend == "min" ? PaintRule::Blend::min : blend == "add" ? PaintRule::Blend::add
-               : blend == "multiply" ? PaintRule::Blend::multiply : PaintRule::Blend::subtract;
+    const std::string blend =
+        word(object, where, "blend", "mix", {"mix", "max", "min", "add", "multiply", "subtract"});
+    rule.blend = blend == "mix"        ? PaintRule::Blend::mix
+                 : blend == "max"      ? PaintRule::Blend::max
+                 : blend == "min"      ? PaintRule::Blend::min
+                 : blend == "add"      ? PaintRule::Blend::add
+                 : blend == "multiply" ? PaintRule::Blend::multiply
+                                       : PaintRule::Blend::subtract;
     rule.opacity = number(object, where, "opacity", 1.0f, 0.0f, 1.0f);
     if (object.contains("channels")) rule.channels = channels(object["channels"], where + ".channels");
-    if (object.contains("comment") && !object["comment"].is_string()) fail(where + ".comment", "must be a string");
-    if (type == "sphere") {
-      only_keys(object, where, {"type", "units", "blend", "opacity", "channels", "comment", "center", "radius", "falloff", "value"});
-      SphereRule sphere;
-      if (!object.contains("center")) fail(where + ".center", "missing");
-      sphere.center = vector3(object["center"], where + ".center");
-      sphere.radius = number(object, where, "radius", std::nullopt, 0.0f, 1e30f, true);
-      sphere.falloff = number(object, where, "falloff", 0.0f, 0.0f, 1e30f);
-      sphere.value = number(object, where, "value", std::nullopt, 0.0f, 1.0f);
-      rule.shape = sphere;
-    } else if (type == "gradient") {
-      only_keys(object, where, {"type", "units", "blend", "opacity", "channels", "comment", "axis", "from", "to", "values"});
-      GradientRule gradient;
-      gradient.axis = axis(object, where);
-      gradient.from = number(object, where, "from", std::nullopt, -1e30f, 1e30f);
-      gradient.to = number(object, where, "to", std::nullopt, -1e30f, 1e30f);
-      if (gradient.from == gradient.to) fail(where, "\"from\" and \"to\" must differ");
-      const glm::vec2 values = pair(object, where, "values", std::nullopt);
-      gradient.from_value = values.x;
-      gradient.to_value = values.y;
-      rule.shape = gradient;
-    } else {
-      only_keys(object, where, {"type", "units", "blend", "opacity", "channels", "comment", "convex", "measure", "range", "percentile"});
-      CurvatureRule curvature;
-      curvature.ridges_high = word(object, where, "convex", "high", {"high", "low"}) == "high";
-      const std::string measure = word(object, where, "measure", "convex", {"convex", "concave", "absolute"});
-      curvature.measure = measure == "convex" ? CurvatureRule::Measure::convex
-                        : measure == "concave" ? CurvatureRule::Measure::concave : CurvatureRule::Measure::absolute;
-      const glm::vec2 range = pair(object, where, "range", glm::vec2(0.0f, 1.0f));
-      curvature.low = range.x;
-      curvature.high = range.y;
-      curvature.percentile = number(object, where, "percentile", 95.0f, 0.0f, 100.0f, true);
-      rule.shape = curvature;
-    }
+    if (object.contains("comment") && !object["comment"].is_string())
+      fail(where + ".comment", "must be a string");
+    if (type == "sphere")
+      rule.shape = sphere_rule(object, where);
+    else if (type == "gradient")
+      rule.shape = gradient_rule(object, where);
+    else
+      rule.shape = curvature_rule(object, where);
     return rule;
   }
 
  private:
+  SphereRule sphere_rule(const json& object, const std::string& where) const {
+    only_keys(
+        object, where,
+        {"type", "units", "blend", "opacity", "channels", "comment", "center", "radius", "falloff", "value"});
+    SphereRule sphere;
+    if (!object.contains("center")) fail(where + ".center", "missing");
+    sphere.center = vector3(object["center"], where + ".center");
+    sphere.radius = number(object, where, "radius", std::nullopt, 0.0f, 1e30f, true);
+    sphere.falloff = number(object, where, "falloff", 0.0f, 0.0f, 1e30f);
+    sphere.value = number(object, where, "value", std::nullopt, 0.0f, 1.0f);
+    return sphere;
+  }
+
+  GradientRule gradient_rule(const json& object, const std::string& where) const {
+    only_keys(object, where,
+              {"type", "units", "blend", "opacity", "channels", "comment", "axis", "from", "to", "values"});
+    GradientRule gradient;
+    gradient.axis = axis(object, where);
+    gradient.from = number(object, where, "from", std::nullopt, -1e30f, 1e30f);
+    gradient.to = number(object, where, "to", std::nullopt, -1e30f, 1e30f);
+    if (gradient.from == gradient.to) fail(where, "\"from\" and \"to\" must differ");
+    const glm::vec2 values = pair(object, where, "values", std::nullopt);
+    gradient.from_value = values.x;
+    gradient.to_value = values.y;
+    return gradient;
+  }
+
+  CurvatureRule curvature_rule(const json& object, const std::string& where) const {
+    only_keys(object, where,
+              {"type", "units", "blend", "opacity", "channels", "comment", "convex", "measure", "range",
+               "percentile"});
+    CurvatureRule curvature;
+    curvature.ridges_high = word(object, where, "convex", "high", {"high", "low"}) == "high";
+    const std::string measure = word(object, where, "measure", "convex", {"convex", "concave", "absolute"});
+    curvature.measure = measure == "convex"    ? CurvatureRule::Measure::convex
+                        : measure == "concave" ? CurvatureRule::Measure::concave
+                                               : CurvatureRule::Measure::absolute;
+    const glm::vec2 range = pair(object, where, "range", glm::vec2(0.0f, 1.0f));
+    curvature.low = range.x;
+    curvature.high = range.y;
+    curvature.percentile = number(object, where, "percentile", 95.0f, 0.0f, 100.0f, true);
+    return curvature;
+  }
   static std::string trim(float x) {
     std::string s = std::to_string(x);
     while (s.size() > 1 && s.back() == '0') s.pop_back();
@@ -127,14 +149,19 @@ class RulesParser {
   }
 
   glm::bvec3 channels(const json& value, const std::string& field) const {
-    if (!value.is_array() || value.empty()) fail(field, "must be a non-empty array of \"red\", \"green\", \"blue\"");
+    if (!value.is_array() || value.empty())
+      fail(field, "must be a non-empty array of \"red\", \"green\", \"blue\"");
     glm::bvec3 mask(false);
     for (const json& name : value) {
       const std::string s = name.is_string() ? name.get<std::string>() : "";
-      if (s == "red") mask.x = true;
-      else if (s == "green") mask.y = true;
-      else if (s == "blue") mask.z = true;
-      else fail(field, "must list only \"red\", \"green\" and \"blue\", not " + name.dump());
+      if (s == "red")
+        mask.x = true;
+      else if (s == "green")
+        mask.y = true;
+      else if (s == "blue")
+        mask.z = true;
+      else
+        fail(field, "must list only \"red\", \"green\" and \"blue\", not " + name.dump());
     }
     return mask;
   }
@@ -149,14 +176,16 @@ class RulesParser {
       if (name == "x") return {sign, 0.0f, 0.0f};
       if (name == "y") return {0.0f, sign, 0.0f};
       if (name == "z") return {0.0f, 0.0f, sign};
-      fail(where + ".axis", "must be \"x\", \"y\", \"z\" (optionally with - in front) or an array of three numbers");
+      fail(where + ".axis",
+           "must be \"x\", \"y\", \"z\" (optionally with - in front) or an array of three numbers");
     }
     const glm::vec3 v = vector3(value, where + ".axis");
     if (!(glm::length(v) > 0.0f)) fail(where + ".axis", "must not be the zero vector");
     return glm::normalize(v);
   }
 
-  glm::vec2 pair(const json& object, const std::string& where, const char* key, std::optional<glm::vec2> fallback) const {
+  glm::vec2 pair(const json& object, const std::string& where, const char* key,
+                 std::optional<glm::vec2> fallback) const {
     const std::string field = where + "." + key;
     if (!object.contains(key)) {
       if (!fallback) fail(field, "missing");
@@ -186,7 +215,8 @@ PaintRules paint_rules_from_json(const json& document, const std::string& source
   PaintRules rules;
   if (document.contains("albedo")) {
     const glm::vec3 albedo = parser.vector3(document["albedo"], "albedo");
-    if (glm::any(glm::lessThan(albedo, glm::vec3(0.0f))) || glm::any(glm::greaterThan(albedo, glm::vec3(1.0f))))
+    if (glm::any(glm::lessThan(albedo, glm::vec3(0.0f))) ||
+        glm::any(glm::greaterThan(albedo, glm::vec3(1.0f))))
       parser.fail("albedo", "components must be in [0, 1]");
     rules.albedo = albedo;
   }
@@ -198,9 +228,11 @@ PaintRules paint_rules_from_json(const json& document, const std::string& source
     rules.smooth = int(smooth.get<long long>());
   }
   rules.smooth_lambda = parser.number(document, "", "smooth_lambda", 0.5f, 0.0f, 1.0f, true);
-  if (!document.contains("rules") || !document["rules"].is_array()) parser.fail("rules", "missing, or not an array");
+  if (!document.contains("rules") || !document["rules"].is_array())
+    parser.fail("rules", "missing, or not an array");
   const json& list = document["rules"];
-  for (size_t i = 0; i < list.size(); ++i) rules.rules.push_back(parser.rule(list[i], "rules[" + std::to_string(i) + "]"));
+  for (size_t i = 0; i < list.size(); ++i)
+    rules.rules.push_back(parser.rule(list[i], "rules[" + std::to_string(i) + "]"));
   return rules;
 }
 

@@ -10,7 +10,9 @@ namespace relievo {
 
 namespace {
 
-bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const glm::vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 // A triangle is degenerate when two corners coincide or its height is below a millionth of its longest
 // edge: such slivers have no meaningful normal in single precision and only disturb later stages.
@@ -25,7 +27,8 @@ bool degenerate(const std::vector<glm::vec3>& positions, uint32_t a, uint32_t b,
 void check_vertex_data(const PolygonSoup& soup, const std::string& file) {
   for (size_t i = 0; i < soup.positions.size(); ++i)
     if (!finite(soup.positions[i]))
-      throw InputError(file, "vertex " + std::to_string(i) + " has a non-finite coordinate (NaN or infinity)");
+      throw InputError(file,
+                       "vertex " + std::to_string(i) + " has a non-finite coordinate (NaN or infinity)");
   for (size_t i = 0; i < soup.colors.size(); ++i) {
     const glm::vec4& c = soup.colors[i];
     if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b) || !std::isfinite(c.a))
@@ -91,17 +94,18 @@ LoadedMesh finish_polygon_soup(PolygonSoup soup, const std::string& file, const 
   report.vertices_removed = vertex_count - kept;
   for (glm::uvec3& t : mesh.triangles) t = {new_index[t.x], new_index[t.y], new_index[t.z]};
 
-  const bool normals_usable =
-      soup.normals.size() == vertex_count &&
-      std::all_of(soup.normals.begin(), soup.normals.end(),
-                  [](const glm::vec3& n) { return finite(n) && glm::length(n) > 1e-12f; });
+  const bool normals_usable = soup.normals.size() == vertex_count &&
+                              std::all_of(soup.normals.begin(), soup.normals.end(), [](const glm::vec3& n) {
+                                return finite(n) && glm::length(n) > 1e-12f;
+                              });
   const bool colors_present = soup.colors.size() == vertex_count;
   mesh.positions.reserve(kept);
   for (size_t i = 0; i < vertex_count; ++i) {
     if (new_index[i] == UINT32_MAX) continue;
     mesh.positions.push_back(soup.positions[i]);
     if (normals_usable) mesh.normals.push_back(glm::normalize(soup.normals[i]));
-    mesh.colors.push_back(colors_present ? glm::clamp(soup.colors[i], 0.0f, 1.0f) : glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+    mesh.colors.push_back(colors_present ? glm::clamp(soup.colors[i], 0.0f, 1.0f)
+                                         : glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
   }
   if (!normals_usable) mesh.normals = vertex_normals(mesh.positions, mesh.triangles);
 

@@ -3,9 +3,8 @@
 // missing normals and colours, and writes the report, so every format obeys the same rules.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <initializer_list>
 #include <string>
 #include <vector>
@@ -15,14 +14,14 @@
 namespace relievo {
 
 struct PolygonSoup {
-  std::vector<glm::vec3> positions;   ///< #V
-  std::vector<glm::vec3> normals;     ///< #V or empty (then computed)
-  std::vector<glm::vec4> colors;      ///< #V linear RGBA in [0, 1], or empty (then grey 0.5)
-  std::vector<int64_t> corners;       ///< vertex indices of all faces, face after face (unchecked)
-  std::vector<uint32_t> face_sizes;   ///< #faces corner counts (>= 3 expected; fewer is an error)
-  std::vector<uint32_t> face_objects; ///< #faces object indices, or empty (all object 0)
-  size_t faces_dropped = 0;           ///< faces the reader already discarded as degenerate
-  std::vector<std::string> warnings;  ///< non-fatal reader messages, one line each
+  std::vector<glm::vec3> positions;    ///< #V
+  std::vector<glm::vec3> normals;      ///< #V or empty (then computed)
+  std::vector<glm::vec4> colors;       ///< #V linear RGBA in [0, 1], or empty (then grey 0.5)
+  std::vector<int64_t> corners;        ///< vertex indices of all faces, face after face (unchecked)
+  std::vector<uint32_t> face_sizes;    ///< #faces corner counts (>= 3 expected; fewer is an error)
+  std::vector<uint32_t> face_objects;  ///< #faces object indices, or empty (all object 0)
+  size_t faces_dropped = 0;            ///< faces the reader already discarded as degenerate
+  std::vector<std::string> warnings;   ///< non-fatal reader messages, one line each
 
   void add_face(std::initializer_list<int64_t> face) {
     corners.insert(corners.end(), face.begin(), face.end());
@@ -36,12 +35,13 @@ struct PolygonSoup {
 LoadedMesh finish_polygon_soup(PolygonSoup soup, const std::string& file, const std::string& format);
 
 // The format readers (one source file each). @p file names the file in error messages.
-PolygonSoup read_obj(const std::vector<uint8_t>& bytes, const std::string& file);   // load_openmesh.cpp
-PolygonSoup read_ply(const std::vector<uint8_t>& bytes, const std::string& file);   // load_ply.cpp
-PolygonSoup read_off(const std::vector<uint8_t>& bytes, const std::string& file);   // load_off.cpp
-PolygonSoup read_stl(const std::vector<uint8_t>& bytes, const std::string& file);   // load_stl.cpp
+PolygonSoup read_obj(const std::vector<uint8_t>& bytes, const std::string& file);  // load_openmesh.cpp
+PolygonSoup read_ply(const std::vector<uint8_t>& bytes, const std::string& file);  // load_ply.cpp
+PolygonSoup read_off(const std::vector<uint8_t>& bytes, const std::string& file);  // load_off.cpp
+PolygonSoup read_stl(const std::vector<uint8_t>& bytes, const std::string& file);  // load_stl.cpp
 /// glTF (JSON, with buffers in data URIs or beside the file) or GLB; @p path locates external buffers.
-PolygonSoup read_gltf(const std::vector<uint8_t>& bytes, const std::string& path, bool binary);  // load_gltf.cpp
+PolygonSoup read_gltf(const std::vector<uint8_t>& bytes, const std::string& path,
+                      bool binary);  // load_gltf.cpp
 
 /// True when the bytes contain a NUL byte, which no text mesh format has (random or binary data).
 bool contains_binary_data(const std::vector<uint8_t>& bytes);

@@ -22,20 +22,25 @@ void append(std::vector<uint8_t>* bytes, T value) {  // little-endian hosts only
   bytes->insert(bytes->end(), raw, raw + sizeof(T));
 }
 
-uint8_t unorm8(float value) { return uint8_t(std::lround(std::clamp(value, 0.0f, 1.0f) * 255.0f)); }
+uint8_t unorm8(float value) {
+  return uint8_t(std::lround(std::clamp(value, 0.0f, 1.0f) * 255.0f));
+}
 
 }  // namespace
 
 CompleteMesh complete_mesh(const Mesh& mesh) {
   const size_t n = mesh.positions.size();
   if (!mesh.normals.empty() && mesh.normals.size() != n)
-    throw GeometryError("cannot save the mesh: " + std::to_string(mesh.normals.size()) + " normals for " + std::to_string(n) + " vertices");
+    throw GeometryError("cannot save the mesh: " + std::to_string(mesh.normals.size()) + " normals for " +
+                        std::to_string(n) + " vertices");
   if (!mesh.colors.empty() && mesh.colors.size() != n)
-    throw GeometryError("cannot save the mesh: " + std::to_string(mesh.colors.size()) + " colours for " + std::to_string(n) + " vertices");
+    throw GeometryError("cannot save the mesh: " + std::to_string(mesh.colors.size()) + " colours for " +
+                        std::to_string(n) + " vertices");
   if (!mesh.face_objects.empty() && mesh.face_objects.size() != mesh.triangles.size())
     throw GeometryError("cannot save the mesh: face object count differs from the face count");
   for (const glm::uvec3& t : mesh.triangles)
-    if (t.x >= n || t.y >= n || t.z >= n) throw GeometryError("cannot save the mesh: a face index is out of range");
+    if (t.x >= n || t.y >= n || t.z >= n)
+      throw GeometryError("cannot save the mesh: a face index is out of range");
   CompleteMesh complete{mesh.normals, mesh.colors};
   if (complete.normals.empty()) complete.normals = vertex_normals(mesh.positions, mesh.triangles);
   if (complete.colors.empty()) complete.colors.assign(n, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
@@ -47,8 +52,10 @@ std::vector<uint8_t> encode_ply(const Mesh& mesh) {
   const bool with_objects = mesh.object_count() > 1;
   std::string header = "ply\nformat binary_little_endian 1.0\ncomment written by Relievo\n";
   header += "element vertex " + std::to_string(mesh.positions.size()) + "\n";
-  for (const char* name : {"x", "y", "z", "nx", "ny", "nz"}) header += std::string("property float ") + name + "\n";
-  for (const char* name : {"red", "green", "blue", "alpha"}) header += std::string("property uchar ") + name + "\n";
+  for (const char* name : {"x", "y", "z", "nx", "ny", "nz"})
+    header += std::string("property float ") + name + "\n";
+  for (const char* name : {"red", "green", "blue", "alpha"})
+    header += std::string("property uchar ") + name + "\n";
   header += "element face " + std::to_string(mesh.triangles.size()) + "\n";
   header += "property list uchar uint vertex_indices\n";
   if (with_objects) header += "property uint object\n";
@@ -71,7 +78,8 @@ std::vector<uint8_t> encode_ply(const Mesh& mesh) {
 
 void save_mesh(const std::filesystem::path& path, const Mesh& mesh) {
   std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
   if (extension == ".ply")
     write_file_atomic(path, encode_ply(mesh));
   else if (extension == ".glb")

@@ -2,7 +2,6 @@
 #pragma once
 
 #include <glm/glm.hpp>
-
 #include <vector>
 
 #include "mesh/mesh.h"

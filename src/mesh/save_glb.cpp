@@ -28,9 +28,12 @@ class GlbBuilder {
                   const std::vector<glm::vec4>& colors, const std::vector<uint32_t>& indices) {
     tinygltf::Primitive primitive;
     primitive.mode = TINYGLTF_MODE_TRIANGLES;
-    primitive.attributes["POSITION"] = add_accessor(positions.data(), positions.size(), TINYGLTF_TYPE_VEC3, 12, true);
-    primitive.attributes["NORMAL"] = add_accessor(normals.data(), normals.size(), TINYGLTF_TYPE_VEC3, 12, true);
-    primitive.attributes["COLOR_0"] = add_accessor(colors.data(), colors.size(), TINYGLTF_TYPE_VEC4, 16, true);
+    primitive.attributes["POSITION"] =
+        add_accessor(positions.data(), positions.size(), TINYGLTF_TYPE_VEC3, 12, true);
+    primitive.attributes["NORMAL"] =
+        add_accessor(normals.data(), normals.size(), TINYGLTF_TYPE_VEC3, 12, true);
+    primitive.attributes["COLOR_0"] =
+        add_accessor(colors.data(), colors.size(), TINYGLTF_TYPE_VEC4, 16, true);
     primitive.indices = add_accessor(indices.data(), indices.size(), TINYGLTF_TYPE_SCALAR, 4, false);
     tinygltf::Accessor& position_accessor = model_.accessors[size_t(primitive.attributes["POSITION"])];
     glm::vec3 lo(positions.front()), hi(positions.front());
@@ -74,7 +77,8 @@ class GlbBuilder {
     tinygltf::Accessor accessor;
     accessor.bufferView = int(model_.bufferViews.size() - 1);
     accessor.byteOffset = 0;
-    accessor.componentType = is_vertex_data ? TINYGLTF_COMPONENT_TYPE_FLOAT : TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+    accessor.componentType =
+        is_vertex_data ? TINYGLTF_COMPONENT_TYPE_FLOAT : TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
     accessor.count = count;
     accessor.type = type;
     model_.accessors.push_back(accessor);

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <glm/glm.hpp>
-
 #include <vector>
 
 #include "mesh/mesh.h"
@@ -11,8 +10,8 @@
 namespace relievo {
 
 struct ColorSmoothingParams {
-  int iterations = 1;                            ///< passes; 0 leaves the colours as they are
-  float lambda = 0.5f;                           ///< step toward the neighbour mean per pass, in (0, 1]
+  int iterations = 1;                              ///< passes; 0 leaves the colours as they are
+  float lambda = 0.5f;                             ///< step toward the neighbour mean per pass, in (0, 1]
   glm::bvec4 channels{true, false, false, false};  ///< which of R, G, B, A are smoothed (default: red only)
 };
 

@@ -15,7 +15,8 @@ struct PositionKey {
 
 struct PositionHash {
   size_t operator()(const PositionKey& k) const {
-    return (size_t(k.bits[0]) * 73856093u) ^ (size_t(k.bits[1]) * 19349663u) ^ (size_t(k.bits[2]) * 83492791u);
+    return (size_t(k.bits[0]) * 73856093u) ^ (size_t(k.bits[1]) * 19349663u) ^
+           (size_t(k.bits[2]) * 83492791u);
   }
 };
 
@@ -29,13 +30,15 @@ PositionKey key_of(glm::vec3 p) {
 
 }  // namespace
 
-VertexAdjacency vertex_adjacency(const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles) {
+VertexAdjacency vertex_adjacency(const std::vector<glm::vec3>& positions,
+                                 const std::vector<glm::uvec3>& triangles) {
   VertexAdjacency adjacency;
   adjacency.group.resize(positions.size());
   std::unordered_map<PositionKey, uint32_t, PositionHash> groups;
   groups.reserve(positions.size());
   for (size_t v = 0; v < positions.size(); ++v) {
-    const auto [it, inserted] = groups.try_emplace(key_of(positions[v]), uint32_t(adjacency.representative.size()));
+    const auto [it, inserted] =
+        groups.try_emplace(key_of(positions[v]), uint32_t(adjacency.representative.size()));
     if (inserted) adjacency.representative.push_back(uint32_t(v));
     adjacency.group[v] = it->second;
   }

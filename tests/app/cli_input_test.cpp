@@ -28,8 +28,10 @@ struct RunResult {
 std::string quoted(const std::string& text) {
   std::string q(1, '\'');
   for (char c : text) {
-    if (c == '\'') q.append("'\\''");
-    else q.push_back(c);
+    if (c == '\'')
+      q.append("'\\''");
+    else
+      q.push_back(c);
   }
   q.push_back('\'');
   return q;
@@ -105,12 +107,14 @@ class CliInput : public ::testing::Test {
     const fs::path model = inputs_ / input.name;
     if (input.create) write_file(model, input.bytes);
     const fs::path output = outputs_ / "X.ply";
-    const RunResult r = run_relievo({"paint", model.string(), "--rules", rules_.string(), "-o", output.string()}, inputs_);
+    const RunResult r =
+        run_relievo({"paint", model.string(), "--rules", rules_.string(), "-o", output.string()}, inputs_);
     EXPECT_EQ(r.exit_code, 2) << r.err;
     ASSERT_FALSE(r.err.empty());
     EXPECT_EQ(r.err.rfind("relievo: error: ", 0), 0u) << r.err;
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "more than one line on stderr: " << r.err;
-    EXPECT_NE(r.err.find(model.string()), std::string::npos) << "the message does not name the file: " << r.err;
+    EXPECT_NE(r.err.find(model.string()), std::string::npos)
+        << "the message does not name the file: " << r.err;
     EXPECT_FALSE(fs::exists(output));
     EXPECT_TRUE(fs::is_empty(outputs_)) << "something was left in the output folder";
   }
@@ -118,26 +122,46 @@ class CliInput : public ::testing::Test {
   fs::path inputs_, outputs_, rules_;
 };
 
-TEST_F(CliInput, MissingFile) { expect_bad_input({"absent.obj", "", false}); }
-TEST_F(CliInput, EmptyFile) { expect_bad_input({"empty.obj", ""}); }
-TEST_F(CliInput, TruncatedFile) { expect_bad_input({"truncated.ply", truncated_ply()}); }
+TEST_F(CliInput, MissingFile) {
+  expect_bad_input({"absent.obj", "", false});
+}
+TEST_F(CliInput, EmptyFile) {
+  expect_bad_input({"empty.obj", ""});
+}
+TEST_F(CliInput, TruncatedFile) {
+  expect_bad_input({"truncated.ply", truncated_ply()});
+}
 TEST_F(CliInput, RandomBytes) {
   expect_bad_input({"noise.obj", noise(4096, 1)});
   expect_bad_input({"noise.ply", noise(4096, 2)});
   expect_bad_input({"noise.stl", noise(4096, 3)});
   expect_bad_input({"noise.glb", noise(4096, 4)});
 }
-TEST_F(CliInput, UnknownExtension) { expect_bad_input({"triangle.xyz", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"}); }
-TEST_F(CliInput, NanCoordinates) { expect_bad_input({"nan.obj", "v 0 0 nan\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"}); }
-TEST_F(CliInput, InfCoordinates) { expect_bad_input({"inf.off", "OFF\n3 1 0\n0 0 0\n1 inf 0\n0 1 0\n3 0 1 2\n"}); }
-TEST_F(CliInput, OutOfRangeFaceIndices) { expect_bad_input({"range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n"}); }
-TEST_F(CliInput, NoFaces) { expect_bad_input({"points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n"}); }
-TEST_F(CliInput, OnlyDegenerateFaces) { expect_bad_input({"line.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n"}); }
+TEST_F(CliInput, UnknownExtension) {
+  expect_bad_input({"triangle.xyz", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"});
+}
+TEST_F(CliInput, NanCoordinates) {
+  expect_bad_input({"nan.obj", "v 0 0 nan\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"});
+}
+TEST_F(CliInput, InfCoordinates) {
+  expect_bad_input({"inf.off", "OFF\n3 1 0\n0 0 0\n1 inf 0\n0 1 0\n3 0 1 2\n"});
+}
+TEST_F(CliInput, OutOfRangeFaceIndices) {
+  expect_bad_input({"range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n"});
+}
+TEST_F(CliInput, NoFaces) {
+  expect_bad_input({"points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n"});
+}
+TEST_F(CliInput, OnlyDegenerateFaces) {
+  expect_bad_input({"line.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n"});
+}
 
 TEST_F(CliInput, BadRulesFileIsBadInputToo) {
   const fs::path model = write_file(inputs_ / "triangle.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-  const fs::path rules = write_file(inputs_ / "bad.paint.json", R"({"rules": [{"type": "sphere", "radius": -1}]})");
-  const RunResult r = run_relievo({"paint", model.string(), "--rules", rules.string(), "-o", (outputs_ / "X.ply").string()}, inputs_);
+  const fs::path rules =
+      write_file(inputs_ / "bad.paint.json", R"({"rules": [{"type": "sphere", "radius": -1}]})");
+  const RunResult r = run_relievo(
+      {"paint", model.string(), "--rules", rules.string(), "-o", (outputs_ / "X.ply").string()}, inputs_);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(rules.string()), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
@@ -146,12 +170,14 @@ TEST_F(CliInput, BadRulesFileIsBadInputToo) {
 
 TEST_F(CliInput, GoodInputWritesTheFile) {
   const fs::path model = write_file(inputs_ / "triangle.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-  const RunResult r = run_relievo({"paint", model.string(), "--rules", rules_.string(), "-o", (outputs_ / "X.ply").string()}, inputs_);
+  const RunResult r = run_relievo(
+      {"paint", model.string(), "--rules", rules_.string(), "-o", (outputs_ / "X.ply").string()}, inputs_);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(outputs_ / "X.ply"));
   EXPECT_NE(r.out.find("wrote " + (outputs_ / "X.ply").string()), std::string::npos) << r.out;
-  const RunResult quiet =
-      run_relievo({"paint", model.string(), "--rules", rules_.string(), "-o", (outputs_ / "Y.glb").string(), "--quiet"}, inputs_);
+  const RunResult quiet = run_relievo(
+      {"paint", model.string(), "--rules", rules_.string(), "-o", (outputs_ / "Y.glb").string(), "--quiet"},
+      inputs_);
   EXPECT_EQ(quiet.exit_code, 0) << quiet.err;
   EXPECT_TRUE(quiet.out.empty()) << quiet.out;
   EXPECT_TRUE(quiet.err.empty()) << quiet.err;
@@ -159,7 +185,8 @@ TEST_F(CliInput, GoodInputWritesTheFile) {
 }
 
 TEST_F(CliInput, UnknownOptionIsAUsageError) {
-  const RunResult r = run_relievo({"paint", "model.obj", "--rules", rules_.string(), "-o", "x.ply", "--no-such-option"}, inputs_);
+  const RunResult r = run_relievo(
+      {"paint", "model.obj", "--rules", rules_.string(), "-o", "x.ply", "--no-such-option"}, inputs_);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err.rfind("relievo: error: ", 0), 0u) << r.err;
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;

@@ -1,11 +1,12 @@
 // principal_curvatures / principal_directions / mean_curvature on shapes with known curvature.
+#include "mesh/curvature.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
 #include "helpers.h"
-#include "mesh/curvature.h"
 #include "mesh/load.h"
 #include "mesh_shapes.h"
 
@@ -52,7 +53,8 @@ TEST(Curvature, InwardNormalsFlipTheSign) {
 
 TEST(Curvature, CubeEdgesAreMoreCurvedThanFaces) {
   const Mesh cube = test::make_grid_cube(8);
-  for (size_t v = 0; v < cube.vertex_count(); ++v) ASSERT_GT(glm::dot(cube.normals[v], cube.positions[v]), 0.0f);
+  for (size_t v = 0; v < cube.vertex_count(); ++v)
+    ASSERT_GT(glm::dot(cube.normals[v], cube.positions[v]), 0.0f);
   const std::vector<float> mean = mean_curvature(cube);
   double edge_sum = 0.0, face_sum = 0.0;
   size_t edges = 0, faces = 0;

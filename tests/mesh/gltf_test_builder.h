@@ -2,10 +2,9 @@
 // tested against files it did not write itself.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
 #include <cstring>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -21,7 +20,8 @@ class GltfTestBuilder {
     const size_t offset = buffer_.size();
     buffer_.resize(offset + values.size() * sizeof(T));
     std::memcpy(buffer_.data() + offset, values.data(), values.size() * sizeof(T));
-    json_["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", values.size() * sizeof(T)}});
+    json_["bufferViews"].push_back(
+        {{"buffer", 0}, {"byteOffset", offset}, {"byteLength", values.size() * sizeof(T)}});
     nlohmann::json a = {{"bufferView", json_["bufferViews"].size() - 1},
                         {"componentType", component_type},
                         {"count", values.size() / components},
@@ -49,7 +49,8 @@ class GltfTestBuilder {
   std::string text(const std::vector<int>& scene_nodes) const {
     nlohmann::json json = json_;
     json["asset"] = {{"version", "2.0"}};
-    json["buffers"] = {{{"byteLength", buffer_.size()}, {"uri", "data:application/octet-stream;base64," + base64(buffer_)}}};
+    json["buffers"] = {
+        {{"byteLength", buffer_.size()}, {"uri", "data:application/octet-stream;base64," + base64(buffer_)}}};
     if (!scene_nodes.empty()) {
       json["scenes"] = {{{"nodes", scene_nodes}}};
       json["scene"] = 0;
@@ -62,7 +63,8 @@ class GltfTestBuilder {
     static const char* const digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     std::string out;
     for (size_t i = 0; i < bytes.size(); i += 3) {
-      const uint32_t chunk = (uint32_t(bytes[i]) << 16) | (i + 1 < bytes.size() ? uint32_t(bytes[i + 1]) << 8 : 0u) |
+      const uint32_t chunk = (uint32_t(bytes[i]) << 16) |
+                             (i + 1 < bytes.size() ? uint32_t(bytes[i + 1]) << 8 : 0u) |
                              (i + 2 < bytes.size() ? uint32_t(bytes[i + 2]) : 0u);
       out += digits[(chunk >> 18) & 63];
       out += digits[(chunk >> 12) & 63];

@@ -1,9 +1,8 @@
 // load_mesh per format: colours, normals, polygons, welding, glTF scenes, transforms and primitive modes.
 #include <gtest/gtest.h>
 
-#include <glm/gtc/constants.hpp>
-
 #include <cmath>
+#include <glm/gtc/constants.hpp>
 
 #include "core/error.h"
 #include "gltf_test_builder.h"
@@ -19,17 +18,20 @@ using test::write_text;
 
 glm::vec3 face_normal(const Mesh& mesh, size_t f) {
   const glm::uvec3 t = mesh.triangles[f];
-  return glm::normalize(glm::cross(mesh.positions[t.y] - mesh.positions[t.x], mesh.positions[t.z] - mesh.positions[t.x]));
+  return glm::normalize(
+      glm::cross(mesh.positions[t.y] - mesh.positions[t.x], mesh.positions[t.z] - mesh.positions[t.x]));
 }
 
 TEST(LoadFormats, ObjFloatColoursRoundTrip) {
   const auto dir = test::output_dir("formats_obj_colours");
-  const glm::vec3 colours[4] = {{0.1f, 0.2f, 0.3f}, {0.9f, 0.8f, 0.7f}, {0.25f, 0.5f, 0.75f}, {1.0f, 0.0f, 0.5f}};
+  const glm::vec3 colours[4] = {
+      {0.1f, 0.2f, 0.3f}, {0.9f, 0.8f, 0.7f}, {0.25f, 0.5f, 0.75f}, {1.0f, 0.0f, 0.5f}};
   std::string text;
   const glm::vec3 corners[4] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
   for (int i = 0; i < 4; ++i)
-    text += "v " + std::to_string(corners[i].x) + " " + std::to_string(corners[i].y) + " " + std::to_string(corners[i].z) +
-            " " + std::to_string(colours[i].r) + " " + std::to_string(colours[i].g) + " " + std::to_string(colours[i].b) + "\n";
+    text += "v " + std::to_string(corners[i].x) + " " + std::to_string(corners[i].y) + " " +
+            std::to_string(corners[i].z) + " " + std::to_string(colours[i].r) + " " +
+            std::to_string(colours[i].g) + " " + std::to_string(colours[i].b) + "\n";
   text += "f 1 2 3 4\n";
   const LoadedMesh loaded = load_mesh(write_text(dir / "quad.obj", text));
   ASSERT_TRUE(loaded.report.had_colors);
@@ -46,8 +48,8 @@ TEST(LoadFormats, ObjFloatColoursRoundTrip) {
 
 TEST(LoadFormats, ObjByteColoursAreDividedBy255) {
   const auto dir = test::output_dir("formats_obj_bytes");
-  const LoadedMesh loaded =
-      load_mesh(write_text(dir / "bytes.obj", "v 0 0 0 255 0 0\nv 1 0 0 0 255 0\nv 0 1 0 51 102 255\nf 1 2 3\n"));
+  const LoadedMesh loaded = load_mesh(
+      write_text(dir / "bytes.obj", "v 0 0 0 255 0 0\nv 1 0 0 0 255 0\nv 0 1 0 51 102 255\nf 1 2 3\n"));
   ASSERT_TRUE(loaded.report.had_colors);
   EXPECT_NEAR(loaded.mesh.colors[0].r, 1.0f, 1e-6f);
   EXPECT_NEAR(loaded.mesh.colors[2].r, 0.2f, 1e-6f);
@@ -97,15 +99,19 @@ TEST(LoadFormats, PlyBigEndianBinary) {
 
 TEST(LoadFormats, OffAndCoff) {
   const auto dir = test::output_dir("formats_off");
-  const LoadedMesh plain = load_mesh(write_text(dir / "plain.off", "OFF\n# a comment\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"));
+  const LoadedMesh plain = load_mesh(
+      write_text(dir / "plain.off", "OFF\n# a comment\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"));
   EXPECT_EQ(plain.report.faces, 2u);
   EXPECT_FALSE(plain.report.had_colors);
-  const LoadedMesh bytes = load_mesh(write_text(dir / "bytes.off", "COFF 3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 51 255\n3 0 1 2\n"));
+  const LoadedMesh bytes = load_mesh(write_text(
+      dir / "bytes.off", "COFF 3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 51 255\n3 0 1 2\n"));
   ASSERT_TRUE(bytes.report.had_colors);
   EXPECT_NEAR(bytes.mesh.colors[0].r, 1.0f, 1e-6f);
   EXPECT_NEAR(bytes.mesh.colors[2].b, 0.2f, 1e-6f);
   EXPECT_NEAR(bytes.mesh.colors[2].a, 1.0f, 1e-6f);
-  const LoadedMesh floats = load_mesh(write_text(dir / "floats.off", "CNOFF\n3 1 0\n0 0 0 0 0 1 0.5 0.25 1\n1 0 0 0 0 1 0 0 0\n0 1 0 0 0 1 1 1 1\n3 0 1 2\n"));
+  const LoadedMesh floats = load_mesh(
+      write_text(dir / "floats.off",
+                 "CNOFF\n3 1 0\n0 0 0 0 0 1 0.5 0.25 1\n1 0 0 0 0 1 0 0 0\n0 1 0 0 0 1 1 1 1\n3 0 1 2\n"));
   ASSERT_TRUE(floats.report.had_colors);
   EXPECT_TRUE(floats.report.had_normals);
   EXPECT_EQ(floats.mesh.colors[0], glm::vec4(0.5f, 0.25f, 1.0f, 1.0f));
@@ -125,9 +131,11 @@ TEST(LoadFormats, BinaryStlCornersAreWelded) {
   const LoadedMesh loaded = load_mesh(write_bytes(dir / "cube.stl", bytes));
   EXPECT_EQ(loaded.report.vertices, 8u);
   EXPECT_EQ(loaded.report.faces, 12u);
-  for (size_t f = 0; f < loaded.mesh.face_count(); ++f) {  // winding kept: every face points away from the centre
+  for (size_t f = 0; f < loaded.mesh.face_count();
+       ++f) {  // winding kept: every face points away from the centre
     const glm::uvec3 t = loaded.mesh.triangles[f];
-    const glm::vec3 centre = (loaded.mesh.positions[t.x] + loaded.mesh.positions[t.y] + loaded.mesh.positions[t.z]) / 3.0f;
+    const glm::vec3 centre =
+        (loaded.mesh.positions[t.x] + loaded.mesh.positions[t.y] + loaded.mesh.positions[t.z]) / 3.0f;
     EXPECT_GT(glm::dot(face_normal(loaded.mesh, f), centre), 0.0f);
   }
 }
@@ -135,8 +143,10 @@ TEST(LoadFormats, BinaryStlCornersAreWelded) {
 TEST(LoadFormats, AsciiStl) {
   const auto dir = test::output_dir("formats_stl_ascii");
   const LoadedMesh loaded = load_mesh(write_text(dir / "two.stl",
-      "solid two\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n"
-      "facet normal 0 0 1\nouter loop\nvertex 1 0 0\nvertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid two\n"));
+                                                 "solid two\nfacet normal 0 0 1\nouter loop\nvertex 0 0 "
+                                                 "0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n"
+                                                 "facet normal 0 0 1\nouter loop\nvertex 1 0 0\nvertex 1 1 "
+                                                 "0\nvertex 0 1 0\nendloop\nendfacet\nendsolid two\n"));
   EXPECT_EQ(loaded.report.vertices, 4u);
   EXPECT_EQ(loaded.report.faces, 2u);
 }
@@ -192,14 +202,19 @@ TEST(LoadFormats, GltfStripFanAndIndexTypes) {
   const auto dir = test::output_dir("formats_gltf_modes");
   test::GltfTestBuilder builder;
   // A unit square as a strip (0, 1, 2, 3 zig-zag) and as a fan around corner 0, all facing +z.
-  const int strip_positions = builder.accessor(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0}, kFloat, "VEC3", 3);
-  const int fan_positions = builder.accessor(std::vector<float>{0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}, kFloat, "VEC3", 3);
-  const int grey16 = builder.accessor(std::vector<uint16_t>{65535, 0, 0, 0, 65535, 0, 0, 0, 65535, 13107, 13107, 13107},
-                                      kUnsignedShort, "VEC3", 3, true);
-  const int float_colour = builder.accessor(std::vector<float>{0.5f, 0.25f, 0, 0, 0, 0, 1, 1, 1, 0.2f, 0.4f, 0.6f}, kFloat, "VEC3", 3);
+  const int strip_positions =
+      builder.accessor(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0}, kFloat, "VEC3", 3);
+  const int fan_positions =
+      builder.accessor(std::vector<float>{0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}, kFloat, "VEC3", 3);
+  const int grey16 =
+      builder.accessor(std::vector<uint16_t>{65535, 0, 0, 0, 65535, 0, 0, 0, 65535, 13107, 13107, 13107},
+                       kUnsignedShort, "VEC3", 3, true);
+  const int float_colour = builder.accessor(
+      std::vector<float>{0.5f, 0.25f, 0, 0, 0, 0, 1, 1, 1, 0.2f, 0.4f, 0.6f}, kFloat, "VEC3", 3);
   const int byte_indices = builder.accessor(std::vector<uint8_t>{0, 1, 2, 3}, kUnsignedByte, "SCALAR", 1);
   const int short_indices = builder.accessor(std::vector<uint16_t>{0, 1, 2, 3}, kUnsignedShort, "SCALAR", 1);
-  const int int_indices = builder.accessor(std::vector<uint32_t>{0, 1, 2, 0, 2, 3}, kUnsignedInt, "SCALAR", 1);
+  const int int_indices =
+      builder.accessor(std::vector<uint32_t>{0, 1, 2, 0, 2, 3}, kUnsignedInt, "SCALAR", 1);
   const int strip = builder.mesh({{"POSITION", strip_positions}, {"COLOR_0", grey16}}, byte_indices, 5);
   const int fan = builder.mesh({{"POSITION", fan_positions}, {"COLOR_0", float_colour}}, short_indices, 6);
   const int list = builder.mesh({{"POSITION", fan_positions}}, int_indices, 4);
@@ -210,8 +225,9 @@ TEST(LoadFormats, GltfStripFanAndIndexTypes) {
   EXPECT_EQ(loaded.report.faces, 6u);
   EXPECT_FALSE(loaded.report.had_normals);
   EXPECT_TRUE(loaded.report.had_colors);
-  for (size_t f = 0; f < loaded.mesh.face_count(); ++f) EXPECT_NEAR(face_normal(loaded.mesh, f).z, 1.0f, 1e-6f) << f;
-  EXPECT_NEAR(loaded.mesh.colors[3].r, 0.2f, 1e-6f);  // normalised ushort
+  for (size_t f = 0; f < loaded.mesh.face_count(); ++f)
+    EXPECT_NEAR(face_normal(loaded.mesh, f).z, 1.0f, 1e-6f) << f;
+  EXPECT_NEAR(loaded.mesh.colors[3].r, 0.2f, 1e-6f);   // normalised ushort
   EXPECT_NEAR(loaded.mesh.colors[4].g, 0.25f, 1e-6f);  // float VEC3, opaque
   EXPECT_EQ(loaded.mesh.colors[4].a, 1.0f);
   EXPECT_EQ(loaded.mesh.colors[8], glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));  // a primitive without COLOR_0

@@ -1,4 +1,6 @@
 // load_mesh on bad input (one test per case) and on the real-world models in ../shared/models.
+#include "mesh/load.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,7 +8,6 @@
 
 #include "core/error.h"
 #include "helpers.h"
-#include "mesh/load.h"
 #include "mesh_test_files.h"
 
 namespace relievo {
@@ -37,7 +38,8 @@ TEST(LoadMesh, MissingFile) {
 
 TEST(LoadMesh, EmptyFile) {
   const auto dir = test::output_dir("load_empty");
-  for (const char* name : {"empty.obj", "empty.ply", "empty.glb"}) expect_input_error(write_text(dir / name, ""), "empty file");
+  for (const char* name : {"empty.obj", "empty.ply", "empty.glb"})
+    expect_input_error(write_text(dir / name, ""), "empty file");
 }
 
 TEST(LoadMesh, TruncatedFile) {
@@ -46,10 +48,14 @@ TEST(LoadMesh, TruncatedFile) {
   ply.resize(ply.size() - 7);  // inside the last face
   expect_input_error(write_bytes(dir / "square.ply", ply), "truncated");
   std::vector<uint8_t> header_only = test::square_binary_ply();
-  header_only.resize(std::string_view(reinterpret_cast<const char*>(header_only.data()), header_only.size()).find("end_header") + 11);
+  header_only.resize(std::string_view(reinterpret_cast<const char*>(header_only.data()), header_only.size())
+                         .find("end_header") +
+                     11);
   expect_input_error(write_bytes(dir / "header_only.ply", header_only), "truncated");
   expect_input_error(write_text(dir / "square.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n"), "truncated");
-  expect_input_error(write_text(dir / "facet.stl", "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0"), "truncated");
+  expect_input_error(
+      write_text(dir / "facet.stl", "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0"),
+      "truncated");
 }
 
 TEST(LoadMesh, RandomBytes) {
@@ -70,26 +76,39 @@ TEST(LoadMesh, UnknownExtension) {
 
 TEST(LoadMesh, NanCoordinates) {
   const auto dir = test::output_dir("load_nan");
-  expect_input_error(write_text(dir / "nan.obj", "v 0 0 nan\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"), "not a finite number");
-  expect_input_error(write_bytes(dir / "nan.ply", test::square_binary_ply(std::numeric_limits<float>::quiet_NaN())), "non-finite");
-  expect_input_error(write_text(dir / "nan.off", "OFF\n3 1 0\n0 0 0\n1 0 NaN\n0 1 0\n3 0 1 2\n"), "non-finite");
+  expect_input_error(write_text(dir / "nan.obj", "v 0 0 nan\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"),
+                     "not a finite number");
+  expect_input_error(
+      write_bytes(dir / "nan.ply", test::square_binary_ply(std::numeric_limits<float>::quiet_NaN())),
+      "non-finite");
+  expect_input_error(write_text(dir / "nan.off", "OFF\n3 1 0\n0 0 0\n1 0 NaN\n0 1 0\n3 0 1 2\n"),
+                     "non-finite");
 }
 
 TEST(LoadMesh, InfCoordinates) {
   const auto dir = test::output_dir("load_inf");
-  expect_input_error(write_text(dir / "inf.obj", "v 0 0 0\nv 1 inf 0\nv 0 1 0\nf 1 2 3\n"), "not a finite number");
-  expect_input_error(write_bytes(dir / "inf.ply", test::square_binary_ply(std::numeric_limits<float>::infinity())), "non-finite");
-  expect_input_error(write_text(dir / "inf.stl", "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 inf 0\n"
-                                                 "vertex 0 1 0\nendloop\nendfacet\nendsolid s\n"), "not finite");
+  expect_input_error(write_text(dir / "inf.obj", "v 0 0 0\nv 1 inf 0\nv 0 1 0\nf 1 2 3\n"),
+                     "not a finite number");
+  expect_input_error(
+      write_bytes(dir / "inf.ply", test::square_binary_ply(std::numeric_limits<float>::infinity())),
+      "non-finite");
+  expect_input_error(write_text(dir / "inf.stl",
+                                "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 inf 0\n"
+                                "vertex 0 1 0\nendloop\nendfacet\nendsolid s\n"),
+                     "not finite");
 }
 
 TEST(LoadMesh, OutOfRangeFaceIndices) {
   const auto dir = test::output_dir("load_range");
-  expect_input_error(write_text(dir / "high.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n"), "line 4: face refers to vertex 4");
-  expect_input_error(write_text(dir / "negative.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n"), "face refers to vertex -4");
+  expect_input_error(write_text(dir / "high.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n"),
+                     "line 4: face refers to vertex 4");
+  expect_input_error(write_text(dir / "negative.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n"),
+                     "face refers to vertex -4");
   expect_input_error(write_bytes(dir / "high.ply", test::square_binary_ply(0.0f, 9)), "refers to vertex 9");
-  expect_input_error(write_bytes(dir / "negative.ply", test::square_binary_ply(0.0f, -1)), "refers to vertex -1");
-  expect_input_error(write_text(dir / "high.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n"), "refers to vertex 3");
+  expect_input_error(write_bytes(dir / "negative.ply", test::square_binary_ply(0.0f, -1)),
+                     "refers to vertex -1");
+  expect_input_error(write_text(dir / "high.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n"),
+                     "refers to vertex 3");
 }
 
 TEST(LoadMesh, NoFaces) {
@@ -108,7 +127,8 @@ TEST(LoadMesh, OnlyDegenerateFaces) {
 TEST(LoadMesh, ZeroAreaFacesDroppedAndCounted) {
   const auto dir = test::output_dir("load_zero_area");
   // A good triangle, a collinear one, and one that repeats a vertex.
-  const auto path = write_text(dir / "mixed.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nf 1 2 3\nf 2 1 4\nf 1 2 2\n");
+  const auto path =
+      write_text(dir / "mixed.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nf 1 2 3\nf 2 1 4\nf 1 2 2\n");
   const LoadedMesh loaded = load_mesh(path);
   EXPECT_EQ(loaded.report.faces, 1u);
   EXPECT_EQ(loaded.report.faces_dropped, 2u);
@@ -139,9 +159,9 @@ struct SharedModel {
 TEST(LoadMesh, EverySharedModelLoads) {
   const auto dir = test::shared_models_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/models is absent; the real-world model tests need it";
-  const SharedModel models[] = {{"spot.obj", 2930, 5856},         {"teapot.obj", 3644, 6320},
-                                {"suzanne.obj", 507, 968},        {"stanford-bunny.obj", 35947, 69451},
-                                {"fandisk.obj", 6475, 12946},     {"BoxVertexColors.gltf", 24, 12}};
+  const SharedModel models[] = {{"spot.obj", 2930, 5856},     {"teapot.obj", 3644, 6320},
+                                {"suzanne.obj", 507, 968},    {"stanford-bunny.obj", 35947, 69451},
+                                {"fandisk.obj", 6475, 12946}, {"BoxVertexColors.gltf", 24, 12}};
   for (const SharedModel& model : models) {
     SCOPED_TRACE(model.name);
     const LoadedMesh loaded = load_mesh(dir / model.name);
@@ -152,7 +172,8 @@ TEST(LoadMesh, EverySharedModelLoads) {
     EXPECT_EQ(loaded.mesh.normals.size(), loaded.mesh.vertex_count());
     EXPECT_EQ(loaded.mesh.colors.size(), loaded.mesh.vertex_count());
     for (const glm::vec3& n : loaded.mesh.normals) ASSERT_NEAR(glm::length(n), 1.0f, 1e-4f);
-    for (const glm::uvec3& t : loaded.mesh.triangles) ASSERT_LT(std::max({t.x, t.y, t.z}), loaded.mesh.vertex_count());
+    for (const glm::uvec3& t : loaded.mesh.triangles)
+      ASSERT_LT(std::max({t.x, t.y, t.z}), loaded.mesh.vertex_count());
   }
 }
 

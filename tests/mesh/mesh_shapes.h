@@ -1,9 +1,8 @@
 // Test shapes for curvature and painting, built in code.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cmath>
+#include <glm/glm.hpp>
 #include <map>
 #include <numbers>
 #include <tuple>
@@ -67,7 +66,8 @@ inline Mesh make_cylinder(float radius, float length, int rings, int segments) {
   for (int r = 0; r <= rings; ++r)
     for (int s = 0; s < segments; ++s) {
       const float phi = 2.0f * pi * float(s) / float(segments);
-      m.positions.push_back({radius * std::cos(phi), radius * std::sin(phi), length * (float(r) / float(rings) - 0.5f)});
+      m.positions.push_back(
+          {radius * std::cos(phi), radius * std::sin(phi), length * (float(r) / float(rings) - 0.5f)});
       m.normals.push_back({std::cos(phi), std::sin(phi), 0.0f});
     }
   const auto at = [segments](int r, int s) { return uint32_t(r * segments + (s % segments)); };
@@ -91,8 +91,10 @@ inline double red_total_variation(const Mesh& m) {
     if (twice_area <= 0.0) continue;
     const glm::dvec3 unit = n / twice_area;
     // Gradient of the linear interpolant: sum of value × (normal × opposite edge) / (2 area).
-    const glm::dvec3 gradient = (double(m.colors[t.x].r) * glm::cross(unit, c - b) + double(m.colors[t.y].r) * glm::cross(unit, a - c) +
-                                 double(m.colors[t.z].r) * glm::cross(unit, b - a)) / twice_area;
+    const glm::dvec3 gradient = (double(m.colors[t.x].r) * glm::cross(unit, c - b) +
+                                 double(m.colors[t.y].r) * glm::cross(unit, a - c) +
+                                 double(m.colors[t.z].r) * glm::cross(unit, b - a)) /
+                                twice_area;
     total += 0.5 * twice_area * glm::length(gradient);
   }
   return total;

@@ -17,8 +17,10 @@ inline std::filesystem::path write_text(const std::filesystem::path& path, const
   return path;
 }
 
-inline std::filesystem::path write_bytes(const std::filesystem::path& path, const std::vector<uint8_t>& bytes) {
-  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+inline std::filesystem::path write_bytes(const std::filesystem::path& path,
+                                         const std::vector<uint8_t>& bytes) {
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
   return path;
 }
 

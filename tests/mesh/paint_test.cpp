@@ -1,4 +1,6 @@
 // paint_mesh and paint_rules_from_json: regions, gradients, ridges, blending, channels, smoothing, errors.
+#include "mesh/paint.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,7 +11,6 @@
 #include "core/error.h"
 #include "helpers.h"
 #include "mesh/load.h"
-#include "mesh/paint.h"
 #include "mesh_shapes.h"
 
 namespace relievo {
@@ -17,7 +18,9 @@ namespace {
 
 using nlohmann::json;
 
-PaintRules rules_of(const char* text) { return paint_rules_from_json(json::parse(text), "test.paint.json"); }
+PaintRules rules_of(const char* text) {
+  return paint_rules_from_json(json::parse(text), "test.paint.json");
+}
 
 // Vertex indices sorted by a key.
 template <class Key>
@@ -70,13 +73,15 @@ TEST(Paint, GradientIsMonotoneAlongTheAxis) {
   const Mesh sphere = test::make_sphere(2.0f, 24, 48);
   for (const char* axis : {R"("y")", R"("-x")", "[1, 1, 0]"}) {
     SCOPED_TRACE(axis);
-    const std::string text = std::string(R"({"rules": [{"type": "gradient", "units": "box", "axis": )") + axis +
-                             R"(, "from": 0.2, "to": 0.8, "values": [0.2, 0.8]}]})";
+    const std::string text = std::string(R"({"rules": [{"type": "gradient", "units": "box", "axis": )") +
+                             axis + R"(, "from": 0.2, "to": 0.8, "values": [0.2, 0.8]}]})";
     const PaintRules rules = rules_of(text.c_str());
     const glm::vec3 direction = std::get<GradientRule>(rules.rules[0].shape).axis;
     const Mesh m = paint_mesh(sphere, rules).mesh;
-    const std::vector<size_t> order = sorted_by(m.vertex_count(), [&](size_t v) { return glm::dot(m.positions[v], direction); });
-    for (size_t i = 1; i < order.size(); ++i) ASSERT_GE(m.colors[order[i]].r, m.colors[order[i - 1]].r - 1e-6f);
+    const std::vector<size_t> order =
+        sorted_by(m.vertex_count(), [&](size_t v) { return glm::dot(m.positions[v], direction); });
+    for (size_t i = 1; i < order.size(); ++i)
+      ASSERT_GE(m.colors[order[i]].r, m.colors[order[i - 1]].r - 1e-6f);
     EXPECT_FLOAT_EQ(m.colors[order.front()].r, 0.2f);  // constant beyond the ends
     EXPECT_FLOAT_EQ(m.colors[order.back()].r, 0.8f);
   }
@@ -86,7 +91,8 @@ TEST(Paint, CurvatureRuleMarksCubeEdges) {
   const Mesh cube = test::make_grid_cube(8);
   for (const bool high : {true, false}) {
     const Mesh m = paint_mesh(cube, rules_of(high ? R"({"rules": [{"type": "curvature", "convex": "high"}]})"
-                                                  : R"({"rules": [{"type": "curvature", "convex": "low"}]})")).mesh;
+                                                  : R"({"rules": [{"type": "curvature", "convex": "low"}]})"))
+                       .mesh;
     double edge = 0.0, face = 0.0;
     size_t edges = 0, faces = 0;
     for (size_t v = 0; v < m.vertex_count(); ++v) {
@@ -95,8 +101,10 @@ TEST(Paint, CurvatureRuleMarksCubeEdges) {
       if (spot == test::CubeSpot::face) face += m.colors[v].r, ++faces;
     }
     ASSERT_GT(faces, 0u);
-    if (high) EXPECT_GT(edge / double(edges), face / double(faces) + 0.5);
-    else EXPECT_LT(edge / double(edges), face / double(faces) - 0.5);
+    if (high)
+      EXPECT_GT(edge / double(edges), face / double(faces) + 0.5);
+    else
+      EXPECT_LT(edge / double(edges), face / double(faces) - 0.5);
   }
 }
 
@@ -104,12 +112,14 @@ TEST(Paint, CurvatureRuleMarksFandiskCreases) {
   const auto dir = test::shared_models_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/models is absent; the real-world model tests need it";
   const Mesh fandisk = load_mesh(dir / "fandisk.obj").mesh;
-  const Mesh m = paint_mesh(fandisk, rules_of(R"({"rules": [{"type": "curvature", "measure": "absolute"}]})")).mesh;
+  const Mesh m =
+      paint_mesh(fandisk, rules_of(R"({"rules": [{"type": "curvature", "measure": "absolute"}]})")).mesh;
   // A vertex is on a crease when an incident edge's dihedral angle exceeds 30°, flat when none exceeds 2°.
   std::vector<float> sharpest(m.vertex_count(), 0.0f);
   std::map<std::pair<uint32_t, uint32_t>, glm::vec3> first_normal;
   for (const glm::uvec3& t : m.triangles) {
-    const glm::vec3 n = glm::normalize(glm::cross(m.positions[t.y] - m.positions[t.x], m.positions[t.z] - m.positions[t.x]));
+    const glm::vec3 n =
+        glm::normalize(glm::cross(m.positions[t.y] - m.positions[t.x], m.positions[t.z] - m.positions[t.x]));
     for (int k = 0; k < 3; ++k) {
       const auto edge = std::minmax(t[k], t[(k + 1) % 3]);
       const auto [it, inserted] = first_normal.try_emplace(edge, n);
@@ -131,13 +141,23 @@ TEST(Paint, CurvatureRuleMarksFandiskCreases) {
 
 TEST(Paint, BlendModesAndOpacity) {
   const Mesh sphere = test::make_sphere(1.0f, 12, 24);
-  const Mesh base = paint_mesh(sphere, rules_of(R"({"rules": [{"type": "gradient", "axis": "y", "from": -1, "to": 1, "values": [0, 1]}]})")).mesh;
+  const Mesh base =
+      paint_mesh(
+          sphere,
+          rules_of(
+              R"({"rules": [{"type": "gradient", "axis": "y", "from": -1, "to": 1, "values": [0, 1]}]})"))
+          .mesh;
   const auto with = [&](const char* rule) {
-    return paint_mesh(base, paint_rules_from_json(json::parse(std::string(R"({"rules": [)") + rule + "]}"), "t")).mesh;
+    return paint_mesh(base,
+                      paint_rules_from_json(json::parse(std::string(R"({"rules": [)") + rule + "]}"), "t"))
+        .mesh;
   };
-  const Mesh raised = with(R"({"type": "sphere", "center": [0, 0, 0], "radius": 5, "value": 0.5, "blend": "max"})");
-  const Mesh lowered = with(R"({"type": "sphere", "center": [0, 0, 0], "radius": 5, "value": 0.5, "blend": "min"})");
-  const Mesh half = with(R"({"type": "sphere", "center": [0, 0, 0], "radius": 5, "value": 1, "opacity": 0.5})");
+  const Mesh raised =
+      with(R"({"type": "sphere", "center": [0, 0, 0], "radius": 5, "value": 0.5, "blend": "max"})");
+  const Mesh lowered =
+      with(R"({"type": "sphere", "center": [0, 0, 0], "radius": 5, "value": 0.5, "blend": "min"})");
+  const Mesh half =
+      with(R"({"type": "sphere", "center": [0, 0, 0], "radius": 5, "value": 1, "opacity": 0.5})");
   for (size_t v = 0; v < sphere.vertex_count(); ++v) {
     const float r = base.colors[v].r;
     EXPECT_FLOAT_EQ(raised.colors[v].r, std::max(r, 0.5f));
@@ -150,8 +170,10 @@ TEST(Paint, ChannelsAndAlbedo) {
   Mesh sphere = test::make_sphere(1.0f, 12, 24);
   for (glm::vec4& c : sphere.colors) c = glm::vec4(0.3f, 0.6f, 0.9f, 1.0f);
   const Mesh kept = paint_mesh(sphere, rules_of(R"({"base": 0.8, "rules": []})")).mesh;
-  const Mesh green = paint_mesh(sphere, rules_of(R"({"rules": [{"type": "sphere", "center": [0, 0, 0], "radius": 5,
-      "value": 0, "channels": ["green"]}]})")).mesh;
+  const Mesh green =
+      paint_mesh(sphere, rules_of(R"({"rules": [{"type": "sphere", "center": [0, 0, 0], "radius": 5,
+      "value": 0, "channels": ["green"]}]})"))
+          .mesh;
   const Mesh albedo = paint_mesh(sphere, rules_of(R"({"albedo": [0.9, 0.8, 0.7], "rules": []})")).mesh;
   for (size_t v = 0; v < sphere.vertex_count(); ++v) {
     EXPECT_EQ(kept.colors[v], glm::vec4(0.8f, 0.6f, 0.9f, 1.0f));
@@ -164,7 +186,8 @@ TEST(Paint, SmoothingSoftensTheEdges) {
   const Mesh sphere = test::make_sphere(1.0f, 24, 48);
   const char* rule = R"("rules": [{"type": "sphere", "center": [1, 0, 0], "radius": 0.8, "value": 1}])";
   const Mesh hard = paint_mesh(sphere, rules_of((std::string(R"({"base": 0, )") + rule + "}").c_str())).mesh;
-  const PaintResult soft = paint_mesh(sphere, rules_of((std::string(R"({"base": 0, "smooth": 4, )") + rule + "}").c_str()));
+  const PaintResult soft =
+      paint_mesh(sphere, rules_of((std::string(R"({"base": 0, "smooth": 4, )") + rule + "}").c_str()));
   EXPECT_EQ(soft.report.smoothing_passes, 4);
   EXPECT_LT(test::red_total_variation(soft.mesh), test::red_total_variation(hard));
   EXPECT_GE(soft.report.red_min, 0.0f);
@@ -188,14 +211,21 @@ TEST(PaintRulesJson, BadRulesNameTheFileAndTheField) {
       {R"({"albedo": [1, 2], "rules": []})", "albedo: must be an array of three numbers"},
       {R"({"rules": [{"center": [0, 0, 0]}]})", "rules[0]: missing \"type\""},
       {R"({"rules": [{"type": "cube"}]})", "rules[0].type: must be one of"},
-      {R"({"rules": [{"type": "sphere", "center": [0, 0, 0], "radius": 0, "value": 1}]})", "rules[0].radius: must be in (0"},
-      {R"({"rules": [{"type": "sphere", "center": [0, 0], "radius": 1, "value": 1}]})", "rules[0].center: must be an array"},
+      {R"({"rules": [{"type": "sphere", "center": [0, 0, 0], "radius": 0, "value": 1}]})",
+       "rules[0].radius: must be in (0"},
+      {R"({"rules": [{"type": "sphere", "center": [0, 0], "radius": 1, "value": 1}]})",
+       "rules[0].center: must be an array"},
       {R"({"rules": [{"type": "sphere", "center": [0, 0, 0], "radius": 1}]})", "rules[0].value: missing"},
-      {R"({"rules": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "value": 1, "radus": 2}]})", "unknown field 'radus'"},
-      {R"({"rules": [{"type": "gradient", "axis": "w", "from": 0, "to": 1, "values": [0, 1]}]})", "rules[0].axis"},
-      {R"({"rules": [{"type": "gradient", "axis": [0, 0, 0], "from": 0, "to": 1, "values": [0, 1]}]})", "zero vector"},
-      {R"({"rules": [{"type": "gradient", "axis": "x", "from": 1, "to": 1, "values": [0, 1]}]})", "must differ"},
-      {R"({"rules": [{"type": "gradient", "axis": "x", "from": 0, "to": 1, "values": [0, 3]}]})", "rules[0].values"},
+      {R"({"rules": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "value": 1, "radus": 2}]})",
+       "unknown field 'radus'"},
+      {R"({"rules": [{"type": "gradient", "axis": "w", "from": 0, "to": 1, "values": [0, 1]}]})",
+       "rules[0].axis"},
+      {R"({"rules": [{"type": "gradient", "axis": [0, 0, 0], "from": 0, "to": 1, "values": [0, 1]}]})",
+       "zero vector"},
+      {R"({"rules": [{"type": "gradient", "axis": "x", "from": 1, "to": 1, "values": [0, 1]}]})",
+       "must differ"},
+      {R"({"rules": [{"type": "gradient", "axis": "x", "from": 0, "to": 1, "values": [0, 3]}]})",
+       "rules[0].values"},
       {R"({"rules": [{"type": "curvature", "convex": "up"}]})", "rules[0].convex: must be one of"},
       {R"({"rules": [{"type": "curvature", "percentile": 0}]})", "rules[0].percentile"},
       {R"({"rules": [{"type": "curvature", "blend": "screen"}]})", "rules[0].blend"},
@@ -217,7 +247,8 @@ TEST(PaintRulesJson, BadRulesNameTheFileAndTheField) {
 }
 
 TEST(PaintRulesJson, ReadsEveryField) {
-  const PaintRules rules = rules_of(R"({"comment": "all of it", "albedo": [0.9, 0.8, 0.7], "base": 0.25, "smooth": 3,
+  const PaintRules rules =
+      rules_of(R"({"comment": "all of it", "albedo": [0.9, 0.8, 0.7], "base": 0.25, "smooth": 3,
       "rules": [
         {"type": "sphere", "units": "box", "center": [0.5, 1, 0.5], "radius": 0.2, "falloff": 0.1, "value": 1,
          "blend": "max", "opacity": 0.75, "channels": ["red", "blue"], "comment": "head"},

@@ -1,10 +1,11 @@
 // save_mesh: PLY and GLB round trips through load_mesh, deterministic bytes, atomic writes, bad input.
+#include "mesh/save.h"
+
 #include <gtest/gtest.h>
 
 #include "core/error.h"
 #include "helpers.h"
 #include "mesh/load.h"
-#include "mesh/save.h"
 
 namespace relievo {
 namespace {
@@ -16,7 +17,8 @@ Mesh painted_sphere() {
     const glm::vec3 p = mesh.positions[i];
     mesh.colors[i] = glm::vec4(0.5f + 0.3f * p.x, 0.5f + 0.3f * p.y, 0.5f - 0.3f * p.z, 1.0f);
   }
-  for (const glm::uvec3& t : mesh.triangles) mesh.face_objects.push_back(mesh.positions[t.x].y > 0.0f ? 1u : 0u);
+  for (const glm::uvec3& t : mesh.triangles)
+    mesh.face_objects.push_back(mesh.positions[t.x].y > 0.0f ? 1u : 0u);
   return mesh;
 }
 

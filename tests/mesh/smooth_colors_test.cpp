@@ -1,8 +1,9 @@
 // smooth_colors: lowers the colour field's total variation, keeps values in range, only the chosen channels.
+#include "mesh/smooth_colors.h"
+
 #include <gtest/gtest.h>
 
 #include "helpers.h"
-#include "mesh/smooth_colors.h"
 #include "mesh_shapes.h"
 
 namespace relievo {
@@ -41,7 +42,8 @@ TEST(SmoothColors, CopiesAlongASeamStayEqual) {
   Mesh seam;
   seam.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
   seam.triangles = {{0, 1, 2}, {3, 5, 4}};
-  seam.colors = {glm::vec4(1.0f), glm::vec4(1.0f), glm::vec4(1.0f), glm::vec4(0.0f), glm::vec4(0.0f), glm::vec4(0.0f)};
+  seam.colors = {glm::vec4(1.0f), glm::vec4(1.0f), glm::vec4(1.0f),
+                 glm::vec4(0.0f), glm::vec4(0.0f), glm::vec4(0.0f)};
   const std::vector<glm::vec4> smoothed = smooth_colors(seam, {1, 0.5f, {true, false, false, false}});
   EXPECT_EQ(smoothed[1].r, smoothed[3].r);
   EXPECT_EQ(smoothed[2].r, smoothed[4].r);

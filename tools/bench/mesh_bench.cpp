@@ -18,7 +18,8 @@ const std::filesystem::path kModels = std::filesystem::path(RELIEVO_SOURCE_DIR) 
 
 void BM_LoadBunnyObj(benchmark::State& state) {
   const auto path = kShared / "stanford-bunny.obj";
-  if (!std::filesystem::exists(path)) return state.SkipWithError("stanford-bunny.obj not found in the shared models folder");
+  if (!std::filesystem::exists(path))
+    return state.SkipWithError("stanford-bunny.obj not found in the shared models folder");
   for (auto _ : state) benchmark::DoNotOptimize(load_mesh(path));
 }
 BENCHMARK(BM_LoadBunnyObj)->Unit(benchmark::kMillisecond);
@@ -30,7 +31,8 @@ BENCHMARK(BM_LoadSpotPly)->Unit(benchmark::kMillisecond);
 
 void BM_PrincipalCurvaturesBunny(benchmark::State& state) {
   const auto path = kShared / "stanford-bunny.obj";
-  if (!std::filesystem::exists(path)) return state.SkipWithError("stanford-bunny.obj not found in the shared models folder");
+  if (!std::filesystem::exists(path))
+    return state.SkipWithError("stanford-bunny.obj not found in the shared models folder");
   const Mesh bunny = load_mesh(path).mesh;
   for (auto _ : state) benchmark::DoNotOptimize(principal_curvatures(bunny));
 }
@@ -45,7 +47,8 @@ BENCHMARK(BM_PaintSpot)->Unit(benchmark::kMillisecond);
 
 void BM_EncodePlyBunny(benchmark::State& state) {
   const auto path = kShared / "stanford-bunny.obj";
-  if (!std::filesystem::exists(path)) return state.SkipWithError("stanford-bunny.obj not found in the shared models folder");
+  if (!std::filesystem::exists(path))
+    return state.SkipWithError("stanford-bunny.obj not found in the shared models folder");
   const Mesh bunny = load_mesh(path).mesh;
   for (auto _ : state) benchmark::DoNotOptimize(encode_ply(bunny));
 }
@@ -53,7 +56,8 @@ BENCHMARK(BM_EncodePlyBunny)->Unit(benchmark::kMillisecond);
 
 void BM_EncodeGlbBunny(benchmark::State& state) {
   const auto path = kShared / "stanford-bunny.obj";
-  if (!std::filesystem::exists(path)) return state.SkipWithError("stanford-bunny.obj not found in the shared models folder");
+  if (!std::filesystem::exists(path))
+    return state.SkipWithError("stanford-bunny.obj not found in the shared models folder");
   const Mesh bunny = load_mesh(path).mesh;
   for (auto _ : state) benchmark::DoNotOptimize(encode_glb(bunny));
 }
