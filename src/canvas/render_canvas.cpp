@@ -160,6 +160,15 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
   // about 1%, so shading as we go costs less than a second pass gathering vertex data per pixel).
   RasterOptions options;
   options.cull = CullMode::none;
+  // Locals, not members, in the fragment code: the compiler cannot keep a member in a register across
+  // the float stores below (they might alias it).
+  const float ambient = params.ambient, diffuse = params.diffuse;
+  const bool directional = params.directional_light;
+  int32_t* out_object = canvas.object_id.pixels.data();
+  glm::vec3 *out_normal = canvas.normal.pixels.data(), *out_albedo = canvas.albedo.pixels.data(),
+            *out_shade = canvas.shade.pixels.data();
+  float* out_detail = canvas.detail.pixels.data();
+  glm::vec2* out_principal = principal ? canvas.principal_direction.pixels.data() : nullptr;
   for (const uint32_t f : order) {
     const glm::uvec3 t = mesh.triangles[f];
     const std::array<glm::vec4, 3> triangle_clip = {clip[t.x], clip[t.y], clip[t.z]};
@@ -194,15 +203,15 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
           normal = normal_squared > 0.0f ? normal * (1.0f / std::sqrt(normal_squared)) : face_normal;
           const glm::vec4 color = b.x * c0 + b.y * c1 + b.z * c2;
           const glm::vec3 albedo = glm::clamp(glm::vec3(color), 0.0f, 1.0f);
-          const glm::vec3 to_light = params.directional_light ? light_direction : glm::normalize(light - p);
+          const glm::vec3 to_light = directional ? light_direction : glm::normalize(light - p);
           const float lambert = std::max(0.0f, glm::dot(normal, to_light));
-          canvas.object_id.pixels[i] = object;
-          canvas.normal.pixels[i] = normal;
-          canvas.albedo.pixels[i] = albedo;
-          canvas.shade.pixels[i] = albedo * (params.ambient + params.diffuse * lambert);
-          canvas.detail.pixels[i] = albedo.r;
-          if (principal)
-            canvas.principal_direction.pixels[i] = project_direction(
+          out_object[i] = object;
+          out_normal[i] = normal;
+          out_albedo[i] = albedo;
+          out_shade[i] = albedo * (ambient + diffuse * lambert);
+          out_detail[i] = albedo.r;
+          if (out_principal)
+            out_principal[i] = project_direction(
                 view_projection, b.x * mesh.positions[t.x] + b.y * mesh.positions[t.y] + b.z * mesh.positions[t.z],
                 b.x * d0 + b.y * d1 + b.z * d2, w, h);
         });
