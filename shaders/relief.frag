@@ -2,42 +2,35 @@
 // Relief mapping (Policarpo, Oliveira & Comba 2005) of a height field over the canvas. The march runs in
 // relief space itself, where height and canvas share one unit (canvas width = 1): this is the length
 // normalisation, so depth never exaggerates with the quad's size. Linear search for the first sample under
-// the height field, binary refinement between the last two samples, then a second march toward the point
-// light for self-shadowing. Step counts follow the distance the ray travels across the texture (more at
-// grazing angles) and are bounded by the u_*_max uniforms.
+// the height field, binary refinement between the last two samples. The step count follows the texels the
+// view ray crosses in the slab (more at grazing angles), bounded by u_linear_max; a ray that crosses less
+// than one texel (the straight top view) needs no search. Self-shadowing reads the visibility the shadow
+// pass (relief_shadow.frag) marched toward the light; shading is lighting.glsl, as the CPU preview.
 #include "lighting.glsl"
+#include "relief_height.glsl"
 #include "srgb.glsl"
 
-in vec3 v_position;
+in vec3 v_position;  // on the slab top
 out vec4 o_color;
 
-uniform sampler2D u_height;   // relief units (R32F)
-uniform sampler2D u_normal;   // unit normal, relief space, stored as n * 0.5 + 0.5
-uniform sampler2D u_albedo;   // linear RGB (decoded on upload)
-uniform vec2 u_extent;        // canvas size in relief units: (1, height / width)
-uniform vec2 u_texels;        // map size in texels
-uniform float u_top;          // z of the slab top: the largest height
+uniform sampler2D u_normal;   // normal.png bytes: n = normalize(rgb * 2 - 1), relief space
+uniform sampler2D u_albedo;   // albedo.png bytes, sRGB-encoded
+uniform sampler2D u_shadow;   // light visibility per texel (shadow pass)
 uniform vec3 u_eye;           // perspective: eye position, relief space
 uniform vec3 u_view_direction;// orthographic: unit viewing direction
 uniform int u_orthographic;
 uniform int u_linear_min;     // linear-search steps, lower and upper bound
 uniform int u_linear_max;
 uniform int u_binary_steps;
-uniform int u_shadow_max;     // shadow-march steps, upper bound
 uniform int u_self_shadowing;
-uniform vec3 u_light;         // point light, relief space
 uniform Material u_material;
 uniform vec3 u_background;
 
-const int kLoopLimit = 256;   // compile-time bound of every loop
-
-vec2 uv_of(vec2 xy) { return vec2(xy.x / u_extent.x, 1.0 - xy.y / u_extent.y); }
-float height_at(vec2 xy) { return texture(u_height, uv_of(xy)).r; }
-float texel_travel(vec3 delta) { return length(delta.xy / u_extent * u_texels); }
-
 // Ray parameter of the first intersection with the height field along p + t * d, t in [0, 1].
 float intersect(vec3 p, vec3 d) {
-  int steps = clamp(int(ceil(texel_travel(d))), u_linear_min, u_linear_max);
+  float travel = texel_travel(d);
+  if (travel < 1.0) return 1.0;  // stays within a texel: the hit is straight below
+  int steps = clamp(int(ceil(travel)), u_linear_min, u_linear_max);
   float dt = 1.0 / float(steps);
   float before = 0.0, after = 1.0;
   for (int i = 1; i <= kLoopLimit && i <= steps; ++i) {
@@ -54,22 +47,6 @@ float intersect(vec3 p, vec3 d) {
   return after;
 }
 
-// 1 when the segment from the surface point p toward the light leaves the slab without passing under the
-// height field, else 0.
-float light_visibility(vec3 p) {
-  vec3 to_light = u_light - p;
-  if (to_light.z <= 0.0) return 0.0;
-  float exit = min((u_top - p.z) / to_light.z, 1.0);
-  vec3 d = to_light * exit;
-  int steps = clamp(int(ceil(texel_travel(d))), 1, u_shadow_max);
-  float bias = 0.002 * u_top + 1e-6;
-  for (int i = 1; i <= kLoopLimit && i <= steps; ++i) {
-    vec3 q = p + (float(i) / float(steps)) * d;
-    if (q.z < height_at(q.xy) - bias) return 0.0;
-  }
-  return 1.0;
-}
-
 void main() {
   vec3 direction = u_orthographic == 1 ? u_view_direction : normalize(v_position - u_eye);
   if (direction.z >= -1e-4) discard;  // looking at the slab from below or edge-on
@@ -83,8 +60,8 @@ void main() {
   vec2 uv = uv_of(hit.xy);
   hit.z = texture(u_height, uv).r;
   vec3 n = normalize(texture(u_normal, uv).xyz * 2.0 - 1.0);
-  vec3 albedo = texture(u_albedo, uv).rgb;
+  vec3 albedo = srgb_decode(texture(u_albedo, uv).rgb);
   vec3 l = normalize(u_light - hit);
-  float lit = u_self_shadowing == 1 && dot(n, l) > 0.0 ? light_visibility(hit) : 1.0;
+  float lit = u_self_shadowing == 1 && dot(n, l) > 0.0 ? texture(u_shadow, uv).r : 1.0;
   o_color = vec4(srgb_encode(shade_point(albedo, n, l, -direction, lit, u_material)), 1.0);
 }

@@ -35,6 +35,7 @@ relievo::view::ViewOptions parse(int argc, char** argv) {
   app.add_option("--material", options.material, "oil | clay | bronze | stone material preset");
   app.add_option("--shading", options.shading, "Model shading: toon | lambert | colors");
   app.add_flag("--no-shadows", options.no_shadows, "Relief: self-shadowing off");
+  app.add_flag("--moving-light", options.moving_light, "Automated runs: the light circles the canvas over the frames");
   app.add_flag("--silhouette-only", options.silhouette_only, "Model: outline only on the outer silhouette");
   app.add_flag("--constant-width", options.constant_width, "Model: outline width constant with distance");
   app.add_option("--yaw", yaw, "Model camera yaw, degrees");

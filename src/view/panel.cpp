@@ -100,7 +100,7 @@ void brush_controls(ViewState& state, PanelActions& actions) {
 
 }  // namespace
 
-PanelActions draw_panel(ViewState& state, PipelineSettings& pipeline, const PanelInfo& info) {
+PanelActions draw_panel(ViewState& state, GenerateParams& pipeline, const PanelInfo& info) {
   PanelActions actions;
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(360, 0), ImGuiCond_FirstUseEver);

@@ -8,9 +8,11 @@
 
 #include "view/view_state.h"
 
-namespace relievo::view {
+namespace relievo {
+struct GenerateParams;
+}
 
-struct PipelineSettings;
+namespace relievo::view {
 
 /// What the panel shows but does not change.
 struct PanelInfo {
@@ -34,6 +36,6 @@ struct PanelActions {
   bool material_changed = false;   ///< state.material_style changed: reload the preset
 };
 
-PanelActions draw_panel(ViewState& state, PipelineSettings& pipeline, const PanelInfo& info);
+PanelActions draw_panel(ViewState& state, GenerateParams& pipeline, const PanelInfo& info);
 
 }  // namespace relievo::view

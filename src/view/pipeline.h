@@ -1,37 +1,28 @@
-// regenerate: the whole pipeline on the painted model, as the viewer's Regenerate button runs it on its
-// worker thread — render_canvas → make_strokes → build_stroke_meshes → compose → bake — producing the
-// Scene parts the modes show (relief maps, stroke meshes, planar strokes). PipelineSettings gathers the
-// stages' own parameter structs, so every parameter the panel edits is the stage's real one.
+// regenerate: the pipeline of `relievo generate` on the painted model, in memory, as the viewer's
+// Regenerate runs it on its worker thread — render_canvas → make_strokes → build_stroke_meshes (colours
+// styled by the material) → compose → bake — producing the Scene parts the modes show: relief maps,
+// placed stroke meshes, planar strokes. The settings are generate's own GenerateParams, so every
+// parameter the panel edits is the stage's real one and a generate folder's report reproduces its run.
 #pragma once
 
-#include <glm/glm.hpp>
-
-#include <cstdint>
-
-#include "canvas/render_canvas.h"
-#include "compose/bake.h"
-#include "compose/compose.h"
+#include "export/generate_params.h"
 #include "mesh/mesh.h"
-#include "relief/style.h"
 #include "view/regenerate_worker.h"
 #include "view/scene.h"
 
 namespace relievo::view {
 
-struct PipelineSettings {
-  int canvas_size = 512;           ///< canvas width = height, pixels (the interactive default; generate uses 1024)
-  float yaw_degrees = 30.0f;       ///< canvas camera (canvas/camera.h FramingParams)
-  float pitch_degrees = 15.0f;
-  Style style = Style::oil;
-  uint64_t seed = 1;
-  ComposeParams compose;
-};
+/// The interactive default: the style's preset at a 512-pixel canvas (generate's default is 1024).
+GenerateParams interactive_settings(Style style);
 
-/// Runs the pipeline. Reports each stage to `progress`. Deterministic for a model and settings.
+/// Runs the pipeline, reporting each stage to `progress`. Deterministic for a model and settings. With
+/// DirectionSource::curvature the principal directions are computed from the model first.
 /// @throws relievo::Error from the stages (e.g. InputError when the model covers no canvas pixel).
-Scene regenerate(const Mesh& model, const PipelineSettings& settings, JobProgress& progress);
+Scene regenerate(const Mesh& model, const GenerateParams& settings, JobProgress& progress);
 
-/// The panel widgets of every pipeline parameter (in the current Gui frame).
-void draw_pipeline_controls(PipelineSettings& settings);
+/// The panel widgets of the pipeline parameters (in the current Gui frame): canvas size and camera,
+/// seed, sampler r_min / r_max / k, direction source, stroke sizes, merge window and angle threshold,
+/// height ratio, smoothing λ and iterations. The style is chosen with the material.
+void draw_pipeline_controls(GenerateParams& settings);
 
 }  // namespace relievo::view

@@ -12,7 +12,8 @@
 namespace relievo::view {
 
 ReliefRenderer::ReliefRenderer(const std::filesystem::path& shader_directory)
-    : program_(std::make_unique<ShaderProgram>("relief.vert", "relief.frag", shader_directory)) {
+    : program_(std::make_unique<ShaderProgram>("relief.vert", "relief.frag", shader_directory)),
+      shadow_program_(std::make_unique<ShaderProgram>("relief_shadow.vert", "relief_shadow.frag", shader_directory)) {
   glBindVertexArray(vertex_array_.get());
   glBindBuffer(GL_ARRAY_BUFFER, vertices_.get());
   glBufferData(GL_ARRAY_BUFFER, 4 * sizeof(glm::vec3), nullptr, GL_DYNAMIC_DRAW);
@@ -30,11 +31,16 @@ void ReliefRenderer::upload(const ReliefImages& images) {
   if (images.normal.width != size.x || images.normal.height != size.y || images.albedo.width != size.x ||
       images.albedo.height != size.y)
     throw InputError("relief maps", "height, normal and albedo maps differ in size");
-  Image<glm::vec3> encoded(size.x, size.y);
-  for (size_t i = 0; i < encoded.pixels.size(); ++i) encoded.pixels[i] = images.normal.pixels[i] * 0.5f + 0.5f;
   upload_texture(height_, images.height);
-  upload_texture(normal_, encoded);
-  upload_texture(albedo_, images.albedo);
+  upload_texture(normal_, images.normal);
+  upload_texture(albedo_, images.albedo);  // decoded in the shader, by the CPU preview's formula
+  upload_texture(shadow_, Image<float>(size.x, size.y, 1.0f));
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_framebuffer_.get());
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, shadow_.get(), 0);
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (status != GL_FRAMEBUFFER_COMPLETE) throw GlError("the relief shadow framebuffer is incomplete");
+  shadow_key_ = glm::vec4(-1.0f);
   size_ = size;
   extent_ = {1.0f, float(size.y) / float(size.x)};
   top_ = *std::max_element(images.height.pixels.begin(), images.height.pixels.end());
@@ -47,8 +53,49 @@ void ReliefRenderer::upload(const ReliefImages& images) {
   check_gl("uploading the relief quad");
 }
 
+void ReliefRenderer::bind_maps() const {
+  const GLuint textures[4] = {height_.get(), normal_.get(), albedo_.get(), shadow_.get()};
+  for (int i = 0; i < 4; ++i) {
+    glActiveTexture(GLenum(GL_TEXTURE0 + i));
+    glBindTexture(GL_TEXTURE_2D, textures[i]);
+  }
+  glActiveTexture(GL_TEXTURE0);
+}
+
+void ReliefRenderer::update_shadows(const ReliefSettings& settings) {
+  const int steps = std::clamp(settings.shadow_max, 1, 256);
+  const glm::vec4 key(settings.light, float(steps));
+  if (key == shadow_key_) return;
+  GLint framebuffer = 0, viewport[4];
+  glGetIntegerv(GL_FRAMEBUFFER_BINDING, &framebuffer);
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_framebuffer_.get());
+  glViewport(0, 0, size_.x, size_.y);
+  ShaderProgram& p = *shadow_program_;
+  p.use();
+  p.set("u_height", 0);
+  p.set("u_normal", 1);
+  p.set("u_extent", extent_);
+  p.set("u_texels", glm::vec2(size_));
+  p.set("u_top", top_ + 1e-6f);
+  p.set("u_light", settings.light);
+  p.set("u_shadow_max", steps);
+  bind_maps();
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glBindVertexArray(empty_vertex_array_.get());
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+  glBindFramebuffer(GL_FRAMEBUFFER, GLuint(framebuffer));
+  glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+  shadow_key_ = key;
+  ++shadow_passes_;
+}
+
 void ReliefRenderer::draw(const OrbitCamera& camera, float aspect, const ReliefSettings& settings) {
   if (!ready()) return;
+  if (settings.self_shadowing) update_shadows(settings);
   ShaderProgram& p = *program_;
   p.use();
   p.set("u_view_projection", camera.projection(aspect) * camera.view());
@@ -62,7 +109,6 @@ void ReliefRenderer::draw(const OrbitCamera& camera, float aspect, const ReliefS
   p.set("u_linear_min", std::max(settings.linear_min, 1));
   p.set("u_linear_max", std::clamp(settings.linear_max, std::max(settings.linear_min, 1), 256));
   p.set("u_binary_steps", std::clamp(settings.binary_steps, 0, 32));
-  p.set("u_shadow_max", std::clamp(settings.shadow_max, 1, 256));
   p.set("u_self_shadowing", settings.self_shadowing ? 1 : 0);
   p.set("u_light", settings.light);
   p.set(std::string("u_material"), settings.material);
@@ -70,17 +116,13 @@ void ReliefRenderer::draw(const OrbitCamera& camera, float aspect, const ReliefS
   p.set("u_height", 0);
   p.set("u_normal", 1);
   p.set("u_albedo", 2);
-  const GLuint textures[3] = {height_.get(), normal_.get(), albedo_.get()};
-  for (int i = 0; i < 3; ++i) {
-    glActiveTexture(GLenum(GL_TEXTURE0 + i));
-    glBindTexture(GL_TEXTURE_2D, textures[i]);
-  }
+  p.set("u_shadow", 3);
+  bind_maps();
   glDisable(GL_CULL_FACE);
   glDisable(GL_DEPTH_TEST);
   glBindVertexArray(vertex_array_.get());
   glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
   glBindVertexArray(0);
-  glActiveTexture(GL_TEXTURE0);
 }
 
 OrbitCamera relief_camera(glm::vec2 extent, float aspect) {

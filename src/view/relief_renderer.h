@@ -1,5 +1,7 @@
 // ReliefRenderer (mode 2): the baked relief maps on a canvas quad, relief-mapped in relief space with the
-// point light of ReliefSettings (shaders/relief.vert, relief.frag).
+// point light of ReliefSettings (shaders/relief.vert, relief.frag). Self-shadowing is a pass of its own
+// (relief_shadow.*) at map resolution into a visibility texture, run again only when the light, the maps
+// or the shadow settings change, so a still light costs nothing per frame.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -8,6 +10,7 @@
 #include <memory>
 
 #include "core/image.h"
+#include "core/png.h"
 #include "view/gl_objects.h"
 #include "render/material.h"
 #include "view/orbit_camera.h"
@@ -17,11 +20,12 @@ namespace relievo::view {
 class ShaderProgram;
 
 /// The maps the renderer shows; all three the same W×H, origin top-left (image rows), relief space
-/// x right, y up, canvas width = 1.
+/// x right, y up, canvas width = 1. Normals and albedo stay in their 8-bit file encodings (compose/bake.h):
+/// the shader decodes them exactly as the CPU preview does, and 8-bit textures sample fastest.
 struct ReliefImages {
-  Image<float> height;      ///< relief units, >= 0
-  Image<glm::vec3> normal;  ///< unit normals in relief space (z out of the canvas)
-  Image<glm::vec3> albedo;  ///< linear RGB in [0, 1]
+  Image<float> height;  ///< relief units, >= 0
+  Image<Rgba8> normal;  ///< n = normalize(rgb / 255 · 2 − 1), relief space (z out of the canvas)
+  Image<Rgba8> albedo;  ///< sRGB-encoded colour
 };
 
 struct ReliefSettings {
@@ -31,8 +35,7 @@ struct ReliefSettings {
   int linear_min = 2;       ///< linear-search steps at least (straight down, no travel)
   int linear_max = 64;      ///< ... and at most (grazing)
   int binary_steps = 6;     ///< refinement steps
-  int shadow_max = 64;      ///< shadow-march steps at most (one per texel crossed up to this; the CPU
-                            ///< preview allows 256, so long shadows may differ slightly)
+  int shadow_max = 256;     ///< shadow-march steps at most, one per texel crossed (the CPU preview's bound)
   glm::vec3 background{0.16f, 0.16f, 0.17f};  ///< outside the canvas, linear RGB
 };
 
@@ -49,12 +52,21 @@ class ReliefRenderer {
   glm::vec2 extent() const { return extent_; }
   /// Draws into the bound framebuffer (viewport already set).
   void draw(const OrbitCamera& camera, float aspect, const ReliefSettings& settings);
+  /// Shadow passes run so far (each light move, map change or shadow-setting change runs one).
+  size_t shadow_passes() const { return shadow_passes_; }
 
  private:
-  std::unique_ptr<ShaderProgram> program_;
+  void update_shadows(const ReliefSettings& settings);
+  void bind_maps() const;
+
+  std::unique_ptr<ShaderProgram> program_, shadow_program_;
   VertexArray vertex_array_;
   Buffer vertices_;
-  Texture height_, normal_, albedo_;
+  Texture height_, normal_, albedo_, shadow_;
+  Framebuffer shadow_framebuffer_;
+  VertexArray empty_vertex_array_;  ///< the shadow pass makes its triangle from gl_VertexID
+  glm::vec4 shadow_key_{-1.0f};     ///< light and step bound of the visibility texture; w < 0 = stale
+  size_t shadow_passes_ = 0;
   glm::ivec2 size_{0};
   glm::vec2 extent_{1.0f};
   float top_ = 0.0f;

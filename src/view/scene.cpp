@@ -5,7 +5,6 @@
 #include <cmath>
 #include <system_error>
 
-#include "compose/srgb.h"
 #include "core/error.h"
 #include "core/png.h"
 #include "core/report.h"
@@ -18,6 +17,12 @@ namespace fs = std::filesystem;
 namespace {
 
 /// The first of several JSON paths ("a/b") present in the report, or null.
+Image<Rgba8> rgba_of(const Image<Rgb8>& rgb) {
+  Image<Rgba8> rgba(rgb.width, rgb.height);
+  for (size_t i = 0; i < rgb.pixels.size(); ++i) rgba.pixels[i] = Rgba8(rgb.pixels[i], 255);
+  return rgba;
+}
+
 const nlohmann::json* find(const nlohmann::json& report, std::initializer_list<const char*> paths) {
   for (const char* path : paths) {
     const nlohmann::json* node = &report;
@@ -55,15 +60,30 @@ Scene load_folder(const fs::path& folder) {
   scene.relief = decode_relief_maps(read_png16(folder / "height.png"), scale->get<float>(),
                                     read_png_rgba(folder / "normal.png"), read_png_rgba(folder / "albedo.png"));
   scene.canvas_size = {scene.relief.height.width, scene.relief.height.height};
-  if (const auto* style = find(report, {"parameters/style", "style"}); style && style->is_string())
+  if (const auto* style = find(report, {"style"}); style && style->is_string()) {
     scene.style = style->get<std::string>();
-  scene.light = read_vec3(find(report, {"parameters/light", "light"}));
-  if (const auto color = read_vec3(find(report, {"parameters/canvas_color", "canvas_color"}))) scene.canvas_color = *color;
-  const auto* yaw = find(report, {"parameters/yaw", "yaw"});
-  const auto* pitch = find(report, {"parameters/pitch", "pitch"});
-  if (yaw && pitch && yaw->is_number() && pitch->is_number()) scene.camera_angles = glm::vec2(yaw->get<float>(), pitch->get<float>());
+    try {
+      parse_style(scene.style);
+    } catch (const UsageError& e) {
+      throw InputError((folder / "report.json").string(), e.what());
+    }
+  }
+  scene.light = read_vec3(find(report, {"preview/light_position"}));
+  if (const nlohmann::json* parameters = find(report, {"parameters"})) try {
+    const std::string source = (folder / "report.json").string() + ": parameters";
+    Style style = scene.style.empty() ? Style::oil : parse_style(scene.style);
+    config_style(*parameters, source, &style);
+    scene.parameters = style_preset(style);
+    apply_params_json(*parameters, source, &scene.parameters);
+    scene.has_parameters = true;
+    scene.style = std::string(style_name(style));
+    scene.canvas_color = scene.parameters.compose.canvas_color;
+    scene.camera_angles = glm::vec2(scene.parameters.canvas.framing.yaw_degrees, scene.parameters.canvas.framing.pitch_degrees);
+  } catch (const UsageError& e) {  // a bad style name in the report is bad input, not a bad command line
+    throw InputError((folder / "report.json").string(), e.what());
+  }
   // The model, when the report names one that is still there (relative paths: to the folder, then cwd).
-  if (const auto* model = find(report, {"input", "model", "parameters/model"}); model && model->is_string()) {
+  if (const auto* model = find(report, {"model"}); model && model->is_string()) {
     fs::path path = model->get<std::string>();
     std::error_code error;
     if (path.is_relative() && fs::exists(folder / path, error)) path = folder / path;
@@ -83,6 +103,10 @@ glm::vec2 Scene::extent() const {
   return {1.0f, 1.0f};
 }
 
+ReliefImages relief_images(const ReliefMaps& maps) {
+  return decode_relief_maps(maps.height, maps.height_scale, rgba_of(maps.normal), rgba_of(maps.albedo));
+}
+
 ReliefImages decode_relief_maps(const Image<uint16_t>& height, float height_scale, const Image<Rgba8>& normal,
                                 const Image<Rgba8>& albedo) {
   if (height.empty() || normal.width != height.width || normal.height != height.height ||
@@ -90,14 +114,9 @@ ReliefImages decode_relief_maps(const Image<uint16_t>& height, float height_scal
     throw InputError("relief maps", "height, normal and albedo maps are empty or differ in size");
   ReliefImages images;
   images.height = Image<float>(height.width, height.height);
-  images.normal = Image<glm::vec3>(height.width, height.height);
-  images.albedo = Image<glm::vec3>(height.width, height.height);
-  for (size_t i = 0; i < height.pixels.size(); ++i) {
-    images.height.pixels[i] = float(height.pixels[i]) / 65535.0f * height_scale;
-    const glm::vec3 n = glm::vec3(glm::vec3(normal.pixels[i])) / 255.0f * 2.0f - 1.0f;
-    images.normal.pixels[i] = glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 0, 1);
-    images.albedo.pixels[i] = from_srgb8(Rgb8(albedo.pixels[i]));
-  }
+  for (size_t i = 0; i < height.pixels.size(); ++i) images.height.pixels[i] = float(height.pixels[i]) / 65535.0f * height_scale;
+  images.normal = normal;
+  images.albedo = albedo;
   return images;
 }
 

@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "compose/bake.h"
 #include "core/png.h"
+#include "export/generate_params.h"
 #include "mesh/mesh.h"
 #include "relief/stroke_mesh.h"
 #include "strokes/stroke.h"
@@ -29,6 +31,8 @@ struct Scene {
   std::optional<glm::vec3> light;           ///< relief-space point light of the preview, when known
   std::string style;                        ///< "oil", "clay", "bronze", "stone", or empty
   std::optional<glm::vec2> camera_angles;   ///< yaw, pitch (degrees) of the canvas camera, when known
+  GenerateParams parameters;                ///< the generate run's parameters (report.json), when known
+  bool has_parameters = false;
 
   bool has_model() const { return !model.positions.empty(); }
   bool has_relief() const { return !relief.height.empty(); }
@@ -38,14 +42,17 @@ struct Scene {
 };
 
 /// Reads INPUT: a generate output folder (height.png, normal.png, albedo.png and report.json, whose
-/// maps.height_scale decodes the 16-bit heights; the model it names is loaded too when it still exists)
+/// maps.height_scale decodes the 16-bit heights; its "parameters", "style" and "preview.light_position"
+/// set the pipeline, material and light, and the "model" it names is loaded too when it still exists)
 /// or a model file (load_mesh).
 /// @throws InputError naming the file and the reason (missing, unreadable, inconsistent sizes).
 Scene load_scene(const std::filesystem::path& input);
 
-/// Decodes baked maps: 16-bit height × height_scale / 65535, normals rgb / 255 · 2 − 1 normalised,
-/// albedo sRGB-decoded to linear. @throws InputError when sizes differ.
+/// Decodes baked maps: heights 16-bit × height_scale / 65535; normals and albedo keep their 8-bit
+/// encodings (see ReliefImages). @throws InputError when sizes differ.
 ReliefImages decode_relief_maps(const Image<uint16_t>& height, float height_scale, const Image<Rgba8>& normal,
                                 const Image<Rgba8>& albedo);
+/// The same for maps baked in memory.
+ReliefImages relief_images(const ReliefMaps& maps);
 
 }  // namespace relievo::view

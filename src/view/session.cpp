@@ -49,14 +49,13 @@ Session::Session(const ViewOptions& options, Scene scene)
       relief_renderer_(shader_directory_),
       mesh_renderer_(shader_directory_),
       stroke_renderer_(shader_directory_) {
-  // Settings first: the scene's style picks the material, options override.
-  if (!scene.style.empty()) state_.material_style = parse_style(scene.style);
-  pipeline_.style = state_.material_style;
-  if (scene.camera_angles) {
-    pipeline_.yaw_degrees = scene.camera_angles->x;
-    pipeline_.pitch_degrees = scene.camera_angles->y;
-  }
-  apply_material(options.material.empty() ? state_.material_style : parse_style(options.material));
+  // Settings first: the generate run's parameters (or the style's interactive preset), options override.
+  const Style style = scene.style.empty() ? Style::oil : parse_style(scene.style);
+  pipeline_ = scene.has_parameters ? scene.parameters : interactive_settings(style);
+  state_.model.look = pipeline_.outline;
+  state_.material_style = pipeline_.style;
+  state_.relief.material = pipeline_.material.shading;  // exactly the preview's, custom values included
+  if (!options.material.empty()) apply_material(parse_style(options.material));
   if (!options.shading.empty()) {
     if (options.shading == "toon") state_.model.shading = ModelShading::toon;
     else if (options.shading == "lambert") state_.model.shading = ModelShading::lambert;
@@ -83,6 +82,8 @@ Session::Session(const ViewOptions& options, Scene scene)
     state_.light_height = scene_.light->z;
   }
   if (options.automated()) state_.light_follows_mouse = false;
+  // The model keeps outline.png's light unless the light is placed (by the mouse or --light).
+  state_.model_light_follows = state_.light_follows_mouse || !options.light.empty();
   update_model_light();
 }
 
@@ -100,7 +101,9 @@ bool Session::available(ViewMode mode) const {
 
 void Session::apply_material(Style style) {
   state_.material_style = style;
-  state_.relief.material = material_preset(style).shading;
+  pipeline_.style = style;
+  pipeline_.material = material_preset(style);
+  state_.relief.material = pipeline_.material.shading;
 }
 
 void Session::adopt(Scene scene) {
@@ -127,7 +130,11 @@ void Session::adopt(Scene scene) {
     stroke_renderer_.set_strokes(scene.strokes, scene_.canvas_size);
     scene_.strokes = std::move(scene.strokes);
   }
-  if (scene.light) scene_.light = scene.light;
+  if (scene.light) {
+    scene_.light = scene.light;
+    if (options_.light.empty()) state_.relief.light = *scene.light;  // the preview's light until placed
+  }
+  if (!scene.style.empty()) scene_.style = scene.style;
   // Reframe only when something new appears, so a regenerate keeps the user's view.
   const bool now[4] = {available(ViewMode::model), available(ViewMode::relief), available(ViewMode::mesh),
                        available(ViewMode::strokes)};
@@ -174,6 +181,7 @@ void Session::reset_cameras() {
 }
 
 void Session::update_model_light() {
+  if (!state_.model_light_follows) return;
   // The viewport stands for the canvas: the light shines from its relief-space point toward the centre.
   const glm::vec2 centre = 0.5f * scene_.extent();
   const glm::vec3 light = state_.relief.light;
@@ -256,11 +264,16 @@ void Session::run_automated() {
       throw InputError(options_.input.string(), std::string("has nothing to show in ") + mode_name(pane.mode) +
                                                    " mode" + (message_.empty() ? "" : " (" + message_ + ")"));
   const int frames = options_.frame_count();
+  // --moving-light: the light circles the canvas as the cursor would move it (a shadow pass per frame).
+  const std::vector<glm::vec3> lights =
+      options_.moving_light ? turntable_lights(state_.relief.light, scene_.extent().y, frames) : std::vector<glm::vec3>();
   for (int i = 0; i < frames; ++i) {
+    if (!lights.empty()) state_.relief.light = lights[size_t(i)];
     Stopwatch clock;
+    const double cpu_start = process_cpu_ms();
     frame(state_.show_panel);
     glFinish();  // count the whole frame, not just its submission
-    times_.add(clock.elapsed_ms());
+    times_.add(clock.elapsed_ms(), process_cpu_ms() - cpu_start);
     if (awaiting_first_frame_) {
       regenerate_timing_.first_frame_ms = since_request_.elapsed_ms();
       awaiting_first_frame_ = false;
@@ -304,9 +317,12 @@ void Session::write_outputs() const {
                    {"max", times_.ms.empty() ? 0.0 : *std::max_element(times_.ms.begin(), times_.ms.end())},
                    {"all", times_.ms}};
   j["fps_median"] = times_.median_ms() > 0.0 ? 1000.0 / times_.median_ms() : 0.0;
+  j["cpu_ms_median"] = times_.median_cpu_ms();  // all threads; / cores ≈ wall time on an idle machine
   j["renderer"] = window_.renderer();
   j["shaders"] = shader_directory_.empty() ? std::string("embedded") : shader_directory_.string();
   j["light"] = {state_.relief.light.x, state_.relief.light.y, state_.relief.light.z};
+  j["moving_light"] = options_.moving_light;
+  j["shadow_passes"] = relief_renderer_.shadow_passes();
   j["regenerate_ms"] = {{"pipeline", regenerate_timing_.pipeline_ms},
                         {"upload", regenerate_timing_.upload_ms},
                         {"first_frame", regenerate_timing_.first_frame_ms}};

@@ -94,7 +94,7 @@ class Session {
 
   Scene scene_;
   ViewState state_;
-  PipelineSettings pipeline_;
+  GenerateParams pipeline_;
   OrbitCamera model_camera_, relief_camera_, mesh_camera_;
   glm::ivec2 camera_size_{0};   ///< the window size the cameras were framed for
   VertexPainter painter_;

@@ -7,7 +7,7 @@
 #include <thread>
 
 #include "core/error.h"
-// #include "mesh/save.h"
+#include "mesh/save.h"
 #include "view/gui.h"
 #include "view/session.h"
 
@@ -23,7 +23,10 @@ void Session::handle_key(int key) {
     case GLFW_KEY_TAB: state_.show_panel = !state_.show_panel; break;
     case GLFW_KEY_R: request_regenerate(); break;
     case GLFW_KEY_P: state_.painting = !state_.painting; break;
-    case GLFW_KEY_L: state_.light_follows_mouse = !state_.light_follows_mouse; break;
+    case GLFW_KEY_L:
+      state_.light_follows_mouse = !state_.light_follows_mouse;
+      if (state_.light_follows_mouse) state_.model_light_follows = true;
+      break;
     case GLFW_KEY_C: reset_cameras(); break;
     case GLFW_KEY_ESCAPE: window_.request_close(); break;
     default: break;
@@ -88,8 +91,8 @@ void Session::request_regenerate() {
     message_ = "regenerate needs a model";
     return;
   }
-  PipelineSettings settings = pipeline_;
-  settings.style = state_.material_style;
+  GenerateParams settings = pipeline_;
+  settings.outline = state_.model.look;
   worker_.request([model = scene_.model, settings](JobProgress& progress) { return regenerate(model, settings, progress); });
   since_request_ = Stopwatch();
   painted_since_regenerate_ = false;
@@ -123,7 +126,7 @@ void Session::wait_for_worker() {
 void Session::save_model() {
   if (!scene_.has_model()) return;
   try {
-    throw Error("saving is not wired yet");
+    save_mesh(state_.save_path, scene_.model);
     message_ = "saved " + state_.save_path;
   } catch (const std::exception& e) {
     message_ = std::string("save failed: ") + e.what();

@@ -38,6 +38,7 @@ struct ViewOptions {
   std::string material;              ///< relief / mesh material preset; empty = the style's
   std::string shading;               ///< model shading: "toon", "lambert" or "colors"; empty = toon
   bool no_shadows = false;           ///< relief: self-shadowing off
+  bool moving_light = false;         ///< automated runs: the light circles the canvas over the frames
   bool silhouette_only = false;      ///< model: depth test off in the hull pass
   bool constant_width = false;       ///< model: outline width × view distance
   std::optional<float> yaw, pitch;   ///< model camera, degrees (default: the generate camera or the front)

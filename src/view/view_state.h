@@ -27,6 +27,7 @@ struct ViewState {
   // model mode turns it into a view-space direction from the canvas centre.
   bool light_follows_mouse = true;
   float light_height = 0.6f;           ///< z of the light above the canvas, relief units
+  bool model_light_follows = true;     ///< model mode lit from the light point (else outline.png's light)
 
   // Vertex painting (model mode).
   bool painting = false;

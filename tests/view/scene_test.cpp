@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "compose/bake.h"
+#include "compose/srgb.h"
 #include "compose/stroke_domes.h"
 #include "core/error.h"
 #include "core/report.h"
@@ -43,16 +44,18 @@ TEST(DecodeReliefMaps, InvertsTheBake) {
   for (int j = 0; j < 48; ++j)
     for (int i = 0; i < 64; ++i) {
       EXPECT_NEAR(r.height(i, j), maps.height_at(i, j), 1e-6f);
-      EXPECT_NEAR(glm::length(r.normal(i, j)), 1.0f, 1e-4f);
+      EXPECT_EQ(Rgb8(r.normal(i, j)), maps.normal(i, j)) << "normals keep the bake's encoding";
+      EXPECT_EQ(Rgb8(r.albedo(i, j)), maps.albedo(i, j));
       top = std::max(top, r.height(i, j));
     }
   EXPECT_NEAR(top, maps.height_scale, 1e-6f);
   // The dome's left flank leans toward -x, in relief space as in the map.
   const int cx = 32, cy = 48 - int(0.35f * 64.0f);
-  EXPECT_LT(r.normal(cx - 8, cy).x, -0.05f);
-  EXPECT_GT(r.normal(cx + 8, cy).x, 0.05f);
-  // Albedo comes back linear: the stroke colour, not its sRGB code.
-  EXPECT_NEAR(r.albedo(cx, cy).r, 0.7f, 0.02f);
+  const auto normal = [&](int i, int j) { return glm::vec3(glm::vec3(r.normal(i, j))) / 255.0f * 2.0f - 1.0f; };
+  EXPECT_LT(normal(cx - 8, cy).x, -0.05f);
+  EXPECT_GT(normal(cx + 8, cy).x, 0.05f);
+  // The albedo is the stroke colour, sRGB-encoded.
+  EXPECT_NEAR(from_srgb8(Rgb8(r.albedo(cx, cy))).r, 0.7f, 0.02f);
 }
 
 TEST(LoadScene, RejectsIncompleteFolders) {

@@ -1,0 +1,9 @@
+#version 330 core
+// The self-shadow pass: one triangle covering the map's framebuffer; no vertex buffer needed.
+out vec2 v_uv;
+
+void main() {
+  vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));  // (0,0) (2,0) (0,2)
+  v_uv = corner;
+  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
+}
