@@ -166,6 +166,9 @@ TEST(Raster, DegenerateAndOffscreenTriangles) {
             RasterOutcome::degenerate);
   EXPECT_EQ(rasterize_screen_triangle({at(20, 1), at(25, 5), at(30, 1)}, depth, counting(), none),
             RasterOutcome::clipped);
+  // A sliver between two rows of pixel centres is drawn but covers nothing.
+  EXPECT_EQ(rasterize_screen_triangle({at(1, 2.6f), at(7, 2.7f), at(1, 2.8f)}, depth, counting(), none),
+            RasterOutcome::drawn);
 }
 
 TEST(Raster, DepthTestKeepsTheNearestAndDiscardSkipsTheWrite) {
