@@ -1,1 +1,13 @@
 # Tests of stage 'relief'.
+relievo_add_test(relievo_relief_test
+  SOURCES style_test.cpp polygon_test.cpp contour_test.cpp outline_test.cpp triangulate_test.cpp spine_test.cpp
+          inflate_test.cpp smooth_test.cpp mesh_checks_test.cpp build_meshes_test.cpp
+  DEPENDS relievo_relief OpenMeshCore)
+
+# The stress run (tools/relief_stress): random outlines and stroke groups through the whole stage;
+# 1,000 cases here, 10,000 or more by hand (relievo_relief_stress --count 10000).
+add_executable(relievo_relief_stress ${PROJECT_SOURCE_DIR}/tools/relief_stress/relief_stress.cpp)
+target_include_directories(relievo_relief_stress PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(relievo_relief_stress PRIVATE relievo_relief relievo_warnings)
+add_test(NAME relief_stress_1000 COMMAND relievo_relief_stress --count 1000 --seed 1)
+set_tests_properties(relief_stress_1000 PROPERTIES TIMEOUT 300)

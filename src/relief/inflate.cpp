@@ -1,0 +1,149 @@
+#include "relief/inflate.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "relief/normals.h"
+#include "relief/poisson_profile.h"
+#include "relief/spine_jags.h"
+#include "relief/style.h"
+
+namespace relievo {
+
+Footprint footprint_in_relief(const Footprint& f, int canvas_width, int canvas_height) {
+  Footprint r = f;
+  const float w = float(canvas_width);
+  r.center = {f.center.x / w, (float(canvas_height) - f.center.y) / w};
+  r.direction = {f.direction.x, -f.direction.y};
+  r.half_length = f.half_length / w;
+  r.half_width = f.half_width / w;
+  return r;
+}
+
+namespace {
+
+// Splits the quad (a, b, c, d), counter-clockwise and convex, along its shorter diagonal.
+void emit_quad(std::vector<glm::uvec3>* out, const std::vector<glm::vec3>& p, uint32_t a, uint32_t b, uint32_t c,
+               uint32_t d) {
+  const glm::vec3 ac = p[c] - p[a], bd = p[d] - p[b];
+  if (glm::dot(ac, ac) <= glm::dot(bd, bd)) {
+    out->push_back({a, b, c});
+    out->push_back({a, c, d});
+  } else {
+    out->push_back({a, b, d});
+    out->push_back({b, c, d});
+  }
+}
+
+}  // namespace
+
+InflateResult inflate(const SpineMesh& spine, std::span<const Footprint> footprints, glm::vec3 fallback_color,
+                      const InflateParams& params) {
+  InflateResult result;
+  StrokeMesh& mesh = result.mesh;
+  const auto& tri = spine.triangles;
+  const auto& opp = spine.opposite;
+  const size_t nv = spine.vertices.size(), nf = tri.size();
+  const uint32_t n = uint32_t(std::max(0, params.profile_samples));
+
+  // Chains: one per spine–boundary edge; spine heights = mean length of those edges.
+  std::vector<int32_t> chain_of(nf * 3, -1);
+  std::vector<glm::uvec2> chains;  // (spine vertex, boundary vertex)
+  std::vector<float> distance_sum(nv, 0.0f), height(nv, 0.0f);
+  std::vector<uint32_t> joined(nv, 0);
+  for (size_t he = 0; he < nf * 3; ++he) {
+    const uint32_t u = tri[he / 3][he % 3], v = tri[he / 3][(he % 3 + 1) % 3];
+    if (spine.is_spine(u) == spine.is_spine(v) || chain_of[he] >= 0) continue;
+    const uint32_t s = spine.is_spine(u) ? u : v, b = spine.is_spine(u) ? v : u;
+    chain_of[he] = int32_t(chains.size());
+    if (opp[he] >= 0) chain_of[size_t(opp[he])] = int32_t(chains.size());
+    chains.push_back({s, b});
+    distance_sum[s] += glm::distance(spine.vertices[s], spine.vertices[b]);
+    ++joined[s];
+  }
+  for (size_t v = spine.boundary_count; v < nv; ++v) {
+    height[v] = joined[v] ? distance_sum[v] / float(joined[v]) : 0.0f;
+    ++result.report.spine_vertices;
+  }
+  if (params.fix_jags) result.report.jags_fixed = raise_spine_dips(spine.spine_edges, spine.vertices, height);
+  const float ratio = params.height_ratio > 0.0f ? params.height_ratio : height_ratio(Style::oil);
+
+  // Vertices: the spine mesh's, then n profile points per chain from the spine outwards.
+  mesh.positions.resize(nv + chains.size() * n);
+  for (size_t v = 0; v < nv; ++v) mesh.positions[v] = glm::vec3(spine.vertices[v], ratio * height[v]);
+  for (size_t c = 0; c < chains.size(); ++c) {
+    const glm::vec3 s = mesh.positions[chains[c].x], b = mesh.positions[chains[c].y];
+    for (uint32_t j = 1; j <= n; ++j) {
+      const float t = float(j) / float(n + 1);
+      const glm::vec2 xy = glm::mix(glm::vec2(s), glm::vec2(b), t);
+      mesh.positions[nv + c * n + (j - 1)] = glm::vec3(xy, s.z * std::sqrt(std::max(0.0f, 1.0f - t * t)));
+    }
+  }
+  // Point j (0 = spine … n + 1 = boundary) of the chain on half-edge he.
+  const auto chain_point = [&](size_t he, uint32_t j) -> uint32_t {
+    const size_t c = size_t(chain_of[he]);
+    if (j == 0) return chains[c].x;
+    if (j == n + 1) return chains[c].y;
+    return uint32_t(nv + c * n + (j - 1));
+  };
+
+  mesh.triangles.reserve(nf * (2 * n + 1));
+  for (size_t f = 0; f < nf; ++f) {
+    const glm::uvec3 t = tri[f];
+    const int spines = int(spine.is_spine(t[0])) + int(spine.is_spine(t[1])) + int(spine.is_spine(t[2]));
+    if (spines == 0 || spines == 3) {
+      mesh.triangles.push_back(t);
+      continue;
+    }
+    // Rotate so that corner r is the lone spine vertex (one spine) or the lone boundary vertex (two).
+    int r = 0;
+    while ((spine.is_spine(t[r]) ? 1 : 2) != spines) ++r;
+    const size_t he0 = 3 * f + size_t(r), he2 = 3 * f + size_t((r + 2) % 3);
+    if (spines == 1) {
+      // (s, b1, b2): chains along he0 (s→b1) and he2 (b2→s).
+      const uint32_t s = t[r];
+      mesh.triangles.push_back({s, chain_point(he0, 1), chain_point(he2, 1)});
+      for (uint32_t j = 1; j <= n; ++j)
+        emit_quad(&mesh.triangles, mesh.positions, chain_point(he0, j), chain_point(he0, j + 1),
+                  chain_point(he2, j + 1), chain_point(he2, j));
+    } else {
+      // (b, s1, s2): chains along he0 (b→s1) for s1 and he2 (s2→b) for s2.
+      const uint32_t b = t[r];
+      for (uint32_t j = 0; j < n; ++j)
+        emit_quad(&mesh.triangles, mesh.positions, chain_point(he0, j), chain_point(he2, j), chain_point(he2, j + 1),
+                  chain_point(he0, j + 1));
+      mesh.triangles.push_back({chain_point(he0, n), chain_point(he2, n), b});
+    }
+  }
+
+  mesh.boundary.assign(mesh.positions.size(), 0);
+  mesh.spine.assign(mesh.positions.size(), 0);
+  for (size_t v = 0; v < nv; ++v) (spine.is_spine(uint32_t(v)) ? mesh.spine : mesh.boundary)[v] = 1;
+  if (params.profile == Profile::poisson) {
+    const PoissonProfile p = poisson_profile(mesh.positions, mesh.triangles, mesh.boundary);
+    result.report.poisson_iterations = p.iterations;
+    for (size_t v = 0; v < mesh.positions.size(); ++v) mesh.positions[v].z = ratio * p.height[v];
+    if (params.fix_jags) {
+      // The Poisson crest is not the spine: keep the no-dip promise on the new heights.
+      std::vector<float> z(nv);
+      for (size_t v = 0; v < nv; ++v) z[v] = mesh.positions[v].z;
+      result.report.jags_fixed += raise_spine_dips(spine.spine_edges, spine.vertices, z);
+      for (size_t v = 0; v < nv; ++v) mesh.positions[v].z = z[v];
+    }
+  }
+  for (const glm::vec3& p : mesh.positions) result.report.height_max = std::max(result.report.height_max, p.z);
+
+  mesh.colors.resize(mesh.positions.size());
+  if (footprints.empty()) {
+    std::fill(mesh.colors.begin(), mesh.colors.end(), fallback_color);
+  } else if (footprints.size() == 1) {
+    std::fill(mesh.colors.begin(), mesh.colors.end(), footprints[0].color);
+  } else {
+    for (size_t v = 0; v < mesh.positions.size(); ++v)
+      mesh.colors[v] = footprints[footprint_under(footprints, glm::vec2(mesh.positions[v]), params.shape)].color;
+  }
+  if (params.normals) mesh.normals = vertex_normals(mesh.positions, mesh.triangles);
+  return result;
+}
+
+}  // namespace relievo

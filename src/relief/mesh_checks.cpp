@@ -1,0 +1,169 @@
+#include "relief/mesh_checks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <vector>
+
+#include "relief/spine_jags.h"
+
+namespace relievo {
+
+namespace {
+
+struct HalfEdge {
+  uint64_t key;  ///< min << 32 | max
+  uint32_t from, to, face, corner;
+  bool operator<(const HalfEdge& o) const { return key < o.key || (key == o.key && face < o.face); }
+};
+
+uint32_t find(std::vector<uint32_t>& parent, uint32_t x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+  return x;
+}
+
+bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+}  // namespace
+
+MeshCheck check_stroke_mesh(const StrokeMesh& mesh, const Polygon* outline, const MeshCheckParams& params) {
+  MeshCheck c;
+  const auto fail = [&](const std::string& why) {
+    if (c.failure.empty()) c.failure = why;
+  };
+  const size_t nv = mesh.positions.size(), nf = mesh.triangles.size();
+  c.sizes = nv > 0 && nf > 0 && mesh.normals.size() == nv && mesh.colors.size() == nv && mesh.boundary.size() == nv &&
+            mesh.spine.size() == nv;
+  for (const glm::uvec3& t : mesh.triangles)
+    if (t.x >= nv || t.y >= nv || t.z >= nv || t.x == t.y || t.y == t.z || t.z == t.x) c.sizes = false;
+  for (size_t v = 0; c.sizes && v < nv; ++v)
+    if (!finite(mesh.positions[v]) || !finite(mesh.normals[v]) || !finite(mesh.colors[v])) c.sizes = false;
+  if (!c.sizes) {
+    fail("array sizes, indices or non-finite values");
+    return c;
+  }
+
+  // Edges and manifoldness.
+  std::vector<HalfEdge> half;
+  half.reserve(nf * 3);
+  for (uint32_t f = 0; f < nf; ++f)
+    for (uint32_t k = 0; k < 3; ++k) {
+      const uint32_t u = mesh.triangles[f][k], v = mesh.triangles[f][(k + 1) % 3];
+      half.push_back({uint64_t(std::min(u, v)) << 32 | std::max(u, v), u, v, f, k});
+    }
+  std::sort(half.begin(), half.end());
+  std::vector<uint32_t> parent(nf * 3);
+  std::iota(parent.begin(), parent.end(), 0u);
+  std::vector<int64_t> boundary_next(nv, -1);
+  std::vector<uint8_t> on_boundary_edge(nv, 0), referenced(nv, 0);
+  size_t edges = 0;
+  c.manifold = true;
+  for (size_t i = 0; i < half.size();) {
+    size_t j = i;
+    while (j < half.size() && half[j].key == half[i].key) ++j;
+    ++edges;
+    if (j - i == 1) {
+      const HalfEdge& h = half[i];
+      if (boundary_next[h.from] >= 0) c.manifold = false;  // two boundary edges leave one vertex
+      boundary_next[h.from] = h.to;
+      on_boundary_edge[h.from] = on_boundary_edge[h.to] = 1;
+    } else if (j - i == 2 && half[i].from == half[i + 1].to) {
+      // Join the two corners at each end of the shared edge: a vertex's corners must form one fan.
+      for (uint32_t end : {half[i].from, half[i].to}) {
+        const auto corner = [&](const HalfEdge& h) {
+          const glm::uvec3 t = mesh.triangles[h.face];
+          return 3 * h.face + (t.x == end ? 0u : t.y == end ? 1u : 2u);
+        };
+        parent[find(parent, corner(half[i]))] = find(parent, corner(half[i + 1]));
+      }
+    } else {
+      c.manifold = false;
+    }
+    i = j;
+  }
+  std::vector<int64_t> fan(nv, -1);
+  for (uint32_t f = 0; f < nf; ++f)
+    for (uint32_t k = 0; k < 3; ++k) {
+      const uint32_t v = mesh.triangles[f][k], root = find(parent, 3 * f + k);
+      referenced[v] = 1;
+      if (fan[v] < 0) fan[v] = root;
+      else if (fan[v] != int64_t(root)) c.manifold = false;
+    }
+  for (uint8_t r : referenced)
+    if (!r) c.manifold = false;
+  c.euler = int(nv) - int(edges) + int(nf);
+  if (!c.manifold) fail("not a 2-manifold (edge with > 2 faces, inconsistent orientation, pinched or unused vertex)");
+
+  // Boundary loops.
+  std::vector<uint8_t> seen(nv, 0);
+  for (size_t v = 0; v < nv; ++v) {
+    if (boundary_next[v] < 0 || seen[v]) continue;
+    size_t u = v, steps = 0;
+    while (!seen[u] && boundary_next[u] >= 0 && steps++ <= nv) seen[u] = 1, u = size_t(boundary_next[u]);
+    if (u == v) ++c.boundary_loops;
+    else c.manifold = false;
+  }
+  const size_t loops = outline ? outline->loop_count() : 1;
+  if (c.euler != 1 - int(loops - 1)) fail("Euler characteristic " + std::to_string(c.euler) + ", expected " + std::to_string(2 - int(loops)));
+  if (c.boundary_loops != loops) fail(std::to_string(c.boundary_loops) + " boundary loops, expected " + std::to_string(loops));
+  c.boundary_flags = true;
+  for (size_t v = 0; v < nv; ++v)
+    if (bool(on_boundary_edge[v]) != bool(mesh.boundary[v])) c.boundary_flags = false;
+  if (!c.boundary_flags) fail("boundary flags differ from the boundary edges");
+
+  // Orientation, canvas, heights, areas.
+  size_t upward = 0;
+  c.min_area = std::numeric_limits<float>::max();
+  for (const glm::uvec3& t : mesh.triangles) {
+    const glm::vec3 a = mesh.positions[t.x], b = mesh.positions[t.y], d = mesh.positions[t.z];
+    if (glm::cross(b - a, d - a).z > 0.0f) ++upward;
+    c.min_area = std::min(c.min_area, 0.5f * ((b.x - a.x) * (d.y - a.y) - (b.y - a.y) * (d.x - a.x)));
+  }
+  c.upward = float(upward) / float(nf);
+  if (c.upward < params.min_upward) fail("only " + std::to_string(c.upward) + " of the faces face up");
+  c.boundary_on_canvas = true;
+  c.heights_nonnegative = true;
+  float height_max = 0.0f;
+  std::vector<glm::vec2> boundary_points;
+  double boundary_length = 0.0;
+  for (size_t v = 0; v < nv; ++v) {
+    const float z = mesh.positions[v].z;
+    height_max = std::max(height_max, z);
+    if (z < 0.0f) c.heights_nonnegative = false;
+    if (mesh.boundary[v]) {
+      if (z != 0.0f) c.boundary_on_canvas = false;
+      boundary_points.push_back(glm::vec2(mesh.positions[v]));
+      if (boundary_next[v] >= 0) boundary_length += glm::distance(glm::vec2(mesh.positions[v]), glm::vec2(mesh.positions[size_t(boundary_next[v])]));
+    }
+  }
+  if (!c.boundary_on_canvas) fail("a boundary vertex is off the canvas (z != 0)");
+  if (!c.heights_nonnegative) fail("a negative height");
+  c.boundary_on_outline = true;
+  if (outline) {
+    std::vector<glm::vec2> expected = outline->points;
+    const auto less = [](glm::vec2 a, glm::vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); };
+    std::sort(expected.begin(), expected.end(), less);
+    std::sort(boundary_points.begin(), boundary_points.end(), less);
+    c.boundary_on_outline = expected == boundary_points;
+    if (!c.boundary_on_outline) fail("the boundary vertices are not the outline's points");
+  }
+  const float edge = outline ? mean_edge_length(*outline)
+                             : (boundary_points.empty() ? 0.0f : float(boundary_length / double(boundary_points.size())));
+  c.area_epsilon = params.min_area_fraction * edge * edge;
+  if (!(c.min_area >= c.area_epsilon)) fail("a triangle of area " + std::to_string(c.min_area) + " below ε = " + std::to_string(c.area_epsilon));
+
+  // Spine dips, over the edges joining two spine vertices.
+  std::vector<glm::uvec2> spine_edges;
+  for (size_t i = 0; i < half.size(); ++i) {
+    const HalfEdge& h = half[i];
+    if ((i == 0 || half[i - 1].key != h.key) && mesh.spine[h.from] && mesh.spine[h.to]) spine_edges.push_back({h.from, h.to});
+  }
+  std::vector<float> z(nv);
+  for (size_t v = 0; v < nv; ++v) z[v] = mesh.spine[v] ? mesh.positions[v].z : std::numeric_limits<float>::max();
+  c.spine_dips = count_spine_dips(spine_edges, z, params.spine_dip_tolerance * height_max);
+  if (c.spine_dips) fail(std::to_string(c.spine_dips) + " spine vertices lower than all their spine neighbours");
+  return c;
+}
+
+}  // namespace relievo
