@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <cstring>
-#include <limits>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -14,14 +13,12 @@
 #include "core/rng.h"
 #include "strokes/sampler_grid.h"
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 namespace relievo {
 
 namespace {
 
+using sampler_detail::any_closer;
 using sampler_detail::ScratchArray;
 using sampler_detail::Stencil;
 
@@ -67,7 +64,8 @@ void validate(const Image<float>& detail, const Image<uint8_t>& mask, const Samp
 // Two grids index the samples. The fine grid (cell s = r_min/√2, so at most one sample per cell) keeps
 // x and y in separate arrays so that four neighbouring cells are one vector load. For large radii it
 // would take hundreds of mostly empty probes, so a coarse grid of f×f fine cells (at most f² samples
-// each) answers those queries instead.
+// each) answers those queries instead. Every test is exact: the result is that of testing each candidate
+// against all samples, in Bridson's order.
 class Sampler {
  public:
   Sampler(const Image<float>& detail, const Image<uint8_t>& mask, const SamplerParams& params)
@@ -79,7 +77,9 @@ class Sampler {
     // Candidates land up to 2 r_largest outside the canvas; the radius image and the grid are padded so
     // that they can be looked up there without bounds checks (the padding is not samplable).
     border_ = int(std::ceil(2.0f * r_largest)) + 2;
-    pad_ = int(std::ceil((2.0f * r_largest + 2.0f) * inv_cell_)) + 3;
+    // A parent gathers its neighbours from the fine grid up to this distance, from the coarse one beyond.
+    fine_gather_limit_ = 3.5f * params.r_min + 1.0f;
+    pad_ = int(std::ceil((std::max(2.0f * r_largest + 2.0f, fine_gather_limit_)) * inv_cell_)) + 3;
     screen_exact_ = 1.45f * cell_;
     grid_width_ = int(std::ceil(float(width_) * inv_cell_)) + 2 * pad_;
     grid_height_ = int(std::ceil(float(height_) * inv_cell_)) + 2 * pad_;
@@ -88,13 +88,12 @@ class Sampler {
     grid_y_ = ScratchArray<float>(cells);
     grid_x_.fill(kEmpty);
     grid_y_.fill(kEmpty);
-    fine_ = Stencil(cell_, r_largest, grid_width_);
+    fine_ = Stencil(cell_, std::max(r_largest, fine_gather_limit_), grid_width_);
 
     factor_ = std::clamp(int(std::ceil(r_largest / params.r_min)), 1, 8);
-    coarse_from_ = factor_ > 1 ? 2.0f * params.r_min : std::numeric_limits<float>::infinity();
     if (factor_ > 1) {
       inv_coarse_cell_ = 1.0f / (cell_ * float(factor_));
-      coarse_pad_ = int(std::ceil(r_largest * inv_coarse_cell_)) + 1;
+      coarse_pad_ = int(std::ceil((3.0f * r_largest + 1.0f) * inv_coarse_cell_)) + 1;
       coarse_width_ = int(std::ceil(float(width_) * inv_coarse_cell_)) + 2 * coarse_pad_;
       const int coarse_height = int(std::ceil(float(height_) * inv_coarse_cell_)) + 2 * coarse_pad_;
       const size_t coarse_cells = size_t(coarse_width_) * size_t(coarse_height);
@@ -103,7 +102,7 @@ class Sampler {
       // f² fine cells hold at most f² samples; the slack absorbs rounding at the cell borders.
       coarse_capacity_ = size_t((factor_ + 1) * (factor_ + 1));
       coarse_points_ = ScratchArray<Point>(coarse_cells * coarse_capacity_);
-      coarse_ = Stencil(cell_ * float(factor_), r_largest, coarse_width_);
+      coarse_ = Stencil(cell_ * float(factor_), 3.0f * r_largest + 1.0f, coarse_width_);
     }
 
     padded_width_ = width_ + 2 * border_;
@@ -131,7 +130,12 @@ class Sampler {
     seeds_.reserve(std::min(bound, size_t(packing)));
     active_ = ScratchArray<uint32_t>(bound);
     bits_ = ScratchArray<uint32_t>(size_t(params.k));
-    passed_ = ScratchArray<Point>(size_t(params.k));
+    candidates_xyr_ = ScratchArray<float>(3 * size_t(params.k));
+    // Samples within 3 r_largest + 1 of a parent: their r_min/2 disks are disjoint.
+    const float span = 2.0f * (3.0f * r_largest + 1.0f) / params.r_min + 3.0f;
+    near_capacity_ = std::min(bound + size_t(params.k), size_t(span * span)) + size_t(params.k) + 8;
+    near_x_ = ScratchArray<float>(near_capacity_);
+    near_y_ = ScratchArray<float>(near_capacity_);
   }
 
   SampleResult run() {
@@ -158,61 +162,13 @@ class Sampler {
     return (int(y * inv_coarse_cell_) + coarse_pad_) * coarse_width_ + int(x * inv_coarse_cell_) + coarse_pad_;
   }
 
-  // True when some sample lies closer than r to (x, y): the exact test, over every cell that can hold one.
-  bool occupied(float x, float y, float r) const {
-    const float r2 = r * r;
-    if (r < coarse_from_) {
-      const size_t base = size_t(cell_index(x, y));
-      const int* offsets = fine_.offsets.data();
-      for (uint32_t j = 0, n = fine_.count(r); j < n; ++j) {
-        const size_t cell = base + size_t(ptrdiff_t(offsets[j]));
-        const float dx = grid_x_[cell] - x, dy = grid_y_[cell] - y;
-        if (dx * dx + dy * dy < r2) return true;
-      }
-      return false;
-    }
-    const size_t base = size_t(coarse_index(x, y));
-    const size_t capacity = coarse_capacity_;
-    const int* offsets = coarse_.offsets.data();
-    for (uint32_t j = 0, n = coarse_.count(r); j < n; ++j) {
-      const size_t cell = base + size_t(ptrdiff_t(offsets[j]));
-      const Point* q = coarse_points_.data() + cell * capacity;
-      for (uint32_t i = 0, m = coarse_count_[cell]; i < m; ++i) {
-        const float dx = q[i].x - x, dy = q[i].y - y;
-        if (dx * dx + dy * dy < r2) return true;
-      }
-    }
-    return false;
-  }
-
   // A cheap, branch-free screen: whether a sample closer than r lies in the 4×4 fine cells around (x, y),
   // chosen on the side of the cell the point is nearer to, so the block holds every sample within 1.5 s.
-  // A hit is a certain conflict; a miss still needs occupied() unless r <= 1.5 s.
+  // A hit is a certain conflict; a miss is certain only for r <= 1.5 s.
   bool screen_conflict(float x, float y, float r) const {
     const float tx = x * inv_cell_, ty = y * inv_cell_;
     const size_t first = size_t(int(ty + 0.5f) - 2 + pad_) * size_t(grid_width_) + size_t(int(tx + 0.5f) - 2 + pad_);
-    const size_t stride = size_t(grid_width_);
-#if defined(__SSE2__)
-    const __m128 cx = _mm_set1_ps(x), cy = _mm_set1_ps(y), r2 = _mm_set1_ps(r * r);
-    __m128 hit = _mm_setzero_ps();
-    for (size_t row = 0; row < 4; ++row) {
-      const size_t at = first + row * stride;
-      const __m128 dx = _mm_sub_ps(_mm_loadu_ps(grid_x_.data() + at), cx);
-      const __m128 dy = _mm_sub_ps(_mm_loadu_ps(grid_y_.data() + at), cy);
-      hit = _mm_or_ps(hit, _mm_cmplt_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), r2));
-    }
-    return _mm_movemask_ps(hit) != 0;
-#else
-    const float r2 = r * r;
-    bool hit = false;
-    for (size_t row = 0; row < 4; ++row)
-      for (size_t col = 0; col < 4; ++col) {
-        const size_t at = first + row * stride + col;
-        const float dx = grid_x_[at] - x, dy = grid_y_[at] - y;
-        hit |= dx * dx + dy * dy < r2;
-      }
-    return hit;
-#endif
+    return any_closer(grid_x_.data() + first, grid_y_.data() + first, 4, size_t(grid_width_), 1, x, y, r);
   }
 
   // Accepts (x, y) when it lies on a samplable pixel and its own disk holds no sample. True if added.
@@ -221,7 +177,12 @@ class Sampler {
       return false;
     const float r = radius_at(x, y);
     if (r <= 0.0f) return false;
-    if (r <= screen_exact_ ? screen_conflict(x, y, r) : occupied(x, y, r)) return false;
+    if (r <= screen_exact_ ? screen_conflict(x, y, r) : gather(x, y, r) > 0) return false;
+    return insert(x, y, r);
+  }
+
+  // Adds a sample known to be conflict-free. False only if rounding put it in an occupied cell.
+  bool insert(float x, float y, float r) {
     const size_t cell = size_t(cell_index(x, y));
     if (grid_x_[cell] != kEmpty) return false;  // only under rounding: keep one sample per fine cell
     size_t coarse = 0;
@@ -238,13 +199,57 @@ class Sampler {
     return true;
   }
 
-  // Bridson's loop: an active sample throws k candidates into its annulus and retires. The candidates
-  // are screened first (screen_conflict, branch-free, against the grid as it was); the survivors then
-  // take the exact test in order, which also sees the siblings accepted before them, so the outcome is
-  // that of testing the k candidates one by one.
+  // Collects into near_x_/near_y_ every sample closer than rho (<= 3 r_largest + 1) to (x, y), from the
+  // cells that can hold one; returns how many.
+  size_t gather(float x, float y, float rho) {
+    const float rho2 = rho * rho;
+    size_t n = 0;
+    if (rho <= fine_gather_limit_ || factor_ == 1) {
+      const size_t base = size_t(cell_index(x, y));
+      const int* offsets = fine_.offsets.data();
+      for (uint32_t j = 0, m = fine_.count(rho); j < m; ++j) {
+        const size_t cell = base + size_t(ptrdiff_t(offsets[j]));
+        const float qx = grid_x_[cell], qy = grid_y_[cell];
+        near_x_[n] = qx;
+        near_y_[n] = qy;
+        n += size_t((qx - x) * (qx - x) + (qy - y) * (qy - y) < rho2);  // branch-free append
+      }
+      return n;
+    }
+    const size_t base = size_t(coarse_index(x, y));
+    const int* offsets = coarse_.offsets.data();
+    for (uint32_t j = 0, m = coarse_.count(rho); j < m; ++j) {
+      const size_t cell = base + size_t(ptrdiff_t(offsets[j]));
+      const Point* q = coarse_points_.data() + cell * coarse_capacity_;
+      for (uint32_t i = 0, count = coarse_count_[cell]; i < count; ++i) {
+        near_x_[n] = q[i].x;
+        near_y_[n] = q[i].y;
+        n += size_t((q[i].x - x) * (q[i].x - x) + (q[i].y - y) * (q[i].y - y) < rho2);
+      }
+    }
+    return n;
+  }
+
+  void pad_near(size_t n) {
+    for (size_t i = n; i < n + 4; ++i) near_x_[i] = near_y_[i] = kEmpty;
+  }
+
+  // Whether one of the first n gathered samples lies closer than r to (x, y); near_x_/near_y_ hold
+  // kEmpty from n to the next multiple of 4.
+  bool near_conflict(float x, float y, float r, size_t n) const {
+    return any_closer(near_x_.data(), near_y_.data(), 1, 0, (n + 3) / 4, x, y, r);
+  }
+
+  // Bridson's loop: an active sample p throws k candidates into its annulus and retires. Every sample
+  // that can conflict with a candidate c lies within 2 r' + max r(c) of p, so those are gathered once
+  // per parent; each candidate, in order, is then tested against them (branch-free) and, if accepted,
+  // joins them for its later siblings. The outcome is that of testing each candidate against the grid.
   void run_front() {
     const auto& directions = direction_table();
     const size_t k = size_t(params_.k);
+    float* cx = candidates_xyr_.data();
+    float* cy = cx + k;
+    float* cr = cy + k;
     while (active_size_ > 0) {
       const size_t pick = rng_.below(uint32_t(active_size_));
       const uint32_t index = active_[pick];
@@ -252,18 +257,36 @@ class Sampler {
       const float px = seeds_[index].position.x, py = seeds_[index].position.y;
       const float r = seeds_[index].radius;
       for (size_t t = 0; t < k; ++t) bits_[t] = rng_.next();
-      size_t passed = 0;
+      candidates_ += k;
+      float largest = 0.0f;
       for (size_t t = 0; t < k; ++t) {
         const uint32_t bits = bits_[t];
         const Point d = directions[bits >> (32 - kDirectionBits)];
         const float distance = r * (1.0f + float(bits & ((1u << 20) - 1)) * (1.0f / float(1u << 20)));
-        const float x = px + d.x * distance, y = py + d.y * distance;
-        const float rc = radius_at(x, y);
-        passed_[passed] = {x, y};
-        passed += size_t((rc > 0.0f) & !screen_conflict(x, y, rc));
+        cx[t] = px + d.x * distance;
+        cy[t] = py + d.y * distance;
+        cr[t] = radius_at(cx[t], cy[t]);
+        largest = std::max(largest, cr[t]);
       }
-      for (size_t i = 0; i < passed; ++i) try_insert(passed_[i].x, passed_[i].y);
-      candidates_ += k;
+      if (largest <= 0.0f) continue;
+      if (largest <= screen_exact_) {
+        // Small radii only (dense regions): the 4×4 screen is exact and cheaper than a gather. The
+        // grid holds the siblings accepted before, so testing in order is testing one by one.
+        for (size_t t = 0; t < k; ++t)
+          if (cr[t] > 0.0f && !screen_conflict(cx[t], cy[t], cr[t])) insert(cx[t], cy[t], cr[t]);
+        continue;
+      }
+      // Candidates lie less than 2r from p; the margin covers rounding.
+      size_t n = gather(px, py, 2.0f * r + largest + 0.01f);
+      pad_near(n);
+      for (size_t t = 0; t < k; ++t) {
+        if (cr[t] <= 0.0f || near_conflict(cx[t], cy[t], cr[t], n)) continue;
+        if (insert(cx[t], cy[t], cr[t])) {
+          near_x_[n] = cx[t];
+          near_y_[n] = cy[t];
+          pad_near(++n);
+        }
+      }
     }
   }
 
@@ -342,7 +365,6 @@ class Sampler {
   ScratchArray<float> grid_x_, grid_y_;  // fine grid: the cell's sample, kEmpty when none
   Stencil fine_;
   int factor_ = 1;            // coarse cell = factor_ × factor_ fine cells
-  float coarse_from_ = 0.0f;  // radii from this size on query the coarse grid
   float inv_coarse_cell_ = 1.0f;
   int coarse_pad_ = 0, coarse_width_ = 0;
   ScratchArray<uint8_t> coarse_count_;
@@ -354,7 +376,10 @@ class Sampler {
   ScratchArray<uint32_t> active_;
   size_t active_size_ = 0;
   ScratchArray<uint32_t> bits_;  // one parent's k random words
-  ScratchArray<Point> passed_;   // its candidates that passed the screen
+  ScratchArray<float> candidates_xyr_;  // its candidates: k x, k y, k r
+  float fine_gather_limit_ = 0.0f;
+  size_t near_capacity_ = 0;
+  ScratchArray<float> near_x_, near_y_;  // the samples near the current parent
   size_t candidates_ = 0, restarts_ = 0;
 };
 

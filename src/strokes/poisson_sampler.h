@@ -65,8 +65,10 @@ inline float sample_radius(float detail, const SamplerParams& params) {
 ///  - coverage (fill_gaps): every samplable pixel centre x has a seed q with |x − q| < max(r(q), r(x) + 0.36),
 ///    so no pixel is farther than 2·r(x) from a seed unless the radius halves within r_max of it;
 ///  - determinism: the same images and params give the same seeds in the same order.
-/// Cost: k candidate tests per sample, most settled by one branch-free 4×4-cell screen; no allocation
-/// inside the loops.
+/// Cost: k candidate tests per sample, each a few branch-free vector comparisons (against the 4×4 fine
+/// cells around it where radii are small, else against the samples gathered once per parent); no
+/// allocation inside the loops. Grids are advised as huge pages (page faults of a fresh 1024² grid
+/// otherwise rival the sampling).
 ///
 /// @param detail  W×H detail in [0, 1] (values outside are clamped)
 /// @param mask    W×H, nonzero = may be sampled (canvas coverage)

@@ -1,4 +1,5 @@
-// Internal to the Poisson sampler: scratch storage and the nearest-first cell stencils of its grids.
+// Internal to the Poisson sampler: scratch storage, the nearest-first cell stencils of its grids and its
+// branch-free distance kernel.
 #pragma once
 
 #include <algorithm>
@@ -13,6 +14,9 @@
 
 #if defined(__linux__)
 #include <sys/mman.h>
+#endif
+#if defined(__SSE2__)
+#include <emmintrin.h>
 #endif
 
 namespace relievo::sampler_detail {
@@ -100,5 +104,32 @@ struct Stencil {
   /// against rounding of cell indices.
   uint32_t count(float r) const { return prefix[size_t(r * kSteps) + 2]; }
 };
+
+/// Whether any point (xs[k], ys[k]) lies closer than r to (x, y), over `rows` rows `row_stride` apart of
+/// 4·blocks consecutive points each. Branch-free, four points at a time; absent points must hold far-away
+/// coordinates (the grids' empty value).
+inline bool any_closer(const float* xs, const float* ys, size_t rows, size_t row_stride, size_t blocks, float x,
+                       float y, float r) {
+#if defined(__SSE2__)
+  const __m128 cx = _mm_set1_ps(x), cy = _mm_set1_ps(y), r2 = _mm_set1_ps(r * r);
+  __m128 hit = _mm_setzero_ps();
+  for (size_t row = 0; row < rows; ++row)
+    for (size_t b = 0; b < blocks; ++b) {
+      const size_t at = row * row_stride + 4 * b;
+      const __m128 dx = _mm_sub_ps(_mm_loadu_ps(xs + at), cx);
+      const __m128 dy = _mm_sub_ps(_mm_loadu_ps(ys + at), cy);
+      hit = _mm_or_ps(hit, _mm_cmplt_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), r2));
+    }
+  return _mm_movemask_ps(hit) != 0;
+#else
+  bool hit = false;
+  for (size_t row = 0; row < rows; ++row)
+    for (size_t i = 0; i < 4 * blocks; ++i) {
+      const float dx = xs[row * row_stride + i] - x, dy = ys[row * row_stride + i] - y;
+      hit |= dx * dx + dy * dy < r * r;
+    }
+  return hit;
+#endif
+}
 
 }  // namespace relievo::sampler_detail
