@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 #include <numeric>
+#include <string>
 
 #include "core/error.h"
 #include "core/report.h"
@@ -156,6 +157,9 @@ MergeResult merge_strokes(const std::vector<Stroke>& strokes, const MergeParams&
   MergeResult result;
   const size_t n = strokes.size();
   if (n > size_t(std::numeric_limits<uint32_t>::max())) throw InputError("merge_strokes: too many strokes");
+  for (size_t i = 0; i < n; ++i)
+    if (!std::isfinite(strokes[i].position.x) || !std::isfinite(strokes[i].position.y) || std::isnan(strokes[i].weight))
+      throw InputError("merge_strokes: stroke " + std::to_string(i) + " has a non-finite position or weight");
 
   std::vector<uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);

@@ -48,7 +48,7 @@ struct MergeResult {
 ///
 /// Group fields: strokes in merge order; mean_color the members' mean colour; direction their
 /// sign-blind mean direction (canonical sign, see canonical_axis); object; weight the first member's.
-/// @throws InputError when the params are out of range.
+/// @throws InputError when the params are out of range or a stroke has a non-finite position or a NaN weight.
 MergeResult merge_strokes(const std::vector<Stroke>& strokes, const MergeParams& params = {});
 
 }  // namespace relievo

@@ -115,7 +115,7 @@ class Sampler {
       const float outside = params.background_radius > 0.0f ? params.background_radius : -1.0f;
       const float slope = params.r_min - params.r_max;
       for (int x = 0; x < width_; ++x) {  // sample_radius, written so that it vectorises
-        const float inside = params.r_max + slope * std::min(std::max(d[x], 0.0f), 1.0f);
+        const float inside = params.r_max + slope * clamp_detail(d[x]);
         row[x] = m[x] != 0 ? inside : outside;
       }
     }
@@ -195,7 +195,7 @@ class Sampler {
     if (factor_ > 1) coarse_points_[coarse * coarse_capacity_ + coarse_count_[coarse]++] = {x, y};
     active_[active_size_++] = uint32_t(seeds_.size());
     const size_t pixel = size_t(int(y)) * size_t(width_) + size_t(int(x));
-    seeds_.push_back(Seed{{x, y}, r, std::clamp(detail_.pixels[pixel], 0.0f, 1.0f)});
+    seeds_.push_back(Seed{{x, y}, r, clamp_detail(detail_.pixels[pixel])});
     return true;
   }
 

@@ -35,10 +35,12 @@ struct SampleResult {
   SampleReport report;
 };
 
-/// The radius r(x) at a pixel: lerp(r_max, r_min, clamp(detail, 0, 1)); high detail = small radius.
+/// Detail clamped to [0, 1]; NaN counts as 0.
+inline float clamp_detail(float detail) { return detail > 0.0f ? (detail < 1.0f ? detail : 1.0f) : 0.0f; }
+
+/// The radius r(x) at a pixel: lerp(r_max, r_min, clamp_detail(detail)); high detail = small radius.
 inline float sample_radius(float detail, const SamplerParams& params) {
-  const float d = detail < 0.0f ? 0.0f : (detail > 1.0f ? 1.0f : detail);
-  return params.r_max + (params.r_min - params.r_max) * d;
+  return params.r_max + (params.r_min - params.r_max) * clamp_detail(detail);
 }
 
 /// Variable-radius Poisson disk samples on the pixels where `mask` is nonzero.
@@ -61,7 +63,7 @@ inline float sample_radius(float detail, const SamplerParams& params) {
 /// Guarantees (up to float rounding, 1e-4 px):
 ///  - spacing: every pair of seeds p ≠ q has |p − q| ≥ min(r(p), r(q)); in fact each seed is at least its
 ///    own radius away from every seed inserted before it;
-///  - every seed lies on a samplable pixel; Seed::radius = r(position), Seed::detail = clamped detail;
+///  - every seed lies on a samplable pixel; Seed::radius = r(position), Seed::detail = clamp_detail(detail);
 ///  - coverage (fill_gaps): every samplable pixel centre x has a seed q with |x − q| < max(r(q), r(x) + 0.36),
 ///    so no pixel is farther than 2·r(x) from a seed unless the radius halves within r_max of it;
 ///  - determinism: the same images and params give the same seeds in the same order.

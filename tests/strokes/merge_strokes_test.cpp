@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -188,6 +189,9 @@ TEST(MergeStrokes, EmptyInputAndBadParams) {
   p = {};
   p.angle_threshold = 100.0f;
   EXPECT_THROW(merge_strokes({}, p), InputError);
+  std::vector<Stroke> bad(3, make_stroke({1.0f, 1.0f}, {1.0f, 0.0f}, 1.0f));
+  bad[1].position.x = std::numeric_limits<float>::infinity();
+  EXPECT_THROW(merge_strokes(bad), InputError);
 }
 
 }  // namespace

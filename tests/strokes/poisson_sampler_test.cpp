@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "core/error.h"
@@ -237,6 +238,17 @@ TEST(SamplePoisson, WithoutGapFillingOnlyOneRegionIsReached) {
   left = right = false;
   for (const Seed& s : both.seeds) (s.position.x < 100.0f ? left : right) = true;
   EXPECT_TRUE(left && right);
+}
+
+TEST(SamplePoisson, NanDetailCountsAsZero) {
+  Image<float> detail(80, 80, std::numeric_limits<float>::quiet_NaN());
+  SamplerParams params;
+  const SampleResult result = sample_poisson(detail, Image<uint8_t>(80, 80, 1), params);
+  ASSERT_FALSE(result.seeds.empty());
+  for (const Seed& s : result.seeds) {
+    EXPECT_EQ(s.radius, params.r_max);
+    EXPECT_EQ(s.detail, 0.0f);
+  }
 }
 
 TEST(SamplePoisson, EmptyMaskGivesNoSamples) {
