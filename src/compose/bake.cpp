@@ -18,8 +18,13 @@ struct Layers {
   Image<uint8_t> painted;
 };
 
+struct LayerView {
+  const Image<float>& height;
+  const Image<glm::vec3>& color;
+  const Image<uint8_t>& painted;
+};
+
 Layers resample(const Relief& relief, int w) {
-  if (w == relief.height.width) return {relief.height, relief.color, relief.painted};
   const int h = std::max(1, int(std::lround(double(w) * double(relief.aspect))));
   Layers out{Image<float>(w, h), Image<glm::vec3>(w, h), Image<uint8_t>(w, h)};
   const float cell = 1.0f / float(w);
@@ -50,7 +55,13 @@ ReliefMaps bake(const Relief& relief, const BakeParams& params) {
   Stopwatch clock;
   if (relief.height.empty() || relief.cell <= 0.0f) throw InputError("bake", "empty relief");
   if (params.resolution < 0) throw InputError("bake", "negative map resolution");
-  const Layers layers = resample(relief, params.resolution > 0 ? params.resolution : relief.height.width);
+  // The relief's own layers, or resampled ones for another map width.
+  const int width = params.resolution > 0 ? params.resolution : relief.height.width;
+  Layers resampled;
+  if (width != relief.height.width) resampled = resample(relief, width);
+  const bool own = width == relief.height.width;
+  const LayerView layers{own ? relief.height : resampled.height, own ? relief.color : resampled.color,
+                         own ? relief.painted : resampled.painted};
   const int w = layers.height.width, h = layers.height.height;
 
   ReliefMaps maps;

@@ -62,7 +62,43 @@ std::vector<uint32_t> painters_order(std::span<const StrokeMesh> meshes) {
   return order;
 }
 
-Relief compose(std::span<const StrokeMesh> meshes, CanvasSize canvas, const ComposeParams& params) {
+namespace {
+
+// Lifts one mesh onto the field (with pile), tilting its normals by the base's slope, and paints it in.
+void place(StrokeMesh* mesh, const ComposeParams& params, Image<float>& depth, std::vector<glm::vec2>& pixel,
+           Relief* relief) {
+  pixel.resize(mesh->positions.size());
+  const float cell = relief->cell;
+  for (size_t v = 0; v < mesh->positions.size(); ++v) {
+    glm::vec3& position = mesh->positions[v];
+    pixel[v] = relief->relief_to_pixel({position.x, position.y});
+    if (!params.pile) continue;
+    const glm::vec2 p = pixel[v];
+    const float base = sample_bilinear(relief->height, p);
+    if (!(base > 0.0f)) continue;
+    position.z += base;
+    // For a height-field surface z = f, n ∝ (−∇f, 1); lifting by b gives n' ∝ (n.xy − ∇b · n.z, n.z).
+    glm::vec3& n = mesh->normals[v];
+    if (!(n.z > 0.0f)) continue;
+    const float bx = (sample_bilinear(relief->height, p + glm::vec2(1, 0)) -
+                      sample_bilinear(relief->height, p - glm::vec2(1, 0))) / (2.0f * cell);
+    const float by = (sample_bilinear(relief->height, p - glm::vec2(0, 1)) -
+                      sample_bilinear(relief->height, p + glm::vec2(0, 1))) / (2.0f * cell);  // rows go down
+    n = glm::normalize(glm::vec3(n.x - bx * n.z, n.y - by * n.z, n.z));
+  }
+  for (const glm::uvec3& t : mesh->triangles) {
+    const glm::vec2 p[3] = {pixel[t.x], pixel[t.y], pixel[t.z]};
+    const float z[3] = {mesh->positions[t.x].z, mesh->positions[t.y].z, mesh->positions[t.z].z};
+    const glm::vec3 c[3] = {mesh->colors[t.x], mesh->colors[t.y], mesh->colors[t.z]};
+    rasterize_triangle(p, z, c, depth, relief);
+  }
+  relief->report.vertices += mesh->positions.size();
+  relief->report.triangles += mesh->triangles.size();
+}
+
+// compose() for either copied or moved meshes: take(index) yields the mesh to place.
+template <class Take>
+Relief compose_with(std::span<const StrokeMesh> meshes, CanvasSize canvas, const ComposeParams& params, Take&& take) {
   Stopwatch clock;
   if (canvas.width <= 0 || canvas.height <= 0)
     throw InputError("compose", "empty canvas (" + std::to_string(canvas.width) + "x" +
@@ -81,24 +117,10 @@ Relief compose(std::span<const StrokeMesh> meshes, CanvasSize canvas, const Comp
   relief.order = painters_order(meshes);
   relief.meshes.reserve(meshes.size());
   Image<float> depth(w, h, 1.0f);  // the rasterizer's viewport; no depth test here
-
+  std::vector<glm::vec2> pixel;
   for (uint32_t index : relief.order) {
-    StrokeMesh placed = meshes[index];
-    std::vector<glm::vec2> pixel(placed.positions.size());
-    for (size_t v = 0; v < placed.positions.size(); ++v) {
-      glm::vec3& position = placed.positions[v];
-      pixel[v] = relief.relief_to_pixel({position.x, position.y});
-      if (params.pile) position.z += sample_bilinear(relief.height, pixel[v]);
-    }
-    for (const glm::uvec3& t : placed.triangles) {
-      const glm::vec2 p[3] = {pixel[t.x], pixel[t.y], pixel[t.z]};
-      const float z[3] = {placed.positions[t.x].z, placed.positions[t.y].z, placed.positions[t.z].z};
-      const glm::vec3 c[3] = {placed.colors[t.x], placed.colors[t.y], placed.colors[t.z]};
-      rasterize_triangle(p, z, c, depth, &relief);
-    }
-    relief.report.vertices += placed.positions.size();
-    relief.report.triangles += placed.triangles.size();
-    relief.meshes.push_back(std::move(placed));
+    relief.meshes.push_back(take(index));
+    place(&relief.meshes.back(), params, depth, pixel, &relief);
   }
 
   double sum = 0.0;
@@ -112,6 +134,17 @@ Relief compose(std::span<const StrokeMesh> meshes, CanvasSize canvas, const Comp
   relief.report.height_mean = relief.report.painted_pixels ? float(sum / double(relief.report.painted_pixels)) : 0.0f;
   relief.report.ms = clock.elapsed_ms();
   return relief;
+}
+
+}  // namespace
+
+Relief compose(std::span<const StrokeMesh> meshes, CanvasSize canvas, const ComposeParams& params) {
+  return compose_with(meshes, canvas, params, [&](uint32_t index) { return meshes[index]; });
+}
+
+Relief compose(std::vector<StrokeMesh>&& meshes, CanvasSize canvas, const ComposeParams& params) {
+  std::vector<StrokeMesh> input = std::move(meshes);
+  return compose_with(input, canvas, params, [&](uint32_t index) { return std::move(input[index]); });
 }
 
 float surface_height(const StrokeMesh& mesh, glm::vec2 xy) {

@@ -68,11 +68,15 @@ struct Relief {
 std::vector<uint32_t> painters_order(std::span<const StrokeMesh> meshes);
 
 /// Places every mesh in painter's order. With params.pile, each vertex of a mesh is lifted by the height
-/// field left by the meshes before it (bilinear at the vertex), so impasto piles up; the mesh is then
-/// rasterized into the field at pixel centres (orthographic, from +z), keeping the maximum height, and
-/// the top-most paint's colour. Meshes outside the canvas are clipped, not rejected.
+/// field left by the meshes before it (bilinear at the vertex), so impasto piles up, and its normal is
+/// tilted by the slope ∇b of that base (exact for a height-field surface: n' ∝ (n.xy − ∇b·n.z, n.z)).
+/// The mesh is then rasterized into the field at the pixel centres it covers (the canvas rasterizer,
+/// raster.h, orthographic from +z), keeping the maximum height and the top-most paint's colour. Meshes
+/// outside the canvas are clipped, not rejected.
 /// @throws InputError when canvas is empty or a mesh's arrays disagree in size or index out of range.
 Relief compose(std::span<const StrokeMesh> meshes, CanvasSize canvas, const ComposeParams& params = {});
+/// The same, moving the meshes into the result instead of copying them (`meshes` is left empty).
+Relief compose(std::vector<StrokeMesh>&& meshes, CanvasSize canvas, const ComposeParams& params = {});
 
 /// The height of a placed mesh's surface over relief point xy (barycentric interpolation in the triangle
 /// containing xy, the highest when several do), or a negative value when no triangle contains it.

@@ -8,6 +8,8 @@
 #include <glm/glm.hpp>
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cmath>
 
 #include "core/png.h"
@@ -33,8 +35,32 @@ inline glm::vec3 srgb_decode(glm::vec3 encoded) {
   return {srgb_decode(encoded.r), srgb_decode(encoded.g), srgb_decode(encoded.b)};
 }
 
-/// Linear RGB → 8-bit sRGB, rounded: to_unorm8(srgb_encode(c)) per channel.
-inline Rgb8 to_srgb8(glm::vec3 linear) { return to_rgb8(srgb_encode(linear)); }
+/// Linear [0, 1] → 8-bit sRGB, rounded: to_unorm8(srgb_encode(c)), found by binary search among the 255
+/// linear values where the rounded code steps (decode((k + 0.5) / 255)), so no pow per pixel.
+inline uint8_t to_srgb_unorm8(float linear) {
+  static const std::array<float, 255> steps = [] {
+    std::array<float, 255> t{};
+    for (int k = 0; k < 255; ++k) t[size_t(k)] = srgb_decode((float(k) + 0.5f) / 255.0f);
+    return t;
+  }();
+  if (!(linear > 0.0f)) return 0;
+  // The number of steps at or below `linear`.
+  size_t lo = 0, hi = steps.size();
+  while (lo < hi) {
+    const size_t mid = (lo + hi) / 2;
+    if (steps[mid] <= linear) {
+      lo = mid + 1;
+    } else {
+      hi = mid;
+    }
+  }
+  return uint8_t(lo);
+}
+
+/// Linear RGB → 8-bit sRGB, rounded, per channel (to_srgb_unorm8).
+inline Rgb8 to_srgb8(glm::vec3 linear) {
+  return {to_srgb_unorm8(linear.r), to_srgb_unorm8(linear.g), to_srgb_unorm8(linear.b)};
+}
 /// 8-bit sRGB → linear RGB.
 inline glm::vec3 from_srgb8(Rgb8 encoded) { return srgb_decode(glm::vec3(encoded) / 255.0f); }
 

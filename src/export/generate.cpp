@@ -1,6 +1,7 @@
 #include "export/generate.h"
 
 #include <algorithm>
+#include <future>
 #include <string>
 
 #include "compose/bake.h"
@@ -96,6 +97,30 @@ GenerateResult generate(const fs::path& model_path, const fs::path& folder, cons
   const StrokeSet strokes = make_strokes(canvas.canvas, params.strokes);
   stages.end();
 
+  // The input is good: from here on files are written. Work that needs only the model or the strokes
+  // (outline render, outline.glb, planar render) runs on a side lane beside the relief chain, which
+  // leaves a core idle in its single-threaded stages.
+  ensure_directory(folder);
+  OutlineGlbParams outline_glb;
+  outline_glb.hull = params.outline.hull;
+  outline_glb.surface_color = params.outline.base_color;
+  outline_glb.outline_color = params.outline.outline_color;
+  PlanarParams planar_params = params.planar;
+  planar_params.seed = params.seed;
+  json side_ms = json::object();
+  std::future<void> model_lane = std::async(std::launch::async, [&] {
+    Stopwatch clock;
+    write_png(folder / "outline.png", render_outline(loaded.mesh, canvas.camera, params.outline).image);
+    side_ms["outline"] = clock.lap_ms();
+    write_outline_glb(folder / "outline.glb", loaded.mesh, outline_glb);
+    side_ms["outline_glb"] = clock.lap_ms();
+    const PlanarRender planar = render_planar(strokes.strokes, width, height, planar_params);
+    Image<Rgb8> image(width, height);
+    for (size_t k = 0; k < image.pixels.size(); ++k) image.pixels[k] = to_srgb8(planar.color.pixels[k]);
+    write_png(folder / "strokes.png", image);
+    side_ms["strokes_render"] = clock.lap_ms();
+  });
+
   stages.begin("meshes");
   MeshingResult meshing = build_stroke_meshes(strokes.strokes, strokes.groups, width, height, params.relief);
   for (StrokeMesh& mesh : meshing.meshes)
@@ -103,14 +128,32 @@ GenerateResult generate(const fs::path& model_path, const fs::path& folder, cons
   stages.end();
 
   stages.begin("compose");
-  const Relief relief = compose(meshing.meshes, {width, height}, params.compose);
-  meshing.meshes.clear();
-  meshing.meshes.shrink_to_fit();
+  const Relief relief = compose(std::move(meshing.meshes), {width, height}, params.compose);
   stages.end();
 
   stages.begin("bake");
   const ReliefMaps maps = bake(relief, params.bake);
   stages.end();
+
+  // The glTF files of the relief on a second side lane, beside the previews.
+  ReliefGlbParams relief_glb = params.relief_glb;
+  relief_glb.canvas_color = params.compose.canvas_color;
+  GlbReport relief_report;
+  json solid_json = nullptr;
+  json export_ms = json::object();
+  std::future<void> relief_lane = std::async(std::launch::async, [&] {
+    Stopwatch clock;
+    relief_report =
+        write_relief_glb(folder / "relief.glb", relief, params.material, params.maps ? &maps : nullptr, relief_glb);
+    export_ms["relief_glb"] = clock.lap_ms();
+    if (!params.solid) return;
+    const SolidMesh solid = relief_solid(relief.height, relief.aspect, params.solid_params);
+    const GlbReport solid_report = write_solid_glb(folder / "relief_solid.glb", solid, params.material);
+    solid_json = {{"vertices", solid.positions.size()}, {"triangles", solid.triangles.size()},
+                  {"volume_mm3", signed_volume(solid) * 1e9}, {"closed", is_closed_manifold(solid)},
+                  {"bytes", solid_report.bytes}};
+    export_ms["solid_glb"] = clock.lap_ms();
+  });
 
   stages.begin("preview");
   params.preview.light = light_from_offset(params.light_offset, maps.aspect);
@@ -123,30 +166,14 @@ GenerateResult generate(const fs::path& model_path, const fs::path& folder, cons
   }
   stages.end();
 
-  stages.begin("outline");
-  const OutlineRender outline = render_outline(loaded.mesh, canvas.camera, params.outline);
-  stages.end();
-
-  stages.begin("strokes_render");
-  PlanarParams planar_params = params.planar;
-  planar_params.seed = params.seed;
-  const PlanarRender planar_render = render_planar(strokes.strokes, width, height, planar_params);
-  Image<Rgb8> planar(width, height);
-  for (size_t k = 0; k < planar.pixels.size(); ++k) planar.pixels[k] = to_srgb8(planar_render.color.pixels[k]);
-  stages.end();
-
-  // Everything is computed: write the files (PNG encoding in parallel, each file atomically).
-  stages.begin("write");
-  ensure_directory(folder);
-  GenerateResult result;
+  stages.begin("write_maps");
   struct PngJob {
     std::string name;
     const Image<Rgb8>* rgb = nullptr;
     const Image<uint16_t>* grey16 = nullptr;
   };
   std::vector<PngJob> pngs = {{"height.png", nullptr, &maps.height}, {"normal.png", &maps.normal, nullptr},
-                              {"albedo.png", &maps.albedo, nullptr}, {"preview.png", &preview.image, nullptr},
-                              {"strokes.png", &planar, nullptr},     {"outline.png", &outline.image, nullptr}};
+                              {"albedo.png", &maps.albedo, nullptr}, {"preview.png", &preview.image, nullptr}};
   for (size_t k = 0; k < turntable.size(); ++k) {
     char name[32];
     std::snprintf(name, sizeof name, "preview_%03zu.png", k);
@@ -160,31 +187,17 @@ GenerateResult generate(const fs::path& model_path, const fs::path& folder, cons
       write_png(folder / job.name, *job.rgb);
     }
   });
-  for (const PngJob& job : pngs) result.files.push_back(folder / job.name);
   stages.end();
 
-  stages.begin("export");
-  ReliefGlbParams relief_glb = params.relief_glb;
-  relief_glb.canvas_color = params.compose.canvas_color;
-  const GlbReport relief_report =
-      write_relief_glb(folder / "relief.glb", relief, params.material, params.maps ? &maps : nullptr, relief_glb);
-  result.files.push_back(folder / "relief.glb");
-  OutlineGlbParams outline_glb;
-  outline_glb.hull = params.outline.hull;
-  outline_glb.surface_color = params.outline.base_color;
-  outline_glb.outline_color = params.outline.outline_color;
-  write_outline_glb(folder / "outline.glb", loaded.mesh, outline_glb);
-  result.files.push_back(folder / "outline.glb");
-  json solid_json = nullptr;
-  if (params.solid) {
-    const SolidMesh solid = relief_solid(relief.height, relief.aspect, params.solid_params);
-    const GlbReport solid_report = write_solid_glb(folder / "relief_solid.glb", solid, params.material);
-    result.files.push_back(folder / "relief_solid.glb");
-    solid_json = {{"vertices", solid.positions.size()}, {"triangles", solid.triangles.size()},
-                  {"volume_mm3", signed_volume(solid) * 1e9}, {"closed", is_closed_manifold(solid)},
-                  {"bytes", solid_report.bytes}};
-  }
+  stages.begin("join");
+  model_lane.get();  // rethrows a side lane's failure
+  relief_lane.get();
   stages.end();
+  GenerateResult result;
+  for (const PngJob& job : pngs) result.files.push_back(folder / job.name);
+  for (const char* name : {"strokes.png", "outline.png", "relief.glb", "outline.glb"})
+    result.files.push_back(folder / name);
+  if (params.solid) result.files.push_back(folder / "relief_solid.glb");
   progress.finish();
 
   json& report = result.report;
@@ -224,6 +237,8 @@ GenerateResult generate(const fs::path& model_path, const fs::path& folder, cons
   for (const fs::path& file : result.files) files.push_back(file.filename().string());
   files.push_back("report.json");
   report["files"] = files;
+  for (const auto& [stage, ms] : side_ms.items()) stages.ms()[stage] = ms;
+  for (const auto& [stage, ms] : export_ms.items()) stages.ms()[stage] = ms;
   stages.ms()["total"] = total.elapsed_ms();
   report["ms"] = stages.ms();
   report["peak_memory_mib"] = peak_memory_mib();

@@ -3,6 +3,7 @@
 #include <tiny_gltf.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <sstream>
@@ -170,6 +171,16 @@ void GlbBuilder::add_root(int node) { impl_->model.scenes[0].nodes.push_back(nod
 
 namespace {
 
+std::vector<uint8_t> read_file_prefix(const std::filesystem::path& path, size_t count) {
+  std::vector<uint8_t> bytes(count);
+  FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) return {};
+  const size_t got = std::fread(bytes.data(), 1, count, file);
+  std::fclose(file);
+  bytes.resize(got);
+  return bytes;
+}
+
 std::string encode_text(const tinygltf::Model& model) {
   std::ostringstream stream(std::ios::binary);
   tinygltf::TinyGLTF writer;
@@ -195,9 +206,22 @@ GlbReport GlbBuilder::counts() const {
 }
 
 size_t GlbBuilder::write(const std::filesystem::path& path) const {
-  const std::string text = encode_text(impl_->model);
-  write_file_atomic(path, text);
-  return text.size();
+  // Straight to a temporary sibling (no in-memory copy of the file), checked, then renamed into place.
+  AtomicPath atomic(path);
+  tinygltf::TinyGLTF writer;
+  if (!writer.WriteGltfSceneToFile(&impl_->model, atomic.temporary().string(), true, true, false, true))
+    throw IoError(path.string(), "tinygltf could not write the file");
+  // tinygltf does not report stream failures: the GLB header's total length must be the file's size.
+  std::error_code error;
+  const uintmax_t size = std::filesystem::file_size(atomic.temporary(), error);
+  uint32_t declared = 0;
+  if (!error && size >= 12) {
+    const std::vector<uint8_t> header = read_file_prefix(atomic.temporary(), 12);
+    if (header.size() == 12) std::memcpy(&declared, header.data() + 8, 4);
+  }
+  if (error || size < 12 || declared != size) throw IoError(path.string(), "incomplete write (disk full?)");
+  atomic.commit();
+  return size_t(size);
 }
 
 }  // namespace relievo

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/parallel.h"
 #include "core/report.h"
+#include "render/shadow_march.h"
 
 namespace relievo {
 
@@ -31,9 +32,7 @@ Preview render_preview(const ReliefMaps& maps, const Material& material, const P
   for (int v = 0; v < 256; ++v) decode[size_t(v)] = srgb_decode(float(v) / 255.0f);
 
   const float cell = maps.cell, aspect = maps.aspect;
-  const auto height_at = [&](glm::vec2 xy) {
-    return sample_bilinear(heights, glm::vec2(xy.x / cell, (aspect - xy.y) / cell));
-  };
+  const ShadowMarcher marcher(heights, cell, aspect, top);
   const glm::vec3 view(0.0f, 0.0f, 1.0f);
 
   Preview preview;
@@ -50,7 +49,7 @@ Preview render_preview(const ReliefMaps& maps, const Material& material, const P
       const glm::vec3 l = glm::normalize(params.light - p);
       float lit = 1.0f;
       if (params.self_shadowing && glm::dot(n, l) > 0.0f) {
-        lit = light_visibility(height_at, p, params.light, top, cell, params.shadow_max);
+        lit = marcher.visibility(p, params.light, params.shadow_max);
         if (lit == 0.0f) ++shadowed[row];
       }
       preview.image(i, j) = to_srgb8(shade_point(albedo, n, l, view, lit, material));

@@ -99,6 +99,34 @@ TEST(Compose, LaterStrokeSitsOnThePaintBeneath) {
   EXPECT_GT(piled.report.height_mean, stood.report.height_mean);
 }
 
+TEST(Compose, PiledNormalsFollowTheSlopeBeneath) {
+  // A small flat-topped stroke on the right flank of a big dome: its normals lean right, as the flank does.
+  const std::vector<StrokeMesh> meshes = {test::make_dome({0.7f, 0.5f}, 0.04f, 1e-4f, glm::vec3(0.5f), 4, 16, 1.0f, 1),
+                                          test::make_dome({0.5f, 0.5f}, 0.35f, 0.1f, glm::vec3(0.5f), 24, 96, 9.0f, 0)};
+  const Relief relief = compose(meshes, {256, 256});
+  const StrokeMesh& small = relief.meshes[1];
+  ASSERT_EQ(relief.order[1], 0u);
+  glm::vec3 mean(0.0f);
+  for (const glm::vec3& n : small.normals) {
+    EXPECT_NEAR(glm::length(n), 1.0f, 1e-5f);
+    mean += n;
+  }
+  mean /= float(small.normals.size());
+  // The flank at x = 0.7 slopes down to the right: z = h·√(1 − r²/R²), slope −h·r/(R²·√(…)) ≈ −0.19.
+  EXPECT_NEAR(mean.x / mean.z, 0.19f, 0.05f);
+  EXPECT_NEAR(mean.y / mean.z, 0.0f, 0.02f);
+}
+
+TEST(Compose, MovingTheMeshesGivesTheSameRelief) {
+  std::vector<StrokeMesh> meshes = test::make_random_domes(30, 4);
+  const Relief copied = compose(meshes, {100, 100});
+  const Relief moved = compose(std::move(meshes), {100, 100});
+  EXPECT_EQ(copied.height.pixels, moved.height.pixels);
+  ASSERT_EQ(copied.meshes.size(), moved.meshes.size());
+  EXPECT_EQ(copied.meshes[5].positions, moved.meshes[5].positions);
+  EXPECT_EQ(copied.meshes[5].normals, moved.meshes[5].normals);
+}
+
 TEST(Compose, ImpastoPilesUpWithMoreLayers) {
   float previous = 0.0f;
   for (int layers = 1; layers <= 4; ++layers) {
@@ -140,7 +168,7 @@ TEST(Compose, RejectsBadInput) {
 }
 
 TEST(Compose, EmptyListGivesBareCanvas) {
-  const Relief relief = compose({}, {32, 16});
+  const Relief relief = compose(std::vector<StrokeMesh>{}, {32, 16});
   EXPECT_EQ(relief.report.painted_pixels, 0u);
   EXPECT_EQ(relief.report.height_max, 0.0f);
   EXPECT_EQ(relief.height.height, 16);

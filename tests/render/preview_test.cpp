@@ -8,7 +8,9 @@
 #include "compose/srgb.h"
 #include "compose/stroke_domes.h"
 #include "core/error.h"
+#include "core/rng.h"
 #include "render/material.h"
+#include "render/shadow_march.h"
 
 namespace relievo {
 namespace {
@@ -38,6 +40,41 @@ TEST(ShadePoint, LambertAndHighlights) {
   const glm::vec3 mc = shade_point(albedo, up, up, up, 1.0f, metal);
   EXPECT_NEAR(mc.b, 0.3f * (0.2f + 0.8f) + 0.5f * 0.3f, 1e-5f);
   EXPECT_GT(mc.r - mc.b, c.r - c.b);
+}
+
+TEST(ShadowMarcher, EqualsThePlainMarchSampleForSample) {
+  // Random bumpy fields (domes of many sizes) and lights from every side, high and low.
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    const ReliefMaps maps = bake(compose(test::make_random_domes(60, seed, 0.8f, 0.01f, 0.08f, 1.0f), {120, 96}));
+    Image<float> heights(maps.height.width, maps.height.height);
+    float top = 0.0f;
+    for (size_t k = 0; k < heights.pixels.size(); ++k) {
+      heights.pixels[k] = float(maps.height.pixels[k]) / 65535.0f * maps.height_scale;
+      top = std::max(top, heights.pixels[k]);
+    }
+    const ShadowMarcher marcher(heights, maps.cell, maps.aspect, top);
+    const auto reference_height = [&](glm::vec2 xy) {
+      return sample_bilinear(heights, glm::vec2(xy.x / maps.cell, (maps.aspect - xy.y) / maps.cell));
+    };
+    Rng rng(seed, 3);
+    int shadowed = 0, compared = 0, formula_disagreements = 0;
+    for (int n = 0; n < 4000; ++n) {
+      const int i = int(rng.below(uint32_t(heights.width))), j = int(rng.below(uint32_t(heights.height)));
+      const glm::vec3 p((float(i) + 0.5f) * maps.cell, maps.aspect - (float(j) + 0.5f) * maps.cell, heights(i, j));
+      const float angle = rng.uniform(0.0f, 6.2831853f);
+      const glm::vec3 light = light_from_offset({1.5f * std::cos(angle), 1.5f * std::sin(angle), rng.uniform(0.05f, 2.0f)}, maps.aspect);
+      const int shadow_max = n % 3 == 0 ? 16 : 256;  // also when the step cap makes steps longer than a texel
+      const float expected = marcher.visibility_plain(p, light, shadow_max);
+      ASSERT_EQ(marcher.visibility(p, light, shadow_max), expected) << seed << " " << n;
+      // The plain march is formula 2 as shading.h writes it, up to where float rounding lands a sample.
+      formula_disagreements += light_visibility(reference_height, p, light, top, maps.cell, shadow_max) != expected;
+      shadowed += expected == 0.0f;
+      ++compared;
+    }
+    EXPECT_LE(formula_disagreements, compared / 500);
+    EXPECT_GT(shadowed, compared / 20);  // the test sees both outcomes
+    EXPECT_LT(shadowed, compared - compared / 20);
+  }
 }
 
 TEST(Preview, SlopesFacingTheLightAreBrighter) {
@@ -71,7 +108,7 @@ TEST(Preview, TallDomeCastsAShadowOnTheCanvas) {
 }
 
 TEST(Preview, FlatCanvasMatchesTheFormula) {
-  const ReliefMaps maps = bake(compose({}, {32, 32}));
+  const ReliefMaps maps = bake(compose(std::vector<StrokeMesh>{}, {32, 32}));
   PreviewParams params;
   params.light = {0.5f, 0.5f, 1.0f};
   const Material oil = material_preset(Style::oil).shading;
