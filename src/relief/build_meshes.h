@@ -27,7 +27,8 @@ struct ReliefParams {
   unsigned threads = 0;         ///< worker threads; 0 = all cores. The result does not depend on it.
 };
 
-/// Stage timings summed over all groups (CPU milliseconds, so they can exceed the wall time).
+/// Stage timings in milliseconds, each summed over all groups as the worker threads measured them (so
+/// with several threads they can exceed the wall time).
 struct MeshingTimes {
   double outline = 0.0, triangulate = 0.0, spine = 0.0, inflate = 0.0, smooth = 0.0;
   double wall = 0.0;  ///< wall time of the whole call

@@ -6,11 +6,12 @@ namespace relievo {
 
 namespace {
 
-// Impasto: paint about a third as high as a stroke is half wide. With the stroke sizes of the default
-// stroke stage (groups a few pixels to ~10 px half-wide on a 1024 px canvas) and the default smoothing,
-// single strokes peak at ~0.001–0.003 canvas widths, the range of Table 3's oil painting before paint
-// piles on paint.
-constexpr float kOilRatio = 0.36f;
+// Impasto: a stroke rises to about 0.155 × its half-width. Calibrated on the bundled default model
+// (models/spot.ply, `relievo generate` at default settings, 1024 px canvas): the composed height field,
+// where paint piles on paint, then measures oil mean 0.0016 / max 0.0033 and clay mean 0.079 / max
+// 0.16 canvas widths, against Table 3's oil 0.0014 / 0.0032 and reliefs ≈0.083–0.089 / 0.15–0.20. One
+// factor serves both: the paper's own relief/oil ratio is 47× at the maximum and 63× at the mean.
+constexpr float kOilRatio = 0.155f;
 
 }  // namespace
 

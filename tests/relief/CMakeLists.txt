@@ -11,3 +11,10 @@ target_include_directories(relievo_relief_stress PRIVATE ${PROJECT_SOURCE_DIR}/s
 target_link_libraries(relievo_relief_stress PRIVATE relievo_relief relievo_warnings)
 add_test(NAME relief_stress_1000 COMMAND relievo_relief_stress --count 1000 --seed 1)
 set_tests_properties(relief_stress_1000 PROPERTIES TIMEOUT 300)
+
+# `relievo meshes` end to end: runs the relievo binary itself.
+relievo_add_test(relievo_meshes_command_test
+  SOURCES meshes_command_test.cpp
+  DEPENDS relievo_mesh relievo_core OpenMeshCore)
+add_dependencies(relievo_meshes_command_test relievo)
+target_compile_definitions(relievo_meshes_command_test PRIVATE RELIEVO_BINARY="$<TARGET_FILE:relievo>")
