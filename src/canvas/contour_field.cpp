@@ -31,7 +31,7 @@ void unit_gradient(const Image<float>& field, Image<glm::vec2>* result, float mi
       const float squared = gx * gx + gy * gy;
       // inf - inf is NaN and inf² is inf: both fail this test, as intended.
       if (squared >= min_squared && squared < std::numeric_limits<float>::infinity())
-        out[x] = glm::vec2(gx, gy) / std::sqrt(squared);
+        out[x] = glm::vec2(gx, gy) * (1.0f / std::sqrt(squared));
     }
   }
 }

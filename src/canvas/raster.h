@@ -116,16 +116,6 @@ inline constexpr unsigned kClipPlanes = 0x3u | 0x3c0u;  ///< planes actually cli
 /// nothing is left.
 bool clip_triangle(const std::array<glm::vec4, 3>& clip, unsigned planes, ClippedPolygon* polygon);
 
-template <class Fn>
-inline bool emit(Fn& fn, const Fragment& fragment) {
-  if constexpr (std::is_same_v<std::invoke_result_t<Fn&, const Fragment&>, bool>) {
-    return fn(fragment);
-  } else {
-    fn(fragment);
-    return true;
-  }
-}
-
 /// Scans a set-up triangle; `to_input` maps sub-triangle weights to the input triangle's (clipping).
 template <bool kMapped, DepthTest kTest, class Fn>
 void scan(const Setup& s, Image<float>& depth, bool depth_write, const glm::mat3& to_input, Fn& fn) {
@@ -154,7 +144,13 @@ void scan(const Setup& s, Image<float>& depth, bool depth_write, const glm::mat3
       const float norm = 1.0f / (p0 + p1 + p2);
       glm::vec3 b = s.swapped ? glm::vec3(p0, p2, p1) * norm : glm::vec3(p0, p1, p2) * norm;
       if constexpr (kMapped) b = to_input * b;
-      if (emit(fn, Fragment{x, y, z, b}) && depth_write) stored = z;
+      // A callback returning bool may discard the fragment (false: no depth write).
+      if constexpr (std::is_same_v<std::invoke_result_t<Fn&, const Fragment&>, bool>) {
+        if (fn(Fragment{x, y, z, b}) && depth_write) stored = z;
+      } else {
+        fn(Fragment{x, y, z, b});
+        if (depth_write) stored = z;
+      }
     }
   }
 }

@@ -15,6 +15,13 @@
 #include "core/error.h"
 #include "core/report.h"
 
+// The fragment code must be inlined into the scan loop (GCC's heuristics otherwise call it per pixel).
+#if defined(__GNUC__)
+#define RELIEVO_INLINE __attribute__((always_inline))
+#else
+#define RELIEVO_INLINE
+#endif
+
 namespace relievo {
 
 namespace {
@@ -64,7 +71,8 @@ template <class T>
 void reset(Image<T>* image, int w, int h, const T& value) {
   image->width = w;
   image->height = h;
-  image->pixels.assign(size_t(w) * size_t(h), value);
+  image->pixels.resize(size_t(w) * size_t(h));
+  std::fill_n(image->pixels.data(), image->pixels.size(), value);
 }
 
 // Resizes an image to w × h of zeros (all bits zero is 0.0f), keeping its storage.
@@ -75,14 +83,6 @@ void clear(Image<T>* image, int w, int h) {
   image->height = h;
   image->pixels.resize(size_t(w) * size_t(h));
   std::memset(static_cast<void*>(image->pixels.data()), 0, image->pixels.size() * sizeof(T));
-}
-
-// Resizes an image to w × h keeping its storage; values are unspecified until written.
-template <class T>
-void resize(Image<T>* image, int w, int h) {
-  image->width = w;
-  image->height = h;
-  image->pixels.resize(size_t(w) * size_t(h));
 }
 
 // Direction in pixel space of the model-space direction d at model point p (the projection's derivative).
@@ -110,20 +110,22 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
   const int w = camera.width, h = camera.height;
   Stopwatch clock;
 
-  const glm::mat4 view = camera.view(), view_projection = camera.projection() * view;
+  const glm::mat4 view = camera.view(), camera_projection = camera.projection();
+  const glm::mat4 view_projection = camera_projection * view;
   const glm::mat3 view_rotation(view);  // lookAt is rigid: normals transform like directions
   const size_t n = mesh.positions.size();
   const bool vertex_normals = mesh.normals.size() == n, vertex_colors = mesh.colors.size() == n;
+  const glm::vec4 grey(0.5f, 0.5f, 0.5f, 1.0f);
   std::vector<glm::vec4>& clip = clip_;
-  std::vector<glm::vec3>& view_position = view_position_;
-  std::vector<glm::vec3>& view_normal = view_normal_;
   clip.resize(n);
-  view_position.resize(n);
-  view_normal.resize(vertex_normals ? n : 0);
+  vertices_.resize(n);
   for (size_t i = 0; i < n; ++i) {
-    clip[i] = view_projection * glm::vec4(mesh.positions[i], 1.0f);
-    view_position[i] = glm::vec3(view * glm::vec4(mesh.positions[i], 1.0f));
-    if (vertex_normals) view_normal[i] = view_rotation * mesh.normals[i];
+    Vertex& v = vertices_[i];
+    const glm::vec3 view_position(view * glm::vec4(mesh.positions[i], 1.0f));
+    clip[i] = v.clip = camera_projection * glm::vec4(view_position, 1.0f);
+    v.position = view_position;
+    v.normal = vertex_normals ? view_rotation * mesh.normals[i] : glm::vec3(0.0f);
+    v.color = vertex_colors ? mesh.colors[i] : grey;
   }
 
   Canvas& canvas = result->canvas;
@@ -131,11 +133,10 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
   canvas.height = h;
   reset(&canvas.depth, w, h, std::numeric_limits<float>::infinity());  // window depth until converted below
   reset(&canvas.object_id, w, h, kBackground);
-  // Covered pixels get every layer from their fragment; the background is cleared after the pass.
-  resize(&canvas.normal, w, h);
-  resize(&canvas.shade, w, h);
-  resize(&canvas.albedo, w, h);
-  resize(&canvas.detail, w, h);
+  clear(&canvas.normal, w, h);
+  clear(&canvas.shade, w, h);
+  clear(&canvas.albedo, w, h);
+  clear(&canvas.detail, w, h);
   const bool principal = params.principal_directions != nullptr;
   if (principal)
     clear(&canvas.principal_direction, w, h);
@@ -147,7 +148,6 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
   const glm::vec3 light = params.light_position.value_or(default_light);
   const glm::vec3 light_direction =
       glm::normalize(params.light_position ? light : default_light - glm::vec3(0.0f, 0.0f, -distance));
-  const glm::vec4 grey(0.5f, 0.5f, 0.5f, 1.0f);
   const bool two_sided = !params.cull_back_faces;
 
   // Triangles are drawn in screen-tile order, so the frame buffer and the vertices are visited coherently
@@ -156,8 +156,8 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
   const std::vector<uint32_t>& order = order_.sort(mesh.triangles, clip, w, h, two_sided);
   report.triangles_culled = order_.culled();
 
-  // One pass: the z-buffer keeps the nearest fragment, which writes every layer (the bunny overdraws by
-  // about 1%, so shading as we go costs less than a second pass gathering vertex data per pixel).
+  // The z-buffer keeps the nearest fragment, which writes the interpolated layers (the bunny overdraws
+  // by about 1%, so this costs less than a second pass gathering vertex data per pixel).
   RasterOptions options;
   options.cull = CullMode::none;
   // Locals, not members, in the fragment code: the compiler cannot keep a member in a register across
@@ -169,21 +169,24 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
             *out_shade = canvas.shade.pixels.data();
   float* out_detail = canvas.detail.pixels.data();
   glm::vec2* out_principal = principal ? canvas.principal_direction.pixels.data() : nullptr;
-  for (const uint32_t f : order) {
-    const glm::uvec3 t = mesh.triangles[f];
-    const std::array<glm::vec4, 3> triangle_clip = {clip[t.x], clip[t.y], clip[t.z]};
-    const bool front = raster_detail::front_facing(triangle_clip);
-    const glm::vec3 p0 = view_position[t.x], p1 = view_position[t.y], p2 = view_position[t.z];
+  const std::vector<glm::uvec3>& sorted = order_.sorted_triangles();
+  for (size_t k = 0; k < order.size(); ++k) {
+    const uint32_t f = order[k];
+    const glm::uvec3 t = sorted[k];
+    const Vertex &v0 = vertices_[t.x], &v1 = vertices_[t.y], &v2 = vertices_[t.z];
+    const std::array<glm::vec4, 3> triangle_clip = {v0.clip, v1.clip, v2.clip};
+    const bool front = !two_sided || raster_detail::front_facing(triangle_clip);  // culled ones are gone
+    const glm::vec3 p0 = v0.position, p1 = v1.position, p2 = v2.position;
+    // The face normal stands in for missing or vanishing vertex normals.
     const glm::vec3 face = glm::cross(p1 - p0, p2 - p0);
     const float face_length = glm::length(face);
     // Two-sided lighting: a back face is lit on its other side.
-    const glm::vec3 face_normal = (front ? 1.0f : -1.0f) * (face_length > 0.0f ? face / face_length : face);
     const float flip = front ? 1.0f : -1.0f;
-    const glm::vec3 n0 = vertex_normals ? flip * view_normal[t.x] : face_normal;
-    const glm::vec3 n1 = vertex_normals ? flip * view_normal[t.y] : face_normal;
-    const glm::vec3 n2 = vertex_normals ? flip * view_normal[t.z] : face_normal;
-    const glm::vec4 c0 = vertex_colors ? mesh.colors[t.x] : grey, c1 = vertex_colors ? mesh.colors[t.y] : grey,
-                    c2 = vertex_colors ? mesh.colors[t.z] : grey;
+    const glm::vec3 face_normal = flip * (face_length > 0.0f ? face / face_length : face);
+    const glm::vec3 n0 = vertex_normals ? flip * v0.normal : face_normal;
+    const glm::vec3 n1 = vertex_normals ? flip * v1.normal : face_normal;
+    const glm::vec3 n2 = vertex_normals ? flip * v2.normal : face_normal;
+    const glm::vec3 c0(v0.color), c1(v1.color), c2(v2.color);
     const int32_t object = int32_t(mesh.object_of(f));
     glm::vec3 d0(0.0f), d1(0.0f), d2(0.0f);
     if (principal) {
@@ -194,21 +197,16 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
       d2 = glm::dot(d[t.z], d0) < 0.0f ? -d[t.z] : d[t.z];
     }
     const RasterOutcome outcome =
-        rasterize_triangle(triangle_clip, canvas.depth, options, [&](const Fragment& fragment) {
+        rasterize_triangle(triangle_clip, canvas.depth, options, [&](const Fragment& fragment) RELIEVO_INLINE {
           const size_t i = size_t(fragment.y) * size_t(w) + size_t(fragment.x);
           const glm::vec3 b = fragment.barycentric;
-          const glm::vec3 p = b.x * p0 + b.y * p1 + b.z * p2;
           glm::vec3 normal = b.x * n0 + b.y * n1 + b.z * n2;
           const float normal_squared = glm::dot(normal, normal);
           normal = normal_squared > 0.0f ? normal * (1.0f / std::sqrt(normal_squared)) : face_normal;
-          const glm::vec4 color = b.x * c0 + b.y * c1 + b.z * c2;
-          const glm::vec3 albedo = glm::clamp(glm::vec3(color), 0.0f, 1.0f);
-          const glm::vec3 to_light = directional ? light_direction : glm::normalize(light - p);
-          const float lambert = std::max(0.0f, glm::dot(normal, to_light));
+          const glm::vec3 albedo = glm::clamp(b.x * c0 + b.y * c1 + b.z * c2, 0.0f, 1.0f);
           out_object[i] = object;
           out_normal[i] = normal;
           out_albedo[i] = albedo;
-          out_shade[i] = albedo * (ambient + diffuse * lambert);
           out_detail[i] = albedo.r;
           if (out_principal)
             out_principal[i] = project_direction(
@@ -223,20 +221,34 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
       ++report.triangles_clipped;
   }
 
-  // Window depth → view depth: ndc z = (f + n) / (f - n) - 2 f n / ((f - n) w), solved for w.
+  // Finish the visible pixels in order: window depth → view depth (ndc z = (f + n) / (f - n) -
+  // 2 f n / ((f - n) w), solved for w), the view-space point on the pixel centre's ray at that depth, and
+  // its lighting. Shading here rather than per fragment keeps the rasterizer's inner loop small.
   const float near = camera.near_plane, far = camera.far_plane;
-  for (size_t i = 0; i < canvas.depth.pixels.size(); ++i) {
-    if (canvas.object_id.pixels[i] == kBackground) {
-      canvas.normal.pixels[i] = glm::vec3(0.0f);
-      canvas.shade.pixels[i] = glm::vec3(0.0f);
-      canvas.albedo.pixels[i] = glm::vec3(0.0f);
-      canvas.detail.pixels[i] = 0.0f;
-      continue;
+  const float depth_scale = 2.0f * far * near, depth_offset = far + near, depth_slope = far - near;
+  const float infinity = std::numeric_limits<float>::infinity();
+  const float ray_x = 1.0f / camera_projection[0][0], ray_y = 1.0f / camera_projection[1][1];
+  float* depth = canvas.depth.pixels.data();
+  size_t covered = 0;
+  for (int y = 0; y < h; ++y) {
+    const float ndc_y = 1.0f - 2.0f * (float(y) + 0.5f) / float(h);
+    for (int x = 0; x < w; ++x) {
+      const size_t i = size_t(y) * size_t(w) + size_t(x);
+      if (out_object[i] == kBackground) {
+        depth[i] = infinity;
+        continue;
+      }
+      ++covered;
+      const float view_depth = depth_scale / (depth_offset - (2.0f * depth[i] - 1.0f) * depth_slope);
+      depth[i] = view_depth;
+      const float ndc_x = 2.0f * (float(x) + 0.5f) / float(w) - 1.0f;
+      const glm::vec3 p(ndc_x * ray_x * view_depth, ndc_y * ray_y * view_depth, -view_depth);
+      const glm::vec3 to_light = directional ? light_direction : glm::normalize(light - p);
+      const float lambert = std::max(0.0f, glm::dot(out_normal[i], to_light));
+      out_shade[i] = out_albedo[i] * (ambient + diffuse * lambert);
     }
-    ++report.covered_pixels;
-    const float ndc = 2.0f * canvas.depth.pixels[i] - 1.0f;
-    canvas.depth.pixels[i] = 2.0f * far * near / ((far + near) - ndc * (far - near));
   }
+  report.covered_pixels = covered;
   if (report.covered_pixels == 0)
     throw InputError("the model covers no pixel of the canvas (" + std::to_string(w) + "x" + std::to_string(h) +
                      ", " + std::to_string(mesh.triangles.size()) + " triangles: " +

@@ -69,8 +69,15 @@ class CanvasRenderer {
   void render(const Mesh& mesh, const CanvasParams& params, CanvasResult* result);
 
  private:
+  /// One transformed vertex: everything a fragment interpolates, in one cache line.
+  struct alignas(64) Vertex {
+    glm::vec4 clip;
+    glm::vec3 position;  ///< view space
+    glm::vec3 normal;    ///< view space, as given (zero without vertex normals)
+    glm::vec4 color;
+  };
   std::vector<glm::vec4> clip_;
-  std::vector<glm::vec3> view_position_, view_normal_;
+  std::vector<Vertex> vertices_;
   ScreenTileOrder order_;
 };
 

@@ -54,8 +54,14 @@ const std::vector<uint32_t>& ScreenTileOrder::sort(const std::vector<glm::uvec3>
     offset += n;
   }
   order_.resize(triangles.size());
-  for (size_t f = 0; f < key_.size(); ++f) order_[count_[key_[f]]++] = uint32_t(f);
+  sorted_.resize(triangles.size());
+  for (size_t f = 0; f < key_.size(); ++f) {
+    const uint32_t slot = count_[key_[f]]++;
+    order_[slot] = uint32_t(f);
+    sorted_[slot] = triangles[f];
+  }
   order_.resize(triangles.size() - culled_);
+  sorted_.resize(order_.size());
   return order_;
 }
 

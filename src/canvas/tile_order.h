@@ -23,11 +23,15 @@ class ScreenTileOrder {
   /// @return the indices of the faces to draw, in drawing order; valid until the next call
   const std::vector<uint32_t>& sort(const std::vector<glm::uvec3>& triangles, const std::vector<glm::vec4>& clip,
                                     int width, int height, bool keep_back_faces);
+  /// The vertex indices of the faces of the last sort, in drawing order (parallel to its result), so a
+  /// renderer reads them sequentially.
+  const std::vector<glm::uvec3>& sorted_triangles() const { return sorted_; }
   /// Back faces left out by the last sort.
   size_t culled() const { return culled_; }
 
  private:
   std::vector<uint32_t> key_, count_, order_;
+  std::vector<glm::uvec3> sorted_;
   size_t culled_ = 0;
 };
 
