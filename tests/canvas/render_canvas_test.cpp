@@ -275,8 +275,11 @@ TEST(RenderCanvas, EmptyViewIsAnInputError) {
   const CanvasResult two_sided = render_canvas(test::make_triangle(), behind);
   EXPECT_GT(two_sided.report.covered_pixels, 100u);
   // Lit on the side facing the camera: the normal is flipped toward it.
-  for (size_t i = 0; i < two_sided.canvas.normal.pixels.size(); ++i)
-    if (two_sided.canvas.object_id.pixels[i] != kBackground) ASSERT_GT(two_sided.canvas.normal.pixels[i].z, 0.0f);
+  for (size_t i = 0; i < two_sided.canvas.normal.pixels.size(); ++i) {
+    if (two_sided.canvas.object_id.pixels[i] != kBackground) {
+      ASSERT_GT(two_sided.canvas.normal.pixels[i].z, 0.0f);
+    }
+  }
 }
 
 TEST(RenderCanvas, DegenerateInputsAreInputErrors) {
