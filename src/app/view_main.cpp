@@ -16,6 +16,7 @@ relievo::view::ViewOptions parse(int argc, char** argv) {
   using namespace relievo::view;
   ViewOptions options;
   std::string input, mode, size, yaw, pitch;
+  std::vector<std::string> paint;
   CLI::App app{"relievo-view: relief mapping with the light on the mouse, volumetric stroke meshes, inverted-hull "
                "outline with toon shading, planar strokes, live parameters and vertex painting",
                "relievo-view"};
@@ -38,6 +39,11 @@ relievo::view::ViewOptions parse(int argc, char** argv) {
   app.add_flag("--moving-light", options.moving_light, "Automated runs: the light circles the canvas over the frames");
   app.add_flag("--silhouette-only", options.silhouette_only, "Model: outline only on the outer silhouette");
   app.add_flag("--constant-width", options.constant_width, "Model: outline width constant with distance");
+  app.add_option("--paint", paint, "Automated runs: a brush dab at pixel x,y in model mode (repeatable)");
+  app.add_option("--brush", options.brush,
+                 "Brush of --paint: MODE[,RADIUS[,STRENGTH]], MODE add | erase | smooth, RADIUS a fraction of the "
+                 "model's radius (default add,0.15,0.5)");
+  app.add_option("--save", options.save, "Automated runs: save the painted model (.ply or .glb) after the frames");
   app.add_option("--yaw", yaw, "Model camera yaw, degrees");
   app.add_option("--pitch", pitch, "Model camera pitch, degrees");
   try {
@@ -55,6 +61,8 @@ relievo::view::ViewOptions parse(int argc, char** argv) {
   if (!mode.empty()) options.mode = parse_mode(mode);
   if (!size.empty()) options.size = parse_size(size);
   if (!options.light.empty()) parse_light(options.light, 0.0f);  // reject bad syntax before opening a window
+  for (const std::string& point : paint) options.paint.push_back(parse_point(point));
+  if (!options.brush.empty()) parse_brush(options.brush, {});
   const auto angle = [](const std::string& text, const char* name) {
     try {
       size_t used = 0;

@@ -125,12 +125,12 @@ void ReliefRenderer::draw(const OrbitCamera& camera, float aspect, const ReliefS
   glBindVertexArray(0);
 }
 
-OrbitCamera relief_camera(glm::vec2 extent, float aspect) {
+OrbitCamera relief_camera(glm::vec2 extent, float aspect, float top) {
   OrbitCamera camera;
   camera.orthographic = true;
   camera.target = glm::vec3(extent * 0.5f, 0.0f);
   camera.ortho_half_height = std::max(extent.y * 0.5f, extent.x * 0.5f / std::max(aspect, 1e-6f));
-  camera.distance = 2.0f * std::max(extent.x, extent.y);
+  camera.distance = 2.0f * (std::max(extent.x, extent.y) + std::max(top, 0.0f));
   return camera;
 }
 

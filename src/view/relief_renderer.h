@@ -50,6 +50,8 @@ class ReliefRenderer {
   bool ready() const { return size_.x > 0; }
   /// The canvas size in relief units: (1, H / W).
   glm::vec2 extent() const { return extent_; }
+  /// The largest height of the maps, relief units.
+  float top() const { return top_; }
   /// Draws into the bound framebuffer (viewport already set).
   void draw(const OrbitCamera& camera, float aspect, const ReliefSettings& settings);
   /// Shadow passes run so far (each light move, map change or shadow-setting change runs one).
@@ -72,8 +74,9 @@ class ReliefRenderer {
   float top_ = 0.0f;
 };
 
-/// The orthographic top view that shows the whole canvas of `extent` in a viewport of `aspect` (w / h).
-OrbitCamera relief_camera(glm::vec2 extent, float aspect);
+/// The orthographic top view that shows the whole canvas of `extent` in a viewport of `aspect` (w / h),
+/// with the eye above a relief `top` high.
+OrbitCamera relief_camera(glm::vec2 extent, float aspect, float top = 0.0f);
 
 /// Where the cursor's ray meets the canvas plane z = `plane_z`; the camera's target when it misses.
 glm::vec2 point_on_canvas(const OrbitCamera& camera, glm::vec2 pixel, glm::vec2 viewport, float plane_z = 0.0f);

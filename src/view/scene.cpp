@@ -78,7 +78,6 @@ Scene load_folder(const fs::path& folder) {
     scene.has_parameters = true;
     scene.style = std::string(style_name(style));
     scene.canvas_color = scene.parameters.compose.canvas_color;
-    scene.camera_angles = glm::vec2(scene.parameters.canvas.framing.yaw_degrees, scene.parameters.canvas.framing.pitch_degrees);
   } catch (const UsageError& e) {  // a bad style name in the report is bad input, not a bad command line
     throw InputError((folder / "report.json").string(), e.what());
   }

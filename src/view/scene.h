@@ -30,7 +30,6 @@ struct Scene {
   glm::vec3 canvas_color{0.86f, 0.83f, 0.76f};  ///< linear RGB of unpainted canvas
   std::optional<glm::vec3> light;           ///< relief-space point light of the preview, when known
   std::string style;                        ///< "oil", "clay", "bronze", "stone", or empty
-  std::optional<glm::vec2> camera_angles;   ///< yaw, pitch (degrees) of the canvas camera, when known
   GenerateParams parameters;                ///< the generate run's parameters (report.json), when known
   bool has_parameters = false;
 

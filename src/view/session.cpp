@@ -7,6 +7,7 @@
 #include "compose/srgb.h"
 #include "core/error.h"
 #include "core/png.h"
+#include "mesh/save.h"
 #include "render/material.h"
 #include "render/preview.h"
 #include "view/gui.h"
@@ -171,11 +172,11 @@ OrbitCamera& Session::camera_for(ViewMode mode) {
 void Session::reset_cameras() {
   const std::vector<Pane> list = panes();
   const float aspect = list.front().aspect();
-  const glm::vec2 angles = options_.yaw || options_.pitch
-                               ? glm::vec2(options_.yaw.value_or(0.0f), options_.pitch.value_or(0.0f))
-                               : scene_.camera_angles.value_or(glm::vec2(0.0f));
+  // The model as the canvas camera saw it (so it sits beside its relief), unless --yaw / --pitch say.
+  const FramingParams& framing = pipeline_.canvas.framing;
+  const glm::vec2 angles(options_.yaw.value_or(framing.yaw_degrees), options_.pitch.value_or(framing.pitch_degrees));
   if (model_renderer_.ready()) model_camera_ = model_renderer_.default_camera(aspect, angles.x, angles.y);
-  relief_camera_ = relief_camera(scene_.extent(), list.back().aspect());
+  relief_camera_ = relief_camera(scene_.extent(), list.back().aspect(), relief_renderer_.top());
   if (mesh_renderer_.ready()) mesh_camera_ = mesh_renderer_.default_camera(aspect);
   camera_size_ = window_.framebuffer_size();
 }
@@ -253,9 +254,15 @@ void Session::run_interactive() {
 }
 
 void Session::run_automated() {
-  // A mode the input cannot show directly (mesh or strokes from a model) is regenerated first.
-  const bool needs_relief = state_.side_by_side || state_.mode == ViewMode::relief;
-  if ((!available(state_.mode) || (needs_relief && !available(ViewMode::relief))) && scene_.has_model()) {
+  // Paint first (--paint), so that the modes made from the model show the paint.
+  const bool painted = !options_.paint.empty();
+  if (painted) paint_from_options();
+  // A mode the input cannot show directly (mesh or strokes from a model), or any mode made from a model
+  // that was just painted, is regenerated first.
+  bool regenerate = false;
+  for (const Pane& pane : panes())
+    regenerate |= pane.mode != ViewMode::model && (!available(pane.mode) || painted);
+  if (regenerate && scene_.has_model()) {
     request_regenerate();
     wait_for_worker();
   }
@@ -280,6 +287,10 @@ void Session::run_automated() {
     }
   }
   write_outputs();
+  if (!options_.save.empty()) {
+    if (!scene_.has_model()) throw InputError(options_.input.string(), "has no model to save");
+    save_mesh(options_.save, scene_.model);
+  }
 }
 
 PanelInfo Session::panel_info() const {

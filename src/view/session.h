@@ -71,6 +71,7 @@ class Session {
   void handle_input(const FrameInput& in);
   void handle_key(int key);
   void paint(const FrameInput& in, const Pane& pane);
+  void paint_from_options();
   void follow_light(glm::vec2 cursor);
   void update_model_light();
   void request_regenerate();

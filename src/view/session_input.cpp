@@ -63,7 +63,7 @@ void Session::follow_light(glm::vec2 cursor) {
   glm::vec2 point;
   if (pane->mode == ViewMode::relief) point = point_on_canvas(relief_camera_, local, size);
   else if (pane->mode == ViewMode::mesh) point = point_on_canvas(mesh_camera_, local, size);
-  else point = point_on_canvas(relief_camera(scene_.extent(), pane->aspect()), local, size);
+  else point = point_on_canvas(relief_camera(scene_.extent(), pane->aspect(), relief_renderer_.top()), local, size);
   state_.relief.light = glm::vec3(point, state_.light_height);
 }
 
@@ -84,6 +84,19 @@ void Session::paint(const FrameInput& in, const Pane& pane) {
     model_renderer_.update_colors(scene_.model);
     painted_since_regenerate_ = true;
   }
+}
+
+void Session::paint_from_options() {
+  if (!scene_.has_model()) throw InputError(options_.input.string(), "has no model to paint");
+  const Pane pane = panes().front();
+  if (pane.mode != ViewMode::model) throw UsageError("--paint needs --mode model or --side-by-side");
+  if (window_.framebuffer_size() != camera_size_) reset_cameras();
+  const BrushSettings brush = options_.brush.empty() ? state_.brush : parse_brush(options_.brush, state_.brush);
+  for (const glm::vec2 pixel : options_.paint) {
+    const glm::vec2 local(pixel.x - float(pane.origin.x), pixel.y);
+    painter_.dab(&scene_.model, model_camera_.ray(local, glm::vec2(pane.size)), brush);
+  }
+  model_renderer_.update_colors(scene_.model);
 }
 
 void Session::request_regenerate() {

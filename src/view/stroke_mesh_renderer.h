@@ -38,6 +38,7 @@ class StrokeMeshRenderer {
   std::unique_ptr<ShaderProgram> program_;
   std::unique_ptr<GpuMesh> mesh_;
   glm::vec2 extent_{1.0f};
+  float top_ = 0.0f;  ///< highest vertex, relief units
 };
 
 }  // namespace relievo::view

@@ -49,6 +49,28 @@ glm::vec3 parse_light(const std::string& text, float default_z) {
   return {v[0], v[1], v.size() == 3 ? v[2] : default_z};
 }
 
+glm::vec2 parse_point(const std::string& text) {
+  const std::vector<float> v = parse_numbers(text, "--paint");
+  if (v.size() != 2) throw UsageError("--paint '" + text + "' needs x,y");
+  return {v[0], v[1]};
+}
+
+BrushSettings parse_brush(const std::string& text, BrushSettings brush) {
+  const size_t comma = text.find(',');
+  const std::string mode = text.substr(0, comma);
+  if (mode == "add") brush.mode = BrushMode::add;
+  else if (mode == "erase") brush.mode = BrushMode::erase;
+  else if (mode == "smooth") brush.mode = BrushMode::smooth;
+  else throw UsageError("--brush '" + text + "': the mode is not one of add, erase, smooth");
+  if (comma == std::string::npos) return brush;
+  const std::vector<float> v = parse_numbers(text.substr(comma + 1), "--brush");
+  if (v.empty() || v.size() > 2 || !(v[0] > 0.0f) || (v.size() == 2 && !(v[1] >= 0.0f && v[1] <= 1.0f)))
+    throw UsageError("--brush '" + text + "' needs MODE[,RADIUS > 0[,STRENGTH in [0, 1]]]");
+  brush.radius = v[0];
+  if (v.size() == 2) brush.strength = v[1];
+  return brush;
+}
+
 bool light_has_z(const std::string& text) { return parse_numbers(text, "--light").size() == 3; }
 
 glm::ivec2 parse_size(const std::string& text) {

@@ -9,6 +9,9 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include "view/vertex_brush.h"
 
 namespace relievo::view {
 
@@ -22,6 +25,10 @@ ViewMode parse_mode(const std::string& text);
 glm::vec3 parse_light(const std::string& text, float default_z);
 /// True when the text had a third (z) component.
 bool light_has_z(const std::string& text);
+/// The brush of --paint over `defaults`: "MODE[,RADIUS[,STRENGTH]]". @throws UsageError when malformed.
+BrushSettings parse_brush(const std::string& text, BrushSettings defaults);
+/// "x,y" pixel coordinates (finite). @throws UsageError otherwise.
+glm::vec2 parse_point(const std::string& text);
 /// "WxH" with 16 <= W, H <= 8192. @throws UsageError otherwise.
 glm::ivec2 parse_size(const std::string& text);
 
@@ -41,7 +48,12 @@ struct ViewOptions {
   bool moving_light = false;         ///< automated runs: the light circles the canvas over the frames
   bool silhouette_only = false;      ///< model: depth test off in the hull pass
   bool constant_width = false;       ///< model: outline width × view distance
-  std::optional<float> yaw, pitch;   ///< model camera, degrees (default: the generate camera or the front)
+  std::optional<float> yaw, pitch;   ///< model camera, degrees (default: the canvas camera's)
+  std::vector<glm::vec2> paint;      ///< automated runs: brush dabs at these pixels (origin top-left) before
+                                     ///< the first frame, in model mode (the left pane side by side)
+  std::string brush;                 ///< --paint brush: "MODE[,RADIUS[,STRENGTH]]", MODE add | erase | smooth,
+                                     ///< RADIUS a fraction of the bounding radius; empty = the panel's brush
+  std::filesystem::path save;        ///< automated runs: save the (painted) model here after the frames
 
   bool automated() const { return frames > 0 || !screenshot.empty(); }
   int frame_count() const { return frames > 0 ? frames : 1; }

@@ -6,7 +6,8 @@ relievo_add_test(relievo_view_test
 target_compile_definitions(relievo_view_test PRIVATE GLSLANG_VALIDATOR="${GLSLANG_VALIDATOR}")
 
 relievo_add_test(relievo_view_screenshot_test
-  SOURCES relief_screenshot_test.cpp model_screenshot_test.cpp
+  SOURCES relief_screenshot_test.cpp model_screenshot_test.cpp generate_folder_test.cpp painting_test.cpp
   DEPENDS relievo_view relievo_render relievo_compose)
-target_compile_definitions(relievo_view_screenshot_test PRIVATE RELIEVO_VIEW_EXE="$<TARGET_FILE:relievo-view>")
-add_dependencies(relievo_view_screenshot_test relievo-view)
+target_compile_definitions(relievo_view_screenshot_test PRIVATE
+  RELIEVO_VIEW_EXE="$<TARGET_FILE:relievo-view>" RELIEVO_EXE="$<TARGET_FILE:relievo>")
+add_dependencies(relievo_view_screenshot_test relievo-view relievo)

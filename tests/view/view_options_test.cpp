@@ -34,6 +34,21 @@ TEST(ViewOptions, ParsesSizes) {
     EXPECT_THROW(parse_size(bad), UsageError) << bad;
 }
 
+TEST(ViewOptions, ParsesBrushes) {
+  const BrushSettings defaults{0.15f, 0.5f, BrushMode::add};
+  const BrushSettings erase = parse_brush("erase", defaults);
+  EXPECT_EQ(erase.mode, BrushMode::erase);
+  EXPECT_EQ(erase.radius, 0.15f);
+  const BrushSettings smooth = parse_brush("smooth,0.3,1", defaults);
+  EXPECT_EQ(smooth.mode, BrushMode::smooth);
+  EXPECT_EQ(smooth.radius, 0.3f);
+  EXPECT_EQ(smooth.strength, 1.0f);
+  for (const char* bad : {"", "paint", "add,", "add,0", "add,-1", "add,0.2,2", "add,0.2,0.5,1", "add,x"})
+    EXPECT_THROW(parse_brush(bad, defaults), UsageError) << bad;
+  EXPECT_EQ(parse_point("12.5,7"), glm::vec2(12.5f, 7.0f));
+  EXPECT_THROW(parse_point("12"), UsageError);
+}
+
 TEST(ViewOptions, AutomationDefaults) {
   ViewOptions options;
   EXPECT_FALSE(options.automated());
