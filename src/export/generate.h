@@ -12,8 +12,12 @@
 //   "height": {"mean", "max"}          — the baked 16-bit field over painted pixels, relief units
 //   "maps": {"width", "height", "height_scale", "pixel_size"} — 65535 in height.png = height_scale
 //   "preview": {"light_position", "shadowed_pixels", "turntable"},
-//   "ms": {stage: milliseconds, …, "total"}, "peak_memory_mib", "parameters": params_to_json(params),
-//   "files": [names]}
+//   "relief_glb": {"nodes", "vertices", "triangles", "bytes"}, ["solid": {"vertices", "triangles",
+//   "volume_mm3", "closed", "bytes"}],
+//   "ms": {"load", "canvas", "strokes", "meshes", "compose", "bake", "preview", "write_maps", "join" — the
+//          main lane — and "outline", "outline_glb", "strokes_render", "relief_glb", ["solid_glb"] — side
+//          lanes that overlap it — and "total" (wall)}, "peak_memory_mib" (core peak_memory_mib),
+//   "parameters": params_to_json(params), "files": [names]}
 // Only "ms" and "peak_memory_mib" vary between runs with the same input and parameters; every other byte
 // of every file is determined by them.
 #pragma once

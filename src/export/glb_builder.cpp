@@ -125,6 +125,12 @@ int GlbBuilder::add_mesh(const std::string& name, std::span<const GlbPrimitive> 
     if (p.material >= int(impl_->model.materials.size()))
       throw GeometryError("glTF mesh '" + name + "': unknown material");
 
+    // Room for the primitive's views (each rounded up to 4 bytes) at once, growing geometrically.
+    const size_t bytes = p.positions.size_bytes() + p.normals.size_bytes() + p.tangents.size_bytes() +
+                         p.colors.size_bytes() + p.texcoords.size_bytes() + p.indices.size_bytes() + 6 * 4;
+    std::vector<unsigned char>& buffer = impl_->bytes();
+    if (buffer.size() + bytes > buffer.capacity()) buffer.reserve(std::max(2 * buffer.capacity(), buffer.size() + bytes));
+
     tinygltf::Primitive primitive;
     primitive.mode = TINYGLTF_MODE_TRIANGLES;
     primitive.material = p.material;
@@ -135,10 +141,17 @@ int GlbBuilder::add_mesh(const std::string& name, std::span<const GlbPrimitive> 
     if (!p.tangents.empty())
       primitive.attributes["TANGENT"] = impl_->add_accessor(p.tangents, kFloat, TINYGLTF_TYPE_VEC4, kArray, false, 4);
     if (!p.colors.empty()) {
-      std::vector<glm::vec3> clamped(p.colors.begin(), p.colors.end());
-      for (glm::vec3& c : clamped) c = glm::clamp(c, 0.0f, 1.0f);
-      primitive.attributes["COLOR_0"] =
-          impl_->add_accessor(std::span<const glm::vec3>(clamped), kFloat, TINYGLTF_TYPE_VEC3, kArray, false, 3);
+      const auto outside = [](const glm::vec3& c) { return glm::any(glm::lessThan(c, glm::vec3(0.0f))) ||
+                                                           glm::any(glm::greaterThan(c, glm::vec3(1.0f))) ||
+                                                           !(c == c); };
+      std::vector<glm::vec3> clamped;  // a copy only when some colour needs clamping
+      if (std::any_of(p.colors.begin(), p.colors.end(), outside)) {
+        clamped.assign(p.colors.begin(), p.colors.end());
+        for (glm::vec3& c : clamped) c = glm::clamp(c, 0.0f, 1.0f);
+        for (glm::vec3& c : clamped) c = c == c ? c : glm::vec3(0.0f);
+      }
+      const std::span<const glm::vec3> colors = clamped.empty() ? p.colors : std::span<const glm::vec3>(clamped);
+      primitive.attributes["COLOR_0"] = impl_->add_accessor(colors, kFloat, TINYGLTF_TYPE_VEC3, kArray, false, 3);
     }
     if (!p.texcoords.empty())
       primitive.attributes["TEXCOORD_0"] = impl_->add_accessor(p.texcoords, kFloat, TINYGLTF_TYPE_VEC2, kArray, false, 2);

@@ -14,6 +14,13 @@ struct Arrays {
   std::vector<glm::vec3> positions, normals, colors;
   std::vector<uint32_t> indices;
 
+  void reserve(size_t vertices, size_t triangles) {
+    positions.reserve(vertices);
+    normals.reserve(vertices);
+    colors.reserve(vertices);
+    indices.reserve(3 * triangles);
+  }
+
   void append(const StrokeMesh& mesh) {
     const uint32_t base = uint32_t(positions.size());
     positions.insert(positions.end(), mesh.positions.begin(), mesh.positions.end());
@@ -21,7 +28,7 @@ struct Arrays {
       const float length = glm::length(n);
       normals.push_back(length > 0.0f ? n / length : glm::vec3(0.0f, 0.0f, 1.0f));
     }
-    colors.insert(colors.end(), mesh.colors.begin(), mesh.colors.end());
+    for (const glm::vec3& c : mesh.colors) colors.push_back(glm::clamp(c, 0.0f, 1.0f));
     for (const glm::uvec3& t : mesh.triangles) indices.insert(indices.end(), {base + t.x, base + t.y, base + t.z});
   }
   GlbPrimitive primitive(int material) const { return {positions, normals, {}, colors, {}, indices, material}; }
@@ -71,6 +78,7 @@ GlbReport write_relief_glb(const std::filesystem::path& path, const Relief& reli
     for (const StrokeMesh& mesh : relief.meshes) {
       if (mesh.triangles.empty()) continue;
       Arrays arrays;
+      arrays.reserve(mesh.positions.size(), mesh.triangles.size());
       arrays.append(mesh);
       const GlbPrimitive p = arrays.primitive(paint);
       const std::string name = "group_" + std::to_string(mesh.group);
@@ -78,6 +86,7 @@ GlbReport write_relief_glb(const std::filesystem::path& path, const Relief& reli
     }
   } else {
     Arrays arrays;
+    arrays.reserve(relief.report.vertices, relief.report.triangles);
     for (const StrokeMesh& mesh : relief.meshes) arrays.append(mesh);
     if (!arrays.indices.empty()) {
       const GlbPrimitive p = arrays.primitive(paint);
