@@ -35,26 +35,31 @@ inline glm::vec3 srgb_decode(glm::vec3 encoded) {
   return {srgb_decode(encoded.r), srgb_decode(encoded.g), srgb_decode(encoded.b)};
 }
 
-/// Linear [0, 1] → 8-bit sRGB, rounded: to_unorm8(srgb_encode(c)), found by binary search among the 255
-/// linear values where the rounded code steps (decode((k + 0.5) / 255)), so no pow per pixel.
+/// Linear [0, 1] → 8-bit sRGB, rounded: to_unorm8(srgb_encode(c)), without a pow per value. The code
+/// steps at the 255 linear values decode((k + 0.5) / 255); they lie at least 0.0003 apart, so a table
+/// over 4096 equal buckets gives the code at each bucket's start and one comparison settles the rest.
 inline uint8_t to_srgb_unorm8(float linear) {
-  static const std::array<float, 255> steps = [] {
-    std::array<float, 255> t{};
-    for (int k = 0; k < 255; ++k) t[size_t(k)] = srgb_decode((float(k) + 0.5f) / 255.0f);
+  struct Tables {
+    std::array<float, 256> steps{};     ///< steps[k]: the least linear value encoded as k + 1 (k < 255)
+    std::array<uint8_t, 4097> start{};  ///< start[b]: the code of linear value b / 4096
+  };
+  static const Tables tables = [] {
+    Tables t;
+    for (int k = 0; k < 255; ++k) t.steps[size_t(k)] = srgb_decode((float(k) + 0.5f) / 255.0f);
+    t.steps[255] = 2.0f;  // never reached
+    int code = 0;
+    for (int b = 0; b <= 4096; ++b) {
+      const float value = float(b) / 4096.0f;
+      while (code < 255 && t.steps[size_t(code)] <= value) ++code;
+      t.start[size_t(b)] = uint8_t(code);
+    }
     return t;
   }();
   if (!(linear > 0.0f)) return 0;
-  // The number of steps at or below `linear`.
-  size_t lo = 0, hi = steps.size();
-  while (lo < hi) {
-    const size_t mid = (lo + hi) / 2;
-    if (steps[mid] <= linear) {
-      lo = mid + 1;
-    } else {
-      hi = mid;
-    }
-  }
-  return uint8_t(lo);
+  if (linear >= 1.0f) return 255;
+  uint8_t code = tables.start[size_t(linear * 4096.0f)];
+  if (linear >= tables.steps[code]) ++code;  // at most one step inside a bucket
+  return code;
 }
 
 /// Linear RGB → 8-bit sRGB, rounded, per channel (to_srgb_unorm8).
