@@ -2,7 +2,6 @@
 // to a one-line message and the exit codes of `relievo`: 0 success, 1 usage error, 2 bad input, 3 any
 // other failure (GL included).
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <exception>
 #include <new>
@@ -17,18 +16,23 @@ relievo::view::ViewOptions parse(int argc, char** argv) {
   ViewOptions options;
   std::string input, mode, size, yaw, pitch;
   std::vector<std::string> paint;
-  CLI::App app{"relievo-view: relief mapping with the light on the mouse, volumetric stroke meshes, inverted-hull "
-               "outline with toon shading, planar strokes, live parameters and vertex painting",
-               "relievo-view"};
+  CLI::App app{
+      "relievo-view: relief mapping with the light on the mouse, volumetric stroke meshes, inverted-hull "
+      "outline with toon shading, planar strokes, live parameters and vertex painting",
+      "relievo-view"};
   app.set_version_flag("--version", std::string(RELIEVO_VERSION));
-  app.add_option("input", input, "A model file (OBJ, PLY, OFF, STL, glTF/GLB) or a `relievo generate` output folder")
+  app.add_option("input", input,
+                 "A model file (OBJ, PLY, OFF, STL, glTF/GLB) or a `relievo generate` output folder")
       ->required();
-  app.add_option("--mode", mode, "model | relief | mesh | strokes (default: relief for a folder, model for a model)");
-  app.add_option("--light", options.light,
-                 "x,y[,z]: light offset from the canvas centre in canvas widths (x right, y up), z above the canvas; "
-                 "as `relievo generate --light`");
+  app.add_option("--mode", mode,
+                 "model | relief | mesh | strokes (default: relief for a folder, model for a model)");
+  app.add_option(
+      "--light", options.light,
+      "x,y[,z]: light offset from the canvas centre in canvas widths (x right, y up), z above the canvas; "
+      "as `relievo generate --light`");
   app.add_option("--size", size, "WxH framebuffer size in pixels (default 1280x800)");
-  app.add_option("--frames", options.frames, "Render N frames, write the outputs and exit")->check(CLI::Range(1, 100000));
+  app.add_option("--frames", options.frames, "Render N frames, write the outputs and exit")
+      ->check(CLI::Range(1, 100000));
   app.add_option("--screenshot", options.screenshot, "Write the last frame as PNG (implies --frames 1)");
   app.add_option("--stats", options.stats, "Frame-time JSON (default: the screenshot path with .json)");
   app.add_flag("--side-by-side", options.side_by_side, "The outlined model beside its relief");
@@ -36,14 +40,17 @@ relievo::view::ViewOptions parse(int argc, char** argv) {
   app.add_option("--material", options.material, "oil | clay | bronze | stone material preset");
   app.add_option("--shading", options.shading, "Model shading: toon | lambert | colors");
   app.add_flag("--no-shadows", options.no_shadows, "Relief: self-shadowing off");
-  app.add_flag("--moving-light", options.moving_light, "Automated runs: the light circles the canvas over the frames");
+  app.add_flag("--moving-light", options.moving_light,
+               "Automated runs: the light circles the canvas over the frames");
   app.add_flag("--silhouette-only", options.silhouette_only, "Model: outline only on the outer silhouette");
   app.add_flag("--constant-width", options.constant_width, "Model: outline width constant with distance");
   app.add_option("--paint", paint, "Automated runs: a brush dab at pixel x,y in model mode (repeatable)");
-  app.add_option("--brush", options.brush,
-                 "Brush of --paint: MODE[,RADIUS[,STRENGTH]], MODE add | erase | smooth, RADIUS a fraction of the "
-                 "model's radius (default add,0.15,0.5)");
-  app.add_option("--save", options.save, "Automated runs: save the painted model (.ply or .glb) after the frames");
+  app.add_option(
+      "--brush", options.brush,
+      "Brush of --paint: MODE[,RADIUS[,STRENGTH]], MODE add | erase | smooth, RADIUS a fraction of the "
+      "model's radius (default add,0.15,0.5)");
+  app.add_option("--save", options.save,
+                 "Automated runs: save the painted model (.ply or .glb) after the frames");
   app.add_option("--yaw", yaw, "Model camera yaw, degrees");
   app.add_option("--pitch", pitch, "Model camera pitch, degrees");
   try {

@@ -7,7 +7,8 @@ namespace relievo::view {
 namespace {
 
 template <class T>
-void attribute(const Buffer& buffer, GLuint location, int components, const std::vector<T>& values, GLenum usage) {
+void attribute(const Buffer& buffer, GLuint location, int components, const std::vector<T>& values,
+               GLenum usage) {
   glBindBuffer(GL_ARRAY_BUFFER, buffer.get());
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(values.size() * sizeof(T)), values.data(), usage);
   glEnableVertexAttribArray(location);
@@ -16,7 +17,8 @@ void attribute(const Buffer& buffer, GLuint location, int components, const std:
 
 }  // namespace
 
-GpuMesh::GpuMesh(const GpuMeshData& data) : vertex_count_(data.positions.size()), triangle_count_(data.triangles.size()) {
+GpuMesh::GpuMesh(const GpuMeshData& data)
+    : vertex_count_(data.positions.size()), triangle_count_(data.triangles.size()) {
   const size_t n = vertex_count_;
   if (data.normals.size() != n || data.colors.size() != n ||
       (!data.outline_normals.empty() && data.outline_normals.size() != n))
@@ -27,10 +29,11 @@ GpuMesh::GpuMesh(const GpuMeshData& data) : vertex_count_(data.positions.size())
   attribute(positions_, 0, 3, data.positions, GL_STATIC_DRAW);
   attribute(normals_, 1, 3, data.normals, GL_STATIC_DRAW);
   attribute(colors_, 2, 4, data.colors, GL_DYNAMIC_DRAW);
-  attribute(outline_normals_, 3, 3, data.outline_normals.empty() ? data.normals : data.outline_normals, GL_STATIC_DRAW);
+  attribute(outline_normals_, 3, 3, data.outline_normals.empty() ? data.normals : data.outline_normals,
+            GL_STATIC_DRAW);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.get());
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(data.triangles.size() * sizeof(glm::uvec3)), data.triangles.data(),
-               GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(data.triangles.size() * sizeof(glm::uvec3)),
+               data.triangles.data(), GL_STATIC_DRAW);
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   check_gl("uploading a mesh of " + std::to_string(n) + " vertices");

@@ -2,9 +2,8 @@
 // 0 position (vec3), 1 normal (vec3), 2 colour (vec4, linear RGBA), 3 outline normal (vec3).
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstddef>
+#include <glm/glm.hpp>
 #include <vector>
 
 #include "view/gl_objects.h"

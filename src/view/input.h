@@ -3,7 +3,6 @@
 #pragma once
 
 #include <glm/glm.hpp>
-
 #include <vector>
 
 struct GLFWwindow;
@@ -11,15 +10,15 @@ struct GLFWwindow;
 namespace relievo::view {
 
 struct FrameInput {
-  glm::vec2 cursor{0.0f};     ///< framebuffer pixels, origin top-left
-  glm::vec2 drag{0.0f};       ///< cursor motion since the last frame while a button is held
-  bool left = false;          ///< buttons held
+  glm::vec2 cursor{0.0f};  ///< framebuffer pixels, origin top-left
+  glm::vec2 drag{0.0f};    ///< cursor motion since the last frame while a button is held
+  bool left = false;       ///< buttons held
   bool right = false;
-  bool left_pressed = false;  ///< went down this frame
-  bool left_released = false; ///< went up this frame
+  bool left_pressed = false;   ///< went down this frame
+  bool left_released = false;  ///< went up this frame
   bool shift = false, control = false;
-  float scroll = 0.0f;        ///< wheel steps this frame
-  std::vector<int> keys;      ///< GLFW key codes pressed this frame
+  float scroll = 0.0f;    ///< wheel steps this frame
+  std::vector<int> keys;  ///< GLFW key codes pressed this frame
 };
 
 class Input {

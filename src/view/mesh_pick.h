@@ -2,9 +2,8 @@
 // 1 ms for the 70k-triangle Stanford bunny, well inside a frame).
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <optional>
 
 #include "mesh/mesh.h"
@@ -13,10 +12,10 @@
 namespace relievo::view {
 
 struct MeshHit {
-  glm::vec3 position{0.0f};   ///< model space
-  float distance = 0.0f;      ///< along the ray
-  uint32_t triangle = 0;      ///< index into mesh.triangles
-  glm::vec3 barycentric{0.0f};///< weights of the triangle's three vertices
+  glm::vec3 position{0.0f};     ///< model space
+  float distance = 0.0f;        ///< along the ray
+  uint32_t triangle = 0;        ///< index into mesh.triangles
+  glm::vec3 barycentric{0.0f};  ///< weights of the triangle's three vertices
 };
 
 /// The nearest hit in front of the ray origin (both faces count), or nothing.

@@ -21,7 +21,8 @@ void ModelRenderer::set_mesh(const Mesh& mesh) {
   if (mesh.positions.empty() || mesh.triangles.empty()) throw InputError("model", "the mesh is empty");
   OutlineNormals outline = outline_normals(mesh);
   GpuMeshData data{mesh.positions, mesh.normals, mesh.colors, std::move(outline.normals), mesh.triangles};
-  if (data.colors.size() != data.positions.size()) data.colors.assign(data.positions.size(), glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+  if (data.colors.size() != data.positions.size())
+    data.colors.assign(data.positions.size(), glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
   mesh_ = std::make_unique<GpuMesh>(data);
   bounds_ = bounding_sphere(mesh);
   smoothed_positions_ = outline.split_positions;

@@ -4,9 +4,8 @@
 // in the vertex-colour view RGB(1, 1-r, 1-r) (shaders/outline.*, model.*).
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <filesystem>
+#include <glm/glm.hpp>
 #include <memory>
 
 #include "mesh/mesh.h"

@@ -1,9 +1,8 @@
 #include "view/orbit_camera.h"
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace relievo::view {
 
@@ -27,10 +26,16 @@ glm::mat4 OrbitCamera::view() const {
   return glm::translate(m, -target);
 }
 
-glm::vec3 OrbitCamera::eye() const { return glm::vec3(glm::inverse(view()) * glm::vec4(0, 0, 0, 1)); }
+glm::vec3 OrbitCamera::eye() const {
+  return glm::vec3(glm::inverse(view()) * glm::vec4(0, 0, 0, 1));
+}
 
-float OrbitCamera::near_plane() const { return std::max(distance * 0.01f, 1e-4f); }
-float OrbitCamera::far_plane() const { return distance * 10.0f + 1.0f; }
+float OrbitCamera::near_plane() const {
+  return std::max(distance * 0.01f, 1e-4f);
+}
+float OrbitCamera::far_plane() const {
+  return distance * 10.0f + 1.0f;
+}
 
 glm::mat4 OrbitCamera::projection(float aspect) const {
   if (orthographic) {

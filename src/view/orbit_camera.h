@@ -15,10 +15,10 @@ struct Ray {
 
 struct OrbitCamera {
   glm::vec3 target{0.0f};
-  float distance = 3.0f;           ///< eye to target, world units
-  float yaw = 0.0f;                ///< about +y
-  float pitch = 0.0f;              ///< elevation, clamped to ±89°
-  float fov_y = 0.6109f;           ///< vertical field of view (35°)
+  float distance = 3.0f;  ///< eye to target, world units
+  float yaw = 0.0f;       ///< about +y
+  float pitch = 0.0f;     ///< elevation, clamped to ±89°
+  float fov_y = 0.6109f;  ///< vertical field of view (35°)
   bool orthographic = false;
   float ortho_half_height = 1.0f;  ///< orthographic: half the visible height, world units
 

@@ -13,11 +13,14 @@ namespace relievo::view {
 namespace {
 
 void mode_controls(ViewState& state, const PanelInfo& info) {
-  const struct { ViewMode mode; const char* label; bool available; } modes[] = {
-      {ViewMode::model, "1 Model", info.has_model},
-      {ViewMode::relief, "2 Relief", info.has_relief},
-      {ViewMode::mesh, "3 Mesh", info.has_meshes},
-      {ViewMode::strokes, "4 Strokes", info.has_strokes}};
+  const struct {
+    ViewMode mode;
+    const char* label;
+    bool available;
+  } modes[] = {{ViewMode::model, "1 Model", info.has_model},
+               {ViewMode::relief, "2 Relief", info.has_relief},
+               {ViewMode::mesh, "3 Mesh", info.has_meshes},
+               {ViewMode::strokes, "4 Strokes", info.has_strokes}};
   for (const auto& m : modes) {
     ImGui::BeginDisabled(!m.available);
     if (ImGui::RadioButton(m.label, state.mode == m.mode)) state.mode = m.mode;
@@ -47,7 +50,8 @@ void model_controls(ViewState& state, const PanelInfo& info) {
   ImGui::SliderFloat("Ambient", &look.ambient, 0.0f, 1.0f);
   ImGui::ColorEdit3("Surface", &look.base_color.x);
   ImGui::ColorEdit3("Outline colour", &look.outline_color.x);
-  if (info.smoothed_positions > 0) ImGui::Text("hull normals smoothed at %zu split positions", info.smoothed_positions);
+  if (info.smoothed_positions > 0)
+    ImGui::Text("hull normals smoothed at %zu split positions", info.smoothed_positions);
 }
 
 void light_controls(ViewState& state, PanelActions& actions) {
@@ -123,8 +127,8 @@ PanelActions draw_panel(ViewState& state, GenerateParams& pipeline, const PanelI
                        info.regenerating ? info.stage.c_str() : "idle");
   }
   if (!info.message.empty()) ImGui::TextWrapped("%s", info.message.c_str());
-  ImGui::Text("model %zu tris | %zu stroke meshes, %zu tris | %zu strokes", info.model_triangles, info.stroke_meshes,
-              info.mesh_triangles, info.strokes);
+  ImGui::Text("model %zu tris | %zu stroke meshes, %zu tris | %zu strokes", info.model_triangles,
+              info.stroke_meshes, info.mesh_triangles, info.strokes);
   ImGui::End();
   return actions;
 }

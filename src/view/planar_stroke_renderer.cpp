@@ -1,9 +1,8 @@
 #include "view/planar_stroke_renderer.h"
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include <algorithm>
 #include <cstddef>
+#include <glm/gtc/matrix_transform.hpp>
 #include <numeric>
 #include <vector>
 
@@ -26,7 +25,8 @@ struct Instance {
 }  // namespace
 
 PlanarStrokeRenderer::PlanarStrokeRenderer(const std::filesystem::path& shader_directory)
-    : program_(std::make_unique<ShaderProgram>("planar_stroke.vert", "planar_stroke.frag", shader_directory)) {
+    : program_(
+          std::make_unique<ShaderProgram>("planar_stroke.vert", "planar_stroke.frag", shader_directory)) {
   upload_texture(brush_, brush_texture());
   const glm::vec2 corners[4] = {{-1, -1}, {1, -1}, {-1, 1}, {1, 1}};
   glBindVertexArray(vertex_array_.get());
@@ -37,7 +37,8 @@ PlanarStrokeRenderer::PlanarStrokeRenderer(const std::filesystem::path& shader_d
   glBindBuffer(GL_ARRAY_BUFFER, instances_.get());
   const auto field = [](GLuint location, int components, size_t offset) {
     glEnableVertexAttribArray(location);
-    glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, sizeof(Instance), reinterpret_cast<void*>(offset));
+    glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, sizeof(Instance),
+                          reinterpret_cast<void*>(offset));
     glVertexAttribDivisor(location, 1);
   };
   field(1, 2, offsetof(Instance, center));
@@ -54,7 +55,8 @@ PlanarStrokeRenderer::~PlanarStrokeRenderer() = default;
 void PlanarStrokeRenderer::set_strokes(std::span<const Stroke> strokes, glm::ivec2 canvas) {
   std::vector<uint32_t> order(strokes.size());
   std::iota(order.begin(), order.end(), 0u);
-  std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return strokes[a].weight > strokes[b].weight; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](uint32_t a, uint32_t b) { return strokes[a].weight > strokes[b].weight; });
   std::vector<Instance> instances;
   instances.reserve(strokes.size());
   for (const uint32_t i : order) {
@@ -64,7 +66,8 @@ void PlanarStrokeRenderer::set_strokes(std::span<const Stroke> strokes, glm::ive
     instances.push_back({s.position, s.direction, half, s.color});
   }
   glBindBuffer(GL_ARRAY_BUFFER, instances_.get());
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(instances.size() * sizeof(Instance)), instances.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(instances.size() * sizeof(Instance)), instances.data(),
+               GL_STATIC_DRAW);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   check_gl("uploading " + std::to_string(instances.size()) + " strokes");
   canvas_ = canvas;
@@ -75,11 +78,13 @@ void PlanarStrokeRenderer::draw(float aspect, glm::vec3 canvas_color) {
   if (!ready()) return;
   // Fit the canvas into the viewport, centred: canvas pixels → clip space, y down.
   const float canvas_aspect = float(canvas_.x) / float(canvas_.y);
-  glm::vec2 scale = aspect > canvas_aspect ? glm::vec2(canvas_aspect / aspect, 1.0f) : glm::vec2(1.0f, aspect / canvas_aspect);
+  glm::vec2 scale = aspect > canvas_aspect ? glm::vec2(canvas_aspect / aspect, 1.0f)
+                                           : glm::vec2(1.0f, aspect / canvas_aspect);
   glm::mat4 canvas_to_clip(1.0f);
   canvas_to_clip = glm::scale(canvas_to_clip, glm::vec3(scale, 1.0f));
   canvas_to_clip = glm::translate(canvas_to_clip, glm::vec3(-1.0f, 1.0f, 0.0f));
-  canvas_to_clip = glm::scale(canvas_to_clip, glm::vec3(2.0f / float(canvas_.x), -2.0f / float(canvas_.y), 1.0f));
+  canvas_to_clip =
+      glm::scale(canvas_to_clip, glm::vec3(2.0f / float(canvas_.x), -2.0f / float(canvas_.y), 1.0f));
 
   // The canvas itself: a scissored clear in its colour.
   GLint viewport[4];

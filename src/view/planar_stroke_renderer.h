@@ -3,9 +3,8 @@
 // outside-in order of the volumetric paper).
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <filesystem>
+#include <glm/glm.hpp>
 #include <memory>
 #include <span>
 

@@ -30,9 +30,9 @@ class JobProgress {
 
 struct RegenerateResult {
   bool succeeded = false;
-  Scene scene;                 ///< on success
-  std::string error;           ///< one-line message on failure
-  double ms = 0.0;             ///< wall time of the job
+  Scene scene;        ///< on success
+  std::string error;  ///< one-line message on failure
+  double ms = 0.0;    ///< wall time of the job
 };
 
 class RegenerateWorker {

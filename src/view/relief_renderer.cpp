@@ -1,9 +1,8 @@
 #include "view/relief_renderer.h"
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.h"
 #include "view/shader_program.h"
@@ -13,7 +12,8 @@ namespace relievo::view {
 
 ReliefRenderer::ReliefRenderer(const std::filesystem::path& shader_directory)
     : program_(std::make_unique<ShaderProgram>("relief.vert", "relief.frag", shader_directory)),
-      shadow_program_(std::make_unique<ShaderProgram>("relief_shadow.vert", "relief_shadow.frag", shader_directory)) {
+      shadow_program_(
+          std::make_unique<ShaderProgram>("relief_shadow.vert", "relief_shadow.frag", shader_directory)) {
   glBindVertexArray(vertex_array_.get());
   glBindBuffer(GL_ARRAY_BUFFER, vertices_.get());
   glBufferData(GL_ARRAY_BUFFER, 4 * sizeof(glm::vec3), nullptr, GL_DYNAMIC_DRAW);

@@ -4,15 +4,14 @@
 // or the shadow settings change, so a still light costs nothing per frame.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <filesystem>
+#include <glm/glm.hpp>
 #include <memory>
 
 #include "core/image.h"
 #include "core/png.h"
-#include "view/gl_objects.h"
 #include "render/material.h"
+#include "view/gl_objects.h"
 #include "view/orbit_camera.h"
 
 namespace relievo::view {
@@ -32,10 +31,10 @@ struct ReliefSettings {
   glm::vec3 light{-0.1f, 1.0f, 0.6f};  ///< point light, relief space (canvas width = 1)
   Material material = material_preset(Style::oil).shading;
   bool self_shadowing = true;
-  int linear_min = 2;       ///< linear-search steps at least (straight down, no travel)
-  int linear_max = 64;      ///< ... and at most (grazing)
-  int binary_steps = 6;     ///< refinement steps
-  int shadow_max = 256;     ///< shadow-march steps at most, one per texel crossed (the CPU preview's bound)
+  int linear_min = 2;    ///< linear-search steps at least (straight down, no travel)
+  int linear_max = 64;   ///< ... and at most (grazing)
+  int binary_steps = 6;  ///< refinement steps
+  int shadow_max = 256;  ///< shadow-march steps at most, one per texel crossed (the CPU preview's bound)
   glm::vec3 background{0.16f, 0.16f, 0.17f};  ///< outside the canvas, linear RGB
 };
 
@@ -79,6 +78,7 @@ class ReliefRenderer {
 OrbitCamera relief_camera(glm::vec2 extent, float aspect, float top = 0.0f);
 
 /// Where the cursor's ray meets the canvas plane z = `plane_z`; the camera's target when it misses.
-glm::vec2 point_on_canvas(const OrbitCamera& camera, glm::vec2 pixel, glm::vec2 viewport, float plane_z = 0.0f);
+glm::vec2 point_on_canvas(const OrbitCamera& camera, glm::vec2 pixel, glm::vec2 viewport,
+                          float plane_z = 0.0f);
 
 }  // namespace relievo::view

@@ -1,8 +1,7 @@
 #include "view/scene.h"
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <system_error>
 
 #include "core/error.h"
@@ -54,11 +53,13 @@ Scene load_folder(const fs::path& folder) {
       throw InputError(folder.string(), std::string("not a generate output folder (no ") + name + ")");
   const nlohmann::json report = read_json(folder / "report.json");
   const nlohmann::json* scale = find(report, {"maps/height_scale", "bake/height_scale", "height_scale"});
-  if (scale == nullptr || !scale->is_number() || !(scale->get<float>() > 0.0f) || !std::isfinite(scale->get<float>()))
+  if (scale == nullptr || !scale->is_number() || !(scale->get<float>() > 0.0f) ||
+      !std::isfinite(scale->get<float>()))
     throw InputError((folder / "report.json").string(), "no positive maps.height_scale");
   Scene scene;
-  scene.relief = decode_relief_maps(read_png16(folder / "height.png"), scale->get<float>(),
-                                    read_png_rgba(folder / "normal.png"), read_png_rgba(folder / "albedo.png"));
+  scene.relief =
+      decode_relief_maps(read_png16(folder / "height.png"), scale->get<float>(),
+                         read_png_rgba(folder / "normal.png"), read_png_rgba(folder / "albedo.png"));
   scene.canvas_size = {scene.relief.height.width, scene.relief.height.height};
   if (const auto* style = find(report, {"style"}); style && style->is_string()) {
     scene.style = style->get<std::string>();
@@ -70,17 +71,17 @@ Scene load_folder(const fs::path& folder) {
   }
   scene.light = read_vec3(find(report, {"preview/light_position"}));
   if (const nlohmann::json* parameters = find(report, {"parameters"})) try {
-    const std::string source = (folder / "report.json").string() + ": parameters";
-    Style style = scene.style.empty() ? Style::oil : parse_style(scene.style);
-    config_style(*parameters, source, &style);
-    scene.parameters = style_preset(style);
-    apply_params_json(*parameters, source, &scene.parameters);
-    scene.has_parameters = true;
-    scene.style = std::string(style_name(style));
-    scene.canvas_color = scene.parameters.compose.canvas_color;
-  } catch (const UsageError& e) {  // a bad style name in the report is bad input, not a bad command line
-    throw InputError((folder / "report.json").string(), e.what());
-  }
+      const std::string source = (folder / "report.json").string() + ": parameters";
+      Style style = scene.style.empty() ? Style::oil : parse_style(scene.style);
+      config_style(*parameters, source, &style);
+      scene.parameters = style_preset(style);
+      apply_params_json(*parameters, source, &scene.parameters);
+      scene.has_parameters = true;
+      scene.style = std::string(style_name(style));
+      scene.canvas_color = scene.parameters.compose.canvas_color;
+    } catch (const UsageError& e) {  // a bad style name in the report is bad input, not a bad command line
+      throw InputError((folder / "report.json").string(), e.what());
+    }
   // The model, when the report names one that is still there (relative paths: to the folder, then cwd).
   if (const auto* model = find(report, {"model"}); model && model->is_string()) {
     fs::path path = model->get<std::string>();
@@ -113,7 +114,8 @@ ReliefImages decode_relief_maps(const Image<uint16_t>& height, float height_scal
     throw InputError("relief maps", "height, normal and albedo maps are empty or differ in size");
   ReliefImages images;
   images.height = Image<float>(height.width, height.height);
-  for (size_t i = 0; i < height.pixels.size(); ++i) images.height.pixels[i] = float(height.pixels[i]) / 65535.0f * height_scale;
+  for (size_t i = 0; i < height.pixels.size(); ++i)
+    images.height.pixels[i] = float(height.pixels[i]) / 65535.0f * height_scale;
   images.normal = normal;
   images.albedo = albedo;
   return images;

@@ -3,9 +3,8 @@
 // uploads it to the renderers.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <filesystem>
+#include <glm/glm.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,16 +20,16 @@
 namespace relievo::view {
 
 struct Scene {
-  Mesh model;                               ///< the painted model (model mode, painting, regenerate); empty = none
-  std::filesystem::path model_path;         ///< where it came from (empty when unknown)
-  ReliefImages relief;                      ///< relief maps (relief mode); empty height = none
-  std::vector<StrokeMesh> stroke_meshes;    ///< placed volumetric strokes, relief space (mesh mode)
-  std::vector<Stroke> strokes;              ///< planar strokes, canvas pixels (strokes mode)
-  glm::ivec2 canvas_size{0};                ///< pixels of the canvas the strokes were painted on
+  Mesh model;                        ///< the painted model (model mode, painting, regenerate); empty = none
+  std::filesystem::path model_path;  ///< where it came from (empty when unknown)
+  ReliefImages relief;               ///< relief maps (relief mode); empty height = none
+  std::vector<StrokeMesh> stroke_meshes;        ///< placed volumetric strokes, relief space (mesh mode)
+  std::vector<Stroke> strokes;                  ///< planar strokes, canvas pixels (strokes mode)
+  glm::ivec2 canvas_size{0};                    ///< pixels of the canvas the strokes were painted on
   glm::vec3 canvas_color{0.86f, 0.83f, 0.76f};  ///< linear RGB of unpainted canvas
-  std::optional<glm::vec3> light;           ///< relief-space point light of the preview, when known
-  std::string style;                        ///< "oil", "clay", "bronze", "stone", or empty
-  GenerateParams parameters;                ///< the generate run's parameters (report.json), when known
+  std::optional<glm::vec3> light;               ///< relief-space point light of the preview, when known
+  std::string style;                            ///< "oil", "clay", "bronze", "stone", or empty
+  GenerateParams parameters;                    ///< the generate run's parameters (report.json), when known
   bool has_parameters = false;
 
   bool has_model() const { return !model.positions.empty(); }

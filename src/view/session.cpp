@@ -1,8 +1,7 @@
 #include "view/session.h"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
+#include <nlohmann/json.hpp>
 
 #include "compose/srgb.h"
 #include "core/error.h"
@@ -58,10 +57,14 @@ Session::Session(const ViewOptions& options, Scene scene)
   state_.relief.material = pipeline_.material.shading;  // exactly the preview's, custom values included
   if (!options.material.empty()) apply_material(parse_style(options.material));
   if (!options.shading.empty()) {
-    if (options.shading == "toon") state_.model.shading = ModelShading::toon;
-    else if (options.shading == "lambert") state_.model.shading = ModelShading::lambert;
-    else if (options.shading == "colors") state_.model.shading = ModelShading::vertex_colors;
-    else throw UsageError("--shading '" + options.shading + "' is not one of toon, lambert, colors");
+    if (options.shading == "toon")
+      state_.model.shading = ModelShading::toon;
+    else if (options.shading == "lambert")
+      state_.model.shading = ModelShading::lambert;
+    else if (options.shading == "colors")
+      state_.model.shading = ModelShading::vertex_colors;
+    else
+      throw UsageError("--shading '" + options.shading + "' is not one of toon, lambert, colors");
   }
   state_.relief.self_shadowing = !options.no_shadows;
   state_.model.look.silhouette_only = options.silhouette_only;
@@ -70,7 +73,8 @@ Session::Session(const ViewOptions& options, Scene scene)
   state_.show_panel = !options.automated() || options.panel;
   adopt(std::move(scene));
   if (!scene_.model_path.empty())
-    state_.save_path = (scene_.model_path.parent_path() / (scene_.model_path.stem().string() + "_painted.ply")).string();
+    state_.save_path =
+        (scene_.model_path.parent_path() / (scene_.model_path.stem().string() + "_painted.ply")).string();
   state_.mode = options.mode.value_or(available(ViewMode::relief) ? ViewMode::relief : ViewMode::model);
 
   const glm::vec2 extent = scene_.extent();
@@ -92,10 +96,14 @@ Session::~Session() = default;
 
 bool Session::available(ViewMode mode) const {
   switch (mode) {
-    case ViewMode::model: return model_renderer_.ready();
-    case ViewMode::relief: return relief_renderer_.ready();
-    case ViewMode::mesh: return mesh_renderer_.ready();
-    case ViewMode::strokes: return stroke_renderer_.ready();
+    case ViewMode::model:
+      return model_renderer_.ready();
+    case ViewMode::relief:
+      return relief_renderer_.ready();
+    case ViewMode::mesh:
+      return mesh_renderer_.ready();
+    case ViewMode::strokes:
+      return stroke_renderer_.ready();
   }
   return false;
 }
@@ -163,9 +171,12 @@ std::optional<Session::Pane> Session::pane_under(glm::vec2 cursor) const {
 
 OrbitCamera& Session::camera_for(ViewMode mode) {
   switch (mode) {
-    case ViewMode::relief: return relief_camera_;
-    case ViewMode::mesh: return mesh_camera_;
-    default: return model_camera_;
+    case ViewMode::relief:
+      return relief_camera_;
+    case ViewMode::mesh:
+      return mesh_camera_;
+    default:
+      return model_camera_;
   }
 }
 
@@ -174,7 +185,8 @@ void Session::reset_cameras() {
   const float aspect = list.front().aspect();
   // The model as the canvas camera saw it (so it sits beside its relief), unless --yaw / --pitch say.
   const FramingParams& framing = pipeline_.canvas.framing;
-  const glm::vec2 angles(options_.yaw.value_or(framing.yaw_degrees), options_.pitch.value_or(framing.pitch_degrees));
+  const glm::vec2 angles(options_.yaw.value_or(framing.yaw_degrees),
+                         options_.pitch.value_or(framing.pitch_degrees));
   if (model_renderer_.ready()) model_camera_ = model_renderer_.default_camera(aspect, angles.x, angles.y);
   relief_camera_ = relief_camera(scene_.extent(), list.back().aspect(), relief_renderer_.top());
   if (mesh_renderer_.ready()) mesh_camera_ = mesh_renderer_.default_camera(aspect);
@@ -186,7 +198,8 @@ void Session::update_model_light() {
   // The viewport stands for the canvas: the light shines from its relief-space point toward the centre.
   const glm::vec2 centre = 0.5f * scene_.extent();
   const glm::vec3 light = state_.relief.light;
-  state_.model.look.light_direction = glm::normalize(glm::vec3(light.x - centre.x, light.y - centre.y, std::max(light.z, 1e-3f)));
+  state_.model.look.light_direction =
+      glm::normalize(glm::vec3(light.x - centre.x, light.y - centre.y, std::max(light.z, 1e-3f)));
 }
 
 void Session::draw_scene() {
@@ -268,12 +281,14 @@ void Session::run_automated() {
   }
   for (const Pane& pane : panes())
     if (!available(pane.mode))
-      throw InputError(options_.input.string(), std::string("has nothing to show in ") + mode_name(pane.mode) +
-                                                   " mode" + (message_.empty() ? "" : " (" + message_ + ")"));
+      throw InputError(options_.input.string(), std::string("has nothing to show in ") +
+                                                    mode_name(pane.mode) + " mode" +
+                                                    (message_.empty() ? "" : " (" + message_ + ")"));
   const int frames = options_.frame_count();
   // --moving-light: the light circles the canvas as the cursor would move it (a shadow pass per frame).
-  const std::vector<glm::vec3> lights =
-      options_.moving_light ? turntable_lights(state_.relief.light, scene_.extent().y, frames) : std::vector<glm::vec3>();
+  const std::vector<glm::vec3> lights = options_.moving_light
+                                            ? turntable_lights(state_.relief.light, scene_.extent().y, frames)
+                                            : std::vector<glm::vec3>();
   for (int i = 0; i < frames; ++i) {
     if (!lights.empty()) state_.relief.light = lights[size_t(i)];
     Stopwatch clock;

@@ -3,9 +3,8 @@
 // Internal to the view stage.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <filesystem>
+#include <glm/glm.hpp>
 #include <memory>
 #include <optional>
 #include <string>
@@ -97,7 +96,7 @@ class Session {
   ViewState state_;
   GenerateParams pipeline_;
   OrbitCamera model_camera_, relief_camera_, mesh_camera_;
-  glm::ivec2 camera_size_{0};   ///< the window size the cameras were framed for
+  glm::ivec2 camera_size_{0};  ///< the window size the cameras were framed for
   VertexPainter painter_;
   glm::vec2 last_dab_{-1e9f};
   bool painted_since_regenerate_ = false;

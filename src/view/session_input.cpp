@@ -15,21 +15,47 @@ namespace relievo::view {
 
 void Session::handle_key(int key) {
   switch (key) {
-    case GLFW_KEY_1: state_.mode = ViewMode::model; state_.side_by_side = false; break;
-    case GLFW_KEY_2: state_.mode = ViewMode::relief; state_.side_by_side = false; break;
-    case GLFW_KEY_3: state_.mode = ViewMode::mesh; state_.side_by_side = false; break;
-    case GLFW_KEY_4: state_.mode = ViewMode::strokes; state_.side_by_side = false; break;
-    case GLFW_KEY_S: state_.side_by_side = !state_.side_by_side; camera_size_ = glm::ivec2(0); break;
-    case GLFW_KEY_TAB: state_.show_panel = !state_.show_panel; break;
-    case GLFW_KEY_R: request_regenerate(); break;
-    case GLFW_KEY_P: state_.painting = !state_.painting; break;
+    case GLFW_KEY_1:
+      state_.mode = ViewMode::model;
+      state_.side_by_side = false;
+      break;
+    case GLFW_KEY_2:
+      state_.mode = ViewMode::relief;
+      state_.side_by_side = false;
+      break;
+    case GLFW_KEY_3:
+      state_.mode = ViewMode::mesh;
+      state_.side_by_side = false;
+      break;
+    case GLFW_KEY_4:
+      state_.mode = ViewMode::strokes;
+      state_.side_by_side = false;
+      break;
+    case GLFW_KEY_S:
+      state_.side_by_side = !state_.side_by_side;
+      camera_size_ = glm::ivec2(0);
+      break;
+    case GLFW_KEY_TAB:
+      state_.show_panel = !state_.show_panel;
+      break;
+    case GLFW_KEY_R:
+      request_regenerate();
+      break;
+    case GLFW_KEY_P:
+      state_.painting = !state_.painting;
+      break;
     case GLFW_KEY_L:
       state_.light_follows_mouse = !state_.light_follows_mouse;
       if (state_.light_follows_mouse) state_.model_light_follows = true;
       break;
-    case GLFW_KEY_C: reset_cameras(); break;
-    case GLFW_KEY_ESCAPE: window_.request_close(); break;
-    default: break;
+    case GLFW_KEY_C:
+      reset_cameras();
+      break;
+    case GLFW_KEY_ESCAPE:
+      window_.request_close();
+      break;
+    default:
+      break;
   }
   // A mode without data yet: make it from the model.
   if (!available(state_.mode) && scene_.has_model() && !worker_.busy()) request_regenerate();
@@ -58,12 +84,17 @@ void Session::follow_light(glm::vec2 cursor) {
   if (!pane) return;
   const float height = float(window_.framebuffer_size().y);
   // The cursor relative to the pane, origin top-left.
-  const glm::vec2 local(cursor.x - float(pane->origin.x), cursor.y - (height - float(pane->origin.y + pane->size.y)));
+  const glm::vec2 local(cursor.x - float(pane->origin.x),
+                        cursor.y - (height - float(pane->origin.y + pane->size.y)));
   const glm::vec2 size(pane->size);
   glm::vec2 point;
-  if (pane->mode == ViewMode::relief) point = point_on_canvas(relief_camera_, local, size);
-  else if (pane->mode == ViewMode::mesh) point = point_on_canvas(mesh_camera_, local, size);
-  else point = point_on_canvas(relief_camera(scene_.extent(), pane->aspect(), relief_renderer_.top()), local, size);
+  if (pane->mode == ViewMode::relief)
+    point = point_on_canvas(relief_camera_, local, size);
+  else if (pane->mode == ViewMode::mesh)
+    point = point_on_canvas(mesh_camera_, local, size);
+  else
+    point =
+        point_on_canvas(relief_camera(scene_.extent(), pane->aspect(), relief_renderer_.top()), local, size);
   state_.relief.light = glm::vec3(point, state_.light_height);
 }
 
@@ -76,7 +107,8 @@ void Session::paint(const FrameInput& in, const Pane& pane) {
   if (!in.left_pressed && glm::length(in.cursor - last_dab_) < 2.0f) return;
   last_dab_ = in.cursor;
   const float height = float(window_.framebuffer_size().y);
-  const glm::vec2 local(in.cursor.x - float(pane.origin.x), in.cursor.y - (height - float(pane.origin.y + pane.size.y)));
+  const glm::vec2 local(in.cursor.x - float(pane.origin.x),
+                        in.cursor.y - (height - float(pane.origin.y + pane.size.y)));
   BrushSettings brush = state_.brush;
   if (in.shift) brush.mode = BrushMode::erase;
   if (in.control) brush.mode = BrushMode::smooth;
@@ -91,7 +123,8 @@ void Session::paint_from_options() {
   const Pane pane = panes().front();
   if (pane.mode != ViewMode::model) throw UsageError("--paint needs --mode model or --side-by-side");
   if (window_.framebuffer_size() != camera_size_) reset_cameras();
-  const BrushSettings brush = options_.brush.empty() ? state_.brush : parse_brush(options_.brush, state_.brush);
+  const BrushSettings brush =
+      options_.brush.empty() ? state_.brush : parse_brush(options_.brush, state_.brush);
   for (const glm::vec2 pixel : options_.paint) {
     const glm::vec2 local(pixel.x - float(pane.origin.x), pixel.y);
     painter_.dab(&scene_.model, model_camera_.ray(local, glm::vec2(pane.size)), brush);
@@ -106,7 +139,9 @@ void Session::request_regenerate() {
   }
   GenerateParams settings = pipeline_;
   settings.outline = state_.model.look;
-  worker_.request([model = scene_.model, settings](JobProgress& progress) { return regenerate(model, settings, progress); });
+  worker_.request([model = scene_.model, settings](JobProgress& progress) {
+    return regenerate(model, settings, progress);
+  });
   since_request_ = Stopwatch();
   painted_since_regenerate_ = false;
   message_ = "regenerating...";

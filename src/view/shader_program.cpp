@@ -1,8 +1,7 @@
 #include "view/shader_program.h"
 
-#include <glm/gtc/type_ptr.hpp>
-
 #include <algorithm>
+#include <glm/gtc/type_ptr.hpp>
 #include <vector>
 
 #include "core/error.h"
@@ -92,11 +91,21 @@ GLint ShaderProgram::location(const char* name) {
   return loc;
 }
 
-void ShaderProgram::set(const char* name, int value) { glUniform1i(location(name), value); }
-void ShaderProgram::set(const char* name, float value) { glUniform1f(location(name), value); }
-void ShaderProgram::set(const char* name, glm::vec2 value) { glUniform2fv(location(name), 1, glm::value_ptr(value)); }
-void ShaderProgram::set(const char* name, glm::vec3 value) { glUniform3fv(location(name), 1, glm::value_ptr(value)); }
-void ShaderProgram::set(const char* name, glm::vec4 value) { glUniform4fv(location(name), 1, glm::value_ptr(value)); }
+void ShaderProgram::set(const char* name, int value) {
+  glUniform1i(location(name), value);
+}
+void ShaderProgram::set(const char* name, float value) {
+  glUniform1f(location(name), value);
+}
+void ShaderProgram::set(const char* name, glm::vec2 value) {
+  glUniform2fv(location(name), 1, glm::value_ptr(value));
+}
+void ShaderProgram::set(const char* name, glm::vec3 value) {
+  glUniform3fv(location(name), 1, glm::value_ptr(value));
+}
+void ShaderProgram::set(const char* name, glm::vec4 value) {
+  glUniform4fv(location(name), 1, glm::value_ptr(value));
+}
 void ShaderProgram::set(const char* name, const glm::mat3& value) {
   glUniformMatrix3fv(location(name), 1, GL_FALSE, glm::value_ptr(value));
 }

@@ -2,9 +2,8 @@
 // Compile and link failures throw GlError carrying the driver's log, with file names in its locations.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <filesystem>
+#include <glm/glm.hpp>
 #include <string>
 #include <unordered_map>
 

@@ -57,7 +57,8 @@ struct Expander {
   void expand(const std::string& name, const std::string& from) {
     std::string text;
     if (!read_text(directory, name, &text))
-      throw GlError("shader " + name + (from.empty() ? "" : " (included from " + from + ")") + ": not found in " +
+      throw GlError("shader " + name + (from.empty() ? "" : " (included from " + from + ")") +
+                    ": not found in " +
                     (directory.empty() ? std::string("the embedded shaders") : directory.string()));
     active.insert(name);
     included.insert(name);
@@ -88,7 +89,8 @@ struct Expander {
 
 fs::path shader_directory() {
   std::vector<fs::path> candidates;
-  if (const char* env = std::getenv("RELIEVO_SHADER_DIR"); env != nullptr && *env != '\0') candidates.emplace_back(env);
+  if (const char* env = std::getenv("RELIEVO_SHADER_DIR"); env != nullptr && *env != '\0')
+    candidates.emplace_back(env);
   const fs::path exe_dir = executable_directory();
   if (!exe_dir.empty()) {
     candidates.push_back(exe_dir / "shaders");

@@ -2,9 +2,8 @@
 // Gouraud-lit by the point light (shaders/stroke_mesh.*), seen by an orbit camera.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <filesystem>
+#include <glm/glm.hpp>
 #include <memory>
 #include <span>
 

@@ -35,7 +35,8 @@ void upload_texture(const Texture& texture, const Image<glm::vec3>& image, Textu
 }
 
 void upload_texture(const Texture& texture, const Image<Rgba8>& image, TextureOptions options) {
-  upload(texture, image.width, image.height, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data(), options);
+  upload(texture, image.width, image.height, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data(),
+         options);
 }
 
 }  // namespace relievo::view

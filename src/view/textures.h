@@ -11,8 +11,8 @@
 namespace relievo::view {
 
 struct TextureOptions {
-  bool linear = true;  ///< bilinear filtering, else nearest
-  bool repeat = false; ///< wrap, else clamp to edge
+  bool linear = true;   ///< bilinear filtering, else nearest
+  bool repeat = false;  ///< wrap, else clamp to edge
 };
 
 /// R32F.

@@ -28,8 +28,10 @@ size_t paint_dab(Mesh* mesh, glm::vec3 center, glm::vec3 view_direction, const B
                  float model_radius, const VertexNeighbours& neighbours) {
   const float radius = std::max(brush.radius * model_radius, 1e-12f);
   const float strength = std::clamp(brush.strength, 0.0f, 1.0f);
-  if (mesh->colors.size() != mesh->positions.size()) mesh->colors.assign(mesh->positions.size(), glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
-  const bool test_facing = glm::dot(view_direction, view_direction) > 0.0f && mesh->normals.size() == mesh->positions.size();
+  if (mesh->colors.size() != mesh->positions.size())
+    mesh->colors.assign(mesh->positions.size(), glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+  const bool test_facing =
+      glm::dot(view_direction, view_direction) > 0.0f && mesh->normals.size() == mesh->positions.size();
   std::vector<std::pair<uint32_t, float>> targets;  // vertex, new red (smooth reads old values only)
   for (size_t v = 0; v < mesh->positions.size(); ++v) {
     const float d2 = glm::dot(mesh->positions[v] - center, mesh->positions[v] - center);
@@ -45,7 +47,8 @@ size_t paint_dab(Mesh* mesh, glm::vec3 center, glm::vec3 view_direction, const B
       updated = r - w * r;
     } else if (v + 1 < neighbours.offsets.size() && neighbours.offsets[v + 1] > neighbours.offsets[v]) {
       float sum = 0.0f;
-      for (uint32_t k = neighbours.offsets[v]; k < neighbours.offsets[v + 1]; ++k) sum += mesh->colors[neighbours.neighbours[k]].r;
+      for (uint32_t k = neighbours.offsets[v]; k < neighbours.offsets[v + 1]; ++k)
+        sum += mesh->colors[neighbours.neighbours[k]].r;
       const float mean = sum / float(neighbours.offsets[v + 1] - neighbours.offsets[v]);
       updated = r + w * (mean - r);
     }

@@ -2,10 +2,9 @@
 // Beyond the papers: the adaptive-stylization dissertation's future work asks for an interactive paint tool.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstddef>
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <vector>
 
 #include "mesh/mesh.h"
@@ -23,7 +22,7 @@ struct BrushSettings {
 /// Vertex neighbours (CSR): the vertices sharing an edge with vertex v are
 /// neighbours[offsets[v] .. offsets[v + 1]).
 struct VertexNeighbours {
-  std::vector<uint32_t> offsets;     ///< #V + 1
+  std::vector<uint32_t> offsets;  ///< #V + 1
   std::vector<uint32_t> neighbours;
 };
 VertexNeighbours vertex_neighbours(const Mesh& mesh);

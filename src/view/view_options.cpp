@@ -29,10 +29,14 @@ std::vector<float> parse_numbers(const std::string& text, const std::string& wha
 
 const char* mode_name(ViewMode mode) {
   switch (mode) {
-    case ViewMode::model: return "model";
-    case ViewMode::relief: return "relief";
-    case ViewMode::mesh: return "mesh";
-    case ViewMode::strokes: return "strokes";
+    case ViewMode::model:
+      return "model";
+    case ViewMode::relief:
+      return "relief";
+    case ViewMode::mesh:
+      return "mesh";
+    case ViewMode::strokes:
+      return "strokes";
   }
   return "?";
 }
@@ -58,10 +62,14 @@ glm::vec2 parse_point(const std::string& text) {
 BrushSettings parse_brush(const std::string& text, BrushSettings brush) {
   const size_t comma = text.find(',');
   const std::string mode = text.substr(0, comma);
-  if (mode == "add") brush.mode = BrushMode::add;
-  else if (mode == "erase") brush.mode = BrushMode::erase;
-  else if (mode == "smooth") brush.mode = BrushMode::smooth;
-  else throw UsageError("--brush '" + text + "': the mode is not one of add, erase, smooth");
+  if (mode == "add")
+    brush.mode = BrushMode::add;
+  else if (mode == "erase")
+    brush.mode = BrushMode::erase;
+  else if (mode == "smooth")
+    brush.mode = BrushMode::smooth;
+  else
+    throw UsageError("--brush '" + text + "': the mode is not one of add, erase, smooth");
   if (comma == std::string::npos) return brush;
   const std::vector<float> v = parse_numbers(text.substr(comma + 1), "--brush");
   if (v.empty() || v.size() > 2 || !(v[0] > 0.0f) || (v.size() == 2 && !(v[1] >= 0.0f && v[1] <= 1.0f)))
@@ -71,7 +79,9 @@ BrushSettings parse_brush(const std::string& text, BrushSettings brush) {
   return brush;
 }
 
-bool light_has_z(const std::string& text) { return parse_numbers(text, "--light").size() == 3; }
+bool light_has_z(const std::string& text) {
+  return parse_numbers(text, "--light").size() == 3;
+}
 
 glm::ivec2 parse_size(const std::string& text) {
   const size_t x = text.find('x');

@@ -4,9 +4,8 @@
 // INPUT is a model file (OBJ, PLY, OFF, STL, glTF/GLB) or a `relievo generate` output folder.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <filesystem>
+#include <glm/glm.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,9 +50,9 @@ struct ViewOptions {
   std::optional<float> yaw, pitch;   ///< model camera, degrees (default: the canvas camera's)
   std::vector<glm::vec2> paint;      ///< automated runs: brush dabs at these pixels (origin top-left) before
                                      ///< the first frame, in model mode (the left pane side by side)
-  std::string brush;                 ///< --paint brush: "MODE[,RADIUS[,STRENGTH]]", MODE add | erase | smooth,
-                                     ///< RADIUS a fraction of the bounding radius; empty = the panel's brush
-  std::filesystem::path save;        ///< automated runs: save the (painted) model here after the frames
+  std::string brush;           ///< --paint brush: "MODE[,RADIUS[,STRENGTH]]", MODE add | erase | smooth,
+                               ///< RADIUS a fraction of the bounding radius; empty = the panel's brush
+  std::filesystem::path save;  ///< automated runs: save the (painted) model here after the frames
 
   bool automated() const { return frames > 0 || !screenshot.empty(); }
   int frame_count() const { return frames > 0 ? frames : 1; }

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <glm/glm.hpp>
-
 #include <string>
 
 #include "relief/style.h"
@@ -16,23 +15,23 @@ namespace relievo::view {
 
 struct ViewState {
   ViewMode mode = ViewMode::model;
-  bool side_by_side = false;           ///< model (left) beside relief (right)
+  bool side_by_side = false;  ///< model (left) beside relief (right)
   bool show_panel = true;
 
-  ModelSettings model;                 ///< mode 1
-  ReliefSettings relief;               ///< mode 2 (its light and material serve mode 3 too)
-  Style material_style = Style::oil;   ///< the material preset in relief.material
+  ModelSettings model;                ///< mode 1
+  ReliefSettings relief;              ///< mode 2 (its light and material serve mode 3 too)
+  Style material_style = Style::oil;  ///< the material preset in relief.material
 
   // The light: a relief-space point (canvas width = 1). It follows the cursor over the relief / meshes;
   // model mode turns it into a view-space direction from the canvas centre.
   bool light_follows_mouse = true;
-  float light_height = 0.6f;           ///< z of the light above the canvas, relief units
-  bool model_light_follows = true;     ///< model mode lit from the light point (else outline.png's light)
+  float light_height = 0.6f;        ///< z of the light above the canvas, relief units
+  bool model_light_follows = true;  ///< model mode lit from the light point (else outline.png's light)
 
   // Vertex painting (model mode).
   bool painting = false;
   BrushSettings brush;
-  std::string save_path;               ///< where "Save" writes the painted model (.ply or .glb)
+  std::string save_path;  ///< where "Save" writes the painted model (.ply or .glb)
 };
 
 }  // namespace relievo::view

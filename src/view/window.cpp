@@ -19,7 +19,8 @@ std::string& last_glfw_error() {
 }
 
 void on_glfw_error(int code, const char* description) {
-  last_glfw_error() = std::string(description ? description : "unknown") + " (GLFW error " + std::to_string(code) + ")";
+  last_glfw_error() =
+      std::string(description ? description : "unknown") + " (GLFW error " + std::to_string(code) + ")";
 }
 
 std::string glfw_failure(const std::string& what) {
@@ -59,10 +60,18 @@ Window::~Window() {
   glfwTerminate();
 }
 
-bool Window::should_close() const { return glfwWindowShouldClose(window_) == GLFW_TRUE; }
-void Window::request_close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
-void Window::swap_buffers() { glfwSwapBuffers(window_); }
-void Window::poll_events() { glfwPollEvents(); }
+bool Window::should_close() const {
+  return glfwWindowShouldClose(window_) == GLFW_TRUE;
+}
+void Window::request_close() {
+  glfwSetWindowShouldClose(window_, GLFW_TRUE);
+}
+void Window::swap_buffers() {
+  glfwSwapBuffers(window_);
+}
+void Window::poll_events() {
+  glfwPollEvents();
+}
 
 glm::ivec2 Window::framebuffer_size() const {
   glm::ivec2 size(0);
@@ -76,7 +85,8 @@ glm::vec2 Window::cursor() const {
   int window_w = 1, window_h = 1;
   glfwGetWindowSize(window_, &window_w, &window_h);
   const glm::ivec2 fb = framebuffer_size();
-  return {float(x) * float(fb.x) / float(std::max(window_w, 1)), float(y) * float(fb.y) / float(std::max(window_h, 1))};
+  return {float(x) * float(fb.x) / float(std::max(window_w, 1)),
+          float(y) * float(fb.y) / float(std::max(window_h, 1))};
 }
 
 std::string Window::renderer() const {

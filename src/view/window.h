@@ -3,7 +3,6 @@
 #pragma once
 
 #include <glm/glm.hpp>
-
 #include <string>
 
 struct GLFWwindow;
@@ -11,11 +10,11 @@ struct GLFWwindow;
 namespace relievo::view {
 
 struct WindowSettings {
-  int width = 1280;            ///< framebuffer width, pixels
-  int height = 800;            ///< framebuffer height, pixels
+  int width = 1280;  ///< framebuffer width, pixels
+  int height = 800;  ///< framebuffer height, pixels
   std::string title = "relievo-view";
-  bool visible = true;         ///< false for automated runs: rendering goes to framebuffer objects anyway
-  bool vsync = true;           ///< swap interval 1; automated runs turn it off to measure frame times
+  bool visible = true;  ///< false for automated runs: rendering goes to framebuffer objects anyway
+  bool vsync = true;    ///< swap interval 1; automated runs turn it off to measure frame times
 };
 
 class Window {
@@ -35,7 +34,8 @@ class Window {
   glm::ivec2 framebuffer_size() const;
   /// Cursor position in framebuffer pixels, origin top-left.
   glm::vec2 cursor() const;
-  /// The context's GL_RENDERER and GL_VERSION strings, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) / 4.5 (Core Profile) Mesa".
+  /// The context's GL_RENDERER and GL_VERSION strings, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) / 4.5 (Core
+  /// Profile) Mesa".
   std::string renderer() const;
 
  private:

@@ -22,8 +22,9 @@ fs::path sphere_folder() {
     const std::string test_name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
     const fs::path dir = test::output_dir("generate_sphere_" + test_name);
     test::write_ply(dir / "sphere.ply", test::make_sphere(1.0f, 32, 64, true));
-    const std::string command = std::string(RELIEVO_EXE) + " generate " + test::quoted(dir / "sphere.ply") + " -o " +
-                                test::quoted(dir / "out") + " --style oil --size 160 --light -0.5,0.4,0.5 -q > " +
+    const std::string command = std::string(RELIEVO_EXE) + " generate " + test::quoted(dir / "sphere.ply") +
+                                " -o " + test::quoted(dir / "out") +
+                                " --style oil --size 160 --light -0.5,0.4,0.5 -q > " +
                                 test::quoted(dir / "generate.log") + " 2>&1";
     EXPECT_EQ(std::system(command.c_str()), 0) << "relievo generate failed, see " << dir / "generate.log";
     return dir / "out";
@@ -39,8 +40,8 @@ TEST(GenerateFolder, ReliefScreenshotMatchesPreviewPng) {
   ASSERT_TRUE(scene.has_relief());
   const int w = scene.relief.height.width, h = scene.relief.height.height;
   // No --light: the viewer takes the preview's light from report.json, and its material from the parameters.
-  const test::ViewRun run = test::run_view(test::quoted(folder) + " --size " + std::to_string(w) + "x" + std::to_string(h) +
-                                               " --screenshot " + test::quoted(png),
+  const test::ViewRun run = test::run_view(test::quoted(folder) + " --size " + std::to_string(w) + "x" +
+                                               std::to_string(h) + " --screenshot " + test::quoted(png),
                                            png.string() + ".log");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const Image<Rgba8> shot = read_png_rgba(png), preview = read_png_rgba(folder / "preview.png");
@@ -59,9 +60,12 @@ TEST(GenerateFolder, ReliefScreenshotMatchesPreviewPng) {
   size_t lit = 0;
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i) {
-      const glm::vec3 p((float(i) + 0.5f) * cell, aspect - (float(j) + 0.5f) * cell, scene.relief.height(i, j));
-      const glm::vec3 n = glm::normalize(glm::vec3(glm::vec3(scene.relief.normal(i, j))) / 255.0f * 2.0f - 1.0f);
-      if (glm::dot(n, glm::normalize(light - p)) <= 0.0f || light_visibility(height_at, p, light, top, cell, 256) == 0.0f)
+      const glm::vec3 p((float(i) + 0.5f) * cell, aspect - (float(j) + 0.5f) * cell,
+                        scene.relief.height(i, j));
+      const glm::vec3 n =
+          glm::normalize(glm::vec3(glm::vec3(scene.relief.normal(i, j))) / 255.0f * 2.0f - 1.0f);
+      if (glm::dot(n, glm::normalize(light - p)) <= 0.0f ||
+          light_visibility(height_at, p, light, top, cell, 256) == 0.0f)
         continue;
       const Rgba8 a = shot(i, j), b = preview(i, j);
       sum += (std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b)) / 3.0;
@@ -101,9 +105,9 @@ TEST(GenerateFolder, EveryModeAndTheSideBySideLayoutRender) {
   for (const std::string mode : {"model", "mesh", "strokes", "side-by-side"}) {
     const fs::path png = folder.parent_path() / (mode + ".png");
     const std::string args = mode == "side-by-side" ? "--side-by-side" : "--mode " + mode;
-    const test::ViewRun run = test::run_view(test::quoted(folder) + " " + args + " --size 320x240 --screenshot " +
-                                                 test::quoted(png),
-                                             png.string() + ".log");
+    const test::ViewRun run = test::run_view(
+        test::quoted(folder) + " " + args + " --size 320x240 --screenshot " + test::quoted(png),
+        png.string() + ".log");
     ASSERT_EQ(run.exit_code, 0) << mode << ": " << run.output;
     const Image<Rgba8> image = read_png_rgba(png);
     // Something besides the background: count pixels differing from the corner's colour.

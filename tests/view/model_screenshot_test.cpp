@@ -32,7 +32,8 @@ TEST(ModelScreenshot, OutlineIsWiderOnTheRedHalf) {
   const fs::path png = dir / "outline.png";
   const test::ViewRun run = test::run_view(test::quoted(dir / "half_red_sphere.ply") +
                                                " --mode model --size 400x400 --yaw 0 --pitch 0 --light 0,0,1 "
-                                               "--shading lambert --screenshot " + test::quoted(png),
+                                               "--shading lambert --screenshot " +
+                                               test::quoted(png),
                                            dir / "run.log");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const Image<Rgba8> image = read_png_rgba(png);
@@ -51,10 +52,12 @@ TEST(ModelScreenshot, VertexColourViewShowsThePaint) {
   const fs::path dir = test::output_dir("model_vertex_colours");
   test::write_ply(dir / "sphere.ply", test::make_sphere(1.0f, 32, 64, true));
   const fs::path png = dir / "colours.png";
-  const test::ViewRun run = test::run_view(test::quoted(dir / "sphere.ply") +
-                                               " --mode model --size 300x300 --yaw 0 --pitch 0 --shading colors "
-                                               "--screenshot " + test::quoted(png),
-                                           dir / "run.log");
+  const test::ViewRun run =
+      test::run_view(test::quoted(dir / "sphere.ply") +
+                         " --mode model --size 300x300 --yaw 0 --pitch 0 --shading colors "
+                         "--screenshot " +
+                         test::quoted(png),
+                     dir / "run.log");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const Image<Rgba8> image = read_png_rgba(png);
   // RGB(1, 1 - r, 1 - r): red where r = 1 (right), white where r = 0 (left).
@@ -69,9 +72,9 @@ TEST(ViewerCommandLine, FramesWriteTheFrameTimes) {
   const fs::path dir = test::output_dir("viewer_frames");
   test::write_ply(dir / "cube.ply", test::make_cube());
   const fs::path png = dir / "cube.png";
-  const test::ViewRun run = test::run_view(test::quoted(dir / "cube.ply") + " --size 160x120 --frames 6 --screenshot " +
-                                               test::quoted(png),
-                                           dir / "run.log");
+  const test::ViewRun run = test::run_view(
+      test::quoted(dir / "cube.ply") + " --size 160x120 --frames 6 --screenshot " + test::quoted(png),
+      dir / "run.log");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const nlohmann::json stats = read_json(dir / "cube.json");
   EXPECT_EQ(stats["frames"], 6);
@@ -85,7 +88,10 @@ TEST(ViewerCommandLine, ErrorsAreOneLineWithTheExitCodesOfRelievo) {
   RELIEVO_REQUIRE_XVFB();
   const fs::path dir = test::output_dir("viewer_errors");
   const fs::path png = dir / "never.png";
-  struct Case { std::string arguments; int exit_code; };
+  struct Case {
+    std::string arguments;
+    int exit_code;
+  };
   test::write_ply(dir / "cube.ply", test::make_cube());
   std::ofstream(dir / "garbled.ply") << "ply\nformat ascii 1.0\nelement vertex banana\n";
   const Case cases[] = {
@@ -99,7 +105,8 @@ TEST(ViewerCommandLine, ErrorsAreOneLineWithTheExitCodesOfRelievo) {
       {"", 1},
   };
   for (const Case& c : cases) {
-    const test::ViewRun run = test::run_view(c.arguments + " --screenshot " + test::quoted(png), dir / "run.log");
+    const test::ViewRun run =
+        test::run_view(c.arguments + " --screenshot " + test::quoted(png), dir / "run.log");
     EXPECT_EQ(run.exit_code, c.exit_code) << c.arguments << ": " << run.output;
     EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1) << c.arguments << ": " << run.output;
     EXPECT_EQ(run.output.rfind("relievo-view: error: ", 0), 0u) << run.output;

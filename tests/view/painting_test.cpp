@@ -38,7 +38,8 @@ TEST(Painting, DabsWidenTheOutlineWhereTheyLandAndTheModelSaves) {
   const fs::path png = dir / "painted.png";
   const test::ViewRun run = test::run_view(test::quoted(dir / "sphere.ply") +
                                                " --mode model --size 400x400 --yaw 0 --pitch 0 --light 0,0,1 "
-                                               "--shading lambert --brush add,0.4,1" + dabs + " --save " + test::quoted(dir / "painted.ply") +
+                                               "--shading lambert --brush add,0.4,1" +
+                                               dabs + " --save " + test::quoted(dir / "painted.ply") +
                                                " --screenshot " + test::quoted(png),
                                            dir / "run.log");
   ASSERT_EQ(run.exit_code, 0) << run.output;
@@ -55,8 +56,8 @@ TEST(Painting, DabsWidenTheOutlineWhereTheyLandAndTheModelSaves) {
   ASSERT_EQ(saved.vertex_count(), unpainted_sphere().vertex_count());
   float red_left = 0.0f, red_right = 0.0f;
   for (size_t v = 0; v < saved.vertex_count(); ++v)
-    (saved.positions[v].x < 0.0f ? red_left : red_right) = std::max(saved.positions[v].x < 0.0f ? red_left : red_right,
-                                                                     saved.colors[v].r);
+    (saved.positions[v].x < 0.0f ? red_left : red_right) =
+        std::max(saved.positions[v].x < 0.0f ? red_left : red_right, saved.colors[v].r);
   EXPECT_GT(red_left, 0.3f);
   EXPECT_EQ(red_right, 0.0f);
 }
@@ -65,10 +66,11 @@ TEST(Painting, SavesGlbToo) {
   RELIEVO_REQUIRE_XVFB();
   const fs::path dir = test::output_dir("painting_glb");
   test::write_ply(dir / "sphere.ply", unpainted_sphere());
-  const test::ViewRun run = test::run_view(test::quoted(dir / "sphere.ply") +
-                                               " --mode model --size 200x200 --yaw 0 --pitch 0 --paint 100,100 --save " +
-                                               test::quoted(dir / "painted.glb") + " --frames 1",
-                                           dir / "run.log");
+  const test::ViewRun run =
+      test::run_view(test::quoted(dir / "sphere.ply") +
+                         " --mode model --size 200x200 --yaw 0 --pitch 0 --paint 100,100 --save " +
+                         test::quoted(dir / "painted.glb") + " --frames 1",
+                     dir / "run.log");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const Mesh saved = load_mesh(dir / "painted.glb").mesh;
   float red = 0.0f;
@@ -105,10 +107,12 @@ TEST(Painting, SplitNormalsKeepTheHullClosed) {
   const fs::path dir = test::output_dir("painting_split_cube");
   test::write_ply(dir / "cube.ply", split_normal_cube());
   const fs::path png = dir / "cube.png";
-  const test::ViewRun run = test::run_view(test::quoted(dir / "cube.ply") +
-                                               " --mode model --size 300x300 --yaw 35 --pitch 30 --light 0,0,1 "
-                                               "--shading lambert --screenshot " + test::quoted(png),
-                                           dir / "run.log");
+  const test::ViewRun run =
+      test::run_view(test::quoted(dir / "cube.ply") +
+                         " --mode model --size 300x300 --yaw 35 --pitch 30 --light 0,0,1 "
+                         "--shading lambert --screenshot " +
+                         test::quoted(png),
+                     dir / "run.log");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const Image<Rgba8> image = read_png_rgba(png);
   // A torn hull lets the surface touch the background at the corners; a closed one always puts outline

@@ -38,10 +38,10 @@ fs::path write_folder(const std::string& name, const ReliefMaps& maps, const std
 
 Image<Rgba8> screenshot(const fs::path& folder, const std::string& light, const fs::path& png,
                         const std::string& extra = "") {
-  const test::ViewRun run = test::run_view(test::quoted(folder) + " --mode relief --light " + light + " --size " +
-                                               std::to_string(kWidth) + "x" + std::to_string(kHeight) +
-                                               " --screenshot " + test::quoted(png) + " " + extra,
-                                           png.string() + ".log");
+  const test::ViewRun run = test::run_view(
+      test::quoted(folder) + " --mode relief --light " + light + " --size " + std::to_string(kWidth) + "x" +
+          std::to_string(kHeight) + " --screenshot " + test::quoted(png) + " " + extra,
+      png.string() + ".log");
   EXPECT_EQ(run.exit_code, 0) << run.output;
   return read_png_rgba(png);
 }
@@ -79,7 +79,8 @@ TEST(ReliefScreenshot, MatchesTheCpuPreviewOnLitPixels) {
     const Material material = material_preset(style).shading;
     const Preview preview = render_preview(maps, material, params);
     write_png(folder / "preview.png", preview.image);
-    const Image<Rgba8> shot = screenshot(folder, "-0.5,0.3,0.35", folder / "relief.png", "--material " + name);
+    const Image<Rgba8> shot =
+        screenshot(folder, "-0.5,0.3,0.35", folder / "relief.png", "--material " + name);
     ASSERT_EQ(shot.width, preview.image.width);
     ASSERT_EQ(shot.height, preview.image.height);
 
@@ -98,11 +99,12 @@ TEST(ReliefScreenshot, MatchesTheCpuPreviewOnLitPixels) {
         const Rgb8 b = preview.image(i, j);
         const double diff = (std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b)) / 3.0;
         all_sum += diff;
-        const glm::vec3 p((float(i) + 0.5f) * maps.cell, maps.aspect - (float(j) + 0.5f) * maps.cell, heights(i, j));
+        const glm::vec3 p((float(i) + 0.5f) * maps.cell, maps.aspect - (float(j) + 0.5f) * maps.cell,
+                          heights(i, j));
         const glm::vec3 n = glm::normalize(glm::vec3(maps.normal(i, j)) / 255.0f * 2.0f - 1.0f);
         const glm::vec3 l = glm::normalize(params.light - p);
-        if (glm::dot(n, l) <= 0.0f ||
-            light_visibility(height_at, p, params.light, maps.height_scale, maps.cell, params.shadow_max) == 0.0f) {
+        if (glm::dot(n, l) <= 0.0f || light_visibility(height_at, p, params.light, maps.height_scale,
+                                                       maps.cell, params.shadow_max) == 0.0f) {
           ++shadowed;
           continue;
         }

@@ -19,7 +19,8 @@ namespace relievo::view {
 namespace {
 
 ReliefMaps dome_maps(int width = 64, int height = 48) {
-  const std::vector<StrokeMesh> meshes = {test::make_dome({0.5f, 0.35f}, 0.2f, 0.05f, {0.7f, 0.3f, 0.2f}, 16, 48)};
+  const std::vector<StrokeMesh> meshes = {
+      test::make_dome({0.5f, 0.35f}, 0.2f, 0.05f, {0.7f, 0.3f, 0.2f}, 16, 48)};
   return bake(compose(meshes, {width, height}));
 }
 
@@ -51,7 +52,9 @@ TEST(DecodeReliefMaps, InvertsTheBake) {
   EXPECT_NEAR(top, maps.height_scale, 1e-6f);
   // The dome's left flank leans toward -x, in relief space as in the map.
   const int cx = 32, cy = 48 - int(0.35f * 64.0f);
-  const auto normal = [&](int i, int j) { return glm::vec3(glm::vec3(r.normal(i, j))) / 255.0f * 2.0f - 1.0f; };
+  const auto normal = [&](int i, int j) {
+    return glm::vec3(glm::vec3(r.normal(i, j))) / 255.0f * 2.0f - 1.0f;
+  };
   EXPECT_LT(normal(cx - 8, cy).x, -0.05f);
   EXPECT_GT(normal(cx + 8, cy).x, 0.05f);
   // The albedo is the stroke colour, sRGB-encoded.
@@ -86,7 +89,8 @@ TEST(RegenerateWorker, RunsJobsOffTheCallingThreadAndReportsErrors) {
     return s;
   });
   RegenerateResult result;
-  for (int i = 0; i < 2000 && !worker.take_result(&result); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  for (int i = 0; i < 2000 && !worker.take_result(&result); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   ASSERT_TRUE(result.succeeded) << result.error;
   EXPECT_EQ(result.scene.style, "oil");
   EXPECT_NE(ran_on, caller);
@@ -94,7 +98,8 @@ TEST(RegenerateWorker, RunsJobsOffTheCallingThreadAndReportsErrors) {
 
   worker.request([](JobProgress&) -> Scene { throw InputError("model.obj", "covers no pixel"); });
   RegenerateResult failure;
-  for (int i = 0; i < 2000 && !worker.take_result(&failure); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  for (int i = 0; i < 2000 && !worker.take_result(&failure); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   EXPECT_FALSE(failure.succeeded);
   EXPECT_EQ(failure.error, "model.obj: covers no pixel");
 }

@@ -24,7 +24,9 @@ TEST(ShaderSource, ExpandsIncludesOnceWithLineDirectives) {
   const ShaderText text = load_shader("main.frag", dir);
   // a.glsl appears once even though b.glsl includes it again.
   size_t count = 0;
-  for (size_t at = text.text.find("float a()"); at != std::string::npos; at = text.text.find("float a()", at + 1)) ++count;
+  for (size_t at = text.text.find("float a()"); at != std::string::npos;
+       at = text.text.find("float a()", at + 1))
+    ++count;
   EXPECT_EQ(count, 1u);
   EXPECT_NE(text.text.find("float b()"), std::string::npos);
   EXPECT_EQ(text.text.find("#include"), std::string::npos);
@@ -53,7 +55,8 @@ TEST(ShaderSource, NamesLogLocations) {
   const std::vector<std::string> files{"relief.frag", "lighting.glsl"};
   EXPECT_EQ(name_log_locations("0:12(5): error: x\n1:3(1): error: y", files),
             "relief.frag:12(5): error: x\nlighting.glsl:3(1): error: y");
-  EXPECT_EQ(name_log_locations("ERROR: 1:7: 'x' : undeclared", files), "ERROR: lighting.glsl:7: 'x' : undeclared");
+  EXPECT_EQ(name_log_locations("ERROR: 1:7: 'x' : undeclared", files),
+            "ERROR: lighting.glsl:7: 'x' : undeclared");
   // Numbers that are not source-string indices stay.
   EXPECT_EQ(name_log_locations("5:1: odd", files), "5:1: odd");
 }

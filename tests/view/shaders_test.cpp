@@ -1,7 +1,6 @@
 // Every shader in shaders/ passes glslangValidator, as the driver receives it (includes expanded), and
 // each vertex/fragment pair of a program links.
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -27,7 +26,8 @@ fs::path expanded(const std::string& name, const fs::path& dir) {
 }
 
 int validate(const std::string& arguments, const fs::path& log) {
-  const std::string command = std::string(GLSLANG_VALIDATOR) + " " + arguments + " > " + log.string() + " 2>&1";
+  const std::string command =
+      std::string(GLSLANG_VALIDATOR) + " " + arguments + " > " + log.string() + " 2>&1";
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -55,7 +55,8 @@ TEST(Shaders, ProgramsLink) {
   const fs::path dir = test::output_dir("shaders_link");
   for (const std::string program : {"outline", "model", "relief", "stroke_mesh", "planar_stroke"}) {
     const fs::path log = dir / (program + ".log");
-    const std::string args = "-l " + expanded(program + ".vert", dir).string() + " " + expanded(program + ".frag", dir).string();
+    const std::string args =
+        "-l " + expanded(program + ".vert", dir).string() + " " + expanded(program + ".frag", dir).string();
     EXPECT_EQ(validate(args, log), 0) << program << ":\n" << read(log);
   }
 }
@@ -63,7 +64,8 @@ TEST(Shaders, ProgramsLink) {
 TEST(Shaders, ValidatorRejectsBrokenShaders) {
   // The check above can fail: a shader with an undeclared name does not validate.
   const fs::path dir = test::output_dir("shaders_broken");
-  std::ofstream(dir / "broken.frag") << "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(undeclared); }\n";
+  std::ofstream(dir / "broken.frag")
+      << "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(undeclared); }\n";
   EXPECT_NE(validate((dir / "broken.frag").string(), dir / "broken.log"), 0);
 }
 

@@ -73,7 +73,8 @@ TEST(VertexBrush, SmoothEvensOutAStep) {
     return sum;
   };
   const double before = energy();
-  for (int i = 0; i < 3; ++i) paint_dab(&m, {0, 0, 1}, {}, BrushSettings{0.6f, 0.5f, BrushMode::smooth}, 1.0f, n);
+  for (int i = 0; i < 3; ++i)
+    paint_dab(&m, {0, 0, 1}, {}, BrushSettings{0.6f, 0.5f, BrushMode::smooth}, 1.0f, n);
   EXPECT_LT(energy(), before - 5.0) << "the brush covers a part of the seam";
   for (const glm::vec4& c : m.colors) {
     EXPECT_GE(c.r, 0.0f);

@@ -16,7 +16,9 @@
 namespace relievo::test {
 
 /// True when the tests can open windows: xvfb-run is installed.
-inline bool have_xvfb() { return std::system("command -v xvfb-run > /dev/null 2>&1") == 0; }
+inline bool have_xvfb() {
+  return std::system("command -v xvfb-run > /dev/null 2>&1") == 0;
+}
 
 /// Skips the calling test when there is no xvfb-run.
 #define RELIEVO_REQUIRE_XVFB() \
@@ -29,8 +31,8 @@ struct ViewRun {
 
 /// Runs `relievo-view <arguments>` under xvfb-run; the output goes through `log`.
 inline ViewRun run_view(const std::string& arguments, const std::filesystem::path& log) {
-  const std::string command = "xvfb-run -a -s '-screen 0 1280x800x24' " + std::string(RELIEVO_VIEW_EXE) + " " +
-                              arguments + " > '" + log.string() + "' 2>&1";
+  const std::string command = "xvfb-run -a -s '-screen 0 1280x800x24' " + std::string(RELIEVO_VIEW_EXE) +
+                              " " + arguments + " > '" + log.string() + "' 2>&1";
   const int status = std::system(command.c_str());
   ViewRun run;
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -39,9 +41,13 @@ inline ViewRun run_view(const std::string& arguments, const std::filesystem::pat
   return run;
 }
 
-inline std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+inline std::string quoted(const std::filesystem::path& p) {
+  return "'" + p.string() + "'";
+}
 
-inline float luma(Rgba8 c) { return 0.2126f * float(c.r) + 0.7152f * float(c.g) + 0.0722f * float(c.b); }
+inline float luma(Rgba8 c) {
+  return 0.2126f * float(c.r) + 0.7152f * float(c.g) + 0.0722f * float(c.b);
+}
 
 /// Mean luma over the rectangle [x0, x1) × [y0, y1).
 inline float mean_luma(const Image<Rgba8>& image, int x0, int y0, int x1, int y1) {
@@ -56,14 +62,15 @@ inline float mean_luma(const Image<Rgba8>& image, int x0, int y0, int x1, int y1
 inline void write_ply(const std::filesystem::path& path, const Mesh& mesh) {
   std::ofstream out(path);
   out << "ply\nformat ascii 1.0\nelement vertex " << mesh.positions.size()
-      << "\nproperty float x\nproperty float y\nproperty float z\nproperty float nx\nproperty float ny\nproperty float nz\n"
+      << "\nproperty float x\nproperty float y\nproperty float z\nproperty float nx\nproperty float "
+         "ny\nproperty float nz\n"
          "property uchar red\nproperty uchar green\nproperty uchar blue\nelement face "
       << mesh.triangles.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
   for (size_t i = 0; i < mesh.positions.size(); ++i) {
     const glm::vec3 p = mesh.positions[i], n = mesh.normals[i];
     const glm::vec4 c = mesh.colors[i];
-    out << p.x << ' ' << p.y << ' ' << p.z << ' ' << n.x << ' ' << n.y << ' ' << n.z << ' ' << int(to_unorm8(c.r)) << ' '
-        << int(to_unorm8(c.g)) << ' ' << int(to_unorm8(c.b)) << '\n';
+    out << p.x << ' ' << p.y << ' ' << p.z << ' ' << n.x << ' ' << n.y << ' ' << n.z << ' '
+        << int(to_unorm8(c.r)) << ' ' << int(to_unorm8(c.g)) << ' ' << int(to_unorm8(c.b)) << '\n';
   }
   for (const glm::uvec3& t : mesh.triangles) out << "3 " << t.x << ' ' << t.y << ' ' << t.z << '\n';
 }
