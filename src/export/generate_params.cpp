@@ -285,7 +285,7 @@ GenerateParams style_preset(Style style) {
   p.material = material_preset(style);
   p.relief_glb.canvas_color = p.compose.canvas_color;
   // Reliefs stand ~50× higher than impasto: a higher light keeps their shadows from swallowing the relief.
-  if (is_relief(style)) p.light_offset = {-0.6f, 0.5f, 1.2f};
+  if (is_relief(style)) p.light_offset = {-0.8f, 0.6f, 1.2f};
   return p;
 }
 

@@ -33,7 +33,7 @@ struct GenerateParams {
   ComposeParams compose;
   BakeParams bake;
   MaterialPreset material;                  ///< preview, viewer and glTF material of the style
-  glm::vec3 light_offset{-0.6f, 0.5f, 0.6f};///< preview light from the canvas centre, canvas widths (--light);
+  glm::vec3 light_offset{-0.8f, 0.6f, 0.6f};///< preview light from the canvas centre, canvas widths (--light);
                                             ///< the relief presets raise it to z = 1.2
   PreviewParams preview;                    ///< its light is set from light_offset
   int turntable = 0;                        ///< extra previews with the light circling (--turntable N)
