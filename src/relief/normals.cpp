@@ -23,22 +23,28 @@ float corner_angle(float y, float x) {
 }  // namespace
 
 std::vector<glm::vec3> vertex_normals(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles) {
-  std::vector<glm::vec3> normals(positions.size(), glm::vec3(0.0f));
+  // Accumulate in 16-byte vec4s: read-modify-write of 12-byte vec3s that neighbouring triangles share
+  // defeats store-to-load forwarding and costs ~3× the whole loop.
+  std::vector<glm::vec4> sum(positions.size(), glm::vec4(0.0f));
   for (const glm::uvec3& t : triangles) {
     const glm::vec3 p0 = positions[t.x], p1 = positions[t.y], p2 = positions[t.z];
     const glm::vec3 e0 = p1 - p0, e1 = p2 - p1, e2 = p0 - p2;  // edge k leaves corner k
     const glm::vec3 face = glm::cross(e0, -e2);
     const float twice_area = glm::length(face);
     if (!(twice_area > 0.0f)) continue;
-    const glm::vec3 unit = face / twice_area;
+    const glm::vec4 unit(face / twice_area, 0.0f);
     // At every corner |a × b| is twice the area, so each angle is atan2(2·area, a · b).
-    normals[t.x] += corner_angle(twice_area, -glm::dot(e0, e2)) * unit;
-    normals[t.y] += corner_angle(twice_area, -glm::dot(e1, e0)) * unit;
-    normals[t.z] += corner_angle(twice_area, -glm::dot(e2, e1)) * unit;
+    // The third angle is what the other two leave of π.
+    const float a0 = corner_angle(twice_area, -glm::dot(e0, e2)), a1 = corner_angle(twice_area, -glm::dot(e1, e0));
+    sum[t.x] += a0 * unit;
+    sum[t.y] += a1 * unit;
+    sum[t.z] += std::max(0.0f, 3.14159265f - a0 - a1) * unit;
   }
-  for (glm::vec3& n : normals) {
+  std::vector<glm::vec3> normals(positions.size());
+  for (size_t v = 0; v < sum.size(); ++v) {
+    const glm::vec3 n(sum[v]);
     const float len = glm::length(n);
-    n = len > 0.0f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
+    normals[v] = len > 0.0f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
   }
   return normals;
 }

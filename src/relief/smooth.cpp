@@ -30,7 +30,8 @@ glm::vec3 umbrella(std::span<const glm::vec3> p, const OneRing& ring, size_t v) 
   return sum / float(end - begin) - p[v];
 }
 
-float area2(glm::vec3 a, glm::vec3 b, glm::vec3 c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
+template <class Point>
+float area2(Point a, Point b, Point c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
 
 }  // namespace
 
@@ -47,25 +48,45 @@ double roughness(std::span<const glm::vec3> positions, const OneRing& ring, std:
 
 SmoothReport smooth(StrokeMesh* mesh, const SmoothParams& params) {
   SmoothReport report;
-  std::vector<glm::vec3>& p = mesh->positions;
-  const size_t nv = p.size();
+  const size_t nv = mesh->positions.size();
   const OneRing ring = one_ring(nv, mesh->triangles);
   std::vector<uint8_t> fixed(nv);
-  for (size_t v = 0; v < nv; ++v) fixed[v] = (v < mesh->boundary.size() && mesh->boundary[v]) || ring.start[v] == ring.start[v + 1];
-  report.roughness_before = roughness(p, ring, fixed);
+  std::vector<uint32_t> movable;
+  std::vector<float> inverse_valence(nv, 0.0f);
+  for (size_t v = 0; v < nv; ++v) {
+    fixed[v] = (v < mesh->boundary.size() && mesh->boundary[v]) || ring.start[v] == ring.start[v + 1];
+    if (fixed[v]) continue;
+    movable.push_back(uint32_t(v));
+    inverse_valence[v] = 1.0f / float(ring.start[v + 1] - ring.start[v]);
+  }
+  if (params.iterations <= 0) {
+    report.roughness_before = report.roughness_after = roughness(mesh->positions, ring, fixed);
+    return report;
+  }
+  // Work on 16-byte points (single loads, no store-forwarding stalls), two buffers swapped per step.
+  std::vector<glm::vec4> now(nv), before(nv);
+  for (size_t v = 0; v < nv; ++v) now[v] = glm::vec4(mesh->positions[v], 0.0f);
+  const glm::vec4 lambda(params.lambda, 0.0f);
   // The guard compares with the planar areas before smoothing, so no run of steps can shrink a triangle
   // below min_area_fraction of its original area.
   std::vector<float> reference(mesh->triangles.size());
   for (size_t f = 0; f < reference.size(); ++f) {
     const glm::uvec3 t = mesh->triangles[f];
-    reference[f] = params.min_area_fraction * area2(p[t.x], p[t.y], p[t.z]);
+    reference[f] = params.min_area_fraction * area2(now[t.x], now[t.y], now[t.z]);
   }
-  std::vector<glm::vec3> before(nv);
   std::vector<uint8_t> held(nv);
   for (int it = 0; it < params.iterations; ++it) {
-    before = p;
-    for (size_t v = 0; v < nv; ++v)
-      if (!fixed[v]) p[v] = before[v] + params.lambda * umbrella(before, ring, v);
+    std::swap(now, before);
+    now = before;  // fixed vertices carry over
+    double step_sum = 0.0;
+    for (uint32_t v : movable) {
+      glm::vec4 sum(0.0f);
+      for (uint32_t i = ring.start[v]; i < ring.start[v + 1]; ++i) sum += before[ring.items[i]];
+      const glm::vec4 u = sum * inverse_valence[v] - before[v];
+      if (it == 0) step_sum += double(glm::length(glm::vec3(u)));  // the roughness before smoothing, for free
+      now[v] = before[v] + lambda * u;
+    }
+    if (it == 0) report.roughness_before = movable.empty() ? 0.0 : step_sum / double(movable.size());
     // Guard: hold back the planar step of the corners of any triangle that would flip or collapse; repeat
     // until every triangle is fine (holding every vertex back restores the previous, valid layout).
     std::fill(held.begin(), held.end(), 0);
@@ -73,13 +94,13 @@ SmoothReport smooth(StrokeMesh* mesh, const SmoothParams& params) {
       bool changed = false;
       for (size_t f = 0; f < reference.size(); ++f) {
         const glm::uvec3 t = mesh->triangles[f];
-        if (area2(p[t.x], p[t.y], p[t.z]) >= reference[f]) continue;
+        if (area2(now[t.x], now[t.y], now[t.z]) >= reference[f]) continue;
         for (int k = 0; k < 3; ++k) {
           const uint32_t v = t[k];
           if (fixed[v] || held[v]) continue;
           held[v] = 1;
-          p[v].x = before[v].x;
-          p[v].y = before[v].y;
+          now[v].x = before[v].x;
+          now[v].y = before[v].y;
           changed = true;
           ++report.held_back;
         }
@@ -88,7 +109,8 @@ SmoothReport smooth(StrokeMesh* mesh, const SmoothParams& params) {
     }
     ++report.iterations;
   }
-  report.roughness_after = roughness(p, ring, fixed);
+  for (size_t v = 0; v < nv; ++v) mesh->positions[v] = glm::vec3(now[v]);
+  report.roughness_after = roughness(mesh->positions, ring, fixed);
   return report;
 }
 

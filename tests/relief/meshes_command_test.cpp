@@ -43,25 +43,24 @@ int run_relievo(const std::vector<std::string>& arguments, const fs::path& log) 
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// Each test has its own folder (CTest runs the tests of this file in parallel processes).
 class MeshesCommand : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    dir_ = new fs::path(test::output_dir("meshes_command"));
-    save_mesh(*dir_ / "sphere.ply", test::make_sphere(1.0f, 24, 48, true));
+  void SetUp() override {
+    dir_ = test::output_dir(std::string("meshes_command_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    save_mesh(dir_ / "sphere.ply", test::make_sphere(1.0f, 24, 48, true));
   }
-  static void TearDownTestSuite() { delete dir_; }
-  static fs::path model() { return *dir_ / "sphere.ply"; }
-  static fs::path dir() { return *dir_; }
-  static int meshes(const std::string& out, std::vector<std::string> extra = {}) {
+  fs::path model() const { return dir_ / "sphere.ply"; }
+  fs::path dir() const { return dir_; }
+  int meshes(const std::string& out, std::vector<std::string> extra = {}) const {
     std::vector<std::string> args{"meshes", model().string(), "-o", (dir() / out).string(), "--size", "160", "--quiet"};
     args.insert(args.end(), extra.begin(), extra.end());
     return run_relievo(args, dir() / (out + ".log"));
   }
 
  private:
-  static fs::path* dir_;
+  fs::path dir_;
 };
-fs::path* MeshesCommand::dir_ = nullptr;
 
 TEST_F(MeshesCommand, WritesStrokeMeshesInReliefSpaceWithAMatchingReport) {
   ASSERT_EQ(meshes("oil"), 0);
