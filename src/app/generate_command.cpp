@@ -64,17 +64,20 @@ GenerateParams resolve_params(const GenerateCommandOptions& o, const Flags& f) {
 void add_generate_command(CLI::App& app) {
   auto options = std::make_shared<GenerateCommandOptions>();
   auto flags = std::make_shared<Flags>();
-  CLI::App* cmd = app.add_subcommand("generate", "Run the whole pipeline: relief meshes, relief maps, relit previews, "
-                                                 "outline and planar-stroke renders, glTF files and report.json");
+  CLI::App* cmd = app.add_subcommand("generate",
+                                     "Run the whole pipeline: relief meshes, relief maps, relit previews, "
+                                     "outline and planar-stroke renders, glTF files and report.json");
   cmd->add_option("MODEL", options->model, "Vertex-painted model (OBJ, PLY, OFF, STL, glTF/GLB)")->required();
-  cmd->add_option("-o,--output", options->output, "Output folder (created when missing)")->capture_default_str();
+  cmd->add_option("-o,--output", options->output, "Output folder (created when missing)")
+      ->capture_default_str();
   flags->style = cmd->add_option("--style", options->style, "oil (impasto), clay, bronze or stone (relief)")
                      ->check(CLI::IsMember({"oil", "clay", "bronze", "stone"}));
   flags->size = cmd->add_option("--size", options->size, "Canvas width in pixels (default 1024)")
                     ->check(CLI::Range(16, 8192));
   flags->seed = cmd->add_option("--seed", options->seed, "Seed of every random choice (default 1)");
-  flags->config = cmd->add_option("--config", options->config, "JSON file overriding preset parameters "
-                                                               "(see `relievo styles`)");
+  flags->config = cmd->add_option("--config", options->config,
+                                  "JSON file overriding preset parameters "
+                                  "(see `relievo styles`)");
   flags->yaw = cmd->add_option("--yaw", options->yaw, "Camera yaw about the model's +y axis, degrees");
   flags->pitch = cmd->add_option("--pitch", options->pitch, "Camera elevation, degrees, in (-90, 90)");
   flags->light = cmd->add_option("--light", options->light,
@@ -88,9 +91,10 @@ void add_generate_command(CLI::App& app) {
   cmd->add_flag("--maps", options->maps, "relief.glb: add a plane carrying the baked maps as textures");
   CLI::Option* solid = cmd->add_flag("--solid", options->solid,
                                      "Also write relief_solid.glb: a closed, watertight solid for printing");
-  flags->width_mm = cmd->add_option("--width-mm", options->width_mm, "Physical width of the solid, mm (default 150)")
-                        ->check(CLI::PositiveNumber)
-                        ->needs(solid);
+  flags->width_mm =
+      cmd->add_option("--width-mm", options->width_mm, "Physical width of the solid, mm (default 150)")
+          ->check(CLI::PositiveNumber)
+          ->needs(solid);
   add_common_options(cmd, &options->common);
 
   cmd->callback([options, flags] {
@@ -98,7 +102,8 @@ void add_generate_command(CLI::App& app) {
     relievo::GenerateOptions run;
     run.quiet = options->common.quiet;
     const GenerateResult result = generate(options->model, options->output, params, run);
-    for (const std::filesystem::path& file : result.files) announce(options->common, "wrote " + file.string());
+    for (const std::filesystem::path& file : result.files)
+      announce(options->common, "wrote " + file.string());
   });
 }
 

@@ -16,7 +16,8 @@ void add_styles_command(CLI::App& app) {
     CommonOptions common;
   };
   auto options = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("styles", "Print the built-in style presets (JSON; the layout --config reads)");
+  CLI::App* cmd =
+      app.add_subcommand("styles", "Print the built-in style presets (JSON; the layout --config reads)");
   cmd->add_option("--style", options->style, "Print only this style's preset")
       ->check(CLI::IsMember({"oil", "clay", "bronze", "stone"}));
   add_common_options(cmd, &options->common);

@@ -99,7 +99,8 @@ ReliefMaps bake(const Relief& relief, const BakeParams& params) {
   maps.report.width = w;
   maps.report.height = h;
   maps.report.height_scale = maps.height_scale;
-  maps.report.height_mean = maps.report.painted_pixels ? float(sum / double(maps.report.painted_pixels)) : 0.0f;
+  maps.report.height_mean =
+      maps.report.painted_pixels ? float(sum / double(maps.report.painted_pixels)) : 0.0f;
   maps.report.ms = clock.elapsed_ms();
   return maps;
 }

@@ -39,19 +39,19 @@ struct BakeParams {
 };
 
 struct BakeReport {
-  int width = 0, height = 0;   ///< map size, pixels
-  float height_scale = 1.0f;   ///< relief units that 65535 stands for
-  float height_mean = 0.0f;    ///< mean of the decoded 16-bit heights over painted pixels, relief units
-  float height_max = 0.0f;     ///< maximum decoded height, relief units
+  int width = 0, height = 0;  ///< map size, pixels
+  float height_scale = 1.0f;  ///< relief units that 65535 stands for
+  float height_mean = 0.0f;   ///< mean of the decoded 16-bit heights over painted pixels, relief units
+  float height_max = 0.0f;    ///< maximum decoded height, relief units
   size_t painted_pixels = 0;
   double ms = 0.0;
 };
 
 struct ReliefMaps {
-  Image<uint16_t> height;  ///< 16-bit heights, see the mapping above
-  Image<Rgb8> normal;      ///< encoded tangent-space normals
-  Image<Rgb8> albedo;      ///< sRGB-encoded albedo
-  Image<uint8_t> painted;  ///< 1 where a stroke covers the texel centre
+  Image<uint16_t> height;     ///< 16-bit heights, see the mapping above
+  Image<Rgb8> normal;         ///< encoded tangent-space normals
+  Image<Rgb8> albedo;         ///< sRGB-encoded albedo
+  Image<uint8_t> painted;     ///< 1 where a stroke covers the texel centre
   float height_scale = 1.0f;  ///< relief units for the value 65535
   float cell = 0.0f;          ///< relief units per texel (1 / width)
   float aspect = 0.0f;        ///< canvas height / width

@@ -18,7 +18,8 @@ void check_mesh(const StrokeMesh& mesh, size_t index) {
   const auto fail = [&](const std::string& why) {
     throw InputError("stroke mesh " + std::to_string(index), why);
   };
-  if (mesh.normals.size() != n || mesh.colors.size() != n) fail("positions, normals and colours differ in count");
+  if (mesh.normals.size() != n || mesh.colors.size() != n)
+    fail("positions, normals and colours differ in count");
   for (const glm::uvec3& t : mesh.triangles)
     if (t.x >= n || t.y >= n || t.z >= n) fail("triangle index out of range");
   for (const glm::vec3& p : mesh.positions)
@@ -81,9 +82,11 @@ void place(StrokeMesh* mesh, const ComposeParams& params, Image<float>& depth, s
     glm::vec3& n = mesh->normals[v];
     if (!(n.z > 0.0f)) continue;
     const float bx = (sample_bilinear(relief->height, p + glm::vec2(1, 0)) -
-                      sample_bilinear(relief->height, p - glm::vec2(1, 0))) / (2.0f * cell);
+                      sample_bilinear(relief->height, p - glm::vec2(1, 0))) /
+                     (2.0f * cell);
     const float by = (sample_bilinear(relief->height, p - glm::vec2(0, 1)) -
-                      sample_bilinear(relief->height, p + glm::vec2(0, 1))) / (2.0f * cell);  // rows go down
+                      sample_bilinear(relief->height, p + glm::vec2(0, 1))) /
+                     (2.0f * cell);  // rows go down
     n = glm::normalize(glm::vec3(n.x - bx * n.z, n.y - by * n.z, n.z));
   }
   for (const glm::uvec3& t : mesh->triangles) {
@@ -98,7 +101,8 @@ void place(StrokeMesh* mesh, const ComposeParams& params, Image<float>& depth, s
 
 // compose() for either copied or moved meshes: take(index) yields the mesh to place.
 template <class Take>
-Relief compose_with(std::span<const StrokeMesh> meshes, CanvasSize canvas, const ComposeParams& params, Take&& take) {
+Relief compose_with(std::span<const StrokeMesh> meshes, CanvasSize canvas, const ComposeParams& params,
+                    Take&& take) {
   Stopwatch clock;
   if (canvas.width <= 0 || canvas.height <= 0)
     throw InputError("compose", "empty canvas (" + std::to_string(canvas.width) + "x" +
@@ -131,7 +135,8 @@ Relief compose_with(std::span<const StrokeMesh> meshes, CanvasSize canvas, const
     sum += relief.height.pixels[k];
   }
   relief.report.meshes = relief.meshes.size();
-  relief.report.height_mean = relief.report.painted_pixels ? float(sum / double(relief.report.painted_pixels)) : 0.0f;
+  relief.report.height_mean =
+      relief.report.painted_pixels ? float(sum / double(relief.report.painted_pixels)) : 0.0f;
   relief.report.ms = clock.elapsed_ms();
   return relief;
 }

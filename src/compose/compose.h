@@ -6,10 +6,9 @@
 // is relief (px / W, (H − py) / W).
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstddef>
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <span>
 #include <vector>
 
@@ -25,12 +24,12 @@ struct CanvasSize {
 };
 
 struct ComposeParams {
-  int resolution = 0;                         ///< height-field width in pixels; 0 = the canvas width.
-                                              ///< The field's height follows the canvas aspect (rounded).
-  bool pile = true;                           ///< a later stroke sits on the paint beneath it (its base
-                                              ///< follows the height already there); false = every stroke
-                                              ///< stands on the bare canvas (heights combine by max)
-  glm::vec3 canvas_color{0.86f, 0.83f, 0.76f};///< linear RGB of unpainted canvas in Relief::color
+  int resolution = 0;                           ///< height-field width in pixels; 0 = the canvas width.
+                                                ///< The field's height follows the canvas aspect (rounded).
+  bool pile = true;                             ///< a later stroke sits on the paint beneath it (its base
+                                                ///< follows the height already there); false = every stroke
+                                                ///< stands on the bare canvas (heights combine by max)
+  glm::vec3 canvas_color{0.86f, 0.83f, 0.76f};  ///< linear RGB of unpainted canvas in Relief::color
 };
 
 struct ComposeReport {

@@ -5,12 +5,11 @@
 // sRGB-encoded; every computation happens on linear values.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <algorithm>
 #include <array>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
+#include <glm/glm.hpp>
 
 #include "core/png.h"
 
@@ -67,6 +66,8 @@ inline Rgb8 to_srgb8(glm::vec3 linear) {
   return {to_srgb_unorm8(linear.r), to_srgb_unorm8(linear.g), to_srgb_unorm8(linear.b)};
 }
 /// 8-bit sRGB → linear RGB.
-inline glm::vec3 from_srgb8(Rgb8 encoded) { return srgb_decode(glm::vec3(encoded) / 255.0f); }
+inline glm::vec3 from_srgb8(Rgb8 encoded) {
+  return srgb_decode(glm::vec3(encoded) / 255.0f);
+}
 
 }  // namespace relievo

@@ -6,6 +6,7 @@
 
 #include "compose/bake.h"
 #include "compose/compose.h"
+#include "compose/srgb.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/parallel.h"
@@ -21,7 +22,6 @@
 #include "render/preview.h"
 #include "strokes/make_strokes.h"
 #include "strokes/planar_render.h"
-#include "compose/srgb.h"
 
 #ifndef RELIEVO_VERSION
 #define RELIEVO_VERSION "0.0.0"
@@ -33,18 +33,22 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-json vec3_json(glm::vec3 v) { return {v.x, v.y, v.z}; }
+json vec3_json(glm::vec3 v) {
+  return {v.x, v.y, v.z};
+}
 
 void check_params(const GenerateParams& p) {
   const auto fail = [](const std::string& why) { throw InputError("parameters", why); };
   if (p.turntable < 0 || p.turntable > 3600) fail("turntable must be in [0, 3600]");
   if (p.preview.shadow_max < 1) fail("preview.shadow_max must be at least 1");
   if (p.outline.bands < 2) fail("outline.bands must be at least 2");
-  if (!(p.outline.hull.t_min >= 0.0f) || !(p.outline.hull.t_max >= 0.0f)) fail("outline widths must be non-negative");
+  if (!(p.outline.hull.t_min >= 0.0f) || !(p.outline.hull.t_max >= 0.0f))
+    fail("outline widths must be non-negative");
   const Material& m = p.material.shading;
   if (!(m.shininess > 0.0f) || !(m.ambient >= 0.0f) || !(m.diffuse >= 0.0f) || !(m.specular >= 0.0f))
     fail("material: shininess must be positive, ambient/diffuse/specular non-negative");
-  if (!(p.material.tint_amount >= 0.0f && p.material.tint_amount <= 1.0f)) fail("material.tint_amount must be in [0, 1]");
+  if (!(p.material.tint_amount >= 0.0f && p.material.tint_amount <= 1.0f))
+    fail("material.tint_amount must be in [0, 1]");
   if (p.compose.resolution < 0 || p.bake.resolution < 0) fail("map resolutions must be non-negative");
   if (p.solid && (!(p.solid_params.width_mm > 0.0f) || !(p.solid_params.base_mm > 0.0f) ||
                   !(p.solid_params.relief_scale > 0.0f) || p.solid_params.max_cells < 1))
@@ -72,7 +76,9 @@ class Stages {
 
 }  // namespace
 
-std::string relievo_version() { return RELIEVO_VERSION; }
+std::string relievo_version() {
+  return RELIEVO_VERSION;
+}
 
 GenerateResult generate(const fs::path& model_path, const fs::path& folder, const GenerateParams& params_in,
                         const GenerateOptions& options) {
@@ -143,14 +149,16 @@ GenerateResult generate(const fs::path& model_path, const fs::path& folder, cons
   json export_ms = json::object();
   std::future<void> relief_lane = std::async(std::launch::async, [&] {
     Stopwatch clock;
-    relief_report =
-        write_relief_glb(folder / "relief.glb", relief, params.material, params.maps ? &maps : nullptr, relief_glb);
+    relief_report = write_relief_glb(folder / "relief.glb", relief, params.material,
+                                     params.maps ? &maps : nullptr, relief_glb);
     export_ms["relief_glb"] = clock.lap_ms();
     if (!params.solid) return;
     const SolidMesh solid = relief_solid(relief.height, relief.aspect, params.solid_params);
     const GlbReport solid_report = write_solid_glb(folder / "relief_solid.glb", solid, params.material);
-    solid_json = {{"vertices", solid.positions.size()}, {"triangles", solid.triangles.size()},
-                  {"volume_mm3", signed_volume(solid) * 1e9}, {"closed", is_closed_manifold(solid)},
+    solid_json = {{"vertices", solid.positions.size()},
+                  {"triangles", solid.triangles.size()},
+                  {"volume_mm3", signed_volume(solid) * 1e9},
+                  {"closed", is_closed_manifold(solid)},
                   {"bytes", solid_report.bytes}};
     export_ms["solid_glb"] = clock.lap_ms();
   });
@@ -172,8 +180,10 @@ GenerateResult generate(const fs::path& model_path, const fs::path& folder, cons
     const Image<Rgb8>* rgb = nullptr;
     const Image<uint16_t>* grey16 = nullptr;
   };
-  std::vector<PngJob> pngs = {{"height.png", nullptr, &maps.height}, {"normal.png", &maps.normal, nullptr},
-                              {"albedo.png", &maps.albedo, nullptr}, {"preview.png", &preview.image, nullptr}};
+  std::vector<PngJob> pngs = {{"height.png", nullptr, &maps.height},
+                              {"normal.png", &maps.normal, nullptr},
+                              {"albedo.png", &maps.albedo, nullptr},
+                              {"preview.png", &preview.image, nullptr}};
   for (size_t k = 0; k < turntable.size(); ++k) {
     char name[32];
     std::snprintf(name, sizeof name, "preview_%03zu.png", k);

@@ -22,9 +22,8 @@
 // of every file is determined by them.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -37,8 +36,8 @@ struct GenerateOptions {
 };
 
 struct GenerateResult {
-  nlohmann::json report;                    ///< what report.json holds
-  std::vector<std::filesystem::path> files; ///< every file written, in writing order (report.json last)
+  nlohmann::json report;                     ///< what report.json holds
+  std::vector<std::filesystem::path> files;  ///< every file written, in writing order (report.json last)
 };
 
 /// Runs the job. Creates `folder` when missing.

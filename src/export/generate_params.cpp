@@ -29,9 +29,11 @@ struct EnumNames {
 };
 
 const EnumNames<Profile> kProfiles{{{Profile::ellipse, "ellipse"}, {Profile::poisson, "poisson"}}};
-const EnumNames<FootprintShape> kShapes{{{FootprintShape::capsule, "capsule"}, {FootprintShape::ellipse, "ellipse"}}};
-const EnumNames<DirectionSource> kDirections{
-    {{DirectionSource::contour, "contour"}, {DirectionSource::gradient, "gradient"}, {DirectionSource::curvature, "curvature"}}};
+const EnumNames<FootprintShape> kShapes{
+    {{FootprintShape::capsule, "capsule"}, {FootprintShape::ellipse, "ellipse"}}};
+const EnumNames<DirectionSource> kDirections{{{DirectionSource::contour, "contour"},
+                                              {DirectionSource::gradient, "gradient"},
+                                              {DirectionSource::curvature, "curvature"}}};
 const EnumNames<ColorSource> kColors{{{ColorSource::shade, "shade"}, {ColorSource::albedo, "albedo"}}};
 
 // Writes every visited field into a JSON object tree.
@@ -116,7 +118,8 @@ class Reader {
   }
   void field(const char* key, glm::vec3& v) {
     if (const json* j = find(key)) {
-      if (!j->is_array() || j->size() != 3 || !(*j)[0].is_number() || !(*j)[1].is_number() || !(*j)[2].is_number())
+      if (!j->is_array() || j->size() != 3 || !(*j)[0].is_number() || !(*j)[1].is_number() ||
+          !(*j)[2].is_number())
         fail(key, "expected an array of three numbers");
       v = {(*j)[0].get<float>(), (*j)[1].get<float>(), (*j)[2].get<float>()};
     }

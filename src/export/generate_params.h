@@ -3,10 +3,9 @@
 // records every parameter used). One field list drives reading and writing, so the three never disagree.
 #pragma once
 
+#include <cstdint>
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
-
-#include <cstdint>
 #include <string>
 
 #include "canvas/render_canvas.h"
@@ -26,23 +25,23 @@ namespace relievo {
 
 struct GenerateParams {
   Style style = Style::oil;
-  uint64_t seed = 1;                        ///< every random choice of the run
-  CanvasParams canvas;                      ///< size, camera framing (yaw/pitch), canvas shading
-  StrokeParams strokes;                     ///< sampler, shaping, merging (seed comes from `seed`)
-  ReliefParams relief;                      ///< outline, spine, inflate, smooth (style from `style`)
+  uint64_t seed = 1;     ///< every random choice of the run
+  CanvasParams canvas;   ///< size, camera framing (yaw/pitch), canvas shading
+  StrokeParams strokes;  ///< sampler, shaping, merging (seed comes from `seed`)
+  ReliefParams relief;   ///< outline, spine, inflate, smooth (style from `style`)
   ComposeParams compose;
   BakeParams bake;
-  MaterialPreset material;                  ///< preview, viewer and glTF material of the style
-  glm::vec3 light_offset{-0.8f, 0.6f, 0.6f};///< preview light from the canvas centre, canvas widths (--light);
-                                            ///< the relief presets raise it to z = 1.2
-  PreviewParams preview;                    ///< its light is set from light_offset
-  int turntable = 0;                        ///< extra previews with the light circling (--turntable N)
-  OutlineRenderParams outline;              ///< outline.png; its hull widths also shape outline.glb
-  PlanarParams planar;                      ///< strokes.png (its seed comes from `seed`)
-  ReliefGlbParams relief_glb;               ///< split_groups (--split-groups)
-  bool maps = false;                        ///< relief.glb gets the textured maps plane (--maps)
-  bool solid = false;                       ///< also write relief_solid.glb (--solid)
-  SolidParams solid_params;                 ///< width_mm (--width-mm), base, scale, grid
+  MaterialPreset material;                    ///< preview, viewer and glTF material of the style
+  glm::vec3 light_offset{-0.8f, 0.6f, 0.6f};  ///< preview light from the canvas centre, canvas widths
+                                              ///< (--light); the relief presets raise it to z = 1.2
+  PreviewParams preview;        ///< its light is set from light_offset
+  int turntable = 0;            ///< extra previews with the light circling (--turntable N)
+  OutlineRenderParams outline;  ///< outline.png; its hull widths also shape outline.glb
+  PlanarParams planar;          ///< strokes.png (its seed comes from `seed`)
+  ReliefGlbParams relief_glb;   ///< split_groups (--split-groups)
+  bool maps = false;            ///< relief.glb gets the textured maps plane (--maps)
+  bool solid = false;           ///< also write relief_solid.glb (--solid)
+  SolidParams solid_params;     ///< width_mm (--width-mm), base, scale, grid
 };
 
 /// The built-in preset of a style: defaults everywhere, the style's material, seed 1.

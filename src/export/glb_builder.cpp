@@ -73,7 +73,8 @@ GlbBuilder::~GlbBuilder() = default;
 int GlbBuilder::add_material(const GlbMaterial& m) {
   tinygltf::Material material;
   material.name = m.name;
-  material.pbrMetallicRoughness.baseColorFactor = {m.base_color.r, m.base_color.g, m.base_color.b, m.base_color.a};
+  material.pbrMetallicRoughness.baseColorFactor = {m.base_color.r, m.base_color.g, m.base_color.b,
+                                                   m.base_color.a};
   material.pbrMetallicRoughness.metallicFactor = std::clamp(m.metallic, 0.0f, 1.0f);
   material.pbrMetallicRoughness.roughnessFactor = std::clamp(m.roughness, 0.0f, 1.0f);
   material.pbrMetallicRoughness.baseColorTexture.index = m.base_color_texture;
@@ -82,7 +83,8 @@ int GlbBuilder::add_material(const GlbMaterial& m) {
   if (m.unlit) {
     material.extensions["KHR_materials_unlit"] = tinygltf::Value(tinygltf::Value::Object());
     std::vector<std::string>& used = impl_->model.extensionsUsed;
-    if (std::find(used.begin(), used.end(), "KHR_materials_unlit") == used.end()) used.push_back("KHR_materials_unlit");
+    if (std::find(used.begin(), used.end(), "KHR_materials_unlit") == used.end())
+      used.push_back("KHR_materials_unlit");
   }
   impl_->model.materials.push_back(material);
   return int(impl_->model.materials.size() - 1);
@@ -129,34 +131,43 @@ int GlbBuilder::add_mesh(const std::string& name, std::span<const GlbPrimitive> 
     const size_t bytes = p.positions.size_bytes() + p.normals.size_bytes() + p.tangents.size_bytes() +
                          p.colors.size_bytes() + p.texcoords.size_bytes() + p.indices.size_bytes() + 6 * 4;
     std::vector<unsigned char>& buffer = impl_->bytes();
-    if (buffer.size() + bytes > buffer.capacity()) buffer.reserve(std::max(2 * buffer.capacity(), buffer.size() + bytes));
+    if (buffer.size() + bytes > buffer.capacity())
+      buffer.reserve(std::max(2 * buffer.capacity(), buffer.size() + bytes));
 
     tinygltf::Primitive primitive;
     primitive.mode = TINYGLTF_MODE_TRIANGLES;
     primitive.material = p.material;
     constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT, kArray = TINYGLTF_TARGET_ARRAY_BUFFER;
-    primitive.attributes["POSITION"] = impl_->add_accessor(p.positions, kFloat, TINYGLTF_TYPE_VEC3, kArray, true, 3);
+    primitive.attributes["POSITION"] =
+        impl_->add_accessor(p.positions, kFloat, TINYGLTF_TYPE_VEC3, kArray, true, 3);
     if (!p.normals.empty())
-      primitive.attributes["NORMAL"] = impl_->add_accessor(p.normals, kFloat, TINYGLTF_TYPE_VEC3, kArray, false, 3);
+      primitive.attributes["NORMAL"] =
+          impl_->add_accessor(p.normals, kFloat, TINYGLTF_TYPE_VEC3, kArray, false, 3);
     if (!p.tangents.empty())
-      primitive.attributes["TANGENT"] = impl_->add_accessor(p.tangents, kFloat, TINYGLTF_TYPE_VEC4, kArray, false, 4);
+      primitive.attributes["TANGENT"] =
+          impl_->add_accessor(p.tangents, kFloat, TINYGLTF_TYPE_VEC4, kArray, false, 4);
     if (!p.colors.empty()) {
-      const auto outside = [](const glm::vec3& c) { return glm::any(glm::lessThan(c, glm::vec3(0.0f))) ||
-                                                           glm::any(glm::greaterThan(c, glm::vec3(1.0f))) ||
-                                                           !(c == c); };
+      const auto outside = [](const glm::vec3& c) {
+        return glm::any(glm::lessThan(c, glm::vec3(0.0f))) ||
+               glm::any(glm::greaterThan(c, glm::vec3(1.0f))) || !(c == c);
+      };
       std::vector<glm::vec3> clamped;  // a copy only when some colour needs clamping
       if (std::any_of(p.colors.begin(), p.colors.end(), outside)) {
         clamped.assign(p.colors.begin(), p.colors.end());
         for (glm::vec3& c : clamped) c = glm::clamp(c, 0.0f, 1.0f);
         for (glm::vec3& c : clamped) c = c == c ? c : glm::vec3(0.0f);
       }
-      const std::span<const glm::vec3> colors = clamped.empty() ? p.colors : std::span<const glm::vec3>(clamped);
-      primitive.attributes["COLOR_0"] = impl_->add_accessor(colors, kFloat, TINYGLTF_TYPE_VEC3, kArray, false, 3);
+      const std::span<const glm::vec3> colors =
+          clamped.empty() ? p.colors : std::span<const glm::vec3>(clamped);
+      primitive.attributes["COLOR_0"] =
+          impl_->add_accessor(colors, kFloat, TINYGLTF_TYPE_VEC3, kArray, false, 3);
     }
     if (!p.texcoords.empty())
-      primitive.attributes["TEXCOORD_0"] = impl_->add_accessor(p.texcoords, kFloat, TINYGLTF_TYPE_VEC2, kArray, false, 2);
+      primitive.attributes["TEXCOORD_0"] =
+          impl_->add_accessor(p.texcoords, kFloat, TINYGLTF_TYPE_VEC2, kArray, false, 2);
     tinygltf::Accessor indices;
-    indices.bufferView = impl_->add_view(p.indices.data(), p.indices.size_bytes(), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    indices.bufferView =
+        impl_->add_view(p.indices.data(), p.indices.size_bytes(), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
     indices.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
     indices.type = TINYGLTF_TYPE_SCALAR;
     indices.count = p.indices.size();
@@ -170,7 +181,8 @@ int GlbBuilder::add_mesh(const std::string& name, std::span<const GlbPrimitive> 
   return int(impl_->model.meshes.size() - 1);
 }
 
-int GlbBuilder::add_node(const std::string& name, int mesh, glm::vec3 translation, std::span<const int> children) {
+int GlbBuilder::add_node(const std::string& name, int mesh, glm::vec3 translation,
+                         std::span<const int> children) {
   tinygltf::Node node;
   node.name = name;
   node.mesh = mesh;
@@ -180,7 +192,9 @@ int GlbBuilder::add_node(const std::string& name, int mesh, glm::vec3 translatio
   return int(impl_->model.nodes.size() - 1);
 }
 
-void GlbBuilder::add_root(int node) { impl_->model.scenes[0].nodes.push_back(node); }
+void GlbBuilder::add_root(int node) {
+  impl_->model.scenes[0].nodes.push_back(node);
+}
 
 namespace {
 

@@ -4,11 +4,10 @@
 // buffer; POSITION accessors carry min/max; images live in buffer views (image/png).
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <glm/glm.hpp>
 #include <memory>
 #include <span>
 #include <string>
@@ -18,10 +17,10 @@ namespace relievo {
 
 struct GlbMaterial {
   std::string name;
-  glm::vec4 base_color{1.0f};   ///< linear RGBA baseColorFactor (multiplied by COLOR_0 and the texture)
-  float metallic = 0.0f;        ///< metallicFactor in [0, 1]
-  float roughness = 1.0f;       ///< roughnessFactor in [0, 1]
-  bool unlit = false;           ///< KHR_materials_unlit: base colour only, no lighting
+  glm::vec4 base_color{1.0f};  ///< linear RGBA baseColorFactor (multiplied by COLOR_0 and the texture)
+  float metallic = 0.0f;       ///< metallicFactor in [0, 1]
+  float roughness = 1.0f;      ///< roughnessFactor in [0, 1]
+  bool unlit = false;          ///< KHR_materials_unlit: base colour only, no lighting
   bool double_sided = false;
   int base_color_texture = -1;  ///< index from add_png_texture (sRGB PNG), or −1
   int normal_texture = -1;      ///< index from add_png_texture (tangent-space normal PNG), or −1

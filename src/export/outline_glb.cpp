@@ -7,7 +7,8 @@
 
 namespace relievo {
 
-GlbReport write_outline_glb(const std::filesystem::path& path, const Mesh& mesh, const OutlineGlbParams& params) {
+GlbReport write_outline_glb(const std::filesystem::path& path, const Mesh& mesh,
+                            const OutlineGlbParams& params) {
   Stopwatch clock;
   HullParams hull_params = params.hull;
   hull_params.constant_width = false;
@@ -45,8 +46,9 @@ GlbReport write_outline_glb(const std::filesystem::path& path, const Mesh& mesh,
 
   const GlbPrimitive model{mesh.positions, normals, {}, colors, {}, model_indices, surface_material};
   const GlbPrimitive shell{hull.positions, {}, {}, {}, {}, hull_indices, outline_material};
-  const int children[2] = {glb.add_node("model", glb.add_mesh("model", std::span<const GlbPrimitive>(&model, 1))),
-                           glb.add_node("outline", glb.add_mesh("outline", std::span<const GlbPrimitive>(&shell, 1)))};
+  const int children[2] = {
+      glb.add_node("model", glb.add_mesh("model", std::span<const GlbPrimitive>(&model, 1))),
+      glb.add_node("outline", glb.add_mesh("outline", std::span<const GlbPrimitive>(&shell, 1)))};
   glb.add_root(glb.add_node("outlined_model", -1, glm::vec3(0.0f), children));
 
   GlbReport report = glb.counts();

@@ -4,9 +4,8 @@
 // outline shows in any single-sided glTF viewer without a custom shader.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <filesystem>
+#include <glm/glm.hpp>
 
 #include "export/glb_builder.h"
 #include "mesh/mesh.h"
@@ -15,13 +14,14 @@
 namespace relievo {
 
 struct OutlineGlbParams {
-  HullParams hull;                          ///< widths (constant_width is ignored: no camera in a file)
+  HullParams hull;                             ///< widths (constant_width is ignored: no camera in a file)
   glm::vec3 surface_color{0.9f, 0.9f, 0.88f};  ///< linear baseColorFactor of the model
-  glm::vec3 outline_color{0.0f};            ///< linear colour of the unlit hull
-  bool vertex_colors = false;               ///< also export the model's vertex colours as COLOR_0
+  glm::vec3 outline_color{0.0f};               ///< linear colour of the unlit hull
+  bool vertex_colors = false;                  ///< also export the model's vertex colours as COLOR_0
 };
 
 /// @throws InputError for an empty mesh, GeometryError / IoError from the writer.
-GlbReport write_outline_glb(const std::filesystem::path& path, const Mesh& mesh, const OutlineGlbParams& params = {});
+GlbReport write_outline_glb(const std::filesystem::path& path, const Mesh& mesh,
+                            const OutlineGlbParams& params = {});
 
 }  // namespace relievo

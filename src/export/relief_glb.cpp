@@ -29,13 +29,16 @@ struct Arrays {
       normals.push_back(length > 0.0f ? n / length : glm::vec3(0.0f, 0.0f, 1.0f));
     }
     for (const glm::vec3& c : mesh.colors) colors.push_back(glm::clamp(c, 0.0f, 1.0f));
-    for (const glm::uvec3& t : mesh.triangles) indices.insert(indices.end(), {base + t.x, base + t.y, base + t.z});
+    for (const glm::uvec3& t : mesh.triangles)
+      indices.insert(indices.end(), {base + t.x, base + t.y, base + t.z});
   }
-  GlbPrimitive primitive(int material) const { return {positions, normals, {}, colors, {}, indices, material}; }
+  GlbPrimitive primitive(int material) const {
+    return {positions, normals, {}, colors, {}, indices, material};
+  }
 };
 
-int style_material(GlbBuilder& glb, const std::string& name, const MaterialPreset& material, int base_texture = -1,
-                   int normal_texture = -1) {
+int style_material(GlbBuilder& glb, const std::string& name, const MaterialPreset& material,
+                   int base_texture = -1, int normal_texture = -1) {
   GlbMaterial m;
   m.name = name;
   m.metallic = material.pbr_metallic;
@@ -49,7 +52,8 @@ int style_material(GlbBuilder& glb, const std::string& name, const MaterialPrese
 int add_plane(GlbBuilder& glb, const std::string& name, float aspect, float z, int material, bool textured) {
   const std::vector<glm::vec3> positions = {{0, 0, z}, {1, 0, z}, {1, aspect, z}, {0, aspect, z}};
   const std::vector<glm::vec3> normals(4, glm::vec3(0, 0, 1));
-  const std::vector<glm::vec4> tangents(4, glm::vec4(1, 0, 0, 1));  // +u = +x, bitangent n × t = +y (image up)
+  const std::vector<glm::vec4> tangents(4,
+                                        glm::vec4(1, 0, 0, 1));  // +u = +x, bitangent n × t = +y (image up)
   const std::vector<glm::vec2> uv = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
   const std::vector<uint32_t> indices = {0, 1, 2, 0, 2, 3};
   GlbPrimitive p{positions, normals, {}, {}, {}, indices, material};
@@ -62,8 +66,9 @@ int add_plane(GlbBuilder& glb, const std::string& name, float aspect, float z, i
 
 }  // namespace
 
-GlbReport write_relief_glb(const std::filesystem::path& path, const Relief& relief, const MaterialPreset& material,
-                           const ReliefMaps* maps, const ReliefGlbParams& params) {
+GlbReport write_relief_glb(const std::filesystem::path& path, const Relief& relief,
+                           const MaterialPreset& material, const ReliefMaps* maps,
+                           const ReliefGlbParams& params) {
   Stopwatch clock;
   GlbBuilder glb;
   const int paint = style_material(glb, "paint", material);
@@ -90,16 +95,18 @@ GlbReport write_relief_glb(const std::filesystem::path& path, const Relief& reli
     for (const StrokeMesh& mesh : relief.meshes) arrays.append(mesh);
     if (!arrays.indices.empty()) {
       const GlbPrimitive p = arrays.primitive(paint);
-      children.push_back(glb.add_node("strokes", glb.add_mesh("strokes", std::span<const GlbPrimitive>(&p, 1))));
+      children.push_back(
+          glb.add_node("strokes", glb.add_mesh("strokes", std::span<const GlbPrimitive>(&p, 1))));
     }
   }
-  children.push_back(glb.add_node("canvas", add_plane(glb, "canvas", relief.aspect, -params.canvas_depth,
-                                                      canvas_material, false)));
+  children.push_back(glb.add_node(
+      "canvas", add_plane(glb, "canvas", relief.aspect, -params.canvas_depth, canvas_material, false)));
   if (maps) {
     const int albedo = glb.add_png_texture(encode_png(maps->albedo), "albedo");
     const int normal = glb.add_png_texture(encode_png(maps->normal), "normal");
     const int textured = style_material(glb, "relief_maps", material, albedo, normal);
-    children.push_back(glb.add_node("relief_maps", add_plane(glb, "relief_maps", relief.aspect, 0.0f, textured, true),
+    children.push_back(glb.add_node("relief_maps",
+                                    add_plane(glb, "relief_maps", relief.aspect, 0.0f, textured, true),
                                     glm::vec3(params.maps_offset, 0.0f, 0.0f)));
   }
   glb.add_root(glb.add_node("relief", -1, glm::vec3(-0.5f, -0.5f * relief.aspect, 0.0f), children));
@@ -110,7 +117,8 @@ GlbReport write_relief_glb(const std::filesystem::path& path, const Relief& reli
   return report;
 }
 
-GlbReport write_solid_glb(const std::filesystem::path& path, const SolidMesh& solid, const MaterialPreset& material) {
+GlbReport write_solid_glb(const std::filesystem::path& path, const SolidMesh& solid,
+                          const MaterialPreset& material) {
   Stopwatch clock;
   GlbBuilder glb;
   const int m = style_material(glb, "solid", material);
@@ -118,7 +126,8 @@ GlbReport write_solid_glb(const std::filesystem::path& path, const SolidMesh& so
   indices.reserve(solid.triangles.size() * 3);
   for (const glm::uvec3& t : solid.triangles) indices.insert(indices.end(), {t.x, t.y, t.z});
   const GlbPrimitive p{solid.positions, {}, {}, {}, {}, indices, m};
-  glb.add_root(glb.add_node("relief_solid", glb.add_mesh("relief_solid", std::span<const GlbPrimitive>(&p, 1))));
+  glb.add_root(
+      glb.add_node("relief_solid", glb.add_mesh("relief_solid", std::span<const GlbPrimitive>(&p, 1))));
   GlbReport report = glb.counts();
   report.bytes = glb.write(path);
   report.ms = clock.elapsed_ms();

@@ -9,9 +9,8 @@
 // write_solid_glb: the watertight print solid (export/solid.h) as glTF, in metres.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <filesystem>
+#include <glm/glm.hpp>
 
 #include "compose/bake.h"
 #include "compose/compose.h"
@@ -31,10 +30,12 @@ struct ReliefGlbParams {
 
 /// Writes relief.glb atomically. `maps` (optional) adds the textured relief plane.
 /// @throws GeometryError for inconsistent meshes, IoError when writing fails.
-GlbReport write_relief_glb(const std::filesystem::path& path, const Relief& relief, const MaterialPreset& material,
-                           const ReliefMaps* maps = nullptr, const ReliefGlbParams& params = {});
+GlbReport write_relief_glb(const std::filesystem::path& path, const Relief& relief,
+                           const MaterialPreset& material, const ReliefMaps* maps = nullptr,
+                           const ReliefGlbParams& params = {});
 
 /// Writes the solid as one mesh (POSITION, indices) with the style's material. Throws IoError.
-GlbReport write_solid_glb(const std::filesystem::path& path, const SolidMesh& solid, const MaterialPreset& material);
+GlbReport write_solid_glb(const std::filesystem::path& path, const SolidMesh& solid,
+                          const MaterialPreset& material);
 
 }  // namespace relievo

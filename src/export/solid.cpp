@@ -11,7 +11,8 @@ namespace relievo {
 
 SolidMesh relief_solid(const Image<float>& height, float aspect, const SolidParams& params) {
   if (height.empty() || !(aspect > 0.0f)) throw InputError("solid", "empty height field");
-  if (!(params.width_mm > 0.0f) || !(params.base_mm > 0.0f) || !(params.relief_scale > 0.0f) || params.max_cells < 1)
+  if (!(params.width_mm > 0.0f) || !(params.base_mm > 0.0f) || !(params.relief_scale > 0.0f) ||
+      params.max_cells < 1)
     throw InputError("solid", "width, base and scale must be positive and max_cells at least 1");
 
   SolidMesh solid;
@@ -29,7 +30,8 @@ SolidMesh relief_solid(const Image<float>& height, float aspect, const SolidPara
     for (int i = 0; i <= nx; ++i) {
       const float x = float(i) / float(nx), y = aspect * (1.0f - float(j) / float(ny));
       const float h = sample_bilinear(height, glm::vec2(x / cell, (aspect - y) / cell));
-      solid.positions.push_back({x * metres, y * metres, base + std::max(h, 0.0f) * metres * params.relief_scale});
+      solid.positions.push_back(
+          {x * metres, y * metres, base + std::max(h, 0.0f) * metres * params.relief_scale});
     }
   }
   for (int j = 0; j < ny; ++j)

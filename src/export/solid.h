@@ -7,9 +7,8 @@
 // bottom-left corner of the bottom face.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstddef>
+#include <glm/glm.hpp>
 #include <vector>
 
 #include "core/image.h"
@@ -17,10 +16,10 @@
 namespace relievo {
 
 struct SolidParams {
-  float width_mm = 150.0f;   ///< physical canvas width, millimetres, > 0
-  float base_mm = 3.0f;      ///< thickness of the slab under the bare canvas, millimetres, > 0
-  float relief_scale = 1.0f; ///< height exaggeration, > 0 (1 = true to the relief)
-  int max_cells = 512;       ///< grid cells across the width at most (the field's width if smaller), ≥ 1
+  float width_mm = 150.0f;    ///< physical canvas width, millimetres, > 0
+  float base_mm = 3.0f;       ///< thickness of the slab under the bare canvas, millimetres, > 0
+  float relief_scale = 1.0f;  ///< height exaggeration, > 0 (1 = true to the relief)
+  int max_cells = 512;        ///< grid cells across the width at most (the field's width if smaller), ≥ 1
 };
 
 struct SolidMesh {

@@ -20,11 +20,12 @@ Mesh inverted_hull(const Mesh& mesh, const HullParams& params, glm::vec3 eye, gl
   Mesh hull;
   hull.positions.resize(n);
   hull.normals.resize(n);
-  hull.colors = mesh.colors.size() == n ? mesh.colors : std::vector<glm::vec4>(n, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+  hull.colors =
+      mesh.colors.size() == n ? mesh.colors : std::vector<glm::vec4>(n, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
   for (size_t i = 0; i < n; ++i) {
     const glm::vec3& p = mesh.positions[i];
-    const float e = hull_extrusion(hull.colors[i].r, params.t_min, params.t_max, radius, params.constant_width,
-                                   glm::length(eye - p), reference);
+    const float e = hull_extrusion(hull.colors[i].r, params.t_min, params.t_max, radius,
+                                   params.constant_width, glm::length(eye - p), reference);
     hull.positions[i] = p + directions.normals[i] * e;
     hull.normals[i] = -directions.normals[i];
   }

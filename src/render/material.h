@@ -11,11 +11,11 @@
 namespace relievo {
 
 struct MaterialPreset {
-  Material shading;                 ///< Lambert + Blinn-Phong (preview, viewer)
-  glm::vec3 tint{1.0f};             ///< linear RGB the albedo is pulled toward
-  float tint_amount = 0.0f;         ///< 0 keeps the stroke colours, 1 replaces them by the tint
-  float pbr_metallic = 0.0f;        ///< glTF metallicFactor
-  float pbr_roughness = 0.5f;       ///< glTF roughnessFactor
+  Material shading;            ///< Lambert + Blinn-Phong (preview, viewer)
+  glm::vec3 tint{1.0f};        ///< linear RGB the albedo is pulled toward
+  float tint_amount = 0.0f;    ///< 0 keeps the stroke colours, 1 replaces them by the tint
+  float pbr_metallic = 0.0f;   ///< glTF metallicFactor
+  float pbr_roughness = 0.5f;  ///< glTF roughnessFactor
 };
 
 /// The built-in preset of a style: oil glossy (strong narrow highlights, colours kept), clay matte

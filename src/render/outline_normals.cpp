@@ -33,7 +33,8 @@ OutlineNormals outline_normals(const Mesh& mesh) {
   for (const glm::uvec3& t : mesh.triangles) {
     const unsigned v[3] = {t.x, t.y, t.z};
     if (v[0] >= n || v[1] >= n || v[2] >= n) continue;
-    const glm::vec3 face = glm::cross(mesh.positions[v[1]] - mesh.positions[v[0]], mesh.positions[v[2]] - mesh.positions[v[0]]);
+    const glm::vec3 face =
+        glm::cross(mesh.positions[v[1]] - mesh.positions[v[0]], mesh.positions[v[2]] - mesh.positions[v[0]]);
     if (!(glm::length(face) > 0.0f)) continue;
     const glm::vec3 unit = glm::normalize(face);
     for (int k = 0; k < 3; ++k) {

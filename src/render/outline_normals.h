@@ -5,9 +5,8 @@
 // angle-weighted face normal when the mesh has none).
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstddef>
+#include <glm/glm.hpp>
 #include <vector>
 
 #include "mesh/mesh.h"

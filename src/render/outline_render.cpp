@@ -44,10 +44,11 @@ OutlineRender render_outline(const Mesh& mesh, const Camera& camera, const Outli
   }
   const std::vector<glm::vec4> hull_clip = clip_of(hull.positions);
   for (const glm::uvec3& t : hull.triangles)
-    rasterize_triangle({hull_clip[t.x], hull_clip[t.y], hull_clip[t.z]}, depth, hull_options, [&](const Fragment& f) {
-      layer(f.x, f.y) = kOutline;
-      color(f.x, f.y) = params.outline_color;
-    });
+    rasterize_triangle({hull_clip[t.x], hull_clip[t.y], hull_clip[t.z]}, depth, hull_options,
+                       [&](const Fragment& f) {
+                         layer(f.x, f.y) = kOutline;
+                         color(f.x, f.y) = params.outline_color;
+                       });
 
   // Pass 2: the model's front faces, toon-shaded.
   const glm::vec3 light = glm::normalize(params.light_direction);
@@ -57,20 +58,23 @@ OutlineRender render_outline(const Mesh& mesh, const Camera& camera, const Outli
   for (const glm::uvec3& t : mesh.triangles) {
     glm::vec3 face(0.0f, 0.0f, 1.0f);
     if (!has_normals) {
-      const glm::vec3 cross = glm::cross(mesh.positions[t.y] - mesh.positions[t.x], mesh.positions[t.z] - mesh.positions[t.x]);
+      const glm::vec3 cross =
+          glm::cross(mesh.positions[t.y] - mesh.positions[t.x], mesh.positions[t.z] - mesh.positions[t.x]);
       if (glm::length(cross) > 0.0f) face = glm::normalize(cross);
     }
-    const std::array<glm::vec3, 3> normals = has_normals
-        ? std::array<glm::vec3, 3>{mesh.normals[t.x], mesh.normals[t.y], mesh.normals[t.z]}
-        : std::array<glm::vec3, 3>{face, face, face};
-    rasterize_triangle({model_clip[t.x], model_clip[t.y], model_clip[t.z]}, depth, model_options, [&](const Fragment& f) {
-      const glm::vec3 b = f.barycentric;
-      const glm::vec3 n_model = b.x * normals[0] + b.y * normals[1] + b.z * normals[2];
-      const float length = glm::length(n_model);
-      const glm::vec3 n = length > 0.0f ? normal_to_view * (n_model / length) : glm::vec3(0.0f, 0.0f, 1.0f);
-      layer(f.x, f.y) = kSurface;
-      color(f.x, f.y) = shade_toon(params.base_color, n, light, params.bands, params.ambient);
-    });
+    const std::array<glm::vec3, 3> normals =
+        has_normals ? std::array<glm::vec3, 3>{mesh.normals[t.x], mesh.normals[t.y], mesh.normals[t.z]}
+                    : std::array<glm::vec3, 3>{face, face, face};
+    rasterize_triangle(
+        {model_clip[t.x], model_clip[t.y], model_clip[t.z]}, depth, model_options, [&](const Fragment& f) {
+          const glm::vec3 b = f.barycentric;
+          const glm::vec3 n_model = b.x * normals[0] + b.y * normals[1] + b.z * normals[2];
+          const float length = glm::length(n_model);
+          const glm::vec3 n =
+              length > 0.0f ? normal_to_view * (n_model / length) : glm::vec3(0.0f, 0.0f, 1.0f);
+          layer(f.x, f.y) = kSurface;
+          color(f.x, f.y) = shade_toon(params.base_color, n, light, params.bands, params.ambient);
+        });
   }
 
   OutlineRender result;

@@ -4,9 +4,8 @@
 // viewer's outline shaders use.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstddef>
+#include <glm/glm.hpp>
 
 #include "canvas/camera.h"
 #include "core/image.h"
@@ -17,14 +16,14 @@
 namespace relievo {
 
 struct OutlineRenderParams {
-  HullParams hull;                            ///< widths and the constant-width option
-  bool silhouette_only = false;               ///< pass 1 without depth test or write: outer silhouette only
-  glm::vec3 outline_color{0.0f};              ///< linear RGB of the outline
-  glm::vec3 base_color{0.9f, 0.9f, 0.88f};    ///< linear RGB of the toon-shaded surface
-  int bands = 3;                              ///< toon bands, ≥ 2
-  float ambient = 0.35f;                      ///< light of the darkest band, in [0, 1]
+  HullParams hull;                          ///< widths and the constant-width option
+  bool silhouette_only = false;             ///< pass 1 without depth test or write: outer silhouette only
+  glm::vec3 outline_color{0.0f};            ///< linear RGB of the outline
+  glm::vec3 base_color{0.9f, 0.9f, 0.88f};  ///< linear RGB of the toon-shaded surface
+  int bands = 3;                            ///< toon bands, ≥ 2
+  float ambient = 0.35f;                    ///< light of the darkest band, in [0, 1]
   glm::vec3 light_direction{-0.4f, 0.6f, 0.7f};  ///< view space, toward the light (normalised here)
-  glm::vec3 background{1.0f};                 ///< linear RGB
+  glm::vec3 background{1.0f};                    ///< linear RGB
 };
 
 struct OutlineRenderReport {

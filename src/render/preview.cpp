@@ -15,8 +15,9 @@ namespace relievo {
 
 Preview render_preview(const ReliefMaps& maps, const Material& material, const PreviewParams& params) {
   Stopwatch clock;
-  if (maps.height.empty() || maps.normal.width != maps.height.width || maps.albedo.width != maps.height.width ||
-      maps.normal.height != maps.height.height || maps.albedo.height != maps.height.height)
+  if (maps.height.empty() || maps.normal.width != maps.height.width ||
+      maps.albedo.width != maps.height.width || maps.normal.height != maps.height.height ||
+      maps.albedo.height != maps.height.height)
     throw InputError("preview", "empty or mis-sized relief maps");
   if (params.shadow_max < 1) throw InputError("preview", "shadow_max must be at least 1");
   const int w = maps.height.width, h = maps.height.height;

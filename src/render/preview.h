@@ -5,9 +5,8 @@
 // light circling the canvas (the paper's Figs. 21–22).
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstddef>
+#include <glm/glm.hpp>
 #include <vector>
 
 #include "compose/bake.h"

@@ -13,7 +13,8 @@
 //      h          normalize(l + v)
 //      n·l        max(dot(n, l), 0)
 //      highlight  n·l > 0 ? max(dot(n, h), 0)^shininess : 0
-//      colour     albedo · (ambient + diffuse · n·l · lit) + specular · highlight · lit · mix(1, albedo, metallic)
+//      colour     albedo · (ambient + diffuse · n·l · lit) + specular · highlight · lit · mix(1, albedo,
+//      metallic)
 //    and the pixel is srgb_encode(clamp(colour, 0, 1)), rounded to 8 bits.
 //
 // 2. Self-shadowing (light_visibility): lit = 1 unless n·l > 0 and the segment toward the light passes
@@ -39,10 +40,9 @@
 //      colour     base · (ambient + (1 − ambient) · band)
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/glm.hpp>
 
 namespace relievo {
 
@@ -58,7 +58,8 @@ struct Material {
 /// Formula 1 above: the linear colour of a surface point.
 /// @param albedo  linear RGB; n, l, v unit vectors (normal, toward the light, toward the eye)
 /// @param lit     1 lit, 0 in shadow (light_visibility)
-inline glm::vec3 shade_point(glm::vec3 albedo, glm::vec3 n, glm::vec3 l, glm::vec3 v, float lit, const Material& m) {
+inline glm::vec3 shade_point(glm::vec3 albedo, glm::vec3 n, glm::vec3 l, glm::vec3 v, float lit,
+                             const Material& m) {
   const float n_dot_l = std::max(glm::dot(n, l), 0.0f);
   const glm::vec3 h = glm::normalize(l + v);
   const float highlight = n_dot_l > 0.0f ? std::pow(std::max(glm::dot(n, h), 0.0f), m.shininess) : 0.0f;
@@ -70,7 +71,8 @@ inline glm::vec3 shade_point(glm::vec3 albedo, glm::vec3 n, glm::vec3 l, glm::ve
 /// @param p     surface point, relief space; light: point light, relief space
 /// @param top   the largest height of the field; cell: relief units per texel; shadow_max ≥ 1
 template <class HeightAt>
-float light_visibility(const HeightAt& height, glm::vec3 p, glm::vec3 light, float top, float cell, int shadow_max) {
+float light_visibility(const HeightAt& height, glm::vec3 p, glm::vec3 light, float top, float cell,
+                       int shadow_max) {
   const glm::vec3 to_light = light - p;
   if (to_light.z <= 0.0f) return 0.0f;
   const float exit = std::min((top - p.z) / to_light.z, 1.0f);

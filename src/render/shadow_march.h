@@ -7,7 +7,6 @@
 #pragma once
 
 #include <glm/glm.hpp>
-
 #include <vector>
 
 #include "core/image.h"
@@ -16,7 +15,8 @@ namespace relievo {
 
 class ShadowMarcher {
  public:
-  /// @param heights  decoded heights, relief units, texel (i, j) centred at relief ((i + ½)·cell, aspect − (j + ½)·cell)
+  /// @param heights  decoded heights, relief units, texel (i, j) centred at relief ((i + ½)·cell, aspect − (j
+  /// + ½)·cell)
   /// @param top      the largest height (formula 2's `top`)
   ShadowMarcher(const Image<float>& heights, float cell, float aspect, float top);
 
@@ -25,7 +25,8 @@ class ShadowMarcher {
   /// The same without the tile skips: every sample evaluated (the reference for tests).
   float visibility_plain(glm::vec3 p, glm::vec3 light, int shadow_max) const;
 
-  /// The bilinear, border-clamped height at a continuous texel position (texel (i, j) centred at i + ½, j + ½).
+  /// The bilinear, border-clamped height at a continuous texel position (texel (i, j) centred at i + ½, j +
+  /// ½).
   float height_at_texel(glm::vec2 t) const;
 
  private:
@@ -35,9 +36,10 @@ class ShadowMarcher {
   static constexpr int kTile = 8;  ///< texels per tile side
   int width_ = 0, height_ = 0;
   float cell_, aspect_, top_;
-  std::vector<float> padded_;      ///< (width + 2) × (height + 2), the map with its border repeated
+  std::vector<float> padded_;  ///< (width + 2) × (height + 2), the map with its border repeated
   int tiles_x_ = 0, tiles_y_ = 0;
-  std::vector<float> tile_max_;    ///< over each tile grown by 2 texels on every side (bilinear footprint + slack)
+  std::vector<float>
+      tile_max_;  ///< over each tile grown by 2 texels on every side (bilinear footprint + slack)
 };
 
 }  // namespace relievo

@@ -50,7 +50,8 @@ TEST(Bake, NormalsAgreeWithFiniteDifferences) {
       const float dy = (maps.height_at(i, j - 1) - maps.height_at(i, j + 1)) / (2.0f * cell);
       const glm::vec3 expected = glm::normalize(glm::vec3(-dx, -dy, 1.0f));
       const glm::vec3 decoded = glm::normalize(glm::vec3(maps.normal(i, j)) / 255.0f * 2.0f - 1.0f);
-      const double degrees = std::acos(std::clamp(double(glm::dot(expected, decoded)), -1.0, 1.0)) * 180.0 / std::numbers::pi;
+      const double degrees =
+          std::acos(std::clamp(double(glm::dot(expected, decoded)), -1.0, 1.0)) * 180.0 / std::numbers::pi;
       worst_degrees = std::max(worst_degrees, degrees);
     }
   }
@@ -59,11 +60,12 @@ TEST(Bake, NormalsAgreeWithFiniteDifferences) {
 }
 
 TEST(Bake, NormalsTiltAwayFromTheCrest) {
-  const Relief relief = compose(std::vector<StrokeMesh>{test::make_dome({0.5f, 0.5f}, 0.3f, 0.1f, glm::vec3(1), 16, 64)},
-                                {100, 100});
+  const Relief relief = compose(
+      std::vector<StrokeMesh>{test::make_dome({0.5f, 0.5f}, 0.3f, 0.1f, glm::vec3(1), 16, 64)}, {100, 100});
   const ReliefMaps maps = bake(relief);
   const glm::vec3 right = glm::vec3(maps.normal(70, 50)) / 255.0f * 2.0f - 1.0f;  // x > centre
-  const glm::vec3 top = glm::vec3(maps.normal(50, 30)) / 255.0f * 2.0f - 1.0f;    // row above: relief y > centre
+  const glm::vec3 top =
+      glm::vec3(maps.normal(50, 30)) / 255.0f * 2.0f - 1.0f;  // row above: relief y > centre
   EXPECT_GT(right.x, 0.1f);
   EXPECT_NEAR(right.y, 0.0f, 0.05f);
   EXPECT_GT(top.y, 0.1f);

@@ -56,7 +56,8 @@ TEST(Compose, FieldEqualsMeshSurfaceAtPixelCentres) {
 
 TEST(Compose, SingleDomeCoversItsDiscAndReachesItsHeight) {
   const float radius = 0.2f, height = 0.03f;
-  const std::vector<StrokeMesh> meshes = {test::make_dome({0.5f, 0.5f}, radius, height, glm::vec3(0.2f), 24, 96)};
+  const std::vector<StrokeMesh> meshes = {
+      test::make_dome({0.5f, 0.5f}, radius, height, glm::vec3(0.2f), 24, 96)};
   const Relief relief = compose(meshes, {400, 400});
   const double disc_pixels = std::numbers::pi * double(radius * radius) / double(relief.cell * relief.cell);
   // A 96-gon inscribed in the circle has 0.07% less area; the rest is pixel discretisation.
@@ -101,8 +102,9 @@ TEST(Compose, LaterStrokeSitsOnThePaintBeneath) {
 
 TEST(Compose, PiledNormalsFollowTheSlopeBeneath) {
   // A small flat-topped stroke on the right flank of a big dome: its normals lean right, as the flank does.
-  const std::vector<StrokeMesh> meshes = {test::make_dome({0.7f, 0.5f}, 0.04f, 1e-4f, glm::vec3(0.5f), 4, 16, 1.0f, 1),
-                                          test::make_dome({0.5f, 0.5f}, 0.35f, 0.1f, glm::vec3(0.5f), 24, 96, 9.0f, 0)};
+  const std::vector<StrokeMesh> meshes = {
+      test::make_dome({0.7f, 0.5f}, 0.04f, 1e-4f, glm::vec3(0.5f), 4, 16, 1.0f, 1),
+      test::make_dome({0.5f, 0.5f}, 0.35f, 0.1f, glm::vec3(0.5f), 24, 96, 9.0f, 0)};
   const Relief relief = compose(meshes, {256, 256});
   const StrokeMesh& small = relief.meshes[1];
   ASSERT_EQ(relief.order[1], 0u);

@@ -2,10 +2,9 @@
 // (discs inflated on an elliptic profile, like an inflated round stroke) in relief space.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/glm.hpp>
 #include <numbers>
 #include <vector>
 
@@ -33,8 +32,9 @@ inline void stroke_mesh_normals(StrokeMesh* mesh) {
 
 /// A disc of radius `radius` centred at relief point `center`, lifted to z = height·sqrt(1 − (r/R)²)
 /// (a quarter-ellipse profile; the boundary ring at z = 0), `rings` × `segments`, counter-clockwise from +z.
-inline StrokeMesh make_dome(glm::vec2 center, float radius, float height, glm::vec3 color = glm::vec3(0.8f, 0.3f, 0.2f),
-                            int rings = 8, int segments = 24, float weight = 1.0f, uint32_t group = 0) {
+inline StrokeMesh make_dome(glm::vec2 center, float radius, float height,
+                            glm::vec3 color = glm::vec3(0.8f, 0.3f, 0.2f), int rings = 8, int segments = 24,
+                            float weight = 1.0f, uint32_t group = 0) {
   StrokeMesh m;
   m.group = group;
   m.weight = weight;
@@ -66,15 +66,17 @@ inline StrokeMesh make_dome(glm::vec2 center, float radius, float height, glm::v
 
 /// `count` random domes over the canvas [0,1]×[0,aspect] with radii in [r_min, r_max] and height
 /// ratio·radius, random colours and weights; deterministic for a seed.
-inline std::vector<StrokeMesh> make_random_domes(int count, uint64_t seed, float aspect = 1.0f, float r_min = 0.01f,
-                                                 float r_max = 0.04f, float ratio = 0.15f) {
+inline std::vector<StrokeMesh> make_random_domes(int count, uint64_t seed, float aspect = 1.0f,
+                                                 float r_min = 0.01f, float r_max = 0.04f,
+                                                 float ratio = 0.15f) {
   Rng rng(seed, 7);
   std::vector<StrokeMesh> meshes;
   for (int i = 0; i < count; ++i) {
     const float radius = rng.uniform(r_min, r_max);
     const glm::vec2 c(rng.uniform(radius, 1.0f - radius), rng.uniform(radius, aspect - radius));
     const glm::vec3 color(rng.uniform(), rng.uniform(), rng.uniform());
-    meshes.push_back(make_dome(c, radius, ratio * radius, color, 6, 18, rng.uniform(0.1f, 10.0f), uint32_t(i)));
+    meshes.push_back(
+        make_dome(c, radius, ratio * radius, color, 6, 18, rng.uniform(0.1f, 10.0f), uint32_t(i)));
   }
   return meshes;
 }

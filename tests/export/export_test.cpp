@@ -48,7 +48,8 @@ TEST(ReliefGlb, RoundTripKeepsCountsAndBounds) {
   ASSERT_GE(strokes, 0);
   ASSERT_GE(test::mesh_of_node(model, "canvas"), 0);
   const tinygltf::Primitive& p = model.meshes.at(size_t(strokes)).primitives.at(0);
-  ASSERT_TRUE(p.attributes.count("POSITION") && p.attributes.count("NORMAL") && p.attributes.count("COLOR_0"));
+  ASSERT_TRUE(p.attributes.count("POSITION") && p.attributes.count("NORMAL") &&
+              p.attributes.count("COLOR_0"));
   EXPECT_EQ(model.accessors.at(size_t(p.attributes.at("POSITION"))).count, vertices);
   EXPECT_EQ(model.accessors.at(size_t(p.attributes.at("COLOR_0"))).count, vertices);
   EXPECT_EQ(test::read_indices(model, p).size(), 3 * triangles);
@@ -74,13 +75,16 @@ TEST(ReliefGlb, SplitGroupsGivesOneNodePerGroup) {
   const Relief relief = test::sample_relief();
   ReliefGlbParams params;
   params.split_groups = true;
-  const GlbReport report = write_relief_glb(dir / "relief.glb", relief, material_preset(Style::oil), nullptr, params);
+  const GlbReport report =
+      write_relief_glb(dir / "relief.glb", relief, material_preset(Style::oil), nullptr, params);
   const tinygltf::Model model = test::read_glb(dir / "relief.glb");
   size_t groups = 0, vertices = 0;
   for (const tinygltf::Node& node : model.nodes) {
     if (node.name.rfind("group_", 0) != 0) continue;
     ++groups;
-    vertices += model.accessors.at(size_t(model.meshes.at(size_t(node.mesh)).primitives.at(0).attributes.at("POSITION"))).count;
+    vertices += model.accessors
+                    .at(size_t(model.meshes.at(size_t(node.mesh)).primitives.at(0).attributes.at("POSITION")))
+                    .count;
   }
   EXPECT_EQ(groups, relief.meshes.size());
   EXPECT_EQ(vertices, relief.report.vertices);
@@ -96,13 +100,15 @@ TEST(ReliefGlb, MapsPlaneCarriesNormalAndBaseColourTextures) {
   const int plane = test::mesh_of_node(model, "relief_maps");
   ASSERT_GE(plane, 0);
   const tinygltf::Primitive& p = model.meshes.at(size_t(plane)).primitives.at(0);
-  EXPECT_TRUE(p.attributes.count("TEXCOORD_0") && p.attributes.count("TANGENT") && p.attributes.count("NORMAL"));
+  EXPECT_TRUE(p.attributes.count("TEXCOORD_0") && p.attributes.count("TANGENT") &&
+              p.attributes.count("NORMAL"));
   const tinygltf::Material& m = model.materials.at(size_t(p.material));
   ASSERT_GE(m.normalTexture.index, 0);
   ASSERT_GE(m.pbrMetallicRoughness.baseColorTexture.index, 0);
   ASSERT_EQ(model.images.size(), 2u);
   // tinygltf decodes embedded PNGs: the images are the maps.
-  const tinygltf::Image& normal = model.images.at(size_t(model.textures.at(size_t(m.normalTexture.index)).source));
+  const tinygltf::Image& normal =
+      model.images.at(size_t(model.textures.at(size_t(m.normalTexture.index)).source));
   EXPECT_EQ(normal.width, maps.normal.width);
   EXPECT_EQ(normal.height, maps.normal.height);
   EXPECT_EQ(normal.mimeType, "image/png");
@@ -163,7 +169,8 @@ TEST(SolidGlb, RoundTripKeepsTheClosedMesh) {
   SolidMesh back;
   back.positions = test::read_accessor<glm::vec3>(model, p.attributes.at("POSITION"));
   const std::vector<uint32_t> indices = test::read_indices(model, p);
-  for (size_t k = 0; k + 2 < indices.size(); k += 3) back.triangles.push_back({indices[k], indices[k + 1], indices[k + 2]});
+  for (size_t k = 0; k + 2 < indices.size(); k += 3)
+    back.triangles.push_back({indices[k], indices[k + 1], indices[k + 2]});
   EXPECT_EQ(back.positions.size(), solid.positions.size());
   EXPECT_EQ(back.triangles.size(), solid.triangles.size());
   EXPECT_TRUE(is_closed_manifold(back));

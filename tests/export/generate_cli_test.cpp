@@ -24,8 +24,8 @@ struct CommandRun {
 
 CommandRun relievo(const std::string& args, const fs::path& dir) {
   const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string command = std::string("'") + RELIEVO_EXE + "' " + args + " > '" + out.string() + "' 2> '" +
-                              err.string() + "'";
+  const std::string command =
+      std::string("'") + RELIEVO_EXE + "' " + args + " > '" + out.string() + "' 2> '" + err.string() + "'";
   const int status = std::system(command.c_str());
   CommandRun run;
   run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -38,7 +38,9 @@ CommandRun relievo(const std::string& args, const fs::path& dir) {
   return run;
 }
 
-size_t lines(const std::string& text) { return size_t(std::count(text.begin(), text.end(), '\n')); }
+size_t lines(const std::string& text) {
+  return size_t(std::count(text.begin(), text.end(), '\n'));
+}
 
 fs::path write_model(const fs::path& dir) {
   const Mesh sphere = test::make_sphere(1.0f, 16, 32, true);
@@ -47,7 +49,8 @@ fs::path write_model(const fs::path& dir) {
     const glm::vec3 p = sphere.positions[i];
     obj << "v " << p.x << ' ' << p.y << ' ' << p.z << ' ' << sphere.colors[i].r << " 0.5 0.5\n";
   }
-  for (const glm::uvec3& t : sphere.triangles) obj << "f " << t.x + 1 << ' ' << t.y + 1 << ' ' << t.z + 1 << '\n';
+  for (const glm::uvec3& t : sphere.triangles)
+    obj << "f " << t.x + 1 << ' ' << t.y + 1 << ' ' << t.z + 1 << '\n';
   write_file_atomic(dir / "model.obj", obj.str());
   return dir / "model.obj";
 }
@@ -56,8 +59,8 @@ TEST(GenerateCli, QuietRunWritesTheFolderAndNothingElse) {
   const fs::path dir = test::output_dir("cli_generate");
   const fs::path model = write_model(dir);
   const CommandRun run = relievo("generate '" + model.string() + "' -o '" + (dir / "out").string() +
-                              "' --size 96 --style bronze --seed 5 --light -0.5,0.25,0.8 --quiet",
-                          dir);
+                                     "' --size 96 --style bronze --seed 5 --light -0.5,0.25,0.8 --quiet",
+                                 dir);
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_EQ(run.out, "");
   EXPECT_EQ(run.err, "");
@@ -71,8 +74,8 @@ TEST(GenerateCli, QuietRunWritesTheFolderAndNothingElse) {
 
 TEST(GenerateCli, AnnouncesEveryFileUnlessQuiet) {
   const fs::path dir = test::output_dir("cli_generate_loud");
-  const CommandRun run = relievo("generate '" + write_model(dir).string() + "' -o '" + (dir / "out").string() + "' --size 64",
-                          dir);
+  const CommandRun run = relievo(
+      "generate '" + write_model(dir).string() + "' -o '" + (dir / "out").string() + "' --size 64", dir);
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_NE(run.out.find("wrote " + (dir / "out" / "relief.glb").string()), std::string::npos);
   EXPECT_NE(run.out.find("report.json"), std::string::npos);
@@ -81,7 +84,8 @@ TEST(GenerateCli, AnnouncesEveryFileUnlessQuiet) {
 TEST(GenerateCli, BadInputExitsTwoWithOneLine) {
   const fs::path dir = test::output_dir("cli_generate_bad");
   const fs::path out = dir / "out";
-  CommandRun run = relievo("generate '" + (dir / "missing.obj").string() + "' -o '" + out.string() + "'", dir);
+  CommandRun run =
+      relievo("generate '" + (dir / "missing.obj").string() + "' -o '" + out.string() + "'", dir);
   EXPECT_EQ(run.code, 2);
   EXPECT_EQ(lines(run.err), 1u);
   EXPECT_EQ(run.err.rfind("relievo: error: ", 0), 0u);
@@ -89,13 +93,17 @@ TEST(GenerateCli, BadInputExitsTwoWithOneLine) {
 
   const fs::path model = write_model(dir);
   write_file_atomic(dir / "broken.json", std::string("{\"canvas\": {"));
-  run = relievo("generate '" + model.string() + "' -o '" + out.string() + "' --config '" + (dir / "broken.json").string() + "'", dir);
+  run = relievo("generate '" + model.string() + "' -o '" + out.string() + "' --config '" +
+                    (dir / "broken.json").string() + "'",
+                dir);
   EXPECT_EQ(run.code, 2);
   EXPECT_EQ(lines(run.err), 1u);
   EXPECT_FALSE(fs::exists(out));
 
   write_file_atomic(dir / "unknown.json", std::string("{\"relief\": {\"hieght_ratio\": 2}}"));
-  run = relievo("generate '" + model.string() + "' -o '" + out.string() + "' --config '" + (dir / "unknown.json").string() + "'", dir);
+  run = relievo("generate '" + model.string() + "' -o '" + out.string() + "' --config '" +
+                    (dir / "unknown.json").string() + "'",
+                dir);
   EXPECT_EQ(run.code, 2);
   EXPECT_EQ(lines(run.err), 1u);
   EXPECT_NE(run.err.find("relief.hieght_ratio: unknown parameter"), std::string::npos);
@@ -105,9 +113,9 @@ TEST(GenerateCli, BadInputExitsTwoWithOneLine) {
 TEST(GenerateCli, UsageErrorsExitOne) {
   const fs::path dir = test::output_dir("cli_generate_usage");
   const std::string model = write_model(dir).string();
-  const std::vector<std::string> usages = {"generate '" + model + "' --style wood", "generate '" + model + "' --width-mm 80",
-                                           "generate '" + model + "' --light 1,2", "generate",
-                                           "generate '" + model + "' --size 0"};
+  const std::vector<std::string> usages = {
+      "generate '" + model + "' --style wood", "generate '" + model + "' --width-mm 80",
+      "generate '" + model + "' --light 1,2", "generate", "generate '" + model + "' --size 0"};
   for (const std::string& args : usages) {
     const CommandRun run = relievo(args, dir);
     EXPECT_EQ(run.code, 1) << args;
@@ -127,9 +135,10 @@ TEST(StylesCli, PrintsTheFourPresetsAsJson) {
   EXPECT_EQ(clay["style"], "clay");
   // A printed preset is a valid config.
   write_file_atomic(dir / "clay.json", run.out);
-  const CommandRun generate = relievo("generate '" + write_model(dir).string() + "' -o '" + (dir / "out").string() +
-                                   "' --size 64 --quiet --config '" + (dir / "clay.json").string() + "'",
-                               dir);
+  const CommandRun generate =
+      relievo("generate '" + write_model(dir).string() + "' -o '" + (dir / "out").string() +
+                  "' --size 64 --quiet --config '" + (dir / "clay.json").string() + "'",
+              dir);
   EXPECT_EQ(generate.code, 0) << generate.err;
   EXPECT_EQ(read_json(dir / "out" / "report.json")["style"], "clay");
 }

@@ -26,9 +26,11 @@ fs::path write_sphere_obj(const fs::path& dir) {
   for (size_t i = 0; i < sphere.positions.size(); ++i) {
     const glm::vec3 p = sphere.positions[i];
     const glm::vec4 c = sphere.colors[i];
-    obj << "v " << p.x << ' ' << p.y << ' ' << p.z << ' ' << c.r << ' ' << (0.4f + 0.3f * p.y) << ' ' << c.b << '\n';
+    obj << "v " << p.x << ' ' << p.y << ' ' << p.z << ' ' << c.r << ' ' << (0.4f + 0.3f * p.y) << ' ' << c.b
+        << '\n';
   }
-  for (const glm::uvec3& t : sphere.triangles) obj << "f " << t.x + 1 << ' ' << t.y + 1 << ' ' << t.z + 1 << '\n';
+  for (const glm::uvec3& t : sphere.triangles)
+    obj << "f " << t.x + 1 << ' ' << t.y + 1 << ' ' << t.z + 1 << '\n';
   write_file_atomic(dir / "sphere.obj", obj.str());
   return dir / "sphere.obj";
 }
@@ -55,9 +57,9 @@ TEST(Generate, WritesEveryProductWithAConsistentReport) {
   GenerateOptions quiet;
   quiet.quiet = true;
   const GenerateResult result = generate(model, dir / "out", params, quiet);
-  for (const char* name : {"relief.glb", "outline.glb", "height.png", "normal.png", "albedo.png", "preview.png",
-                           "strokes.png", "outline.png", "report.json", "preview_000.png", "preview_002.png",
-                           "relief_solid.glb"})
+  for (const char* name :
+       {"relief.glb", "outline.glb", "height.png", "normal.png", "albedo.png", "preview.png", "strokes.png",
+        "outline.png", "report.json", "preview_000.png", "preview_002.png", "relief_solid.glb"})
     EXPECT_TRUE(fs::exists(dir / "out" / name)) << name;
   EXPECT_EQ(result.files.back().filename(), "report.json");
 
@@ -76,7 +78,8 @@ TEST(Generate, WritesEveryProductWithAConsistentReport) {
   EXPECT_GE(report["height"]["max"].get<float>(), report["height"]["mean"].get<float>());
   EXPECT_TRUE(report["solid"]["closed"].get<bool>());
   EXPECT_GT(report["solid"]["volume_mm3"].get<double>(), 0.0);
-  for (const char* stage : {"load", "canvas", "strokes", "meshes", "compose", "bake", "preview", "outline", "total"})
+  for (const char* stage :
+       {"load", "canvas", "strokes", "meshes", "compose", "bake", "preview", "outline", "total"})
     EXPECT_TRUE(report["ms"].contains(stage)) << stage;
   EXPECT_GT(report["peak_memory_mib"].get<double>(), 0.0);
   EXPECT_EQ(report["parameters"], params_to_json(params));
@@ -87,14 +90,16 @@ TEST(Generate, WritesEveryProductWithAConsistentReport) {
   EXPECT_EQ(report["maps"]["width"], 160);
   uint16_t top = 0;
   for (uint16_t v : height.pixels) top = std::max(top, v);
-  EXPECT_NEAR(float(top) / 65535.0f * report["maps"]["height_scale"].get<float>(), report["height"]["max"].get<float>(),
-              1e-6f);
+  EXPECT_NEAR(float(top) / 65535.0f * report["maps"]["height_scale"].get<float>(),
+              report["height"]["max"].get<float>(), 1e-6f);
   // The relief glTF holds what the report counts.
   const tinygltf::Model gltf = test::read_glb(dir / "out" / "relief.glb");
   const int strokes = test::mesh_of_node(gltf, "strokes");
   ASSERT_GE(strokes, 0);
-  EXPECT_EQ(gltf.accessors.at(size_t(gltf.meshes.at(size_t(strokes)).primitives.at(0).attributes.at("POSITION"))).count,
-            counts["vertices"].get<size_t>());
+  EXPECT_EQ(
+      gltf.accessors.at(size_t(gltf.meshes.at(size_t(strokes)).primitives.at(0).attributes.at("POSITION")))
+          .count,
+      counts["vertices"].get<size_t>());
 }
 
 TEST(Generate, SameSeedGivesIdenticalBytes) {
@@ -113,7 +118,8 @@ TEST(Generate, SameSeedGivesIdenticalBytes) {
   for (const fs::path& file : a.files) {
     const std::string name = file.filename().string();
     if (name == "report.json") {
-      json ra = without_timings(read_json(dir / "a" / name)), rb = without_timings(read_json(dir / "b" / name));
+      json ra = without_timings(read_json(dir / "a" / name)),
+           rb = without_timings(read_json(dir / "b" / name));
       ra["parameters"]["relief"].erase("threads");
       rb["parameters"]["relief"].erase("threads");
       EXPECT_EQ(ra, rb);
@@ -165,13 +171,15 @@ TEST(GenerateParams, PresetsRoundTripThroughJson) {
   }
   const json presets = builtin_presets();
   EXPECT_EQ(presets.size(), 4u);
-  EXPECT_GT(presets["oil"]["material"]["shininess"].get<float>(), presets["clay"]["material"]["shininess"].get<float>());
+  EXPECT_GT(presets["oil"]["material"]["shininess"].get<float>(),
+            presets["clay"]["material"]["shininess"].get<float>());
 }
 
 TEST(GenerateParams, ConfigOverridesOnlyWhatItNames) {
   GenerateParams params = style_preset(Style::stone);
-  apply_params_json(json::parse(R"({"seed": 9, "canvas": {"size": 300}, "material": {"tint": [0.1, 0.2, 0.3]}})"),
-                    "config.json", &params);
+  apply_params_json(
+      json::parse(R"({"seed": 9, "canvas": {"size": 300}, "material": {"tint": [0.1, 0.2, 0.3]}})"),
+      "config.json", &params);
   EXPECT_EQ(params.seed, 9u);
   EXPECT_EQ(params.canvas.width, 300);
   EXPECT_EQ(params.material.tint, glm::vec3(0.1f, 0.2f, 0.3f));
@@ -190,8 +198,10 @@ TEST(GenerateParams, BadConfigsAreInputErrorsNamingTheKey) {
   };
   EXPECT_EQ(message(R"({"canvas": {"sise": 3}})"), "config.json: canvas.sise: unknown parameter");
   EXPECT_EQ(message(R"({"canvas": {"size": "big"}})"), "config.json: canvas.size: expected an integer");
-  EXPECT_EQ(message(R"({"relief": {"profile": "cone"}})"), "config.json: relief.profile: expected one of ellipse, poisson");
-  EXPECT_EQ(message(R"({"material": {"tint": [1, 2]}})"), "config.json: material.tint: expected an array of three numbers");
+  EXPECT_EQ(message(R"({"relief": {"profile": "cone"}})"),
+            "config.json: relief.profile: expected one of ellipse, poisson");
+  EXPECT_EQ(message(R"({"material": {"tint": [1, 2]}})"),
+            "config.json: material.tint: expected an array of three numbers");
   EXPECT_EQ(message(R"({"style": "wood"})").rfind("config.json: style: unknown style", 0), 0u);
   EXPECT_EQ(message(R"([1, 2])"), "config.json: expected a JSON object of parameters");
   EXPECT_EQ(message(R"({"seed": -4})"), "config.json: seed: expected a non-negative integer");

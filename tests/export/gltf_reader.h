@@ -3,10 +3,9 @@
 
 #include <tiny_gltf.h>
 
-#include <glm/glm.hpp>
-
 #include <cstring>
 #include <filesystem>
+#include <glm/glm.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -33,26 +32,32 @@ std::vector<Vec> read_accessor(const tinygltf::Model& model, int index) {
   const size_t stride = view.byteStride ? view.byteStride : sizeof(Vec);
   std::vector<Vec> values(accessor.count);
   for (size_t i = 0; i < accessor.count; ++i)
-    std::memcpy(&values[i], buffer.data.data() + view.byteOffset + accessor.byteOffset + i * stride, sizeof(Vec));
+    std::memcpy(&values[i], buffer.data.data() + view.byteOffset + accessor.byteOffset + i * stride,
+                sizeof(Vec));
   return values;
 }
 
 /// The indices of a primitive (unsigned int, short or byte).
-inline std::vector<uint32_t> read_indices(const tinygltf::Model& model, const tinygltf::Primitive& primitive) {
+inline std::vector<uint32_t> read_indices(const tinygltf::Model& model,
+                                          const tinygltf::Primitive& primitive) {
   const tinygltf::Accessor& accessor = model.accessors.at(size_t(primitive.indices));
   const tinygltf::BufferView& view = model.bufferViews.at(size_t(accessor.bufferView));
-  const unsigned char* data = model.buffers.at(size_t(view.buffer)).data.data() + view.byteOffset + accessor.byteOffset;
+  const unsigned char* data =
+      model.buffers.at(size_t(view.buffer)).data.data() + view.byteOffset + accessor.byteOffset;
   std::vector<uint32_t> indices(accessor.count);
   for (size_t i = 0; i < accessor.count; ++i) {
     switch (accessor.componentType) {
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: std::memcpy(&indices[i], data + 4 * i, 4); break;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+        std::memcpy(&indices[i], data + 4 * i, 4);
+        break;
       case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
         uint16_t v;
         std::memcpy(&v, data + 2 * i, 2);
         indices[i] = v;
         break;
       }
-      default: indices[i] = data[i];
+      default:
+        indices[i] = data[i];
     }
   }
   return indices;

@@ -9,7 +9,9 @@
 
 namespace relievo::test {
 
-inline Relief sample_relief() { return compose(make_random_domes(25, 17, 0.75f), {160, 120}); }
+inline Relief sample_relief() {
+  return compose(make_random_domes(25, 17, 0.75f), {160, 120});
+}
 
 /// A sphere painted red on one half, with a split-normal cube beside it (hard edges for the hull).
 inline Mesh sample_model() {

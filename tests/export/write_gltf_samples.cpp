@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
     ReliefGlbParams split;
     split.split_groups = true;
     write_relief_glb(dir / "relief_split.glb", relief, material_preset(Style::bronze), &maps, split);
-    write_solid_glb(dir / "relief_solid.glb", relief_solid(relief.height, relief.aspect, {}), material_preset(Style::stone));
+    write_solid_glb(dir / "relief_solid.glb", relief_solid(relief.height, relief.aspect, {}),
+                    material_preset(Style::stone));
     OutlineGlbParams outline;
     outline.vertex_colors = true;
     write_outline_glb(dir / "outline.glb", test::sample_model(), outline);

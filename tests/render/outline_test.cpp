@@ -1,5 +1,3 @@
-#include "render/outline_render.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +6,7 @@
 #include "helpers.h"
 #include "render/inverted_hull.h"
 #include "render/outline_normals.h"
+#include "render/outline_render.h"
 
 namespace relievo {
 namespace {
@@ -55,7 +54,9 @@ Camera front_camera(const Mesh& mesh, int size = 256) {
   return frame_bounding_sphere(bounding_sphere(mesh), framing);
 }
 
-bool is_outline(Rgb8 c) { return c == Rgb8(0, 0, 0); }
+bool is_outline(Rgb8 c) {
+  return c == Rgb8(0, 0, 0);
+}
 
 // Outline pixels on the row through the image centre, left and right of the middle.
 std::pair<int, int> band_widths(const Image<Rgb8>& image) {
@@ -97,8 +98,10 @@ TEST(InvertedHull, ExtrudesByRedAndFlipsWinding) {
   }
   for (size_t f = 0; f < sphere.triangles.size(); ++f) {
     const glm::uvec3 a = sphere.triangles[f], b = hull.triangles[f];
-    const glm::vec3 na = glm::cross(sphere.positions[a.y] - sphere.positions[a.x], sphere.positions[a.z] - sphere.positions[a.x]);
-    const glm::vec3 nb = glm::cross(hull.positions[b.y] - hull.positions[b.x], hull.positions[b.z] - hull.positions[b.x]);
+    const glm::vec3 na = glm::cross(sphere.positions[a.y] - sphere.positions[a.x],
+                                    sphere.positions[a.z] - sphere.positions[a.x]);
+    const glm::vec3 nb =
+        glm::cross(hull.positions[b.y] - hull.positions[b.x], hull.positions[b.z] - hull.positions[b.x]);
     EXPECT_LT(glm::dot(na, nb), 0.0f);
   }
   params.t_min = -1.0f;
@@ -120,14 +123,16 @@ TEST(RenderOutline, BandIsWiderWhereTheModelIsRed) {
   // The surface is toon-shaded: at most `bands` distinct surface colours.
   std::vector<Rgb8> colours;
   for (const Rgb8& c : render.image.pixels)
-    if (!is_outline(c) && c != Rgb8(255, 255, 255) && std::find(colours.begin(), colours.end(), c) == colours.end())
+    if (!is_outline(c) && c != Rgb8(255, 255, 255) &&
+        std::find(colours.begin(), colours.end(), c) == colours.end())
       colours.push_back(c);
   EXPECT_LE(colours.size(), size_t(params.bands));
   EXPECT_GE(colours.size(), 2u);
 }
 
 TEST(RenderOutline, SilhouetteOnlyDropsInteriorLines) {
-  const Mesh back = test::make_sphere(1.0f, 24, 48), front = translated(test::make_sphere(0.4f, 24, 48), {0.2f, 0.1f, 1.2f});
+  const Mesh back = test::make_sphere(1.0f, 24, 48),
+             front = translated(test::make_sphere(0.4f, 24, 48), {0.2f, 0.1f, 1.2f});
   const Mesh scene = merged(back, front);
   const Camera camera = front_camera(scene);
   OutlineRenderParams params;

@@ -16,11 +16,14 @@ namespace relievo {
 namespace {
 
 ReliefMaps dome_maps(float height, int size = 128) {
-  const std::vector<StrokeMesh> meshes = {test::make_dome({0.5f, 0.5f}, 0.2f, height, glm::vec3(0.6f), 16, 64)};
+  const std::vector<StrokeMesh> meshes = {
+      test::make_dome({0.5f, 0.5f}, 0.2f, height, glm::vec3(0.6f), 16, 64)};
   return bake(compose(meshes, {size, size}));
 }
 
-float luminance(Rgb8 c) { return 0.2126f * float(c.r) + 0.7152f * float(c.g) + 0.0722f * float(c.b); }
+float luminance(Rgb8 c) {
+  return 0.2126f * float(c.r) + 0.7152f * float(c.g) + 0.0722f * float(c.b);
+}
 
 TEST(ShadePoint, LambertAndHighlights) {
   const Material m{0.2f, 0.8f, 0.5f, 20.0f, 0.0f};
@@ -45,7 +48,8 @@ TEST(ShadePoint, LambertAndHighlights) {
 TEST(ShadowMarcher, EqualsThePlainMarchSampleForSample) {
   // Random bumpy fields (domes of many sizes) and lights from every side, high and low.
   for (uint64_t seed = 1; seed <= 3; ++seed) {
-    const ReliefMaps maps = bake(compose(test::make_random_domes(60, seed, 0.8f, 0.01f, 0.08f, 1.0f), {120, 96}));
+    const ReliefMaps maps =
+        bake(compose(test::make_random_domes(60, seed, 0.8f, 0.01f, 0.08f, 1.0f), {120, 96}));
     Image<float> heights(maps.height.width, maps.height.height);
     float top = 0.0f;
     for (size_t k = 0; k < heights.pixels.size(); ++k) {
@@ -60,14 +64,17 @@ TEST(ShadowMarcher, EqualsThePlainMarchSampleForSample) {
     int shadowed = 0, compared = 0, formula_disagreements = 0;
     for (int n = 0; n < 4000; ++n) {
       const int i = int(rng.below(uint32_t(heights.width))), j = int(rng.below(uint32_t(heights.height)));
-      const glm::vec3 p((float(i) + 0.5f) * maps.cell, maps.aspect - (float(j) + 0.5f) * maps.cell, heights(i, j));
+      const glm::vec3 p((float(i) + 0.5f) * maps.cell, maps.aspect - (float(j) + 0.5f) * maps.cell,
+                        heights(i, j));
       const float angle = rng.uniform(0.0f, 6.2831853f);
-      const glm::vec3 light = light_from_offset({1.5f * std::cos(angle), 1.5f * std::sin(angle), rng.uniform(0.05f, 2.0f)}, maps.aspect);
+      const glm::vec3 light = light_from_offset(
+          {1.5f * std::cos(angle), 1.5f * std::sin(angle), rng.uniform(0.05f, 2.0f)}, maps.aspect);
       const int shadow_max = n % 3 == 0 ? 16 : 256;  // also when the step cap makes steps longer than a texel
       const float expected = marcher.visibility_plain(p, light, shadow_max);
       ASSERT_EQ(marcher.visibility(p, light, shadow_max), expected) << seed << " " << n;
       // The plain march is formula 2 as shading.h writes it, up to where float rounding lands a sample.
-      formula_disagreements += light_visibility(reference_height, p, light, top, maps.cell, shadow_max) != expected;
+      formula_disagreements +=
+          light_visibility(reference_height, p, light, top, maps.cell, shadow_max) != expected;
       shadowed += expected == 0.0f;
       ++compared;
     }
@@ -117,8 +124,10 @@ TEST(Preview, FlatCanvasMatchesTheFormula) {
     for (int i = 0; i < 32; i += 3) {
       const glm::vec3 p((float(i) + 0.5f) / 32.0f, 1.0f - (float(j) + 0.5f) / 32.0f, 0.0f);
       const glm::vec3 albedo = from_srgb8(maps.albedo(i, j));
-      const glm::vec3 n = glm::normalize(glm::vec3(maps.normal(i, j)) / 255.0f * 2.0f - 1.0f);  // (128,128,255)
-      const glm::vec3 expected = shade_point(albedo, n, glm::normalize(params.light - p), {0, 0, 1}, 1.0f, oil);
+      const glm::vec3 n =
+          glm::normalize(glm::vec3(maps.normal(i, j)) / 255.0f * 2.0f - 1.0f);  // (128,128,255)
+      const glm::vec3 expected =
+          shade_point(albedo, n, glm::normalize(params.light - p), {0, 0, 1}, 1.0f, oil);
       EXPECT_EQ(preview.image(i, j), to_srgb8(expected));
     }
 }

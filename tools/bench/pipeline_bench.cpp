@@ -24,8 +24,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path default_model() { return fs::path(RELIEVO_SOURCE_DIR) / "models" / "spot.ply"; }
-fs::path scratch(const std::string& name) { return fs::temp_directory_path() / ("relievo_bench_" + name); }
+fs::path default_model() {
+  return fs::path(RELIEVO_SOURCE_DIR) / "models" / "spot.ply";
+}
+fs::path scratch(const std::string& name) {
+  return fs::temp_directory_path() / ("relievo_bench_" + name);
+}
 
 // The default model through canvas, strokes and meshes, once per style (the inputs of the later stages).
 struct Fixture {
@@ -74,7 +78,8 @@ BENCHMARK_CAPTURE(BM_Generate, clay, Style::clay)->Unit(benchmark::kMillisecond)
 void BM_Compose(benchmark::State& state) {
   const Fixture& f = fixture(Style::oil);
   for (auto _ : state)
-    benchmark::DoNotOptimize(compose(f.meshes, {f.canvas.canvas.width, f.canvas.canvas.height}).report.painted_pixels);
+    benchmark::DoNotOptimize(
+        compose(f.meshes, {f.canvas.canvas.width, f.canvas.canvas.height}).report.painted_pixels);
   state.counters["meshes"] = double(f.meshes.size());
 }
 BENCHMARK(BM_Compose)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -90,7 +95,8 @@ void BM_Preview(benchmark::State& state, Style style) {
   PreviewParams params;
   params.light = light_from_offset(f.params.light_offset, f.maps.aspect);
   for (auto _ : state)
-    benchmark::DoNotOptimize(render_preview(f.maps, f.params.material.shading, params).report.shadowed_pixels);
+    benchmark::DoNotOptimize(
+        render_preview(f.maps, f.params.material.shading, params).report.shadowed_pixels);
 }
 BENCHMARK_CAPTURE(BM_Preview, oil, Style::oil)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Preview, clay, Style::clay)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -98,7 +104,8 @@ BENCHMARK_CAPTURE(BM_Preview, clay, Style::clay)->Unit(benchmark::kMillisecond)-
 void BM_OutlineRender(benchmark::State& state) {
   const Fixture& f = fixture(Style::oil);
   for (auto _ : state)
-    benchmark::DoNotOptimize(render_outline(f.model.mesh, f.canvas.camera, f.params.outline).report.outline_pixels);
+    benchmark::DoNotOptimize(
+        render_outline(f.model.mesh, f.canvas.camera, f.params.outline).report.outline_pixels);
 }
 BENCHMARK(BM_OutlineRender)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -106,7 +113,8 @@ void BM_ReliefGlb(benchmark::State& state) {
   const Fixture& f = fixture(Style::oil);
   fs::create_directories(scratch("glb"));
   size_t bytes = 0;
-  for (auto _ : state) bytes = write_relief_glb(scratch("glb") / "relief.glb", f.relief, f.params.material).bytes;
+  for (auto _ : state)
+    bytes = write_relief_glb(scratch("glb") / "relief.glb", f.relief, f.params.material).bytes;
   state.counters["mib"] = double(bytes) / (1024.0 * 1024.0);
   state.counters["triangles"] = double(f.relief.report.triangles);
 }
@@ -115,7 +123,8 @@ BENCHMARK(BM_ReliefGlb)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_OutlineGlb(benchmark::State& state) {
   const Fixture& f = fixture(Style::oil);
   fs::create_directories(scratch("glb"));
-  for (auto _ : state) benchmark::DoNotOptimize(write_outline_glb(scratch("glb") / "outline.glb", f.model.mesh).bytes);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(write_outline_glb(scratch("glb") / "outline.glb", f.model.mesh).bytes);
 }
 BENCHMARK(BM_OutlineGlb)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -139,11 +148,16 @@ void BM_StrokeSweep(benchmark::State& state) {
   }
   state.counters["strokes"] = double(strokes);
   state.counters["triangles"] = double(triangles);
-  state.counters["us_per_stroke"] = benchmark::Counter(double(strokes) * 1e-6,
-                                                       benchmark::Counter::kIsIterationInvariantRate |
-                                                           benchmark::Counter::kInvert);
+  state.counters["us_per_stroke"] = benchmark::Counter(
+      double(strokes) * 1e-6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_StrokeSweep)->Arg(1000)->Arg(400)->Arg(200)->Arg(120)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_StrokeSweep)
+    ->Arg(1000)
+    ->Arg(400)
+    ->Arg(200)
+    ->Arg(120)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace relievo
