@@ -94,14 +94,21 @@ GenerateResult generate(const fs::path& model_path, const fs::path& folder, cons
   const LoadedMesh loaded = load_mesh(model_path);
   stages.end();
 
-  stages.begin("canvas");
-  const CanvasResult canvas = render_canvas(loaded.mesh, params.canvas);
-  stages.end();
-  const int width = canvas.canvas.width, height = canvas.canvas.height;
-
-  stages.begin("strokes");
-  const StrokeSet strokes = make_strokes(canvas.canvas, params.strokes);
-  stages.end();
+  // The G-buffer is needed only to make the strokes: free it before the memory-hungry stages.
+  Camera camera;
+  int width = 0, height = 0;
+  StrokeSet strokes;
+  {
+    stages.begin("canvas");
+    const CanvasResult canvas = render_canvas(loaded.mesh, params.canvas);
+    stages.end();
+    camera = canvas.camera;
+    width = canvas.canvas.width;
+    height = canvas.canvas.height;
+    stages.begin("strokes");
+    strokes = make_strokes(canvas.canvas, params.strokes);
+    stages.end();
+  }
 
   // The input is good: from here on files are written. Work that needs only the model or the strokes
   // (outline render, outline.glb, planar render) runs on a side lane beside the relief chain, which
@@ -116,7 +123,7 @@ GenerateResult generate(const fs::path& model_path, const fs::path& folder, cons
   json side_ms = json::object();
   std::future<void> model_lane = std::async(std::launch::async, [&] {
     Stopwatch clock;
-    write_png(folder / "outline.png", render_outline(loaded.mesh, canvas.camera, params.outline).image);
+    write_png(folder / "outline.png", render_outline(loaded.mesh, camera, params.outline).image);
     side_ms["outline"] = clock.lap_ms();
     write_outline_glb(folder / "outline.glb", loaded.mesh, outline_glb);
     side_ms["outline_glb"] = clock.lap_ms();
