@@ -35,6 +35,8 @@ relievo::view::ViewOptions parse(int argc, char** argv) {
       ->check(CLI::Range(1, 100000));
   app.add_option("--screenshot", options.screenshot, "Write the last frame as PNG (implies --frames 1)");
   app.add_option("--stats", options.stats, "Frame-time JSON (default: the screenshot path with .json)");
+  app.add_option("--window-screenshot", options.window_screenshot,
+                 "Write the whole window, panel included, as PNG (with --panel)");
   app.add_flag("--side-by-side", options.side_by_side, "The outlined model beside its relief");
   app.add_flag("--panel", options.panel, "Show the parameter panel in automated runs");
   app.add_option("--material", options.material, "oil | clay | bronze | stone material preset");
@@ -51,8 +53,10 @@ relievo::view::ViewOptions parse(int argc, char** argv) {
       "model's radius (default add,0.15,0.5)");
   app.add_option("--save", options.save,
                  "Automated runs: save the painted model (.ply or .glb) after the frames");
-  app.add_option("--yaw", yaw, "Model camera yaw, degrees");
-  app.add_option("--pitch", pitch, "Model camera pitch, degrees");
+  app.add_option("--yaw", yaw,
+                 "Camera yaw, degrees (model: default the canvas camera's; relief, mesh: a tilt)");
+  app.add_option("--pitch", pitch,
+                 "Camera pitch, degrees (model: default the canvas camera's; relief, mesh: a tilt)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

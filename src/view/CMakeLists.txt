@@ -32,3 +32,8 @@ relievo_add_library(view
   DEPENDS ${view_stage_libraries} OpenGL::GL glfw PkgConfig::IMGUI Threads::Threads glm::glm
           nlohmann_json::nlohmann_json)
 target_compile_definitions(relievo_view PRIVATE RELIEVO_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")
+
+# Installed next to bin/relievo-view as share/relievo/shaders (shader_source.h looks there); without them
+# the embedded copies are used.
+include(GNUInstallDirs)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/relievo/shaders)

@@ -55,10 +55,10 @@ void model_controls(ViewState& state, const PanelInfo& info) {
 }
 
 void light_controls(ViewState& state, PanelActions& actions) {
-  if (!ImGui::CollapsingHeader("Light and material", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (!ImGui::CollapsingHeader("Light and material")) return;
   ImGui::Checkbox("Light follows the mouse  [L]", &state.light_follows_mouse);
-  ImGui::SliderFloat("Light height", &state.light_height, 0.02f, 2.0f);
   ImGui::SliderFloat2("Light x, y", &state.relief.light.x, -0.5f, 1.5f);
+  ImGui::SliderFloat("Light height", &state.relief.light.z, 0.02f, 2.0f);
   int style = int(state.material_style);
   for (const Style s : kAllStyles) {
     ImGui::RadioButton(std::string(style_name(s)).c_str(), &style, int(s));

@@ -40,19 +40,34 @@ void RenderTarget::blit_to_window(glm::ivec2 origin) const {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-Image<Rgb8> RenderTarget::read_rgb() const {
-  Image<Rgb8> image(size_.x, size_.y);
+namespace {
+
+Image<Rgb8> read_bound(glm::ivec2 size) {
+  Image<Rgb8> image(size.x, size.y);
   std::vector<Rgb8> rows(image.pixels.size());
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_.get());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, size_.x, size_.y, GL_RGB, GL_UNSIGNED_BYTE, rows.data());
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glReadPixels(0, 0, size.x, size.y, GL_RGB, GL_UNSIGNED_BYTE, rows.data());
   check_gl("reading the screenshot back");
   // GL rows run bottom to top.
-  for (int y = 0; y < size_.y; ++y)
-    std::copy_n(rows.begin() + ptrdiff_t(size_t(size_.y - 1 - y) * size_t(size_.x)), size_.x,
-                image.pixels.begin() + ptrdiff_t(size_t(y) * size_t(size_.x)));
+  for (int y = 0; y < size.y; ++y)
+    std::copy_n(rows.begin() + ptrdiff_t(size_t(size.y - 1 - y) * size_t(size.x)), size.x,
+                image.pixels.begin() + ptrdiff_t(size_t(y) * size_t(size.x)));
   return image;
+}
+
+}  // namespace
+
+Image<Rgb8> RenderTarget::read_rgb() const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_.get());
+  Image<Rgb8> image = read_bound(size_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  return image;
+}
+
+Image<Rgb8> RenderTarget::read_window(glm::ivec2 size) {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glReadBuffer(GL_BACK);
+  return read_bound(glm::max(size, glm::ivec2(1)));
 }
 
 }  // namespace relievo::view

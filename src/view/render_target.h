@@ -22,6 +22,8 @@ class RenderTarget {
   void blit_to_window(glm::ivec2 origin) const;
   /// Reads the colour back, rows top to bottom as images are. @throws GlError.
   Image<Rgb8> read_rgb() const;
+  /// Reads the window's back buffer (what the next swap shows, panel included), `size` pixels.
+  static Image<Rgb8> read_window(glm::ivec2 size);
 
  private:
   glm::ivec2 size_{0};

@@ -79,12 +79,11 @@ Session::Session(const ViewOptions& options, Scene scene)
 
   const glm::vec2 extent = scene_.extent();
   if (!options.light.empty()) {
-    state_.light_height = parse_light(options.light, state_.light_height).z;
-    state_.relief.light = light_from_offset(parse_light(options.light, state_.light_height), extent.y);
+    // z defaults to generate's preview light height.
+    state_.relief.light = light_from_offset(parse_light(options.light, pipeline_.light_offset.z), extent.y);
     state_.light_follows_mouse = false;
-  } else if (scene_.light) {
-    state_.relief.light = *scene_.light;
-    state_.light_height = scene_.light->z;
+  } else {
+    state_.relief.light = scene_.light.value_or(light_from_offset(pipeline_.light_offset, extent.y));
   }
   if (options.automated()) state_.light_follows_mouse = false;
   // The model keeps outline.png's light unless the light is placed (by the mouse or --light).
@@ -190,6 +189,11 @@ void Session::reset_cameras() {
   if (model_renderer_.ready()) model_camera_ = model_renderer_.default_camera(aspect, angles.x, angles.y);
   relief_camera_ = relief_camera(scene_.extent(), list.back().aspect(), relief_renderer_.top());
   if (mesh_renderer_.ready()) mesh_camera_ = mesh_renderer_.default_camera(aspect);
+  // --yaw / --pitch tilt the relief and mesh views too (the relief's default is the straight top view).
+  for (OrbitCamera* camera : {&relief_camera_, &mesh_camera_}) {
+    if (options_.yaw) camera->yaw = glm::radians(*options_.yaw);
+    if (options_.pitch) camera->pitch = glm::radians(*options_.pitch);
+  }
   camera_size_ = window_.framebuffer_size();
 }
 
@@ -250,12 +254,17 @@ void Session::frame(bool show_gui) {
   glViewport(0, 0, window_.framebuffer_size().x, window_.framebuffer_size().y);
   target_.blit_to_window(glm::ivec2(0));
   if (show_gui) gui_->end_frame();
+  if (capture_window_) window_capture_ = RenderTarget::read_window(window_.framebuffer_size());
   window_.swap_buffers();
 }
 
 void Session::run_interactive() {
   Stopwatch clock;
   while (!window_.should_close()) {
+    // A pane whose mode has no data yet (mesh, strokes, relief from a model) starts a regenerate.
+    bool missing = false;
+    for (const Pane& pane : panes()) missing |= !available(pane.mode);
+    if (missing && scene_.has_model() && !worker_.busy() && !regenerate_failed_) request_regenerate();
     frame(state_.show_panel);
     times_.add(clock.lap_ms());
     if (times_.ms.size() > 120) times_.ms.erase(times_.ms.begin());
@@ -291,6 +300,7 @@ void Session::run_automated() {
                                             : std::vector<glm::vec3>();
   for (int i = 0; i < frames; ++i) {
     if (!lights.empty()) state_.relief.light = lights[size_t(i)];
+    capture_window_ = i + 1 == frames && !options_.window_screenshot.empty();
     Stopwatch clock;
     const double cpu_start = process_cpu_ms();
     frame(state_.show_panel);
@@ -329,10 +339,14 @@ PanelInfo Session::panel_info() const {
 }
 
 void Session::write_outputs() const {
-  if (options_.screenshot.empty() && options_.stats.empty()) return;
+  if (options_.screenshot.empty() && options_.stats.empty() && options_.window_screenshot.empty()) return;
   if (!options_.screenshot.empty()) write_png(options_.screenshot, target_.read_rgb());
+  if (!options_.window_screenshot.empty()) write_png(options_.window_screenshot, window_capture_);
   std::filesystem::path stats = options_.stats;
-  if (stats.empty()) stats = std::filesystem::path(options_.screenshot).replace_extension(".json");
+  if (stats.empty())
+    stats =
+        std::filesystem::path(options_.screenshot.empty() ? options_.window_screenshot : options_.screenshot)
+            .replace_extension(".json");
   nlohmann::json j;
   j["input"] = options_.input.string();
   j["mode"] = state_.side_by_side ? "side-by-side" : mode_name(state_.mode);

@@ -104,9 +104,12 @@ class Session {
   RegenerateWorker worker_;
   Stopwatch since_request_;
   bool awaiting_first_frame_ = false;
+  bool regenerate_failed_ = false;  ///< the last run failed: no automatic retry
   RegenerateTiming regenerate_timing_;
   FrameTimes times_;
   std::string message_;
+  bool capture_window_ = false;  ///< read the window back this frame (--window-screenshot)
+  Image<Rgb8> window_capture_;
 };
 
 }  // namespace relievo::view

@@ -57,8 +57,6 @@ void Session::handle_key(int key) {
     default:
       break;
   }
-  // A mode without data yet: make it from the model.
-  if (!available(state_.mode) && scene_.has_model() && !worker_.busy()) request_regenerate();
 }
 
 void Session::handle_input(const FrameInput& in) {
@@ -95,7 +93,7 @@ void Session::follow_light(glm::vec2 cursor) {
   else
     point =
         point_on_canvas(relief_camera(scene_.extent(), pane->aspect(), relief_renderer_.top()), local, size);
-  state_.relief.light = glm::vec3(point, state_.light_height);
+  state_.relief.light = glm::vec3(point, state_.relief.light.z);  // the height stays the panel's
 }
 
 void Session::paint(const FrameInput& in, const Pane& pane) {
@@ -143,6 +141,7 @@ void Session::request_regenerate() {
     return regenerate(model, settings, progress);
   });
   since_request_ = Stopwatch();
+  regenerate_failed_ = false;
   painted_since_regenerate_ = false;
   message_ = "regenerating...";
 }
@@ -152,6 +151,7 @@ void Session::poll_worker() {
   if (!worker_.take_result(&result)) return;
   if (!result.succeeded) {
     message_ = "regenerate failed: " + result.error;
+    regenerate_failed_ = true;  // no automatic retry until asked again
     return;
   }
   const Stopwatch upload;

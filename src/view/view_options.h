@@ -39,22 +39,23 @@ struct ViewOptions {
   int frames = 0;                    ///< > 0: render this many frames then exit (automation)
   std::filesystem::path screenshot;  ///< PNG written after the last frame (automation; 1 frame by default)
   std::filesystem::path stats;       ///< frame-time JSON; default: the screenshot's path with .json
-  bool side_by_side = false;         ///< the outlined model beside its relief
-  bool panel = false;                ///< show the parameter panel in automated runs (always shown otherwise)
-  std::string material;              ///< relief / mesh material preset; empty = the style's
-  std::string shading;               ///< model shading: "toon", "lambert" or "colors"; empty = toon
-  bool no_shadows = false;           ///< relief: self-shadowing off
-  bool moving_light = false;         ///< automated runs: the light circles the canvas over the frames
-  bool silhouette_only = false;      ///< model: depth test off in the hull pass
-  bool constant_width = false;       ///< model: outline width × view distance
-  std::optional<float> yaw, pitch;   ///< model camera, degrees (default: the canvas camera's)
-  std::vector<glm::vec2> paint;      ///< automated runs: brush dabs at these pixels (origin top-left) before
-                                     ///< the first frame, in model mode (the left pane side by side)
-  std::string brush;           ///< --paint brush: "MODE[,RADIUS[,STRENGTH]]", MODE add | erase | smooth,
-                               ///< RADIUS a fraction of the bounding radius; empty = the panel's brush
-  std::filesystem::path save;  ///< automated runs: save the (painted) model here after the frames
+  std::filesystem::path window_screenshot;  ///< PNG of the whole window, panel included (documentation)
+  bool side_by_side = false;                ///< the outlined model beside its relief
+  bool panel = false;               ///< show the parameter panel in automated runs (always shown otherwise)
+  std::string material;             ///< relief / mesh material preset; empty = the style's
+  std::string shading;              ///< model shading: "toon", "lambert" or "colors"; empty = toon
+  bool no_shadows = false;          ///< relief: self-shadowing off
+  bool moving_light = false;        ///< automated runs: the light circles the canvas over the frames
+  bool silhouette_only = false;     ///< model: depth test off in the hull pass
+  bool constant_width = false;      ///< model: outline width × view distance
+  std::optional<float> yaw, pitch;  ///< model camera, degrees (default: the canvas camera's)
+  std::vector<glm::vec2> paint;     ///< automated runs: brush dabs at these pixels (origin top-left) before
+                                    ///< the first frame, in model mode (the left pane side by side)
+  std::string brush;                ///< --paint brush: "MODE[,RADIUS[,STRENGTH]]", MODE add | erase | smooth,
+                                    ///< RADIUS a fraction of the bounding radius; empty = the panel's brush
+  std::filesystem::path save;       ///< automated runs: save the (painted) model here after the frames
 
-  bool automated() const { return frames > 0 || !screenshot.empty(); }
+  bool automated() const { return frames > 0 || !screenshot.empty() || !window_screenshot.empty(); }
   int frame_count() const { return frames > 0 ? frames : 1; }
 };
 

@@ -25,7 +25,6 @@ struct ViewState {
   // The light: a relief-space point (canvas width = 1). It follows the cursor over the relief / meshes;
   // model mode turns it into a view-space direction from the canvas centre.
   bool light_follows_mouse = true;
-  float light_height = 0.6f;        ///< z of the light above the canvas, relief units
   bool model_light_follows = true;  ///< model mode lit from the light point (else outline.png's light)
 
   // Vertex painting (model mode).

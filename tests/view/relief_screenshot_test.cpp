@@ -133,6 +133,28 @@ TEST(ReliefScreenshot, SelfShadowingDarkensTheCanvasBehindTheTallDome) {
               test::mean_luma(unshadowed, west - 3, cy - 3, west + 3, cy + 3), 1.0f);
 }
 
+/// Rows of column x whose pixel is the tall dome's blue.
+int blue_rows(const Image<Rgba8>& image, int x) {
+  int rows = 0;
+  for (int y = 0; y < image.height; ++y) rows += int(image(x, y).b) > int(image(x, y).r) + 20;
+  return rows;
+}
+
+TEST(ReliefScreenshot, TiltedViewsShowTheDomesStandingUp) {
+  RELIEVO_REQUIRE_XVFB();
+  const ReliefMaps maps = two_dome_maps();
+  const fs::path folder = write_folder("relief_tilted", maps, "clay");
+  const Image<Rgba8> top = screenshot(folder, "0,0,1", folder / "top.png");
+  const Image<Rgba8> tilted = screenshot(folder, "0,0,1", folder / "tilted.png", "--pitch -40");
+  // Seen 40° off vertical, a flat picture of the tall dome (radius 0.1, height 0.12) would shrink to
+  // cos 40° = 0.77 of its height on screen; standing up, its flank and top add height back (≈ 0.93).
+  const int x = int(0.75f * kWidth);
+  const int top_rows = blue_rows(top, x), tilted_rows = blue_rows(tilted, x);
+  EXPECT_NEAR(top_rows, 0.2f * kWidth, 3.0f);
+  EXPECT_GT(float(tilted_rows), 0.86f * float(top_rows)) << "top " << top_rows << ", tilted " << tilted_rows;
+  EXPECT_LT(float(tilted_rows), 1.0f * float(top_rows));
+}
+
 TEST(ReliefScreenshot, SameInputGivesTheSameBytes) {
   RELIEVO_REQUIRE_XVFB();
   const ReliefMaps maps = two_dome_maps();
