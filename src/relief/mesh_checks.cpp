@@ -104,7 +104,8 @@ MeshCheck check_stroke_mesh(const StrokeMesh& mesh, const Polygon* outline, cons
     if (u == v) ++c.boundary_loops;
     else c.manifold = false;
   }
-  const size_t loops = outline ? outline->loop_count() : 1;
+  // Without the outline, any number of loops is fine as long as the mesh is one disc with holes.
+  const size_t loops = outline ? outline->loop_count() : std::max<size_t>(1, c.boundary_loops);
   if (c.euler != 1 - int(loops - 1)) fail("Euler characteristic " + std::to_string(c.euler) + ", expected " + std::to_string(2 - int(loops)));
   if (c.boundary_loops != loops) fail(std::to_string(c.boundary_loops) + " boundary loops, expected " + std::to_string(loops));
   c.boundary_flags = true;

@@ -39,7 +39,7 @@ struct MeshCheck {
 /// loop per outline loop), boundary flags, orientation, boundary on the canvas and on the outline, heights,
 /// minimum triangle area, spine dips.
 /// @param outline  the polygon it was built from (its loop count and points are compared), or nullptr
-///                 (then one loop, Euler characteristic 1 is expected)
+///                 (then the mesh must be one disc with as many holes as it has extra boundary loops)
 MeshCheck check_stroke_mesh(const StrokeMesh& mesh, const Polygon* outline, const MeshCheckParams& params = {});
 
 }  // namespace relievo

@@ -1,6 +1,6 @@
 // triangulate: the constrained Delaunay triangulation of a polygon with holes, boundary vertices only
 // (no Steiner points — the chordal axis needs the outline-only triangulation), faces inside the polygon
-// kept by a nesting-level flood fill (CGAL 5.5 has no helper for it).
+// kept by a nesting-level flood fill (CGAL 5.5 has no function for it).
 #pragma once
 
 #include <string>

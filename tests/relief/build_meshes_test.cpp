@@ -5,6 +5,7 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
+#include <cmath>
 #include <cstring>
 
 #include "core/error.h"
@@ -83,6 +84,22 @@ TEST(BuildMeshes, RealisticGroupsGiveMeshesKeepingEveryPromise) {
   EXPECT_GT(r.report.height_max, r.report.height_mean);
   EXPECT_GT(r.report.height_mean, 0.0f);
   EXPECT_GT(r.report.ms.wall, 0.0);
+}
+
+TEST(BuildMeshes, AGroupWithAHoleGivesAnAnnulus) {
+  std::vector<glm::vec2> path;
+  for (int i = 0; i <= 24; ++i) {
+    const float a = 2.0f * test::kPi * float(i) / 24.0f;
+    path.push_back(glm::vec2(200, 150) + 40.0f * glm::vec2(std::cos(a), std::sin(a)));
+  }
+  const std::vector<Stroke> strokes = test::strokes_along(path, 30.0f, 0.7f, {glm::vec3(1, 0, 0), glm::vec3(0, 0, 1)});
+  const MeshingResult r = build_stroke_meshes(strokes, {test::group_of(0, uint32_t(strokes.size()))}, 400, 300);
+  ASSERT_EQ(r.meshes.size(), 1u);
+  const MeshCheck c = check_stroke_mesh(r.meshes[0], nullptr);
+  EXPECT_TRUE(c.ok()) << c.failure;
+  EXPECT_EQ(c.boundary_loops, 2u);
+  EXPECT_EQ(c.euler, 0);
+  expect_openmesh_agrees(r.meshes[0], 2);
 }
 
 TEST(BuildMeshes, SameResultForAnyThreadCount) {

@@ -113,7 +113,7 @@ inline Polygon band(const std::vector<glm::vec2>& path, float w, int cap_points 
 /// An Archimedean spiral band: `turns` turns, spacing `pitch` between turns, band half-width w < pitch/2.
 inline Polygon spiral(glm::vec2 c, float pitch, float w, float turns, int n) {
   std::vector<glm::vec2> path;
-  const int m = std::max(8, n / 2 - 10);
+  const int m = std::max(int(20.0f * turns) + 8, n / 2 - 10);  // ≥ 20 points a turn keep the band simple
   for (int i = 0; i < m; ++i) {
     const float t = (0.6f + turns * float(i) / float(m - 1)) * 2.0f * kPi;
     const float r = pitch * t / (2.0f * kPi);

@@ -54,6 +54,19 @@ TEST(Outline, OneCapsuleStrokeOutlinesItsFootprint) {
   EXPECT_NEAR(edge, o.report.edge_length_px, 0.15f * o.report.edge_length_px);
 }
 
+TEST(Outline, EllipseFootprintsOutlineTheirEllipse) {
+  const std::vector<Stroke> strokes{stroke_at({120, 90}, {3, -1}, 48.0f, 0.7f)};  // 33.6 × 14.4 px
+  OutlineParams params;
+  params.shape = FootprintShape::ellipse;
+  params.closing_radius_px = 0.0f;
+  const Outline o = outline_group(strokes, test::group_of(0, 1), 256, 200, params);
+  ASSERT_EQ(o.polygons.size(), 1u) << o.skip_reason;
+  const double ellipse = 3.14159265 * 16.8 * 7.2;
+  EXPECT_NEAR(area_px(o.polygons[0], 256), ellipse, 0.05 * ellipse);
+  for (const glm::vec2& q : o.polygons[0].points)
+    EXPECT_NEAR(footprint_distance(o.footprints[0], relief_to_pixel(q, 256, 200), FootprintShape::ellipse), 0.0f, 0.3f);
+}
+
 TEST(Outline, ClosingBridgesSmallGapsOnly) {
   // Two strokes end to end with a 2 px gap: joined by a 2 px closing, apart without it.
   const std::vector<Stroke> strokes{stroke_at({50, 50}, {1, 0}, 40.0f, 0.75f), stroke_at({82, 50}, {1, 0}, 40.0f, 0.75f)};

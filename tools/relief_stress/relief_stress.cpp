@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
     }
   }
   const auto start = std::chrono::steady_clock::now();
-  std::map<std::string, size_t> skipped, failed, cases_by_kind;
+  std::map<std::string, size_t> skipped, failed, cases_by_kind, rejected_by_kind;
   size_t meshes = 0, crashes = 0, rejected_inputs = 0, outputs = 0;
   for (long i = 0; i < count; ++i) {
     if (only >= 0 && i != only) continue;
@@ -149,6 +149,7 @@ int main(int argc, char** argv) {
       ++cases_by_kind[name];
       if (!is_simple(outline, 0.02f * mean_edge_length(outline))) {
         ++rejected_inputs;  // the generator's fault, not the stage's: counted apart
+        ++rejected_by_kind[name];
         continue;
       }
       ++outputs;
@@ -179,7 +180,8 @@ int main(int argc, char** argv) {
   for (const auto& [k, n] : skipped) skips += n;
   for (const auto& [k, n] : failed) failures += n;
   std::printf("relief stress: %ld cases (seed %llu) in %.1f s\n", count, (unsigned long long)seed, seconds);
-  for (const auto& [k, n] : cases_by_kind) std::printf("  %-16s %zu cases\n", k.c_str(), n);
+  for (const auto& [k, n] : cases_by_kind)
+    std::printf("  %-16s %zu cases (%zu inputs not simple)\n", k.c_str(), n, rejected_by_kind[k]);
   std::printf("  outputs %zu: %zu meshes pass every check, %zu skipped, %zu fail a check, %zu exceptions\n", outputs,
               meshes, skips, failures, crashes);
   std::printf("  inputs the generator rejected as not simple: %zu\n", rejected_inputs);
