@@ -92,14 +92,22 @@ nlohmann::json report_json(const MeshesOptions& o, const ReliefParams& relief, c
           {"smoothing_held_back", r.smoothing_held_back},
           {"height", {{"mean", r.height_mean}, {"max", r.height_max}}},
           {"relief_parameters",
-           {{"style", o.style}, {"height_ratio", r.height_ratio}, {"profile", o.profile},
-            {"profile_samples", relief.inflate.profile_samples}, {"smooth_iterations", relief.smooth.iterations},
+           {{"style", o.style},
+            {"height_ratio", r.height_ratio},
+            {"profile", o.profile},
+            {"profile_samples", relief.inflate.profile_samples},
+            {"smooth_iterations", relief.smooth.iterations},
             {"smooth_lambda", {relief.smooth.lambda.x, relief.smooth.lambda.y, relief.smooth.lambda.z}},
-            {"closing_radius_px", relief.outline.closing_radius_px}, {"prune", relief.spine.prune},
+            {"closing_radius_px", relief.outline.closing_radius_px},
+            {"prune", relief.spine.prune},
             {"edge_swaps", relief.spine.edge_swaps}}},
           {"relief_ms",
-           {{"outline", r.ms.outline}, {"triangulate", r.ms.triangulate}, {"spine", r.ms.spine},
-            {"inflate", r.ms.inflate}, {"smooth", r.ms.smooth}, {"wall", r.ms.wall}}}};
+           {{"outline", r.ms.outline},
+            {"triangulate", r.ms.triangulate},
+            {"spine", r.ms.spine},
+            {"inflate", r.ms.inflate},
+            {"smooth", r.ms.smooth},
+            {"wall", r.ms.wall}}}};
 }
 
 void run_meshes(const MeshesOptions& o) {
@@ -157,7 +165,8 @@ void run_meshes(const MeshesOptions& o) {
       build_stroke_meshes(set.strokes, set.groups, canvas.canvas.width, canvas.canvas.height, relief);
   const double meshes_ms = clock.lap_ms();
   if (meshing.meshes.empty())
-    throw InputError(o.model, "none of its " + std::to_string(set.groups.size()) + " stroke groups could be meshed");
+    throw InputError(o.model,
+                     "none of its " + std::to_string(set.groups.size()) + " stroke groups could be meshed");
 
   progress.stage("write");
   const std::filesystem::path dir(o.output);
@@ -166,10 +175,17 @@ void run_meshes(const MeshesOptions& o) {
   const double write_ms = clock.lap_ms();
   nlohmann::json report = report_json(o, relief, meshing.report);
   report["model"] = o.model;
-  report["parameters"] = {{"seed", o.seed}, {"size", o.size}, {"r_min", o.r_min}, {"r_max", o.r_max}, {"k", o.k},
-                          {"direction", o.direction}, {"angle_threshold_degrees", o.angle}, {"window_length", o.window}};
+  report["parameters"] = {{"seed", o.seed},
+                          {"size", o.size},
+                          {"r_min", o.r_min},
+                          {"r_max", o.r_max},
+                          {"k", o.k},
+                          {"direction", o.direction},
+                          {"angle_threshold_degrees", o.angle},
+                          {"window_length", o.window}};
   report["canvas"] = {{"width", canvas.canvas.width}, {"height", canvas.canvas.height}};
-  report["strokes"] = {{"seeds", set.report.seeds}, {"strokes", set.report.strokes}, {"groups", set.report.groups}};
+  report["strokes"] = {
+      {"seeds", set.report.seeds}, {"strokes", set.report.strokes}, {"groups", set.report.groups}};
   report["timings_ms"] = {{"load", load_ms},     {"canvas", canvas_ms}, {"strokes", strokes_ms},
                           {"meshes", meshes_ms}, {"write", write_ms},   {"total", total.elapsed_ms()}};
   report["peak_memory_mib"] = peak_memory_mib();
@@ -185,37 +201,59 @@ void run_meshes(const MeshesOptions& o) {
 
 void add_meshes_command(CLI::App& app) {
   auto o = std::make_shared<MeshesOptions>();
-  CLI::App* cmd = app.add_subcommand("meshes", "Turn a model's stroke groups into volumetric stroke meshes; write "
-                                               "strokes.ply (relief space) and report.json");
+  CLI::App* cmd = app.add_subcommand("meshes",
+                                     "Turn a model's stroke groups into volumetric stroke meshes; write "
+                                     "strokes.ply (relief space) and report.json");
   cmd->add_option("MODEL", o->model, "Vertex-painted model (OBJ, PLY, OFF, STL, glTF, GLB)")->required();
   cmd->add_option("-o,--output", o->output, "Output folder (created when missing)")->required();
   cmd->add_option("--style", o->style, "Impasto oil, or a clay, bronze or stone relief (about 50x higher)")
-      ->check(CLI::IsMember({"oil", "clay", "bronze", "stone"}))->capture_default_str();
+      ->check(CLI::IsMember({"oil", "clay", "bronze", "stone"}))
+      ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Seed of every random choice")->capture_default_str();
-  cmd->add_option("--size", o->size, "Canvas width and height, pixels")->check(CLI::Range(16, 8192))->capture_default_str();
+  cmd->add_option("--size", o->size, "Canvas width and height, pixels")
+      ->check(CLI::Range(16, 8192))
+      ->capture_default_str();
   cmd->add_option("--r-min", o->r_min, "Poisson radius where red = 1 (dense), pixels")
-      ->check(CLI::Range(0.5f, 512.0f))->capture_default_str();
+      ->check(CLI::Range(0.5f, 512.0f))
+      ->capture_default_str();
   cmd->add_option("--r-max", o->r_max, "Poisson radius where red = 0 (sparse), pixels, >= --r-min")
-      ->check(CLI::Range(0.5f, 512.0f))->capture_default_str();
-  cmd->add_option("--k", o->k, "Candidates per active sample")->check(CLI::Range(1, 1000))->capture_default_str();
-  cmd->add_option("--direction", o->direction, "Stroke direction: contour tangent, image gradient or curvature")
-      ->check(CLI::IsMember({"contour", "gradient", "curvature"}))->capture_default_str();
-  cmd->add_option("--angle", o->angle, "Merge angle threshold, degrees")->check(CLI::Range(0.0f, 90.0f))->capture_default_str();
+      ->check(CLI::Range(0.5f, 512.0f))
+      ->capture_default_str();
+  cmd->add_option("--k", o->k, "Candidates per active sample")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  cmd->add_option("--direction", o->direction,
+                  "Stroke direction: contour tangent, image gradient or curvature")
+      ->check(CLI::IsMember({"contour", "gradient", "curvature"}))
+      ->capture_default_str();
+  cmd->add_option("--angle", o->angle, "Merge angle threshold, degrees")
+      ->check(CLI::Range(0.0f, 90.0f))
+      ->capture_default_str();
   cmd->add_option("--window", o->window, "Merge window length, pixels (sides in the golden ratio)")
-      ->check(CLI::Range(0.5f, 4096.0f))->capture_default_str();
-  cmd->add_option("--profile", o->profile, "Inflation profile: quarter ellipse along spine-boundary edges, or "
-                                           "the square root of a Poisson solution")
-      ->check(CLI::IsMember({"ellipse", "poisson"}))->capture_default_str();
+      ->check(CLI::Range(0.5f, 4096.0f))
+      ->capture_default_str();
+  cmd->add_option("--profile", o->profile,
+                  "Inflation profile: quarter ellipse along spine-boundary edges, or "
+                  "the square root of a Poisson solution")
+      ->check(CLI::IsMember({"ellipse", "poisson"}))
+      ->capture_default_str();
   cmd->add_option("--samples", o->samples, "Points inserted on each spine-to-boundary edge")
-      ->check(CLI::Range(0, 32))->capture_default_str();
-  cmd->add_option("--smooth", o->smooth, "Umbrella smoothing passes")->check(CLI::Range(0, 1000))->capture_default_str();
+      ->check(CLI::Range(0, 32))
+      ->capture_default_str();
+  cmd->add_option("--smooth", o->smooth, "Umbrella smoothing passes")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
   cmd->add_option("--closing", o->closing, "Disc radius of the outline's morphological closing, pixels")
-      ->check(CLI::Range(0.0f, 64.0f))->capture_default_str();
-  cmd->add_option("--height-ratio", o->height_ratio, "Spine height per unit of spine-to-outline distance; 0 = the "
-                                                     "style's calibrated ratio")
-      ->check(CLI::Range(0.0f, 1000.0f))->capture_default_str();
+      ->check(CLI::Range(0.0f, 64.0f))
+      ->capture_default_str();
+  cmd->add_option("--height-ratio", o->height_ratio,
+                  "Spine height per unit of spine-to-outline distance; 0 = the "
+                  "style's calibrated ratio")
+      ->check(CLI::Range(0.0f, 1000.0f))
+      ->capture_default_str();
   cmd->add_option("--threads", o->threads, "Worker threads; 0 = all cores (the output does not depend on it)")
-      ->check(CLI::Range(0u, 256u))->capture_default_str();
+      ->check(CLI::Range(0u, 256u))
+      ->capture_default_str();
   add_common_options(cmd, &o->common);
   cmd->callback([o] { run_meshes(*o); });
 }

@@ -43,9 +43,9 @@ void add_times(MeshingTimes* to, const MeshingTimes& from) {
 
 }  // namespace
 
-bool mesh_polygon(const Polygon& polygon, std::span<const Footprint> relief_footprints, glm::vec3 fallback_color,
-                  const ReliefParams& params, StrokeMesh* out, std::string* skip_reason, MeshingTimes* times,
-                  MeshingReport* counts) {
+bool mesh_polygon(const Polygon& polygon, std::span<const Footprint> relief_footprints,
+                  glm::vec3 fallback_color, const ReliefParams& params, StrokeMesh* out,
+                  std::string* skip_reason, MeshingTimes* times, MeshingReport* counts) {
   MeshingTimes local;
   Stopwatch clock;
   // Work about the polygon's centre: float coordinates then resolve the stroke's own detail, not its
@@ -126,7 +126,8 @@ MeshingResult build_stroke_meshes(const std::vector<Stroke>& strokes, const std:
     if (outline.report.unrepairable) o.skipped[kSkipNotSimple] += outline.report.unrepairable;
     std::vector<Footprint> footprints;
     footprints.reserve(outline.footprints.size());
-    for (const Footprint& f : outline.footprints) footprints.push_back(footprint_in_relief(f, canvas_width, canvas_height));
+    for (const Footprint& f : outline.footprints)
+      footprints.push_back(footprint_in_relief(f, canvas_width, canvas_height));
     for (const Polygon& polygon : outline.polygons) {
       StrokeMesh mesh;
       std::string reason;
@@ -143,7 +144,8 @@ MeshingResult build_stroke_meshes(const std::vector<Stroke>& strokes, const std:
   MeshingResult result;
   MeshingReport& report = result.report;
   report.groups = groups.size();
-  report.height_ratio = params.inflate.height_ratio > 0.0f ? params.inflate.height_ratio : height_ratio(params.style);
+  report.height_ratio =
+      params.inflate.height_ratio > 0.0f ? params.inflate.height_ratio : height_ratio(params.style);
   double volume = 0.0, area = 0.0;
   for (GroupOutput& o : outputs) {
     if (!o.meshes.empty()) ++report.meshed;

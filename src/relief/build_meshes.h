@@ -19,12 +19,12 @@
 namespace relievo {
 
 struct ReliefParams {
-  Style style = Style::oil;     ///< sets inflate.height_ratio when that is ≤ 0
+  Style style = Style::oil;  ///< sets inflate.height_ratio when that is ≤ 0
   OutlineParams outline;
   SpineParams spine;
-  InflateParams inflate;        ///< height_ratio ≤ 0 (the default) = height_ratio(style)
+  InflateParams inflate;  ///< height_ratio ≤ 0 (the default) = height_ratio(style)
   SmoothParams smooth;
-  unsigned threads = 0;         ///< worker threads; 0 = all cores. The result does not depend on it.
+  unsigned threads = 0;  ///< worker threads; 0 = all cores. The result does not depend on it.
 };
 
 /// Stage timings in milliseconds, each summed over all groups as the worker threads measured them (so
@@ -35,18 +35,18 @@ struct MeshingTimes {
 };
 
 struct MeshingReport {
-  size_t groups = 0;         ///< groups given
-  size_t meshed = 0;         ///< groups that produced at least one mesh
-  size_t meshes = 0;         ///< meshes produced (a group whose outline has several pieces gives several)
+  size_t groups = 0;  ///< groups given
+  size_t meshed = 0;  ///< groups that produced at least one mesh
+  size_t meshes = 0;  ///< meshes produced (a group whose outline has several pieces gives several)
   std::map<std::string, size_t> skipped;  ///< reason → count, over pieces (see kSkip*); a group counts as
                                           ///< skipped under its outline reason, a piece under its own
   size_t vertices = 0, triangles = 0;     ///< over all meshes
   size_t spine_vertices = 0;
-  size_t outline_repairs = 0;             ///< OutlineReport::repairs summed
+  size_t outline_repairs = 0;  ///< OutlineReport::repairs summed
   size_t fan_retreats = 0, swaps = 0, smoothing_held_back = 0;
-  float height_mean = 0.0f;  ///< area-weighted mean height over the meshes' footprints, relief units
-  float height_max = 0.0f;   ///< relief units
-  float height_ratio = 0.0f; ///< the ratio used
+  float height_mean = 0.0f;   ///< area-weighted mean height over the meshes' footprints, relief units
+  float height_max = 0.0f;    ///< relief units
+  float height_ratio = 0.0f;  ///< the ratio used
   MeshingTimes ms;
   size_t skipped_total() const {
     size_t n = 0;
@@ -74,8 +74,8 @@ MeshingResult build_stroke_meshes(const std::vector<Stroke>& strokes, const std:
 /// One polygon (relief space) through triangulate → spine → inflate → smooth → normals; colours from the
 /// relief-space footprints (or fallback_color). Returns false with `skip_reason` set when it cannot be
 /// meshed. `times` (may be null) accumulates the stage timings.
-bool mesh_polygon(const Polygon& polygon, std::span<const Footprint> relief_footprints, glm::vec3 fallback_color,
-                  const ReliefParams& params, StrokeMesh* out, std::string* skip_reason, MeshingTimes* times = nullptr,
-                  MeshingReport* counts = nullptr);
+bool mesh_polygon(const Polygon& polygon, std::span<const Footprint> relief_footprints,
+                  glm::vec3 fallback_color, const ReliefParams& params, StrokeMesh* out,
+                  std::string* skip_reason, MeshingTimes* times = nullptr, MeshingReport* counts = nullptr);
 
 }  // namespace relievo

@@ -26,7 +26,8 @@ std::vector<std::vector<glm::vec2>> contour_loops(const Image<float>& field) {
       const float a = at(i0, j0), b = at(i1, j1);
       const float t = a / (a - b);
       id = int32_t(point.size());
-      point.push_back(glm::vec2(float(i0) + t * float(i1 - i0) - 1.0f, float(j0) + t * float(j1 - j0) - 1.0f));
+      point.push_back(
+          glm::vec2(float(i0) + t * float(i1 - i0) - 1.0f, float(j0) + t * float(j1 - j0) - 1.0f));
       next.push_back(-1);
     }
     return id;

@@ -30,7 +30,9 @@ void link_half_edges(SpineMesh* mesh) {
 
 namespace {
 
-double orient(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
+double orient(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) {
+  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
 
 // > 0 when d lies inside the circle through the counter-clockwise triangle (a, b, c).
 double in_circle(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 d) {
@@ -61,12 +63,12 @@ size_t swap_edges(SpineMesh* mesh, size_t max_swaps) {
     const uint32_t p = vertex(he), q = vertex(next(he)), r = vertex(next(next(he)));
     const uint32_t s = vertex(next(next(tw)));
     const bool ps = mesh->is_spine(p), qs = mesh->is_spine(q), rs = mesh->is_spine(r), ss = mesh->is_spine(s);
-    if (ps && qs) continue;       // a spine edge
-    if (rs == ss) continue;       // the new edge would join two spine or two boundary vertices
+    if (ps && qs) continue;  // a spine edge
+    if (rs == ss) continue;  // the new edge would join two spine or two boundary vertices
     const glm::dvec2 P(mesh->vertices[p]), Q(mesh->vertices[q]), R(mesh->vertices[r]), S(mesh->vertices[s]);
     const double scale = glm::dot(Q - P, Q - P) + glm::dot(R - S, R - S);
     if (!(orient(P, S, R) > 1e-9 * scale) || !(orient(S, Q, R) > 1e-9 * scale)) continue;  // not convex
-    if (!(in_circle(P, Q, R, S) > 1e-12 * scale * scale)) continue;                          // already Delaunay
+    if (!(in_circle(P, Q, R, S) > 1e-12 * scale * scale)) continue;                        // already Delaunay
     // Outer half-edges before the swap.
     const int32_t qr = opp[size_t(next(he))], rp = opp[size_t(next(next(he)))];
     const int32_t ps_ = opp[size_t(next(tw))], sq = opp[size_t(next(next(tw)))];

@@ -2,17 +2,17 @@
 // outline, §2.3.2), plain data with no CGAL types.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <vector>
 
 namespace relievo {
 
 struct FlatMesh {
-  std::vector<glm::vec2> vertices;     ///< #V, exactly the polygon's points, same order and indices
-  std::vector<uint32_t> loop_starts;   ///< the polygon's loops (copied): loop i = [loop_starts[i], loop_starts[i+1])
-  std::vector<glm::uvec3> triangles;   ///< #F, counter-clockwise (x right, y up)
+  std::vector<glm::vec2> vertices;  ///< #V, exactly the polygon's points, same order and indices
+  std::vector<uint32_t>
+      loop_starts;  ///< the polygon's loops (copied): loop i = [loop_starts[i], loop_starts[i+1])
+  std::vector<glm::uvec3> triangles;  ///< #F, counter-clockwise (x right, y up)
   /// #F: neighbors[f][k] is the triangle across edge k = (triangles[f][k], triangles[f][(k+1)%3]), or -1 when
   /// that edge is on the outline (a constraint).
   std::vector<glm::ivec3> neighbors;

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <glm/glm.hpp>
-
 #include <span>
 #include <vector>
 
@@ -17,11 +16,11 @@ enum class FootprintShape {
 };
 
 struct Footprint {
-  glm::vec2 center{0.0f};          ///< pixels
-  glm::vec2 direction{1.0f, 0.0f}; ///< unit long axis
-  float half_length = 0.5f;        ///< pixels, ≥ half_width
-  float half_width = 0.5f;         ///< pixels, > 0
-  glm::vec3 color{0.0f};           ///< linear RGB
+  glm::vec2 center{0.0f};           ///< pixels
+  glm::vec2 direction{1.0f, 0.0f};  ///< unit long axis
+  float half_length = 0.5f;         ///< pixels, ≥ half_width
+  float half_width = 0.5f;          ///< pixels, > 0
+  glm::vec3 color{0.0f};            ///< linear RGB
 };
 
 /// The footprint of a stroke; widths below min_width_px are raised to it, lengths below the width too.

@@ -23,8 +23,8 @@ Footprint footprint_in_relief(const Footprint& f, int canvas_width, int canvas_h
 namespace {
 
 // Splits the quad (a, b, c, d), counter-clockwise and convex, along its shorter diagonal.
-void emit_quad(std::vector<glm::uvec3>* out, const std::vector<glm::vec3>& p, uint32_t a, uint32_t b, uint32_t c,
-               uint32_t d) {
+void emit_quad(std::vector<glm::uvec3>* out, const std::vector<glm::vec3>& p, uint32_t a, uint32_t b,
+               uint32_t c, uint32_t d) {
   const glm::vec3 ac = p[c] - p[a], bd = p[d] - p[b];
   if (glm::dot(ac, ac) <= glm::dot(bd, bd)) {
     out->push_back({a, b, c});
@@ -110,8 +110,8 @@ InflateResult inflate(const SpineMesh& spine, std::span<const Footprint> footpri
       // (b, s1, s2): chains along he0 (b→s1) for s1 and he2 (s2→b) for s2.
       const uint32_t b = t[r];
       for (uint32_t j = 0; j < n; ++j)
-        emit_quad(&mesh.triangles, mesh.positions, chain_point(he0, j), chain_point(he2, j), chain_point(he2, j + 1),
-                  chain_point(he0, j + 1));
+        emit_quad(&mesh.triangles, mesh.positions, chain_point(he0, j), chain_point(he2, j),
+                  chain_point(he2, j + 1), chain_point(he0, j + 1));
       mesh.triangles.push_back({chain_point(he0, n), chain_point(he2, n), b});
     }
   }
@@ -131,7 +131,8 @@ InflateResult inflate(const SpineMesh& spine, std::span<const Footprint> footpri
       for (size_t v = 0; v < nv; ++v) mesh.positions[v].z = z[v];
     }
   }
-  for (const glm::vec3& p : mesh.positions) result.report.height_max = std::max(result.report.height_max, p.z);
+  for (const glm::vec3& p : mesh.positions)
+    result.report.height_max = std::max(result.report.height_max, p.z);
 
   mesh.colors.resize(mesh.positions.size());
   if (footprints.empty()) {
@@ -140,7 +141,8 @@ InflateResult inflate(const SpineMesh& spine, std::span<const Footprint> footpri
     std::fill(mesh.colors.begin(), mesh.colors.end(), footprints[0].color);
   } else {
     for (size_t v = 0; v < mesh.positions.size(); ++v)
-      mesh.colors[v] = footprints[footprint_under(footprints, glm::vec2(mesh.positions[v]), params.shape)].color;
+      mesh.colors[v] =
+          footprints[footprint_under(footprints, glm::vec2(mesh.positions[v]), params.shape)].color;
   }
   if (params.normals) mesh.normals = vertex_normals(mesh.positions, mesh.triangles);
   return result;

@@ -20,23 +20,24 @@ enum class Profile {
 };
 
 struct InflateParams {
-  float height_ratio = 0.0f;   ///< z per unit of spine-to-boundary distance; ≤ 0 = height_ratio(Style::oil)
-  int profile_samples = 5;     ///< points inserted on each spine→boundary edge (≥ 0)
+  float height_ratio = 0.0f;  ///< z per unit of spine-to-boundary distance; ≤ 0 = height_ratio(Style::oil)
+  int profile_samples = 5;    ///< points inserted on each spine→boundary edge (≥ 0)
   Profile profile = Profile::ellipse;
-  bool fix_jags = true;        ///< raise spine vertices lower than all their spine neighbours
+  bool fix_jags = true;  ///< raise spine vertices lower than all their spine neighbours
   FootprintShape shape = FootprintShape::capsule;  ///< footprint shape for the colour look-up
-  bool normals = true;         ///< compute normals (false leaves them empty, for callers that smooth next)
+  bool normals = true;  ///< compute normals (false leaves them empty, for callers that smooth next)
 };
 
 struct InflateReport {
   size_t spine_vertices = 0;
-  size_t jags_fixed = 0;         ///< spine heights raised by the jag fix
-  size_t poisson_iterations = 0; ///< conjugate-gradient iterations (poisson profile)
-  float height_max = 0.0f;       ///< relief units
+  size_t jags_fixed = 0;          ///< spine heights raised by the jag fix
+  size_t poisson_iterations = 0;  ///< conjugate-gradient iterations (poisson profile)
+  float height_max = 0.0f;        ///< relief units
 };
 
 struct InflateResult {
-  StrokeMesh mesh;  ///< vertices: outline first (same indices as the spine mesh), then spine, then profile points
+  StrokeMesh
+      mesh;  ///< vertices: outline first (same indices as the spine mesh), then spine, then profile points
   InflateReport report;
 };
 

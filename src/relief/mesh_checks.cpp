@@ -23,7 +23,9 @@ uint32_t find(std::vector<uint32_t>& parent, uint32_t x) {
   return x;
 }
 
-bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(glm::vec3 v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 }  // namespace
 
@@ -33,8 +35,8 @@ MeshCheck check_stroke_mesh(const StrokeMesh& mesh, const Polygon* outline, cons
     if (c.failure.empty()) c.failure = why;
   };
   const size_t nv = mesh.positions.size(), nf = mesh.triangles.size();
-  c.sizes = nv > 0 && nf > 0 && mesh.normals.size() == nv && mesh.colors.size() == nv && mesh.boundary.size() == nv &&
-            mesh.spine.size() == nv;
+  c.sizes = nv > 0 && nf > 0 && mesh.normals.size() == nv && mesh.colors.size() == nv &&
+            mesh.boundary.size() == nv && mesh.spine.size() == nv;
   for (const glm::uvec3& t : mesh.triangles)
     if (t.x >= nv || t.y >= nv || t.z >= nv || t.x == t.y || t.y == t.z || t.z == t.x) c.sizes = false;
   for (size_t v = 0; c.sizes && v < nv; ++v)
@@ -87,13 +89,16 @@ MeshCheck check_stroke_mesh(const StrokeMesh& mesh, const Polygon* outline, cons
     for (uint32_t k = 0; k < 3; ++k) {
       const uint32_t v = mesh.triangles[f][k], root = find(parent, 3 * f + k);
       referenced[v] = 1;
-      if (fan[v] < 0) fan[v] = root;
-      else if (fan[v] != int64_t(root)) c.manifold = false;
+      if (fan[v] < 0)
+        fan[v] = root;
+      else if (fan[v] != int64_t(root))
+        c.manifold = false;
     }
   for (uint8_t r : referenced)
     if (!r) c.manifold = false;
   c.euler = int(nv) - int(edges) + int(nf);
-  if (!c.manifold) fail("not a 2-manifold (edge with > 2 faces, inconsistent orientation, pinched or unused vertex)");
+  if (!c.manifold)
+    fail("not a 2-manifold (edge with > 2 faces, inconsistent orientation, pinched or unused vertex)");
 
   // Boundary loops.
   std::vector<uint8_t> seen(nv, 0);
@@ -101,13 +106,17 @@ MeshCheck check_stroke_mesh(const StrokeMesh& mesh, const Polygon* outline, cons
     if (boundary_next[v] < 0 || seen[v]) continue;
     size_t u = v, steps = 0;
     while (!seen[u] && boundary_next[u] >= 0 && steps++ <= nv) seen[u] = 1, u = size_t(boundary_next[u]);
-    if (u == v) ++c.boundary_loops;
-    else c.manifold = false;
+    if (u == v)
+      ++c.boundary_loops;
+    else
+      c.manifold = false;
   }
   // Without the outline, any number of loops is fine as long as the mesh is one disc with holes.
   const size_t loops = outline ? outline->loop_count() : std::max<size_t>(1, c.boundary_loops);
-  if (c.euler != 1 - int(loops - 1)) fail("Euler characteristic " + std::to_string(c.euler) + ", expected " + std::to_string(2 - int(loops)));
-  if (c.boundary_loops != loops) fail(std::to_string(c.boundary_loops) + " boundary loops, expected " + std::to_string(loops));
+  if (c.euler != 1 - int(loops - 1))
+    fail("Euler characteristic " + std::to_string(c.euler) + ", expected " + std::to_string(2 - int(loops)));
+  if (c.boundary_loops != loops)
+    fail(std::to_string(c.boundary_loops) + " boundary loops, expected " + std::to_string(loops));
   c.boundary_flags = true;
   for (size_t v = 0; v < nv; ++v)
     if (bool(on_boundary_edge[v]) != bool(mesh.boundary[v])) c.boundary_flags = false;
@@ -135,7 +144,9 @@ MeshCheck check_stroke_mesh(const StrokeMesh& mesh, const Polygon* outline, cons
     if (mesh.boundary[v]) {
       if (z != 0.0f) c.boundary_on_canvas = false;
       boundary_points.push_back(glm::vec2(mesh.positions[v]));
-      if (boundary_next[v] >= 0) boundary_length += glm::distance(glm::vec2(mesh.positions[v]), glm::vec2(mesh.positions[size_t(boundary_next[v])]));
+      if (boundary_next[v] >= 0)
+        boundary_length +=
+            glm::distance(glm::vec2(mesh.positions[v]), glm::vec2(mesh.positions[size_t(boundary_next[v])]));
     }
   }
   if (!c.boundary_on_canvas) fail("a boundary vertex is off the canvas (z != 0)");
@@ -149,21 +160,26 @@ MeshCheck check_stroke_mesh(const StrokeMesh& mesh, const Polygon* outline, cons
     c.boundary_on_outline = expected == boundary_points;
     if (!c.boundary_on_outline) fail("the boundary vertices are not the outline's points");
   }
-  const float edge = outline ? mean_edge_length(*outline)
-                             : (boundary_points.empty() ? 0.0f : float(boundary_length / double(boundary_points.size())));
+  const float edge =
+      outline ? mean_edge_length(*outline)
+              : (boundary_points.empty() ? 0.0f : float(boundary_length / double(boundary_points.size())));
   c.area_epsilon = params.min_area_fraction * edge * edge;
-  if (!(c.min_area >= c.area_epsilon)) fail("a triangle of area " + std::to_string(c.min_area) + " below ε = " + std::to_string(c.area_epsilon));
+  if (!(c.min_area >= c.area_epsilon))
+    fail("a triangle of area " + std::to_string(c.min_area) + " below ε = " + std::to_string(c.area_epsilon));
 
   // Spine dips, over the edges joining two spine vertices.
   std::vector<glm::uvec2> spine_edges;
   for (size_t i = 0; i < half.size(); ++i) {
     const HalfEdge& h = half[i];
-    if ((i == 0 || half[i - 1].key != h.key) && mesh.spine[h.from] && mesh.spine[h.to]) spine_edges.push_back({h.from, h.to});
+    if ((i == 0 || half[i - 1].key != h.key) && mesh.spine[h.from] && mesh.spine[h.to])
+      spine_edges.push_back({h.from, h.to});
   }
   std::vector<float> z(nv);
-  for (size_t v = 0; v < nv; ++v) z[v] = mesh.spine[v] ? mesh.positions[v].z : std::numeric_limits<float>::max();
+  for (size_t v = 0; v < nv; ++v)
+    z[v] = mesh.spine[v] ? mesh.positions[v].z : std::numeric_limits<float>::max();
   c.spine_dips = count_spine_dips(spine_edges, z, params.spine_dip_tolerance * height_max);
-  if (c.spine_dips) fail(std::to_string(c.spine_dips) + " spine vertices lower than all their spine neighbours");
+  if (c.spine_dips)
+    fail(std::to_string(c.spine_dips) + " spine vertices lower than all their spine neighbours");
   return c;
 }
 

@@ -8,7 +8,8 @@ namespace relievo {
 namespace {
 
 // atan2(y, x) for y > 0 (the corner angle of a triangle, in (0, π)), within 1e-5 rad: a polynomial for
-// atan on [−1, 1] (Abramowitz & Stegun 4.4.49-style minimax) — plenty for weighting normals, and no libm call.
+// atan on [−1, 1] (Abramowitz & Stegun 4.4.49-style minimax) — plenty for weighting normals, and no libm
+// call.
 float corner_angle(float y, float x) {
   const auto atan_unit = [](float a) {
     const float a2 = a * a;
@@ -22,7 +23,8 @@ float corner_angle(float y, float x) {
 
 }  // namespace
 
-std::vector<glm::vec3> vertex_normals(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles) {
+std::vector<glm::vec3> vertex_normals(std::span<const glm::vec3> positions,
+                                      std::span<const glm::uvec3> triangles) {
   // Accumulate in 16-byte vec4s: read-modify-write of 12-byte vec3s that neighbouring triangles share
   // defeats store-to-load forwarding and costs ~3× the whole loop.
   std::vector<glm::vec4> sum(positions.size(), glm::vec4(0.0f));
@@ -35,7 +37,8 @@ std::vector<glm::vec3> vertex_normals(std::span<const glm::vec3> positions, std:
     const glm::vec4 unit(face / twice_area, 0.0f);
     // At every corner |a × b| is twice the area, so each angle is atan2(2·area, a · b).
     // The third angle is what the other two leave of π.
-    const float a0 = corner_angle(twice_area, -glm::dot(e0, e2)), a1 = corner_angle(twice_area, -glm::dot(e1, e0));
+    const float a0 = corner_angle(twice_area, -glm::dot(e0, e2)),
+                a1 = corner_angle(twice_area, -glm::dot(e1, e0));
     sum[t.x] += a0 * unit;
     sum[t.y] += a1 * unit;
     sum[t.z] += std::max(0.0f, 3.14159265f - a0 - a1) * unit;

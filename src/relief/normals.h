@@ -2,7 +2,6 @@
 #pragma once
 
 #include <glm/glm.hpp>
-
 #include <span>
 #include <vector>
 
@@ -11,6 +10,7 @@ namespace relievo {
 /// Unit angle-weighted normals of a triangle mesh; vertices with no non-degenerate face get (0, 0, 1).
 /// @param positions  #V
 /// @param triangles  #F, counter-clockwise seen from outside (+z for stroke meshes)
-std::vector<glm::vec3> vertex_normals(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles);
+std::vector<glm::vec3> vertex_normals(std::span<const glm::vec3> positions,
+                                      std::span<const glm::uvec3> triangles);
 
 }  // namespace relievo

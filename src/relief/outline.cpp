@@ -13,7 +13,7 @@ namespace relievo {
 namespace {
 
 struct Mask {
-  Image<float> inside;  ///< > 0 inside the closed union of footprints
+  Image<float> inside;     ///< > 0 inside the closed union of footprints
   glm::vec2 origin{0.0f};  ///< pixel position of node (0, 0)
   float cell = 1.0f;
 };
@@ -36,7 +36,8 @@ Mask rasterize(std::span<const Footprint> footprints, const OutlineParams& param
   Mask mask;
   mask.cell = cell;
   mask.origin = lo + 0.5f * cell;
-  const int nx = std::max(2, int(std::ceil((hi.x - lo.x) / cell))), ny = std::max(2, int(std::ceil((hi.y - lo.y) / cell)));
+  const int nx = std::max(2, int(std::ceil((hi.x - lo.x) / cell))),
+            ny = std::max(2, int(std::ceil((hi.y - lo.y) / cell)));
   constexpr float kFar = 1e30f;
   Image<float> distance(nx, ny, kFar);
   for (const Footprint& f : footprints) {
@@ -58,7 +59,8 @@ Mask rasterize(std::span<const Footprint> footprints, const OutlineParams& param
     return mask;
   }
   Image<uint8_t> beyond_dilation(nx, ny);
-  for (size_t k = 0; k < distance.pixels.size(); ++k) beyond_dilation.pixels[k] = distance.pixels[k] > r ? 1 : 0;
+  for (size_t k = 0; k < distance.pixels.size(); ++k)
+    beyond_dilation.pixels[k] = distance.pixels[k] > r ? 1 : 0;
   const Image<float> squared = squared_distance_transform(beyond_dilation);
   for (size_t k = 0; k < distance.pixels.size(); ++k) {
     const float eroded = std::sqrt(squared.pixels[k]) * cell - r - 0.5f * cell;
@@ -81,15 +83,15 @@ struct Piece {
 
 // Builds the relief-space polygon of a piece: simplify, resample at `edge` px (or keep the simplified
 // loops when edge ≤ 0), convert. Returns false when the result is not simple.
-bool polygon_of(const std::vector<std::vector<glm::vec2>>& simplified, float edge,
-                float min_separation_px, bool with_holes, const OutlineParams& params, int w, int h,
-                Polygon* out) {
+bool polygon_of(const std::vector<std::vector<glm::vec2>>& simplified, float edge, float min_separation_px,
+                bool with_holes, const OutlineParams& params, int w, int h, Polygon* out) {
   Polygon polygon;
   const size_t loops = with_holes ? simplified.size() : 1;
   for (size_t l = 0; l < loops; ++l) {
     const std::vector<glm::vec2>& source = simplified[l];
     const std::vector<glm::vec2> loop =
-        edge > 0.0f ? resample_closed(source, edge, params.min_loop_points, params.max_polygon_points) : source;
+        edge > 0.0f ? resample_closed(source, edge, params.min_loop_points, params.max_polygon_points)
+                    : source;
     polygon.add_loop(to_relief(loop, w, h));
   }
   if (!is_simple(polygon, min_separation_px / float(w))) return false;
@@ -99,8 +101,8 @@ bool polygon_of(const std::vector<std::vector<glm::vec2>>& simplified, float edg
 
 }  // namespace
 
-Outline outline_group(std::span<const Stroke> strokes, const Group& group, int canvas_width, int canvas_height,
-                      const OutlineParams& params) {
+Outline outline_group(std::span<const Stroke> strokes, const Group& group, int canvas_width,
+                      int canvas_height, const OutlineParams& params) {
   if (canvas_width <= 0 || canvas_height <= 0)
     throw InputError("canvas", "size " + std::to_string(canvas_width) + "x" + std::to_string(canvas_height) +
                                    " is not positive");
@@ -130,7 +132,8 @@ Outline outline_group(std::span<const Stroke> strokes, const Group& group, int c
   std::nth_element(widths.begin(), widths.begin() + long(widths.size() / 2), widths.end());
   const float median_width = widths[widths.size() / 2];
   const float mean_width = float(width_sum / double(widths.size()));
-  const float cell = params.cell_px > 0.0f ? params.cell_px : std::clamp(mean_width / 4.0f, 1.0f / 8.0f, 1.0f);
+  const float cell =
+      params.cell_px > 0.0f ? params.cell_px : std::clamp(mean_width / 4.0f, 1.0f / 8.0f, 1.0f);
 
   const Mask mask = rasterize(out.footprints, params, cell);
   out.report.mask_width = mask.inside.width;
@@ -174,7 +177,8 @@ Outline outline_group(std::span<const Stroke> strokes, const Group& group, int c
     return out;
   }
 
-  float edge = params.edge_length_px > 0.0f ? params.edge_length_px : std::clamp(0.35f * median_width, 0.75f, 4.0f);
+  float edge =
+      params.edge_length_px > 0.0f ? params.edge_length_px : std::clamp(0.35f * median_width, 0.75f, 4.0f);
   out.report.edge_length_px = edge;
   for (const Piece& piece : pieces) {
     std::vector<std::vector<glm::vec2>> simplified;
@@ -187,14 +191,15 @@ Outline outline_group(std::span<const Stroke> strokes, const Group& group, int c
     };
     add(piece.outer);
     for (const auto& hole : piece.holes) add(hole);
-    const float piece_edge = std::max(edge, float(total_perimeter / double(std::max(3, params.max_polygon_points))));
+    const float piece_edge =
+        std::max(edge, float(total_perimeter / double(std::max(3, params.max_polygon_points))));
     const float min_separation = 0.05f * piece_edge;
     const auto fits = [&](float e) {
       return total_perimeter / double(e) <= double(params.max_polygon_points) + 0.5;
     };
     Polygon polygon;
-    bool ok = polygon_of(simplified, piece_edge, min_separation, true, params, canvas_width,
-                         canvas_height, &polygon);
+    bool ok = polygon_of(simplified, piece_edge, min_separation, true, params, canvas_width, canvas_height,
+                         &polygon);
     for (float e : {0.5f * piece_edge, 0.25f * piece_edge}) {
       if (ok || !fits(e)) break;
       ++out.report.repairs;

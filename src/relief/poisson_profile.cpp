@@ -13,7 +13,8 @@ PoissonProfile poisson_profile(std::span<const glm::vec3> positions, std::span<c
   std::vector<double> rhs(nv, 0.0), diagonal(nv, 0.0);
   for (size_t f = 0; f < nf; ++f) {
     const glm::uvec3 t = triangles[f];
-    const glm::dvec2 p[3] = {glm::dvec2(positions[t.x]), glm::dvec2(positions[t.y]), glm::dvec2(positions[t.z])};
+    const glm::dvec2 p[3] = {glm::dvec2(positions[t.x]), glm::dvec2(positions[t.y]),
+                             glm::dvec2(positions[t.z])};
     const glm::dvec2 e01 = p[1] - p[0], e02 = p[2] - p[0];
     const double area2 = e01.x * e02.y - e01.y * e02.x;
     if (!(area2 > 0.0)) continue;

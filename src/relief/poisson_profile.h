@@ -4,10 +4,9 @@
 // height R.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstddef>
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <span>
 #include <vector>
 
@@ -23,6 +22,7 @@ struct PoissonProfile {
 /// @param triangles  #F counter-clockwise
 /// @param fixed      #V, non-zero = boundary (f = 0)
 PoissonProfile poisson_profile(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
-                               std::span<const uint8_t> fixed, double tolerance = 1e-7, size_t max_iterations = 2000);
+                               std::span<const uint8_t> fixed, double tolerance = 1e-7,
+                               size_t max_iterations = 2000);
 
 }  // namespace relievo

@@ -30,7 +30,8 @@ double signed_area2(std::span<const glm::vec2> loop) {
 
 double perimeter(std::span<const glm::vec2> loop) {
   double sum = 0.0;
-  for (size_t i = 0; i < loop.size(); ++i) sum += glm::distance(glm::dvec2(loop[i]), glm::dvec2(loop[(i + 1) % loop.size()]));
+  for (size_t i = 0; i < loop.size(); ++i)
+    sum += glm::distance(glm::dvec2(loop[i]), glm::dvec2(loop[(i + 1) % loop.size()]));
   return sum;
 }
 
@@ -53,7 +54,9 @@ double point_segment_distance2(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
   return glm::dot(d, d);
 }
 
-double orient(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
+double orient(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) {
+  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
 
 bool segments_cross(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 d) {
   const double o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
@@ -177,7 +180,9 @@ bool is_simple(const Polygon& polygon, float min_separation) {
   const double cell = std::max({longest, sep, 1e-12, std::max(hi.x - lo.x, hi.y - lo.y) / 512.0});
   const int gx = int((hi.x - lo.x + 2.0 * sep) / cell) + 1, gy = int((hi.y - lo.y + 2.0 * sep) / cell) + 1;
   std::vector<uint32_t> count(size_t(gx) * size_t(gy) + 1, 0);
-  struct Box { int x0, y0, x1, y1; };
+  struct Box {
+    int x0, y0, x1, y1;
+  };
   std::vector<Box> boxes(n);
   for (uint32_t i = 0; i < n; ++i) {
     const glm::dvec2 a(polygon.points[i]), b(polygon.points[polygon.next(i)]);

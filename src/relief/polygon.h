@@ -3,9 +3,8 @@
 // resampling, simplicity).
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <span>
 #include <vector>
 
@@ -15,8 +14,9 @@ namespace relievo {
 /// are holes inside it, clockwise. Consecutive points of a loop are joined, and its last point to its
 /// first (the first point is not repeated).
 struct Polygon {
-  std::vector<glm::vec2> points;      ///< all loops' points, loop after loop
-  std::vector<uint32_t> loop_starts;  ///< loop i is points[loop_starts[i], loop_starts[i + 1]); size = loops + 1
+  std::vector<glm::vec2> points;  ///< all loops' points, loop after loop
+  std::vector<uint32_t>
+      loop_starts;  ///< loop i is points[loop_starts[i], loop_starts[i + 1]); size = loops + 1
 
   size_t loop_count() const { return loop_starts.empty() ? 0 : loop_starts.size() - 1; }
   std::span<const glm::vec2> loop(size_t i) const {

@@ -31,7 +31,9 @@ glm::vec3 umbrella(std::span<const glm::vec3> p, const OneRing& ring, size_t v) 
 }
 
 template <class Point>
-float area2(Point a, Point b, Point c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
+float area2(Point a, Point b, Point c) {
+  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
 
 }  // namespace
 

@@ -7,14 +7,14 @@
 // Every step is therefore guarded: a vertex whose move would flip a triangle, or shrink it below
 // min_area_fraction of its planar area before smoothing, keeps its previous planar position for that step
 // (its z still moves); a guarded vertex whose own triangles still fail (its neighbours moved) is held too,
-// until every triangle passes — holding all of them restores the previous, valid step. The stroke stays a height field over the canvas (no fold-overs), and z
-// (λ_z = 1, a plain average of non-negative neighbours) stays ≥ 0.
+// until every triangle passes — holding all of them restores the previous, valid step. The stroke stays a
+// height field over the canvas (no fold-overs), and z (λ_z = 1, a plain average of non-negative neighbours)
+// stays ≥ 0.
 #pragma once
-
-#include <glm/glm.hpp>
 
 #include <cstddef>
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <span>
 #include <vector>
 
@@ -23,17 +23,17 @@
 namespace relievo {
 
 struct SmoothParams {
-  int iterations = 4;                      ///< umbrella passes
-  glm::vec3 lambda{1.2f, 1.2f, 1.0f};      ///< step per component (eq. 1)
-  float min_area_fraction = 0.25f;         ///< guard: no triangle's planar area may fall below this × its area
-                                           ///< before smoothing
+  int iterations = 4;                  ///< umbrella passes
+  glm::vec3 lambda{1.2f, 1.2f, 1.0f};  ///< step per component (eq. 1)
+  float min_area_fraction = 0.25f;     ///< guard: no triangle's planar area may fall below this × its area
+                                       ///< before smoothing
 };
 
 struct SmoothReport {
   int iterations = 0;
   double roughness_before = 0.0;  ///< mean |U(P)| over interior vertices, relief units
   double roughness_after = 0.0;
-  size_t held_back = 0;           ///< vertex steps whose planar part was withheld by the guard
+  size_t held_back = 0;  ///< vertex steps whose planar part was withheld by the guard
 };
 
 /// One-ring adjacency in compressed rows, built once per mesh (a flat array is several times cheaper to

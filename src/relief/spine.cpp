@@ -19,9 +19,12 @@ class Assembler {
     for (uint32_t f = 0; f < flat_.triangles.size(); ++f) {
       if (pruning_.region_of[f] >= 0) continue;
       const int type = flat_.boundary_edge_count(f);
-      if (type == 1) split_sleeve(f);
-      else if (type == 0) split_junction(f);
-      else fan_terminal(f);  // not reached: every T belongs to a region
+      if (type == 1)
+        split_sleeve(f);
+      else if (type == 0)
+        split_junction(f);
+      else
+        fan_terminal(f);  // not reached: every T belongs to a region
     }
   }
 
@@ -90,7 +93,8 @@ class Assembler {
 
   // Junction: six triangles through its centroid and edge midpoints.
   void split_junction(uint32_t f) {
-    const glm::vec2 centre = (flat_.vertices[corner(f, 0)] + flat_.vertices[corner(f, 1)] + flat_.vertices[corner(f, 2)]) / 3.0f;
+    const glm::vec2 centre =
+        (flat_.vertices[corner(f, 0)] + flat_.vertices[corner(f, 1)] + flat_.vertices[corner(f, 2)]) / 3.0f;
     const uint32_t c = add_vertex(centre);
     for (int k = 0; k < 3; ++k) {
       const uint32_t m = midpoint(f, k);
@@ -137,10 +141,18 @@ SpineMesh spine(const FlatMesh& flat, const SpineParams& params) {
   out.loop_starts = flat.loop_starts;
   for (size_t f = 0; f < flat.triangles.size(); ++f) {
     switch (flat.boundary_edge_count(f)) {
-      case 0: ++out.report.junction; break;
-      case 1: ++out.report.sleeve; break;
-      case 2: ++out.report.terminal; break;
-      default: ++out.report.single; break;
+      case 0:
+        ++out.report.junction;
+        break;
+      case 1:
+        ++out.report.sleeve;
+        break;
+      case 2:
+        ++out.report.terminal;
+        break;
+      default:
+        ++out.report.single;
+        break;
     }
   }
   const Pruning pruning = prune_branches(flat, params, &out.report);
@@ -148,7 +160,8 @@ SpineMesh spine(const FlatMesh& flat, const SpineParams& params) {
   Assembler(flat, pruning, &out).run();
   link_half_edges(&out);
   if (params.edge_swaps)
-    out.report.swaps = swap_edges(&out, size_t(std::max(0, params.max_swaps_per_triangle)) * out.triangles.size());
+    out.report.swaps =
+        swap_edges(&out, size_t(std::max(0, params.max_swaps_per_triangle)) * out.triangles.size());
   reclassify(&out);
   return out;
 }

@@ -6,10 +6,9 @@
 // joins spine and boundary vertices; constrained edge swaps then improve the triangles.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstddef>
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <vector>
 
 #include "relief/flat_mesh.h"
@@ -17,31 +16,32 @@
 namespace relievo {
 
 struct SpineParams {
-  bool prune = true;             ///< prune insignificant branches from T triangles (Teddy's semicircle test)
-  float disc_slack = 1e-4f;      ///< a vertex passes the semicircle test within (1 + slack) × the radius
-  float min_fan_sine = 1e-3f;    ///< a fan is accepted only if each of its triangles has sin(angle at the
-                                 ///< centre) above this; else the region retreats (see SpineReport)
-  bool edge_swaps = true;        ///< improve with constrained edge swaps (Delaunay criterion, after Lee et al.)
-  int max_swaps_per_triangle = 4;///< bound on the swaps: this × the triangle count
+  bool prune = true;           ///< prune insignificant branches from T triangles (Teddy's semicircle test)
+  float disc_slack = 1e-4f;    ///< a vertex passes the semicircle test within (1 + slack) × the radius
+  float min_fan_sine = 1e-3f;  ///< a fan is accepted only if each of its triangles has sin(angle at the
+                               ///< centre) above this; else the region retreats (see SpineReport)
+  bool edge_swaps = true;      ///< improve with constrained edge swaps (Delaunay criterion, after Lee et al.)
+  int max_swaps_per_triangle = 4;  ///< bound on the swaps: this × the triangle count
 };
 
 struct SpineReport {
   size_t terminal = 0, sleeve = 0, junction = 0;  ///< classification of the input triangles (Table 1)
-  size_t single = 0;            ///< input triangles with three outline edges (the polygon is one triangle)
-  size_t pruned_branches = 0;   ///< T regions fanned from the midpoint of their last interior edge
-  size_t junction_fans = 0;     ///< branches fanned together with the J triangle they reached
-  size_t blob_fans = 0;         ///< whole polygons fanned from one interior point (no spine line)
-  size_t fan_retreats = 0;      ///< fans given up for a smaller region because the region was not
-                                ///< star-shaped from the fan centre
-  size_t swaps = 0;             ///< edge swaps done
-  size_t junction_like = 0;     ///< output triangles with neither an outline nor a spine edge (Lee's J
-                                ///< triangles after reclassification), after the swaps
-  size_t unjoined = 0;          ///< output triangles lacking a spine or a boundary vertex (0 expected)
+  size_t single = 0;           ///< input triangles with three outline edges (the polygon is one triangle)
+  size_t pruned_branches = 0;  ///< T regions fanned from the midpoint of their last interior edge
+  size_t junction_fans = 0;    ///< branches fanned together with the J triangle they reached
+  size_t blob_fans = 0;        ///< whole polygons fanned from one interior point (no spine line)
+  size_t fan_retreats = 0;     ///< fans given up for a smaller region because the region was not
+                               ///< star-shaped from the fan centre
+  size_t swaps = 0;            ///< edge swaps done
+  size_t junction_like = 0;    ///< output triangles with neither an outline nor a spine edge (Lee's J
+                               ///< triangles after reclassification), after the swaps
+  size_t unjoined = 0;         ///< output triangles lacking a spine or a boundary vertex (0 expected)
 };
 
 /// The flat, subdivided mesh with its spine.
 struct SpineMesh {
-  std::vector<glm::vec2> vertices;    ///< outline vertices first (the FlatMesh's, same indices), then spine vertices
+  std::vector<glm::vec2>
+      vertices;  ///< outline vertices first (the FlatMesh's, same indices), then spine vertices
   uint32_t boundary_count = 0;        ///< vertices [0, boundary_count) lie on the outline
   std::vector<uint32_t> loop_starts;  ///< the outline loops over [0, boundary_count), as in the Polygon
   std::vector<glm::uvec3> triangles;  ///< counter-clockwise

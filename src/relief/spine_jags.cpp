@@ -24,11 +24,13 @@ Adjacency adjacency(std::span<const glm::uvec2> edges, size_t vertex_count) {
 
 }  // namespace
 
-size_t raise_spine_dips(std::span<const glm::uvec2> spine_edges, std::span<const glm::vec2> xy, std::span<float> height) {
+size_t raise_spine_dips(std::span<const glm::uvec2> spine_edges, std::span<const glm::vec2> xy,
+                        std::span<float> height) {
   const Adjacency adj = adjacency(spine_edges, height.size());
   const auto lowest_neighbour = [&](size_t v) {
     float lowest = std::numeric_limits<float>::max();
-    for (uint32_t i = adj.start[v]; i < adj.start[v + 1]; ++i) lowest = std::min(lowest, height[adj.items[i]]);
+    for (uint32_t i = adj.start[v]; i < adj.start[v + 1]; ++i)
+      lowest = std::min(lowest, height[adj.items[i]]);
     return lowest;
   };
   size_t changes = 0;
@@ -65,7 +67,8 @@ size_t raise_spine_dips(std::span<const glm::uvec2> spine_edges, std::span<const
   return changes;
 }
 
-size_t count_spine_dips(std::span<const glm::uvec2> spine_edges, std::span<const float> height, float tolerance) {
+size_t count_spine_dips(std::span<const glm::uvec2> spine_edges, std::span<const float> height,
+                        float tolerance) {
   const Adjacency adj = adjacency(spine_edges, height.size());
   size_t dips = 0;
   for (size_t v = 0; v < height.size(); ++v) {

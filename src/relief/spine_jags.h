@@ -2,9 +2,8 @@
 // all of its spine neighbours takes their interpolated height, so the crest has no notches.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstddef>
+#include <glm/glm.hpp>
 #include <span>
 #include <vector>
 
@@ -19,10 +18,12 @@ namespace relievo {
 /// @param xy           vertex positions in the plane (indexed like height)
 /// @param height       heights, changed in place
 /// @return the number of changes
-size_t raise_spine_dips(std::span<const glm::uvec2> spine_edges, std::span<const glm::vec2> xy, std::span<float> height);
+size_t raise_spine_dips(std::span<const glm::uvec2> spine_edges, std::span<const glm::vec2> xy,
+                        std::span<float> height);
 
 /// Counts the vertices with two or more spine neighbours that are lower than all of them by more than
 /// `tolerance` (0 after raise_spine_dips).
-size_t count_spine_dips(std::span<const glm::uvec2> spine_edges, std::span<const float> height, float tolerance = 0.0f);
+size_t count_spine_dips(std::span<const glm::uvec2> spine_edges, std::span<const float> height,
+                        float tolerance = 0.0f);
 
 }  // namespace relievo

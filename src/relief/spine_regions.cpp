@@ -18,7 +18,10 @@ namespace {
 class Grower {
  public:
   Grower(const FlatMesh& mesh, const SpineParams& params, SpineReport* report)
-      : mesh_(mesh), params_(params), report_(report), mark_(mesh.triangles.size(), 0),
+      : mesh_(mesh),
+        params_(params),
+        report_(report),
+        mark_(mesh.triangles.size(), 0),
         walking_(mesh.triangles.size(), 0) {
     pruning_.region_of.assign(mesh.triangles.size(), -1);
   }
@@ -110,7 +113,8 @@ class Grower {
   // The branch reached junction triangle j across (f, k): fan it together with j from j's centroid.
   void join_junction(const std::vector<uint32_t>& path, uint32_t j, uint32_t f, int k) {
     const int32_t existing = pruning_.region_of[j];
-    std::vector<uint32_t> faces = existing >= 0 ? pruning_.regions[size_t(existing)].faces : std::vector<uint32_t>{j};
+    std::vector<uint32_t> faces =
+        existing >= 0 ? pruning_.regions[size_t(existing)].faces : std::vector<uint32_t>{j};
     faces.insert(faces.end(), path.begin(), path.end());
     const glm::vec2 c = centroid(j);
     if (!fan_valid(faces, c, -1, 0, 2.0 * std::numbers::pi)) {

@@ -3,9 +3,8 @@
 // spine(); exposed for its tests.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <vector>
 
 #include "relief/flat_mesh.h"
@@ -21,8 +20,8 @@ enum class FanCentre : uint8_t {
 
 struct FanRegion {
   FanCentre kind = FanCentre::edge_midpoint;
-  uint32_t face = 0;            ///< see FanCentre
-  int edge = 0;                 ///< edge_midpoint: the open edge of `face` the fan is centred on
+  uint32_t face = 0;  ///< see FanCentre
+  int edge = 0;       ///< edge_midpoint: the open edge of `face` the fan is centred on
   glm::vec2 centre{0.0f};
   std::vector<uint32_t> faces;  ///< the region's CDT triangles
 };

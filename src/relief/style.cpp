@@ -17,10 +17,14 @@ constexpr float kOilRatio = 0.155f;
 
 std::string_view style_name(Style style) {
   switch (style) {
-    case Style::oil: return "oil";
-    case Style::clay: return "clay";
-    case Style::bronze: return "bronze";
-    case Style::stone: return "stone";
+    case Style::oil:
+      return "oil";
+    case Style::clay:
+      return "clay";
+    case Style::bronze:
+      return "bronze";
+    case Style::stone:
+      return "stone";
   }
   return "oil";
 }
@@ -31,6 +35,8 @@ Style parse_style(std::string_view name) {
   throw UsageError("unknown style '" + std::string(name) + "' (expected oil, clay, bronze or stone)");
 }
 
-float height_ratio(Style style) { return is_relief(style) ? kOilRatio * kReliefToOilHeight : kOilRatio; }
+float height_ratio(Style style) {
+  return is_relief(style) ? kOilRatio * kReliefToOilHeight : kOilRatio;
+}
 
 }  // namespace relievo

@@ -22,7 +22,9 @@ std::string_view style_name(Style style);
 Style parse_style(std::string_view name);
 
 /// True for the relief styles (clay, bronze, stone).
-inline bool is_relief(Style style) { return style != Style::oil; }
+inline bool is_relief(Style style) {
+  return style != Style::oil;
+}
 
 /// How many times higher a relief stroke stands than the same impasto stroke (§2.3.3: "approximately
 /// fifty times").

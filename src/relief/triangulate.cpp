@@ -27,7 +27,8 @@ using FaceBaseInfo = CGAL::Triangulation_face_base_with_info_2<FaceInfo, Kernel>
 using FaceBase = CGAL::Constrained_triangulation_face_base_2<Kernel, FaceBaseInfo>;
 using DataStructure = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
 // Any intersection between constraints (even at a point) throws: the outline must be simple.
-using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, DataStructure, CGAL::No_constraint_intersection_tag>;
+using Cdt =
+    CGAL::Constrained_Delaunay_triangulation_2<Kernel, DataStructure, CGAL::No_constraint_intersection_tag>;
 using Point = Cdt::Point;
 using FaceHandle = Cdt::Face_handle;
 
@@ -106,7 +107,8 @@ TriangulateResult triangulate(const Polygon& polygon) {
   }
   // A polygon of n points and h holes triangulates into exactly n + 2h − 2 triangles.
   const size_t holes = polygon.loop_count() - 1;
-  if (inside.size() != n + 2 * holes - 2) return fail("unexpected triangle count (loops not nested properly)");
+  if (inside.size() != n + 2 * holes - 2)
+    return fail("unexpected triangle count (loops not nested properly)");
   mesh.triangles.reserve(inside.size());
   mesh.neighbors.reserve(inside.size());
   std::vector<uint8_t> used(n, 0);
@@ -119,7 +121,8 @@ TriangulateResult triangulate(const Polygon& polygon) {
       // Edge k joins vertices k and k+1: CGAL indexes it by the opposite vertex, k+2.
       const int opposite = (k + 2) % 3;
       const FaceHandle other = f->neighbor(opposite);
-      across[k] = cdt.is_constrained(Cdt::Edge(f, opposite)) || other->info().index < 0 ? -1 : other->info().index;
+      across[k] =
+          cdt.is_constrained(Cdt::Edge(f, opposite)) || other->info().index < 0 ? -1 : other->info().index;
     }
     mesh.triangles.push_back(t);
     mesh.neighbors.push_back(across);

@@ -11,8 +11,8 @@
 namespace relievo {
 
 struct TriangulateResult {
-  FlatMesh mesh;           ///< empty triangles when it failed
-  std::string failure;     ///< empty on success; else kSkipTriangulation's detail
+  FlatMesh mesh;        ///< empty triangles when it failed
+  std::string failure;  ///< empty on success; else kSkipTriangulation's detail
   bool ok() const { return failure.empty(); }
 };
 

@@ -4,7 +4,6 @@
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-
 #include <cmath>
 #include <cstring>
 
@@ -28,7 +27,8 @@ Scene random_scene(uint64_t seed, int count) {
   for (int g = 0; g < count; ++g) {
     const glm::vec2 start(rng.uniform(50.0f, 970.0f), rng.uniform(50.0f, 710.0f));
     const std::vector<Stroke> strokes = test::random_group_strokes(rng, start);
-    Group group = test::group_of(uint32_t(scene.strokes.size()), uint32_t(strokes.size()), strokes[0].color, rng.uniform());
+    Group group = test::group_of(uint32_t(scene.strokes.size()), uint32_t(strokes.size()), strokes[0].color,
+                                 rng.uniform());
     scene.strokes.insert(scene.strokes.end(), strokes.begin(), strokes.end());
     scene.groups.push_back(group);
   }
@@ -92,8 +92,10 @@ TEST(BuildMeshes, AGroupWithAHoleGivesAnAnnulus) {
     const float a = 2.0f * test::kPi * float(i) / 24.0f;
     path.push_back(glm::vec2(200, 150) + 40.0f * glm::vec2(std::cos(a), std::sin(a)));
   }
-  const std::vector<Stroke> strokes = test::strokes_along(path, 30.0f, 0.7f, {glm::vec3(1, 0, 0), glm::vec3(0, 0, 1)});
-  const MeshingResult r = build_stroke_meshes(strokes, {test::group_of(0, uint32_t(strokes.size()))}, 400, 300);
+  const std::vector<Stroke> strokes =
+      test::strokes_along(path, 30.0f, 0.7f, {glm::vec3(1, 0, 0), glm::vec3(0, 0, 1)});
+  const MeshingResult r =
+      build_stroke_meshes(strokes, {test::group_of(0, uint32_t(strokes.size()))}, 400, 300);
   ASSERT_EQ(r.meshes.size(), 1u);
   const MeshCheck c = check_stroke_mesh(r.meshes[0], nullptr);
   EXPECT_TRUE(c.ok()) << c.failure;
@@ -115,7 +117,8 @@ TEST(BuildMeshes, SameResultForAnyThreadCount) {
       const StrokeMesh &a = one.meshes[i], &b = many.meshes[i];
       ASSERT_EQ(a.positions.size(), b.positions.size());
       ASSERT_EQ(a.triangles.size(), b.triangles.size());
-      EXPECT_EQ(std::memcmp(a.positions.data(), b.positions.data(), a.positions.size() * sizeof(glm::vec3)), 0);
+      EXPECT_EQ(std::memcmp(a.positions.data(), b.positions.data(), a.positions.size() * sizeof(glm::vec3)),
+                0);
       EXPECT_EQ(std::memcmp(a.normals.data(), b.normals.data(), a.normals.size() * sizeof(glm::vec3)), 0);
       EXPECT_EQ(std::memcmp(a.colors.data(), b.colors.data(), a.colors.size() * sizeof(glm::vec3)), 0);
       EXPECT_EQ(a.triangles, b.triangles);
@@ -136,7 +139,8 @@ TEST(BuildMeshes, DegenerateGroupsAreCountedSkipsNotCrashes) {
   // One ordinary stroke (meshed), collinear strokes of zero width (meshed, widened), a tiny stroke, a
   // stroke with NaN, an empty group, an out-of-range index, strokes stacked on one point.
   add(test::strokes_along({{100, 100}}, 24.0f, 0.7f, {glm::vec3(1, 0, 0)}));
-  add(test::strokes_along({{200, 100}, {205, 100}, {210, 100}, {215, 100}}, 10.0f, 1.0f, {glm::vec3(0, 1, 0)}));
+  add(test::strokes_along({{200, 100}, {205, 100}, {210, 100}, {215, 100}}, 10.0f, 1.0f,
+                          {glm::vec3(0, 1, 0)}));
   add(test::strokes_along({{300, 100}}, 1.2f, 0.5f, {glm::vec3(0, 0, 1)}));
   std::vector<Stroke> nan = test::strokes_along({{400, 100}}, 20.0f, 0.7f, {glm::vec3(1)});
   nan[0].direction.x = std::nanf("");

@@ -32,7 +32,8 @@ TEST(Contour, DiscGivesOneCounterClockwiseLoopOnTheCircle) {
 TEST(Contour, RingGivesAnOuterLoopAndAClockwiseHole) {
   Image<float> f(50, 50);
   for (int j = 0; j < 50; ++j)
-    for (int i = 0; i < 50; ++i) f(i, j) = 5.0f - std::abs(glm::distance(glm::vec2(float(i), float(j)), glm::vec2(25.0f)) - 14.0f);
+    for (int i = 0; i < 50; ++i)
+      f(i, j) = 5.0f - std::abs(glm::distance(glm::vec2(float(i), float(j)), glm::vec2(25.0f)) - 14.0f);
   const auto loops = contour_loops(f);
   ASSERT_EQ(loops.size(), 2u);
   const double a0 = signed_area2(loops[0]), a1 = signed_area2(loops[1]);

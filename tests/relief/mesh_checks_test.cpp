@@ -70,12 +70,12 @@ TEST(MeshChecks, AcceptAGoodMeshAndCatchEachBrokenProperty) {
 TEST(MeshChecks, SpineDipsAreCounted) {
   // Three spine vertices in a row, the middle one lower than both.
   StrokeMesh m;
-  m.positions = {{0, 0, 0}, {2, 0, 0}, {4, 0, 0}, {4, 2, 0}, {2, 2, 0}, {0, 2, 0},
-                 {1, 1, 1.0f}, {2, 1, 0.5f}, {3, 1, 1.0f}};
+  m.positions = {{0, 0, 0}, {2, 0, 0},    {4, 0, 0},    {4, 2, 0},   {2, 2, 0},
+                 {0, 2, 0}, {1, 1, 1.0f}, {2, 1, 0.5f}, {3, 1, 1.0f}};
   m.boundary = {1, 1, 1, 1, 1, 1, 0, 0, 0};
   m.spine = {0, 0, 0, 0, 0, 0, 1, 1, 1};
-  m.triangles = {{0, 1, 7}, {0, 7, 6}, {1, 2, 8}, {1, 8, 7}, {2, 3, 8}, {3, 4, 8},
-                 {4, 7, 8}, {4, 5, 6}, {4, 6, 7}, {5, 0, 6}};
+  m.triangles = {{0, 1, 7}, {0, 7, 6}, {1, 2, 8}, {1, 8, 7}, {2, 3, 8},
+                 {3, 4, 8}, {4, 7, 8}, {4, 5, 6}, {4, 6, 7}, {5, 0, 6}};
   m.normals.assign(9, glm::vec3(0, 0, 1));
   m.colors.assign(9, glm::vec3(0.5f));
   MeshCheck c = check_stroke_mesh(m, nullptr);

@@ -6,7 +6,6 @@
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -47,13 +46,15 @@ int run_relievo(const std::vector<std::string>& arguments, const fs::path& log) 
 class MeshesCommand : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = test::output_dir(std::string("meshes_command_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = test::output_dir(std::string("meshes_command_") +
+                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     save_mesh(dir_ / "sphere.ply", test::make_sphere(1.0f, 24, 48, true));
   }
   fs::path model() const { return dir_ / "sphere.ply"; }
   fs::path dir() const { return dir_; }
   int meshes(const std::string& out, std::vector<std::string> extra = {}) const {
-    std::vector<std::string> args{"meshes", model().string(), "-o", (dir() / out).string(), "--size", "160", "--quiet"};
+    std::vector<std::string> args{"meshes", model().string(), "-o", (dir() / out).string(), "--size",
+                                  "160",    "--quiet"};
     args.insert(args.end(), extra.begin(), extra.end());
     return run_relievo(args, dir() / (out + ".log"));
   }
@@ -66,7 +67,8 @@ TEST_F(MeshesCommand, WritesStrokeMeshesInReliefSpaceWithAMatchingReport) {
   ASSERT_EQ(meshes("oil"), 0);
   const nlohmann::json report = read_json(dir() / "oil" / "report.json");
   EXPECT_GT(report.at("groups").get<size_t>(), 10u);
-  EXPECT_EQ(report.at("meshed").get<size_t>() + report.at("skipped_total").get<size_t>(), report.at("groups").get<size_t>());
+  EXPECT_EQ(report.at("meshed").get<size_t>() + report.at("skipped_total").get<size_t>(),
+            report.at("groups").get<size_t>());
   EXPECT_GE(report.at("meshes").get<size_t>(), report.at("meshed").get<size_t>());
   const float height_max = report.at("height").at("max").get<float>();
   EXPECT_GT(height_max, report.at("height").at("mean").get<float>());
@@ -111,7 +113,9 @@ TEST_F(MeshesCommand, BadInputFailsWithTypedExitCodesAndWritesNothing) {
   EXPECT_EQ(meshes("bad_style", {"--style", "marble"}), 1);
   EXPECT_FALSE(fs::exists(dir() / "bad_style" / "strokes.ply"));
   const fs::path missing = dir() / "missing";
-  EXPECT_EQ(run_relievo({"meshes", (dir() / "nope.ply").string(), "-o", missing.string(), "--quiet"}, dir() / "m.log"), 2);
+  EXPECT_EQ(run_relievo({"meshes", (dir() / "nope.ply").string(), "-o", missing.string(), "--quiet"},
+                        dir() / "m.log"),
+            2);
   EXPECT_FALSE(fs::exists(missing / "strokes.ply"));
   EXPECT_FALSE(fs::exists(missing / "report.json"));
   EXPECT_EQ(run_relievo({"meshes", "--help"}, dir() / "help.log"), 0);

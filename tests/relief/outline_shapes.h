@@ -3,10 +3,9 @@
 // stroke groups along a path (pixels).
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/glm.hpp>
 #include <numbers>
 #include <vector>
 
@@ -100,7 +99,8 @@ inline Polygon band(const std::vector<glm::vec2>& path, float w, int cap_points 
     const glm::vec2 r = from - centre;
     for (int k = 1; k < cap_points; ++k) {
       const float a = kPi * float(k) / float(cap_points);
-      loop.push_back(centre + glm::vec2(r.x * std::cos(a) - r.y * std::sin(a), r.x * std::sin(a) + r.y * std::cos(a)));
+      loop.push_back(centre +
+                     glm::vec2(r.x * std::cos(a) - r.y * std::sin(a), r.x * std::sin(a) + r.y * std::cos(a)));
     }
   };
   cap(path.back(), right.back());
@@ -157,7 +157,8 @@ inline std::vector<Stroke> strokes_along(const std::vector<glm::vec2>& path, flo
 }
 
 /// A group of all the given strokes (indices first … first + count).
-inline Group group_of(uint32_t first, uint32_t count, glm::vec3 color = glm::vec3(0.5f), float weight = 1.0f) {
+inline Group group_of(uint32_t first, uint32_t count, glm::vec3 color = glm::vec3(0.5f),
+                      float weight = 1.0f) {
   Group g;
   for (uint32_t i = 0; i < count; ++i) g.strokes.push_back(first + i);
   g.mean_color = color;

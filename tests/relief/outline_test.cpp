@@ -64,12 +64,14 @@ TEST(Outline, EllipseFootprintsOutlineTheirEllipse) {
   const double ellipse = 3.14159265 * 16.8 * 7.2;
   EXPECT_NEAR(area_px(o.polygons[0], 256), ellipse, 0.05 * ellipse);
   for (const glm::vec2& q : o.polygons[0].points)
-    EXPECT_NEAR(footprint_distance(o.footprints[0], relief_to_pixel(q, 256, 200), FootprintShape::ellipse), 0.0f, 0.3f);
+    EXPECT_NEAR(footprint_distance(o.footprints[0], relief_to_pixel(q, 256, 200), FootprintShape::ellipse),
+                0.0f, 0.3f);
 }
 
 TEST(Outline, ClosingBridgesSmallGapsOnly) {
   // Two strokes end to end with a 2 px gap: joined by a 2 px closing, apart without it.
-  const std::vector<Stroke> strokes{stroke_at({50, 50}, {1, 0}, 40.0f, 0.75f), stroke_at({82, 50}, {1, 0}, 40.0f, 0.75f)};
+  const std::vector<Stroke> strokes{stroke_at({50, 50}, {1, 0}, 40.0f, 0.75f),
+                                    stroke_at({82, 50}, {1, 0}, 40.0f, 0.75f)};
   OutlineParams open;
   open.closing_radius_px = 0.0f;
   EXPECT_EQ(outline_group(strokes, test::group_of(0, 2), 200, 100, open).polygons.size(), 2u);
@@ -128,7 +130,8 @@ TEST(Outline, CollinearZeroWidthStrokesStillOutline) {
 
 TEST(Outline, LongLoopsRespectThePointBudget) {
   std::vector<glm::vec2> path;
-  for (int i = 0; i < 200; ++i) path.push_back({10.0f + 4.0f * float(i), 50.0f + 20.0f * std::sin(0.05f * float(i))});
+  for (int i = 0; i < 200; ++i)
+    path.push_back({10.0f + 4.0f * float(i), 50.0f + 20.0f * std::sin(0.05f * float(i))});
   const std::vector<Stroke> strokes = test::strokes_along(path, 20.0f, 0.7f, {glm::vec3(0.5f)});
   OutlineParams params;
   params.max_polygon_points = 300;

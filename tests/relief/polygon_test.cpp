@@ -48,7 +48,7 @@ TEST(Polygon, ResamplingGivesEvenEdges) {
   }
   // Chords of equal arc length: equal up to the corner cuts of the 17-gon.
   EXPECT_GT(lo / hi, 0.85);
-  EXPECT_EQ(resample_closed(disc.loop(0), 10.0f, 8, 2000).size(), 8u);   // min_points
+  EXPECT_EQ(resample_closed(disc.loop(0), 10.0f, 8, 2000).size(), 8u);  // min_points
   EXPECT_EQ(resample_closed(disc.loop(0), 1e-4f, 8, 50).size(), 50u);   // max_points
 }
 

@@ -70,14 +70,17 @@ TEST(Smooth, GuardKeepsANoisyMeshFromFolding) {
   for (int j = 0; j <= n; ++j)
     for (int i = 0; i <= n; ++i) {
       const bool edge = i == 0 || j == 0 || i == n || j == n;
-      const glm::vec2 jitter = edge ? glm::vec2(0.0f) : 0.3f * glm::vec2(rng.uniform(-1, 1), rng.uniform(-1, 1));
-      m.positions.push_back({float(i) + jitter.x, float(j) + jitter.y, edge ? 0.0f : rng.uniform(0.0f, 3.0f)});
+      const glm::vec2 jitter =
+          edge ? glm::vec2(0.0f) : 0.3f * glm::vec2(rng.uniform(-1, 1), rng.uniform(-1, 1));
+      m.positions.push_back(
+          {float(i) + jitter.x, float(j) + jitter.y, edge ? 0.0f : rng.uniform(0.0f, 3.0f)});
       m.boundary.push_back(edge);
       m.spine.push_back(0);
     }
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
-      const unsigned a = unsigned(j * (n + 1) + i), b = a + 1, c = a + unsigned(n) + 2, d = a + unsigned(n) + 1;
+      const unsigned a = unsigned(j * (n + 1) + i), b = a + 1, c = a + unsigned(n) + 2,
+                     d = a + unsigned(n) + 1;
       m.triangles.push_back({a, b, c});
       m.triangles.push_back({a, c, d});
     }

@@ -47,7 +47,8 @@ void expect_valid(const Polygon& p, const SpineMesh& s) {
     EXPECT_TRUE(s.is_spine(e.x) && s.is_spine(e.y));
     bool found = false;
     for (const glm::uvec3& t : s.triangles)
-      for (int k = 0; k < 3; ++k) found |= (t[k] == e.x && t[(k + 1) % 3] == e.y) || (t[k] == e.y && t[(k + 1) % 3] == e.x);
+      for (int k = 0; k < 3; ++k)
+        found |= (t[k] == e.x && t[(k + 1) % 3] == e.y) || (t[k] == e.y && t[(k + 1) % 3] == e.x);
     EXPECT_TRUE(found);
   }
   EXPECT_EQ(s.report.unjoined, 0u);
@@ -61,7 +62,8 @@ TEST(Spine, ClassificationCountsEveryTriangle) {
   const TriangulateResult t = triangulate(p);
   ASSERT_TRUE(t.ok());
   const SpineMesh s = spine(t.mesh);
-  EXPECT_EQ(s.report.terminal + s.report.sleeve + s.report.junction + s.report.single, t.mesh.triangles.size());
+  EXPECT_EQ(s.report.terminal + s.report.sleeve + s.report.junction + s.report.single,
+            t.mesh.triangles.size());
   // A polygon of n vertices has T − J = 2 (dual tree leaves minus branch nodes).
   EXPECT_EQ(int(s.report.terminal) - int(s.report.junction), 2);
 }
@@ -158,7 +160,8 @@ TEST(Spine, EdgeSwapsMakeTheMeshMoreDelaunay) {
     double worst = 10.0;
     for (const glm::uvec3& tri : s.triangles)
       for (int k = 0; k < 3; ++k) {
-        const glm::dvec2 a(s.vertices[tri[k]]), b(s.vertices[tri[(k + 1) % 3]]), c(s.vertices[tri[(k + 2) % 3]]);
+        const glm::dvec2 a(s.vertices[tri[k]]), b(s.vertices[tri[(k + 1) % 3]]),
+            c(s.vertices[tri[(k + 2) % 3]]);
         worst = std::min(worst, std::acos(glm::dot(glm::normalize(b - a), glm::normalize(c - a))));
       }
     return worst;

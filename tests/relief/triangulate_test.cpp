@@ -9,7 +9,8 @@ namespace relievo {
 namespace {
 
 double area2(const FlatMesh& m, size_t f) {
-  const glm::dvec2 a(m.vertices[m.triangles[f].x]), b(m.vertices[m.triangles[f].y]), c(m.vertices[m.triangles[f].z]);
+  const glm::dvec2 a(m.vertices[m.triangles[f].x]), b(m.vertices[m.triangles[f].y]),
+      c(m.vertices[m.triangles[f].z]);
   return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
 }
 
@@ -22,7 +23,8 @@ void expect_valid(const Polygon& p, const FlatMesh& m) {
   for (size_t f = 0; f < m.triangles.size(); ++f) {
     EXPECT_GT(area2(m, f), 0.0);
     total += area2(m, f);
-    const glm::vec2 c = (m.vertices[m.triangles[f].x] + m.vertices[m.triangles[f].y] + m.vertices[m.triangles[f].z]) / 3.0f;
+    const glm::vec2 c =
+        (m.vertices[m.triangles[f].x] + m.vertices[m.triangles[f].y] + m.vertices[m.triangles[f].z]) / 3.0f;
     EXPECT_TRUE(contains(p.loop(0), c));
     for (size_t l = 1; l < p.loop_count(); ++l) EXPECT_FALSE(contains(p.loop(l), c));
     for (int k = 0; k < 3; ++k) {

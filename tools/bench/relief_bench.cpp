@@ -25,7 +25,8 @@ const Sample& sample() {
     Sample out;
     std::vector<glm::vec2> path;
     for (int i = 0; i < 5; ++i) path.push_back({400.0f + 7.0f * float(i), 300.0f + 0.6f * float(i * i)});
-    out.strokes = test::strokes_along(path, 20.0f, 0.7f, {glm::vec3(0.8f, 0.3f, 0.2f), glm::vec3(0.7f, 0.4f, 0.2f)});
+    out.strokes =
+        test::strokes_along(path, 20.0f, 0.7f, {glm::vec3(0.8f, 0.3f, 0.2f), glm::vec3(0.7f, 0.4f, 0.2f)});
     out.group = test::group_of(0, 5);
     const Outline o = outline_group(out.strokes, out.group, kCanvasWidth, kCanvasHeight);
     out.polygon.add_loop(resample_closed(o.polygons.at(0).loop(0), 0.0f, 64, 64));
@@ -47,7 +48,8 @@ void BM_Group64_TriangulateSpineInflateSmooth10(benchmark::State& state) {
   for (auto _ : state) {
     StrokeMesh mesh;
     std::string reason;
-    if (!mesh_polygon(polygon, {}, glm::vec3(0.5f), params, &mesh, &reason)) state.SkipWithError(reason.c_str());
+    if (!mesh_polygon(polygon, {}, glm::vec3(0.5f), params, &mesh, &reason))
+      state.SkipWithError(reason.c_str());
     triangles = mesh.triangles.size();
     benchmark::DoNotOptimize(mesh.positions.data());
   }
@@ -108,7 +110,8 @@ void BM_Groups1000(benchmark::State& state) {
   params.threads = unsigned(state.range(0));
   size_t meshes = 0, triangles = 0;
   for (auto _ : state) {
-    const MeshingResult r = build_stroke_meshes(scene.first, scene.second, kCanvasWidth, kCanvasHeight, params);
+    const MeshingResult r =
+        build_stroke_meshes(scene.first, scene.second, kCanvasWidth, kCanvasHeight, params);
     meshes = r.meshes.size();
     triangles = r.report.triangles;
   }

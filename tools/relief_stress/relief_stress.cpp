@@ -44,7 +44,8 @@ Polygon random_outline(Rng& rng, int kind, std::string* name) {
     case 1: {
       *name = "sliver";
       const float a = std::min(0.45f, std::max(3.0f * px, length / 4.0f));
-      const float b = std::max(thin, a * std::exp(rng.uniform(std::log(1.0f / 200.0f), std::log(1.0f / 8.0f))));
+      const float b =
+          std::max(thin, a * std::exp(rng.uniform(std::log(1.0f / 200.0f), std::log(1.0f / 8.0f))));
       return test::sliver(c, a, b, rng.uniform(0.0f, 6.3f), std::max(4, n));
     }
     case 2: {
@@ -102,11 +103,16 @@ int main(int argc, char** argv) {
   bool verbose = false;
   long only = -1;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--count") && i + 1 < argc) count = std::atol(argv[++i]);
-    else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc) seed = std::strtoull(argv[++i], nullptr, 10);
-    else if (!std::strcmp(argv[i], "--max-skip-rate") && i + 1 < argc) max_skip_rate = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--verbose")) verbose = true;
-    else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = std::atol(argv[++i]);
+    if (!std::strcmp(argv[i], "--count") && i + 1 < argc)
+      count = std::atol(argv[++i]);
+    else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc)
+      seed = std::strtoull(argv[++i], nullptr, 10);
+    else if (!std::strcmp(argv[i], "--max-skip-rate") && i + 1 < argc)
+      max_skip_rate = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--verbose"))
+      verbose = true;
+    else if (!std::strcmp(argv[i], "--only") && i + 1 < argc)
+      only = std::atol(argv[++i]);
     else {
       std::fprintf(stderr, "usage: %s [--count N] [--seed S] [--max-skip-rate F] [--verbose]\n", argv[0]);
       return 1;
@@ -125,21 +131,25 @@ int main(int argc, char** argv) {
       if (verbose && only >= 0)
         std::printf("case %ld: style %s, samples %d, %s, iterations %d, prune %d, swaps %d\n", i,
                     std::string(style_name(params.style)).c_str(), params.inflate.profile_samples,
-                    params.inflate.profile == Profile::poisson ? "poisson" : "ellipse", params.smooth.iterations,
-                    int(params.spine.prune), int(params.spine.edge_swaps));
+                    params.inflate.profile == Profile::poisson ? "poisson" : "ellipse",
+                    params.smooth.iterations, int(params.spine.prune), int(params.spine.edge_swaps));
       if (kind == 6) {
         // A random stroke group through the full stage (outline first).
         name = "stroke group";
-        const std::vector<Stroke> strokes = test::random_group_strokes(rng, {rng.uniform(100.0f, 900.0f), rng.uniform(100.0f, 600.0f)});
+        const std::vector<Stroke> strokes =
+            test::random_group_strokes(rng, {rng.uniform(100.0f, 900.0f), rng.uniform(100.0f, 600.0f)});
         const std::vector<Group> groups{test::group_of(0, uint32_t(strokes.size()))};
         const MeshingResult r = build_stroke_meshes(strokes, groups, 1024, 768, params);
         for (const auto& [reason, n] : r.report.skipped) skipped[name + ": " + reason] += n;
         for (const StrokeMesh& m : r.meshes) {
           ++outputs;
           const MeshCheck check = check_stroke_mesh(m, nullptr);
-          if (check.ok()) ++meshes;
-          else ++failed[name + ": " + check.failure];
-          if (!check.ok() && verbose) std::printf("case %ld (%s): %s\n", i, name.c_str(), check.failure.c_str());
+          if (check.ok())
+            ++meshes;
+          else
+            ++failed[name + ": " + check.failure];
+          if (!check.ok() && verbose)
+            std::printf("case %ld (%s): %s\n", i, name.c_str(), check.failure.c_str());
         }
         if (r.meshes.empty()) ++outputs;
         ++cases_by_kind[name];
@@ -157,7 +167,9 @@ int main(int argc, char** argv) {
       std::string reason;
       if (!mesh_polygon(outline, {}, glm::vec3(0.5f), params, &mesh, &reason)) {
         ++skipped[name + ": " + reason];
-        if (verbose) std::printf("case %ld (%s, %zu points): skipped, %s\n", i, name.c_str(), outline.points.size(), reason.c_str());
+        if (verbose)
+          std::printf("case %ld (%s, %zu points): skipped, %s\n", i, name.c_str(), outline.points.size(),
+                      reason.c_str());
         continue;
       }
       const MeshCheck check = check_stroke_mesh(mesh, &outline);
@@ -168,7 +180,9 @@ int main(int argc, char** argv) {
         for (char ch : check.failure)
           if (!std::isdigit(static_cast<unsigned char>(ch)) && ch != '.') key += ch;
         ++failed[name + ": " + key.substr(0, 60)];
-        if (verbose) std::printf("case %ld (%s, %zu points): %s\n", i, name.c_str(), outline.points.size(), check.failure.c_str());
+        if (verbose)
+          std::printf("case %ld (%s, %zu points): %s\n", i, name.c_str(), outline.points.size(),
+                      check.failure.c_str());
       }
     } catch (const std::exception& e) {
       ++crashes;
@@ -182,8 +196,8 @@ int main(int argc, char** argv) {
   std::printf("relief stress: %ld cases (seed %llu) in %.1f s\n", count, (unsigned long long)seed, seconds);
   for (const auto& [k, n] : cases_by_kind)
     std::printf("  %-16s %zu cases (%zu inputs not simple)\n", k.c_str(), n, rejected_by_kind[k]);
-  std::printf("  outputs %zu: %zu meshes pass every check, %zu skipped, %zu fail a check, %zu exceptions\n", outputs,
-              meshes, skips, failures, crashes);
+  std::printf("  outputs %zu: %zu meshes pass every check, %zu skipped, %zu fail a check, %zu exceptions\n",
+              outputs, meshes, skips, failures, crashes);
   std::printf("  inputs the generator rejected as not simple: %zu\n", rejected_inputs);
   for (const auto& [k, n] : skipped) std::printf("  skipped  %-50s %zu\n", k.c_str(), n);
   for (const auto& [k, n] : failed) std::printf("  FAILED   %-50s %zu\n", k.c_str(), n);
