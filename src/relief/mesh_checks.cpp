@@ -136,7 +136,7 @@ MeshCheck check_stroke_mesh(const StrokeMesh& mesh, const Polygon* outline, cons
   c.heights_nonnegative = true;
   float height_max = 0.0f;
   std::vector<glm::vec2> boundary_points;
-  double boundary_length = 0.0;
+  float shortest_boundary_edge = std::numeric_limits<float>::max();
   for (size_t v = 0; v < nv; ++v) {
     const float z = mesh.positions[v].z;
     height_max = std::max(height_max, z);
@@ -145,8 +145,9 @@ MeshCheck check_stroke_mesh(const StrokeMesh& mesh, const Polygon* outline, cons
       if (z != 0.0f) c.boundary_on_canvas = false;
       boundary_points.push_back(glm::vec2(mesh.positions[v]));
       if (boundary_next[v] >= 0)
-        boundary_length +=
-            glm::distance(glm::vec2(mesh.positions[v]), glm::vec2(mesh.positions[size_t(boundary_next[v])]));
+        shortest_boundary_edge = std::min(
+            shortest_boundary_edge,
+            glm::distance(glm::vec2(mesh.positions[v]), glm::vec2(mesh.positions[size_t(boundary_next[v])])));
     }
   }
   if (!c.boundary_on_canvas) fail("a boundary vertex is off the canvas (z != 0)");
@@ -160,9 +161,15 @@ MeshCheck check_stroke_mesh(const StrokeMesh& mesh, const Polygon* outline, cons
     c.boundary_on_outline = expected == boundary_points;
     if (!c.boundary_on_outline) fail("the boundary vertices are not the outline's points");
   }
-  const float edge =
-      outline ? mean_edge_length(*outline)
-              : (boundary_points.empty() ? 0.0f : float(boundary_length / double(boundary_points.size())));
+  // ε scales with the finest outline detail, the shortest outline edge (the outline stage resamples
+  // evenly, so for its polygons that is close to the mean edge).
+  float edge = shortest_boundary_edge;
+  if (outline) {
+    edge = std::numeric_limits<float>::max();
+    for (uint32_t v = 0; v < outline->points.size(); ++v)
+      edge = std::min(edge, glm::distance(outline->points[v], outline->points[outline->next(v)]));
+  }
+  if (edge == std::numeric_limits<float>::max()) edge = 0.0f;
   c.area_epsilon = params.min_area_fraction * edge * edge;
   if (!(c.min_area >= c.area_epsilon))
     fail("a triangle of area " + std::to_string(c.min_area) + " below ε = " + std::to_string(c.area_epsilon));

@@ -11,8 +11,8 @@
 namespace relievo {
 
 struct MeshCheckParams {
-  float min_area_fraction = 1e-6f;   ///< ε: no triangle's planar area below this × (mean outline edge)²
-  float min_upward = 0.99f;          ///< share of faces whose normal has z > 0
+  float min_area_fraction = 1e-6f;  ///< ε: no triangle's planar area below this × (shortest outline edge)²
+  float min_upward = 0.99f;         ///< share of faces whose normal has z > 0
   float spine_dip_tolerance = 0.0f;  ///< a spine vertex counts as a dip when lower than all its (≥ 2) spine
                                      ///< neighbours by more than this × the mesh's maximum height
 };
