@@ -1,5 +1,5 @@
 // relievo generate MODEL [-o DIR] [--style oil|clay|bronze|stone] [--size N] [--seed N] [--config FILE]
-//   [--yaw D --pitch D] [--light x,y,z] [--turntable N] [--split-groups] [--maps] [--solid [--width-mm W]]
+//   [--yaw D --pitch D] [--light x,y,z] [--albedo vertex|base] [--base-color r,g,b] [--turntable N] [--split-groups] [--maps] [--solid [--width-mm W]]
 //   [--quiet]
 // The main job: the whole pipeline into one folder (see export/generate.h for the files and report.json).
 // Parameters come from the style's built-in preset, then the --config file, then the flags given.
@@ -25,6 +25,8 @@ struct GenerateCommandOptions {
   uint64_t seed = 0;
   float yaw = 0.0f, pitch = 0.0f;
   std::vector<float> light;
+  std::string albedo;
+  std::vector<float> base_color;
   int turntable = 0;
   bool split_groups = false, maps = false, solid = false;
   float width_mm = 0.0f;
@@ -32,7 +34,7 @@ struct GenerateCommandOptions {
 };
 
 struct Flags {
-  CLI::Option *style, *size, *seed, *config, *yaw, *pitch, *light, *turntable, *width_mm;
+  CLI::Option *style, *size, *seed, *config, *yaw, *pitch, *light, *albedo, *base_color, *turntable, *width_mm;
 };
 
 GenerateParams resolve_params(const GenerateCommandOptions& o, const Flags& f) {
@@ -51,6 +53,11 @@ GenerateParams resolve_params(const GenerateCommandOptions& o, const Flags& f) {
   if (f.yaw->count()) params.canvas.framing.yaw_degrees = o.yaw;
   if (f.pitch->count()) params.canvas.framing.pitch_degrees = o.pitch;
   if (f.light->count()) params.light_offset = {o.light[0], o.light[1], o.light[2]};
+  if (f.albedo->count()) params.canvas.albedo_source = o.albedo == "base" ? AlbedoSource::base : AlbedoSource::vertex;
+  if (f.base_color->count()) {
+    params.canvas.base_color = {o.base_color[0], o.base_color[1], o.base_color[2]};
+    if (!f.albedo->count()) params.canvas.albedo_source = AlbedoSource::base;
+  }
   if (f.turntable->count()) params.turntable = o.turntable;
   if (o.split_groups) params.relief_glb.split_groups = true;
   if (o.maps) params.maps = true;
@@ -84,6 +91,15 @@ void add_generate_command(CLI::App& app) {
                                  "Preview light x,y,z from the canvas centre, in canvas widths (z above it)")
                      ->expected(3)
                      ->delimiter(',');
+  flags->albedo = cmd->add_option("--albedo", options->albedo,
+                                  "Albedo of the canvas: vertex (the vertex colours) or base (one base colour; "
+                                  "the vertex colours then carry only the detail paint)")
+                      ->check(CLI::IsMember({"vertex", "base"}));
+  flags->base_color = cmd->add_option("--base-color", options->base_color,
+                                      "Linear RGB base colour r,g,b in [0, 1] (implies --albedo base)")
+                          ->expected(3)
+                          ->delimiter(',')
+                          ->check(CLI::Range(0.0f, 1.0f));
   flags->turntable = cmd->add_option("--turntable", options->turntable,
                                      "Also write N previews preview_000.png... with the light circling")
                          ->check(CLI::Range(0, 3600));

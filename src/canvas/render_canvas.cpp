@@ -163,6 +163,8 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
   // Locals, not members, in the fragment code: the compiler cannot keep a member in a register across
   // the float stores below (they might alias it).
   const float ambient = params.ambient, diffuse = params.diffuse;
+  const bool use_base_color = params.albedo_source == AlbedoSource::base;
+  const glm::vec3 base_color = glm::clamp(params.base_color, 0.0f, 1.0f);
   const bool directional = params.directional_light;
   int32_t* out_object = canvas.object_id.pixels.data();
   glm::vec3 *out_normal = canvas.normal.pixels.data(), *out_albedo = canvas.albedo.pixels.data(),
@@ -203,11 +205,11 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
           glm::vec3 normal = b.x * n0 + b.y * n1 + b.z * n2;
           const float normal_squared = glm::dot(normal, normal);
           normal = normal_squared > 0.0f ? normal * (1.0f / std::sqrt(normal_squared)) : face_normal;
-          const glm::vec3 albedo = glm::clamp(b.x * c0 + b.y * c1 + b.z * c2, 0.0f, 1.0f);
+          const glm::vec3 color = glm::clamp(b.x * c0 + b.y * c1 + b.z * c2, 0.0f, 1.0f);
           out_object[i] = object;
           out_normal[i] = normal;
-          out_albedo[i] = albedo;
-          out_detail[i] = albedo.r;
+          out_albedo[i] = use_base_color ? base_color : color;
+          out_detail[i] = color.r;
           if (out_principal)
             out_principal[i] = project_direction(
                 view_projection, b.x * mesh.positions[t.x] + b.y * mesh.positions[t.y] + b.z * mesh.positions[t.z],

@@ -16,6 +16,12 @@
 
 namespace relievo {
 
+/// Where the albedo (and so the shade and the strokes' colours) comes from.
+enum class AlbedoSource {
+  vertex,  ///< the interpolated vertex colour (the red channel then tints the picture as well)
+  base,    ///< one base colour everywhere: the vertex colours carry only the detail paint in red
+};
+
 struct CanvasParams {
   int width = 1024;                        ///< canvas width, pixels
   int height = 0;                          ///< canvas height, pixels; 0 = width
@@ -34,6 +40,8 @@ struct CanvasParams {
   const std::vector<glm::vec3>* principal_directions = nullptr;  ///< optional #V model-space directions
                                            ///< (sign-free), projected into Canvas::principal_direction
   float depth_discontinuity = 0.05f;       ///< relative depth jump between neighbours that is a silhouette
+  AlbedoSource albedo_source = AlbedoSource::vertex;  ///< vertex colours or base_color as the albedo
+  glm::vec3 base_color{0.86f, 0.80f, 0.70f};  ///< linear RGB albedo when albedo_source is base
 };
 
 /// Diagnostics of one render.

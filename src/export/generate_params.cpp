@@ -34,6 +34,7 @@ const EnumNames<FootprintShape> kShapes{
 const EnumNames<DirectionSource> kDirections{{{DirectionSource::contour, "contour"},
                                               {DirectionSource::gradient, "gradient"},
                                               {DirectionSource::curvature, "curvature"}}};
+const EnumNames<AlbedoSource> kAlbedos{{{AlbedoSource::vertex, "vertex"}, {AlbedoSource::base, "base"}}};
 const EnumNames<ColorSource> kColors{{{ColorSource::shade, "shade"}, {ColorSource::albedo, "albedo"}}};
 
 // Writes every visited field into a JSON object tree.
@@ -205,6 +206,8 @@ void visit(V& v, GenerateParams& p) {
     v.field("ambient", p.canvas.ambient);
     v.field("diffuse", p.canvas.diffuse);
     v.field("depth_discontinuity", p.canvas.depth_discontinuity);
+    v.choice("albedo", p.canvas.albedo_source, kAlbedos);
+    v.field("base_color", p.canvas.base_color);
   });
   v.section("strokes", [&] { visit_strokes(v, p.strokes); });
   v.section("relief", [&] {

@@ -155,6 +155,31 @@ TEST(RenderCanvas, DetailEqualsTheRedChannelAtVertices) {
   EXPECT_EQ(checked, (nx - 1) * (ny - 1));
 }
 
+TEST(RenderCanvas, BaseAlbedoKeepsTheRedChannelAsDetailOnly) {
+  Camera camera;
+  camera.eye = {0, 0, 4};
+  camera.width = 96;
+  camera.height = 80;
+  Rng rng(3, 7);
+  const Mesh grid = grid_on_pixel_centres(camera, 4, &rng);
+  CanvasParams params;
+  params.camera = camera;
+  params.albedo_source = AlbedoSource::base;
+  params.base_color = {0.2f, 0.4f, 0.6f};
+  const CanvasResult base = render_canvas(grid, params);
+  params.albedo_source = AlbedoSource::vertex;
+  const CanvasResult vertex = render_canvas(grid, params);
+  size_t covered = 0;
+  for (int y = 0; y < camera.height; ++y)
+    for (int x = 0; x < camera.width; ++x) {
+      if (!base.canvas.covered(x, y)) continue;
+      ++covered;
+      ASSERT_EQ(base.canvas.albedo(x, y), glm::vec3(0.2f, 0.4f, 0.6f));
+      ASSERT_EQ(base.canvas.detail(x, y), vertex.canvas.detail(x, y));
+    }
+  EXPECT_GT(covered, size_t(camera.width * camera.height / 2));
+}
+
 TEST(RenderCanvas, LayersAreConsistent) {
   const Mesh sphere = test::make_sphere(1.0f, 32, 64, true);
   CanvasParams params;
