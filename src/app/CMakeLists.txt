@@ -7,7 +7,7 @@ foreach(stage ${RELIEVO_STAGES})
 endforeach()
 
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_command.cpp)
-add_executable(relievo main.cpp commands.cpp ${command_sources})
+add_executable(relievo main.cpp commands.cpp stroke_options.cpp ${command_sources})
 target_include_directories(relievo PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(relievo PRIVATE ${stage_libraries} CLI11::CLI11 relievo_warnings)
 target_compile_definitions(relievo PRIVATE RELIEVO_VERSION="${PROJECT_VERSION}")

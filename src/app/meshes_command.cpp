@@ -15,13 +15,12 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/stroke_options.h"
 #include "canvas/render_canvas.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/progress.h"
 #include "core/report.h"
-#include "mesh/curvature.h"
-#include "mesh/load.h"
 #include "mesh/save.h"
 #include "relief/build_meshes.h"
 #include "relief/style.h"
@@ -32,17 +31,9 @@ namespace relievo {
 namespace {
 
 struct MeshesOptions {
-  std::string model;
+  StrokeOptions strokes;
   std::string output;
   std::string style = "oil";
-  uint64_t seed = 1;
-  int size = 1024;
-  float r_min = SamplerParams{}.r_min;
-  float r_max = SamplerParams{}.r_max;
-  int k = SamplerParams{}.k;
-  std::string direction = "contour";
-  float angle = MergeParams{}.angle_threshold;
-  float window = MergeParams{}.window_length;
   std::string profile = "ellipse";
   int samples = InflateParams{}.profile_samples;
   int smooth = SmoothParams{}.iterations;
@@ -111,46 +102,13 @@ nlohmann::json report_json(const MeshesOptions& o, const ReliefParams& relief, c
 }
 
 void run_meshes(const MeshesOptions& o) {
-  if (o.r_max < o.r_min) throw UsageError("--r-max must be at least --r-min");
   const Verbosity verbosity{o.common.quiet};
   Progress progress("meshes", progress_wanted(o.common.quiet));
   Stopwatch total, clock;
-
-  progress.stage("load");
-  const LoadedMesh loaded = load_mesh(o.model);
-  if (!loaded.report.had_colors) warn(verbosity, missing_colors_warning(o.model));
-  for (const std::string& warning : loaded.report.warnings) warn(verbosity, o.model + ": " + warning);
-  const double load_ms = clock.lap_ms();
-
-  StrokeParams strokes_params;
-  strokes_params.seed = o.seed;
-  strokes_params.sampler.r_min = o.r_min;
-  strokes_params.sampler.r_max = o.r_max;
-  strokes_params.sampler.k = o.k;
-  strokes_params.shape.direction = o.direction == "gradient"    ? DirectionSource::gradient
-                                   : o.direction == "curvature" ? DirectionSource::curvature
-                                                                : DirectionSource::contour;
-  strokes_params.merge.angle_threshold = o.angle;
-  strokes_params.merge.window_length = o.window;
-  CanvasParams canvas_params;
-  canvas_params.width = o.size;
-  std::vector<glm::vec3> directions;
-  if (strokes_params.shape.direction == DirectionSource::curvature) {
-    progress.stage("curvature");
-    directions = principal_directions(loaded.mesh);
-    canvas_params.principal_directions = &directions;
-  }
-  progress.stage("rasterize");
-  CanvasResult canvas;
-  try {
-    canvas = render_canvas(loaded.mesh, canvas_params);
-  } catch (const InputError& e) {
-    throw InputError(o.model, e.what());
-  }
-  const double canvas_ms = clock.lap_ms();
-  progress.stage("strokes");
-  const StrokeSet set = make_strokes(canvas.canvas, strokes_params);
-  const double strokes_ms = clock.lap_ms();
+  const StrokedModel stroked = stroke_model(o.strokes, verbosity, &progress);
+  const CanvasResult& canvas = stroked.canvas;
+  const StrokeSet& set = stroked.strokes;
+  clock.lap_ms();
 
   progress.stage("meshes");
   ReliefParams relief;
@@ -165,7 +123,7 @@ void run_meshes(const MeshesOptions& o) {
       build_stroke_meshes(set.strokes, set.groups, canvas.canvas.width, canvas.canvas.height, relief);
   const double meshes_ms = clock.lap_ms();
   if (meshing.meshes.empty())
-    throw InputError(o.model,
+    throw InputError(o.strokes.model,
                      "none of its " + std::to_string(set.groups.size()) + " stroke groups could be meshed");
 
   progress.stage("write");
@@ -174,19 +132,12 @@ void run_meshes(const MeshesOptions& o) {
   save_mesh(dir / "strokes.ply", combined(meshing.meshes));
   const double write_ms = clock.lap_ms();
   nlohmann::json report = report_json(o, relief, meshing.report);
-  report["model"] = o.model;
-  report["parameters"] = {{"seed", o.seed},
-                          {"size", o.size},
-                          {"r_min", o.r_min},
-                          {"r_max", o.r_max},
-                          {"k", o.k},
-                          {"direction", o.direction},
-                          {"angle_threshold_degrees", o.angle},
-                          {"window_length", o.window}};
+  report["model"] = o.strokes.model;
+  report["parameters"] = stroke_options_json(o.strokes);
   report["canvas"] = {{"width", canvas.canvas.width}, {"height", canvas.canvas.height}};
   report["strokes"] = {
       {"seeds", set.report.seeds}, {"strokes", set.report.strokes}, {"groups", set.report.groups}};
-  report["timings_ms"] = {{"load", load_ms},     {"canvas", canvas_ms}, {"strokes", strokes_ms},
+  report["timings_ms"] = {{"load", stroked.load_ms},     {"canvas", stroked.canvas_ms}, {"strokes", stroked.strokes_ms},
                           {"meshes", meshes_ms}, {"write", write_ms},   {"total", total.elapsed_ms()}};
   report["peak_memory_mib"] = peak_memory_mib();
   write_json(dir / "report.json", report);
@@ -204,33 +155,10 @@ void add_meshes_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("meshes",
                                      "Turn a model's stroke groups into volumetric stroke meshes; write "
                                      "strokes.ply (relief space) and report.json");
-  cmd->add_option("MODEL", o->model, "Vertex-painted model (OBJ, PLY, OFF, STL, glTF, GLB)")->required();
+  add_stroke_options(cmd, &o->strokes);
   cmd->add_option("-o,--output", o->output, "Output folder (created when missing)")->required();
   cmd->add_option("--style", o->style, "Impasto oil, or a clay, bronze or stone relief (about 50x higher)")
       ->check(CLI::IsMember({"oil", "clay", "bronze", "stone"}))
-      ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "Seed of every random choice")->capture_default_str();
-  cmd->add_option("--size", o->size, "Canvas width and height, pixels")
-      ->check(CLI::Range(16, 8192))
-      ->capture_default_str();
-  cmd->add_option("--r-min", o->r_min, "Poisson radius where red = 1 (dense), pixels")
-      ->check(CLI::Range(0.5f, 512.0f))
-      ->capture_default_str();
-  cmd->add_option("--r-max", o->r_max, "Poisson radius where red = 0 (sparse), pixels, >= --r-min")
-      ->check(CLI::Range(0.5f, 512.0f))
-      ->capture_default_str();
-  cmd->add_option("--k", o->k, "Candidates per active sample")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
-  cmd->add_option("--direction", o->direction,
-                  "Stroke direction: contour tangent, image gradient or curvature")
-      ->check(CLI::IsMember({"contour", "gradient", "curvature"}))
-      ->capture_default_str();
-  cmd->add_option("--angle", o->angle, "Merge angle threshold, degrees")
-      ->check(CLI::Range(0.0f, 90.0f))
-      ->capture_default_str();
-  cmd->add_option("--window", o->window, "Merge window length, pixels (sides in the golden ratio)")
-      ->check(CLI::Range(0.5f, 4096.0f))
       ->capture_default_str();
   cmd->add_option("--profile", o->profile,
                   "Inflation profile: quarter ellipse along spine-boundary edges, or "

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/stroke_options.h"
 #include "canvas/layer_images.h"
 #include "canvas/render_canvas.h"
 #include "core/error.h"
@@ -23,8 +24,6 @@
 #include "core/png.h"
 #include "core/progress.h"
 #include "core/report.h"
-#include "mesh/curvature.h"
-#include "mesh/load.h"
 #include "strokes/make_strokes.h"
 #include "strokes/planar_render.h"
 
@@ -33,16 +32,8 @@ namespace relievo {
 namespace {
 
 struct StrokesOptions {
-  std::string model;
+  StrokeOptions strokes;
   std::string output;
-  uint64_t seed = 1;
-  int size = 1024;
-  float r_min = SamplerParams{}.r_min;
-  float r_max = SamplerParams{}.r_max;
-  int k = SamplerParams{}.k;
-  std::string direction = "contour";
-  float angle = MergeParams{}.angle_threshold;
-  float window = MergeParams{}.window_length;
   CommonOptions common;
 };
 
@@ -105,51 +96,19 @@ nlohmann::json strokes_json(const Canvas& canvas, const StrokeSet& set) {
 }
 
 void run_strokes(const StrokesOptions& o) {
-  if (o.r_max < o.r_min) throw UsageError("--r-max must be at least --r-min");
-  if (o.r_max > 64.0f * o.r_min) throw UsageError("--r-max must be at most 64 times --r-min");
   const Verbosity verbosity{o.common.quiet};
   Progress progress("strokes", progress_wanted(o.common.quiet));
   Stopwatch total, clock;
+  const StrokedModel stroked = stroke_model(o.strokes, verbosity, &progress);
+  const LoadedMesh& loaded = stroked.loaded;
+  const CanvasResult& canvas = stroked.canvas;
+  const StrokeSet& set = stroked.strokes;
+  const StrokeParams& params = stroked.params;
+  clock.lap_ms();
 
-  progress.stage("load");
-  const LoadedMesh loaded = load_mesh(o.model);
-  if (!loaded.report.had_colors) warn(verbosity, missing_colors_warning(o.model));
-  for (const std::string& warning : loaded.report.warnings) warn(verbosity, o.model + ": " + warning);
-  const double load_ms = clock.lap_ms();
-
-  StrokeParams params;
-  params.seed = o.seed;
-  params.sampler.r_min = o.r_min;
-  params.sampler.r_max = o.r_max;
-  params.sampler.k = o.k;
-  params.shape.direction = o.direction == "gradient"    ? DirectionSource::gradient
-                           : o.direction == "curvature" ? DirectionSource::curvature
-                                                        : DirectionSource::contour;
-  params.merge.angle_threshold = o.angle;
-  params.merge.window_length = o.window;
-
-  CanvasParams canvas_params;
-  canvas_params.width = o.size;
-  std::vector<glm::vec3> directions;
-  if (params.shape.direction == DirectionSource::curvature) {
-    progress.stage("curvature");
-    directions = principal_directions(loaded.mesh);
-    canvas_params.principal_directions = &directions;
-  }
-  progress.stage("rasterize");
-  CanvasResult canvas;
-  try {
-    canvas = render_canvas(loaded.mesh, canvas_params);
-  } catch (const InputError& e) {
-    throw InputError(o.model, e.what());
-  }
-  const double canvas_ms = clock.lap_ms();
-
-  progress.stage("strokes");
-  const StrokeSet set = make_strokes(canvas.canvas, params);
   progress.stage("render");
   PlanarParams planar;
-  planar.seed = o.seed;
+  planar.seed = o.strokes.seed;
   const PlanarRender render = render_planar(set.strokes, canvas.canvas.width, canvas.canvas.height, planar);
   // groups.png: every stroke as a thin dash along its axis in its group's colour, so both the grouping
   // and the directions show.
@@ -178,15 +137,16 @@ void run_strokes(const StrokesOptions& o) {
   const double write_ms = clock.lap_ms();
 
   const StrokeReport& r = set.report;
+  nlohmann::json parameters = stroke_options_json(o.strokes);
+  parameters["window_ratio"] = params.merge.ratio;
+  parameters["max_group_size"] = params.merge.max_group_size;
+  parameters["size_min"] = params.shape.size_min;
+  parameters["size_max"] = params.shape.size_max;
   const nlohmann::json report = {
-      {"model", o.model},
+      {"model", o.strokes.model},
       {"load", {{"format", loaded.report.format}, {"vertices", loaded.report.vertices},
                 {"faces", loaded.report.faces}, {"had_colors", loaded.report.had_colors}}},
-      {"parameters",
-       {{"seed", o.seed}, {"size", o.size}, {"r_min", o.r_min}, {"r_max", o.r_max}, {"k", o.k},
-        {"direction", o.direction}, {"angle_threshold_degrees", o.angle}, {"window_length", o.window},
-        {"window_ratio", params.merge.ratio}, {"max_group_size", params.merge.max_group_size},
-        {"size_min", params.shape.size_min}, {"size_max", params.shape.size_max}}},
+      {"parameters", parameters},
       {"canvas", {{"width", canvas.canvas.width}, {"height", canvas.canvas.height},
                   {"covered_pixels", canvas.report.covered_pixels}}},
       {"counts",
@@ -195,7 +155,7 @@ void run_strokes(const StrokesOptions& o) {
         {"sampler_fronts", r.restarts}, {"fallback_directions", r.fallback_directions},
         {"painted_fraction", painted}}},
       {"timings_ms",
-       {{"load", load_ms}, {"canvas", canvas_ms}, {"sample", r.ms_sample}, {"shape", r.ms_shape},
+       {{"load", stroked.load_ms}, {"canvas", stroked.canvas_ms}, {"sample", r.ms_sample}, {"shape", r.ms_shape},
         {"merge", r.ms_merge}, {"render", render_ms}, {"write", write_ms}, {"total", total.elapsed_ms()}}},
       {"peak_memory_mib", peak_memory_mib()}};
   write_json(dir / "report.json", report);
@@ -210,20 +170,8 @@ void add_strokes_command(CLI::App& app) {
   auto o = std::make_shared<StrokesOptions>();
   CLI::App* cmd = app.add_subcommand("strokes", "Sample, shape and merge a model's painterly strokes; write the planar "
                                                 "stroke render, seeds, groups, strokes.json and report.json");
-  cmd->add_option("MODEL", o->model, "Vertex-painted model (OBJ, PLY, OFF, STL, glTF, GLB)")->required();
+  add_stroke_options(cmd, &o->strokes);
   cmd->add_option("-o,--output", o->output, "Output folder (created when missing)")->required();
-  cmd->add_option("--seed", o->seed, "Seed of every random choice")->capture_default_str();
-  cmd->add_option("--size", o->size, "Canvas width and height, pixels")->check(CLI::Range(16, 8192))->capture_default_str();
-  cmd->add_option("--r-min", o->r_min, "Poisson radius where red = 1 (dense), pixels")
-      ->check(CLI::Range(0.5f, 512.0f))->capture_default_str();
-  cmd->add_option("--r-max", o->r_max, "Poisson radius where red = 0 (sparse), pixels, >= --r-min")
-      ->check(CLI::Range(0.5f, 512.0f))->capture_default_str();
-  cmd->add_option("--k", o->k, "Candidates per active sample")->check(CLI::Range(1, 1000))->capture_default_str();
-  cmd->add_option("--direction", o->direction, "Stroke direction: contour tangent, image gradient or curvature")
-      ->check(CLI::IsMember({"contour", "gradient", "curvature"}))->capture_default_str();
-  cmd->add_option("--angle", o->angle, "Merge angle threshold, degrees")->check(CLI::Range(0.0f, 90.0f))->capture_default_str();
-  cmd->add_option("--window", o->window, "Merge window length, pixels (sides in the golden ratio)")
-      ->check(CLI::Range(0.5f, 4096.0f))->capture_default_str();
   add_common_options(cmd, &o->common);
   cmd->callback([o] { run_strokes(*o); });
 }
