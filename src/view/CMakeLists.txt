@@ -25,7 +25,7 @@ relievo_add_library(view
   SOURCES
     gl.cpp shader_source.cpp shader_program.cpp textures.cpp render_target.cpp window.cpp orbit_camera.cpp
     gpu_mesh.cpp model_renderer.cpp relief_renderer.cpp stroke_mesh_renderer.cpp planar_stroke_renderer.cpp
-    brush_texture.cpp mesh_pick.cpp vertex_brush.cpp vertex_painter.cpp view_options.cpp scene.cpp
+    brush_texture.cpp height_pyramid.cpp mesh_pick.cpp vertex_brush.cpp vertex_painter.cpp view_options.cpp scene.cpp
     regenerate_worker.cpp pipeline.cpp pipeline_panel.cpp input.cpp gui.cpp panel.cpp session.cpp session_input.cpp
     viewer.cpp
     ${embedded_shaders_cpp}

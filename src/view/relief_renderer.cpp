@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.h"
+#include "view/height_pyramid.h"
 #include "view/shader_program.h"
 #include "view/textures.h"
 
@@ -32,15 +33,16 @@ void ReliefRenderer::upload(const ReliefImages& images) {
       images.albedo.height != size.y)
     throw InputError("relief maps", "height, normal and albedo maps differ in size");
   upload_texture(height_, images.height);
+  const std::vector<Image<float>> pyramid = height_pyramid(images.height);
+  upload_texture_levels(height_max_, pyramid);
+  max_level_ = int(pyramid.size()) - 1;
   upload_texture(normal_, images.normal);
   upload_texture(albedo_, images.albedo);  // decoded in the shader, by the CPU preview's formula
-  upload_texture(shadow_, Image<float>(size.x, size.y, 1.0f));
-  glBindFramebuffer(GL_FRAMEBUFFER, shadow_framebuffer_.get());
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, shadow_.get(), 0);
-  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  if (status != GL_FRAMEBUFFER_COMPLETE) throw GlError("the relief shadow framebuffer is incomplete");
-  shadow_key_ = glm::vec4(-1.0f);
+  allocate(&fine_, size);
+  int factor = 1;
+  while (std::max(size.x, size.y) > 256 * factor) factor *= 2;
+  allocate(&coarse_, (size + factor - 1) / factor);
+  last_key_ = glm::vec4(-1.0f);
   size_ = size;
   extent_ = {1.0f, float(size.y) / float(size.x)};
   top_ = *std::max_element(images.height.pixels.begin(), images.height.pixels.end());
@@ -53,24 +55,43 @@ void ReliefRenderer::upload(const ReliefImages& images) {
   check_gl("uploading the relief quad");
 }
 
-void ReliefRenderer::bind_maps() const {
-  const GLuint textures[4] = {height_.get(), normal_.get(), albedo_.get(), shadow_.get()};
-  for (int i = 0; i < 4; ++i) {
+void ReliefRenderer::allocate(ShadowLayer* layer, glm::ivec2 size) {
+  upload_texture(layer->texture, Image<float>(size.x, size.y, 1.0f));
+  glBindFramebuffer(GL_FRAMEBUFFER, layer->framebuffer.get());
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, layer->texture.get(), 0);
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (status != GL_FRAMEBUFFER_COMPLETE) throw GlError("the relief shadow framebuffer is incomplete");
+  layer->size = size;
+  layer->key = glm::vec4(-1.0f);
+}
+
+void ReliefRenderer::bind_maps(const Texture& shadow) const {
+  const GLuint textures[5] = {height_.get(), normal_.get(), albedo_.get(), shadow.get(), height_max_.get()};
+  for (int i = 0; i < 5; ++i) {
     glActiveTexture(GLenum(GL_TEXTURE0 + i));
     glBindTexture(GL_TEXTURE_2D, textures[i]);
   }
   glActiveTexture(GL_TEXTURE0);
 }
 
-void ReliefRenderer::update_shadows(const ReliefSettings& settings) {
-  const int steps = std::clamp(settings.shadow_max, 1, 256);
-  const glm::vec4 key(settings.light, float(steps));
-  if (key == shadow_key_) return;
+const ReliefRenderer::ShadowLayer& ReliefRenderer::update_shadows(const ReliefSettings& settings) {
+  const glm::vec4 key(settings.light, float(std::clamp(settings.shadow_max, 1, 256)));
+  const bool moving = last_key_.w > 0.0f && key != last_key_;
+  last_key_ = key;
+  if (key == fine_.key) return fine_;
+  // A light that moves gets the coarse grid; one that holds still (or the first frame) the full one.
+  ShadowLayer& layer = moving && coarse_.size != fine_.size ? coarse_ : fine_;
+  if (layer.key != key) render_shadows(&layer, key);
+  return layer;
+}
+
+void ReliefRenderer::render_shadows(ShadowLayer* layer, glm::vec4 key) {
   GLint framebuffer = 0, viewport[4];
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &framebuffer);
   glGetIntegerv(GL_VIEWPORT, viewport);
-  glBindFramebuffer(GL_FRAMEBUFFER, shadow_framebuffer_.get());
-  glViewport(0, 0, size_.x, size_.y);
+  glBindFramebuffer(GL_FRAMEBUFFER, layer->framebuffer.get());
+  glViewport(0, 0, layer->size.x, layer->size.y);
   ShaderProgram& p = *shadow_program_;
   p.use();
   p.set("u_height", 0);
@@ -78,9 +99,15 @@ void ReliefRenderer::update_shadows(const ReliefSettings& settings) {
   p.set("u_extent", extent_);
   p.set("u_texels", glm::vec2(size_));
   p.set("u_top", top_ + 1e-6f);
-  p.set("u_light", settings.light);
-  p.set("u_shadow_max", steps);
-  bind_maps();
+  p.set("u_light", glm::vec3(key));
+  p.set("u_shadow_max", int(key.w));
+  p.set("u_height_max", 4);
+  p.set("u_max_level", std::max(max_level_, 1));
+  bind_maps(layer->texture);
+  // The layer being written must not also be bound for reading.
+  glActiveTexture(GL_TEXTURE3);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glActiveTexture(GL_TEXTURE0);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
@@ -89,13 +116,13 @@ void ReliefRenderer::update_shadows(const ReliefSettings& settings) {
   glBindVertexArray(0);
   glBindFramebuffer(GL_FRAMEBUFFER, GLuint(framebuffer));
   glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-  shadow_key_ = key;
-  ++shadow_passes_;
+  layer->key = key;
+  ++layer->passes;
 }
 
 void ReliefRenderer::draw(const OrbitCamera& camera, float aspect, const ReliefSettings& settings) {
   if (!ready()) return;
-  if (settings.self_shadowing) update_shadows(settings);
+  const Texture& shadow = settings.self_shadowing ? update_shadows(settings).texture : fine_.texture;
   ShaderProgram& p = *program_;
   p.use();
   p.set("u_view_projection", camera.projection(aspect) * camera.view());
@@ -117,7 +144,7 @@ void ReliefRenderer::draw(const OrbitCamera& camera, float aspect, const ReliefS
   p.set("u_normal", 1);
   p.set("u_albedo", 2);
   p.set("u_shadow", 3);
-  bind_maps();
+  bind_maps(shadow);
   glDisable(GL_CULL_FACE);
   glDisable(GL_DEPTH_TEST);
   glBindVertexArray(vertex_array_.get());

@@ -1,7 +1,9 @@
 // ReliefRenderer (mode 2): the baked relief maps on a canvas quad, relief-mapped in relief space with the
 // point light of ReliefSettings (shaders/relief.vert, relief.frag). Self-shadowing is a pass of its own
 // (relief_shadow.*) at map resolution into a visibility texture, run again only when the light, the maps
-// or the shadow settings change, so a still light costs nothing per frame.
+// or the shadow settings change, so a still light costs nothing per frame. While the light moves (a new
+// light two frames running) the pass runs on a coarse grid of at most 256 texels a side; the first frame
+// the light holds still it runs at full resolution, where it equals the CPU preview's shadows.
 #pragma once
 
 #include <filesystem>
@@ -53,21 +55,33 @@ class ReliefRenderer {
   float top() const { return top_; }
   /// Draws into the bound framebuffer (viewport already set).
   void draw(const OrbitCamera& camera, float aspect, const ReliefSettings& settings);
-  /// Shadow passes run so far (each light move, map change or shadow-setting change runs one).
-  size_t shadow_passes() const { return shadow_passes_; }
+  /// Shadow passes run so far, at full and at coarse resolution.
+  size_t shadow_passes() const { return fine_.passes; }
+  size_t coarse_shadow_passes() const { return coarse_.passes; }
 
  private:
-  void update_shadows(const ReliefSettings& settings);
-  void bind_maps() const;
+  /// A visibility texture and its framebuffer.
+  struct ShadowLayer {
+    Texture texture;
+    Framebuffer framebuffer;
+    glm::ivec2 size{0};
+    glm::vec4 key{-1.0f};  ///< light and step bound it holds; w < 0 = stale
+    size_t passes = 0;
+  };
+  void allocate(ShadowLayer* layer, glm::ivec2 size);
+  /// The layer to read this frame, brought up to date.
+  const ShadowLayer& update_shadows(const ReliefSettings& settings);
+  void render_shadows(ShadowLayer* layer, glm::vec4 key);
+  void bind_maps(const Texture& shadow) const;
 
   std::unique_ptr<ShaderProgram> program_, shadow_program_;
   VertexArray vertex_array_;
   Buffer vertices_;
-  Texture height_, normal_, albedo_, shadow_;
-  Framebuffer shadow_framebuffer_;
+  Texture height_, normal_, albedo_, height_max_;
+  int max_level_ = 0;  ///< coarsest level of height_max_
+  ShadowLayer fine_, coarse_;
+  glm::vec4 last_key_{-1.0f};       ///< the light of the previous frame
   VertexArray empty_vertex_array_;  ///< the shadow pass makes its triangle from gl_VertexID
-  glm::vec4 shadow_key_{-1.0f};     ///< light and step bound of the visibility texture; w < 0 = stale
-  size_t shadow_passes_ = 0;
   glm::ivec2 size_{0};
   glm::vec2 extent_{1.0f};
   float top_ = 0.0f;

@@ -362,7 +362,8 @@ void Session::write_outputs() const {
   j["shaders"] = shader_directory_.empty() ? std::string("embedded") : shader_directory_.string();
   j["light"] = {state_.relief.light.x, state_.relief.light.y, state_.relief.light.z};
   j["moving_light"] = options_.moving_light;
-  j["shadow_passes"] = relief_renderer_.shadow_passes();
+  j["shadow_passes"] = {{"full", relief_renderer_.shadow_passes()},
+                        {"coarse", relief_renderer_.coarse_shadow_passes()}};
   j["regenerate_ms"] = {{"pipeline", regenerate_timing_.pipeline_ms},
                         {"upload", regenerate_timing_.upload_ms},
                         {"first_frame", regenerate_timing_.first_frame_ms}};

@@ -30,6 +30,23 @@ void upload_texture(const Texture& texture, const Image<float>& image, TextureOp
   upload(texture, image.width, image.height, GL_R32F, GL_RED, GL_FLOAT, image.pixels.data(), options);
 }
 
+void upload_texture_levels(const Texture& texture, const std::vector<Image<float>>& levels) {
+  if (levels.empty() || levels.front().empty()) throw GlError("cannot upload an empty mip chain");
+  glBindTexture(GL_TEXTURE_2D, texture.get());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  for (size_t level = 0; level < levels.size(); ++level)
+    glTexImage2D(GL_TEXTURE_2D, GLint(level), GL_R32F, levels[level].width, levels[level].height, 0, GL_RED,
+                 GL_FLOAT, levels[level].pixels.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(levels.size() - 1));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  check_gl("uploading a mip chain of " + std::to_string(levels.size()) + " levels");
+}
+
 void upload_texture(const Texture& texture, const Image<glm::vec3>& image, TextureOptions options) {
   upload(texture, image.width, image.height, GL_RGB32F, GL_RGB, GL_FLOAT, image.pixels.data(), options);
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "core/image.h"
 #include "core/png.h"
@@ -17,6 +18,9 @@ struct TextureOptions {
 
 /// R32F.
 void upload_texture(const Texture& texture, const Image<float>& image, TextureOptions options = {});
+/// R32F with explicit mip levels (levels[L] is level L, each half the size of the last, down to 1×1),
+/// nearest filtering: for texelFetch.
+void upload_texture_levels(const Texture& texture, const std::vector<Image<float>>& levels);
 /// RGB32F (normals, linear colours).
 void upload_texture(const Texture& texture, const Image<glm::vec3>& image, TextureOptions options = {});
 /// RGBA8.

@@ -2,6 +2,7 @@
 # tests run relievo-view under xvfb-run (installed by tools/setup) and skip without it.
 relievo_add_test(relievo_view_test
   SOURCES shader_source_test.cpp view_options_test.cpp vertex_brush_test.cpp scene_test.cpp shaders_test.cpp
+          height_pyramid_test.cpp
   DEPENDS relievo_view)
 target_compile_definitions(relievo_view_test PRIVATE GLSLANG_VALIDATOR="${GLSLANG_VALIDATOR}")
 

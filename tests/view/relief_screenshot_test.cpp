@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "compose/bake.h"
 #include "compose/srgb.h"
@@ -153,6 +154,27 @@ TEST(ReliefScreenshot, TiltedViewsShowTheDomesStandingUp) {
   EXPECT_NEAR(top_rows, 0.2f * kWidth, 3.0f);
   EXPECT_GT(float(tilted_rows), 0.86f * float(top_rows)) << "top " << top_rows << ", tilted " << tilted_rows;
   EXPECT_LT(float(tilted_rows), 1.0f * float(top_rows));
+}
+
+TEST(ReliefScreenshot, AStillLightCostsOneShadowPassAMovingOneCoarsePasses) {
+  RELIEVO_REQUIRE_XVFB();
+  const ReliefMaps maps =
+      bake(compose({test::make_dome({0.5f, 0.5f}, 0.2f, 0.1f)}, {600, 600}));  // coarse grid 300²
+  const fs::path folder = write_folder("relief_shadow_passes", maps, "clay");
+  const auto passes = [&](const std::string& extra) {
+    const fs::path png = folder / "shot.png";
+    const test::ViewRun run =
+        test::run_view(test::quoted(folder) + " --size 200x200 --frames 6 --light -0.5,0,0.4 " + extra +
+                           " --screenshot " + test::quoted(png),
+                       folder / "run.log");
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    return read_json(folder / "shot.json")["shadow_passes"];
+  };
+  const nlohmann::json still = passes(""), moving = passes("--moving-light");
+  EXPECT_EQ(still["full"], 1);
+  EXPECT_EQ(still["coarse"], 0);
+  EXPECT_EQ(moving["full"], 1) << "the first frame";
+  EXPECT_EQ(moving["coarse"], 5) << "then one coarse pass per frame while the light moves";
 }
 
 TEST(ReliefScreenshot, SameInputGivesTheSameBytes) {
