@@ -14,7 +14,7 @@ namespace {
 relievo::view::ViewOptions parse(int argc, char** argv) {
   using namespace relievo::view;
   ViewOptions options;
-  std::string input, mode, size, yaw, pitch;
+  std::string input, mode, size, yaw, pitch, tilt;
   std::vector<std::string> paint;
   CLI::App app{
       "relievo-view: relief mapping with the light on the mouse, volumetric stroke meshes, inverted-hull "
@@ -44,6 +44,9 @@ relievo::view::ViewOptions parse(int argc, char** argv) {
   app.add_flag("--no-shadows", options.no_shadows, "Relief: self-shadowing off");
   app.add_flag("--moving-light", options.moving_light,
                "Automated runs: the light circles the canvas over the frames");
+  app.add_option("--regenerate", options.regenerate_runs,
+                 "Automated runs: regenerate N more times after the frames, timing request → first frame")
+      ->check(CLI::Range(0, 1000));
   app.add_flag("--silhouette-only", options.silhouette_only, "Model: outline only on the outer silhouette");
   app.add_flag("--constant-width", options.constant_width, "Model: outline width constant with distance");
   app.add_option("--paint", paint, "Automated runs: a brush dab at pixel x,y in model mode (repeatable)");
@@ -54,9 +57,9 @@ relievo::view::ViewOptions parse(int argc, char** argv) {
   app.add_option("--save", options.save,
                  "Automated runs: save the painted model (.ply or .glb) after the frames");
   app.add_option("--yaw", yaw,
-                 "Camera yaw, degrees (model: default the canvas camera's; relief, mesh: a tilt)");
-  app.add_option("--pitch", pitch,
-                 "Camera pitch, degrees (model: default the canvas camera's; relief, mesh: a tilt)");
+                 "Canvas camera yaw, degrees, as `relievo generate --yaw` (model view, regenerate)");
+  app.add_option("--pitch", pitch, "Canvas camera pitch, degrees, as `relievo generate --pitch`");
+  app.add_option("--tilt", tilt, "yaw,pitch degrees: turn the relief and mesh views (default: straight on)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -86,6 +89,7 @@ relievo::view::ViewOptions parse(int argc, char** argv) {
   };
   if (!yaw.empty()) options.yaw = angle(yaw, "--yaw");
   if (!pitch.empty()) options.pitch = angle(pitch, "--pitch");
+  if (!tilt.empty()) options.tilt = parse_point(tilt, "--tilt");
   return options;
 }
 

@@ -52,6 +52,8 @@ Session::Session(const ViewOptions& options, Scene scene)
   // Settings first: the generate run's parameters (or the style's interactive preset), options override.
   const Style style = scene.style.empty() ? Style::oil : parse_style(scene.style);
   pipeline_ = scene.has_parameters ? scene.parameters : interactive_settings(style);
+  if (options.yaw) pipeline_.canvas.framing.yaw_degrees = *options.yaw;
+  if (options.pitch) pipeline_.canvas.framing.pitch_degrees = *options.pitch;
   state_.model.look = pipeline_.outline;
   state_.material_style = pipeline_.style;
   state_.relief.material = pipeline_.material.shading;  // exactly the preview's, custom values included
@@ -182,18 +184,18 @@ OrbitCamera& Session::camera_for(ViewMode mode) {
 void Session::reset_cameras() {
   const std::vector<Pane> list = panes();
   const float aspect = list.front().aspect();
-  // The model as the canvas camera saw it (so it sits beside its relief), unless --yaw / --pitch say.
+  // The model as the canvas camera sees it, so it sits beside its relief.
   const FramingParams& framing = pipeline_.canvas.framing;
-  const glm::vec2 angles(options_.yaw.value_or(framing.yaw_degrees),
-                         options_.pitch.value_or(framing.pitch_degrees));
-  if (model_renderer_.ready()) model_camera_ = model_renderer_.default_camera(aspect, angles.x, angles.y);
+  if (model_renderer_.ready())
+    model_camera_ = model_renderer_.default_camera(aspect, framing.yaw_degrees, framing.pitch_degrees);
   relief_camera_ = relief_camera(scene_.extent(), list.back().aspect(), relief_renderer_.top());
   if (mesh_renderer_.ready()) mesh_camera_ = mesh_renderer_.default_camera(aspect);
-  // --yaw / --pitch tilt the relief and mesh views too (the relief's default is the straight top view).
-  for (OrbitCamera* camera : {&relief_camera_, &mesh_camera_}) {
-    if (options_.yaw) camera->yaw = glm::radians(*options_.yaw);
-    if (options_.pitch) camera->pitch = glm::radians(*options_.pitch);
-  }
+  // --tilt turns the relief and mesh views (the relief's default is the straight top view).
+  if (options_.tilt)
+    for (OrbitCamera* camera : {&relief_camera_, &mesh_camera_}) {
+      camera->yaw = glm::radians(options_.tilt->x);
+      camera->pitch = glm::radians(options_.tilt->y);
+    }
   camera_size_ = window_.framebuffer_size();
 }
 
@@ -311,6 +313,16 @@ void Session::run_automated() {
       awaiting_first_frame_ = false;
     }
   }
+  // --regenerate N: the warm round trip painting and sliders go through (pipeline, upload, first frame).
+  for (int k = 0; k < options_.regenerate_runs && scene_.has_model(); ++k) {
+    request_regenerate();
+    wait_for_worker();
+    frame(state_.show_panel);
+    glFinish();
+    regenerate_timing_.first_frame_ms = since_request_.elapsed_ms();
+    awaiting_first_frame_ = false;
+    warm_regenerates_.push_back(regenerate_timing_);
+  }
   write_outputs();
   if (!options_.save.empty()) {
     if (!scene_.has_model()) throw InputError(options_.input.string(), "has no model to save");
@@ -367,6 +379,18 @@ void Session::write_outputs() const {
   j["regenerate_ms"] = {{"pipeline", regenerate_timing_.pipeline_ms},
                         {"upload", regenerate_timing_.upload_ms},
                         {"first_frame", regenerate_timing_.first_frame_ms}};
+  if (!warm_regenerates_.empty()) {
+    std::vector<double> pipeline, upload, first;
+    for (const RegenerateTiming& t : warm_regenerates_) {
+      pipeline.push_back(t.pipeline_ms);
+      upload.push_back(t.upload_ms);
+      first.push_back(t.first_frame_ms);
+    }
+    j["warm_regenerate_ms"] = {{"runs", warm_regenerates_.size()},
+                               {"pipeline_median", median(pipeline)},
+                               {"upload_median", median(upload)},
+                               {"first_frame_median", median(first)}};
+  }
   j["model_triangles"] = scene_.model.face_count();
   j["stroke_meshes"] = scene_.stroke_meshes.size();
   j["strokes"] = scene_.strokes.size();

@@ -106,6 +106,7 @@ class Session {
   bool awaiting_first_frame_ = false;
   bool regenerate_failed_ = false;  ///< the last run failed: no automatic retry
   RegenerateTiming regenerate_timing_;
+  std::vector<RegenerateTiming> warm_regenerates_;  ///< --regenerate N
   FrameTimes times_;
   std::string message_;
   bool capture_window_ = false;  ///< read the window back this frame (--window-screenshot)

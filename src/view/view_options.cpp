@@ -53,9 +53,9 @@ glm::vec3 parse_light(const std::string& text, float default_z) {
   return {v[0], v[1], v.size() == 3 ? v[2] : default_z};
 }
 
-glm::vec2 parse_point(const std::string& text) {
-  const std::vector<float> v = parse_numbers(text, "--paint");
-  if (v.size() != 2) throw UsageError("--paint '" + text + "' needs x,y");
+glm::vec2 parse_point(const std::string& text, const std::string& option) {
+  const std::vector<float> v = parse_numbers(text, option);
+  if (v.size() != 2) throw UsageError(option + " '" + text + "' needs x,y");
   return {v[0], v[1]};
 }
 

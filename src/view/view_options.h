@@ -26,8 +26,8 @@ glm::vec3 parse_light(const std::string& text, float default_z);
 bool light_has_z(const std::string& text);
 /// The brush of --paint over `defaults`: "MODE[,RADIUS[,STRENGTH]]". @throws UsageError when malformed.
 BrushSettings parse_brush(const std::string& text, BrushSettings defaults);
-/// "x,y" pixel coordinates (finite). @throws UsageError otherwise.
-glm::vec2 parse_point(const std::string& text);
+/// "x,y" (finite numbers) of option `option`. @throws UsageError otherwise.
+glm::vec2 parse_point(const std::string& text, const std::string& option = "--paint");
 /// "WxH" with 16 <= W, H <= 8192. @throws UsageError otherwise.
 glm::ivec2 parse_size(const std::string& text);
 
@@ -46,9 +46,13 @@ struct ViewOptions {
   std::string shading;              ///< model shading: "toon", "lambert" or "colors"; empty = toon
   bool no_shadows = false;          ///< relief: self-shadowing off
   bool moving_light = false;        ///< automated runs: the light circles the canvas over the frames
+  int regenerate_runs = 0;          ///< automated runs: regenerate this many more times after the frames
+                                    ///< and record the warm request → first-frame timings
   bool silhouette_only = false;     ///< model: depth test off in the hull pass
   bool constant_width = false;      ///< model: outline width × view distance
-  std::optional<float> yaw, pitch;  ///< model camera, degrees (default: the canvas camera's)
+  std::optional<float> yaw, pitch;  ///< the canvas camera, degrees, as `relievo generate --yaw/--pitch`:
+                                    ///< regenerated reliefs and the model view (default: the parameters')
+  std::optional<glm::vec2> tilt;    ///< relief and mesh views turned by (yaw, pitch) degrees
   std::vector<glm::vec2> paint;     ///< automated runs: brush dabs at these pixels (origin top-left) before
                                     ///< the first frame, in model mode (the left pane side by side)
   std::string brush;                ///< --paint brush: "MODE[,RADIUS[,STRENGTH]]", MODE add | erase | smooth,

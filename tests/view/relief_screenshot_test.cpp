@@ -146,7 +146,7 @@ TEST(ReliefScreenshot, TiltedViewsShowTheDomesStandingUp) {
   const ReliefMaps maps = two_dome_maps();
   const fs::path folder = write_folder("relief_tilted", maps, "clay");
   const Image<Rgba8> top = screenshot(folder, "0,0,1", folder / "top.png");
-  const Image<Rgba8> tilted = screenshot(folder, "0,0,1", folder / "tilted.png", "--pitch -40");
+  const Image<Rgba8> tilted = screenshot(folder, "0,0,1", folder / "tilted.png", "--tilt 0,-40");
   // Seen 40° off vertical, a flat picture of the tall dome (radius 0.1, height 0.12) would shrink to
   // cos 40° = 0.77 of its height on screen; standing up, its flank and top add height back (≈ 0.93).
   const int x = int(0.75f * kWidth);
