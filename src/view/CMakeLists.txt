@@ -36,4 +36,5 @@ target_compile_definitions(relievo_view PRIVATE RELIEVO_SHADER_SOURCE_DIR="${PRO
 # Installed next to bin/relievo-view as share/relievo/shaders (shader_source.h looks there); without them
 # the embedded copies are used.
 include(GNUInstallDirs)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/relievo/shaders)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/relievo/shaders
+        FILES_MATCHING PATTERN "*.vert" PATTERN "*.frag" PATTERN "*.glsl")

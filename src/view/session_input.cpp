@@ -67,7 +67,7 @@ void Session::handle_input(const FrameInput& in) {
   if (gui_mouse) return;
   const std::optional<Pane> pane = pane_under(in.cursor);
   if (!pane) return;
-  if (state_.light_follows_mouse) follow_light(in.cursor);
+  if (state_.light_follows_mouse && !in.left && !in.right) follow_light(in.cursor);  // not while dragging
   const bool painting = state_.painting && pane->mode == ViewMode::model && scene_.has_model();
   if (painting && (in.left || in.left_released)) {
     paint(in, *pane);

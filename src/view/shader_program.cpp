@@ -45,7 +45,7 @@ GLuint compile(GLenum stage, const std::string& name, const std::filesystem::pat
   GLint ok = GL_FALSE;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
   if (ok != GL_TRUE) {
-    const std::string log = name_log_locations(shader_log(shader), source.files);
+    const std::string log = name_log_locations(shader_log(shader), source);
     glDeleteShader(shader);
     throw GlError("shader " + name + " (" + source.origin + ") does not compile: " + one_line(log));
   }

@@ -70,16 +70,11 @@ struct Expander {
     while (std::getline(lines, line)) {
       ++number;
       const std::string target = include_target(line);
-      if (target.empty()) {
-        out->text += line + "\n";
-        continue;
-      }
-      if (active.count(target)) throw GlError("shader " + name + ": circular #include of " + target);
-      if (!included.count(target)) {
-        out->text += "#line 1 " + std::to_string(out->files.size()) + "\n";
-        expand(target, name);
-      }
-      out->text += "#line " + std::to_string(number + 1) + " " + std::to_string(file_index) + "\n";
+      if (!target.empty() && active.count(target))
+        throw GlError("shader " + name + ": circular #include of " + target);
+      out->text += target.empty() ? line + "\n" : "\n";
+      out->lines.push_back({int(file_index), number});
+      if (!target.empty() && !included.count(target)) expand(target, name);
     }
     active.erase(name);
   }
@@ -114,20 +109,22 @@ ShaderText load_shader(const std::string& name, const fs::path& directory) {
   return result;
 }
 
-std::string name_log_locations(const std::string& log, const std::vector<std::string>& files) {
-  // Compilers write "<string>:<line>" ("0:12(5): error" from Mesa, "ERROR: 0:12:" from glslang).
+std::string name_log_locations(const std::string& log, const ShaderText& shader) {
+  // A location is "<source string>:<line>" at the start of a word; the source string is 0 (one string).
   std::string out;
   size_t i = 0;
   while (i < log.size()) {
     const bool at_word_start = i == 0 || log[i - 1] == '\n' || log[i - 1] == ' ';
-    size_t j = i;
-    while (j < log.size() && std::isdigit(static_cast<unsigned char>(log[j]))) ++j;
-    if (at_word_start && j > i && j + 1 < log.size() && log[j] == ':' &&
-        std::isdigit(static_cast<unsigned char>(log[j + 1]))) {
-      const size_t index = std::stoul(log.substr(i, j - i));
-      if (index < files.size()) {
-        out += files[index];
-        i = j;
+    size_t colon = i;
+    while (colon < log.size() && std::isdigit(static_cast<unsigned char>(log[colon]))) ++colon;
+    size_t end = colon + 1;
+    while (end < log.size() && std::isdigit(static_cast<unsigned char>(log[end]))) ++end;
+    if (at_word_start && colon > i && colon < log.size() && log[colon] == ':' && end > colon + 1) {
+      const size_t line = std::stoul(log.substr(colon + 1, end - colon - 1));
+      if (line >= 1 && line <= shader.lines.size()) {
+        const SourceLine& source = shader.lines[line - 1];
+        out += shader.files[size_t(source.file)] + ":" + std::to_string(source.line);
+        i = end;
         continue;
       }
     }

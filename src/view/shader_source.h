@@ -7,7 +7,9 @@
 // the source tree takes effect at the next start without rebuilding.
 //
 // `#include "name"` lines (on a line of their own) are expanded by load_shader, recursively, each file at
-// most once; `#line` directives keep compiler messages pointing at the right file (see ShaderText::files).
+// most once (the #include line itself becomes an empty line). A line map of the expanded text lets
+// name_log_locations point compiler messages at the right file and line (drivers disagree about `#line`
+// source-string numbers, so none are emitted).
 #pragma once
 
 #include <filesystem>
@@ -16,10 +18,17 @@
 
 namespace relievo::view {
 
+/// Where one line of an expanded shader came from.
+struct SourceLine {
+  int file = 0;  ///< index into ShaderText::files
+  int line = 0;  ///< 1-based line in that file
+};
+
 /// A shader's text ready for glShaderSource.
 struct ShaderText {
   std::string text;                ///< with includes expanded
-  std::vector<std::string> files;  ///< source-string numbers of #line directives: files[i] is file i
+  std::vector<std::string> files;  ///< the file and its includes, in order of first inclusion
+  std::vector<SourceLine> lines;   ///< lines[k]: the origin of line k + 1 of text
   std::string origin;              ///< the folder it came from, or "embedded"
 };
 
@@ -31,8 +40,9 @@ std::filesystem::path shader_directory();
 /// @throws GlError when the file or one of its includes is missing, or an include is circular.
 ShaderText load_shader(const std::string& name, const std::filesystem::path& directory);
 
-/// Rewrites "0:12: error" style locations in a compiler log as "relief.frag:12: error".
-std::string name_log_locations(const std::string& log, const std::vector<std::string>& files);
+/// Rewrites "0:12(5): error" (Mesa) and "ERROR: 0:12:" (glslang) locations in a compiler log of `shader`
+/// as "lighting.glsl:3(5): error", the file and line the expanded line 12 came from.
+std::string name_log_locations(const std::string& log, const ShaderText& shader);
 
 /// Names of the embedded shader files (all of shaders/ at build time).
 std::vector<std::string> embedded_shader_names();

@@ -84,6 +84,37 @@ TEST(ViewerCommandLine, FramesWriteTheFrameTimes) {
   EXPECT_EQ(read_png_rgba(png).width, 160);
 }
 
+TEST(ViewerCommandLine, ShaderErrorsNameTheFileAndLine) {
+  RELIEVO_REQUIRE_XVFB();
+  const fs::path dir = test::output_dir("viewer_shader_error");
+  const fs::path shaders = dir / "shaders";
+  fs::copy(fs::path(RELIEVO_SOURCE_DIR) / "shaders", shaders);
+  // Break the included lighting code: the message must point into lighting.glsl, not the expanded text.
+  std::ofstream(shaders / "lighting.glsl", std::ios::app) << "float broken() { return undeclared_name; }\n";
+  test::write_ply(dir / "cube.ply", test::make_cube());
+  const test::ViewRun run =
+      test::run_view("--screenshot " + test::quoted(dir / "x.png") + " " + test::quoted(dir / "cube.ply"),
+                     dir / "run.log", std::string("RELIEVO_SHADER_DIR=") + test::quoted(shaders));
+  EXPECT_EQ(run.exit_code, 3) << run.output;
+  EXPECT_NE(run.output.find("does not compile"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("lighting.glsl:"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("undeclared_name"), std::string::npos) << run.output;
+  EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1) << run.output;
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+}
+
+TEST(ViewerCommandLine, ShaderDirectoryOverride) {
+  RELIEVO_REQUIRE_XVFB();
+  const fs::path dir = test::output_dir("viewer_shader_dir");
+  fs::copy(fs::path(RELIEVO_SOURCE_DIR) / "shaders", dir / "shaders");
+  test::write_ply(dir / "cube.ply", test::make_cube());
+  const test::ViewRun run = test::run_view(
+      test::quoted(dir / "cube.ply") + " --size 64x64 --screenshot " + test::quoted(dir / "x.png"),
+      dir / "run.log", std::string("RELIEVO_SHADER_DIR=") + test::quoted(dir / "shaders"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(read_json(dir / "x.json")["shaders"], (dir / "shaders").string());
+}
+
 TEST(ViewerCommandLine, ErrorsAreOneLineWithTheExitCodesOfRelievo) {
   RELIEVO_REQUIRE_XVFB();
   const fs::path dir = test::output_dir("viewer_errors");

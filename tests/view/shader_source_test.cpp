@@ -51,14 +51,20 @@ TEST(ShaderSource, MissingAndCircularIncludesThrow) {
   EXPECT_THROW(load_shader("absent.vert", dir), GlError);
 }
 
-TEST(ShaderSource, NamesLogLocations) {
-  const std::vector<std::string> files{"relief.frag", "lighting.glsl"};
-  EXPECT_EQ(name_log_locations("0:12(5): error: x\n1:3(1): error: y", files),
-            "relief.frag:12(5): error: x\nlighting.glsl:3(1): error: y");
-  EXPECT_EQ(name_log_locations("ERROR: 1:7: 'x' : undeclared", files),
-            "ERROR: lighting.glsl:7: 'x' : undeclared");
-  // Numbers that are not source-string indices stay.
-  EXPECT_EQ(name_log_locations("5:1: odd", files), "5:1: odd");
+TEST(ShaderSource, NamesLogLocationsByTheLineMap) {
+  const auto dir = test::output_dir("shader_source_log");
+  write(dir / "lib.glsl", "float a;\nfloat b;\n");
+  write(dir / "main.frag", "#version 330 core\n#include \"lib.glsl\"\nvoid main() {}\n");
+  const ShaderText text = load_shader("main.frag", dir);
+  // Expanded: 1 version, 2 (the include), 3 float a, 4 float b, 5 main.
+  ASSERT_EQ(text.lines.size(), 5u);
+  EXPECT_EQ(name_log_locations("0:4(7): error: x\n0:5(1): error: y", text),
+            "lib.glsl:2(7): error: x\nmain.frag:3(1): error: y");
+  EXPECT_EQ(name_log_locations("ERROR: 0:3: 'a' : redefinition", text),
+            "ERROR: lib.glsl:1: 'a' : redefinition");
+  // Line numbers past the text, and numbers that are not locations, stay.
+  EXPECT_EQ(name_log_locations("0:99: odd", text), "0:99: odd");
+  EXPECT_EQ(name_log_locations("x12:3 y", text), "x12:3 y");
 }
 
 TEST(ShaderSource, EmbeddedCopiesMatchTheFiles) {
@@ -66,7 +72,8 @@ TEST(ShaderSource, EmbeddedCopiesMatchTheFiles) {
   const std::vector<std::string> names = embedded_shader_names();
   size_t files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    const std::string name = entry.path().filename().string();
+    const std::string name = entry.path().filename().string(), ext = entry.path().extension().string();
+    if (ext != ".vert" && ext != ".frag" && ext != ".glsl") continue;
     ++files;
     EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name << " is not embedded";
   }

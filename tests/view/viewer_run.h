@@ -29,10 +29,13 @@ struct ViewRun {
   std::string output;  ///< stdout + stderr
 };
 
-/// Runs `relievo-view <arguments>` under xvfb-run; the output goes through `log`.
-inline ViewRun run_view(const std::string& arguments, const std::filesystem::path& log) {
-  const std::string command = "xvfb-run -a -s '-screen 0 1280x800x24' " + std::string(RELIEVO_VIEW_EXE) +
-                              " " + arguments + " > '" + log.string() + "' 2>&1";
+/// Runs `relievo-view <arguments>` under xvfb-run, with `environment` ("NAME=value ...") set; the output
+/// goes through `log`.
+inline ViewRun run_view(const std::string& arguments, const std::filesystem::path& log,
+                        const std::string& environment = "") {
+  const std::string command = "env " + environment + " xvfb-run -a -s '-screen 0 1280x800x24' " +
+                              std::string(RELIEVO_VIEW_EXE) + " " + arguments + " > '" + log.string() +
+                              "' 2>&1";
   const int status = std::system(command.c_str());
   ViewRun run;
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -42,7 +45,9 @@ inline ViewRun run_view(const std::string& arguments, const std::filesystem::pat
 }
 
 inline std::string quoted(const std::filesystem::path& p) {
-  return "'" + p.string() + "'";
+  std::string text(1, '\'');
+  text.append(p.string()).push_back('\'');
+  return text;
 }
 
 inline float luma(Rgba8 c) {
