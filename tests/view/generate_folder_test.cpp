@@ -75,6 +75,31 @@ TEST(GenerateFolder, ReliefScreenshotMatchesPreviewPng) {
   EXPECT_LT(sum / double(lit), 8.0) << "mean absolute difference on lit pixels, of 255";
 }
 
+TEST(GenerateFolder, ModelScreenshotMatchesOutlinePng) {
+  RELIEVO_REQUIRE_XVFB();
+  // The same camera (the canvas framing), hull widths, toon bands and light as the CPU outline render.
+  const fs::path folder = sphere_folder();
+  const fs::path png = folder.parent_path() / "model.png";
+  const test::ViewRun run =
+      test::run_view(test::quoted(folder) + " --mode model --size 160x160 --screenshot " + test::quoted(png),
+                     png.string() + ".log");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const Image<Rgba8> shot = read_png_rgba(png), outline = read_png_rgba(folder / "outline.png");
+  ASSERT_EQ(shot.width, outline.width);
+  ASSERT_EQ(shot.height, outline.height);
+  double sum = 0.0;
+  size_t differing = 0, dark = 0;
+  for (size_t k = 0; k < shot.pixels.size(); ++k) {
+    const Rgba8 a = shot.pixels[k], b = outline.pixels[k];
+    sum += (std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b)) / 3.0;
+    differing += a != b;
+    dark += test::luma(b) < 60.0f;
+  }
+  EXPECT_GT(dark, 100u) << "the outline band is there to compare";
+  EXPECT_LT(sum / double(shot.pixels.size()), 1.0);
+  EXPECT_LT(differing, shot.pixels.size() / 100) << "rasterization may differ on a few edge pixels only";
+}
+
 TEST(GenerateFolder, ViewerPipelineReproducesTheBakedMaps) {
   const fs::path folder = sphere_folder();
   const view::Scene scene = view::load_scene(folder);
