@@ -39,6 +39,8 @@ relievo::view::ViewOptions parse(int argc, char** argv) {
                  "Write the whole window, panel included, as PNG (with --panel)");
   app.add_flag("--side-by-side", options.side_by_side, "The outlined model beside its relief");
   app.add_flag("--panel", options.panel, "Show the parameter panel in automated runs");
+  app.add_flag("--headless", options.headless,
+               "Automated runs without an X display: an EGL surfaceless context, no window or panel");
   app.add_option("--material", options.material, "oil | clay | bronze | stone material preset");
   app.add_option("--shading", options.shading, "Model shading: toon | lambert | colors");
   app.add_flag("--no-shadows", options.no_shadows, "Relief: self-shadowing off");
@@ -77,6 +79,10 @@ relievo::view::ViewOptions parse(int argc, char** argv) {
   if (!options.light.empty()) parse_light(options.light, 0.0f);  // reject bad syntax before opening a window
   for (const std::string& point : paint) options.paint.push_back(parse_point(point));
   if (!options.brush.empty()) parse_brush(options.brush, {});
+  if (options.headless && !options.automated())
+    throw relievo::UsageError("--headless needs --frames or --screenshot (there is no window to use)");
+  if (options.headless && (options.panel || !options.window_screenshot.empty()))
+    throw relievo::UsageError("--headless has no window: --panel and --window-screenshot need one");
   const auto angle = [](const std::string& text, const char* name) {
     try {
       size_t used = 0;

@@ -23,13 +23,13 @@ endforeach()
 
 relievo_add_library(view
   SOURCES
-    gl.cpp shader_source.cpp shader_program.cpp textures.cpp render_target.cpp window.cpp orbit_camera.cpp
+    gl.cpp egl_context.cpp shader_source.cpp shader_program.cpp textures.cpp render_target.cpp window.cpp orbit_camera.cpp
     gpu_mesh.cpp model_renderer.cpp relief_renderer.cpp stroke_mesh_renderer.cpp planar_stroke_renderer.cpp
     brush_texture.cpp height_pyramid.cpp mesh_pick.cpp vertex_brush.cpp vertex_painter.cpp view_options.cpp scene.cpp
     regenerate_worker.cpp pipeline.cpp pipeline_panel.cpp input.cpp gui.cpp panel.cpp session.cpp session_input.cpp
     viewer.cpp
     ${embedded_shaders_cpp}
-  DEPENDS ${view_stage_libraries} OpenGL::GL glfw PkgConfig::IMGUI Threads::Threads glm::glm
+  DEPENDS ${view_stage_libraries} OpenGL::GL OpenGL::EGL glfw PkgConfig::IMGUI Threads::Threads glm::glm
           nlohmann_json::nlohmann_json)
 target_compile_definitions(relievo_view PRIVATE RELIEVO_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")
 

@@ -22,6 +22,7 @@ WindowSettings window_settings(const ViewOptions& options) {
   settings.height = options.size.y;
   settings.visible = !options.automated();
   settings.vsync = !options.automated();
+  settings.headless = options.headless;
   settings.title = "relievo-view — " + options.input.filename().string();
   return settings;
 }
@@ -42,8 +43,8 @@ void clear_pane(glm::ivec2 origin, glm::ivec2 size, glm::vec3 linear) {
 Session::Session(const ViewOptions& options, Scene scene)
     : options_(options),
       window_(window_settings(options)),
-      input_(window_.handle()),
-      gui_(std::make_unique<Gui>(window_.handle())),
+      input_(window_.headless() ? nullptr : std::make_unique<Input>(window_.handle())),
+      gui_(window_.headless() ? nullptr : std::make_unique<Gui>(window_.handle())),
       shader_directory_(shader_directory()),
       model_renderer_(shader_directory_),
       relief_renderer_(shader_directory_),
@@ -238,11 +239,11 @@ void Session::draw_scene() {
 }
 
 void Session::frame(bool show_gui) {
+  show_gui = show_gui && gui_ != nullptr;
   window_.poll_events();
   poll_worker();
   if (show_gui) gui_->begin_frame();
-  const FrameInput in = input_.next(window_.cursor());
-  handle_input(in);
+  if (input_) handle_input(input_->next(window_.cursor()));
   if (show_gui) {
     const PanelActions actions = draw_panel(state_, pipeline_, panel_info());
     if (actions.material_changed) apply_material(state_.material_style);
@@ -252,6 +253,7 @@ void Session::frame(bool show_gui) {
   }
   update_model_light();
   draw_scene();
+  if (window_.headless()) return;  // no window: the render target is the picture
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, window_.framebuffer_size().x, window_.framebuffer_size().y);
   target_.blit_to_window(glm::ivec2(0));

@@ -83,8 +83,8 @@ class Session {
 
   ViewOptions options_;
   Window window_;
-  Input input_;
-  std::unique_ptr<Gui> gui_;
+  std::unique_ptr<Input> input_;  ///< null when headless
+  std::unique_ptr<Gui> gui_;      ///< null when headless
   std::filesystem::path shader_directory_;
   ModelRenderer model_renderer_;
   ReliefRenderer relief_renderer_;

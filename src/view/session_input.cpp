@@ -60,8 +60,8 @@ void Session::handle_key(int key) {
 }
 
 void Session::handle_input(const FrameInput& in) {
-  const bool gui_keys = state_.show_panel && gui_->wants_keyboard();
-  const bool gui_mouse = state_.show_panel && gui_->wants_mouse();
+  const bool gui_keys = state_.show_panel && gui_ && gui_->wants_keyboard();
+  const bool gui_mouse = state_.show_panel && gui_ && gui_->wants_mouse();
   if (!gui_keys)
     for (const int key : in.keys) handle_key(key);
   if (gui_mouse) return;

@@ -41,6 +41,7 @@ struct ViewOptions {
   std::filesystem::path stats;       ///< frame-time JSON; default: the screenshot's path with .json
   std::filesystem::path window_screenshot;  ///< PNG of the whole window, panel included (documentation)
   bool side_by_side = false;                ///< the outlined model beside its relief
+  bool headless = false;                    ///< automated runs without X: EGL surfaceless, no window or panel
   bool panel = false;               ///< show the parameter panel in automated runs (always shown otherwise)
   std::string material;             ///< relief / mesh material preset; empty = the style's
   std::string shading;              ///< model shading: "toon", "lambert" or "colors"; empty = toon

@@ -31,6 +31,12 @@ std::string glfw_failure(const std::string& what) {
 }  // namespace
 
 Window::Window(const WindowSettings& settings) {
+  if (settings.headless) {
+    headless_ = std::make_unique<EglContext>();
+    headless_size_ = {settings.width, settings.height};
+    if (glGetString(GL_VERSION) == nullptr) throw GlError("the headless OpenGL context does not answer");
+    return;
+  }
   glfwSetErrorCallback(on_glfw_error);
   if (glfwInit() != GLFW_TRUE)
     throw GlError(glfw_failure("cannot start GLFW (an X display is needed: run under xvfb-run -a)"));
@@ -56,30 +62,36 @@ Window::Window(const WindowSettings& settings) {
 }
 
 Window::~Window() {
+  if (headless_) return;
   if (window_ != nullptr) glfwDestroyWindow(window_);
   glfwTerminate();
 }
 
 bool Window::should_close() const {
-  return glfwWindowShouldClose(window_) == GLFW_TRUE;
+  return !headless_ && glfwWindowShouldClose(window_) == GLFW_TRUE;
 }
+
 void Window::request_close() {
-  glfwSetWindowShouldClose(window_, GLFW_TRUE);
+  if (!headless_) glfwSetWindowShouldClose(window_, GLFW_TRUE);
 }
+
 void Window::swap_buffers() {
-  glfwSwapBuffers(window_);
+  if (!headless_) glfwSwapBuffers(window_);
 }
+
 void Window::poll_events() {
-  glfwPollEvents();
+  if (!headless_) glfwPollEvents();
 }
 
 glm::ivec2 Window::framebuffer_size() const {
+  if (headless_) return headless_size_;
   glm::ivec2 size(0);
   glfwGetFramebufferSize(window_, &size.x, &size.y);
   return size;
 }
 
 glm::vec2 Window::cursor() const {
+  if (headless_) return glm::vec2(0.0f);
   double x = 0.0, y = 0.0;
   glfwGetCursorPos(window_, &x, &y);
   int window_w = 1, window_h = 1;

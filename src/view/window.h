@@ -1,9 +1,13 @@
-// Window: a GLFW window with an OpenGL 3.3 core context made current on the calling thread. The only
-// owner of GLFW initialisation (glfwInit in the constructor, glfwTerminate in the destructor).
+// Window: a GLFW window with an OpenGL 3.3 core context made current on the calling thread — or, headless,
+// only a context (EGL surfaceless, egl_context.h) with no window, no input and no default framebuffer. The
+// only owner of GLFW initialisation (glfwInit in the constructor, glfwTerminate in the destructor).
 #pragma once
 
 #include <glm/glm.hpp>
+#include <memory>
 #include <string>
+
+#include "view/egl_context.h"
 
 struct GLFWwindow;
 
@@ -13,8 +17,9 @@ struct WindowSettings {
   int width = 1280;  ///< framebuffer width, pixels
   int height = 800;  ///< framebuffer height, pixels
   std::string title = "relievo-view";
-  bool visible = true;  ///< false for automated runs: rendering goes to framebuffer objects anyway
-  bool vsync = true;    ///< swap interval 1; automated runs turn it off to measure frame times
+  bool visible = true;    ///< false for automated runs: rendering goes to framebuffer objects anyway
+  bool vsync = true;      ///< swap interval 1; automated runs turn it off to measure frame times
+  bool headless = false;  ///< EGL surfaceless context, no window (needs no X display)
 };
 
 class Window {
@@ -25,12 +30,15 @@ class Window {
   Window(const Window&) = delete;
   Window& operator=(const Window&) = delete;
 
+  /// The GLFW window; null when headless.
   GLFWwindow* handle() const { return window_; }
+  bool headless() const { return headless_ != nullptr; }
   bool should_close() const;
   void request_close();
   void swap_buffers();
   void poll_events();
-  /// Framebuffer size in pixels (may differ from the window size on high-DPI screens).
+  /// Framebuffer size in pixels (may differ from the window size on high-DPI screens; headless: the size
+  /// asked for).
   glm::ivec2 framebuffer_size() const;
   /// Cursor position in framebuffer pixels, origin top-left.
   glm::vec2 cursor() const;
@@ -40,6 +48,8 @@ class Window {
 
  private:
   GLFWwindow* window_ = nullptr;
+  std::unique_ptr<EglContext> headless_;
+  glm::ivec2 headless_size_{0};
 };
 
 }  // namespace relievo::view

@@ -115,6 +115,22 @@ TEST(ViewerCommandLine, ShaderDirectoryOverride) {
   EXPECT_EQ(read_json(dir / "x.json")["shaders"], (dir / "shaders").string());
 }
 
+TEST(ViewerCommandLine, HeadlessNeedsNoDisplayAndDrawsTheSamePicture) {
+  const fs::path dir = test::output_dir("viewer_headless");
+  test::write_ply(dir / "sphere.ply", test::make_sphere(1.0f, 32, 64, true));
+  const std::string args = test::quoted(dir / "sphere.ply") + " --mode model --size 200x150 --screenshot ";
+  // No X display at all: EGL surfaceless.
+  const std::string command = "env -u DISPLAY " + std::string(RELIEVO_VIEW_EXE) + " " + args +
+                              test::quoted(dir / "headless.png") + " --headless > " +
+                              test::quoted(dir / "run.log") + " 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << "see " << dir / "run.log";
+  EXPECT_EQ(read_png_rgba(dir / "headless.png").width, 200);
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed: no windowed picture to compare";
+  const test::ViewRun run = test::run_view(args + test::quoted(dir / "window.png"), dir / "window.log");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(read_png_rgba(dir / "headless.png").pixels, read_png_rgba(dir / "window.png").pixels);
+}
+
 TEST(ViewerCommandLine, ErrorsAreOneLineWithTheExitCodesOfRelievo) {
   RELIEVO_REQUIRE_XVFB();
   const fs::path dir = test::output_dir("viewer_errors");
@@ -133,6 +149,8 @@ TEST(ViewerCommandLine, ErrorsAreOneLineWithTheExitCodesOfRelievo) {
       {test::quoted(dir / "cube.ply") + " --size 12x12", 1},
       {test::quoted(dir / "cube.ply") + " --light 1", 1},
       {test::quoted(dir / "cube.ply") + " --frames 0", 1},
+      {test::quoted(dir / "cube.ply") + " --headless --panel", 1},
+      {test::quoted(dir / "cube.ply") + " --brush paint --paint 1,1", 1},
       {"", 1},
   };
   for (const Case& c : cases) {
