@@ -27,7 +27,7 @@ relievo_add_library(view
     gpu_mesh.cpp model_renderer.cpp relief_renderer.cpp stroke_mesh_renderer.cpp planar_stroke_renderer.cpp
     brush_texture.cpp height_pyramid.cpp mesh_pick.cpp vertex_brush.cpp vertex_painter.cpp view_options.cpp scene.cpp
     regenerate_worker.cpp pipeline.cpp pipeline_panel.cpp input.cpp gui.cpp panel.cpp session.cpp session_input.cpp
-    viewer.cpp
+    session_report.cpp viewer.cpp
     ${embedded_shaders_cpp}
   DEPENDS ${view_stage_libraries} OpenGL::GL OpenGL::EGL glfw PkgConfig::IMGUI Threads::Threads glm::glm
           nlohmann_json::nlohmann_json)
