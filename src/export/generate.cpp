@@ -16,6 +16,7 @@
 #include "export/outline_glb.h"
 #include "export/relief_glb.h"
 #include "export/solid.h"
+#include "mesh/curvature.h"
 #include "mesh/load.h"
 #include "relief/build_meshes.h"
 #include "render/outline_render.h"
@@ -100,7 +101,13 @@ GenerateResult generate(const fs::path& model_path, const fs::path& folder, cons
   StrokeSet strokes;
   {
     stages.begin("canvas");
-    const CanvasResult canvas = render_canvas(loaded.mesh, params.canvas);
+    CanvasParams canvas_params = params.canvas;
+    std::vector<glm::vec3> directions;
+    if (params.strokes.shape.direction == DirectionSource::curvature) {
+      directions = principal_directions(loaded.mesh);
+      canvas_params.principal_directions = &directions;
+    }
+    const CanvasResult canvas = render_canvas(loaded.mesh, canvas_params);
     stages.end();
     camera = canvas.camera;
     width = canvas.canvas.width;

@@ -145,6 +145,20 @@ TEST(Generate, ReliefStylesStandFiftyTimesHigherThanOil) {
   EXPECT_LT(ratio, 80.0f);
 }
 
+TEST(Generate, CurvatureDirectionsFollowThePrincipalDirections) {
+  const fs::path dir = test::output_dir("generate_curvature");
+  const fs::path model = write_sphere_obj(dir);
+  GenerateOptions quiet;
+  quiet.quiet = true;
+  GenerateParams contour = small_params(Style::oil);
+  GenerateParams curvature = contour;
+  curvature.strokes.shape.direction = DirectionSource::curvature;
+  generate(model, dir / "contour", contour, quiet);
+  generate(model, dir / "curvature", curvature, quiet);
+  // Without the principal-direction layer the strokes would fall back to the contour field.
+  EXPECT_NE(read_file(dir / "contour" / "strokes.png"), read_file(dir / "curvature" / "strokes.png"));
+}
+
 TEST(Generate, BadInputWritesNothing) {
   const fs::path dir = test::output_dir("generate_bad");
   GenerateOptions quiet;
