@@ -1,25 +1,9 @@
 #include "relief/smooth.h"
 
 #include <algorithm>
+#include <bit>
 
 namespace relievo {
-
-OneRing one_ring(size_t vertex_count, std::span<const glm::uvec3> triangles) {
-  // Each corner lists the vertex after it: around an interior vertex of an oriented manifold every
-  // neighbour follows it in exactly one triangle, so each neighbour appears once.
-  OneRing ring;
-  ring.start.assign(vertex_count + 1, 0);
-  for (const glm::uvec3& t : triangles) ++ring.start[t.x + 1], ++ring.start[t.y + 1], ++ring.start[t.z + 1];
-  for (size_t v = 0; v < vertex_count; ++v) ring.start[v + 1] += ring.start[v];
-  ring.items.resize(ring.start.back());
-  std::vector<uint32_t> fill(ring.start.begin(), ring.start.end() - 1);
-  for (const glm::uvec3& t : triangles) {
-    ring.items[fill[t.x]++] = t.y;
-    ring.items[fill[t.y]++] = t.z;
-    ring.items[fill[t.z]++] = t.x;
-  }
-  return ring;
-}
 
 namespace {
 
@@ -35,7 +19,124 @@ float area2(Point a, Point b, Point c) {
   return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
 }
 
+// The rows of one_ring, with beside each item the triangle it comes from (a row lists the triangles at its
+// vertex in mesh order). Each corner lists the vertex after it: around an interior vertex of an oriented
+// manifold every neighbour follows it in exactly one triangle, so each neighbour appears once.
+OneRing one_ring_with_faces(size_t vertex_count, std::span<const glm::uvec3> triangles,
+                            std::vector<uint32_t>* faces) {
+  OneRing ring;
+  ring.start.assign(vertex_count + 1, 0);
+  for (const glm::uvec3& t : triangles) ++ring.start[t.x + 1], ++ring.start[t.y + 1], ++ring.start[t.z + 1];
+  for (size_t v = 0; v < vertex_count; ++v) ring.start[v + 1] += ring.start[v];
+  ring.items.resize(ring.start.back());
+  if (faces) faces->resize(ring.start.back());
+  std::vector<uint32_t> fill(ring.start.begin(), ring.start.end() - 1);
+  for (uint32_t f = 0; f < uint32_t(triangles.size()); ++f) {
+    const glm::uvec3 t = triangles[f];
+    const uint32_t a = fill[t.x]++, b = fill[t.y]++, c = fill[t.z]++;
+    ring.items[a] = t.y;
+    ring.items[b] = t.z;
+    ring.items[c] = t.x;
+    if (faces) (*faces)[a] = (*faces)[b] = (*faces)[c] = f;
+  }
+  return ring;
+}
+
+// The fold-over guard of one smoothing step, with what does not change between steps built once. It gives
+// exactly the result of the plain rule — sweep all triangles in order, holding back the corners of each
+// that fails, until a sweep holds nothing — without re-testing triangles that cannot have changed: a
+// triangle's area changes only when one of its corners is held back, so after the first sweep only the
+// triangles around newly held vertices are looked at again, in the order the sweeps would reach them.
+class FoldGuard {
+ public:
+  /// @param ring, faces  one_ring_with_faces of the mesh (kept by reference)
+  /// @param fixed        #V, vertices that never move (kept by reference)
+  FoldGuard(std::span<const glm::uvec3> triangles, const OneRing& ring, std::span<const uint32_t> faces,
+            std::span<const uint8_t> fixed, std::span<const glm::vec4> positions, float min_area_fraction)
+      : triangles_(triangles),
+        ring_(ring),
+        faces_(faces),
+        fixed_(fixed),
+        floors_(triangles.size()),
+        blocked_(fixed.size()),
+        dirty_((triangles.size() + 63) / 64, 0) {
+    for (size_t f = 0; f < triangles.size(); ++f) {
+      const glm::uvec3 t = triangles[f];
+      floors_[f] = min_area_fraction * area2(positions[t.x], positions[t.y], positions[t.z]);
+    }
+  }
+
+  /// Holds back the planar step (now.xy ← before.xy) of free vertices until every triangle is at or above
+  /// its floor or has no free corner left. Returns the number of vertices held.
+  size_t hold_back(std::span<glm::vec4> now, std::span<const glm::vec4> before) {
+    std::copy(fixed_.begin(), fixed_.end(), blocked_.begin());
+    queued_ = false;
+    size_t held = 0;
+    // First sweep: every triangle. A hold queues the triangles already passed; those ahead see it anyway.
+    for (uint32_t f = 0; f < uint32_t(triangles_.size()); ++f) {
+      const glm::uvec3 t = triangles_[f];
+      if (area2(now[t.x], now[t.y], now[t.z]) >= floors_[f]) continue;
+      held += hold_corners(f, /*queue_ahead=*/false, now, before);
+    }
+    // Later sweeps: only the queued triangles, in order. A hold queues the triangles behind the current one
+    // for the next sweep and those ahead of it for this one, as a full sweep would reach them.
+    while (queued_) {
+      queued_ = false;
+      for (size_t word = 0; word < dirty_.size(); ++word) {
+        uint64_t ahead = ~uint64_t(0);  // bits of this word the sweep has not passed yet
+        while (const uint64_t bits = dirty_[word] & ahead) {
+          const int bit = std::countr_zero(bits);
+          dirty_[word] &= ~(uint64_t(1) << bit);
+          ahead = bit == 63 ? 0 : ~uint64_t(0) << (bit + 1);
+          const uint32_t f = uint32_t(word * 64 + size_t(bit));
+          const glm::uvec3 t = triangles_[f];
+          if (area2(now[t.x], now[t.y], now[t.z]) >= floors_[f]) continue;
+          held += hold_corners(f, /*queue_ahead=*/true, now, before);
+        }
+      }
+    }
+    return held;
+  }
+
+ private:
+  // Holds the free corners of triangle f and queues the other triangles around them: those behind f
+  // always, those ahead only when asked (the first sweep reaches them anyway). f itself cannot change
+  // again: all its corners are now held or fixed.
+  size_t hold_corners(uint32_t f, bool queue_ahead, std::span<glm::vec4> now,
+                      std::span<const glm::vec4> before) {
+    size_t held = 0;
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t v = triangles_[f][k];
+      if (blocked_[v]) continue;
+      blocked_[v] = 1;
+      now[v].x = before[v].x;
+      now[v].y = before[v].y;
+      ++held;
+      for (uint32_t i = ring_.start[v]; i < ring_.start[v + 1]; ++i) {
+        const uint32_t g = faces_[i];
+        if (g == f || (g > f && !queue_ahead)) continue;
+        dirty_[g >> 6] |= uint64_t(1) << (g & 63);
+        queued_ = true;
+      }
+    }
+    return held;
+  }
+
+  std::span<const glm::uvec3> triangles_;
+  const OneRing& ring_;
+  std::span<const uint32_t> faces_;
+  std::span<const uint8_t> fixed_;
+  std::vector<float> floors_;     ///< #F twice the smallest planar area allowed
+  std::vector<uint8_t> blocked_;  ///< #V fixed, or held in this step
+  std::vector<uint64_t> dirty_;   ///< bit f: triangle f queued for another look
+  bool queued_ = false;           ///< some bit of dirty_ is set
+};
+
 }  // namespace
+
+OneRing one_ring(size_t vertex_count, std::span<const glm::uvec3> triangles) {
+  return one_ring_with_faces(vertex_count, triangles, nullptr);
+}
 
 double roughness(std::span<const glm::vec3> positions, const OneRing& ring, std::span<const uint8_t> fixed) {
   double sum = 0.0;
@@ -51,7 +152,8 @@ double roughness(std::span<const glm::vec3> positions, const OneRing& ring, std:
 SmoothReport smooth(StrokeMesh* mesh, const SmoothParams& params) {
   SmoothReport report;
   const size_t nv = mesh->positions.size();
-  const OneRing ring = one_ring(nv, mesh->triangles);
+  std::vector<uint32_t> faces;
+  const OneRing ring = one_ring_with_faces(nv, mesh->triangles, &faces);
   std::vector<uint8_t> fixed(nv);
   std::vector<uint32_t> movable;
   std::vector<float> inverse_valence(nv, 0.0f);
@@ -65,21 +167,17 @@ SmoothReport smooth(StrokeMesh* mesh, const SmoothParams& params) {
     report.roughness_before = report.roughness_after = roughness(mesh->positions, ring, fixed);
     return report;
   }
-  // Work on 16-byte points (single loads, no store-forwarding stalls), two buffers swapped per step.
+  // Work on 16-byte points (single loads, no store-forwarding stalls), two buffers swapped per step. Every
+  // step rewrites all movable vertices, so the fixed ones, set in both buffers here, never need copying.
   std::vector<glm::vec4> now(nv), before(nv);
   for (size_t v = 0; v < nv; ++v) now[v] = glm::vec4(mesh->positions[v], 0.0f);
+  before = now;
   const glm::vec4 lambda(params.lambda, 0.0f);
   // The guard compares with the planar areas before smoothing, so no run of steps can shrink a triangle
   // below min_area_fraction of its original area.
-  std::vector<float> reference(mesh->triangles.size());
-  for (size_t f = 0; f < reference.size(); ++f) {
-    const glm::uvec3 t = mesh->triangles[f];
-    reference[f] = params.min_area_fraction * area2(now[t.x], now[t.y], now[t.z]);
-  }
-  std::vector<uint8_t> held(nv);
+  FoldGuard guard(mesh->triangles, ring, faces, fixed, now, params.min_area_fraction);
   for (int it = 0; it < params.iterations; ++it) {
     std::swap(now, before);
-    now = before;  // fixed vertices carry over
     double step_sum = 0.0;
     for (uint32_t v : movable) {
       glm::vec4 sum(0.0f);
@@ -89,26 +187,7 @@ SmoothReport smooth(StrokeMesh* mesh, const SmoothParams& params) {
       now[v] = before[v] + lambda * u;
     }
     if (it == 0) report.roughness_before = movable.empty() ? 0.0 : step_sum / double(movable.size());
-    // Guard: hold back the planar step of the corners of any triangle that would flip or collapse; repeat
-    // until every triangle is fine (holding every vertex back restores the previous, valid layout).
-    std::fill(held.begin(), held.end(), 0);
-    for (;;) {  // ends: every pass that changes something holds back at least one more vertex
-      bool changed = false;
-      for (size_t f = 0; f < reference.size(); ++f) {
-        const glm::uvec3 t = mesh->triangles[f];
-        if (area2(now[t.x], now[t.y], now[t.z]) >= reference[f]) continue;
-        for (int k = 0; k < 3; ++k) {
-          const uint32_t v = t[k];
-          if (fixed[v] || held[v]) continue;
-          held[v] = 1;
-          now[v].x = before[v].x;
-          now[v].y = before[v].y;
-          changed = true;
-          ++report.held_back;
-        }
-      }
-      if (!changed) break;
-    }
+    report.held_back += guard.hold_back(now, before);
     ++report.iterations;
   }
   for (size_t v = 0; v < nv; ++v) mesh->positions[v] = glm::vec3(now[v]);

@@ -21,6 +21,51 @@ StrokeMesh inflated(const Polygon& p, float ratio = 0.5f) {
   return inflate(spine(t.mesh), {}, glm::vec3(0.5f), params).mesh;
 }
 
+// The smoothing rule written plainly (vec3, every guard sweep over all triangles until one holds nothing):
+// smooth() must give the same positions and held count, bit for bit.
+SmoothReport smooth_plainly(StrokeMesh* mesh, const SmoothParams& params) {
+  SmoothReport report;
+  const size_t nv = mesh->positions.size();
+  const OneRing ring = one_ring(nv, mesh->triangles);
+  std::vector<uint8_t> fixed(nv);
+  for (size_t v = 0; v < nv; ++v) fixed[v] = mesh->boundary[v] || ring.start[v] == ring.start[v + 1];
+  const auto area2 = [](glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+    return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+  };
+  std::vector<glm::vec3> now = mesh->positions;
+  std::vector<float> floor(mesh->triangles.size());
+  for (size_t f = 0; f < floor.size(); ++f) {
+    const glm::uvec3 t = mesh->triangles[f];
+    floor[f] = params.min_area_fraction * area2(now[t.x], now[t.y], now[t.z]);
+  }
+  for (int it = 0; it < params.iterations; ++it) {
+    const std::vector<glm::vec3> before = now;
+    for (size_t v = 0; v < nv; ++v) {
+      if (fixed[v]) continue;
+      glm::vec3 sum(0.0f);
+      for (uint32_t i = ring.start[v]; i < ring.start[v + 1]; ++i) sum += before[ring.items[i]];
+      const glm::vec3 u = sum * (1.0f / float(ring.start[v + 1] - ring.start[v])) - before[v];
+      now[v] = before[v] + params.lambda * u;
+    }
+    std::vector<uint8_t> held(nv);
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (size_t f = 0; f < floor.size(); ++f) {
+        const glm::uvec3 t = mesh->triangles[f];
+        if (area2(now[t.x], now[t.y], now[t.z]) >= floor[f]) continue;
+        for (int k = 0; k < 3; ++k) {
+          const uint32_t v = t[k];
+          if (fixed[v] || held[v]) continue;
+          held[v] = 1, changed = true, ++report.held_back;
+          now[v].x = before[v].x, now[v].y = before[v].y;
+        }
+      }
+    }
+  }
+  mesh->positions = now;
+  return report;
+}
+
 }  // namespace
 
 TEST(Smooth, LowersRoughnessAndNeverMovesTheBoundary) {
@@ -92,6 +137,25 @@ TEST(Smooth, GuardKeepsANoisyMeshFromFolding) {
     const glm::vec3 a = m.positions[t.x], b = m.positions[t.y], c = m.positions[t.z];
     EXPECT_GT((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x), 0.0f);
   }
+}
+
+TEST(Smooth, GivesExactlyThePlainRulesResult) {
+  // The guard's worklist and the vec4 buffers are only a faster way to the same positions.
+  Rng rng(23, 0);
+  size_t held = 0;
+  for (int i = 0; i < 8; ++i) {
+    const Polygon p = i % 2 ? test::noisy_star(rng, {0.5f, 0.5f}, 0.01f, 0.04f, 3 + i % 4, 90 + 20 * i, 0.1f)
+                            : test::sliver({0.5f, 0.5f}, 0.05f, 0.005f, float(i), 100);
+    StrokeMesh mesh = inflated(p, i % 3 == 0 ? 18.0f : 0.4f);
+    StrokeMesh plain = mesh;
+    SmoothParams params;
+    params.iterations = 10 + 5 * i;
+    const SmoothReport r = smooth(&mesh, params);
+    EXPECT_EQ(r.held_back, smooth_plainly(&plain, params).held_back);
+    for (size_t v = 0; v < mesh.positions.size(); ++v) ASSERT_EQ(mesh.positions[v], plain.positions[v]) << v;
+    held += r.held_back;
+  }
+  EXPECT_GT(held, 0u);  // the guard was exercised
 }
 
 TEST(Smooth, OneRingListsEachNeighbourOnceAroundInteriorVertices) {
