@@ -76,9 +76,10 @@ bool mesh_polygon(const Polygon& polygon, std::span<const Footprint> relief_foot
   if (params.smooth.iterations > 0) {
     smoothed = smooth(&mesh, params.smooth);
     // Smoothing may notch the crest again; the jag fix keeps its promise on the final surface.
+    // The spine edges join spine-mesh vertices only, which come first in the stroke mesh.
     if (inflate_params.fix_jags) {
-      std::vector<glm::vec2> xy(mesh.positions.size());
-      std::vector<float> z(mesh.positions.size());
+      std::vector<glm::vec2> xy(spine_mesh.vertices.size());
+      std::vector<float> z(xy.size());
       for (size_t v = 0; v < xy.size(); ++v) xy[v] = glm::vec2(mesh.positions[v]), z[v] = mesh.positions[v].z;
       if (raise_spine_dips(spine_mesh.spine_edges, xy, z) > 0)
         for (size_t v = 0; v < xy.size(); ++v) mesh.positions[v].z = z[v];

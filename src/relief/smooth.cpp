@@ -191,7 +191,14 @@ SmoothReport smooth(StrokeMesh* mesh, const SmoothParams& params) {
     ++report.iterations;
   }
   for (size_t v = 0; v < nv; ++v) mesh->positions[v] = glm::vec3(now[v]);
-  report.roughness_after = roughness(mesh->positions, ring, fixed);
+  // roughness() on the working points: the same value up to float rounding, at a fraction of the cost.
+  double after_sum = 0.0;
+  for (uint32_t v : movable) {
+    glm::vec4 sum(0.0f);
+    for (uint32_t i = ring.start[v]; i < ring.start[v + 1]; ++i) sum += now[ring.items[i]];
+    after_sum += double(glm::length(glm::vec3(sum * inverse_valence[v] - now[v])));
+  }
+  report.roughness_after = movable.empty() ? 0.0 : after_sum / double(movable.size());
   return report;
 }
 
