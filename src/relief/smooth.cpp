@@ -155,13 +155,27 @@ SmoothReport smooth(StrokeMesh* mesh, const SmoothParams& params) {
   std::vector<uint32_t> faces;
   const OneRing ring = one_ring_with_faces(nv, mesh->triangles, &faces);
   std::vector<uint8_t> fixed(nv);
-  std::vector<uint32_t> movable;
   std::vector<float> inverse_valence(nv, 0.0f);
+  uint32_t max_valence = 0;
   for (size_t v = 0; v < nv; ++v) {
-    fixed[v] = (v < mesh->boundary.size() && mesh->boundary[v]) || ring.start[v] == ring.start[v + 1];
+    const uint32_t valence = ring.start[v + 1] - ring.start[v];
+    fixed[v] = (v < mesh->boundary.size() && mesh->boundary[v]) || valence == 0;
     if (fixed[v]) continue;
-    movable.push_back(uint32_t(v));
-    inverse_valence[v] = 1.0f / float(ring.start[v + 1] - ring.start[v]);
+    inverse_valence[v] = 1.0f / float(valence);
+    max_valence = std::max(max_valence, valence);
+  }
+  // The movable vertices grouped by valence (a counting sort): each step computes every vertex from the
+  // previous step alone, so the order is free, and with runs of equal valence the loop over a one-ring
+  // ends where the branch predictor expects it to.
+  std::vector<uint32_t> movable;
+  {
+    std::vector<uint32_t> first(max_valence + 2, 0);
+    for (size_t v = 0; v < nv; ++v)
+      if (!fixed[v]) ++first[ring.start[v + 1] - ring.start[v] + 1];
+    for (size_t k = 1; k < first.size(); ++k) first[k] += first[k - 1];
+    movable.resize(first.back());
+    for (size_t v = 0; v < nv; ++v)
+      if (!fixed[v]) movable[first[ring.start[v + 1] - ring.start[v]]++] = uint32_t(v);
   }
   if (params.iterations <= 0) {
     report.roughness_before = report.roughness_after = roughness(mesh->positions, ring, fixed);
