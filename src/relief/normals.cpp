@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <experimental/simd>
+
+#include "relief/float4.h"
 
 namespace relievo {
 
@@ -13,7 +14,6 @@ namespace {
 // SIMD as in scalar code), so the result is bit for bit that of one triangle at a time. The helpers are
 // forced inline: out of line, GCC passes the vectors through memory and loses most of the gain.
 namespace stdx = std::experimental;
-using Float4 = stdx::simd<float, stdx::simd_abi::deduce_t<float, 4>>;  // one SSE / NEON register
 
 /// Four points (or vectors), one per lane.
 struct Lanes3 {

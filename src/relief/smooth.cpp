@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <bit>
 
+#include "relief/float4.h"
+
 namespace relievo {
 
 namespace {
@@ -14,9 +16,12 @@ glm::vec3 umbrella(std::span<const glm::vec3> p, const OneRing& ring, size_t v) 
   return sum / float(end - begin) - p[v];
 }
 
-template <class Point>
-float area2(Point a, Point b, Point c) {
-  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+// Twice the signed planar area of (a, b, c), (b.x − a.x)(c.y − a.y) − (b.y − a.y)(c.x − a.x), with one load
+// per point: the guard's sweep over all triangles is bound by its loads.
+[[gnu::always_inline]] inline float area2(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c) {
+  const Float4 pa = load4(a), d1 = load4(b) - pa, d2 = load4(c) - pa;
+  const Float4 product = d1 * Float4([&](auto i) { return d2[i ^ 1]; });  // (d1.x·d2.y, d1.y·d2.x, …)
+  return product[0] - product[1];
 }
 
 // The rows of one_ring, with beside each item the triangle it comes from (a row lists the triangles at its
