@@ -137,6 +137,92 @@ class FoldGuard {
   bool queued_ = false;           ///< some bit of dirty_ is set
 };
 
+// The one-rings of the movable vertices, grouped by valence (a counting sort) and stored in that order.
+// Each step computes every vertex from the previous step alone, so the order is free; within a group the
+// loop over a one-ring has one fixed length (unrolled for the common valences), so it needs no row look-ups
+// and ends where the branch predictor expects it to.
+class UmbrellaRows {
+ public:
+  UmbrellaRows(const OneRing& ring, std::span<const uint8_t> fixed) {
+    const size_t nv = fixed.size();
+    uint32_t max_valence = 0;
+    for (size_t v = 0; v < nv; ++v)
+      if (!fixed[v]) max_valence = std::max(max_valence, ring.start[v + 1] - ring.start[v]);
+    std::vector<uint32_t> first(max_valence + 2, 0);  // vertices of valence < k come before first[k]
+    for (size_t v = 0; v < nv; ++v)
+      if (!fixed[v]) ++first[ring.start[v + 1] - ring.start[v] + 1];
+    for (size_t k = 1; k < first.size(); ++k) first[k] += first[k - 1];
+    size_t items = 0;
+    for (uint32_t k = 1; k <= max_valence; ++k) {
+      if (first[k + 1] == first[k]) continue;
+      runs_.push_back({k, first[k], first[k + 1], uint32_t(items)});
+      items += size_t(k) * (first[k + 1] - first[k]);
+    }
+    vertices_.resize(first.back());
+    for (size_t v = 0; v < nv; ++v)
+      if (!fixed[v]) vertices_[first[ring.start[v + 1] - ring.start[v]]++] = uint32_t(v);
+    neighbours_.resize(items);
+    uint32_t* out = neighbours_.data();
+    for (uint32_t v : vertices_)
+      out = std::copy(ring.items.begin() + ring.start[v], ring.items.begin() + ring.start[v + 1], out);
+  }
+
+  size_t size() const { return vertices_.size(); }
+
+  /// Calls visit(v, U(P)_v) for every movable vertex v, U(P)_v = mean(one-ring of v) − p[v].
+  template <class Visit>
+  void for_each(std::span<const glm::vec4> p, Visit&& visit) const {
+    for (const Run& run : runs_) {
+      switch (run.valence) {
+        case 3:
+          visit_run<3>(run, p, visit);
+          break;
+        case 4:
+          visit_run<4>(run, p, visit);
+          break;
+        case 5:
+          visit_run<5>(run, p, visit);
+          break;
+        case 6:
+          visit_run<6>(run, p, visit);
+          break;
+        case 7:
+          visit_run<7>(run, p, visit);
+          break;
+        case 8:
+          visit_run<8>(run, p, visit);
+          break;
+        default:
+          visit_run<0>(run, p, visit);
+      }
+    }
+  }
+
+ private:
+  struct Run {
+    uint32_t valence, begin, end;  ///< vertices_[begin, end) have this valence
+    uint32_t items;                ///< their one-rings start at neighbours_[items]
+  };
+
+  // Valence = kValence when that is > 0 (a loop of constant length), else run.valence.
+  template <int kValence, class Visit>
+  void visit_run(const Run& run, std::span<const glm::vec4> p, Visit& visit) const {
+    const uint32_t valence = kValence > 0 ? uint32_t(kValence) : run.valence;
+    const float inverse = 1.0f / float(valence);
+    const uint32_t* ring = neighbours_.data() + run.items;
+    for (uint32_t i = run.begin; i < run.end; ++i, ring += valence) {
+      glm::vec4 sum(0.0f);
+      for (uint32_t j = 0; j < valence; ++j) sum += p[ring[j]];
+      const uint32_t v = vertices_[i];
+      visit(v, sum * inverse - p[v]);
+    }
+  }
+
+  std::vector<Run> runs_;
+  std::vector<uint32_t> vertices_;    ///< the movable vertices, by valence
+  std::vector<uint32_t> neighbours_;  ///< their one-rings, in the same order
+};
+
 }  // namespace
 
 OneRing one_ring(size_t vertex_count, std::span<const glm::uvec3> triangles) {
@@ -158,34 +244,16 @@ SmoothReport smooth(StrokeMesh* mesh, const SmoothParams& params) {
   SmoothReport report;
   const size_t nv = mesh->positions.size();
   std::vector<uint32_t> faces;
-  const OneRing ring = one_ring_with_faces(nv, mesh->triangles, &faces);
+  OneRing ring = one_ring_with_faces(nv, mesh->triangles, &faces);
   std::vector<uint8_t> fixed(nv);
-  std::vector<float> inverse_valence(nv, 0.0f);
-  uint32_t max_valence = 0;
-  for (size_t v = 0; v < nv; ++v) {
-    const uint32_t valence = ring.start[v + 1] - ring.start[v];
-    fixed[v] = (v < mesh->boundary.size() && mesh->boundary[v]) || valence == 0;
-    if (fixed[v]) continue;
-    inverse_valence[v] = 1.0f / float(valence);
-    max_valence = std::max(max_valence, valence);
-  }
-  // The movable vertices grouped by valence (a counting sort): each step computes every vertex from the
-  // previous step alone, so the order is free, and with runs of equal valence the loop over a one-ring
-  // ends where the branch predictor expects it to.
-  std::vector<uint32_t> movable;
-  {
-    std::vector<uint32_t> first(max_valence + 2, 0);
-    for (size_t v = 0; v < nv; ++v)
-      if (!fixed[v]) ++first[ring.start[v + 1] - ring.start[v] + 1];
-    for (size_t k = 1; k < first.size(); ++k) first[k] += first[k - 1];
-    movable.resize(first.back());
-    for (size_t v = 0; v < nv; ++v)
-      if (!fixed[v]) movable[first[ring.start[v + 1] - ring.start[v]]++] = uint32_t(v);
-  }
+  for (size_t v = 0; v < nv; ++v)
+    fixed[v] = (v < mesh->boundary.size() && mesh->boundary[v]) || ring.start[v] == ring.start[v + 1];
   if (params.iterations <= 0) {
     report.roughness_before = report.roughness_after = roughness(mesh->positions, ring, fixed);
     return report;
   }
+  const UmbrellaRows rows(ring, fixed);
+  std::vector<uint32_t>().swap(ring.items);  // the rows hold what is needed of it; the guard uses start
   // Work on 16-byte points (single loads, no store-forwarding stalls), two buffers swapped per step. Every
   // step rewrites all movable vertices, so the fixed ones, set in both buffers here, never need copying.
   std::vector<glm::vec4> now(nv), before(nv);
@@ -195,29 +263,26 @@ SmoothReport smooth(StrokeMesh* mesh, const SmoothParams& params) {
   // The guard compares with the planar areas before smoothing, so no run of steps can shrink a triangle
   // below min_area_fraction of its original area.
   FoldGuard guard(mesh->triangles, ring, faces, fixed, now, params.min_area_fraction);
+  // Mean |U(P)| over the movable vertices, as roughness() computes it (up to float rounding).
+  double length_sum = 0.0;
+  const auto add_length = [&](const glm::vec4& u) { length_sum += double(glm::length(glm::vec3(u))); };
+  const double movable = double(std::max<size_t>(1, rows.size()));
   for (int it = 0; it < params.iterations; ++it) {
     std::swap(now, before);
-    double step_sum = 0.0;
-    for (uint32_t v : movable) {
-      glm::vec4 sum(0.0f);
-      for (uint32_t i = ring.start[v]; i < ring.start[v + 1]; ++i) sum += before[ring.items[i]];
-      const glm::vec4 u = sum * inverse_valence[v] - before[v];
-      if (it == 0) step_sum += double(glm::length(glm::vec3(u)));  // the roughness before smoothing, for free
-      now[v] = before[v] + lambda * u;
+    const auto step = [&](uint32_t v, const glm::vec4& u) { now[v] = before[v] + lambda * u; };
+    if (it == 0) {  // the roughness before smoothing, for free
+      rows.for_each(before, [&](uint32_t v, const glm::vec4& u) { add_length(u), step(v, u); });
+      report.roughness_before = length_sum / movable;
+    } else {
+      rows.for_each(before, step);
     }
-    if (it == 0) report.roughness_before = movable.empty() ? 0.0 : step_sum / double(movable.size());
     report.held_back += guard.hold_back(now, before);
     ++report.iterations;
   }
   for (size_t v = 0; v < nv; ++v) mesh->positions[v] = glm::vec3(now[v]);
-  // roughness() on the working points: the same value up to float rounding, at a fraction of the cost.
-  double after_sum = 0.0;
-  for (uint32_t v : movable) {
-    glm::vec4 sum(0.0f);
-    for (uint32_t i = ring.start[v]; i < ring.start[v + 1]; ++i) sum += now[ring.items[i]];
-    after_sum += double(glm::length(glm::vec3(sum * inverse_valence[v] - now[v])));
-  }
-  report.roughness_after = movable.empty() ? 0.0 : after_sum / double(movable.size());
+  length_sum = 0.0;
+  rows.for_each(now, [&](uint32_t, const glm::vec4& u) { add_length(u); });
+  report.roughness_after = length_sum / movable;
   return report;
 }
 
