@@ -4,39 +4,42 @@
 #include <array>
 #include <cmath>
 #include <cstring>
-#include <memory>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "core/error.h"
 #include "core/report.h"
 #include "core/rng.h"
 #include "strokes/sampler_grid.h"
-
+#include "strokes/sampler_kernels.h"
 
 namespace relievo {
 
 namespace {
 
-using sampler_detail::any_closer;
+using sampler_detail::ceil_int;
+using sampler_detail::clear_span;
+using sampler_detail::floor_int;
+using sampler_detail::kLanes;
+using sampler_detail::kSpanSlack;
 using sampler_detail::ScratchArray;
-using sampler_detail::Stencil;
 
 constexpr int kDirectionBits = 12;
-constexpr float kEmpty = -1.0e7f;  // empty grid cells hold a position this far away: never a conflict
+constexpr float kEmpty = -1.0e7f;         // empty grid slots hold a position this far away: never a conflict
 constexpr float kMaxRadiusRatio = 64.0f;  // grids and paddings grow with r_max / r_min
 
-struct Point {
-  float x, y;
+// 4096 unit vectors (x then y): a candidate's angle is one table lookup instead of a sin/cos pair.
+struct DirectionTable {
+  std::array<float, 1u << kDirectionBits> x{}, y{};
 };
-
-// 4096 unit vectors: a candidate's angle is one table lookup instead of a sin/cos pair.
-const std::array<Point, 1u << kDirectionBits>& direction_table() {
-  static const auto table = [] {
-    std::array<Point, 1u << kDirectionBits> t{};
-    for (size_t i = 0; i < t.size(); ++i) {
-      const double a = 2.0 * std::numbers::pi * (double(i) + 0.5) / double(t.size());
-      t[i] = {float(std::cos(a)), float(std::sin(a))};
+const DirectionTable& direction_table() {
+  static const DirectionTable table = [] {
+    DirectionTable t;
+    for (size_t i = 0; i < t.x.size(); ++i) {
+      const double a = 2.0 * std::numbers::pi * (double(i) + 0.5) / double(t.x.size());
+      t.x[i] = float(std::cos(a));
+      t.y[i] = float(std::sin(a));
     }
     return t;
   }();
@@ -59,116 +62,138 @@ void validate(const Image<float>& detail, const Image<uint8_t>& mask, const Samp
                      std::to_string(int(kMaxRadiusRatio)) + " r_min");
 }
 
+// A coarse grid cell: the first kSlots samples that fell into it (its count is kept apart; a count above
+// kSlots means it overflowed, and its samples are then read from the fine grid). One cache line.
+struct CoarseCell {
+  static constexpr uint32_t kSlots = 8;
+  float x[kSlots], y[kSlots];
+};
+static_assert(sizeof(CoarseCell) == 64);
+
+// The scratch memory of a run, kept per thread between runs: a fresh 1024² grid costs as much in page
+// faults as the sampling itself, so the same thread reuses the blocks of its previous call (about 4 bytes
+// per canvas pixel each for the radius image and the fine grid, plus smaller ones) instead.
+struct Workspace {
+  ScratchArray<float> radius, grid_x, grid_y, near_x, near_y, candidates;
+  ScratchArray<CoarseCell> coarse;
+  ScratchArray<uint8_t> open, coarse_count;
+  ScratchArray<uint32_t> active;
+  ScratchArray<int32_t> hits;
+  std::vector<Seed> seeds;
+};
+Workspace& workspace() {
+  thread_local Workspace w;
+  return w;
+}
+
 // All state of one sampling run; buffers are sized once, so the loops never allocate.
 //
 // Two grids index the samples. The fine grid (cell s = r_min/√2, so at most one sample per cell) keeps
-// x and y in separate arrays so that four neighbouring cells are one vector load. For large radii it
-// would take hundreds of mostly empty probes, so a coarse grid of f×f fine cells (at most f² samples
-// each) answers those queries instead. Every test is exact: the result is that of testing each candidate
-// against all samples, in Bridson's order.
+// x and y in separate arrays. For large query radii it would take hundreds of mostly empty probes, so a
+// coarse grid of f×f fine cells answers those instead. Every test is exact: the result is that of testing
+// each candidate against all samples, in Bridson's order.
 class Sampler {
  public:
-  Sampler(const Image<float>& detail, const Image<uint8_t>& mask, const SamplerParams& params)
+  Sampler(const Image<float>& detail, const Image<uint8_t>& mask, const SamplerParams& params, Workspace& w)
       : detail_(detail), mask_(mask), params_(params), width_(detail.width), height_(detail.height),
-        rng_(params.seed, 0x5eed) {
+        rng_(params.seed, 0x5eed), w_(w) {
     const float r_largest = std::max(params.r_max, params.background_radius);
     cell_ = params.r_min / std::numbers::sqrt2_v<float>;
     inv_cell_ = 1.0f / cell_;
-    // Candidates land up to 2 r_largest outside the canvas; the radius image and the grid are padded so
-    // that they can be looked up there without bounds checks (the padding is not samplable).
+    // Candidates land up to 2 r_largest outside the canvas; the radius image and the grids are padded so
+    // that they can be looked up there without bounds checks (the padding is not samplable). Queries
+    // reach 3 r_largest + 0.01 from a sample.
     border_ = int(std::ceil(2.0f * r_largest)) + 2;
-    // A parent gathers its neighbours from the fine grid up to this distance, from the coarse one beyond.
-    fine_gather_limit_ = 3.5f * params.r_min + 1.0f;
-    pad_ = int(std::ceil((std::max(2.0f * r_largest + 2.0f, fine_gather_limit_)) * inv_cell_)) + 3;
+    const float reach = 3.0f * r_largest + 1.0f;
+    fine_collect_limit_ = 3.5f * params.r_min + 1.0f;
     screen_exact_ = 1.45f * cell_;
+    pad_ = int(std::ceil(reach * inv_cell_)) + 2;
     grid_width_ = int(std::ceil(float(width_) * inv_cell_)) + 2 * pad_;
-    grid_height_ = int(std::ceil(float(height_) * inv_cell_)) + 2 * pad_;
-    const size_t cells = size_t(grid_width_) * size_t(grid_height_);
-    grid_x_ = ScratchArray<float>(cells);
-    grid_y_ = ScratchArray<float>(cells);
-    grid_x_.fill(kEmpty);
-    grid_y_.fill(kEmpty);
-    fine_ = Stencil(cell_, std::max(r_largest, fine_gather_limit_), grid_width_);
+    const int grid_height = int(std::ceil(float(height_) * inv_cell_)) + 2 * pad_;
+    const size_t cells = size_t(grid_width_) * size_t(grid_height);
+    w_.grid_x.resize(cells);
+    w_.grid_y.resize(cells);
+    w_.grid_x.fill(kEmpty);
+    w_.grid_y.fill(kEmpty);
 
     factor_ = std::clamp(int(std::ceil(r_largest / params.r_min)), 1, 8);
     if (factor_ > 1) {
-      inv_coarse_cell_ = 1.0f / (cell_ * float(factor_));
-      coarse_pad_ = int(std::ceil((3.0f * r_largest + 1.0f) * inv_coarse_cell_)) + 1;
+      coarse_cell_ = cell_ * float(factor_);
+      inv_coarse_cell_ = 1.0f / coarse_cell_;
+      coarse_pad_ = int(std::ceil(reach * inv_coarse_cell_)) + 2;
       coarse_width_ = int(std::ceil(float(width_) * inv_coarse_cell_)) + 2 * coarse_pad_;
       const int coarse_height = int(std::ceil(float(height_) * inv_coarse_cell_)) + 2 * coarse_pad_;
-      const size_t coarse_cells = size_t(coarse_width_) * size_t(coarse_height);
-      coarse_count_ = ScratchArray<uint8_t>(coarse_cells);
-      coarse_count_.fill(0);
-      // f² fine cells hold at most f² samples; the slack absorbs rounding at the cell borders.
-      coarse_capacity_ = size_t((factor_ + 1) * (factor_ + 1));
-      coarse_points_ = ScratchArray<Point>(coarse_cells * coarse_capacity_);
-      coarse_ = Stencil(cell_ * float(factor_), 3.0f * r_largest + 1.0f, coarse_width_);
+      // Slots at and past a cell's count are never read, so only the counts need clearing.
+      w_.coarse.resize(size_t(coarse_width_) * size_t(coarse_height));
+      w_.coarse_count.resize(w_.coarse.size());
+      w_.coarse_count.fill(0);
     }
 
     padded_width_ = width_ + 2 * border_;
-    radius_ = ScratchArray<float>(size_t(padded_width_) * size_t(height_ + 2 * border_));
-    radius_.fill(-1.0f);
-    for (int y = 0; y < height_; ++y) {
-      float* row = radius_.data() + size_t(y + border_) * size_t(padded_width_) + size_t(border_);
-      const float* d = detail.pixels.data() + size_t(y) * size_t(width_);
-      const uint8_t* m = mask.pixels.data() + size_t(y) * size_t(width_);
-      const float outside = params.background_radius > 0.0f ? params.background_radius : -1.0f;
-      const float slope = params.r_min - params.r_max;
-      for (int x = 0; x < width_; ++x) {  // sample_radius, written so that it vectorises
-        const float inside = params.r_max + slope * clamp_detail(d[x]);
-        row[x] = m[x] != 0 ? inside : outside;
+    w_.radius.resize(size_t(padded_width_) * size_t(height_ + 2 * border_));
+    const float outside = params.background_radius > 0.0f ? params.background_radius : -1.0f;
+    for (int y = -border_; y < height_ + border_; ++y) {
+      float* row = w_.radius.data() + size_t(y + border_) * size_t(padded_width_);
+      if (y < 0 || y >= height_) {
+        std::fill(row, row + padded_width_, -1.0f);
+        continue;
       }
+      std::fill(row, row + border_, -1.0f);
+      std::fill(row + border_ + width_, row + padded_width_, -1.0f);
+      sampler_detail::fill_radius_row(row + border_, detail.pixels.data() + size_t(y) * size_t(width_),
+                                      mask.pixels.data() + size_t(y) * size_t(width_), size_t(width_),
+                                      params.r_max, params.r_min - params.r_max, outside);
     }
 
-    // One sample per fine cell bounds the count; the packing density 2/(√3 r_min²) estimates it.
-    size_t samplable = params.background_radius > 0.0f ? mask.pixels.size() : 0;
-    if (samplable == 0)
-      for (const uint8_t m : mask.pixels) samplable += m != 0;
+    // One sample per fine cell bounds the count.
     const size_t bound = size_t(std::ceil(float(width_) * inv_cell_) * std::ceil(float(height_) * inv_cell_)) + 1;
-    const double packing = double(samplable) * 1.16 / double(params.r_min * params.r_min) +
-                           4.0 * double(width_ + height_) / double(params.r_min) + 16.0;
-    seeds_.reserve(std::min(bound, size_t(packing)));
-    active_ = ScratchArray<uint32_t>(bound);
-    bits_ = ScratchArray<uint32_t>(size_t(params.k));
-    candidates_xyr_ = ScratchArray<float>(3 * size_t(params.k));
-    // Samples within 3 r_largest + 1 of a parent: their r_min/2 disks are disjoint.
-    const float span = 2.0f * (3.0f * r_largest + 1.0f) / params.r_min + 3.0f;
-    near_capacity_ = std::min(bound + size_t(params.k), size_t(span * span)) + size_t(params.k) + 8;
-    near_x_ = ScratchArray<float>(near_capacity_);
-    near_y_ = ScratchArray<float>(near_capacity_);
+    w_.seeds.clear();
+    w_.active.resize(bound);
+    candidate_stride_ = (size_t(params.k) + kLanes - 1) / kLanes * kLanes;
+    w_.candidates.resize(4 * candidate_stride_);
+    w_.candidates.fill(0.0f);
+    w_.hits.resize(kLanes);
+    // collect() copies at most the fine cells of the box around a disk of radius `reach` grown by two
+    // coarse cells (and a coarse cell's slots past its count); a throw's accepted candidates join them.
+    const float span = 2.0f * (reach + 2.0f * cell_ * float(factor_)) * inv_cell_ + 4.0f;
+    const size_t near_capacity = std::min(cells, size_t(span * span)) + candidate_stride_ + CoarseCell::kSlots;
+    w_.near_x.resize(near_capacity);
+    w_.near_y.resize(near_capacity);
   }
 
   SampleResult run() {
     seed_first();
     if (params_.fill_gaps) fill_gaps();
     SampleResult result;
-    result.report.samples = seeds_.size();
+    result.report.samples = w_.seeds.size();
     result.report.candidates = candidates_;
     result.report.restarts = restarts_;
-    result.seeds = std::move(seeds_);
+    result.seeds.assign(w_.seeds.begin(), w_.seeds.end());
     return result;
   }
 
  private:
   // r(x) at a position up to border_ px outside the canvas, <= 0 where sampling is not allowed.
   float radius_at(float x, float y) const {
-    const float b = float(border_);  // shifted first, so truncation is floor
-    return radius_[size_t(int(y + b)) * size_t(padded_width_) + size_t(int(x + b))];
-  }
-  int cell_index(float x, float y) const {
-    return (int(y * inv_cell_) + pad_) * grid_width_ + int(x * inv_cell_) + pad_;
-  }
-  int coarse_index(float x, float y) const {
-    return (int(y * inv_coarse_cell_) + coarse_pad_) * coarse_width_ + int(x * inv_coarse_cell_) + coarse_pad_;
+    return w_.radius[size_t(floor_int(y) + border_) * size_t(padded_width_) + size_t(floor_int(x) + border_)];
   }
 
-  // A cheap, branch-free screen: whether a sample closer than r lies in the 4×4 fine cells around (x, y),
-  // chosen on the side of the cell the point is nearer to, so the block holds every sample within 1.5 s.
-  // A hit is a certain conflict; a miss is certain only for r <= 1.5 s.
+  // Samples lie on the canvas (x, y >= 0), where truncation is floor.
+  size_t fine_index(float x, float y) const {
+    return size_t(int(y * inv_cell_) + pad_) * size_t(grid_width_) + size_t(int(x * inv_cell_) + pad_);
+  }
+  size_t coarse_index(float x, float y) const {
+    return size_t(int(y * inv_coarse_cell_) + coarse_pad_) * size_t(coarse_width_) +
+           size_t(int(x * inv_coarse_cell_) + coarse_pad_);
+  }
+
+  // Whether a sample closer than r lies in the 4×4 fine cells around (x, y), chosen on the side of the
+  // cell the point is nearer to, so the block holds every sample within 1.5 s. A hit is a certain
+  // conflict; a miss is certain only for r <= 1.5 s.
   bool screen_conflict(float x, float y, float r) const {
     const float tx = x * inv_cell_, ty = y * inv_cell_;
     const size_t first = size_t(int(ty + 0.5f) - 2 + pad_) * size_t(grid_width_) + size_t(int(tx + 0.5f) - 2 + pad_);
-    return any_closer(grid_x_.data() + first, grid_y_.data() + first, 4, size_t(grid_width_), 1, x, y, r);
+    return sampler_detail::any_closer(w_.grid_x.data() + first, w_.grid_y.data() + first, 4, size_t(grid_width_), 1, x, y, r);
   }
 
   // Accepts (x, y) when it lies on a samplable pixel and its own disk holds no sample. True if added.
@@ -177,114 +202,137 @@ class Sampler {
       return false;
     const float r = radius_at(x, y);
     if (r <= 0.0f) return false;
-    if (r <= screen_exact_ ? screen_conflict(x, y, r) : gather(x, y, r) > 0) return false;
+    const size_t n = collect(x, y, r);
+    for (size_t i = 0; i < n; ++i) {
+      const float dx = w_.near_x[i] - x, dy = w_.near_y[i] - y;
+      if (dx * dx + dy * dy < r * r) return false;
+    }
     return insert(x, y, r);
   }
 
   // Adds a sample known to be conflict-free. False only if rounding put it in an occupied cell.
   bool insert(float x, float y, float r) {
-    const size_t cell = size_t(cell_index(x, y));
-    if (grid_x_[cell] != kEmpty) return false;  // only under rounding: keep one sample per fine cell
-    size_t coarse = 0;
+    const size_t cell = fine_index(x, y);
+    if (w_.grid_x[cell] != kEmpty) return false;  // only under rounding: keep one sample per fine cell
+    w_.grid_x[cell] = x;
+    w_.grid_y[cell] = y;
     if (factor_ > 1) {
-      coarse = size_t(coarse_index(x, y));
-      if (coarse_count_[coarse] == coarse_capacity_) return false;  // cannot happen; never overflow
+      const size_t at = coarse_index(x, y);
+      uint8_t& count = w_.coarse_count[at];
+      if (count < CoarseCell::kSlots) {
+        w_.coarse[at].x[count] = x;
+        w_.coarse[at].y[count] = y;
+      }
+      count += count <= CoarseCell::kSlots;  // saturates at kSlots + 1 = overflowed
     }
-    grid_x_[cell] = x;
-    grid_y_[cell] = y;
-    if (factor_ > 1) coarse_points_[coarse * coarse_capacity_ + coarse_count_[coarse]++] = {x, y};
-    active_[active_size_++] = uint32_t(seeds_.size());
+    w_.active[active_size_++] = uint32_t(w_.seeds.size());
     const size_t pixel = size_t(int(y)) * size_t(width_) + size_t(int(x));
-    seeds_.push_back(Seed{{x, y}, r, clamp_detail(detail_.pixels[pixel])});
+    w_.seeds.push_back(Seed{{x, y}, r, clamp_detail(detail_.pixels[pixel])});
     return true;
   }
 
-  // Collects into near_x_/near_y_ every sample closer than rho (<= 3 r_largest + 1) to (x, y), from the
-  // cells that can hold one; returns how many.
-  size_t gather(float x, float y, float rho) {
+  // Calls visit(row, first, last, n) for the cells [first, last] of each row of a grid (cell side
+  // `cell`) that a disk of radius rho around (x, y) overlaps, threading n through; returns the last n.
+  template <class Visit>
+  size_t scan_disk(float x, float y, float rho, float cell, float inv_cell, Visit&& visit) const {
     const float rho2 = rho * rho;
+    const float margin = 1e-3f * cell;  // covers rounding of the cell bounds
+    const int row0 = floor_int((y - rho) * inv_cell), row1 = floor_int((y + rho) * inv_cell);
     size_t n = 0;
-    if (rho <= fine_gather_limit_ || factor_ == 1) {
-      const size_t base = size_t(cell_index(x, y));
-      const int* offsets = fine_.offsets.data();
-      for (uint32_t j = 0, m = fine_.count(rho); j < m; ++j) {
-        const size_t cell = base + size_t(ptrdiff_t(offsets[j]));
-        const float qx = grid_x_[cell], qy = grid_y_[cell];
-        near_x_[n] = qx;
-        near_y_[n] = qy;
-        n += size_t((qx - x) * (qx - x) + (qy - y) * (qy - y) < rho2);  // branch-free append
-      }
-      return n;
-    }
-    const size_t base = size_t(coarse_index(x, y));
-    const int* offsets = coarse_.offsets.data();
-    for (uint32_t j = 0, m = coarse_.count(rho); j < m; ++j) {
-      const size_t cell = base + size_t(ptrdiff_t(offsets[j]));
-      const Point* q = coarse_points_.data() + cell * coarse_capacity_;
-      for (uint32_t i = 0, count = coarse_count_[cell]; i < count; ++i) {
-        near_x_[n] = q[i].x;
-        near_y_[n] = q[i].y;
-        n += size_t((q[i].x - x) * (q[i].x - x) + (q[i].y - y) * (q[i].y - y) < rho2);
-      }
+    for (int row = row0; row <= row1; ++row) {
+      const float top = float(row) * cell, bottom = top + cell;
+      const float dy = std::max({0.0f, top - y - margin, y - bottom - margin});
+      const float half = std::sqrt(std::max(rho2 - dy * dy, 0.0f)) + margin;
+      n = visit(row, floor_int((x - half) * inv_cell), floor_int((x + half) * inv_cell), n);
     }
     return n;
   }
 
-  void pad_near(size_t n) {
-    for (size_t i = n; i < n + 4; ++i) near_x_[i] = near_y_[i] = kEmpty;
+  // Copies the fine-grid cells [col0, col1] of a row whole (empty cells hold far-away points).
+  size_t copy_fine_row(int row, int col0, int col1, size_t n) const {
+    const size_t base = size_t(row + pad_) * size_t(grid_width_) + size_t(pad_) + size_t(col0);
+    const size_t count = size_t(col1 - col0 + 1);
+    std::memcpy(w_.near_x.data() + n, w_.grid_x.data() + base, count * sizeof(float));
+    std::memcpy(w_.near_y.data() + n, w_.grid_y.data() + base, count * sizeof(float));
+    return n + count;
   }
 
-  // Whether one of the first n gathered samples lies closer than r to (x, y); near_x_/near_y_ hold
-  // kEmpty from n to the next multiple of 4.
-  bool near_conflict(float x, float y, float r, size_t n) const {
-    return any_closer(near_x_.data(), near_y_.data(), 1, 0, (n + 3) / 4, x, y, r);
+  // Fills near_x/near_y with every sample closer than rho to (x, y), among others: the contents of the
+  // grid cells that the disk overlaps (empty fine cells give far-away points). Returns the count. The
+  // conflict tests filter exactly; filtering here as well would cost a test per point for a few fewer.
+  size_t collect(float x, float y, float rho) {
+    if (factor_ == 1 || rho <= fine_collect_limit_)
+      return scan_disk(x, y, rho, cell_, inv_cell_,
+                       [&](int row, int col0, int col1, size_t n) { return copy_fine_row(row, col0, col1, n); });
+    return scan_disk(x, y, rho, coarse_cell_, inv_coarse_cell_, [&](int row, int col0, int col1, size_t n) {
+      const size_t base = size_t(row + coarse_pad_) * size_t(coarse_width_) + size_t(coarse_pad_);
+      const CoarseCell* cells = w_.coarse.data() + base;
+      const uint8_t* counts = w_.coarse_count.data() + base;
+      for (int col = col0; col <= col1; ++col) {
+        const uint32_t count = counts[col];
+        if (count > CoarseCell::kSlots) {  // overflowed: its f×f fine cells hold its samples
+          for (int sub = 0; sub < factor_; ++sub)
+            n = copy_fine_row(row * factor_ + sub, col * factor_, col * factor_ + factor_ - 1, n);
+          continue;
+        }
+        // All slots, in use or not (a fixed-size copy); only the first `count` are kept.
+        std::memcpy(w_.near_x.data() + n, cells[col].x, sizeof(cells[col].x));
+        std::memcpy(w_.near_y.data() + n, cells[col].y, sizeof(cells[col].y));
+        n += count;
+      }
+      return n;
+    });
   }
 
   // Bridson's loop: an active sample p throws k candidates into its annulus and retires. Every sample
-  // that can conflict with a candidate c lies within 2 r' + max r(c) of p, so those are gathered once
-  // per parent; each candidate, in order, is then tested against them (branch-free) and, if accepted,
-  // joins them for its later siblings. The outcome is that of testing each candidate against the grid.
+  // that can conflict with a candidate c lies within 2 r' + max r(c) of p, so those are collected once
+  // per parent; the candidates are then tested against them kLanes at a time, vectorised over the
+  // candidates, and the few that survive are checked in order against the siblings accepted before them.
+  // The outcome is that of testing each candidate, in order, against all samples.
   void run_front() {
-    const auto& directions = direction_table();
+    const DirectionTable& directions = direction_table();
     const size_t k = size_t(params_.k);
-    float* cx = candidates_xyr_.data();
-    float* cy = cx + k;
-    float* cr = cy + k;
+    float* cx = w_.candidates.data();
+    float* cy = cx + candidate_stride_;
+    float* cr = cy + candidate_stride_;
+    float* cr2 = cr + candidate_stride_;
+    const sampler_detail::RadiusImage radius{w_.radius.data(), padded_width_, border_};
     while (active_size_ > 0) {
       const size_t pick = rng_.below(uint32_t(active_size_));
-      const uint32_t index = active_[pick];
-      active_[pick] = active_[--active_size_];
-      const float px = seeds_[index].position.x, py = seeds_[index].position.y;
-      const float r = seeds_[index].radius;
-      for (size_t t = 0; t < k; ++t) bits_[t] = rng_.next();
+      const uint32_t index = w_.active[pick];
+      w_.active[pick] = w_.active[--active_size_];
+      const Seed parent = w_.seeds[index];  // a copy: inserting may move the seeds
+      const float px = parent.position.x, py = parent.position.y, r = parent.radius;
       candidates_ += k;
-      float largest = 0.0f;
-      for (size_t t = 0; t < k; ++t) {
-        const uint32_t bits = bits_[t];
-        const Point d = directions[bits >> (32 - kDirectionBits)];
-        const float distance = r * (1.0f + float(bits & ((1u << 20) - 1)) * (1.0f / float(1u << 20)));
-        cx[t] = px + d.x * distance;
-        cy[t] = py + d.y * distance;
-        cr[t] = radius_at(cx[t], cy[t]);
-        largest = std::max(largest, cr[t]);
-      }
+      const float largest = sampler_detail::throw_candidates({px, py, r, rng_.next()}, radius, directions.x.data(),
+                                                             directions.y.data(), candidate_stride_, cx, cy, cr, cr2);
       if (largest <= 0.0f) continue;
       if (largest <= screen_exact_) {
-        // Small radii only (dense regions): the 4×4 screen is exact and cheaper than a gather. The
-        // grid holds the siblings accepted before, so testing in order is testing one by one.
+        // Small radii only (dense regions): the 4×4 screen is exact and cheaper than collecting. The grid
+        // holds the siblings accepted before, so testing in order is testing one by one.
         for (size_t t = 0; t < k; ++t)
           if (cr[t] > 0.0f && !screen_conflict(cx[t], cy[t], cr[t])) insert(cx[t], cy[t], cr[t]);
         continue;
       }
       // Candidates lie less than 2r from p; the margin covers rounding.
-      size_t n = gather(px, py, 2.0f * r + largest + 0.01f);
-      pad_near(n);
-      for (size_t t = 0; t < k; ++t) {
-        if (cr[t] <= 0.0f || near_conflict(cx[t], cy[t], cr[t], n)) continue;
-        if (insert(cx[t], cy[t], cr[t])) {
-          near_x_[n] = cx[t];
-          near_y_[n] = cy[t];
-          pad_near(++n);
+      size_t n = collect(px, py, 2.0f * r + largest + 0.01f);
+      for (size_t first = 0; first < k; first += kLanes) {
+        sampler_detail::conflict_lanes(cx + first, cy + first, cr2 + first, w_.near_x.data(), w_.near_y.data(), n,
+                                       w_.hits.data());
+        const size_t siblings = n;  // candidates accepted from here on
+        const size_t end = std::min(first + kLanes, k);
+        for (size_t t = first; t < end; ++t) {
+          if (w_.hits[t - first] != 0 || cr[t] <= 0.0f) continue;
+          bool clash = false;
+          for (size_t j = siblings; j < n; ++j) {
+            const float dx = w_.near_x[j] - cx[t], dy = w_.near_y[j] - cy[t];
+            clash |= dx * dx + dy * dy < cr2[t];
+          }
+          if (!clash && insert(cx[t], cy[t], cr[t])) {
+            w_.near_x[n] = cx[t];
+            w_.near_y[n] = cy[t];
+            ++n;
+          }
         }
       }
     }
@@ -308,42 +356,40 @@ class Sampler {
       }
   }
 
-  // Clears `open_` over the pixels whose centres lie inside the seed's disk.
+  // Clears `open` over the pixels whose centres lie inside the seed's disk.
   void paint(const Seed& s) {
     const float r = s.radius;
-    const int y0 = std::max(0, int(std::ceil(s.position.y - r - 0.5f)));
-    const int y1 = std::min(height_ - 1, int(std::floor(s.position.y + r - 0.5f)));
+    const int y0 = std::max(0, ceil_int(s.position.y - r - 0.5f));
+    const int y1 = std::min(height_ - 1, floor_int(s.position.y + r - 0.5f));
     for (int y = y0; y <= y1; ++y) {
       const float dy = float(y) + 0.5f - s.position.y;
       const float half = std::sqrt(std::max(r * r - dy * dy, 0.0f));
-      const int x0 = std::max(0, int(std::ceil(s.position.x - half - 0.5f)));
-      const int x1 = std::min(width_ - 1, int(std::floor(s.position.x + half - 0.5f)));
-      if (x1 >= x0) std::memset(open_.data() + size_t(y) * size_t(width_) + size_t(x0), 0, size_t(x1 - x0 + 1));
+      const int x0 = std::max(0, ceil_int(s.position.x - half - 0.5f));
+      const int x1 = std::min(width_ - 1, floor_int(s.position.x + half - 0.5f));
+      if (x1 >= x0) clear_span(w_.open.data() + size_t(y) * size_t(width_) + size_t(x0), size_t(x1 - x0 + 1));
     }
   }
 
   // Raster scan for samplable pixels no disk covers; a new front starts at each one whose own disk is
   // empty. Disconnected regions and thin parts the annulus jumped over get their samples here.
   void fill_gaps() {
-    open_ = ScratchArray<uint8_t>(mask_.pixels.size());
-    if (params_.background_radius > 0.0f)
-      open_.fill(1);
-    else
-      for (size_t i = 0; i < open_.size(); ++i) open_[i] = mask_.pixels[i] != 0;
+    const size_t pixels = mask_.pixels.size();
+    w_.open.resize(pixels + kSpanSlack);  // clear_span may rewrite bytes past the last pixel
+    uint8_t* open = w_.open.data();
+    for (size_t i = 0; i < pixels; ++i) open[i] = params_.background_radius > 0.0f || mask_.pixels[i] != 0;
     size_t painted = 0;
     const auto paint_new = [&] {
-      for (; painted < seeds_.size(); ++painted) paint(seeds_[painted]);
+      for (; painted < w_.seeds.size(); ++painted) paint(w_.seeds[painted]);
     };
     paint_new();
-    const uint8_t* begin = open_.data();
-    const uint8_t* end = begin + open_.size();
-    for (const uint8_t* at = begin; at < end; ++at) {
+    const uint8_t* end = open + pixels;
+    for (const uint8_t* at = open; at < end; ++at) {
       at = static_cast<const uint8_t*>(std::memchr(at, 1, size_t(end - at)));
       if (at == nullptr) break;
-      const size_t i = size_t(at - begin);
+      const size_t i = size_t(at - open);
       const float x = float(i % size_t(width_)) + rng_.uniform(0.25f, 0.75f);
       const float y = float(i / size_t(width_)) + rng_.uniform(0.25f, 0.75f);
-      open_[i] = 0;
+      open[i] = 0;
       if (try_insert(x, y)) {
         ++restarts_;
         run_front();
@@ -357,29 +403,17 @@ class Sampler {
   const SamplerParams& params_;
   int width_, height_;
   Rng rng_;
+  Workspace& w_;
   float cell_ = 1.0f, inv_cell_ = 1.0f;
-  int border_ = 0, padded_width_ = 0;
-  ScratchArray<float> radius_;  // r(x) per pixel with border_ px of padding, <= 0 where not samplable
-  int pad_ = 0, grid_width_ = 0, grid_height_ = 0;
-  float screen_exact_ = 0.0f;   // screen_conflict is exact up to this radius
-  ScratchArray<float> grid_x_, grid_y_;  // fine grid: the cell's sample, kEmpty when none
-  Stencil fine_;
-  int factor_ = 1;            // coarse cell = factor_ × factor_ fine cells
-  float inv_coarse_cell_ = 1.0f;
+  int border_ = 0, padded_width_ = 0;  // of the radius image w_.radius
+  int pad_ = 0, grid_width_ = 0;       // of the fine grid w_.grid_x, w_.grid_y
+  float fine_collect_limit_ = 0.0f;  // collect() reads the fine grid up to this radius, the coarse beyond
+  float screen_exact_ = 0.0f;        // screen_conflict is exact up to this radius
+  int factor_ = 1;                     // coarse cell = factor_ × factor_ fine cells
+  float coarse_cell_ = 1.0f, inv_coarse_cell_ = 1.0f;
   int coarse_pad_ = 0, coarse_width_ = 0;
-  ScratchArray<uint8_t> coarse_count_;
-  size_t coarse_capacity_ = 0;
-  ScratchArray<Point> coarse_points_;  // coarse_capacity_ slots per coarse cell, the first count in use
-  Stencil coarse_;
-  ScratchArray<uint8_t> open_;  // fill_gaps: 1 = samplable and not yet inside a disk
-  std::vector<Seed> seeds_;
-  ScratchArray<uint32_t> active_;
   size_t active_size_ = 0;
-  ScratchArray<uint32_t> bits_;  // one parent's k random words
-  ScratchArray<float> candidates_xyr_;  // its candidates: k x, k y, k r
-  float fine_gather_limit_ = 0.0f;
-  size_t near_capacity_ = 0;
-  ScratchArray<float> near_x_, near_y_;  // the samples near the current parent
+  size_t candidate_stride_ = 0;  // candidate slots per array (k rounded up to kLanes)
   size_t candidates_ = 0, restarts_ = 0;
 };
 
@@ -389,7 +423,7 @@ SampleResult sample_poisson(const Image<float>& detail, const Image<uint8_t>& ma
   Stopwatch clock;
   validate(detail, mask, params);
   if (detail.empty()) return {};
-  Sampler sampler(detail, mask, params);
+  Sampler sampler(detail, mask, params, workspace());
   SampleResult result = sampler.run();
   result.report.ms = clock.elapsed_ms();
   return result;

@@ -1,5 +1,4 @@
-// Internal to the Poisson sampler: scratch storage, the nearest-first cell stencils of its grids and its
-// branch-free distance kernel.
+// Internal to the Poisson sampler: scratch storage and its branch-free 4×4 distance screen.
 #pragma once
 
 #include <algorithm>
@@ -30,7 +29,7 @@ class ScratchArray {
 
  public:
   ScratchArray() = default;
-  explicit ScratchArray(size_t n) : size_(n) {
+  explicit ScratchArray(size_t n) : size_(n), capacity_(n) {
     constexpr size_t kHuge = size_t(2) << 20;
     size_t bytes = std::max<size_t>(n * sizeof(T), 1);
     void* block = nullptr;
@@ -48,6 +47,12 @@ class ScratchArray {
     data_.reset(static_cast<T*>(block));
   }
 
+  /// Makes room for n values, keeping the block (and its contents) when it is large enough already.
+  void resize(size_t n) {
+    if (n > capacity_) *this = ScratchArray(n);
+    size_ = n;
+  }
+
   T* data() { return data_.get(); }
   const T* data() const { return data_.get(); }
   T& operator[](size_t i) { return data_.get()[i]; }
@@ -61,48 +66,7 @@ class ScratchArray {
   };
   std::unique_ptr<T, Free> data_;
   size_t size_ = 0;
-};
-
-/// Cells of a square grid sorted nearest-first around a centre cell, as index offsets, with a table of how
-/// many of them lie closer than a radius (in steps of 1/kSteps px).
-struct Stencil {
-  static constexpr float kSteps = 16.0f;
-  std::vector<int> offsets;
-  std::vector<uint32_t> prefix;
-
-  Stencil() = default;
-  /// @param cell        cell side, px
-  /// @param reach_px    the largest query radius, px
-  /// @param row_stride  cells per grid row
-  Stencil(float cell, float reach_px, int row_stride) {
-    struct Entry {
-      float min_distance, centre_distance;
-      int offset;
-    };
-    const int reach = int(std::ceil(reach_px / cell));
-    std::vector<Entry> entries;
-    for (int dy = -reach; dy <= reach; ++dy)
-      for (int dx = -reach; dx <= reach; ++dx) {
-        // The smallest distance between a point of the centre cell and a point of cell (dx, dy).
-        const float gx = float(std::max(std::abs(dx) - 1, 0)), gy = float(std::max(std::abs(dy) - 1, 0));
-        const float min_distance = cell * std::sqrt(gx * gx + gy * gy);
-        if (min_distance < reach_px) entries.push_back({min_distance, float(dx * dx + dy * dy), dy * row_stride + dx});
-      }
-    std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
-      if (a.min_distance != b.min_distance) return a.min_distance < b.min_distance;
-      if (a.centre_distance != b.centre_distance) return a.centre_distance < b.centre_distance;
-      return a.offset < b.offset;
-    });
-    for (const Entry& e : entries) offsets.push_back(e.offset);
-    prefix.resize(size_t(std::ceil(reach_px * kSteps)) + 3);
-    for (size_t q = 0; q < prefix.size(); ++q) {
-      const float r = float(q) / kSteps;
-      prefix[q] = uint32_t(std::count_if(entries.begin(), entries.end(), [r](const Entry& e) { return e.min_distance < r; }));
-    }
-  }
-  /// Entries to visit for a query of radius r (<= reach_px); one extra step keeps it conservative
-  /// against rounding of cell indices.
-  uint32_t count(float r) const { return prefix[size_t(r * kSteps) + 2]; }
+  size_t capacity_ = 0;
 };
 
 /// Whether any point (xs[k], ys[k]) lies closer than r to (x, y), over `rows` rows `row_stride` apart of

@@ -1,0 +1,81 @@
+#include "strokes/sampler_kernels.h"
+
+#include "strokes/poisson_sampler.h"
+
+// Function multi-versioning: GCC and Clang on x86-64 with an ifunc-capable C library build each
+// RELIEVO_SIMD_CLONES function for every listed instruction set and pick one when the program loads.
+#if defined(__x86_64__) && defined(__gnu_linux__) && !defined(__clang_analyzer__)
+#define RELIEVO_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define RELIEVO_SIMD_CLONES
+#endif
+
+namespace relievo::sampler_detail {
+
+RELIEVO_SIMD_CLONES
+void conflict_lanes(const float* __restrict cx, const float* __restrict cy, const float* __restrict cr2,
+                    const float* __restrict qx, const float* __restrict qy, size_t n, int32_t* __restrict hit) {
+  int32_t lanes[kLanes] = {};
+  for (size_t j = 0; j < n; ++j) {
+    const float x = qx[j], y = qy[j];
+    for (size_t t = 0; t < kLanes; ++t) {
+      const float dx = cx[t] - x, dy = cy[t] - y;
+      lanes[t] |= -int32_t(dx * dx + dy * dy < cr2[t]);
+    }
+  }
+  for (size_t t = 0; t < kLanes; ++t) hit[t] = lanes[t];
+}
+
+RELIEVO_SIMD_CLONES
+float throw_candidates(const Throw& parent, const RadiusImage& radius, const float* __restrict dir_x,
+                       const float* __restrict dir_y, size_t count, float* __restrict cx, float* __restrict cy,
+                       float* __restrict cr, float* __restrict cr2) {
+  const float px = parent.x, py = parent.y, r = parent.radius;
+  const uint32_t key = parent.key;
+  const float* __restrict values = radius.values + radius.border * radius.stride + radius.border;
+  const int stride = int(radius.stride);
+  for (size_t t = 0; t < count; ++t) {
+    const uint32_t h = candidate_bits(key, uint32_t(t));
+    const uint32_t direction = h >> 20;
+    const float distance = r * (1.0f + float(int32_t(h & 0xfffffu)) * (1.0f / 1048576.0f));
+    const float x = px + dir_x[direction] * distance, y = py + dir_y[direction] * distance;
+    const float rc = values[floor_int(y) * stride + floor_int(x)];
+    cx[t] = x;
+    cy[t] = y;
+    cr[t] = rc;
+    cr2[t] = rc * rc;
+  }
+  float largest[kLanes] = {};
+  for (size_t first = 0; first < count; first += kLanes)
+    for (size_t t = 0; t < kLanes; ++t) largest[t] = largest[t] > cr[first + t] ? largest[t] : cr[first + t];
+  float result = 0.0f;
+  for (size_t t = 0; t < kLanes; ++t) result = result > largest[t] ? result : largest[t];
+  return result;
+}
+
+void fill_radius_row(float* __restrict row, const float* __restrict detail, const uint8_t* __restrict mask, size_t n,
+                     float r_max, float slope, float outside) {
+  size_t x = 0;
+#if defined(__SSE2__)
+  // Written out: the compiler keeps the selects below as branches.
+  const __m128 base = _mm_set1_ps(r_max), step = _mm_set1_ps(slope), off = _mm_set1_ps(outside);
+  const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+  for (; x + 16 <= n; x += 16) {
+    const __m128i empty =
+        _mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(mask + x)), _mm_setzero_si128());
+    const __m128i low = _mm_unpacklo_epi8(empty, empty), high = _mm_unpackhi_epi8(empty, empty);
+    const __m128i lanes[4] = {_mm_unpacklo_epi16(low, low), _mm_unpackhi_epi16(low, low),
+                              _mm_unpacklo_epi16(high, high), _mm_unpackhi_epi16(high, high)};
+    for (size_t i = 0; i < 4; ++i) {
+      const __m128 d = _mm_loadu_ps(detail + x + 4 * i);
+      const __m128 c = _mm_min_ps(_mm_and_ps(d, _mm_cmpgt_ps(d, zero)), one);  // NaN and d <= 0 give 0
+      const __m128 inside = _mm_add_ps(base, _mm_mul_ps(step, c));
+      const __m128 outer = _mm_castsi128_ps(lanes[i]);
+      _mm_storeu_ps(row + x + 4 * i, _mm_or_ps(_mm_and_ps(outer, off), _mm_andnot_ps(outer, inside)));
+    }
+  }
+#endif
+  for (; x < n; ++x) row[x] = mask[x] != 0 ? r_max + slope * clamp_detail(detail[x]) : outside;
+}
+
+}  // namespace relievo::sampler_detail

@@ -1,0 +1,93 @@
+// Internal to the Poisson sampler: its data-parallel inner loops. Each is compiled for AVX-512, AVX2 and
+// the baseline instruction set, chosen at run time; all of them give the same bits (no fused
+// multiply-add: the file is built with -ffp-contract=off).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace relievo::sampler_detail {
+
+/// Candidates tested together against one parent's neighbourhood.
+constexpr size_t kLanes = 32;
+
+/// hit[t] = -1 when candidate t (of kLanes: cx, cy, squared radius cr2) lies closer than its radius to
+/// one of the n points (qx[j], qy[j]), else 0. Strictly closer: d² < cr2.
+void conflict_lanes(const float* cx, const float* cy, const float* cr2, const float* qx, const float* qy,
+                    size_t n, int32_t* hit);
+
+/// The parameters of one parent's candidate throw.
+struct Throw {
+  float x = 0.0f, y = 0.0f;   ///< the parent, pixels
+  float radius = 0.0f;        ///< its radius r': candidates land in the annulus [r', 2r']
+  uint32_t key = 0;           ///< random key of this throw; candidate t uses hash(key, t)
+};
+
+/// The radius image a throw reads: r(x) per pixel, padded by `border` pixels on each side, `stride`
+/// values per row, <= 0 where sampling is not allowed. Pixel (⌊x⌋, ⌊y⌋) holds r at position (x, y).
+struct RadiusImage {
+  const float* values = nullptr;
+  ptrdiff_t stride = 0;
+  ptrdiff_t border = 0;
+};
+
+/// Throws `count` candidates (a multiple of kLanes): candidate t at angle 2π·(h >> 20)/4096 (with the
+/// half-step offset of the direction table) and distance r'·(1 + (h & 0xfffff)/2^20) from the parent,
+/// h = candidate_bits(key, t). Writes its position, r(position) and r(position)² into cx, cy, cr, cr2 and
+/// returns the largest r. `dir_x`/`dir_y` are the 4096-entry direction table.
+float throw_candidates(const Throw& parent, const RadiusImage& radius, const float* dir_x, const float* dir_y,
+                       size_t count, float* cx, float* cy, float* cr, float* cr2);
+
+/// The random bits of candidate t of a throw: a 32-bit finaliser of a Weyl sequence on the throw's key.
+inline uint32_t candidate_bits(uint32_t key, uint32_t t) {
+  uint32_t h = key + (t + 1u) * 0x9e3779b9u;
+  h ^= h >> 16;
+  h *= 0x85ebca6bu;
+  h ^= h >> 13;
+  h *= 0xc2b2ae35u;
+  h ^= h >> 16;
+  return h;
+}
+
+/// row[x] = r_max + slope · clamp_detail(detail[x]) where mask[x] != 0, else `outside`, for x < n.
+void fill_radius_row(float* row, const float* detail, const uint8_t* mask, size_t n, float r_max, float slope,
+                     float outside);
+
+/// ⌈v⌉ and ⌊v⌋ for |v| < 2^31, without the library call baseline x86-64 needs for rounding.
+inline int ceil_int(float v) {
+  const int t = int(v);
+  return t + int(float(t) < v);
+}
+inline int floor_int(float v) {
+  const int t = int(v);
+  return t - int(float(t) > v);
+}
+
+/// Bytes a buffer needs after its end for clear_span.
+constexpr size_t kSpanSlack = 16;
+
+/// Zeroes bytes [0, n) at p. Spans of up to 16 bytes (most disks' rows) take one masked 16-byte
+/// read-modify-write, which rewrites the bytes after the span with their own values, so kSpanSlack bytes
+/// after the buffer's end must be readable and writable; longer spans use memset.
+inline void clear_span(uint8_t* p, size_t n) {
+#if defined(__SSE2__)
+  if (n <= 16) {
+    alignas(16) static constexpr uint8_t kKeep[32] = {0,    0,    0,    0,    0,    0,    0,    0,
+                                                      0,    0,    0,    0,    0,    0,    0,    0,
+                                                      0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff,
+                                                      0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff};
+    const __m128i keep = _mm_loadu_si128(reinterpret_cast<const __m128i*>(kKeep + 16 - n));
+    __m128i* at = reinterpret_cast<__m128i*>(p);
+    _mm_storeu_si128(at, _mm_and_si128(_mm_loadu_si128(at), keep));
+    return;
+  }
+#endif
+  std::memset(p, 0, n);
+}
+
+}  // namespace relievo::sampler_detail
