@@ -54,7 +54,8 @@ OneRing one_ring_with_faces(size_t vertex_count, std::span<const glm::uvec3> tri
 // triangles around newly held vertices are looked at again, in the order the sweeps would reach them.
 class FoldGuard {
  public:
-  /// @param ring, faces  one_ring_with_faces of the mesh (kept by reference)
+  /// @param ring, faces  one_ring_with_faces of the mesh: its rows (ring.start) and faces are used, kept by
+  ///                     reference
   /// @param fixed        #V, vertices that never move (kept by reference)
   FoldGuard(std::span<const glm::uvec3> triangles, const OneRing& ring, std::span<const uint32_t> faces,
             std::span<const uint8_t> fixed, std::span<const glm::vec4> positions, float min_area_fraction)
