@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -14,20 +15,23 @@
 #include "strokes/sampler_grid.h"
 #include "strokes/sampler_kernels.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace relievo {
 
 namespace {
 
 using sampler_detail::ceil_int;
-using sampler_detail::clear_span;
 using sampler_detail::floor_int;
 using sampler_detail::kLanes;
-using sampler_detail::kSpanSlack;
 using sampler_detail::ScratchArray;
 
 constexpr int kDirectionBits = 12;
 constexpr float kEmpty = -1.0e7f;         // empty grid slots hold a position this far away: never a conflict
 constexpr float kMaxRadiusRatio = 64.0f;  // grids and paddings grow with r_max / r_min
+constexpr size_t kCopyBlock = 8;          // floats copied at a time from a fine-grid row
 
 // 4096 unit vectors (x then y): a candidate's angle is one table lookup instead of a sin/cos pair.
 struct DirectionTable {
@@ -62,22 +66,60 @@ void validate(const Image<float>& detail, const Image<uint8_t>& mask, const Samp
                      std::to_string(int(kMaxRadiusRatio)) + " r_min");
 }
 
+// Bit t set when candidate t of a batch survived the conflict test (hit[t] == 0) and lies on a samplable
+// pixel (radius[t] > 0).
+uint32_t survivors(const int32_t* hit, const float* radius) {
+  uint32_t bits = 0;
+#if defined(__SSE2__)
+  for (size_t g = 0; g < kLanes / 4; ++g) {
+    const __m128 clear = _mm_castsi128_ps(
+        _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(hit + 4 * g)), _mm_setzero_si128()));
+    const __m128 on_canvas = _mm_cmpgt_ps(_mm_loadu_ps(radius + 4 * g), _mm_setzero_ps());
+    bits |= uint32_t(_mm_movemask_ps(_mm_and_ps(clear, on_canvas))) << (4 * g);
+  }
+#else
+  for (size_t t = 0; t < kLanes; ++t) bits |= uint32_t(hit[t] == 0 && radius[t] > 0.0f) << t;
+#endif
+  return bits;
+}
+
 // A coarse grid cell: the first kSlots samples that fell into it (its count is kept apart; a count above
-// kSlots means it overflowed, and its samples are then read from the fine grid). One cache line.
+// kSlots means it overflowed, and its samples are then read from the fine grid). Half a cache line: most
+// cells of the grid a throw reads hold no sample or one.
 struct CoarseCell {
-  static constexpr uint32_t kSlots = 8;
+  static constexpr uint32_t kSlots = 4;
   float x[kSlots], y[kSlots];
 };
-static_assert(sizeof(CoarseCell) == 64);
+static_assert(sizeof(CoarseCell) == 32);
+
+// Bit i set where bytes[i] != 0, for i < n <= 64.
+uint64_t nonzero_bits(const uint8_t* bytes, size_t n) {
+  uint64_t bits = 0;
+  size_t i = 0;
+#if defined(__SSE2__)
+  for (; i + 16 <= n; i += 16) {
+    const __m128i zero = _mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(bytes + i)), _mm_setzero_si128());
+    bits |= uint64_t(uint32_t(~_mm_movemask_epi8(zero)) & 0xffffu) << i;
+  }
+#endif
+  for (; i < n; ++i) bits |= uint64_t(bytes[i] != 0) << i;
+  return bits;
+}
+
+// An active sample: what a throw needs of its parent, kept in the active list itself.
+struct ActiveSample {
+  float x, y, radius;
+};
 
 // The scratch memory of a run, kept per thread between runs: a fresh 1024² grid costs as much in page
-// faults as the sampling itself, so the same thread reuses the blocks of its previous call (about 4 bytes
-// per canvas pixel each for the radius image and the fine grid, plus smaller ones) instead.
+// faults as the sampling itself, so the same thread reuses the blocks of its previous call instead
+// (about 4 bytes per canvas pixel each for the radius image and the fine grid, 1 for the coarse grid).
 struct Workspace {
   ScratchArray<float> radius, grid_x, grid_y, near_x, near_y, candidates;
   ScratchArray<CoarseCell> coarse;
-  ScratchArray<uint8_t> open, coarse_count;
-  ScratchArray<uint32_t> active;
+  ScratchArray<uint8_t> coarse_count;
+  ScratchArray<uint64_t> open;
+  ScratchArray<ActiveSample> active;
   ScratchArray<int32_t> hits;
   std::vector<Seed> seeds;
 };
@@ -107,12 +149,13 @@ class Sampler {
     const float reach = 3.0f * r_largest + 1.0f;
     fine_collect_limit_ = 3.5f * params.r_min + 1.0f;
     screen_exact_ = 1.45f * cell_;
+    occupancy_check_below_ = params.r_min * 1.001f;
     pad_ = int(std::ceil(reach * inv_cell_)) + 2;
     grid_width_ = int(std::ceil(float(width_) * inv_cell_)) + 2 * pad_;
     const int grid_height = int(std::ceil(float(height_) * inv_cell_)) + 2 * pad_;
     const size_t cells = size_t(grid_width_) * size_t(grid_height);
-    w_.grid_x.resize(cells);
-    w_.grid_y.resize(cells);
+    w_.grid_x.resize(cells + kCopyBlock);
+    w_.grid_y.resize(cells + kCopyBlock);
     w_.grid_x.fill(kEmpty);
     w_.grid_y.fill(kEmpty);
 
@@ -156,7 +199,8 @@ class Sampler {
     // collect() copies at most the fine cells of the box around a disk of radius `reach` grown by two
     // coarse cells (and a coarse cell's slots past its count); a throw's accepted candidates join them.
     const float span = 2.0f * (reach + 2.0f * cell_ * float(factor_)) * inv_cell_ + 4.0f;
-    const size_t near_capacity = std::min(cells, size_t(span * span)) + candidate_stride_ + CoarseCell::kSlots;
+    const size_t near_capacity =
+        std::min(cells, size_t(span * span)) + candidate_stride_ + CoarseCell::kSlots + kCopyBlock;
     w_.near_x.resize(near_capacity);
     w_.near_y.resize(near_capacity);
   }
@@ -169,6 +213,8 @@ class Sampler {
     result.report.candidates = candidates_;
     result.report.restarts = restarts_;
     result.seeds.assign(w_.seeds.begin(), w_.seeds.end());
+    for (Seed& s : result.seeds)
+      s.detail = clamp_detail(detail_.pixels[size_t(int(s.position.y)) * size_t(width_) + size_t(int(s.position.x))]);
     return result;
   }
 
@@ -213,7 +259,9 @@ class Sampler {
   // Adds a sample known to be conflict-free. False only if rounding put it in an occupied cell.
   bool insert(float x, float y, float r) {
     const size_t cell = fine_index(x, y);
-    if (w_.grid_x[cell] != kEmpty) return false;  // only under rounding: keep one sample per fine cell
+    // Two samples in one cell lie less than its diagonal (r_min, up to rounding) apart, so where r is
+    // larger the conflict test has ruled that out already; at r_min itself rounding might not.
+    if (r < occupancy_check_below_ && w_.grid_x[cell] != kEmpty) return false;
     w_.grid_x[cell] = x;
     w_.grid_y[cell] = y;
     if (factor_ > 1) {
@@ -225,9 +273,8 @@ class Sampler {
       }
       count += count <= CoarseCell::kSlots;  // saturates at kSlots + 1 = overflowed
     }
-    w_.active[active_size_++] = uint32_t(w_.seeds.size());
-    const size_t pixel = size_t(int(y)) * size_t(width_) + size_t(int(x));
-    w_.seeds.push_back(Seed{{x, y}, r, clamp_detail(detail_.pixels[pixel])});
+    w_.active[active_size_++] = ActiveSample{x, y, r};
+    w_.seeds.push_back(Seed{{x, y}, r, 0.0f});  // detail: filled in at the end, off the critical path
     return true;
   }
 
@@ -248,12 +295,19 @@ class Sampler {
     return n;
   }
 
-  // Copies the fine-grid cells [col0, col1] of a row whole (empty cells hold far-away points).
+  // Copies the fine-grid cells [col0, col1] of a row whole (empty cells hold far-away points), in blocks
+  // of kCopyBlock: both the grid and near_x/near_y have that much slack past their ends.
   size_t copy_fine_row(int row, int col0, int col1, size_t n) const {
     const size_t base = size_t(row + pad_) * size_t(grid_width_) + size_t(pad_) + size_t(col0);
     const size_t count = size_t(col1 - col0 + 1);
-    std::memcpy(w_.near_x.data() + n, w_.grid_x.data() + base, count * sizeof(float));
-    std::memcpy(w_.near_y.data() + n, w_.grid_y.data() + base, count * sizeof(float));
+    const float* xs = w_.grid_x.data() + base;
+    const float* ys = w_.grid_y.data() + base;
+    float* near_x = w_.near_x.data() + n;
+    float* near_y = w_.near_y.data() + n;
+    for (size_t i = 0; i < count; i += kCopyBlock) {
+      std::memcpy(near_x + i, xs + i, kCopyBlock * sizeof(float));
+      std::memcpy(near_y + i, ys + i, kCopyBlock * sizeof(float));
+    }
     return n + count;
   }
 
@@ -299,10 +353,9 @@ class Sampler {
     const sampler_detail::RadiusImage radius{w_.radius.data(), padded_width_, border_};
     while (active_size_ > 0) {
       const size_t pick = rng_.below(uint32_t(active_size_));
-      const uint32_t index = w_.active[pick];
+      const ActiveSample parent = w_.active[pick];
       w_.active[pick] = w_.active[--active_size_];
-      const Seed parent = w_.seeds[index];  // a copy: inserting may move the seeds
-      const float px = parent.position.x, py = parent.position.y, r = parent.radius;
+      const float px = parent.x, py = parent.y, r = parent.radius;
       candidates_ += k;
       const float largest = sampler_detail::throw_candidates({px, py, r, rng_.next()}, radius, directions.x.data(),
                                                              directions.y.data(), candidate_stride_, cx, cy, cr, cr2);
@@ -320,9 +373,11 @@ class Sampler {
         sampler_detail::conflict_lanes(cx + first, cy + first, cr2 + first, w_.near_x.data(), w_.near_y.data(), n,
                                        w_.hits.data());
         const size_t siblings = n;  // candidates accepted from here on
-        const size_t end = std::min(first + kLanes, k);
-        for (size_t t = first; t < end; ++t) {
-          if (w_.hits[t - first] != 0 || cr[t] <= 0.0f) continue;
+        const size_t lanes = std::min(kLanes, k - first);
+        uint32_t open = survivors(w_.hits.data(), cr + first);
+        if (lanes < kLanes) open &= (1u << lanes) - 1u;
+        for (; open != 0; open &= open - 1u) {
+          const size_t t = first + size_t(std::countr_zero(open));
           bool clash = false;
           for (size_t j = siblings; j < n; ++j) {
             const float dx = w_.near_x[j] - cx[t], dy = w_.near_y[j] - cy[t];
@@ -356,46 +411,60 @@ class Sampler {
       }
   }
 
-  // Clears `open` over the pixels whose centres lie inside the seed's disk.
+  // Clears the bits of `open` of the pixels whose centres lie inside the seed's disk.
   void paint(const Seed& s) {
     const float r = s.radius;
     const int y0 = std::max(0, ceil_int(s.position.y - r - 0.5f));
     const int y1 = std::min(height_ - 1, floor_int(s.position.y + r - 0.5f));
+    uint64_t* words = w_.open.data();
     for (int y = y0; y <= y1; ++y) {
       const float dy = float(y) + 0.5f - s.position.y;
       const float half = std::sqrt(std::max(r * r - dy * dy, 0.0f));
       const int x0 = std::max(0, ceil_int(s.position.x - half - 0.5f));
       const int x1 = std::min(width_ - 1, floor_int(s.position.x + half - 0.5f));
-      if (x1 >= x0) clear_span(w_.open.data() + size_t(y) * size_t(width_) + size_t(x0), size_t(x1 - x0 + 1));
+      if (x1 < x0) continue;
+      const size_t first = size_t(y) * size_t(width_) + size_t(x0), last = first + size_t(x1 - x0);
+      const size_t w0 = first >> 6, w1 = last >> 6;
+      const uint64_t from = ~uint64_t(0) << (first & 63), to = ~uint64_t(0) >> (63 - (last & 63));
+      if (w0 == w1) {
+        words[w0] &= ~(from & to);
+        continue;
+      }
+      words[w0] &= ~from;
+      for (size_t w = w0 + 1; w < w1; ++w) words[w] = 0;
+      words[w1] &= ~to;
     }
   }
 
   // Raster scan for samplable pixels no disk covers; a new front starts at each one whose own disk is
-  // empty. Disconnected regions and thin parts the annulus jumped over get their samples here.
+  // empty. Disconnected regions and thin parts the annulus jumped over get their samples here. `open`
+  // holds one bit per pixel, so that the paint stays in cache.
   void fill_gaps() {
-    const size_t pixels = mask_.pixels.size();
-    w_.open.resize(pixels + kSpanSlack);  // clear_span may rewrite bytes past the last pixel
-    uint8_t* open = w_.open.data();
-    for (size_t i = 0; i < pixels; ++i) open[i] = params_.background_radius > 0.0f || mask_.pixels[i] != 0;
+    const size_t pixels = mask_.pixels.size(), word_count = (pixels + 63) / 64;
+    w_.open.resize(word_count);
+    uint64_t* words = w_.open.data();
+    const uint8_t* mask = mask_.pixels.data();
+    const bool everywhere = params_.background_radius > 0.0f;
+    for (size_t w = 0; w < word_count; ++w) words[w] = everywhere ? ~uint64_t(0) : nonzero_bits(mask + 64 * w,
+                                                                                          std::min<size_t>(64, pixels - 64 * w));
+    if (pixels % 64 != 0) words[word_count - 1] &= ~uint64_t(0) >> (64 - pixels % 64);
     size_t painted = 0;
     const auto paint_new = [&] {
       for (; painted < w_.seeds.size(); ++painted) paint(w_.seeds[painted]);
     };
     paint_new();
-    const uint8_t* end = open + pixels;
-    for (const uint8_t* at = open; at < end; ++at) {
-      at = static_cast<const uint8_t*>(std::memchr(at, 1, size_t(end - at)));
-      if (at == nullptr) break;
-      const size_t i = size_t(at - open);
-      const float x = float(i % size_t(width_)) + rng_.uniform(0.25f, 0.75f);
-      const float y = float(i / size_t(width_)) + rng_.uniform(0.25f, 0.75f);
-      open[i] = 0;
-      if (try_insert(x, y)) {
-        ++restarts_;
-        run_front();
-        paint_new();
+    for (size_t w = 0; w < word_count; ++w)
+      while (words[w] != 0) {  // painting may clear later bits of this word
+        const size_t i = w * 64 + size_t(std::countr_zero(words[w]));
+        words[w] &= words[w] - 1;
+        const float x = float(i % size_t(width_)) + rng_.uniform(0.25f, 0.75f);
+        const float y = float(i / size_t(width_)) + rng_.uniform(0.25f, 0.75f);
+        if (try_insert(x, y)) {
+          ++restarts_;
+          run_front();
+          paint_new();
+        }
       }
-    }
   }
 
   const Image<float>& detail_;
@@ -409,6 +478,7 @@ class Sampler {
   int pad_ = 0, grid_width_ = 0;       // of the fine grid w_.grid_x, w_.grid_y
   float fine_collect_limit_ = 0.0f;  // collect() reads the fine grid up to this radius, the coarse beyond
   float screen_exact_ = 0.0f;        // screen_conflict is exact up to this radius
+  float occupancy_check_below_ = 0.0f;  // insert() checks the fine cell for samples of smaller radius
   int factor_ = 1;                     // coarse cell = factor_ × factor_ fine cells
   float coarse_cell_ = 1.0f, inv_coarse_cell_ = 1.0f;
   int coarse_pad_ = 0, coarse_width_ = 0;

@@ -71,11 +71,11 @@ inline float sample_radius(float detail, const SamplerParams& params) {
 ///  - every seed lies on a samplable pixel; Seed::radius = r(position), Seed::detail = clamp_detail(detail);
 ///  - coverage (fill_gaps): every samplable pixel centre x has a seed q with |x − q| < max(r(q), r(x) + 0.36),
 ///    so no pixel is farther than 2·r(x) from a seed unless the radius halves within r_max of it;
-///  - determinism: the same images and params give the same seeds in the same order, on every machine
-///    (the vectorised loops round alike on every instruction set).
+///  - determinism: the same images and params give the same seeds in the same order, on every x86-64
+///    machine (the vectorised loops round alike on every instruction set).
 /// Cost: per parent, one pass over the grid cells near it and k candidate tests vectorised over the
 /// candidates (AVX-512, AVX2 or SSE2, chosen at run time); no allocation inside the loops. The scratch
-/// memory (about 12 bytes per canvas pixel) stays with the calling thread for its next call: page faults
+/// memory (about 9 bytes per canvas pixel) stays with the calling thread for its next call: page faults
 /// of a fresh 1024² grid otherwise rival the sampling.
 ///
 /// @param detail  W×H detail in [0, 1] (values outside are clamped)

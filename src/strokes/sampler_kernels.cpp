@@ -2,6 +2,10 @@
 
 #include "strokes/poisson_sampler.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 // Function multi-versioning: GCC and Clang on x86-64 with an ifunc-capable C library build each
 // RELIEVO_SIMD_CLONES function for every listed instruction set and pick one when the program loads.
 #if defined(__x86_64__) && defined(__gnu_linux__) && !defined(__clang_analyzer__)

@@ -5,11 +5,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 namespace relievo::sampler_detail {
 
@@ -66,28 +61,6 @@ inline int ceil_int(float v) {
 inline int floor_int(float v) {
   const int t = int(v);
   return t - int(float(t) > v);
-}
-
-/// Bytes a buffer needs after its end for clear_span.
-constexpr size_t kSpanSlack = 16;
-
-/// Zeroes bytes [0, n) at p. Spans of up to 16 bytes (most disks' rows) take one masked 16-byte
-/// read-modify-write, which rewrites the bytes after the span with their own values, so kSpanSlack bytes
-/// after the buffer's end must be readable and writable; longer spans use memset.
-inline void clear_span(uint8_t* p, size_t n) {
-#if defined(__SSE2__)
-  if (n <= 16) {
-    alignas(16) static constexpr uint8_t kKeep[32] = {0,    0,    0,    0,    0,    0,    0,    0,
-                                                      0,    0,    0,    0,    0,    0,    0,    0,
-                                                      0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff,
-                                                      0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff};
-    const __m128i keep = _mm_loadu_si128(reinterpret_cast<const __m128i*>(kKeep + 16 - n));
-    __m128i* at = reinterpret_cast<__m128i*>(p);
-    _mm_storeu_si128(at, _mm_and_si128(_mm_loadu_si128(at), keep));
-    return;
-  }
-#endif
-  std::memset(p, 0, n);
 }
 
 }  // namespace relievo::sampler_detail
