@@ -44,8 +44,8 @@ GlbReport write_outline_glb(const std::filesystem::path& path, const Mesh& mesh,
   outline.unlit = true;
   const int surface_material = glb.add_material(surface), outline_material = glb.add_material(outline);
 
-  const GlbPrimitive model{mesh.positions, normals, {}, colors, {}, model_indices, surface_material};
-  const GlbPrimitive shell{hull.positions, {}, {}, {}, {}, hull_indices, outline_material};
+  const GlbPrimitive model{mesh.positions, normals, {}, colors, {}, model_indices, surface_material, {}};
+  const GlbPrimitive shell{hull.positions, {}, {}, {}, {}, hull_indices, outline_material, {}};
   const int children[2] = {
       glb.add_node("model", glb.add_mesh("model", std::span<const GlbPrimitive>(&model, 1))),
       glb.add_node("outline", glb.add_mesh("outline", std::span<const GlbPrimitive>(&shell, 1)))};

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <glm/glm.hpp>
 
-#include "export/glb_builder.h"
+#include "mesh/glb_builder.h"
 #include "mesh/mesh.h"
 #include "render/inverted_hull.h"
 

@@ -33,7 +33,7 @@ struct Arrays {
       indices.insert(indices.end(), {base + t.x, base + t.y, base + t.z});
   }
   GlbPrimitive primitive(int material) const {
-    return {positions, normals, {}, colors, {}, indices, material};
+    return {positions, normals, {}, colors, {}, indices, material, {}};
   }
 };
 
@@ -56,7 +56,7 @@ int add_plane(GlbBuilder& glb, const std::string& name, float aspect, float z, i
                                         glm::vec4(1, 0, 0, 1));  // +u = +x, bitangent n × t = +y (image up)
   const std::vector<glm::vec2> uv = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
   const std::vector<uint32_t> indices = {0, 1, 2, 0, 2, 3};
-  GlbPrimitive p{positions, normals, {}, {}, {}, indices, material};
+  GlbPrimitive p{positions, normals, {}, {}, {}, indices, material, {}};
   if (textured) {
     p.tangents = tangents;
     p.texcoords = uv;
@@ -125,7 +125,7 @@ GlbReport write_solid_glb(const std::filesystem::path& path, const SolidMesh& so
   std::vector<uint32_t> indices;
   indices.reserve(solid.triangles.size() * 3);
   for (const glm::uvec3& t : solid.triangles) indices.insert(indices.end(), {t.x, t.y, t.z});
-  const GlbPrimitive p{solid.positions, {}, {}, {}, {}, indices, m};
+  const GlbPrimitive p{solid.positions, {}, {}, {}, {}, indices, m, {}};
   glb.add_root(
       glb.add_node("relief_solid", glb.add_mesh("relief_solid", std::span<const GlbPrimitive>(&p, 1))));
   GlbReport report = glb.counts();

@@ -14,7 +14,7 @@
 
 #include "compose/bake.h"
 #include "compose/compose.h"
-#include "export/glb_builder.h"
+#include "mesh/glb_builder.h"
 #include "export/solid.h"
 #include "render/material.h"
 

@@ -1,4 +1,4 @@
-// Writes one of every kind of GLB the export stage makes into the folder given as the only argument, for
+// Writes one of every kind of GLB Relievo makes into the folder given as the only argument, for
 // the Khronos validator test (tests/export/validate_gltf.cmake).
 #include <cstdio>
 #include <exception>
@@ -11,6 +11,7 @@
 #include "export/relief_glb.h"
 #include "export/sample_scenes.h"
 #include "export/solid.h"
+#include "mesh/save.h"
 
 int main(int argc, char** argv) {
   using namespace relievo;
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
     OutlineGlbParams outline;
     outline.vertex_colors = true;
     write_outline_glb(dir / "outline.glb", test::sample_model(), outline);
+    save_mesh(dir / "painted_model.glb", test::sample_model());  // the mesh stage's own GLB (relievo convert)
     // The sample model as a painted OBJ, for `relievo generate` when the bundled model is absent.
     const Mesh model = test::sample_model();
     std::string obj;

@@ -1,4 +1,4 @@
-#include "export/glb_builder.h"
+#include "mesh/glb_builder.h"
 
 #include <tiny_gltf.h>
 
@@ -41,6 +41,23 @@ struct GlbBuilder::Impl {
     buffer.resize((buffer.size() + 3) & ~size_t(3), 0);  // keeps the GLB chunk free of extra padding
     model.bufferViews.push_back(view);
     return int(model.bufferViews.size() - 1);
+  }
+
+  // A COLOR_0 accessor: colours clamped to [0, 1], NaN channels written as 0 (a copy only when needed).
+  template <class Color>
+  int add_colors(std::span<const Color> colors, int type) {
+    const auto outside = [](const Color& c) {
+      return glm::any(glm::lessThan(c, Color(0.0f))) || glm::any(glm::greaterThan(c, Color(1.0f))) || !(c == c);
+    };
+    std::vector<Color> clamped;
+    if (std::any_of(colors.begin(), colors.end(), outside)) {
+      clamped.assign(colors.begin(), colors.end());
+      for (Color& c : clamped)
+        for (int k = 0; k < c.length(); ++k) c[k] = c[k] > 0.0f ? std::min(c[k], 1.0f) : 0.0f;
+    }
+    const std::span<const Color> values = clamped.empty() ? colors : std::span<const Color>(clamped);
+    return add_accessor(values, TINYGLTF_COMPONENT_TYPE_FLOAT, type, TINYGLTF_TARGET_ARRAY_BUFFER, false,
+                        int(Color::length()));
   }
 
   template <class T>
@@ -119,7 +136,8 @@ int GlbBuilder::add_mesh(const std::string& name, std::span<const GlbPrimitive> 
     const size_t n = p.positions.size();
     const auto optional_ok = [n](size_t size) { return size == 0 || size == n; };
     if (n == 0 || p.indices.empty() || p.indices.size() % 3 != 0 || !optional_ok(p.normals.size()) ||
-        !optional_ok(p.tangents.size()) || !optional_ok(p.colors.size()) || !optional_ok(p.texcoords.size()))
+        !optional_ok(p.tangents.size()) || !optional_ok(p.colors.size()) || !optional_ok(p.colors_rgba.size()) ||
+        !optional_ok(p.texcoords.size()) || (!p.colors.empty() && !p.colors_rgba.empty()))
       throw GeometryError("glTF mesh '" + name + "': empty or mis-sized vertex arrays");
     if (n > uint64_t(std::numeric_limits<uint32_t>::max()) ||
         std::any_of(p.indices.begin(), p.indices.end(), [n](uint32_t i) { return i >= n; }))
@@ -129,7 +147,8 @@ int GlbBuilder::add_mesh(const std::string& name, std::span<const GlbPrimitive> 
 
     // Room for the primitive's views (each rounded up to 4 bytes) at once, growing geometrically.
     const size_t bytes = p.positions.size_bytes() + p.normals.size_bytes() + p.tangents.size_bytes() +
-                         p.colors.size_bytes() + p.texcoords.size_bytes() + p.indices.size_bytes() + 6 * 4;
+                         p.colors.size_bytes() + p.colors_rgba.size_bytes() + p.texcoords.size_bytes() +
+                         p.indices.size_bytes() + 6 * 4;
     std::vector<unsigned char>& buffer = impl_->bytes();
     if (buffer.size() + bytes > buffer.capacity())
       buffer.reserve(std::max(2 * buffer.capacity(), buffer.size() + bytes));
@@ -146,22 +165,10 @@ int GlbBuilder::add_mesh(const std::string& name, std::span<const GlbPrimitive> 
     if (!p.tangents.empty())
       primitive.attributes["TANGENT"] =
           impl_->add_accessor(p.tangents, kFloat, TINYGLTF_TYPE_VEC4, kArray, false, 4);
-    if (!p.colors.empty()) {
-      const auto outside = [](const glm::vec3& c) {
-        return glm::any(glm::lessThan(c, glm::vec3(0.0f))) ||
-               glm::any(glm::greaterThan(c, glm::vec3(1.0f))) || !(c == c);
-      };
-      std::vector<glm::vec3> clamped;  // a copy only when some colour needs clamping
-      if (std::any_of(p.colors.begin(), p.colors.end(), outside)) {
-        clamped.assign(p.colors.begin(), p.colors.end());
-        for (glm::vec3& c : clamped) c = glm::clamp(c, 0.0f, 1.0f);
-        for (glm::vec3& c : clamped) c = c == c ? c : glm::vec3(0.0f);
-      }
-      const std::span<const glm::vec3> colors =
-          clamped.empty() ? p.colors : std::span<const glm::vec3>(clamped);
-      primitive.attributes["COLOR_0"] =
-          impl_->add_accessor(colors, kFloat, TINYGLTF_TYPE_VEC3, kArray, false, 3);
-    }
+    if (!p.colors.empty())
+      primitive.attributes["COLOR_0"] = impl_->add_colors(p.colors, TINYGLTF_TYPE_VEC3);
+    if (!p.colors_rgba.empty())
+      primitive.attributes["COLOR_0"] = impl_->add_colors(p.colors_rgba, TINYGLTF_TYPE_VEC4);
     if (!p.texcoords.empty())
       primitive.attributes["TEXCOORD_0"] =
           impl_->add_accessor(p.texcoords, kFloat, TINYGLTF_TYPE_VEC2, kArray, false, 2);

@@ -1,5 +1,6 @@
 // GlbBuilder: assembles a binary glTF 2.0 file (GLB) from plain arrays — meshes, PBR or unlit materials,
-// PNG textures, a node tree — and encodes it through tinygltf, so no tinygltf type leaves export/.
+// PNG textures, a node tree — and encodes it through tinygltf, so no tinygltf type leaves this file pair.
+// Serves both the painted mesh's own GLB (save_glb.cpp) and the export stage's files.
 // Every vertex attribute gets its own tightly packed, 4-byte aligned buffer view in the single binary
 // buffer; POSITION accessors carry min/max; images live in buffer views (image/png).
 #pragma once
@@ -35,6 +36,7 @@ struct GlbPrimitive {
   std::span<const glm::vec2> texcoords;  ///< TEXCOORD_0
   std::span<const uint32_t> indices;     ///< 3 per triangle, counter-clockwise front faces
   int material = -1;                     ///< index from add_material, or −1 (glTF default material)
+  std::span<const glm::vec4> colors_rgba;  ///< COLOR_0 as linear RGBA instead of colors (clamped on write)
 };
 
 /// What one exported file holds.
