@@ -47,7 +47,8 @@ struct GlbBuilder::Impl {
   template <class Color>
   int add_colors(std::span<const Color> colors, int type) {
     const auto outside = [](const Color& c) {
-      return glm::any(glm::lessThan(c, Color(0.0f))) || glm::any(glm::greaterThan(c, Color(1.0f))) || !(c == c);
+      return glm::any(glm::lessThan(c, Color(0.0f))) || glm::any(glm::greaterThan(c, Color(1.0f))) ||
+             !(c == c);
     };
     std::vector<Color> clamped;
     if (std::any_of(colors.begin(), colors.end(), outside)) {
@@ -136,8 +137,9 @@ int GlbBuilder::add_mesh(const std::string& name, std::span<const GlbPrimitive> 
     const size_t n = p.positions.size();
     const auto optional_ok = [n](size_t size) { return size == 0 || size == n; };
     if (n == 0 || p.indices.empty() || p.indices.size() % 3 != 0 || !optional_ok(p.normals.size()) ||
-        !optional_ok(p.tangents.size()) || !optional_ok(p.colors.size()) || !optional_ok(p.colors_rgba.size()) ||
-        !optional_ok(p.texcoords.size()) || (!p.colors.empty() && !p.colors_rgba.empty()))
+        !optional_ok(p.tangents.size()) || !optional_ok(p.colors.size()) ||
+        !optional_ok(p.colors_rgba.size()) || !optional_ok(p.texcoords.size()) ||
+        (!p.colors.empty() && !p.colors_rgba.empty()))
       throw GeometryError("glTF mesh '" + name + "': empty or mis-sized vertex arrays");
     if (n > uint64_t(std::numeric_limits<uint32_t>::max()) ||
         std::any_of(p.indices.begin(), p.indices.end(), [n](uint32_t i) { return i >= n; }))
@@ -165,8 +167,7 @@ int GlbBuilder::add_mesh(const std::string& name, std::span<const GlbPrimitive> 
     if (!p.tangents.empty())
       primitive.attributes["TANGENT"] =
           impl_->add_accessor(p.tangents, kFloat, TINYGLTF_TYPE_VEC4, kArray, false, 4);
-    if (!p.colors.empty())
-      primitive.attributes["COLOR_0"] = impl_->add_colors(p.colors, TINYGLTF_TYPE_VEC3);
+    if (!p.colors.empty()) primitive.attributes["COLOR_0"] = impl_->add_colors(p.colors, TINYGLTF_TYPE_VEC3);
     if (!p.colors_rgba.empty())
       primitive.attributes["COLOR_0"] = impl_->add_colors(p.colors_rgba, TINYGLTF_TYPE_VEC4);
     if (!p.texcoords.empty())

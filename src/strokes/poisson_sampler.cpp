@@ -59,7 +59,8 @@ void validate(const Image<float>& detail, const Image<uint8_t>& mask, const Samp
   if (!(p.r_max >= p.r_min) || !std::isfinite(p.r_max))
     throw InputError("sample_poisson: r_max must be >= r_min");
   if (p.k < 1) throw InputError("sample_poisson: k must be >= 1");
-  if (p.background_radius != 0.0f && (!(p.background_radius >= p.r_min) || !std::isfinite(p.background_radius)))
+  if (p.background_radius != 0.0f &&
+      (!(p.background_radius >= p.r_min) || !std::isfinite(p.background_radius)))
     throw InputError("sample_poisson: background_radius must be 0 (off) or >= r_min");
   if (std::max(p.r_max, p.background_radius) > kMaxRadiusRatio * p.r_min)
     throw InputError("sample_poisson: r_max and background_radius must be at most " +
@@ -98,7 +99,8 @@ uint64_t nonzero_bits(const uint8_t* bytes, size_t n) {
   size_t i = 0;
 #if defined(__SSE2__)
   for (; i + 16 <= n; i += 16) {
-    const __m128i zero = _mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(bytes + i)), _mm_setzero_si128());
+    const __m128i zero =
+        _mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(bytes + i)), _mm_setzero_si128());
     bits |= uint64_t(uint32_t(~_mm_movemask_epi8(zero)) & 0xffffu) << i;
   }
 #endif
@@ -137,8 +139,13 @@ Workspace& workspace() {
 class Sampler {
  public:
   Sampler(const Image<float>& detail, const Image<uint8_t>& mask, const SamplerParams& params, Workspace& w)
-      : detail_(detail), mask_(mask), params_(params), width_(detail.width), height_(detail.height),
-        rng_(params.seed, 0x5eed), w_(w) {
+      : detail_(detail),
+        mask_(mask),
+        params_(params),
+        width_(detail.width),
+        height_(detail.height),
+        rng_(params.seed, 0x5eed),
+        w_(w) {
     const float r_largest = std::max(params.r_max, params.background_radius);
     cell_ = params.r_min / std::numbers::sqrt2_v<float>;
     inv_cell_ = 1.0f / cell_;
@@ -189,7 +196,8 @@ class Sampler {
     }
 
     // One sample per fine cell bounds the count.
-    const size_t bound = size_t(std::ceil(float(width_) * inv_cell_) * std::ceil(float(height_) * inv_cell_)) + 1;
+    const size_t bound =
+        size_t(std::ceil(float(width_) * inv_cell_) * std::ceil(float(height_) * inv_cell_)) + 1;
     w_.seeds.clear();
     w_.active.resize(bound);
     candidate_stride_ = (size_t(params.k) + kLanes - 1) / kLanes * kLanes;
@@ -214,7 +222,8 @@ class Sampler {
     result.report.restarts = restarts_;
     result.seeds.assign(w_.seeds.begin(), w_.seeds.end());
     for (Seed& s : result.seeds)
-      s.detail = clamp_detail(detail_.pixels[size_t(int(s.position.y)) * size_t(width_) + size_t(int(s.position.x))]);
+      s.detail = clamp_detail(
+          detail_.pixels[size_t(int(s.position.y)) * size_t(width_) + size_t(int(s.position.x))]);
     return result;
   }
 
@@ -238,13 +247,16 @@ class Sampler {
   // conflict; a miss is certain only for r <= 1.5 s.
   bool screen_conflict(float x, float y, float r) const {
     const float tx = x * inv_cell_, ty = y * inv_cell_;
-    const size_t first = size_t(int(ty + 0.5f) - 2 + pad_) * size_t(grid_width_) + size_t(int(tx + 0.5f) - 2 + pad_);
-    return sampler_detail::any_closer(w_.grid_x.data() + first, w_.grid_y.data() + first, 4, size_t(grid_width_), 1, x, y, r);
+    const size_t first =
+        size_t(int(ty + 0.5f) - 2 + pad_) * size_t(grid_width_) + size_t(int(tx + 0.5f) - 2 + pad_);
+    return sampler_detail::any_closer(w_.grid_x.data() + first, w_.grid_y.data() + first, 4,
+                                      size_t(grid_width_), 1, x, y, r);
   }
 
   // Accepts (x, y) when it lies on a samplable pixel and its own disk holds no sample. True if added.
   bool try_insert(float x, float y) {
-    if (!(x > -float(border_) && y > -float(border_) && x < float(width_ + border_) && y < float(height_ + border_)))
+    if (!(x > -float(border_) && y > -float(border_) && x < float(width_ + border_) &&
+          y < float(height_ + border_)))
       return false;
     const float r = radius_at(x, y);
     if (r <= 0.0f) return false;
@@ -316,8 +328,9 @@ class Sampler {
   // conflict tests filter exactly; filtering here as well would cost a test per point for a few fewer.
   size_t collect(float x, float y, float rho) {
     if (factor_ == 1 || rho <= fine_collect_limit_)
-      return scan_disk(x, y, rho, cell_, inv_cell_,
-                       [&](int row, int col0, int col1, size_t n) { return copy_fine_row(row, col0, col1, n); });
+      return scan_disk(x, y, rho, cell_, inv_cell_, [&](int row, int col0, int col1, size_t n) {
+        return copy_fine_row(row, col0, col1, n);
+      });
     return scan_disk(x, y, rho, coarse_cell_, inv_coarse_cell_, [&](int row, int col0, int col1, size_t n) {
       const size_t base = size_t(row + coarse_pad_) * size_t(coarse_width_) + size_t(coarse_pad_);
       const CoarseCell* cells = w_.coarse.data() + base;
@@ -357,8 +370,9 @@ class Sampler {
       w_.active[pick] = w_.active[--active_size_];
       const float px = parent.x, py = parent.y, r = parent.radius;
       candidates_ += k;
-      const float largest = sampler_detail::throw_candidates({px, py, r, rng_.next()}, radius, directions.x.data(),
-                                                             directions.y.data(), candidate_stride_, cx, cy, cr, cr2);
+      const float largest =
+          sampler_detail::throw_candidates({px, py, r, rng_.next()}, radius, directions.x.data(),
+                                           directions.y.data(), candidate_stride_, cx, cy, cr, cr2);
       if (largest <= 0.0f) continue;
       if (largest <= screen_exact_) {
         // Small radii only (dense regions): the 4×4 screen is exact and cheaper than collecting. The grid
@@ -370,8 +384,8 @@ class Sampler {
       // Candidates lie less than 2r from p; the margin covers rounding.
       size_t n = collect(px, py, 2.0f * r + largest + 0.01f);
       for (size_t first = 0; first < k; first += kLanes) {
-        sampler_detail::conflict_lanes(cx + first, cy + first, cr2 + first, w_.near_x.data(), w_.near_y.data(), n,
-                                       w_.hits.data());
+        sampler_detail::conflict_lanes(cx + first, cy + first, cr2 + first, w_.near_x.data(),
+                                       w_.near_y.data(), n, w_.hits.data());
         const size_t siblings = n;  // candidates accepted from here on
         const size_t lanes = std::min(kLanes, k - first);
         uint32_t open = survivors(w_.hits.data(), cr + first);
@@ -445,8 +459,9 @@ class Sampler {
     uint64_t* words = w_.open.data();
     const uint8_t* mask = mask_.pixels.data();
     const bool everywhere = params_.background_radius > 0.0f;
-    for (size_t w = 0; w < word_count; ++w) words[w] = everywhere ? ~uint64_t(0) : nonzero_bits(mask + 64 * w,
-                                                                                          std::min<size_t>(64, pixels - 64 * w));
+    for (size_t w = 0; w < word_count; ++w)
+      words[w] =
+          everywhere ? ~uint64_t(0) : nonzero_bits(mask + 64 * w, std::min<size_t>(64, pixels - 64 * w));
     if (pixels % 64 != 0) words[word_count - 1] &= ~uint64_t(0) >> (64 - pixels % 64);
     size_t painted = 0;
     const auto paint_new = [&] {
@@ -474,12 +489,12 @@ class Sampler {
   Rng rng_;
   Workspace& w_;
   float cell_ = 1.0f, inv_cell_ = 1.0f;
-  int border_ = 0, padded_width_ = 0;  // of the radius image w_.radius
-  int pad_ = 0, grid_width_ = 0;       // of the fine grid w_.grid_x, w_.grid_y
-  float fine_collect_limit_ = 0.0f;  // collect() reads the fine grid up to this radius, the coarse beyond
-  float screen_exact_ = 0.0f;        // screen_conflict is exact up to this radius
+  int border_ = 0, padded_width_ = 0;   // of the radius image w_.radius
+  int pad_ = 0, grid_width_ = 0;        // of the fine grid w_.grid_x, w_.grid_y
+  float fine_collect_limit_ = 0.0f;     // collect() reads the fine grid up to this radius, the coarse beyond
+  float screen_exact_ = 0.0f;           // screen_conflict is exact up to this radius
   float occupancy_check_below_ = 0.0f;  // insert() checks the fine cell for samples of smaller radius
-  int factor_ = 1;                     // coarse cell = factor_ × factor_ fine cells
+  int factor_ = 1;                      // coarse cell = factor_ × factor_ fine cells
   float coarse_cell_ = 1.0f, inv_coarse_cell_ = 1.0f;
   int coarse_pad_ = 0, coarse_width_ = 0;
   size_t active_size_ = 0;
@@ -489,7 +504,8 @@ class Sampler {
 
 }  // namespace
 
-SampleResult sample_poisson(const Image<float>& detail, const Image<uint8_t>& mask, const SamplerParams& params) {
+SampleResult sample_poisson(const Image<float>& detail, const Image<uint8_t>& mask,
+                            const SamplerParams& params) {
   Stopwatch clock;
   validate(detail, mask, params);
   if (detail.empty()) return {};

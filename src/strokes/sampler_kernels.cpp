@@ -18,7 +18,8 @@ namespace relievo::sampler_detail {
 
 RELIEVO_SIMD_CLONES
 void conflict_lanes(const float* __restrict cx, const float* __restrict cy, const float* __restrict cr2,
-                    const float* __restrict qx, const float* __restrict qy, size_t n, int32_t* __restrict hit) {
+                    const float* __restrict qx, const float* __restrict qy, size_t n,
+                    int32_t* __restrict hit) {
   int32_t lanes[kLanes] = {};
   for (size_t j = 0; j < n; ++j) {
     const float x = qx[j], y = qy[j];
@@ -32,8 +33,8 @@ void conflict_lanes(const float* __restrict cx, const float* __restrict cy, cons
 
 RELIEVO_SIMD_CLONES
 float throw_candidates(const Throw& parent, const RadiusImage& radius, const float* __restrict dir_x,
-                       const float* __restrict dir_y, size_t count, float* __restrict cx, float* __restrict cy,
-                       float* __restrict cr, float* __restrict cr2) {
+                       const float* __restrict dir_y, size_t count, float* __restrict cx,
+                       float* __restrict cy, float* __restrict cr, float* __restrict cr2) {
   const float px = parent.x, py = parent.y, r = parent.radius;
   const uint32_t key = parent.key;
   const float* __restrict values = radius.values + radius.border * radius.stride + radius.border;
@@ -57,8 +58,8 @@ float throw_candidates(const Throw& parent, const RadiusImage& radius, const flo
   return result;
 }
 
-void fill_radius_row(float* __restrict row, const float* __restrict detail, const uint8_t* __restrict mask, size_t n,
-                     float r_max, float slope, float outside) {
+void fill_radius_row(float* __restrict row, const float* __restrict detail, const uint8_t* __restrict mask,
+                     size_t n, float r_max, float slope, float outside) {
   size_t x = 0;
 #if defined(__SSE2__)
   // Written out: the compiler keeps the selects below as branches.

@@ -18,9 +18,9 @@ void conflict_lanes(const float* cx, const float* cy, const float* cr2, const fl
 
 /// The parameters of one parent's candidate throw.
 struct Throw {
-  float x = 0.0f, y = 0.0f;   ///< the parent, pixels
-  float radius = 0.0f;        ///< its radius r': candidates land in the annulus [r', 2r']
-  uint32_t key = 0;           ///< random key of this throw; candidate t uses hash(key, t)
+  float x = 0.0f, y = 0.0f;  ///< the parent, pixels
+  float radius = 0.0f;       ///< its radius r': candidates land in the annulus [r', 2r']
+  uint32_t key = 0;          ///< random key of this throw; candidate t uses hash(key, t)
 };
 
 /// The radius image a throw reads: r(x) per pixel, padded by `border` pixels on each side, `stride`

@@ -1,7 +1,6 @@
 // The relievo binary on bad input: exit code 2, exactly one line on stderr naming the file, and no output
 // file (nor a temporary one) left behind. Also exit 1 on an unknown option and 0 on --help.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <cstring>
@@ -13,51 +12,16 @@
 
 #include "core/rng.h"
 #include "helpers.h"
+#include "run_program.h"
 
 namespace relievo {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string quoted(const std::string& text) {
-  std::string q(1, '\'');
-  for (char c : text) {
-    if (c == '\'')
-      q.append("'\\''");
-    else
-      q.push_back(c);
-  }
-  q.push_back('\'');
-  return q;
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// Runs relievo with the arguments, capturing stdout and stderr in files of `dir`.
-RunResult run_relievo(const std::vector<std::string>& arguments, const fs::path& dir) {
-  std::string command = quoted(RELIEVO_BINARY);
-  for (const std::string& a : arguments) command.append(" ").append(quoted(a));
-  command.append(" > ").append(quoted((dir / "stdout.txt").string()));
-  command.append(" 2> ").append(quoted((dir / "stderr.txt").string()));
-  const int status = std::system(command.c_str());
-  RunResult result;
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.out = read_text(dir / "stdout.txt");
-  result.err = read_text(dir / "stderr.txt");
-  fs::remove(dir / "stdout.txt");
-  fs::remove(dir / "stderr.txt");
-  return result;
+// Runs relievo with the arguments (each quoted), capturing both streams.
+test::ProgramRun run_relievo(const std::vector<std::string>& arguments) {
+  return test::run_program(RELIEVO_BINARY, arguments);
 }
 
 fs::path write_file(const fs::path& path, const std::string& bytes) {
@@ -107,9 +71,9 @@ class CliInput : public ::testing::Test {
     const fs::path model = inputs_ / input.name;
     if (input.create) write_file(model, input.bytes);
     const fs::path output = outputs_ / "X.ply";
-    const RunResult r =
-        run_relievo({"paint", model.string(), "--rules", rules_.string(), "-o", output.string()}, inputs_);
-    EXPECT_EQ(r.exit_code, 2) << r.err;
+    const test::ProgramRun r =
+        run_relievo({"paint", model.string(), "--rules", rules_.string(), "-o", output.string()});
+    EXPECT_EQ(r.code, 2) << r.err;
     ASSERT_FALSE(r.err.empty());
     EXPECT_EQ(r.err.rfind("relievo: error: ", 0), 0u) << r.err;
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "more than one line on stderr: " << r.err;
@@ -160,9 +124,9 @@ TEST_F(CliInput, BadRulesFileIsBadInputToo) {
   const fs::path model = write_file(inputs_ / "triangle.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   const fs::path rules =
       write_file(inputs_ / "bad.paint.json", R"({"rules": [{"type": "sphere", "radius": -1}]})");
-  const RunResult r = run_relievo(
-      {"paint", model.string(), "--rules", rules.string(), "-o", (outputs_ / "X.ply").string()}, inputs_);
-  EXPECT_EQ(r.exit_code, 2);
+  const test::ProgramRun r =
+      run_relievo({"paint", model.string(), "--rules", rules.string(), "-o", (outputs_ / "X.ply").string()});
+  EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find(rules.string()), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
   EXPECT_TRUE(fs::is_empty(outputs_));
@@ -170,31 +134,30 @@ TEST_F(CliInput, BadRulesFileIsBadInputToo) {
 
 TEST_F(CliInput, GoodInputWritesTheFile) {
   const fs::path model = write_file(inputs_ / "triangle.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-  const RunResult r = run_relievo(
-      {"paint", model.string(), "--rules", rules_.string(), "-o", (outputs_ / "X.ply").string()}, inputs_);
-  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const test::ProgramRun r =
+      run_relievo({"paint", model.string(), "--rules", rules_.string(), "-o", (outputs_ / "X.ply").string()});
+  EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(outputs_ / "X.ply"));
   EXPECT_NE(r.out.find("wrote " + (outputs_ / "X.ply").string()), std::string::npos) << r.out;
-  const RunResult quiet = run_relievo(
-      {"paint", model.string(), "--rules", rules_.string(), "-o", (outputs_ / "Y.glb").string(), "--quiet"},
-      inputs_);
-  EXPECT_EQ(quiet.exit_code, 0) << quiet.err;
+  const test::ProgramRun quiet = run_relievo(
+      {"paint", model.string(), "--rules", rules_.string(), "-o", (outputs_ / "Y.glb").string(), "--quiet"});
+  EXPECT_EQ(quiet.code, 0) << quiet.err;
   EXPECT_TRUE(quiet.out.empty()) << quiet.out;
   EXPECT_TRUE(quiet.err.empty()) << quiet.err;
   EXPECT_TRUE(fs::exists(outputs_ / "Y.glb"));
 }
 
 TEST_F(CliInput, UnknownOptionIsAUsageError) {
-  const RunResult r = run_relievo(
-      {"paint", "model.obj", "--rules", rules_.string(), "-o", "x.ply", "--no-such-option"}, inputs_);
-  EXPECT_EQ(r.exit_code, 1);
+  const test::ProgramRun r =
+      run_relievo({"paint", "model.obj", "--rules", rules_.string(), "-o", "x.ply", "--no-such-option"});
+  EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err.rfind("relievo: error: ", 0), 0u) << r.err;
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
 }
 
 TEST_F(CliInput, HelpExitsZero) {
-  const RunResult r = run_relievo({"paint", "--help"}, inputs_);
-  EXPECT_EQ(r.exit_code, 0);
+  const test::ProgramRun r = run_relievo({"paint", "--help"});
+  EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.out.find("--rules"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("--smooth"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("--quiet"), std::string::npos) << r.out;

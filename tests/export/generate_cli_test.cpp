@@ -1,6 +1,5 @@
 // The `relievo generate` and `relievo styles` command lines: exit codes, one-line errors, quiet runs.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -11,31 +10,16 @@
 #include "core/file_io.h"
 #include "core/report.h"
 #include "helpers.h"
+#include "run_program.h"
 
 namespace relievo {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int code = -1;
-  std::string out, err;
-};
-
-CommandRun relievo(const std::string& args, const fs::path& dir) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string command =
-      std::string("'") + RELIEVO_EXE + "' " + args + " > '" + out.string() + "' 2> '" + err.string() + "'";
-  const int status = std::system(command.c_str());
-  CommandRun run;
-  run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  const auto text = [](const fs::path& p) {
-    const std::vector<uint8_t> bytes = read_file(p);
-    return std::string(bytes.begin(), bytes.end());
-  };
-  run.out = text(out);
-  run.err = text(err);
-  return run;
+// Runs `relievo <args>` (a word list as written), capturing both streams.
+test::ProgramRun relievo(const std::string& args) {
+  return test::run_program_line(RELIEVO_EXE, args);
 }
 
 size_t lines(const std::string& text) {
@@ -58,9 +42,8 @@ fs::path write_model(const fs::path& dir) {
 TEST(GenerateCli, QuietRunWritesTheFolderAndNothingElse) {
   const fs::path dir = test::output_dir("cli_generate");
   const fs::path model = write_model(dir);
-  const CommandRun run = relievo("generate '" + model.string() + "' -o '" + (dir / "out").string() +
-                                     "' --size 96 --style bronze --seed 5 --light -0.5,0.25,0.8 --quiet",
-                                 dir);
+  const test::ProgramRun run = relievo("generate '" + model.string() + "' -o '" + (dir / "out").string() +
+                                       "' --size 96 --style bronze --seed 5 --light -0.5,0.25,0.8 --quiet");
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_EQ(run.out, "");
   EXPECT_EQ(run.err, "");
@@ -74,8 +57,8 @@ TEST(GenerateCli, QuietRunWritesTheFolderAndNothingElse) {
 
 TEST(GenerateCli, AnnouncesEveryFileUnlessQuiet) {
   const fs::path dir = test::output_dir("cli_generate_loud");
-  const CommandRun run = relievo(
-      "generate '" + write_model(dir).string() + "' -o '" + (dir / "out").string() + "' --size 64", dir);
+  const test::ProgramRun run =
+      relievo("generate '" + write_model(dir).string() + "' -o '" + (dir / "out").string() + "' --size 64");
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_NE(run.out.find("wrote " + (dir / "out" / "relief.glb").string()), std::string::npos);
   EXPECT_NE(run.out.find("report.json"), std::string::npos);
@@ -84,8 +67,8 @@ TEST(GenerateCli, AnnouncesEveryFileUnlessQuiet) {
 TEST(GenerateCli, BadInputExitsTwoWithOneLine) {
   const fs::path dir = test::output_dir("cli_generate_bad");
   const fs::path out = dir / "out";
-  CommandRun run =
-      relievo("generate '" + (dir / "missing.obj").string() + "' -o '" + out.string() + "'", dir);
+  test::ProgramRun run =
+      relievo("generate '" + (dir / "missing.obj").string() + "' -o '" + out.string() + "'");
   EXPECT_EQ(run.code, 2);
   EXPECT_EQ(lines(run.err), 1u);
   EXPECT_EQ(run.err.rfind("relievo: error: ", 0), 0u);
@@ -94,16 +77,14 @@ TEST(GenerateCli, BadInputExitsTwoWithOneLine) {
   const fs::path model = write_model(dir);
   write_file_atomic(dir / "broken.json", std::string("{\"canvas\": {"));
   run = relievo("generate '" + model.string() + "' -o '" + out.string() + "' --config '" +
-                    (dir / "broken.json").string() + "'",
-                dir);
+                (dir / "broken.json").string() + "'");
   EXPECT_EQ(run.code, 2);
   EXPECT_EQ(lines(run.err), 1u);
   EXPECT_FALSE(fs::exists(out));
 
   write_file_atomic(dir / "unknown.json", std::string("{\"relief\": {\"hieght_ratio\": 2}}"));
   run = relievo("generate '" + model.string() + "' -o '" + out.string() + "' --config '" +
-                    (dir / "unknown.json").string() + "'",
-                dir);
+                (dir / "unknown.json").string() + "'");
   EXPECT_EQ(run.code, 2);
   EXPECT_EQ(lines(run.err), 1u);
   EXPECT_NE(run.err.find("relief.hieght_ratio: unknown parameter"), std::string::npos);
@@ -117,7 +98,7 @@ TEST(GenerateCli, UsageErrorsExitOne) {
       "generate '" + model + "' --style wood", "generate '" + model + "' --width-mm 80",
       "generate '" + model + "' --light 1,2", "generate", "generate '" + model + "' --size 0"};
   for (const std::string& args : usages) {
-    const CommandRun run = relievo(args, dir);
+    const test::ProgramRun run = relievo(args);
     EXPECT_EQ(run.code, 1) << args;
     EXPECT_EQ(lines(run.err), 1u) << args << ": " << run.err;
   }
@@ -125,20 +106,19 @@ TEST(GenerateCli, UsageErrorsExitOne) {
 
 TEST(StylesCli, PrintsTheFourPresetsAsJson) {
   const fs::path dir = test::output_dir("cli_styles");
-  CommandRun run = relievo("styles", dir);
+  test::ProgramRun run = relievo("styles");
   ASSERT_EQ(run.code, 0);
   const nlohmann::json presets = nlohmann::json::parse(run.out);
   for (const char* style : {"oil", "clay", "bronze", "stone"}) EXPECT_TRUE(presets.contains(style)) << style;
-  run = relievo("styles --style clay", dir);
+  run = relievo("styles --style clay");
   ASSERT_EQ(run.code, 0);
   const nlohmann::json clay = nlohmann::json::parse(run.out);
   EXPECT_EQ(clay["style"], "clay");
   // A printed preset is a valid config.
   write_file_atomic(dir / "clay.json", run.out);
-  const CommandRun generate =
+  const test::ProgramRun generate =
       relievo("generate '" + write_model(dir).string() + "' -o '" + (dir / "out").string() +
-                  "' --size 64 --quiet --config '" + (dir / "clay.json").string() + "'",
-              dir);
+              "' --size 64 --quiet --config '" + (dir / "clay.json").string() + "'");
   EXPECT_EQ(generate.code, 0) << generate.err;
   EXPECT_EQ(read_json(dir / "out" / "report.json")["style"], "clay");
 }

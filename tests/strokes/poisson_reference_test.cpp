@@ -46,7 +46,8 @@ class ReferenceSampler {
       return seeds_;
     }
     std::vector<uint8_t> open(size_t(w) * size_t(h));
-    for (size_t i = 0; i < open.size(); ++i) open[i] = params_.background_radius > 0.0f || mask_.pixels[i] != 0;
+    for (size_t i = 0; i < open.size(); ++i)
+      open[i] = params_.background_radius > 0.0f || mask_.pixels[i] != 0;
     size_t painted = 0;
     const auto paint_new = [&] {
       for (; painted < seeds_.size(); ++painted) paint(seeds_[painted], open);
@@ -130,7 +131,8 @@ class ReferenceSampler {
   std::set<std::pair<int, int>> cells_;
 };
 
-void expect_same_as_reference(const Image<float>& detail, const Image<uint8_t>& mask, const SamplerParams& params) {
+void expect_same_as_reference(const Image<float>& detail, const Image<uint8_t>& mask,
+                              const SamplerParams& params) {
   const std::vector<Seed> expected = ReferenceSampler(detail, mask, params).run();
   const std::vector<Seed> actual = sample_poisson(detail, mask, params).seeds;
   ASSERT_GT(expected.size(), 100u);
@@ -158,7 +160,8 @@ TEST(PoissonReference, SmoothFieldOnBlobs) {
 
 TEST(PoissonReference, NoiseWithNaNsAndOneRadius) {
   Image<float> detail = test::noise_field(96, 80, 22);
-  for (size_t i = 0; i < detail.pixels.size(); i += 37) detail.pixels[i] = std::numeric_limits<float>::quiet_NaN();
+  for (size_t i = 0; i < detail.pixels.size(); i += 37)
+    detail.pixels[i] = std::numeric_limits<float>::quiet_NaN();
   expect_same_as_reference(detail, Image<uint8_t>(96, 80, 1), params_of(2.0f, 2.0f, 7, 5));
 }
 

@@ -6,35 +6,22 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <sys/wait.h>
 #include <vector>
 
 #include "core/file_io.h"
 #include "core/png.h"
 #include "core/report.h"
 #include "helpers.h"
+#include "run_program.h"
 
 namespace relievo {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int code = -1;
-  std::string err;
-};
-
-// Runs `relievo <args>`, capturing stderr.
-CommandRun relievo(const std::string& args) {
-  const std::string command = std::string(RELIEVO_BINARY) + " " + args + " 2>&1 >/dev/null";
-  CommandRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  char buffer[512];
-  while (fgets(buffer, sizeof buffer, pipe) != nullptr) run.err += buffer;
-  const int status = pclose(pipe);
-  run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
+// Runs `relievo <args>` (a word list as written), capturing both streams.
+test::ProgramRun relievo(const std::string& args) {
+  return test::run_program_line(RELIEVO_BINARY, args);
 }
 
 // A half-red sphere as an OBJ with vertex colours ("v x y z r g b").
@@ -43,18 +30,21 @@ fs::path write_sphere(const fs::path& dir) {
   const fs::path path = dir / "sphere.obj";
   std::ofstream out(path);
   for (size_t i = 0; i < m.positions.size(); ++i)
-    out << "v " << m.positions[i].x << ' ' << m.positions[i].y << ' ' << m.positions[i].z << ' ' << m.colors[i].r << ' '
-        << m.colors[i].g << ' ' << m.colors[i].b << '\n';
+    out << "v " << m.positions[i].x << ' ' << m.positions[i].y << ' ' << m.positions[i].z << ' '
+        << m.colors[i].r << ' ' << m.colors[i].g << ' ' << m.colors[i].b << '\n';
   for (const glm::uvec3& t : m.triangles) out << "f " << t.x + 1 << ' ' << t.y + 1 << ' ' << t.z + 1 << '\n';
   return path;
 }
 
-std::vector<uint8_t> bytes(const fs::path& p) { return read_file(p); }
+std::vector<uint8_t> bytes(const fs::path& p) {
+  return read_file(p);
+}
 
 TEST(StrokesCommand, WritesImagesStrokesJsonAndReport) {
   const fs::path dir = test::output_dir("strokes_command");
   const fs::path model = write_sphere(dir);
-  const CommandRun run = relievo("strokes " + model.string() + " -o " + (dir / "out").string() + " --size 160 --quiet");
+  const test::ProgramRun run =
+      relievo("strokes " + model.string() + " -o " + (dir / "out").string() + " --size 160 --quiet");
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_TRUE(run.err.empty()) << run.err;  // --quiet: no warnings
   for (const char* name : {"strokes.png", "seeds.png", "groups.png"}) {
@@ -69,7 +59,8 @@ TEST(StrokesCommand, WritesImagesStrokesJsonAndReport) {
   ASSERT_GT(strokes.size(), 50u);
   EXPECT_EQ(json["seeds"].size(), strokes.size());
   for (const auto& s : strokes) {
-    for (const char* key : {"x", "y", "dx", "dy", "length", "width", "weight"}) ASSERT_TRUE(s[key].is_number()) << key;
+    for (const char* key : {"x", "y", "dx", "dy", "length", "width", "weight"})
+      ASSERT_TRUE(s[key].is_number()) << key;
     ASSERT_EQ(s["rgb"].size(), 3u);
     EXPECT_GE(double(s["x"]), 0.0);
     EXPECT_LT(double(s["x"]), 160.0);
@@ -92,8 +83,12 @@ TEST(StrokesCommand, SameSeedSameBytesOtherSeedOtherStrokes) {
   const fs::path dir = test::output_dir("strokes_command_seed");
   const fs::path model = write_sphere(dir);
   for (const char* out : {"a", "b"})
-    ASSERT_EQ(relievo("strokes " + model.string() + " -o " + (dir / out).string() + " --size 128 --seed 5 -q").code, 0);
-  ASSERT_EQ(relievo("strokes " + model.string() + " -o " + (dir / "c").string() + " --size 128 --seed 6 -q").code, 0);
+    ASSERT_EQ(
+        relievo("strokes " + model.string() + " -o " + (dir / out).string() + " --size 128 --seed 5 -q").code,
+        0);
+  ASSERT_EQ(
+      relievo("strokes " + model.string() + " -o " + (dir / "c").string() + " --size 128 --seed 6 -q").code,
+      0);
   for (const char* name : {"strokes.json", "strokes.png", "seeds.png", "groups.png"})
     EXPECT_EQ(bytes(dir / "a" / name), bytes(dir / "b" / name)) << name;
   EXPECT_NE(bytes(dir / "a" / "strokes.json"), bytes(dir / "c" / "strokes.json"));
@@ -103,8 +98,9 @@ TEST(StrokesCommand, DirectionAndMergeOptions) {
   const fs::path dir = test::output_dir("strokes_command_options");
   const fs::path model = write_sphere(dir);
   for (const char* direction : {"gradient", "curvature"}) {
-    const CommandRun run = relievo("strokes " + model.string() + " -o " + (dir / direction).string() +
-                            " --size 128 --direction " + direction + " --angle 30 --window 16 --r-min 2 --r-max 6 --k 20 -q");
+    const test::ProgramRun run = relievo("strokes " + model.string() + " -o " + (dir / direction).string() +
+                                         " --size 128 --direction " + direction +
+                                         " --angle 30 --window 16 --r-min 2 --r-max 6 --k 20 -q");
     ASSERT_EQ(run.code, 0) << run.err;
     const nlohmann::json report = read_json(dir / direction / "report.json");
     EXPECT_EQ(report["parameters"]["direction"], direction);
@@ -117,15 +113,19 @@ TEST(StrokesCommand, BadInputFailsCleanly) {
   const fs::path garbage = dir / "garbage.obj";
   write_file_atomic(garbage, std::string("v 1 2\nf 1 2 9\nthis is not a mesh\n"));
   for (const std::string& model : {(dir / "missing.obj").string(), garbage.string()}) {
-    const CommandRun run = relievo("strokes " + model + " -o " + (dir / "out").string());
+    const test::ProgramRun run = relievo("strokes " + model + " -o " + (dir / "out").string());
     EXPECT_EQ(run.code, 2) << run.err;
     EXPECT_EQ(run.err.rfind("relievo: error: ", 0), 0u) << run.err;
     EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
     EXPECT_FALSE(fs::exists(dir / "out" / "strokes.json"));
   }
   const fs::path model = write_sphere(dir);
-  EXPECT_EQ(relievo("strokes " + model.string() + " -o " + (dir / "out").string() + " --r-min 6 --r-max 3").code, 1);
-  EXPECT_EQ(relievo("strokes " + model.string() + " -o " + (dir / "out").string() + " --direction sideways").code, 1);
+  EXPECT_EQ(
+      relievo("strokes " + model.string() + " -o " + (dir / "out").string() + " --r-min 6 --r-max 3").code,
+      1);
+  EXPECT_EQ(
+      relievo("strokes " + model.string() + " -o " + (dir / "out").string() + " --direction sideways").code,
+      1);
   EXPECT_EQ(relievo("strokes " + model.string()).code, 1);  // -o is required
   EXPECT_FALSE(fs::exists(dir / "out"));
   EXPECT_EQ(relievo("strokes --help").code, 0);
