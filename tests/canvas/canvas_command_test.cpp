@@ -12,6 +12,7 @@
 #include "core/png.h"
 #include "core/report.h"
 #include "helpers.h"
+#include "run_program.h"
 
 namespace relievo {
 namespace {
@@ -19,15 +20,10 @@ namespace {
 namespace fs = std::filesystem;
 
 // Runs the relievo binary; returns its exit code, stderr in *err.
-int run(const std::string& arguments, const fs::path& dir, std::string* err) {
-  const fs::path err_file = dir / "stderr.txt";
-  const std::string command = std::string(RELIEVO_BINARY) + " " + arguments + " > /dev/null 2> " + err_file.string();
-  const int status = std::system(command.c_str());
-  std::ifstream in(err_file);
-  std::stringstream text;
-  text << in.rdbuf();
-  *err = text.str();
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+int run(const std::string& arguments, const fs::path& /*dir*/, std::string* err) {
+  const test::ProgramRun r = test::run_program_line(RELIEVO_BINARY, arguments);
+  *err = r.err;
+  return r.code;
 }
 
 // A painted cube as OBJ with `v x y z r g b` colours (red rising with x).

@@ -2,7 +2,6 @@
 // counts report.json gives, every vertex in relief space, deterministic bytes for any thread count, relief
 // styles ~50× higher, and typed failures (exit 1 usage, exit 2 bad input, nothing written).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
@@ -15,31 +14,16 @@
 #include "core/report.h"
 #include "helpers.h"
 #include "mesh/save.h"
+#include "run_program.h"
 
 namespace relievo {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string quoted(const std::string& text) {
-  std::string q = "'";
-  for (char c : text) {
-    if (c == '\'')
-      q.append("'\\''");
-    else
-      q.push_back(c);
-  }
-  q.push_back('\'');
-  return q;
-}
-
-// Runs relievo quietly; returns its exit code.
-int run_relievo(const std::vector<std::string>& arguments, const fs::path& log) {
-  std::string command = quoted(RELIEVO_BINARY);
-  for (const std::string& a : arguments) command.append(" ").append(quoted(a));
-  command.append(" > ").append(quoted(log.string())).append(" 2>&1");
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+// Runs relievo with the arguments (each quoted); returns its exit code.
+int run_relievo(const std::vector<std::string>& arguments) {
+  return test::run_program(RELIEVO_BINARY, arguments).code;
 }
 
 // Each test has its own folder (CTest runs the tests of this file in parallel processes).
@@ -56,7 +40,7 @@ class MeshesCommand : public ::testing::Test {
     std::vector<std::string> args{"meshes", model().string(), "-o", (dir() / out).string(), "--size",
                                   "160",    "--quiet"};
     args.insert(args.end(), extra.begin(), extra.end());
-    return run_relievo(args, dir() / (out + ".log"));
+    return run_relievo(args);
   }
 
  private:
@@ -113,12 +97,10 @@ TEST_F(MeshesCommand, BadInputFailsWithTypedExitCodesAndWritesNothing) {
   EXPECT_EQ(meshes("bad_style", {"--style", "marble"}), 1);
   EXPECT_FALSE(fs::exists(dir() / "bad_style" / "strokes.ply"));
   const fs::path missing = dir() / "missing";
-  EXPECT_EQ(run_relievo({"meshes", (dir() / "nope.ply").string(), "-o", missing.string(), "--quiet"},
-                        dir() / "m.log"),
-            2);
+  EXPECT_EQ(run_relievo({"meshes", (dir() / "nope.ply").string(), "-o", missing.string(), "--quiet"}), 2);
   EXPECT_FALSE(fs::exists(missing / "strokes.ply"));
   EXPECT_FALSE(fs::exists(missing / "report.json"));
-  EXPECT_EQ(run_relievo({"meshes", "--help"}, dir() / "help.log"), 0);
+  EXPECT_EQ(run_relievo({"meshes", "--help"}), 0);
 }
 
 }  // namespace
