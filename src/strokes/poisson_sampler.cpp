@@ -15,10 +15,6 @@
 #include "strokes/sampler_grid.h"
 #include "strokes/sampler_kernels.h"
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 namespace relievo {
 
 namespace {
@@ -26,7 +22,9 @@ namespace {
 using sampler_detail::ceil_int;
 using sampler_detail::floor_int;
 using sampler_detail::kLanes;
+using sampler_detail::nonzero_bits;
 using sampler_detail::ScratchArray;
+using sampler_detail::survivors;
 
 constexpr int kDirectionBits = 12;
 constexpr float kEmpty = -1.0e7f;         // empty grid slots hold a position this far away: never a conflict
@@ -67,23 +65,6 @@ void validate(const Image<float>& detail, const Image<uint8_t>& mask, const Samp
                      std::to_string(int(kMaxRadiusRatio)) + " r_min");
 }
 
-// Bit t set when candidate t of a batch survived the conflict test (hit[t] == 0) and lies on a samplable
-// pixel (radius[t] > 0).
-uint32_t survivors(const int32_t* hit, const float* radius) {
-  uint32_t bits = 0;
-#if defined(__SSE2__)
-  for (size_t g = 0; g < kLanes / 4; ++g) {
-    const __m128 clear = _mm_castsi128_ps(
-        _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(hit + 4 * g)), _mm_setzero_si128()));
-    const __m128 on_canvas = _mm_cmpgt_ps(_mm_loadu_ps(radius + 4 * g), _mm_setzero_ps());
-    bits |= uint32_t(_mm_movemask_ps(_mm_and_ps(clear, on_canvas))) << (4 * g);
-  }
-#else
-  for (size_t t = 0; t < kLanes; ++t) bits |= uint32_t(hit[t] == 0 && radius[t] > 0.0f) << t;
-#endif
-  return bits;
-}
-
 // A coarse grid cell: the first kSlots samples that fell into it (its count is kept apart; a count above
 // kSlots means it overflowed, and its samples are then read from the fine grid). Half a cache line: most
 // cells of the grid a throw reads hold no sample or one.
@@ -92,21 +73,6 @@ struct CoarseCell {
   float x[kSlots], y[kSlots];
 };
 static_assert(sizeof(CoarseCell) == 32);
-
-// Bit i set where bytes[i] != 0, for i < n <= 64.
-uint64_t nonzero_bits(const uint8_t* bytes, size_t n) {
-  uint64_t bits = 0;
-  size_t i = 0;
-#if defined(__SSE2__)
-  for (; i + 16 <= n; i += 16) {
-    const __m128i zero =
-        _mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(bytes + i)), _mm_setzero_si128());
-    bits |= uint64_t(uint32_t(~_mm_movemask_epi8(zero)) & 0xffffu) << i;
-  }
-#endif
-  for (; i < n; ++i) bits |= uint64_t(bytes[i] != 0) << i;
-  return bits;
-}
 
 // An active sample: what a throw needs of its parent, kept in the active list itself.
 struct ActiveSample {

@@ -83,4 +83,33 @@ void fill_radius_row(float* __restrict row, const float* __restrict detail, cons
   for (; x < n; ++x) row[x] = mask[x] != 0 ? r_max + slope * clamp_detail(detail[x]) : outside;
 }
 
+uint32_t survivors(const int32_t* hit, const float* radius) {
+  uint32_t bits = 0;
+#if defined(__SSE2__)
+  for (size_t g = 0; g < kLanes / 4; ++g) {
+    const __m128 clear = _mm_castsi128_ps(
+        _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(hit + 4 * g)), _mm_setzero_si128()));
+    const __m128 on_canvas = _mm_cmpgt_ps(_mm_loadu_ps(radius + 4 * g), _mm_setzero_ps());
+    bits |= uint32_t(_mm_movemask_ps(_mm_and_ps(clear, on_canvas))) << (4 * g);
+  }
+#else
+  for (size_t t = 0; t < kLanes; ++t) bits |= uint32_t(hit[t] == 0 && radius[t] > 0.0f) << t;
+#endif
+  return bits;
+}
+
+uint64_t nonzero_bits(const uint8_t* bytes, size_t n) {
+  uint64_t bits = 0;
+  size_t i = 0;
+#if defined(__SSE2__)
+  for (; i + 16 <= n; i += 16) {
+    const __m128i zero =
+        _mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(bytes + i)), _mm_setzero_si128());
+    bits |= uint64_t(uint32_t(~_mm_movemask_epi8(zero)) & 0xffffu) << i;
+  }
+#endif
+  for (; i < n; ++i) bits |= uint64_t(bytes[i] != 0) << i;
+  return bits;
+}
+
 }  // namespace relievo::sampler_detail

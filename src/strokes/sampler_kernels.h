@@ -1,5 +1,6 @@
-// Internal to the Poisson sampler: its data-parallel inner loops. Each is compiled for AVX-512, AVX2 and
-// the baseline instruction set, chosen at run time; all of them give the same bits (no fused
+// Internal to the Poisson sampler: its data-parallel inner loops. The conflict test and the candidate
+// throw are compiled for AVX-512, AVX2 and the baseline instruction set, chosen at run time; the others
+// use SSE2 where present. All of them give the same bits on every instruction set (no fused
 // multiply-add: the file is built with -ffp-contract=off).
 #pragma once
 
@@ -52,6 +53,13 @@ inline uint32_t candidate_bits(uint32_t key, uint32_t t) {
 /// row[x] = r_max + slope · clamp_detail(detail[x]) where mask[x] != 0, else `outside`, for x < n.
 void fill_radius_row(float* row, const float* detail, const uint8_t* mask, size_t n, float r_max, float slope,
                      float outside);
+
+/// Bit t set when candidate t of a batch survived the conflict test (hit[t] == 0) and lies on a
+/// samplable pixel (radius[t] > 0), for t < kLanes.
+uint32_t survivors(const int32_t* hit, const float* radius);
+
+/// Bit i set where bytes[i] != 0, for i < n <= 64.
+uint64_t nonzero_bits(const uint8_t* bytes, size_t n);
 
 /// ⌈v⌉ and ⌊v⌋ for |v| < 2^31, without the library call baseline x86-64 needs for rounding.
 inline int ceil_int(float v) {
