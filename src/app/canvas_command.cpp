@@ -105,13 +105,7 @@ void run_canvas(const CanvasOptions& options) {
   const Camera& camera = result.camera;
   nlohmann::json report = {
       {"model", options.model},
-      {"load",
-       {{"format", loaded.report.format},
-        {"vertices", loaded.report.vertices},
-        {"faces", loaded.report.faces},
-        {"faces_dropped", loaded.report.faces_dropped},
-        {"had_colors", loaded.report.had_colors},
-        {"objects", loaded.report.objects}}},
+      {"load", load_report_json(loaded.report)},
       {"parameters",
        {{"size", options.size},
         {"yaw_degrees", options.yaw},

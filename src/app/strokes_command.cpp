@@ -144,8 +144,7 @@ void run_strokes(const StrokesOptions& o) {
   parameters["size_max"] = params.shape.size_max;
   const nlohmann::json report = {
       {"model", o.strokes.model},
-      {"load", {{"format", loaded.report.format}, {"vertices", loaded.report.vertices},
-                {"faces", loaded.report.faces}, {"had_colors", loaded.report.had_colors}}},
+      {"load", load_report_json(loaded.report)},
       {"parameters", parameters},
       {"canvas", {{"width", canvas.canvas.width}, {"height", canvas.canvas.height},
                   {"covered_pixels", canvas.report.covered_pixels}}},

@@ -93,6 +93,10 @@ GenerateResult generate(const fs::path& model_path, const fs::path& folder, cons
 
   stages.begin("load");
   const LoadedMesh loaded = load_mesh(model_path);
+  const Verbosity verbosity{options.quiet};
+  if (!loaded.report.had_colors) warn(verbosity, missing_colors_warning(model_path));
+  for (const std::string& warning : loaded.report.warnings)
+    warn(verbosity, model_path.string() + ": " + warning);
   stages.end();
 
   // The G-buffer is needed only to make the strokes: free it before the memory-hungry stages.
@@ -229,6 +233,7 @@ GenerateResult generate(const fs::path& model_path, const fs::path& folder, cons
   report["model"] = model_path.string();
   report["style"] = std::string(style_name(params.style));
   report["seed"] = params.seed;
+  report["load"] = load_report_json(loaded.report);
   json skipped = json::object();
   for (const auto& [reason, count] : meshing.report.skipped) skipped[reason] = count;
   report["counts"] = {{"model_vertices", loaded.report.vertices},

@@ -7,6 +7,7 @@
 // strokes.png, outline.png, relief.glb, outline.glb [relief_solid.glb], report.json (written last).
 //
 // report.json: {"version", "model", "style", "seed",
+//   "load": mesh load_report_json (format, faces, polygons_concave, warnings, ...),
 //   "counts": {"model_vertices", "model_faces", "seeds", "strokes", "groups", "meshed", "meshes",
 //              "skipped": {reason: count}, "skipped_total", "vertices", "triangles", "painted_pixels"},
 //   "height": {"mean", "max"}          — the baked 16-bit field over painted pixels, relief units

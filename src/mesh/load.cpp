@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "core/file_io.h"
@@ -45,6 +46,21 @@ LoadedMesh load_mesh(const std::filesystem::path& path) {
   else
     soup = read_gltf(bytes, file, format == "glb");
   return finish_polygon_soup(std::move(soup), file, format);
+}
+
+nlohmann::json load_report_json(const LoadReport& report) {
+  return {{"format", report.format},
+          {"vertices", report.vertices},
+          {"faces", report.faces},
+          {"had_colors", report.had_colors},
+          {"had_normals", report.had_normals},
+          {"polygons_triangulated", report.polygons_triangulated},
+          {"polygons_concave", report.polygons_concave},
+          {"polygons_not_simple", report.polygons_not_simple},
+          {"faces_dropped", report.faces_dropped},
+          {"vertices_removed", report.vertices_removed},
+          {"objects", report.objects},
+          {"warnings", report.warnings}};
 }
 
 std::string missing_colors_warning(const std::filesystem::path& path) {

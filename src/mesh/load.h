@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,8 @@ struct LoadReport {
   size_t vertices = 0;                ///< vertices in the result
   size_t faces = 0;                   ///< triangles in the result
   size_t polygons_triangulated = 0;   ///< faces with more than three corners that were split
+  size_t polygons_concave = 0;        ///< of those, the concave ones (split by ear clipping)
+  size_t polygons_not_simple = 0;     ///< of those, the ones with crossing edges or no area (fans; warned)
   size_t faces_dropped = 0;           ///< zero-area (degenerate) triangles removed
   bool had_colors = false;            ///< the file carried vertex colours (else detail 0.5 everywhere)
   bool had_normals = false;           ///< the file carried vertex normals (else computed, angle-weighted)
@@ -37,12 +40,18 @@ struct LoadedMesh {
 /// triangle primitive of the default scene, node transforms applied, one object per node instance).
 /// 8-bit colours (PLY, COFF, OBJ written as 0..255) are taken as stored value / 255 without an sRGB
 /// decode: painted detail is authored as a plain number, so the stored number is what the painter meant.
-/// Polygons are split as fans from their first corner (exact for convex polygons).
+/// Polygons are split as fans from their first corner when convex and by ear clipping when concave
+/// (see triangulate_polygon); self-intersecting ones are fanned with a warning.
 /// @throws InputError naming the file and the reason: missing, empty, truncated or garbled file, unknown
 ///         extension, NaN/Inf coordinates, out-of-range face indices, no faces (or only degenerate ones).
 LoadedMesh load_mesh(const std::filesystem::path& path);
 
 /// The one-line warning a command prints when a model has no vertex colours (report.had_colors false).
 std::string missing_colors_warning(const std::filesystem::path& path);
+
+/// The report as the "load" object of the commands' report.json: format, vertices, faces, had_colors,
+/// had_normals, polygons_triangulated, polygons_concave, polygons_not_simple, faces_dropped,
+/// vertices_removed, objects and warnings.
+nlohmann::json load_report_json(const LoadReport& report);
 
 }  // namespace relievo

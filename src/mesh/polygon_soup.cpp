@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "mesh/normals.h"
+#include "mesh/triangulate_polygon.h"
 
 namespace relievo {
 
@@ -50,33 +51,44 @@ LoadedMesh finish_polygon_soup(PolygonSoup soup, const std::string& file, const 
   Mesh& mesh = result.mesh;
   const bool has_objects = !soup.face_objects.empty();
 
-  // Fan-triangulate every face, checking its indices and dropping degenerate triangles.
+  // Triangulate every face (fans for convex polygons, ear clipping for concave ones), checking its
+  // indices and dropping degenerate triangles.
   size_t start = 0;
+  std::vector<uint32_t> polygon;
+  std::vector<glm::uvec3> split;
   for (size_t face = 0; face < soup.face_sizes.size(); ++face) {
     const uint32_t size = soup.face_sizes[face];
     if (size < 3)
       throw InputError(file, "face " + std::to_string(face) + " has " + std::to_string(size) +
                                  " corners; a face needs at least three");
+    polygon.clear();
     for (uint32_t k = 0; k < size; ++k) {
       const int64_t index = soup.corners[start + k];
       if (index < 0 || uint64_t(index) >= vertex_count)
         throw InputError(file, "face " + std::to_string(face) + " refers to vertex " + std::to_string(index) +
                                    " (counting from 0), but there are only " + std::to_string(vertex_count) +
                                    " vertices");
+      polygon.push_back(uint32_t(index));
     }
+    start += size;
+    split.clear();
+    const PolygonShape shape = triangulate_polygon(soup.positions, polygon, split);
     if (size > 3) ++report.polygons_triangulated;
-    const uint32_t first = uint32_t(soup.corners[start]);
-    for (uint32_t k = 1; k + 1 < size; ++k) {
-      const uint32_t b = uint32_t(soup.corners[start + k]), c = uint32_t(soup.corners[start + k + 1]);
-      if (degenerate(soup.positions, first, b, c)) {
+    if (shape == PolygonShape::concave) ++report.polygons_concave;
+    if (shape == PolygonShape::not_simple && size > 3) ++report.polygons_not_simple;
+    for (const glm::uvec3& t : split) {
+      if (degenerate(soup.positions, t.x, t.y, t.z)) {
         ++report.faces_dropped;
         continue;
       }
-      mesh.triangles.push_back({first, b, c});
+      mesh.triangles.push_back(t);
       if (has_objects) mesh.face_objects.push_back(soup.face_objects[face]);
     }
-    start += size;
   }
+  if (report.polygons_not_simple > 0)
+    report.warnings.push_back(std::to_string(report.polygons_not_simple) +
+                              " polygon(s) with crossing edges or no area were split as fans from their "
+                              "first corner; their triangles may overlap");
   if (mesh.triangles.empty()) {
     if (report.faces_dropped > 0)
       throw InputError(file, "no usable faces: all " + std::to_string(report.faces_dropped) +

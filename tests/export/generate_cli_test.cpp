@@ -64,6 +64,27 @@ TEST(GenerateCli, AnnouncesEveryFileUnlessQuiet) {
   EXPECT_NE(run.out.find("report.json"), std::string::npos);
 }
 
+TEST(GenerateCli, ModelWithoutColoursIsWarnedAboutButRuns) {
+  const fs::path dir = test::output_dir("cli_generate_plain");
+  const Mesh sphere = test::make_sphere(1.0f, 12, 24, true);
+  std::ostringstream obj;
+  for (const glm::vec3& p : sphere.positions) obj << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
+  for (const glm::uvec3& t : sphere.triangles)
+    obj << "f " << t.x + 1 << ' ' << t.y + 1 << ' ' << t.z + 1 << '\n';
+  write_file_atomic(dir / "plain.obj", obj.str());
+  const std::string command =
+      "generate '" + (dir / "plain.obj").string() + "' -o '" + (dir / "out").string() + "' --size 64";
+  const test::ProgramRun run = relievo(command);
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_NE(run.err.find("warning: " + (dir / "plain.obj").string() + ": no vertex colours"),
+            std::string::npos)
+      << run.err;
+  EXPECT_FALSE(read_json(dir / "out" / "report.json")["load"]["had_colors"].get<bool>());
+  const test::ProgramRun quiet = relievo(command + " --quiet");
+  ASSERT_EQ(quiet.code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
+}
+
 TEST(GenerateCli, BadInputExitsTwoWithOneLine) {
   const fs::path dir = test::output_dir("cli_generate_bad");
   const fs::path out = dir / "out";

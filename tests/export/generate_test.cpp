@@ -67,6 +67,9 @@ TEST(Generate, WritesEveryProductWithAConsistentReport) {
   EXPECT_EQ(report["style"], "clay");
   EXPECT_EQ(report["seed"], 1);
   EXPECT_EQ(report["version"], relievo_version());
+  EXPECT_EQ(report["load"]["format"], "obj");
+  EXPECT_TRUE(report["load"]["had_colors"].get<bool>());
+  EXPECT_EQ(report["load"]["faces"], report["counts"]["model_faces"]);
   const json& counts = report["counts"];
   EXPECT_GT(counts["seeds"].get<size_t>(), 50u);
   EXPECT_EQ(counts["seeds"], counts["strokes"]);

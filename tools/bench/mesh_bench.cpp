@@ -9,6 +9,7 @@
 #include "mesh/load.h"
 #include "mesh/paint.h"
 #include "mesh/save.h"
+#include "mesh/triangulate_polygon.h"
 
 namespace relievo {
 namespace {
@@ -44,6 +45,29 @@ void BM_PaintSpot(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(paint_mesh(spot, rules));
 }
 BENCHMARK(BM_PaintSpot)->Unit(benchmark::kMillisecond);
+
+// Ear clipping of a comb: `teeth` teeth, 4 corners each, half of them reflex.
+void BM_TriangulateComb(benchmark::State& state) {
+  const int teeth = int(state.range(0));
+  std::vector<glm::vec3> positions = {{0.0f, 0.0f, 0.0f}, {float(2 * teeth - 1), 0.0f, 0.0f}};
+  for (int k = teeth - 1; k >= 0; --k) {
+    positions.push_back({float(2 * k + 1), 3.0f, 0.0f});
+    positions.push_back({float(2 * k), 3.0f, 0.0f});
+    if (k > 0) {
+      positions.push_back({float(2 * k), 1.0f, 0.0f});
+      positions.push_back({float(2 * k - 1), 1.0f, 0.0f});
+    }
+  }
+  std::vector<uint32_t> polygon(positions.size());
+  for (size_t k = 0; k < polygon.size(); ++k) polygon[k] = uint32_t(k);
+  std::vector<glm::uvec3> triangles;
+  for (auto _ : state) {
+    triangles.clear();
+    benchmark::DoNotOptimize(triangulate_polygon(positions, polygon, triangles));
+  }
+  state.counters["corners"] = double(polygon.size());
+}
+BENCHMARK(BM_TriangulateComb)->Arg(10)->Arg(250)->Unit(benchmark::kMicrosecond);
 
 void BM_EncodePlyBunny(benchmark::State& state) {
   const auto path = kShared / "stanford-bunny.obj";

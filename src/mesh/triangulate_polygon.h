@@ -1,0 +1,34 @@
+// triangulate_polygon: splits one polygonal face of a mesh file into triangles that cover it once.
+#pragma once
+
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <span>
+#include <vector>
+
+namespace relievo {
+
+/// What a polygon turned out to be, and so how it was split.
+enum class PolygonShape {
+  convex,      ///< every corner turns the same way, once around: the fan from the first corner
+  concave,     ///< simple but with reflex corners: ear clipping
+  not_simple,  ///< self-intersecting, zero-area or otherwise without ears: the fan from the first corner
+};
+
+/// Appends the n − 2 triangles of the polygon `polygon` (vertex indices into `positions`, in order,
+/// n >= 3) to `triangles`, each wound as the polygon is.
+///
+/// The polygon is read in the plane of its Newell normal (its area vector): the corners are projected
+/// along the normal's largest axis, which keeps a planar polygon's shape up to an affine map, so
+/// convexity, simplicity and the ears are those of the polygon itself. A convex polygon gets the fan
+/// from its first corner, the split every mesh tool uses. A concave one is split by ear clipping: a
+/// corner is an ear when it turns the polygon's way and no other non-convex corner lies in or on its
+/// triangle; ears are cut off in polygon order until three corners remain. The triangles then cover
+/// the polygon exactly once, with no triangle outside it. A polygon whose edges cross, or with zero
+/// area, or without an ear at some step, gets the fan too, and the caller is told so.
+/// Cost: O(n) for convex polygons, O(n²) typical and O(n³) worst for the others.
+/// @pre every index is < positions.size()
+PolygonShape triangulate_polygon(const std::vector<glm::vec3>& positions, std::span<const uint32_t> polygon,
+                                 std::vector<glm::uvec3>& triangles);
+
+}  // namespace relievo
