@@ -24,8 +24,21 @@ void append_bytes(std::vector<uint8_t>* out, void* data, int size) {
   out->insert(out->end(), bytes, bytes + size);
 }
 
+// stb's defaults, deflate level 8 and the best of the five PNG filters tried on every row, take about
+// 40 % longer on our renders than level 5 with the Paeth filter throughout, for files 0.5–3 % smaller.
+// Its settings are globals: set once, before the first encode, and never changed.
+void configure_stb_writer() {
+  static const bool configured = [] {
+    stbi_write_png_compression_level = 5;
+    stbi_write_force_png_filter = 4;  // Paeth
+    return true;
+  }();
+  (void)configured;
+}
+
 std::vector<uint8_t> encode_8bit(const void* pixels, int width, int height, int channels) {
   if (width <= 0 || height <= 0) throw IoError("PNG", "cannot encode an empty image");
+  configure_stb_writer();
   std::vector<uint8_t> out;
   const int ok = stbi_write_png_to_func(
       [](void* context, void* data, int size) { append_bytes(static_cast<std::vector<uint8_t>*>(context), data, size); },
