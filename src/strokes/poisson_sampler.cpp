@@ -289,32 +289,40 @@ class Sampler {
     return n + count;
   }
 
-  // Fills near_x/near_y with every sample closer than rho to (x, y), among others: the contents of the
-  // grid cells that the disk overlaps (empty fine cells give far-away points). Returns the count. The
-  // conflict tests filter exactly; filtering here as well would cost a test per point for a few fewer.
+  // Fills near_x/near_y with every sample closer than rho to (x, y), among others, and returns the count.
+  // Up to fine_collect_limit_ it copies the fine-grid cells the disk overlaps (empty cells give far-away
+  // points); beyond, the coarse cells of the disk's bounding box. The box holds a few more samples than
+  // the disk, but its rows all have the same length, which the branch predictor learns: over the disk's
+  // rows of varying length the loop exits mispredicted and cost more than the extra tests. The conflict
+  // tests filter exactly; filtering here as well would cost a test per point for a few fewer.
   size_t collect(float x, float y, float rho) {
     if (factor_ == 1 || rho <= fine_collect_limit_)
       return scan_disk(x, y, rho, cell_, inv_cell_, [&](int row, int col0, int col1, size_t n) {
         return copy_fine_row(row, col0, col1, n);
       });
-    return scan_disk(x, y, rho, coarse_cell_, inv_coarse_cell_, [&](int row, int col0, int col1, size_t n) {
+    const int row0 = floor_int((y - rho) * inv_coarse_cell_), row1 = floor_int((y + rho) * inv_coarse_cell_);
+    const int col0 = floor_int((x - rho) * inv_coarse_cell_), col1 = floor_int((x + rho) * inv_coarse_cell_);
+    float* __restrict near_x = w_.near_x.data();
+    float* __restrict near_y = w_.near_y.data();
+    size_t n = 0;
+    for (int row = row0; row <= row1; ++row) {
       const size_t base = size_t(row + coarse_pad_) * size_t(coarse_width_) + size_t(coarse_pad_);
-      const CoarseCell* cells = w_.coarse.data() + base;
-      const uint8_t* counts = w_.coarse_count.data() + base;
+      const CoarseCell* __restrict cells = w_.coarse.data() + base;
+      const uint8_t* __restrict counts = w_.coarse_count.data() + base;
       for (int col = col0; col <= col1; ++col) {
         const uint32_t count = counts[col];
-        if (count > CoarseCell::kSlots) {  // overflowed: its f×f fine cells hold its samples
+        if (count > CoarseCell::kSlots) [[unlikely]] {  // overflowed: its f×f fine cells hold its samples
           for (int sub = 0; sub < factor_; ++sub)
             n = copy_fine_row(row * factor_ + sub, col * factor_, col * factor_ + factor_ - 1, n);
           continue;
         }
         // All slots, in use or not (a fixed-size copy); only the first `count` are kept.
-        std::memcpy(w_.near_x.data() + n, cells[col].x, sizeof(cells[col].x));
-        std::memcpy(w_.near_y.data() + n, cells[col].y, sizeof(cells[col].y));
+        std::memcpy(near_x + n, cells[col].x, sizeof(cells[col].x));
+        std::memcpy(near_y + n, cells[col].y, sizeof(cells[col].y));
         n += count;
       }
-      return n;
-    });
+    }
+    return n;
   }
 
   // Bridson's loop: an active sample p throws k candidates into its annulus and retires. Every sample
