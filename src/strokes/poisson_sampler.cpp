@@ -120,7 +120,7 @@ class Sampler {
     // reach 3 r_largest + 0.01 from a sample.
     border_ = int(std::ceil(2.0f * r_largest)) + 2;
     const float reach = 3.0f * r_largest + 1.0f;
-    fine_collect_limit_ = 3.5f * params.r_min + 1.0f;
+    fine_collect_limit_ = 2.5f * params.r_min + 1.0f;
     screen_exact_ = 1.45f * cell_;
     occupancy_check_below_ = params.r_min * 1.001f;
     pad_ = int(std::ceil(reach * inv_cell_)) + 2;
@@ -256,23 +256,6 @@ class Sampler {
     return true;
   }
 
-  // Calls visit(row, first, last, n) for the cells [first, last] of each row of a grid (cell side
-  // `cell`) that a disk of radius rho around (x, y) overlaps, threading n through; returns the last n.
-  template <class Visit>
-  size_t scan_disk(float x, float y, float rho, float cell, float inv_cell, Visit&& visit) const {
-    const float rho2 = rho * rho;
-    const float margin = 1e-3f * cell;  // covers rounding of the cell bounds
-    const int row0 = floor_int((y - rho) * inv_cell), row1 = floor_int((y + rho) * inv_cell);
-    size_t n = 0;
-    for (int row = row0; row <= row1; ++row) {
-      const float top = float(row) * cell, bottom = top + cell;
-      const float dy = std::max({0.0f, top - y - margin, y - bottom - margin});
-      const float half = std::sqrt(std::max(rho2 - dy * dy, 0.0f)) + margin;
-      n = visit(row, floor_int((x - half) * inv_cell), floor_int((x + half) * inv_cell), n);
-    }
-    return n;
-  }
-
   // Copies the fine-grid cells [col0, col1] of a row whole (empty cells hold far-away points), in blocks
   // of kCopyBlock: both the grid and near_x/near_y have that much slack past their ends.
   size_t copy_fine_row(int row, int col0, int col1, size_t n) const {
@@ -289,17 +272,20 @@ class Sampler {
     return n + count;
   }
 
-  // Fills near_x/near_y with every sample closer than rho to (x, y), among others, and returns the count.
-  // Up to fine_collect_limit_ it copies the fine-grid cells the disk overlaps (empty cells give far-away
-  // points); beyond, the coarse cells of the disk's bounding box. The box holds a few more samples than
-  // the disk, but its rows all have the same length, which the branch predictor learns: over the disk's
-  // rows of varying length the loop exits mispredicted and cost more than the extra tests. The conflict
-  // tests filter exactly; filtering here as well would cost a test per point for a few fewer.
+  // Fills near_x/near_y with every sample closer than rho to (x, y), among others, and returns the count:
+  // the contents of the grid cells of the disk's bounding box, fine cells up to fine_collect_limit_
+  // (empty ones give far-away points), coarse ones beyond. The box holds a few more points than the disk,
+  // but its rows all have the same length, which the branch predictor learns: over the disk's rows of
+  // varying length the loop exits mispredicted and cost more than the extra tests. The conflict tests
+  // filter exactly; filtering here as well would cost a test per point for a few fewer.
   size_t collect(float x, float y, float rho) {
-    if (factor_ == 1 || rho <= fine_collect_limit_)
-      return scan_disk(x, y, rho, cell_, inv_cell_, [&](int row, int col0, int col1, size_t n) {
-        return copy_fine_row(row, col0, col1, n);
-      });
+    if (factor_ == 1 || rho <= fine_collect_limit_) {
+      const int row0 = floor_int((y - rho) * inv_cell_), row1 = floor_int((y + rho) * inv_cell_);
+      const int col0 = floor_int((x - rho) * inv_cell_), col1 = floor_int((x + rho) * inv_cell_);
+      size_t n = 0;
+      for (int row = row0; row <= row1; ++row) n = copy_fine_row(row, col0, col1, n);
+      return n;
+    }
     const int row0 = floor_int((y - rho) * inv_coarse_cell_), row1 = floor_int((y + rho) * inv_coarse_cell_);
     const int col0 = floor_int((x - rho) * inv_coarse_cell_), col1 = floor_int((x + rho) * inv_coarse_cell_);
     float* __restrict near_x = w_.near_x.data();
