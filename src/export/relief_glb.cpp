@@ -9,33 +9,17 @@
 namespace relievo {
 namespace {
 
-// One primitive's arrays, owned (GlbPrimitive only views them).
-struct Arrays {
-  std::vector<glm::vec3> positions, normals, colors;
-  std::vector<uint32_t> indices;
-
-  void reserve(size_t vertices, size_t triangles) {
-    positions.reserve(vertices);
-    normals.reserve(vertices);
-    colors.reserve(vertices);
-    indices.reserve(3 * triangles);
-  }
-
-  void append(const StrokeMesh& mesh) {
-    const uint32_t base = uint32_t(positions.size());
-    positions.insert(positions.end(), mesh.positions.begin(), mesh.positions.end());
-    for (const glm::vec3& n : mesh.normals) {
-      const float length = glm::length(n);
-      normals.push_back(length > 0.0f ? n / length : glm::vec3(0.0f, 0.0f, 1.0f));
-    }
-    for (const glm::vec3& c : mesh.colors) colors.push_back(glm::clamp(c, 0.0f, 1.0f));
-    for (const glm::uvec3& t : mesh.triangles)
-      indices.insert(indices.end(), {base + t.x, base + t.y, base + t.z});
-  }
-  GlbPrimitive primitive(int material) const {
-    return {positions, normals, {}, colors, {}, indices, material, {}};
-  }
-};
+// A stroke mesh as a primitive (views of its arrays).
+GlbPrimitive stroke_primitive(const StrokeMesh& mesh, int material) {
+  GlbPrimitive p;
+  p.positions = mesh.positions;
+  p.normals = mesh.normals;
+  p.colors = mesh.colors;
+  p.indices = std::span<const uint32_t>(reinterpret_cast<const uint32_t*>(mesh.triangles.data()),
+                                        3 * mesh.triangles.size());
+  p.material = material;
+  return p;
+}
 
 int style_material(GlbBuilder& glb, const std::string& name, const MaterialPreset& material,
                    int base_texture = -1, int normal_texture = -1) {
@@ -79,25 +63,20 @@ GlbReport write_relief_glb(const std::filesystem::path& path, const Relief& reli
   const int canvas_material = glb.add_material(canvas);
 
   std::vector<int> children;
+  std::vector<GlbPrimitive> parts;
+  std::vector<uint32_t> groups;
+  for (const StrokeMesh& mesh : relief.meshes)
+    if (!mesh.triangles.empty()) {
+      parts.push_back(stroke_primitive(mesh, paint));
+      groups.push_back(mesh.group);
+    }
   if (params.split_groups) {
-    for (const StrokeMesh& mesh : relief.meshes) {
-      if (mesh.triangles.empty()) continue;
-      Arrays arrays;
-      arrays.reserve(mesh.positions.size(), mesh.triangles.size());
-      arrays.append(mesh);
-      const GlbPrimitive p = arrays.primitive(paint);
-      const std::string name = "group_" + std::to_string(mesh.group);
-      children.push_back(glb.add_node(name, glb.add_mesh(name, std::span<const GlbPrimitive>(&p, 1))));
+    for (size_t i = 0; i < parts.size(); ++i) {
+      const std::string name = "group_" + std::to_string(groups[i]);
+      children.push_back(glb.add_node(name, glb.add_mesh(name, std::span<const GlbPrimitive>(&parts[i], 1))));
     }
-  } else {
-    Arrays arrays;
-    arrays.reserve(relief.report.vertices, relief.report.triangles);
-    for (const StrokeMesh& mesh : relief.meshes) arrays.append(mesh);
-    if (!arrays.indices.empty()) {
-      const GlbPrimitive p = arrays.primitive(paint);
-      children.push_back(
-          glb.add_node("strokes", glb.add_mesh("strokes", std::span<const GlbPrimitive>(&p, 1))));
-    }
+  } else if (!parts.empty()) {
+    children.push_back(glb.add_node("strokes", glb.add_merged_mesh("strokes", parts)));
   }
   children.push_back(glb.add_node(
       "canvas", add_plane(glb, "canvas", relief.aspect, -params.canvas_depth, canvas_material, false)));

@@ -43,45 +43,150 @@ struct GlbBuilder::Impl {
     return int(model.bufferViews.size() - 1);
   }
 
-  // A COLOR_0 accessor: colours clamped to [0, 1], NaN channels written as 0 (a copy only when needed).
-  template <class Color>
-  int add_colors(std::span<const Color> colors, int type) {
-    const auto outside = [](const Color& c) {
-      return glm::any(glm::lessThan(c, Color(0.0f))) || glm::any(glm::greaterThan(c, Color(1.0f))) ||
-             !(c == c);
-    };
-    std::vector<Color> clamped;
-    if (std::any_of(colors.begin(), colors.end(), outside)) {
-      clamped.assign(colors.begin(), colors.end());
-      for (Color& c : clamped)
-        for (int k = 0; k < c.length(); ++k) c[k] = c[k] > 0.0f ? std::min(c[k], 1.0f) : 0.0f;
-    }
-    const std::span<const Color> values = clamped.empty() ? colors : std::span<const Color>(clamped);
-    return add_accessor(values, TINYGLTF_COMPONENT_TYPE_FLOAT, type, TINYGLTF_TARGET_ARRAY_BUFFER, false,
-                        int(Color::length()));
+  // Starts a buffer view at the buffer's next 4-byte boundary; finish_view closes it. Returns its offset.
+  size_t begin_view() {
+    std::vector<unsigned char>& buffer = bytes();
+    buffer.resize((buffer.size() + 3) & ~size_t(3), 0);
+    return buffer.size();
+  }
+  int finish_view(size_t offset, int target) {
+    std::vector<unsigned char>& buffer = bytes();
+    tinygltf::BufferView view;
+    view.buffer = 0;
+    view.byteOffset = offset;
+    view.byteLength = buffer.size() - offset;
+    view.target = target;
+    buffer.resize((buffer.size() + 3) & ~size_t(3), 0);  // keeps the GLB chunk free of extra padding
+    model.bufferViews.push_back(view);
+    return int(model.bufferViews.size() - 1);
   }
 
-  template <class T>
-  int add_accessor(std::span<const T> values, int component_type, int type, int target, bool with_bounds,
-                   int components) {
-    tinygltf::Accessor accessor;
-    accessor.bufferView = add_view(values.data(), values.size_bytes(), target);
-    accessor.componentType = component_type;
-    accessor.type = type;
-    accessor.count = values.size();
-    if (with_bounds) {
-      std::vector<double> lo(size_t(components), std::numeric_limits<double>::infinity());
-      std::vector<double> hi(size_t(components), -std::numeric_limits<double>::infinity());
-      for (const T& v : values)
-        for (int c = 0; c < components; ++c) {
-          lo[size_t(c)] = std::min(lo[size_t(c)], double(v[c]));
-          hi[size_t(c)] = std::max(hi[size_t(c)], double(v[c]));
-        }
-      accessor.minValues = lo;
-      accessor.maxValues = hi;
+  // Appends fix(v) for every value, through a small block so that no copy of a whole array is made.
+  template <class T, class Fix>
+  void append_fixed(std::span<const T> values, Fix fix) {
+    constexpr size_t kBlock = 1024;
+    T block[kBlock];
+    std::vector<unsigned char>& buffer = bytes();
+    for (size_t first = 0; first < values.size(); first += kBlock) {
+      const size_t count = std::min(kBlock, values.size() - first);
+      for (size_t i = 0; i < count; ++i) block[i] = fix(values[first + i]);
+      const auto* begin = reinterpret_cast<const unsigned char*>(block);
+      buffer.insert(buffer.end(), begin, begin + count * sizeof(T));
     }
+  }
+
+  static glm::vec3 unit_normal(const glm::vec3& n) {
+    const float length = glm::length(n);
+    return length > 0.0f ? n / length : glm::vec3(0.0f, 0.0f, 1.0f);  // NaN lengths too
+  }
+  template <class Color>
+  static Color clamped_color(Color c) {
+    for (int k = 0; k < c.length(); ++k) c[k] = c[k] > 0.0f ? std::min(c[k], 1.0f) : 0.0f;  // NaN: 0
+    return c;
+  }
+
+  int add_float_accessor(size_t view, size_t count, int type) {
+    tinygltf::Accessor accessor;
+    accessor.bufferView = int(view);
+    accessor.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    accessor.type = type;
+    accessor.count = count;
     model.accessors.push_back(accessor);
     return int(model.accessors.size() - 1);
+  }
+
+  // One attribute of several primitives, one after the other, as one accessor; `get` picks the array of
+  // a primitive and `fix` passes each value through (or not). POSITION gets min/max.
+  template <class T, class Get, class Fix>
+  int add_joined(std::span<const GlbPrimitive> parts, Get get, Fix fix, int type, bool with_bounds) {
+    const size_t offset = begin_view();
+    size_t count = 0;
+    for (const GlbPrimitive& p : parts) {
+      const std::span<const T> values = get(p);
+      append_fixed(values, fix);
+      count += values.size();
+    }
+    const int accessor =
+        add_float_accessor(size_t(finish_view(offset, TINYGLTF_TARGET_ARRAY_BUFFER)), count, type);
+    if (with_bounds) {
+      std::vector<double> lo(size_t(T::length()), std::numeric_limits<double>::infinity());
+      std::vector<double> hi(size_t(T::length()), -std::numeric_limits<double>::infinity());
+      for (const GlbPrimitive& p : parts)
+        for (const T& v : get(p))
+          for (int c = 0; c < T::length(); ++c) {
+            lo[size_t(c)] = std::min(lo[size_t(c)], double(v[c]));
+            hi[size_t(c)] = std::max(hi[size_t(c)], double(v[c]));
+          }
+      model.accessors[size_t(accessor)].minValues = lo;
+      model.accessors[size_t(accessor)].maxValues = hi;
+    }
+    return accessor;
+  }
+
+  // The indices of several primitives as one accessor, each part's shifted past the vertices before it.
+  int add_joined_indices(std::span<const GlbPrimitive> parts) {
+    const size_t offset = begin_view();
+    size_t count = 0;
+    uint32_t base = 0;
+    for (const GlbPrimitive& p : parts) {
+      append_fixed(p.indices, [base](uint32_t i) { return base + i; });
+      count += p.indices.size();
+      base += uint32_t(p.positions.size());
+    }
+    tinygltf::Accessor indices;
+    indices.bufferView = finish_view(offset, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    indices.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+    indices.type = TINYGLTF_TYPE_SCALAR;
+    indices.count = count;
+    model.accessors.push_back(indices);
+    return int(model.accessors.size() - 1);
+  }
+
+  // One primitive made of all parts (same attributes, same material).
+  tinygltf::Primitive add_primitive(std::span<const GlbPrimitive> parts) {
+    const GlbPrimitive& first = parts.front();
+    tinygltf::Primitive primitive;
+    primitive.mode = TINYGLTF_MODE_TRIANGLES;
+    primitive.material = first.material;
+    const auto as_is = [](const auto& v) { return v; };
+    primitive.attributes["POSITION"] = add_joined<glm::vec3>(
+        parts, [](const GlbPrimitive& p) { return p.positions; }, as_is, TINYGLTF_TYPE_VEC3, true);
+    if (!first.normals.empty())
+      primitive.attributes["NORMAL"] = add_joined<glm::vec3>(
+          parts, [](const GlbPrimitive& p) { return p.normals; }, unit_normal, TINYGLTF_TYPE_VEC3, false);
+    if (!first.tangents.empty())
+      primitive.attributes["TANGENT"] = add_joined<glm::vec4>(
+          parts, [](const GlbPrimitive& p) { return p.tangents; }, as_is, TINYGLTF_TYPE_VEC4, false);
+    if (!first.colors.empty())
+      primitive.attributes["COLOR_0"] = add_joined<glm::vec3>(
+          parts, [](const GlbPrimitive& p) { return p.colors; }, clamped_color<glm::vec3>, TINYGLTF_TYPE_VEC3,
+          false);
+    if (!first.colors_rgba.empty())
+      primitive.attributes["COLOR_0"] = add_joined<glm::vec4>(
+          parts, [](const GlbPrimitive& p) { return p.colors_rgba; }, clamped_color<glm::vec4>,
+          TINYGLTF_TYPE_VEC4, false);
+    if (!first.texcoords.empty())
+      primitive.attributes["TEXCOORD_0"] = add_joined<glm::vec2>(
+          parts, [](const GlbPrimitive& p) { return p.texcoords; }, as_is, TINYGLTF_TYPE_VEC2, false);
+    primitive.indices = add_joined_indices(parts);
+    for (const GlbPrimitive& p : parts) {
+      vertices += p.positions.size();
+      triangles += p.indices.size() / 3;
+    }
+    return primitive;
+  }
+
+  // Makes room for the views of `parts` at once (each rounded up to 4 bytes), growing geometrically.
+  void reserve_for(std::span<const GlbPrimitive> parts) {
+    size_t needed = 0;
+    for (const GlbPrimitive& p : parts)
+      needed += p.positions.size_bytes() + p.normals.size_bytes() + p.tangents.size_bytes() +
+                p.colors.size_bytes() + p.colors_rgba.size_bytes() + p.texcoords.size_bytes() +
+                p.indices.size_bytes();
+    needed += 7 * 4;
+    std::vector<unsigned char>& buffer = bytes();
+    if (buffer.size() + needed > buffer.capacity())
+      buffer.reserve(std::max(2 * buffer.capacity(), buffer.size() + needed));
   }
 };
 
@@ -130,61 +235,60 @@ int GlbBuilder::add_png_texture(std::span<const uint8_t> png, const std::string&
   return int(model.textures.size() - 1);
 }
 
+namespace {
+
+// Throws GeometryError unless the primitive's arrays fit together.
+void check_primitive(const GlbPrimitive& p, const std::string& name, size_t materials) {
+  const size_t n = p.positions.size();
+  const auto optional_ok = [n](size_t size) { return size == 0 || size == n; };
+  if (n == 0 || p.indices.empty() || p.indices.size() % 3 != 0 || !optional_ok(p.normals.size()) ||
+      !optional_ok(p.tangents.size()) || !optional_ok(p.colors.size()) ||
+      !optional_ok(p.colors_rgba.size()) || !optional_ok(p.texcoords.size()) ||
+      (!p.colors.empty() && !p.colors_rgba.empty()))
+    throw GeometryError("glTF mesh '" + name + "': empty or mis-sized vertex arrays");
+  if (n > uint64_t(std::numeric_limits<uint32_t>::max()) ||
+      std::any_of(p.indices.begin(), p.indices.end(), [n](uint32_t i) { return i >= n; }))
+    throw GeometryError("glTF mesh '" + name + "': vertex index out of range");
+  if (p.material >= int(materials)) throw GeometryError("glTF mesh '" + name + "': unknown material");
+}
+
+// Which optional attributes a primitive has.
+unsigned attribute_set(const GlbPrimitive& p) {
+  return unsigned(!p.normals.empty()) | unsigned(!p.tangents.empty()) << 1 |
+         unsigned(!p.colors.empty()) << 2 | unsigned(!p.colors_rgba.empty()) << 3 |
+         unsigned(!p.texcoords.empty()) << 4;
+}
+
+}  // namespace
+
 int GlbBuilder::add_mesh(const std::string& name, std::span<const GlbPrimitive> primitives) {
   tinygltf::Mesh mesh;
   mesh.name = name;
   for (const GlbPrimitive& p : primitives) {
-    const size_t n = p.positions.size();
-    const auto optional_ok = [n](size_t size) { return size == 0 || size == n; };
-    if (n == 0 || p.indices.empty() || p.indices.size() % 3 != 0 || !optional_ok(p.normals.size()) ||
-        !optional_ok(p.tangents.size()) || !optional_ok(p.colors.size()) ||
-        !optional_ok(p.colors_rgba.size()) || !optional_ok(p.texcoords.size()) ||
-        (!p.colors.empty() && !p.colors_rgba.empty()))
-      throw GeometryError("glTF mesh '" + name + "': empty or mis-sized vertex arrays");
-    if (n > uint64_t(std::numeric_limits<uint32_t>::max()) ||
-        std::any_of(p.indices.begin(), p.indices.end(), [n](uint32_t i) { return i >= n; }))
-      throw GeometryError("glTF mesh '" + name + "': vertex index out of range");
-    if (p.material >= int(impl_->model.materials.size()))
-      throw GeometryError("glTF mesh '" + name + "': unknown material");
-
-    // Room for the primitive's views (each rounded up to 4 bytes) at once, growing geometrically.
-    const size_t bytes = p.positions.size_bytes() + p.normals.size_bytes() + p.tangents.size_bytes() +
-                         p.colors.size_bytes() + p.colors_rgba.size_bytes() + p.texcoords.size_bytes() +
-                         p.indices.size_bytes() + 6 * 4;
-    std::vector<unsigned char>& buffer = impl_->bytes();
-    if (buffer.size() + bytes > buffer.capacity())
-      buffer.reserve(std::max(2 * buffer.capacity(), buffer.size() + bytes));
-
-    tinygltf::Primitive primitive;
-    primitive.mode = TINYGLTF_MODE_TRIANGLES;
-    primitive.material = p.material;
-    constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT, kArray = TINYGLTF_TARGET_ARRAY_BUFFER;
-    primitive.attributes["POSITION"] =
-        impl_->add_accessor(p.positions, kFloat, TINYGLTF_TYPE_VEC3, kArray, true, 3);
-    if (!p.normals.empty())
-      primitive.attributes["NORMAL"] =
-          impl_->add_accessor(p.normals, kFloat, TINYGLTF_TYPE_VEC3, kArray, false, 3);
-    if (!p.tangents.empty())
-      primitive.attributes["TANGENT"] =
-          impl_->add_accessor(p.tangents, kFloat, TINYGLTF_TYPE_VEC4, kArray, false, 4);
-    if (!p.colors.empty()) primitive.attributes["COLOR_0"] = impl_->add_colors(p.colors, TINYGLTF_TYPE_VEC3);
-    if (!p.colors_rgba.empty())
-      primitive.attributes["COLOR_0"] = impl_->add_colors(p.colors_rgba, TINYGLTF_TYPE_VEC4);
-    if (!p.texcoords.empty())
-      primitive.attributes["TEXCOORD_0"] =
-          impl_->add_accessor(p.texcoords, kFloat, TINYGLTF_TYPE_VEC2, kArray, false, 2);
-    tinygltf::Accessor indices;
-    indices.bufferView =
-        impl_->add_view(p.indices.data(), p.indices.size_bytes(), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-    indices.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
-    indices.type = TINYGLTF_TYPE_SCALAR;
-    indices.count = p.indices.size();
-    impl_->model.accessors.push_back(indices);
-    primitive.indices = int(impl_->model.accessors.size() - 1);
-    mesh.primitives.push_back(primitive);
-    impl_->vertices += n;
-    impl_->triangles += p.indices.size() / 3;
+    check_primitive(p, name, impl_->model.materials.size());
+    const std::span<const GlbPrimitive> one(&p, 1);
+    impl_->reserve_for(one);
+    mesh.primitives.push_back(impl_->add_primitive(one));
   }
+  impl_->model.meshes.push_back(mesh);
+  return int(impl_->model.meshes.size() - 1);
+}
+
+int GlbBuilder::add_merged_mesh(const std::string& name, std::span<const GlbPrimitive> parts) {
+  size_t vertices = 0;
+  for (const GlbPrimitive& p : parts) {
+    check_primitive(p, name, impl_->model.materials.size());
+    if (attribute_set(p) != attribute_set(parts.front()) || p.material != parts.front().material)
+      throw GeometryError("glTF mesh '" + name + "': parts differ in attributes or material");
+    vertices += p.positions.size();
+  }
+  if (parts.empty()) throw GeometryError("glTF mesh '" + name + "': no parts");
+  if (vertices > uint64_t(std::numeric_limits<uint32_t>::max()))
+    throw GeometryError("glTF mesh '" + name + "': more vertices than 32-bit indices reach");
+  impl_->reserve_for(parts);
+  tinygltf::Mesh mesh;
+  mesh.name = name;
+  mesh.primitives.push_back(impl_->add_primitive(parts));
   impl_->model.meshes.push_back(mesh);
   return int(impl_->model.meshes.size() - 1);
 }
@@ -206,29 +310,84 @@ void GlbBuilder::add_root(int node) {
 
 namespace {
 
-std::vector<uint8_t> read_file_prefix(const std::filesystem::path& path, size_t count) {
-  std::vector<uint8_t> bytes(count);
-  FILE* file = std::fopen(path.c_str(), "rb");
-  if (!file) return {};
-  const size_t got = std::fread(bytes.data(), 1, count, file);
-  std::fclose(file);
-  bytes.resize(got);
-  return bytes;
+constexpr uint32_t kGlbMagic = 0x46546c67;   // "glTF"
+constexpr uint32_t kJsonChunk = 0x4e4f534a;  // "JSON"
+constexpr uint32_t kBinChunk = 0x004e4942;   // "BIN\0"
+
+// The GLB container around a model: the header and the JSON chunk (padded with spaces) as bytes, then
+// the binary chunk's header; the binary buffer itself is written from the model, never copied.
+struct GlbParts {
+  std::vector<uint8_t> head;  // GLB header + JSON chunk + BIN chunk header (when there is a buffer)
+  size_t bin_size = 0;        // bytes of the binary buffer
+  size_t bin_padding = 0;     // zero bytes after it
+  size_t total = 0;           // file size
+};
+
+void put_u32(std::vector<uint8_t>* out, uint32_t v) {
+  for (int shift = 0; shift < 32; shift += 8) out->push_back(uint8_t(v >> shift));  // little-endian
 }
 
-std::string encode_text(const tinygltf::Model& model) {
-  std::ostringstream stream(std::ios::binary);
-  tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToStream(&model, stream, false, true) || !stream)
-    throw IoError("glTF", "tinygltf could not serialise the model");
-  return std::move(stream).str();
+// tinygltf serialises everything but the buffer (it would copy the buffer whole to write it); the one
+// binary buffer is declared by hand, as GLB's first buffer without a uri.
+GlbParts glb_parts(tinygltf::Model& model) {
+  std::string json;
+  bool serialised = false;
+  {
+    // The buffers step aside while tinygltf writes, and come back however it ends.
+    struct SetAside {
+      std::vector<tinygltf::Buffer>& slot;
+      std::vector<tinygltf::Buffer> kept;
+      explicit SetAside(std::vector<tinygltf::Buffer>& s) : slot(s) { kept.swap(slot); }
+      ~SetAside() { kept.swap(slot); }
+      SetAside(const SetAside&) = delete;
+      SetAside& operator=(const SetAside&) = delete;
+    } aside(model.buffers);
+    std::ostringstream stream(std::ios::binary);
+    tinygltf::TinyGLTF writer;
+    serialised = writer.WriteGltfSceneToStream(&model, stream, false, false) && bool(stream);
+    json = std::move(stream).str();
+  }
+  if (!serialised) throw IoError("glTF", "tinygltf could not serialise the model");
+  while (!json.empty() && (json.back() == '\n' || json.back() == ' ')) json.pop_back();
+  GlbParts parts;
+  parts.bin_size = model.buffers.empty() ? 0 : model.buffers[0].data.size();
+  if (parts.bin_size > 0) {
+    if (json.size() < 2 || json.back() != '}') throw IoError("glTF", "unexpected JSON from tinygltf");
+    json.insert(json.size() - 1, std::string(json.size() > 2 ? "," : "") +
+                                     "\"buffers\":[{\"byteLength\":" + std::to_string(parts.bin_size) + "}]");
+  }
+  json.append((4 - json.size() % 4) % 4, ' ');
+  parts.bin_padding = (4 - parts.bin_size % 4) % 4;
+  parts.total = 12 + 8 + json.size() + (parts.bin_size > 0 ? 8 + parts.bin_size + parts.bin_padding : 0);
+  if (parts.total > std::numeric_limits<uint32_t>::max())
+    throw IoError("glTF", "the file would exceed the 4 GiB a GLB can hold");
+  parts.head.reserve(28 + json.size());
+  put_u32(&parts.head, kGlbMagic);
+  put_u32(&parts.head, 2);
+  put_u32(&parts.head, uint32_t(parts.total));
+  put_u32(&parts.head, uint32_t(json.size()));
+  put_u32(&parts.head, kJsonChunk);
+  parts.head.insert(parts.head.end(), json.begin(), json.end());
+  if (parts.bin_size > 0) {
+    put_u32(&parts.head, uint32_t(parts.bin_size + parts.bin_padding));
+    put_u32(&parts.head, kBinChunk);
+  }
+  return parts;
 }
 
 }  // namespace
 
 std::vector<uint8_t> GlbBuilder::encode() const {
-  const std::string text = encode_text(impl_->model);
-  return std::vector<uint8_t>(text.begin(), text.end());
+  const GlbParts parts = glb_parts(impl_->model);
+  std::vector<uint8_t> out;
+  out.reserve(parts.total);
+  out.insert(out.end(), parts.head.begin(), parts.head.end());
+  if (parts.bin_size > 0) {
+    const std::vector<unsigned char>& data = impl_->model.buffers[0].data;
+    out.insert(out.end(), data.begin(), data.end());
+    out.insert(out.end(), parts.bin_padding, uint8_t(0));
+  }
+  return out;
 }
 
 GlbReport GlbBuilder::counts() const {
@@ -242,21 +401,21 @@ GlbReport GlbBuilder::counts() const {
 
 size_t GlbBuilder::write(const std::filesystem::path& path) const {
   // Straight to a temporary sibling (no in-memory copy of the file), checked, then renamed into place.
+  const GlbParts parts = glb_parts(impl_->model);
   AtomicPath atomic(path);
-  tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToFile(&impl_->model, atomic.temporary().string(), true, true, false, true))
-    throw IoError(path.string(), "tinygltf could not write the file");
-  // tinygltf does not report stream failures: the GLB header's total length must be the file's size.
-  std::error_code error;
-  const uintmax_t size = std::filesystem::file_size(atomic.temporary(), error);
-  uint32_t declared = 0;
-  if (!error && size >= 12) {
-    const std::vector<uint8_t> header = read_file_prefix(atomic.temporary(), 12);
-    if (header.size() == 12) std::memcpy(&declared, header.data() + 8, 4);
+  std::FILE* file = std::fopen(atomic.temporary().c_str(), "wb");
+  if (!file) throw IoError(path.string(), "cannot create the file");
+  const unsigned char zeros[4] = {};
+  bool ok = std::fwrite(parts.head.data(), 1, parts.head.size(), file) == parts.head.size();
+  if (ok && parts.bin_size > 0) {
+    ok = std::fwrite(impl_->model.buffers[0].data.data(), 1, parts.bin_size, file) == parts.bin_size &&
+         std::fwrite(zeros, 1, parts.bin_padding, file) == parts.bin_padding;
   }
-  if (error || size < 12 || declared != size) throw IoError(path.string(), "incomplete write (disk full?)");
+  ok = std::fflush(file) == 0 && ok;
+  ok = std::fclose(file) == 0 && ok;
+  if (!ok) throw IoError(path.string(), "incomplete write (disk full?)");
   atomic.commit();
-  return size_t(size);
+  return parts.total;
 }
 
 }  // namespace relievo

@@ -2,7 +2,9 @@
 // PNG textures, a node tree — and encodes it through tinygltf, so no tinygltf type leaves this file pair.
 // Serves both the painted mesh's own GLB (save_glb.cpp) and the export stage's files.
 // Every vertex attribute gets its own tightly packed, 4-byte aligned buffer view in the single binary
-// buffer; POSITION accessors carry min/max; images live in buffer views (image/png).
+// buffer; POSITION accessors carry min/max; NORMALs are written normalised and COLOR_0 clamped to
+// [0, 1]; images live in buffer views (image/png). tinygltf writes the JSON; the GLB container and its
+// binary chunk are written here, straight from the one buffer (tinygltf's own GLB writer copies it whole).
 #pragma once
 
 #include <cstddef>
@@ -29,13 +31,13 @@ struct GlbMaterial {
 
 /// One triangle list. Optional arrays are empty or have one entry per position.
 struct GlbPrimitive {
-  std::span<const glm::vec3> positions;  ///< POSITION (required, non-empty)
-  std::span<const glm::vec3> normals;    ///< NORMAL, unit length
-  std::span<const glm::vec4> tangents;   ///< TANGENT (xyz unit, w = ±1 handedness)
-  std::span<const glm::vec3> colors;     ///< COLOR_0, linear RGB in [0, 1] (clamped on write)
-  std::span<const glm::vec2> texcoords;  ///< TEXCOORD_0
-  std::span<const uint32_t> indices;     ///< 3 per triangle, counter-clockwise front faces
-  int material = -1;                     ///< index from add_material, or −1 (glTF default material)
+  std::span<const glm::vec3> positions;    ///< POSITION (required, non-empty)
+  std::span<const glm::vec3> normals;      ///< NORMAL (normalised on write; zero or NaN ones become +z)
+  std::span<const glm::vec4> tangents;     ///< TANGENT (xyz unit, w = ±1 handedness)
+  std::span<const glm::vec3> colors;       ///< COLOR_0, linear RGB in [0, 1] (clamped on write)
+  std::span<const glm::vec2> texcoords;    ///< TEXCOORD_0
+  std::span<const uint32_t> indices;       ///< 3 per triangle, counter-clockwise front faces
+  int material = -1;                       ///< index from add_material, or −1 (glTF default material)
   std::span<const glm::vec4> colors_rgba;  ///< COLOR_0 as linear RGBA instead of colors (clamped on write)
 };
 
@@ -62,6 +64,11 @@ class GlbBuilder {
   int add_png_texture(std::span<const uint8_t> png, const std::string& name);
   /// @returns the mesh index. @throws GeometryError for mis-sized arrays or out-of-range indices.
   int add_mesh(const std::string& name, std::span<const GlbPrimitive> primitives);
+  /// One mesh with a single primitive that joins `parts` one after the other (each part's indices shifted
+  /// past the vertices before it), written part by part into the binary buffer: no joined copy of the
+  /// arrays is made. Parts must have the same attributes and material. @returns the mesh index.
+  /// @throws GeometryError as add_mesh, and for no parts, differing parts or over 2^32 vertices.
+  int add_merged_mesh(const std::string& name, std::span<const GlbPrimitive> parts);
   /// A node showing `mesh` (−1: none) at `translation`, with the given child nodes. @returns its index
   int add_node(const std::string& name, int mesh = -1, glm::vec3 translation = glm::vec3(0.0f),
                std::span<const int> children = {});
@@ -71,9 +78,11 @@ class GlbBuilder {
   /// Counts of what was added so far (nodes, meshes, vertices, triangles).
   GlbReport counts() const;
 
-  /// The GLB bytes. @throws IoError when tinygltf cannot serialise the model.
+  /// The GLB bytes. @throws IoError when tinygltf cannot serialise the model or the file would pass 4 GiB.
+  /// Not for concurrent calls on one builder (the buffer steps aside while the JSON is written).
   std::vector<uint8_t> encode() const;
-  /// encode() written atomically to path; returns the file size. @throws IoError
+  /// The same bytes written atomically to path, the binary buffer straight from memory; returns the file
+  /// size. @throws IoError (as encode, and when writing fails)
   size_t write(const std::filesystem::path& path) const;
 
  private:

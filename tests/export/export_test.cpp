@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "core/error.h"
@@ -56,7 +57,12 @@ TEST(ReliefGlb, RoundTripKeepsCountsAndBounds) {
   EXPECT_EQ(accessor_min(model, p.attributes.at("POSITION")), lo);
   EXPECT_EQ(accessor_max(model, p.attributes.at("POSITION")), hi);
   const std::vector<glm::vec3> positions = test::read_accessor<glm::vec3>(model, p.attributes.at("POSITION"));
-  EXPECT_EQ(positions.front(), relief.meshes.front().positions.front());
+  // Every stroke's triangles, in order, with their corners where the stroke has them.
+  const std::vector<uint32_t> indices = test::read_indices(model, p);
+  size_t corner = 0;
+  for (const StrokeMesh& m : relief.meshes)
+    for (const glm::uvec3& t : m.triangles)
+      for (int k = 0; k < 3; ++k) ASSERT_EQ(positions.at(indices.at(corner++)), m.positions[t[k]]);
   for (const glm::vec3& n : test::read_accessor<glm::vec3>(model, p.attributes.at("NORMAL")))
     ASSERT_NEAR(glm::length(n), 1.0f, 1e-4f);
   // The style's material, and the canvas centred on the origin.
@@ -68,6 +74,63 @@ TEST(ReliefGlb, RoundTripKeepsCountsAndBounds) {
       ASSERT_EQ(node.translation.size(), 3u);
       EXPECT_NEAR(node.translation[1], -0.5 * relief.aspect, 1e-6);
     }
+}
+
+TEST(GlbBuilder, MergedMeshJoinsThePartsAndSanitisesThem) {
+  const fs::path dir = test::output_dir("glb_builder_merged");
+  const std::vector<glm::vec3> positions_a = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  const std::vector<glm::vec3> positions_b = {{2, 0, 1}, {3, 0, 1}, {3, 1, 1}, {2, 1, 1}};
+  const std::vector<glm::vec3> normals_a = {{0, 0, 2}, {0, 0, 0}, {0, 0, std::nanf("")}};
+  const std::vector<glm::vec3> normals_b(4, glm::vec3(0, 3, 4));
+  const std::vector<glm::vec3> colors_a = {{2, -1, 0.5f}, {0, 0, 0}, {1, 1, 1}};
+  const std::vector<glm::vec3> colors_b(4, glm::vec3(0.25f));
+  const std::vector<uint32_t> indices_a = {0, 1, 2}, indices_b = {0, 1, 2, 0, 2, 3};
+  GlbBuilder glb;
+  const int material = glb.add_material(GlbMaterial{});
+  const GlbPrimitive parts[2] = {{positions_a, normals_a, {}, colors_a, {}, indices_a, material, {}},
+                                 {positions_b, normals_b, {}, colors_b, {}, indices_b, material, {}}};
+  glb.add_root(glb.add_node("joined", glb.add_merged_mesh("joined", parts)));
+  EXPECT_EQ(glb.counts().vertices, 7u);
+  EXPECT_EQ(glb.counts().triangles, 3u);
+  const size_t bytes = glb.write(dir / "joined.glb");
+  const std::vector<uint8_t> file = read_file(dir / "joined.glb");
+  EXPECT_EQ(bytes, file.size());
+  EXPECT_EQ(glb.encode(), file);  // the in-memory GLB is the file
+
+  const tinygltf::Model model = test::read_glb(dir / "joined.glb");
+  ASSERT_EQ(model.meshes.size(), 1u);
+  ASSERT_EQ(model.meshes[0].primitives.size(), 1u);
+  const tinygltf::Primitive& p = model.meshes[0].primitives[0];
+  EXPECT_EQ(test::read_indices(model, p), (std::vector<uint32_t>{0, 1, 2, 3, 4, 5, 3, 5, 6}));
+  const std::vector<glm::vec3> positions = test::read_accessor<glm::vec3>(model, p.attributes.at("POSITION"));
+  ASSERT_EQ(positions.size(), 7u);
+  EXPECT_EQ(positions[4], positions_b[1]);
+  EXPECT_EQ(accessor_min(model, p.attributes.at("POSITION")), glm::vec3(0, 0, 0));
+  EXPECT_EQ(accessor_max(model, p.attributes.at("POSITION")), glm::vec3(3, 1, 1));
+  const std::vector<glm::vec3> normals = test::read_accessor<glm::vec3>(model, p.attributes.at("NORMAL"));
+  EXPECT_EQ(normals[0], glm::vec3(0, 0, 1));
+  EXPECT_EQ(normals[1], glm::vec3(0, 0, 1));  // zero length
+  EXPECT_EQ(normals[2], glm::vec3(0, 0, 1));  // NaN
+  EXPECT_NEAR(glm::distance(normals[3], glm::vec3(0, 0.6f, 0.8f)), 0.0f, 1e-6f);
+  const std::vector<glm::vec3> colors = test::read_accessor<glm::vec3>(model, p.attributes.at("COLOR_0"));
+  EXPECT_EQ(colors[0], glm::vec3(1, 0, 0.5f));
+  EXPECT_EQ(colors[6], glm::vec3(0.25f));
+}
+
+TEST(GlbBuilder, MergedMeshRejectsPartsThatDiffer) {
+  const std::vector<glm::vec3> positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  const std::vector<glm::vec3> normals(3, glm::vec3(0, 0, 1));
+  const std::vector<uint32_t> indices = {0, 1, 2}, out_of_range = {0, 1, 3};
+  GlbBuilder glb;
+  const GlbPrimitive with_normals{positions, normals, {}, {}, {}, indices, -1, {}};
+  const GlbPrimitive without{positions, {}, {}, {}, {}, indices, -1, {}};
+  const GlbPrimitive bad_index{positions, normals, {}, {}, {}, out_of_range, -1, {}};
+  const GlbPrimitive differing[2] = {with_normals, without};
+  const GlbPrimitive broken[2] = {with_normals, bad_index};
+  EXPECT_THROW(glb.add_merged_mesh("m", differing), GeometryError);
+  EXPECT_THROW(glb.add_merged_mesh("m", broken), GeometryError);
+  EXPECT_THROW(glb.add_merged_mesh("m", {}), GeometryError);
+  EXPECT_EQ(glb.counts().vertices, 0u);  // nothing was added
 }
 
 TEST(ReliefGlb, SplitGroupsGivesOneNodePerGroup) {
