@@ -1,15 +1,35 @@
 // relievo: the command-line tool. Parses the command line, runs one subcommand and maps every failure to
 // a one-line message and an exit code: 0 success, 1 usage error, 2 bad input, 3 any other failure.
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <exception>
 #include <new>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include "app/commands.h"
 #include "core/error.h"
 
+namespace {
+
+// One job per process, whose stages allocate and free canvas-sized images (4–12 MiB each at 1024²) one
+// after the other. glibc serves such blocks with fresh mmap()s and hands freed heap tops back to the
+// system, so every stage page-faults its buffers in again; on virtual machines, where a fault is costly,
+// generate at 1024² spent ~10 % of its time so. Blocks up to 32 MiB (glibc's limit) come from the heap
+// instead and freed memory stays for the next stage: peak memory grows by a few percent.
+void keep_freed_memory_for_the_next_stage() {
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+#endif
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  keep_freed_memory_for_the_next_stage();
   CLI::App app{"Relievo: turns a vertex-painted 3D model into painterly strokes with real volume", "relievo"};
   app.require_subcommand(1);
   relievo::add_paint_command(app);
