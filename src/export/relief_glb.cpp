@@ -70,6 +70,16 @@ GlbReport write_relief_glb(const std::filesystem::path& path, const Relief& reli
       parts.push_back(stroke_primitive(mesh, paint));
       groups.push_back(mesh.group);
     }
+  // The PNGs first, so that the binary buffer is allocated once at its final size: growing it past the
+  // joined strokes would hold twice their bytes.
+  std::vector<uint8_t> albedo_png, normal_png;
+  if (maps) {
+    albedo_png = encode_png(maps->albedo);
+    normal_png = encode_png(maps->normal);
+  }
+  size_t bytes = albedo_png.size() + normal_png.size() + 4096;  // + the two planes and paddings
+  for (const GlbPrimitive& p : parts) bytes += GlbBuilder::primitive_bytes(p);
+  glb.reserve(bytes);
   if (params.split_groups) {
     for (size_t i = 0; i < parts.size(); ++i) {
       const std::string name = "group_" + std::to_string(groups[i]);
@@ -81,8 +91,8 @@ GlbReport write_relief_glb(const std::filesystem::path& path, const Relief& reli
   children.push_back(glb.add_node(
       "canvas", add_plane(glb, "canvas", relief.aspect, -params.canvas_depth, canvas_material, false)));
   if (maps) {
-    const int albedo = glb.add_png_texture(encode_png(maps->albedo), "albedo");
-    const int normal = glb.add_png_texture(encode_png(maps->normal), "normal");
+    const int albedo = glb.add_png_texture(albedo_png, "albedo");
+    const int normal = glb.add_png_texture(normal_png, "normal");
     const int textured = style_material(glb, "relief_maps", material, albedo, normal);
     children.push_back(glb.add_node("relief_maps",
                                     add_plane(glb, "relief_maps", relief.aspect, 0.0f, textured, true),

@@ -176,14 +176,10 @@ struct GlbBuilder::Impl {
     return primitive;
   }
 
-  // Makes room for the views of `parts` at once (each rounded up to 4 bytes), growing geometrically.
+  // Makes room for the views of `parts` at once, growing geometrically.
   void reserve_for(std::span<const GlbPrimitive> parts) {
     size_t needed = 0;
-    for (const GlbPrimitive& p : parts)
-      needed += p.positions.size_bytes() + p.normals.size_bytes() + p.tangents.size_bytes() +
-                p.colors.size_bytes() + p.colors_rgba.size_bytes() + p.texcoords.size_bytes() +
-                p.indices.size_bytes();
-    needed += 7 * 4;
+    for (const GlbPrimitive& p : parts) needed += GlbBuilder::primitive_bytes(p);
     std::vector<unsigned char>& buffer = bytes();
     if (buffer.size() + needed > buffer.capacity())
       buffer.reserve(std::max(2 * buffer.capacity(), buffer.size() + needed));
@@ -191,6 +187,18 @@ struct GlbBuilder::Impl {
 };
 
 GlbBuilder::GlbBuilder() : impl_(std::make_unique<Impl>()) {}
+
+void GlbBuilder::reserve(size_t bytes) {
+  std::vector<unsigned char>& buffer = impl_->bytes();
+  buffer.reserve(buffer.size() + bytes);
+}
+
+size_t GlbBuilder::primitive_bytes(const GlbPrimitive& p) {
+  const auto padded = [](size_t bytes) { return (bytes + 3) & ~size_t(3); };
+  return padded(p.positions.size_bytes()) + padded(p.normals.size_bytes()) + padded(p.tangents.size_bytes()) +
+         padded(p.colors.size_bytes()) + padded(p.colors_rgba.size_bytes()) +
+         padded(p.texcoords.size_bytes()) + padded(p.indices.size_bytes());
+}
 GlbBuilder::~GlbBuilder() = default;
 
 int GlbBuilder::add_material(const GlbMaterial& m) {

@@ -75,6 +75,13 @@ class GlbBuilder {
   /// Puts a node into the default scene's roots.
   void add_root(int node);
 
+  /// Makes room for `bytes` more bytes of binary data (vertex arrays, indices, images, each rounded up to
+  /// 4 bytes) at once. Optional: without it the buffer grows geometrically, which for one large mesh
+  /// followed by small ones can leave twice the needed memory allocated.
+  void reserve(size_t bytes);
+  /// The binary bytes a primitive takes (its arrays, each rounded up to 4 bytes), for reserve().
+  static size_t primitive_bytes(const GlbPrimitive& primitive);
+
   /// Counts of what was added so far (nodes, meshes, vertices, triangles).
   GlbReport counts() const;
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 
 #include "core/error.h"
@@ -96,6 +97,13 @@ TEST(GlbBuilder, MergedMeshJoinsThePartsAndSanitisesThem) {
   const std::vector<uint8_t> file = read_file(dir / "joined.glb");
   EXPECT_EQ(bytes, file.size());
   EXPECT_EQ(glb.encode(), file);  // the in-memory GLB is the file
+  // The binary chunk holds exactly what primitive_bytes() promises reserve() (one joined primitive
+  // takes as many bytes as its parts).
+  ASSERT_GT(file.size(), 28u);
+  uint32_t json_length = 0, bin_length = 0;
+  std::memcpy(&json_length, file.data() + 12, 4);
+  std::memcpy(&bin_length, file.data() + 20 + json_length, 4);
+  EXPECT_EQ(bin_length, GlbBuilder::primitive_bytes(parts[0]) + GlbBuilder::primitive_bytes(parts[1]));
 
   const tinygltf::Model model = test::read_glb(dir / "joined.glb");
   ASSERT_EQ(model.meshes.size(), 1u);
