@@ -23,6 +23,7 @@
 #include "render/preview.h"
 #include "strokes/make_strokes.h"
 #include "strokes/planar_render.h"
+#include "strokes/poisson_sampler.h"
 
 #ifndef RELIEVO_VERSION
 #define RELIEVO_VERSION "0.0.0"
@@ -118,6 +119,7 @@ GenerateResult generate(const fs::path& model_path, const fs::path& folder, cons
     height = canvas.canvas.height;
     stages.begin("strokes");
     strokes = make_strokes(canvas.canvas, params.strokes);
+    release_sampler_scratch();  // sampled once per job: its scratch memory is better used by later stages
     stages.end();
   }
 

@@ -464,6 +464,10 @@ class Sampler {
 
 }  // namespace
 
+void release_sampler_scratch() {
+  workspace() = Workspace();
+}
+
 SampleResult sample_poisson(const Image<float>& detail, const Image<uint8_t>& mask,
                             const SamplerParams& params) {
   Stopwatch clock;

@@ -36,7 +36,9 @@ struct SampleResult {
 };
 
 /// Detail clamped to [0, 1]; NaN counts as 0.
-inline float clamp_detail(float detail) { return detail > 0.0f ? (detail < 1.0f ? detail : 1.0f) : 0.0f; }
+inline float clamp_detail(float detail) {
+  return detail > 0.0f ? (detail < 1.0f ? detail : 1.0f) : 0.0f;
+}
 
 /// The radius r(x) at a pixel: lerp(r_max, r_min, clamp_detail(detail)); high detail = small radius.
 inline float sample_radius(float detail, const SamplerParams& params) {
@@ -69,7 +71,8 @@ inline float sample_radius(float detail, const SamplerParams& params) {
 ///  - spacing: every pair of seeds p ≠ q has |p − q| ≥ min(r(p), r(q)); in fact each seed is at least its
 ///    own radius away from every seed inserted before it;
 ///  - every seed lies on a samplable pixel; Seed::radius = r(position), Seed::detail = clamp_detail(detail);
-///  - coverage (fill_gaps): every samplable pixel centre x has a seed q with |x − q| < max(r(q), r(x) + 0.36),
+///  - coverage (fill_gaps): every samplable pixel centre x has a seed q with |x − q| < max(r(q), r(x) +
+///  0.36),
 ///    so no pixel is farther than 2·r(x) from a seed unless the radius halves within r_max of it;
 ///  - determinism: the same images and params give the same seeds in the same order, on every x86-64
 ///    machine (the vectorised loops round alike on every instruction set).
@@ -84,5 +87,9 @@ inline float sample_radius(float detail, const SamplerParams& params) {
 ///         a background_radius ∉ {0} ∪ [r_min, 64 r_min].
 SampleResult sample_poisson(const Image<float>& detail, const Image<uint8_t>& mask,
                             const SamplerParams& params = {});
+
+/// Frees the scratch memory that sample_poisson keeps for the calling thread's next call (about 9 bytes
+/// per pixel of the largest canvas it sampled): for jobs that sample once and need the memory after.
+void release_sampler_scratch();
 
 }  // namespace relievo

@@ -95,7 +95,8 @@ TEST(SamplePoisson, DensityFollowsDetailAsTheSquaredRadiusRatio) {
     auto count_in = [&](float x0, float x1) {
       size_t n = 0;
       for (const Seed& s : result.seeds)
-        n += s.position.x >= x0 && s.position.x < x1 && s.position.y >= margin && s.position.y < float(h) - margin;
+        n += s.position.x >= x0 && s.position.x < x1 && s.position.y >= margin &&
+             s.position.y < float(h) - margin;
       return double(n) / double((x1 - x0) * (float(h) - 2.0f * margin));
     };
     const double dense = count_in(margin, float(w) / 2.0f - margin);
@@ -170,8 +171,32 @@ TEST(SamplePoisson, SameSeedSameSamplesOtherSeedOtherSamples) {
   params.seed = 43;
   const SampleResult c = sample_poisson(detail, mask, params);
   size_t same = 0;
-  for (size_t i = 0; i < std::min(a.seeds.size(), c.seeds.size()); ++i) same += a.seeds[i].position == c.seeds[i].position;
+  for (size_t i = 0; i < std::min(a.seeds.size(), c.seeds.size()); ++i)
+    same += a.seeds[i].position == c.seeds[i].position;
   EXPECT_LT(same, a.seeds.size() / 10);
+}
+
+TEST(SamplePoisson, ReusedOrFreshScratchGivesTheSameSamples) {
+  // The scratch memory a larger call left behind (stale grids, a longer seed list) must not show.
+  const Image<float> big_detail = smooth_random_field(320, 240, 8);
+  const Image<uint8_t> big_mask(320, 240, 1);
+  const Image<float> detail = smooth_random_field(200, 150, 3);
+  const Image<uint8_t> mask = blob_mask(200, 150, 3, 5);
+  SamplerParams params;
+  params.seed = 9;
+  release_sampler_scratch();
+  const SampleResult fresh = sample_poisson(detail, mask, params);
+  (void)sample_poisson(big_detail, big_mask, params);
+  const SampleResult reused = sample_poisson(detail, mask, params);
+  release_sampler_scratch();
+  const SampleResult released = sample_poisson(detail, mask, params);
+  ASSERT_GT(fresh.seeds.size(), 100u);
+  ASSERT_EQ(reused.seeds.size(), fresh.seeds.size());
+  ASSERT_EQ(released.seeds.size(), fresh.seeds.size());
+  for (size_t i = 0; i < fresh.seeds.size(); ++i) {
+    EXPECT_EQ(reused.seeds[i].position, fresh.seeds[i].position);
+    EXPECT_EQ(released.seeds[i].position, fresh.seeds[i].position);
+  }
 }
 
 TEST(SamplePoisson, ReportCountsCandidatesAndRestarts) {
