@@ -15,6 +15,7 @@
 #include "canvas/render_canvas.h"
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/parallel.h"
 #include "core/png.h"
 #include "core/progress.h"
 #include "core/report.h"
@@ -51,7 +52,9 @@ glm::vec3 parse_light(const std::string& text) {
   return {values[0], values[1], values[2]};
 }
 
-nlohmann::json vec3_json(glm::vec3 v) { return nlohmann::json::array({v.x, v.y, v.z}); }
+nlohmann::json vec3_json(glm::vec3 v) {
+  return nlohmann::json::array({v.x, v.y, v.z});
+}
 
 void run_canvas(const CanvasOptions& options) {
   const Verbosity verbosity{options.common.quiet};
@@ -79,6 +82,7 @@ void run_canvas(const CanvasOptions& options) {
   } catch (const InputError& e) {
     throw InputError(options.model, e.what());
   }
+  const double render_ms = clock.lap_ms();
 
   progress.stage("write");
   const std::filesystem::path dir(options.output);
@@ -89,16 +93,16 @@ void run_canvas(const CanvasOptions& options) {
       {"shade.png", [&](const std::filesystem::path& p) { write_png(p, srgb_image(canvas.shade)); }},
       {"albedo.png", [&](const std::filesystem::path& p) { write_png(p, srgb_image(canvas.albedo)); }},
       {"normal.png", [&](const std::filesystem::path& p) { write_png(p, normal_image(canvas)); }},
-      {"depth.png", [&](const std::filesystem::path& p) { write_png16(p, depth_image(canvas, &nearest, &farthest)); }},
+      {"depth.png",
+       [&](const std::filesystem::path& p) { write_png16(p, depth_image(canvas, &nearest, &farthest)); }},
       {"detail.png", [&](const std::filesystem::path& p) { write_png(p, detail_image(canvas)); }},
       {"silhouette_distance.png",
        [&](const std::filesystem::path& p) { write_png(p, distance_image(canvas, &distance_scale)); }},
       {"tangent.png", [&](const std::filesystem::path& p) { write_png(p, tangent_image(canvas)); }},
   };
-  for (size_t i = 0; i < layers.size(); ++i) {
-    layers[i].second(dir / layers[i].first);
-    progress.update(double(i + 1) / double(layers.size()));
-  }
+  // The layers are independent files (PNG encoding is most of the time): one per core at a time.
+  parallel_for(layers.size(), 0, [&](size_t i) { layers[i].second(dir / layers[i].first); });
+  progress.update(1.0);
   const double write_ms = clock.lap_ms();
 
   const CanvasReport& r = result.report;
@@ -137,27 +141,35 @@ void run_canvas(const CanvasOptions& options) {
         {"depth_png_farthest", farthest},
         {"silhouette_distance_png_scale_pixels", distance_scale}}},
       {"timings_ms",
-       {{"load", load_ms}, {"raster", r.raster_ms}, {"distance", r.distance_ms}, {"write", write_ms},
+       {{"load", load_ms},
+        {"render", render_ms},
+        {"raster", r.raster_ms},
+        {"distance", r.distance_ms},
+        {"write", write_ms},
         {"total", total.elapsed_ms()}}},
       {"peak_memory_mib", peak_memory_mib()}};
   write_json(dir / "report.json", report);
   progress.finish();
-  announce(options.common, "wrote " + dir.string() + "/{shade,albedo,normal,depth,detail,silhouette_distance,tangent}.png"
-                               " and report.json (" + std::to_string(r.covered_pixels) + " pixels covered)");
+  announce(options.common, "wrote " + dir.string() +
+                               "/{shade,albedo,normal,depth,detail,silhouette_distance,tangent}.png"
+                               " and report.json (" +
+                               std::to_string(r.covered_pixels) + " pixels covered)");
 }
 
 }  // namespace
 
 void add_canvas_command(CLI::App& app) {
   auto options = std::make_shared<CanvasOptions>();
-  CLI::App* cmd = app.add_subcommand("canvas", "Render a model's G-buffer (shade, albedo, normal, depth, detail, "
-                                               "silhouette distance, tangent) as PNG layers and report.json");
+  CLI::App* cmd = app.add_subcommand("canvas",
+                                     "Render a model's G-buffer (shade, albedo, normal, depth, detail, "
+                                     "silhouette distance, tangent) as PNG layers and report.json");
   cmd->add_option("MODEL", options->model, "Mesh file (OBJ, PLY, OFF, STL, glTF, GLB)")->required();
   cmd->add_option("-o,--output", options->output, "Output folder")->required();
   cmd->add_option("--size", options->size, "Canvas width and height in pixels")->check(CLI::Range(16, 8192));
   cmd->add_option("--yaw", options->yaw, "Camera rotation about the model's up axis, degrees")
       ->check(CLI::Range(-3600.0f, 3600.0f));
-  cmd->add_option("--pitch", options->pitch, "Camera elevation, degrees in [-89, 89]")->check(CLI::Range(-89.0f, 89.0f));
+  cmd->add_option("--pitch", options->pitch, "Camera elevation, degrees in [-89, 89]")
+      ->check(CLI::Range(-89.0f, 89.0f));
   cmd->add_option("--light", options->light,
                   "View-space light position x,y,z (camera units; default: a key light above-left)");
   cmd->add_flag("--directional", options->directional, "Treat --light as a direction toward the light");

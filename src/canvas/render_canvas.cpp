@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <type_traits>
 
@@ -58,7 +58,8 @@ Camera choose_camera(const Mesh& mesh, const CanvasParams& params) {
                        std::to_string(params.height));
     camera = frame_bounding_sphere(bounding_sphere(mesh), framing);
   }
-  if (camera.width <= 0 || camera.height <= 0 || camera.width > kMaxCanvasSide || camera.height > kMaxCanvasSide)
+  if (camera.width <= 0 || camera.height <= 0 || camera.width > kMaxCanvasSide ||
+      camera.height > kMaxCanvasSide)
     throw InputError("canvas size must lie in [1, " + std::to_string(kMaxCanvasSide) + "], got " +
                      std::to_string(camera.width) + "x" + std::to_string(camera.height));
   if (!(camera.near_plane > 0.0f && camera.far_plane > camera.near_plane))
@@ -81,12 +82,14 @@ void clear(Image<T>* image, int w, int h) {
   static_assert(std::is_trivially_copyable_v<T>);
   image->width = w;
   image->height = h;
-  image->pixels.resize(size_t(w) * size_t(h));
-  std::memset(static_cast<void*>(image->pixels.data()), 0, image->pixels.size() * sizeof(T));
+  const size_t kept = std::min(image->pixels.size(), size_t(w) * size_t(h));
+  image->pixels.resize(size_t(w) * size_t(h));  // zeroes what it adds
+  std::memset(static_cast<void*>(image->pixels.data()), 0, kept * sizeof(T));
 }
 
 // Direction in pixel space of the model-space direction d at model point p (the projection's derivative).
-glm::vec2 project_direction(const glm::mat4& view_projection, glm::vec3 p, glm::vec3 d, int width, int height) {
+glm::vec2 project_direction(const glm::mat4& view_projection, glm::vec3 p, glm::vec3 d, int width,
+                            int height) {
   const glm::vec4 c = view_projection * glm::vec4(p, 1.0f), dc = view_projection * glm::vec4(d, 0.0f);
   const glm::vec2 dndc = (glm::vec2(dc) * c.w - glm::vec2(c) * dc.w) / (c.w * c.w);
   const glm::vec2 pixel(dndc.x * 0.5f * float(width), -dndc.y * 0.5f * float(height));
@@ -198,8 +201,8 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
       d1 = glm::dot(d[t.y], d0) < 0.0f ? -d[t.y] : d[t.y];
       d2 = glm::dot(d[t.z], d0) < 0.0f ? -d[t.z] : d[t.z];
     }
-    const RasterOutcome outcome =
-        rasterize_triangle(triangle_clip, canvas.depth, options, [&](const Fragment& fragment) RELIEVO_INLINE {
+    const RasterOutcome outcome = rasterize_triangle(
+        triangle_clip, canvas.depth, options, [&](const Fragment& fragment) RELIEVO_INLINE {
           const size_t i = size_t(fragment.y) * size_t(w) + size_t(fragment.x);
           const glm::vec3 b = fragment.barycentric;
           glm::vec3 normal = b.x * n0 + b.y * n1 + b.z * n2;
@@ -212,7 +215,8 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
           out_detail[i] = color.r;
           if (out_principal)
             out_principal[i] = project_direction(
-                view_projection, b.x * mesh.positions[t.x] + b.y * mesh.positions[t.y] + b.z * mesh.positions[t.z],
+                view_projection,
+                b.x * mesh.positions[t.x] + b.y * mesh.positions[t.y] + b.z * mesh.positions[t.z],
                 b.x * d0 + b.y * d1 + b.z * d2, w, h);
         });
     if (outcome == RasterOutcome::drawn)
@@ -252,9 +256,9 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
   }
   report.covered_pixels = covered;
   if (report.covered_pixels == 0)
-    throw InputError("the model covers no pixel of the canvas (" + std::to_string(w) + "x" + std::to_string(h) +
-                     ", " + std::to_string(mesh.triangles.size()) + " triangles: " +
-                     std::to_string(report.triangles_culled) + " back-facing, " +
+    throw InputError("the model covers no pixel of the canvas (" + std::to_string(w) + "x" +
+                     std::to_string(h) + ", " + std::to_string(mesh.triangles.size()) +
+                     " triangles: " + std::to_string(report.triangles_culled) + " back-facing, " +
                      std::to_string(report.triangles_clipped) + " outside the view or degenerate)");
 
   SilhouetteParams silhouette;

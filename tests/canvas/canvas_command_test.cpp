@@ -30,21 +30,25 @@ int run(const std::string& arguments, const fs::path& /*dir*/, std::string* err)
 fs::path write_cube(const fs::path& dir) {
   const Mesh cube = test::make_cube(1.0f);
   std::ostringstream obj;
-  for (const glm::vec3& p : cube.positions) obj << "v " << p.x << " " << p.y << " " << p.z << " " << (p.x > 0 ? 1 : 0) << " 0.5 0.2\n";
-  for (const glm::uvec3& t : cube.triangles) obj << "f " << t.x + 1 << " " << t.y + 1 << " " << t.z + 1 << "\n";
+  for (const glm::vec3& p : cube.positions)
+    obj << "v " << p.x << " " << p.y << " " << p.z << " " << (p.x > 0 ? 1 : 0) << " 0.5 0.2\n";
+  for (const glm::uvec3& t : cube.triangles)
+    obj << "f " << t.x + 1 << " " << t.y + 1 << " " << t.z + 1 << "\n";
   const fs::path path = dir / "cube.obj";
   write_file_atomic(path, obj.str());
   return path;
 }
 
-const char* const kLayers[] = {"shade.png", "albedo.png", "normal.png", "depth.png", "detail.png",
-                                "silhouette_distance.png", "tangent.png", "report.json"};
+const char* const kLayers[] = {"shade.png",   "albedo.png", "normal.png",
+                               "depth.png",   "detail.png", "silhouette_distance.png",
+                               "tangent.png", "report.json"};
 
 TEST(CanvasCommand, WritesEveryLayerAndAReport) {
   const fs::path dir = test::output_dir("canvas_command_layers");
   const fs::path model = write_cube(dir);
   std::string err;
-  ASSERT_EQ(run("canvas " + model.string() + " -o " + (dir / "out").string() + " --size 96 --yaw 20 --pitch 25 --quiet",
+  ASSERT_EQ(run("canvas " + model.string() + " -o " + (dir / "out").string() +
+                    " --size 96 --yaw 20 --pitch 25 --quiet",
                 dir, &err),
             0)
       << err;
@@ -58,6 +62,8 @@ TEST(CanvasCommand, WritesEveryLayerAndAReport) {
   EXPECT_EQ(report["counts"]["triangles_culled"].get<int>(), 6);
   EXPECT_EQ(report["parameters"]["size"].get<int>(), 96);
   EXPECT_TRUE(report["timings_ms"].contains("raster"));
+  EXPECT_TRUE(report["timings_ms"].contains("render"));
+  EXPECT_TRUE(report["timings_ms"].contains("write"));
   // The detail layer carries the painted red (0 at x = -1, 1 at x = +1): the visible +x face is all 255,
   // the front face fades to near 0 at its left edge.
   const Image<Rgba8> detail = read_png_rgba(dir / "out" / "detail.png");
@@ -77,7 +83,9 @@ TEST(CanvasCommand, SameInputSameImages) {
   const fs::path model = write_cube(dir);
   std::string err;
   for (const char* out : {"a", "b"})
-    ASSERT_EQ(run("canvas " + model.string() + " -o " + (dir / out).string() + " --size 64 --light 1,2,3 -q", dir, &err), 0)
+    ASSERT_EQ(run("canvas " + model.string() + " -o " + (dir / out).string() + " --size 64 --light 1,2,3 -q",
+                  dir, &err),
+              0)
         << err;
   for (const char* name : kLayers) {
     if (std::string(name) == "report.json") continue;  // carries timings
@@ -89,7 +97,8 @@ TEST(CanvasCommand, WarnsOnceWithoutVertexColours) {
   const fs::path dir = test::output_dir("canvas_command_no_colours");
   write_file_atomic(dir / "tri.obj", std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
   std::string err;
-  ASSERT_EQ(run("canvas " + (dir / "tri.obj").string() + " -o " + (dir / "out").string() + " --size 32 --yaw 0 --pitch 0",
+  ASSERT_EQ(run("canvas " + (dir / "tri.obj").string() + " -o " + (dir / "out").string() +
+                    " --size 32 --yaw 0 --pitch 0",
                 dir, &err),
             0)
       << err;
@@ -102,7 +111,9 @@ TEST(CanvasCommand, BadInputExitsTwoWithOneLineAndWritesNothing) {
   // A single triangle seen from behind covers no pixel (back faces are culled).
   write_file_atomic(dir / "tri.obj", std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
   std::string err;
-  EXPECT_EQ(run("canvas " + (dir / "tri.obj").string() + " -o " + (dir / "out").string() + " --size 32 --yaw 180 -q", dir, &err),
+  EXPECT_EQ(run("canvas " + (dir / "tri.obj").string() + " -o " + (dir / "out").string() +
+                    " --size 32 --yaw 180 -q",
+                dir, &err),
             2);
   EXPECT_NE(err.find("covers no pixel"), std::string::npos) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
@@ -130,7 +141,9 @@ TEST(CanvasCommand, RendersSharedModels) {
   for (const char* name : {"spot.obj", "suzanne.obj", "BoxVertexColors.gltf"}) {
     if (!fs::exists(models / name)) continue;
     std::string err;
-    EXPECT_EQ(run("canvas " + (models / name).string() + " -o " + (dir / name).string() + " --size 128 -q", dir, &err), 0)
+    EXPECT_EQ(run("canvas " + (models / name).string() + " -o " + (dir / name).string() + " --size 128 -q",
+                  dir, &err),
+              0)
         << name << ": " << err;
     const nlohmann::json report = read_json(dir / name / "report.json");
     EXPECT_GT(report["counts"]["covered_pixels"].get<int>(), 2000) << name;
