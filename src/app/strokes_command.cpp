@@ -11,6 +11,7 @@
 //   report.json  counts, parameters and timings.
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,6 +22,7 @@
 #include "canvas/render_canvas.h"
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/parallel.h"
 #include "core/png.h"
 #include "core/progress.h"
 #include "core/report.h"
@@ -38,20 +40,29 @@ struct StrokesOptions {
 };
 
 // Three decimals are plenty for pixels and colours and keep strokes.json small.
-double rounded(float v) { return std::round(double(v) * 1000.0) / 1000.0; }
+double rounded(float v) {
+  return std::round(double(v) * 1000.0) / 1000.0;
+}
 
 // A well-spread colour per group index (golden-angle hue walk).
 glm::vec3 group_color(size_t index) {
   const float hue = std::fmod(float(index) * 0.618034f, 1.0f) * 6.0f;
   const float f = hue - std::floor(hue);
-  const float v = 0.85f, s = 0.7f, p = v * (1.0f - s), q = v * (1.0f - s * f), t = v * (1.0f - s * (1.0f - f));
+  const float v = 0.85f, s = 0.7f, p = v * (1.0f - s), q = v * (1.0f - s * f),
+              t = v * (1.0f - s * (1.0f - f));
   switch (int(hue) % 6) {
-    case 0: return {v, t, p};
-    case 1: return {q, v, p};
-    case 2: return {p, v, t};
-    case 3: return {p, q, v};
-    case 4: return {t, p, v};
-    default: return {v, p, q};
+    case 0:
+      return {v, t, p};
+    case 1:
+      return {q, v, p};
+    case 2:
+      return {p, v, t};
+    case 3:
+      return {p, q, v};
+    case 4:
+      return {t, p, v};
+    default:
+      return {v, p, q};
   }
 }
 
@@ -73,9 +84,12 @@ Image<Rgb8> seeds_image(const Canvas& canvas, const std::vector<Seed>& seeds) {
 }
 
 nlohmann::json strokes_json(const Canvas& canvas, const StrokeSet& set) {
-  nlohmann::json seeds = nlohmann::json::array(), strokes = nlohmann::json::array(), groups = nlohmann::json::array();
+  nlohmann::json seeds = nlohmann::json::array(), strokes = nlohmann::json::array(),
+                 groups = nlohmann::json::array();
   for (const Seed& s : set.seeds)
-    seeds.push_back({{"x", rounded(s.position.x)}, {"y", rounded(s.position.y)}, {"radius", rounded(s.radius)},
+    seeds.push_back({{"x", rounded(s.position.x)},
+                     {"y", rounded(s.position.y)},
+                     {"radius", rounded(s.radius)},
                      {"detail", rounded(s.detail)}});
   for (const Stroke& s : set.strokes)
     strokes.push_back({{"x", rounded(s.position.x)},
@@ -109,7 +123,6 @@ void run_strokes(const StrokesOptions& o) {
   progress.stage("render");
   PlanarParams planar;
   planar.seed = o.strokes.seed;
-  const PlanarRender render = render_planar(set.strokes, canvas.canvas.width, canvas.canvas.height, planar);
   // groups.png: every stroke as a thin dash along its axis in its group's colour, so both the grouping
   // and the directions show.
   std::vector<Stroke> flat = set.strokes;
@@ -121,19 +134,31 @@ void run_strokes(const StrokesOptions& o) {
   PlanarParams flat_params = planar;
   flat_params.jitter = 0.0f;
   flat_params.min_width_px = 2.0f;
-  const PlanarRender groups = render_planar(flat, canvas.canvas.width, canvas.canvas.height, flat_params);
+  // The two renders are independent and single-threaded: side by side.
+  PlanarRender render, groups;
+  parallel_for(2, 0, [&](size_t i) {
+    if (i == 0)
+      render = render_planar(set.strokes, canvas.canvas.width, canvas.canvas.height, planar);
+    else
+      groups = render_planar(flat, canvas.canvas.width, canvas.canvas.height, flat_params);
+  });
   Image<uint8_t> mask(canvas.canvas.width, canvas.canvas.height, 0);
-  for (size_t i = 0; i < mask.pixels.size(); ++i) mask.pixels[i] = canvas.canvas.object_id.pixels[i] != kBackground;
+  for (size_t i = 0; i < mask.pixels.size(); ++i)
+    mask.pixels[i] = canvas.canvas.object_id.pixels[i] != kBackground;
   const double painted = painted_fraction(render, mask);
   const double render_ms = clock.lap_ms();
 
   progress.stage("write");
   const std::filesystem::path dir(o.output);
   ensure_directory(dir);
-  write_png(dir / "strokes.png", srgb_image(render.color));
-  write_png(dir / "seeds.png", seeds_image(canvas.canvas, set.seeds));
-  write_png(dir / "groups.png", srgb_image(groups.color));
-  write_file_atomic(dir / "strokes.json", strokes_json(canvas.canvas, set).dump());
+  // Independent files, mostly PNG encoding: one per core at a time.
+  const std::function<void()> writes[] = {
+      [&] { write_png(dir / "strokes.png", srgb_image(render.color)); },
+      [&] { write_png(dir / "seeds.png", seeds_image(canvas.canvas, set.seeds)); },
+      [&] { write_png(dir / "groups.png", srgb_image(groups.color)); },
+      [&] { write_file_atomic(dir / "strokes.json", strokes_json(canvas.canvas, set).dump()); },
+  };
+  parallel_for(std::size(writes), 0, [&](size_t i) { writes[i](); });
   const double write_ms = clock.lap_ms();
 
   const StrokeReport& r = set.report;
@@ -142,21 +167,33 @@ void run_strokes(const StrokesOptions& o) {
   parameters["max_group_size"] = params.merge.max_group_size;
   parameters["size_min"] = params.shape.size_min;
   parameters["size_max"] = params.shape.size_max;
-  const nlohmann::json report = {
-      {"model", o.strokes.model},
-      {"load", load_report_json(loaded.report)},
-      {"parameters", parameters},
-      {"canvas", {{"width", canvas.canvas.width}, {"height", canvas.canvas.height},
-                  {"covered_pixels", canvas.report.covered_pixels}}},
-      {"counts",
-       {{"seeds", r.seeds}, {"strokes", r.strokes}, {"groups", r.groups}, {"singletons", r.singletons},
-        {"largest_group", r.largest_group}, {"mean_group_size", r.groups ? double(r.strokes) / double(r.groups) : 0.0},
-        {"sampler_fronts", r.restarts}, {"fallback_directions", r.fallback_directions},
-        {"painted_fraction", painted}}},
-      {"timings_ms",
-       {{"load", stroked.load_ms}, {"canvas", stroked.canvas_ms}, {"sample", r.ms_sample}, {"shape", r.ms_shape},
-        {"merge", r.ms_merge}, {"render", render_ms}, {"write", write_ms}, {"total", total.elapsed_ms()}}},
-      {"peak_memory_mib", peak_memory_mib()}};
+  const nlohmann::json report = {{"model", o.strokes.model},
+                                 {"load", load_report_json(loaded.report)},
+                                 {"parameters", parameters},
+                                 {"canvas",
+                                  {{"width", canvas.canvas.width},
+                                   {"height", canvas.canvas.height},
+                                   {"covered_pixels", canvas.report.covered_pixels}}},
+                                 {"counts",
+                                  {{"seeds", r.seeds},
+                                   {"strokes", r.strokes},
+                                   {"groups", r.groups},
+                                   {"singletons", r.singletons},
+                                   {"largest_group", r.largest_group},
+                                   {"mean_group_size", r.groups ? double(r.strokes) / double(r.groups) : 0.0},
+                                   {"sampler_fronts", r.restarts},
+                                   {"fallback_directions", r.fallback_directions},
+                                   {"painted_fraction", painted}}},
+                                 {"timings_ms",
+                                  {{"load", stroked.load_ms},
+                                   {"canvas", stroked.canvas_ms},
+                                   {"sample", r.ms_sample},
+                                   {"shape", r.ms_shape},
+                                   {"merge", r.ms_merge},
+                                   {"render", render_ms},
+                                   {"write", write_ms},
+                                   {"total", total.elapsed_ms()}}},
+                                 {"peak_memory_mib", peak_memory_mib()}};
   write_json(dir / "report.json", report);
   progress.finish();
   announce(o.common, "wrote " + dir.string() + "/{strokes,seeds,groups}.png, strokes.json and report.json (" +
@@ -167,8 +204,9 @@ void run_strokes(const StrokesOptions& o) {
 
 void add_strokes_command(CLI::App& app) {
   auto o = std::make_shared<StrokesOptions>();
-  CLI::App* cmd = app.add_subcommand("strokes", "Sample, shape and merge a model's painterly strokes; write the planar "
-                                                "stroke render, seeds, groups, strokes.json and report.json");
+  CLI::App* cmd = app.add_subcommand("strokes",
+                                     "Sample, shape and merge a model's painterly strokes; write the planar "
+                                     "stroke render, seeds, groups, strokes.json and report.json");
   add_stroke_options(cmd, &o->strokes);
   cmd->add_option("-o,--output", o->output, "Output folder (created when missing)")->required();
   add_common_options(cmd, &o->common);
