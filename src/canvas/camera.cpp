@@ -1,16 +1,17 @@
 #include "canvas/camera.h"
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 #include <string>
 
 #include "core/error.h"
 
 namespace relievo {
 
-glm::mat4 Camera::view() const { return glm::lookAt(eye, target, up); }
+glm::mat4 Camera::view() const {
+  return glm::lookAt(eye, target, up);
+}
 
 glm::mat4 Camera::projection() const {
   return glm::perspective(glm::radians(fov_y_degrees), aspect(), near_plane, far_plane);
@@ -23,7 +24,8 @@ float Camera::focal_length_pixels() const {
 glm::vec3 Camera::project(const glm::vec3& model_point) const {
   const glm::vec4 clip = view_projection() * glm::vec4(model_point, 1.0f);
   const float inv_w = 1.0f / clip.w;
-  return {(clip.x * inv_w * 0.5f + 0.5f) * float(width), (0.5f - clip.y * inv_w * 0.5f) * float(height), clip.w};
+  return {(clip.x * inv_w * 0.5f + 0.5f) * float(width), (0.5f - clip.y * inv_w * 0.5f) * float(height),
+          clip.w};
 }
 
 float projected_sphere_radius(float radius, float distance, float focal_length_pixels) {
@@ -40,11 +42,11 @@ Camera frame_bounding_sphere(const BoundingSphere& sphere, const FramingParams& 
     throw InputError("canvas size must be positive, got " + std::to_string(params.width) + "x" +
                      std::to_string(params.height));
   if (!(params.fov_y_degrees > 0.0f && params.fov_y_degrees < 180.0f))
-    throw InputError("field of view must lie in (0, 180) degrees, got " + std::to_string(params.fov_y_degrees));
+    throw InputError("field of view must lie in (0, 180) degrees, got " +
+                     std::to_string(params.fov_y_degrees));
   if (!(params.pitch_degrees > -90.0f && params.pitch_degrees < 90.0f))
     throw InputError("pitch must lie in (-90, 90) degrees, got " + std::to_string(params.pitch_degrees));
-  if (!std::isfinite(params.yaw_degrees))
-    throw InputError("yaw must be finite");
+  if (!std::isfinite(params.yaw_degrees)) throw InputError("yaw must be finite");
   if (!(params.margin >= 0.0f && params.margin < 1.0f))
     throw InputError("framing margin must lie in [0, 1), got " + std::to_string(params.margin));
 
@@ -58,7 +60,8 @@ Camera frame_bounding_sphere(const BoundingSphere& sphere, const FramingParams& 
   const float r = sphere.radius;
   const float distance = r * std::sqrt(1.0f + (focal / wanted) * (focal / wanted));
   const float yaw = glm::radians(params.yaw_degrees), pitch = glm::radians(params.pitch_degrees);
-  const glm::vec3 direction(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
+  const glm::vec3 direction(std::cos(pitch) * std::sin(yaw), std::sin(pitch),
+                            std::cos(pitch) * std::cos(yaw));
   camera.target = sphere.center;
   camera.eye = sphere.center + distance * direction;
   camera.up = glm::vec3(0.0f, 1.0f, 0.0f);

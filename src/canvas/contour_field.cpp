@@ -13,9 +13,7 @@ Image<glm::vec2> unit_gradient(const Image<float>& field, float min_length) {
 
 void unit_gradient(const Image<float>& field, Image<glm::vec2>* result, float min_length) {
   const int w = field.width, h = field.height;
-  result->width = w;
-  result->height = h;
-  result->pixels.assign(size_t(w) * size_t(h), glm::vec2(0.0f));
+  result->reset(w, h, glm::vec2(0.0f));
   if (w < 2 || h < 2) return;
   const float min_squared = min_length * min_length;
   for (int y = 0; y < h; ++y) {
@@ -43,9 +41,7 @@ Image<glm::vec2> contour_tangent(const Image<glm::vec2>& gradient) {
 }
 
 void contour_tangent(const Image<glm::vec2>& gradient, Image<glm::vec2>* result) {
-  result->width = gradient.width;
-  result->height = gradient.height;
-  result->pixels.resize(gradient.pixels.size());
+  result->reset(gradient.width, gradient.height);
   for (size_t i = 0; i < gradient.pixels.size(); ++i)
     result->pixels[i] = glm::vec2(-gradient.pixels[i].y, gradient.pixels[i].x);
 }

@@ -78,9 +78,7 @@ Image<float> distance_transform(const Image<uint8_t>& seeds) {
 
 void distance_transform(const Image<uint8_t>& seeds, Image<float>* result, bool squared) {
   const int w = seeds.width, h = seeds.height;
-  result->width = w;
-  result->height = h;
-  result->pixels.resize(size_t(w) * size_t(h));
+  result->reset(w, h);
   if (w == 0 || h == 0) return;
   // Columns first: for a binary mask the 1-D transform is the distance to the nearest seed in the column,
   // found by one sweep down and one up (row by row, so memory is read in order).

@@ -23,7 +23,9 @@ constexpr int64_t kOne = int64_t(1) << kSubpixelBits;  // one pixel in fixed poi
 constexpr int64_t kHalf = kOne / 2;
 constexpr float kMaxCoordinate = float(1 << 20);  // keeps edge products far inside int64
 
-int64_t floor_shift(int64_t value) { return value >> kSubpixelBits; }  // arithmetic: floor(value / kOne)
+int64_t floor_shift(int64_t value) {
+  return value >> kSubpixelBits;
+}  // arithmetic: floor(value / kOne)
 
 // Rounds to the nearest sub-pixel step (|pixel| < kMaxCoordinate): shifting to positive values first makes
 // the truncating conversion a floor, which compiles to one instruction, unlike llround.
@@ -47,7 +49,8 @@ RasterOutcome setup_triangle(const std::array<ScreenVertex, 3>& input, int width
   if (area == 0) return RasterOutcome::degenerate;
   // Pixel space has y down, so counter-clockwise in NDC (front) is a negative area here.
   s->front = area < 0;
-  if ((cull == CullMode::back && !s->front) || (cull == CullMode::front && s->front)) return RasterOutcome::culled;
+  if ((cull == CullMode::back && !s->front) || (cull == CullMode::front && s->front))
+    return RasterOutcome::culled;
   int order[3] = {0, 1, 2};
   s->swapped = area < 0;
   if (s->swapped) {
@@ -100,17 +103,24 @@ bool front_facing(const std::array<glm::vec4, 3>& c) {
 namespace {
 
 constexpr int kPlanes = 6;
-constexpr unsigned kPlaneBit[kPlanes] = {1u << 0, 1u << 1, 1u << 6, 1u << 7, 1u << 8, 1u << 9};  // see outcode
+constexpr unsigned kPlaneBit[kPlanes] = {1u << 0, 1u << 1, 1u << 6,
+                                         1u << 7, 1u << 8, 1u << 9};  // see outcode
 
 float plane_distance(int plane, const glm::vec4& c) {
   const float guard = kGuardBand;
   switch (plane) {
-    case 0: return c.z + c.w;  // near
-    case 1: return c.w - c.z;  // far
-    case 2: return guard * c.w - c.x;
-    case 3: return guard * c.w + c.x;
-    case 4: return guard * c.w - c.y;
-    default: return guard * c.w + c.y;
+    case 0:
+      return c.z + c.w;  // near
+    case 1:
+      return c.w - c.z;  // far
+    case 2:
+      return guard * c.w - c.x;
+    case 3:
+      return guard * c.w + c.x;
+    case 4:
+      return guard * c.w - c.y;
+    default:
+      return guard * c.w + c.y;
   }
 }
 

@@ -67,26 +67,6 @@ Camera choose_camera(const Mesh& mesh, const CanvasParams& params) {
   return camera;
 }
 
-// Resizes an image to w × h filled with `value`, keeping its storage.
-template <class T>
-void reset(Image<T>* image, int w, int h, const T& value) {
-  image->width = w;
-  image->height = h;
-  image->pixels.resize(size_t(w) * size_t(h));
-  std::fill_n(image->pixels.data(), image->pixels.size(), value);
-}
-
-// Resizes an image to w × h of zeros (all bits zero is 0.0f), keeping its storage.
-template <class T>
-void clear(Image<T>* image, int w, int h) {
-  static_assert(std::is_trivially_copyable_v<T>);
-  image->width = w;
-  image->height = h;
-  const size_t kept = std::min(image->pixels.size(), size_t(w) * size_t(h));
-  image->pixels.resize(size_t(w) * size_t(h));  // zeroes what it adds
-  std::memset(static_cast<void*>(image->pixels.data()), 0, kept * sizeof(T));
-}
-
 // Direction in pixel space of the model-space direction d at model point p (the projection's derivative).
 glm::vec2 project_direction(const glm::mat4& view_projection, glm::vec3 p, glm::vec3 d, int width,
                             int height) {
@@ -134,15 +114,15 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
   Canvas& canvas = result->canvas;
   canvas.width = w;
   canvas.height = h;
-  reset(&canvas.depth, w, h, std::numeric_limits<float>::infinity());  // window depth until converted below
-  reset(&canvas.object_id, w, h, kBackground);
-  clear(&canvas.normal, w, h);
-  clear(&canvas.shade, w, h);
-  clear(&canvas.albedo, w, h);
-  clear(&canvas.detail, w, h);
+  canvas.depth.reset(w, h, std::numeric_limits<float>::infinity());  // window depth until converted below
+  canvas.object_id.reset(w, h, kBackground);
+  canvas.normal.reset(w, h);
+  canvas.shade.reset(w, h);
+  canvas.albedo.reset(w, h);
+  canvas.detail.reset(w, h);
   const bool principal = params.principal_directions != nullptr;
   if (principal)
-    clear(&canvas.principal_direction, w, h);
+    canvas.principal_direction.reset(w, h);
   else
     canvas.principal_direction = Image<glm::vec2>();
 

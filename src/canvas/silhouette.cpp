@@ -12,13 +12,11 @@ Image<uint8_t> silhouette_pixels(const Image<int32_t>& object_id, const Image<fl
   return result;
 }
 
-void silhouette_pixels(const Image<int32_t>& object_id, const Image<float>& depth, const SilhouetteParams& params,
-                       Image<uint8_t>* result) {
+void silhouette_pixels(const Image<int32_t>& object_id, const Image<float>& depth,
+                       const SilhouetteParams& params, Image<uint8_t>* result) {
   assert(object_id.width == depth.width && object_id.height == depth.height);
   const int w = object_id.width, h = object_id.height;
-  result->width = w;
-  result->height = h;
-  result->pixels.assign(size_t(w) * size_t(h), uint8_t(0));
+  result->reset(w, h, uint8_t(0));
   if (w == 0 || h == 0) return;
   const float threshold = params.depth_discontinuity;
   const int32_t* id = object_id.pixels.data();

@@ -25,8 +25,10 @@ const std::vector<uint32_t>& ScreenTileOrder::sort(const std::vector<glm::uvec3>
                                                    const std::vector<glm::vec4>& clip, int width, int height,
                                                    bool keep_back_faces) {
   const int tile = std::max(16, (std::max(width, height) + 255) / 256);  // at most 256 × 256 tiles
-  const int tiles_x = std::max(1, (width + tile - 1) / tile), tiles_y = std::max(1, (height + tile - 1) / tile);
-  const uint32_t culled_key = (spread_bits(uint32_t(tiles_x - 1)) | (spread_bits(uint32_t(tiles_y - 1)) << 1)) + 1;
+  const int tiles_x = std::max(1, (width + tile - 1) / tile),
+            tiles_y = std::max(1, (height + tile - 1) / tile);
+  const uint32_t culled_key =
+      (spread_bits(uint32_t(tiles_x - 1)) | (spread_bits(uint32_t(tiles_y - 1)) << 1)) + 1;
   key_.resize(triangles.size());
   count_.assign(size_t(culled_key) + 1, 0u);
   for (size_t f = 0; f < triangles.size(); ++f) {

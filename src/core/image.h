@@ -1,12 +1,13 @@
 // Image<T>: a dense row-major W×H grid, the plain data every 2-D stage passes along.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <glm/glm.hpp>
 #include <vector>
+
+#include "core/memory.h"
 
 namespace relievo {
 
@@ -18,7 +19,21 @@ struct Image {
   std::vector<T> pixels;  ///< width * height values, index y * width + x
 
   Image() = default;
-  Image(int w, int h, const T& fill = T{}) : width(w), height(h), pixels(size_t(w) * size_t(h), fill) {}
+  Image(int w, int h, const T& fill = T{}) { reset(w, h, fill); }
+
+  /// Makes this a w × h image of `fill`, keeping the storage when it is large enough (new storage is
+  /// advised as huge pages before it is first written).
+  void reset(int w, int h, const T& fill = T{}) {
+    width = w;
+    height = h;
+    const size_t n = size_t(w) * size_t(h);
+    if (pixels.capacity() < n) {
+      pixels.clear();
+      pixels.reserve(n);
+      advise_huge_pages(pixels.data(), n * sizeof(T));
+    }
+    pixels.assign(n, fill);
+  }
 
   bool empty() const { return pixels.empty(); }
   bool contains(int x, int y) const { return x >= 0 && y >= 0 && x < width && y < height; }

@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/memory.h"
 
 namespace relievo {
 
@@ -181,8 +182,10 @@ struct GlbBuilder::Impl {
     size_t needed = 0;
     for (const GlbPrimitive& p : parts) needed += GlbBuilder::primitive_bytes(p);
     std::vector<unsigned char>& buffer = bytes();
-    if (buffer.size() + needed > buffer.capacity())
+    if (buffer.size() + needed > buffer.capacity()) {
       buffer.reserve(std::max(2 * buffer.capacity(), buffer.size() + needed));
+      advise_huge_pages(buffer.data() + buffer.size(), buffer.capacity() - buffer.size());
+    }
   }
 };
 
@@ -190,7 +193,9 @@ GlbBuilder::GlbBuilder() : impl_(std::make_unique<Impl>()) {}
 
 void GlbBuilder::reserve(size_t bytes) {
   std::vector<unsigned char>& buffer = impl_->bytes();
+  if (buffer.size() + bytes <= buffer.capacity()) return;
   buffer.reserve(buffer.size() + bytes);
+  advise_huge_pages(buffer.data() + buffer.size(), buffer.capacity() - buffer.size());
 }
 
 size_t GlbBuilder::primitive_bytes(const GlbPrimitive& p) {

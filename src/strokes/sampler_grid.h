@@ -11,9 +11,8 @@
 #include <type_traits>
 #include <vector>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
+#include "core/memory.h"
+
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -36,10 +35,7 @@ class ScratchArray {
     if (bytes >= kHuge / 2) {
       bytes = (bytes + kHuge - 1) / kHuge * kHuge;
       block = std::aligned_alloc(kHuge, bytes);
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-      // Advice only: where huge pages are unavailable the call fails and ordinary pages serve.
-      if (block != nullptr) (void)madvise(block, bytes, MADV_HUGEPAGE);
-#endif
+      advise_huge_pages(block, bytes);
     } else {
       block = std::malloc(bytes);
     }
@@ -72,8 +68,8 @@ class ScratchArray {
 /// Whether any point (xs[k], ys[k]) lies closer than r to (x, y), over `rows` rows `row_stride` apart of
 /// 4·blocks consecutive points each. Branch-free, four points at a time; absent points must hold far-away
 /// coordinates (the grids' empty value).
-inline bool any_closer(const float* xs, const float* ys, size_t rows, size_t row_stride, size_t blocks, float x,
-                       float y, float r) {
+inline bool any_closer(const float* xs, const float* ys, size_t rows, size_t row_stride, size_t blocks,
+                       float x, float y, float r) {
 #if defined(__SSE2__)
   const __m128 cx = _mm_set1_ps(x), cy = _mm_set1_ps(y), r2 = _mm_set1_ps(r * r);
   __m128 hit = _mm_setzero_ps();
