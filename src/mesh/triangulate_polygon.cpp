@@ -158,13 +158,26 @@ PolygonShape triangulate_polygon(const std::vector<glm::vec3>& positions, std::s
     add_fan(polygon, triangles);
     return PolygonShape::convex;
   }
-  const std::vector<Point> points = project(positions, polygon);
-  if (points.empty()) {
+  const std::vector<Point> projected = project(positions, polygon);
+  // A corner that repeats the one before it adds a zero-length edge, which has no direction to turn
+  // from: the turn there is read across it. Such corners are left out (their triangles have no area).
+  std::vector<Point> points;
+  std::vector<uint32_t> kept;
+  for (size_t k = 0; k < projected.size(); ++k)
+    if (points.empty() || projected[k] != points.back()) {
+      points.push_back(projected[k]);
+      kept.push_back(polygon[k]);
+    }
+  while (points.size() > 1 && points.back() == points.front()) {
+    points.pop_back();
+    kept.pop_back();
+  }
+  if (points.size() < 3) {
     add_fan(polygon, triangles);
     return PolygonShape::not_simple;
   }
   if (convex(points)) {
-    add_fan(polygon, triangles);
+    add_fan(kept, triangles);
     return PolygonShape::convex;
   }
   std::vector<glm::uvec3> corners;
@@ -172,7 +185,7 @@ PolygonShape triangulate_polygon(const std::vector<glm::vec3>& positions, std::s
     add_fan(polygon, triangles);
     return PolygonShape::not_simple;
   }
-  for (const glm::uvec3& t : corners) triangles.push_back({polygon[t.x], polygon[t.y], polygon[t.z]});
+  for (const glm::uvec3& t : corners) triangles.push_back({kept[t.x], kept[t.y], kept[t.z]});
   return PolygonShape::concave;
 }
 

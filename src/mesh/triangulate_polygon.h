@@ -15,8 +15,9 @@ enum class PolygonShape {
   not_simple,  ///< self-intersecting, zero-area or otherwise without ears: the fan from the first corner
 };
 
-/// Appends the n − 2 triangles of the polygon `polygon` (vertex indices into `positions`, in order,
-/// n >= 3) to `triangles`, each wound as the polygon is.
+/// Appends the triangles of the polygon `polygon` (vertex indices into `positions`, in order, n >= 3) to
+/// `triangles`, each wound as the polygon is: n − 2 of them, less one for each corner that repeats the
+/// corner before it (such a corner only adds a zero-length edge and is left out).
 ///
 /// The polygon is read in the plane of its Newell normal (its area vector): the corners are projected
 /// along the normal's largest axis, which keeps a planar polygon's shape up to an affine map, so

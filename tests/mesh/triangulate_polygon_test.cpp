@@ -173,6 +173,32 @@ TEST(TriangulatePolygon, CombWithManyReflexCornersIsCoveredExactly) {
   expect_exact_cover(p, triangles);
 }
 
+TEST(TriangulatePolygon, RepeatedCornersDoNotStopEarClipping) {
+  // An L-shape whose inner corner is listed twice (a zero-length edge, as some exporters write).
+  const PlacedPolygon p =
+      place({{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 1}, {1, 3}, {0, 3}}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+  std::vector<glm::uvec3> triangles;
+  EXPECT_EQ(triangulate_polygon(p.positions, p.indices, triangles), PolygonShape::concave);
+  ASSERT_EQ(triangles.size(), 4u);  // the repeated corner adds none
+  double area = 0.0;
+  for (const glm::uvec3& t : triangles) {
+    EXPECT_NE(t.x, 4u);
+    EXPECT_NE(t.y, 4u);
+    EXPECT_NE(t.z, 4u);
+    const glm::dvec3 a(p.positions[t.x]), b(p.positions[t.y]), c(p.positions[t.z]);
+    const double z = 0.5 * glm::cross(b - a, c - a).z;
+    EXPECT_GT(z, 0.0);
+    area += z;
+  }
+  EXPECT_NEAR(area, 5.0, 1e-9);
+  // The same corner repeated at the end, after the last: the wrap-around is a zero-length edge too.
+  const PlacedPolygon q =
+      place({{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 3}, {0, 3}, {0, 0}}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+  triangles.clear();
+  EXPECT_EQ(triangulate_polygon(q.positions, q.indices, triangles), PolygonShape::concave);
+  EXPECT_EQ(triangles.size(), 4u);
+}
+
 TEST(TriangulatePolygon, PolygonsThatAreNotSimpleGetTheFan) {
   const std::vector<std::vector<glm::dvec2>> shapes = {
       {{0, 0}, {2, 0}, {0, 1}, {2, 2}},                                      // crossing edges
