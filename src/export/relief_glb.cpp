@@ -70,15 +70,15 @@ GlbReport write_relief_glb(const std::filesystem::path& path, const Relief& reli
       parts.push_back(stroke_primitive(mesh, paint));
       groups.push_back(mesh.group);
     }
-  // The PNGs first, so that the binary buffer is allocated once at its final size: growing it past the
-  // joined strokes would hold twice their bytes.
+  // The PNGs first, so that the binary buffer is allocated once at its final size.
   std::vector<uint8_t> albedo_png, normal_png;
   if (maps) {
     albedo_png = encode_png(maps->albedo);
     normal_png = encode_png(maps->normal);
   }
   size_t bytes = albedo_png.size() + normal_png.size() + 4096;  // + the two planes and paddings
-  for (const GlbPrimitive& p : parts) bytes += GlbBuilder::primitive_bytes(p);
+  if (params.split_groups)
+    for (const GlbPrimitive& p : parts) bytes += GlbBuilder::primitive_bytes(p);
   glb.reserve(bytes);
   if (params.split_groups) {
     for (size_t i = 0; i < parts.size(); ++i) {
@@ -86,7 +86,8 @@ GlbReport write_relief_glb(const std::filesystem::path& path, const Relief& reli
       children.push_back(glb.add_node(name, glb.add_mesh(name, std::span<const GlbPrimitive>(&parts[i], 1))));
     }
   } else if (!parts.empty()) {
-    children.push_back(glb.add_node("strokes", glb.add_merged_mesh("strokes", parts)));
+    // The joined strokes are as large as the file: read from the meshes as it is written, not copied.
+    children.push_back(glb.add_node("strokes", glb.add_merged_mesh("strokes", parts, GlbArrays::referenced)));
   }
   children.push_back(glb.add_node(
       "canvas", add_plane(glb, "canvas", relief.aspect, -params.canvas_depth, canvas_material, false)));

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <sstream>
 
@@ -15,6 +16,8 @@
 namespace relievo {
 
 struct GlbBuilder::Impl {
+  using Sink = std::function<void(const unsigned char*, size_t)>;  // receives the binary chunk's bytes
+
   tinygltf::Model model;
   size_t vertices = 0, triangles = 0;
 
@@ -62,17 +65,64 @@ struct GlbBuilder::Impl {
     return int(model.bufferViews.size() - 1);
   }
 
-  // Appends fix(v) for every value, through a small block so that no copy of a whole array is made.
+  // Hands fix(v) for every value to `sink`, through a small block so that no copy of a whole array is made.
   template <class T, class Fix>
-  void append_fixed(std::span<const T> values, Fix fix) {
+  static void emit_fixed(std::span<const T> values, Fix fix, const Sink& sink) {
     constexpr size_t kBlock = 1024;
     T block[kBlock];
-    std::vector<unsigned char>& buffer = bytes();
     for (size_t first = 0; first < values.size(); first += kBlock) {
       const size_t count = std::min(kBlock, values.size() - first);
       for (size_t i = 0; i < count; ++i) block[i] = fix(values[first + i]);
-      const auto* begin = reinterpret_cast<const unsigned char*>(block);
-      buffer.insert(buffer.end(), begin, begin + count * sizeof(T));
+      sink(reinterpret_cast<const unsigned char*>(block), count * sizeof(T));
+    }
+  }
+  template <class T, class Fix>
+  void append_fixed(std::span<const T> values, Fix fix) {
+    std::vector<unsigned char>& buffer = bytes();
+    emit_fixed(values, fix, [&buffer](const unsigned char* data, size_t size) {
+      buffer.insert(buffer.end(), data, data + size);
+    });
+  }
+
+  // A buffer view whose bytes are made from the caller's arrays only when the file is written; it lies
+  // after all bytes held here, at `offset` past them.
+  struct ReferencedView {
+    int view = -1;
+    size_t offset = 0;
+    std::function<void(const Sink&)> emit;
+  };
+  std::vector<ReferencedView> referenced;
+  size_t referenced_size = 0;     // bytes of all referenced views, each padded to 4
+  bool reference_arrays = false;  // add_joined makes referenced views (add_merged_mesh, referenced)
+
+  // A view of `size` bytes made by `emit` at write time.
+  int add_referenced_view(size_t size, int target, std::function<void(const Sink&)> emit) {
+    tinygltf::BufferView view;
+    view.buffer = 0;
+    view.byteLength = size;
+    view.target = target;
+    model.bufferViews.push_back(view);
+    referenced.push_back({int(model.bufferViews.size() - 1), referenced_size, std::move(emit)});
+    referenced_size += (size + 3) & ~size_t(3);
+    return int(model.bufferViews.size() - 1);
+  }
+
+  // Places the referenced views after the held bytes (their offsets in the file's binary chunk).
+  size_t place_referenced_views() {
+    const size_t held = bytes().size();
+    for (const ReferencedView& r : referenced) model.bufferViews[size_t(r.view)].byteOffset = held + r.offset;
+    return held + referenced_size;
+  }
+
+  // Writes the binary chunk's contents (held bytes, then the referenced views, each padded to 4).
+  void emit_binary(const Sink& sink) const {
+    static const unsigned char zeros[4] = {};
+    const std::vector<unsigned char>& held = model.buffers[0].data;
+    if (!held.empty()) sink(held.data(), held.size());
+    for (const ReferencedView& r : referenced) {
+      r.emit(sink);
+      const size_t size = model.bufferViews[size_t(r.view)].byteLength;
+      if (size % 4 != 0) sink(zeros, 4 - size % 4);
     }
   }
 
@@ -100,15 +150,21 @@ struct GlbBuilder::Impl {
   // a primitive and `fix` passes each value through (or not). POSITION gets min/max.
   template <class T, class Get, class Fix>
   int add_joined(std::span<const GlbPrimitive> parts, Get get, Fix fix, int type, bool with_bounds) {
-    const size_t offset = begin_view();
     size_t count = 0;
-    for (const GlbPrimitive& p : parts) {
-      const std::span<const T> values = get(p);
-      append_fixed(values, fix);
-      count += values.size();
+    for (const GlbPrimitive& p : parts) count += get(p).size();
+    int view = -1;
+    if (reference_arrays) {
+      view = add_referenced_view(
+          count * sizeof(T), TINYGLTF_TARGET_ARRAY_BUFFER,
+          [kept = std::vector<GlbPrimitive>(parts.begin(), parts.end()), get, fix](const Sink& sink) {
+            for (const GlbPrimitive& p : kept) emit_fixed(get(p), fix, sink);
+          });
+    } else {
+      const size_t offset = begin_view();
+      for (const GlbPrimitive& p : parts) append_fixed(get(p), fix);
+      view = finish_view(offset, TINYGLTF_TARGET_ARRAY_BUFFER);
     }
-    const int accessor =
-        add_float_accessor(size_t(finish_view(offset, TINYGLTF_TARGET_ARRAY_BUFFER)), count, type);
+    const int accessor = add_float_accessor(size_t(view), count, type);
     if (with_bounds) {
       std::vector<double> lo(size_t(T::length()), std::numeric_limits<double>::infinity());
       std::vector<double> hi(size_t(T::length()), -std::numeric_limits<double>::infinity());
@@ -126,16 +182,29 @@ struct GlbBuilder::Impl {
 
   // The indices of several primitives as one accessor, each part's shifted past the vertices before it.
   int add_joined_indices(std::span<const GlbPrimitive> parts) {
-    const size_t offset = begin_view();
+    const auto emit_all = [](std::span<const GlbPrimitive> all, const Sink& sink) {
+      uint32_t base = 0;
+      for (const GlbPrimitive& p : all) {
+        emit_fixed(
+            p.indices, [base](uint32_t i) { return base + i; }, sink);
+        base += uint32_t(p.positions.size());
+      }
+    };
     size_t count = 0;
-    uint32_t base = 0;
-    for (const GlbPrimitive& p : parts) {
-      append_fixed(p.indices, [base](uint32_t i) { return base + i; });
-      count += p.indices.size();
-      base += uint32_t(p.positions.size());
-    }
+    for (const GlbPrimitive& p : parts) count += p.indices.size();
     tinygltf::Accessor indices;
-    indices.bufferView = finish_view(offset, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    if (reference_arrays) {
+      indices.bufferView = add_referenced_view(count * sizeof(uint32_t), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER,
+                                               [kept = std::vector<GlbPrimitive>(parts.begin(), parts.end()),
+                                                emit_all](const Sink& sink) { emit_all(kept, sink); });
+    } else {
+      const size_t offset = begin_view();
+      std::vector<unsigned char>& buffer = bytes();
+      emit_all(parts, [&buffer](const unsigned char* data, size_t size) {
+        buffer.insert(buffer.end(), data, data + size);
+      });
+      indices.bufferView = finish_view(offset, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    }
     indices.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
     indices.type = TINYGLTF_TYPE_SCALAR;
     indices.count = count;
@@ -287,7 +356,8 @@ int GlbBuilder::add_mesh(const std::string& name, std::span<const GlbPrimitive> 
   return int(impl_->model.meshes.size() - 1);
 }
 
-int GlbBuilder::add_merged_mesh(const std::string& name, std::span<const GlbPrimitive> parts) {
+int GlbBuilder::add_merged_mesh(const std::string& name, std::span<const GlbPrimitive> parts,
+                                GlbArrays arrays) {
   size_t vertices = 0;
   for (const GlbPrimitive& p : parts) {
     check_primitive(p, name, impl_->model.materials.size());
@@ -298,10 +368,21 @@ int GlbBuilder::add_merged_mesh(const std::string& name, std::span<const GlbPrim
   if (parts.empty()) throw GeometryError("glTF mesh '" + name + "': no parts");
   if (vertices > uint64_t(std::numeric_limits<uint32_t>::max()))
     throw GeometryError("glTF mesh '" + name + "': more vertices than 32-bit indices reach");
-  impl_->reserve_for(parts);
   tinygltf::Mesh mesh;
   mesh.name = name;
-  mesh.primitives.push_back(impl_->add_primitive(parts));
+  if (arrays == GlbArrays::referenced) {
+    impl_->reference_arrays = true;
+    try {
+      mesh.primitives.push_back(impl_->add_primitive(parts));
+    } catch (...) {
+      impl_->reference_arrays = false;
+      throw;
+    }
+    impl_->reference_arrays = false;
+  } else {
+    impl_->reserve_for(parts);
+    mesh.primitives.push_back(impl_->add_primitive(parts));
+  }
   impl_->model.meshes.push_back(mesh);
   return int(impl_->model.meshes.size() - 1);
 }
@@ -342,7 +423,7 @@ void put_u32(std::vector<uint8_t>* out, uint32_t v) {
 
 // tinygltf serialises everything but the buffer (it would copy the buffer whole to write it); the one
 // binary buffer is declared by hand, as GLB's first buffer without a uri.
-GlbParts glb_parts(tinygltf::Model& model) {
+GlbParts glb_parts(tinygltf::Model& model, size_t bin_size) {
   std::string json;
   bool serialised = false;
   {
@@ -363,7 +444,7 @@ GlbParts glb_parts(tinygltf::Model& model) {
   if (!serialised) throw IoError("glTF", "tinygltf could not serialise the model");
   while (!json.empty() && (json.back() == '\n' || json.back() == ' ')) json.pop_back();
   GlbParts parts;
-  parts.bin_size = model.buffers.empty() ? 0 : model.buffers[0].data.size();
+  parts.bin_size = bin_size;
   if (parts.bin_size > 0) {
     if (json.size() < 2 || json.back() != '}') throw IoError("glTF", "unexpected JSON from tinygltf");
     json.insert(json.size() - 1, std::string(json.size() > 2 ? "," : "") +
@@ -391,15 +472,16 @@ GlbParts glb_parts(tinygltf::Model& model) {
 }  // namespace
 
 std::vector<uint8_t> GlbBuilder::encode() const {
-  const GlbParts parts = glb_parts(impl_->model);
+  const GlbParts parts = glb_parts(impl_->model, impl_->place_referenced_views());
   std::vector<uint8_t> out;
   out.reserve(parts.total);
   out.insert(out.end(), parts.head.begin(), parts.head.end());
   if (parts.bin_size > 0) {
-    const std::vector<unsigned char>& data = impl_->model.buffers[0].data;
-    out.insert(out.end(), data.begin(), data.end());
+    impl_->emit_binary(
+        [&out](const unsigned char* data, size_t size) { out.insert(out.end(), data, data + size); });
     out.insert(out.end(), parts.bin_padding, uint8_t(0));
   }
+  if (out.size() != parts.total) throw IoError("glTF", "internal error: GLB size mismatch");
   return out;
 }
 
@@ -414,19 +496,26 @@ GlbReport GlbBuilder::counts() const {
 
 size_t GlbBuilder::write(const std::filesystem::path& path) const {
   // Straight to a temporary sibling (no in-memory copy of the file), checked, then renamed into place.
-  const GlbParts parts = glb_parts(impl_->model);
+  const GlbParts parts = glb_parts(impl_->model, impl_->place_referenced_views());
   AtomicPath atomic(path);
   std::FILE* file = std::fopen(atomic.temporary().c_str(), "wb");
   if (!file) throw IoError(path.string(), "cannot create the file");
   const unsigned char zeros[4] = {};
-  bool ok = std::fwrite(parts.head.data(), 1, parts.head.size(), file) == parts.head.size();
-  if (ok && parts.bin_size > 0) {
-    ok = std::fwrite(impl_->model.buffers[0].data.data(), 1, parts.bin_size, file) == parts.bin_size &&
-         std::fwrite(zeros, 1, parts.bin_padding, file) == parts.bin_padding;
+  size_t written = 0;
+  bool ok = true;
+  const auto sink = [&](const unsigned char* data, size_t size) {
+    if (ok) ok = std::fwrite(data, 1, size, file) == size;
+    written += size;
+  };
+  sink(parts.head.data(), parts.head.size());
+  if (parts.bin_size > 0) {
+    impl_->emit_binary(sink);
+    sink(zeros, parts.bin_padding);
   }
   ok = std::fflush(file) == 0 && ok;
   ok = std::fclose(file) == 0 && ok;
   if (!ok) throw IoError(path.string(), "incomplete write (disk full?)");
+  if (written != parts.total) throw IoError(path.string(), "internal error: GLB size mismatch");
   atomic.commit();
   return parts.total;
 }

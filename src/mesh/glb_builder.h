@@ -51,6 +51,12 @@ struct GlbReport {
   double ms = 0.0;       ///< build + encode + write
 };
 
+/// How add_merged_mesh takes the parts' arrays.
+enum class GlbArrays {
+  copied,      ///< into the builder at once
+  referenced,  ///< read only when the file is encoded or written: they must stay alive and unchanged
+};
+
 class GlbBuilder {
  public:
   GlbBuilder();
@@ -65,10 +71,14 @@ class GlbBuilder {
   /// @returns the mesh index. @throws GeometryError for mis-sized arrays or out-of-range indices.
   int add_mesh(const std::string& name, std::span<const GlbPrimitive> primitives);
   /// One mesh with a single primitive that joins `parts` one after the other (each part's indices shifted
-  /// past the vertices before it), written part by part into the binary buffer: no joined copy of the
-  /// arrays is made. Parts must have the same attributes and material. @returns the mesh index.
+  /// past the vertices before it). No joined copy of the arrays is made: `copied` writes them part by
+  /// part into the binary buffer; `referenced` keeps only views of them and writes them, part by part,
+  /// after everything else when the file is encoded or written (for meshes as large as the file, which
+  /// would otherwise be held twice). Parts must have the same attributes and material.
+  /// @returns the mesh index.
   /// @throws GeometryError as add_mesh, and for no parts, differing parts or over 2^32 vertices.
-  int add_merged_mesh(const std::string& name, std::span<const GlbPrimitive> parts);
+  int add_merged_mesh(const std::string& name, std::span<const GlbPrimitive> parts,
+                      GlbArrays arrays = GlbArrays::copied);
   /// A node showing `mesh` (−1: none) at `translation`, with the given child nodes. @returns its index
   int add_node(const std::string& name, int mesh = -1, glm::vec3 translation = glm::vec3(0.0f),
                std::span<const int> children = {});

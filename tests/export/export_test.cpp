@@ -125,6 +125,49 @@ TEST(GlbBuilder, MergedMeshJoinsThePartsAndSanitisesThem) {
   EXPECT_EQ(colors[6], glm::vec3(0.25f));
 }
 
+TEST(GlbBuilder, ReferencedPartsAreReadWhenTheFileIsWritten) {
+  const fs::path dir = test::output_dir("glb_builder_referenced");
+  std::vector<glm::vec3> positions_a = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  const std::vector<glm::vec3> positions_b = {{2, 0, 1}, {3, 0, 1}, {3, 1, 1}, {2, 1, 1}};
+  const std::vector<glm::vec3> normals_a(3, glm::vec3(0, 0, 2)), normals_b(4, glm::vec3(0, 3, 4));
+  const std::vector<uint32_t> indices_a = {0, 1, 2}, indices_b = {0, 1, 2, 0, 2, 3};
+  const std::vector<glm::vec3> quad = {{0, 0, -1}, {1, 0, -1}, {1, 1, -1}, {0, 1, -1}};
+  const std::vector<uint32_t> quad_indices = {0, 1, 2, 0, 2, 3};
+  const GlbPrimitive parts[2] = {{positions_a, normals_a, {}, {}, {}, indices_a, -1, {}},
+                                 {positions_b, normals_b, {}, {}, {}, indices_b, -1, {}}};
+  const GlbPrimitive plane{quad, {}, {}, {}, {}, quad_indices, -1, {}};
+  // The same scene with the parts copied and with them referenced, a held mesh added after them.
+  GlbBuilder copied, referenced;
+  for (GlbBuilder* glb : {&copied, &referenced}) {
+    const GlbArrays arrays = glb == &copied ? GlbArrays::copied : GlbArrays::referenced;
+    glb->add_root(glb->add_node("joined", glb->add_merged_mesh("joined", parts, arrays)));
+    glb->add_root(glb->add_node("plane", glb->add_mesh("plane", {&plane, 1})));
+  }
+  const size_t bytes = referenced.write(dir / "referenced.glb");
+  EXPECT_EQ(referenced.encode(), read_file(dir / "referenced.glb"));
+  EXPECT_EQ(bytes, fs::file_size(dir / "referenced.glb"));
+  copied.write(dir / "copied.glb");
+  const tinygltf::Model a = test::read_glb(dir / "copied.glb"), b = test::read_glb(dir / "referenced.glb");
+  ASSERT_EQ(a.meshes.size(), b.meshes.size());
+  for (size_t m = 0; m < a.meshes.size(); ++m) {
+    const tinygltf::Primitive &pa = a.meshes[m].primitives.at(0), &pb = b.meshes[m].primitives.at(0);
+    EXPECT_EQ(test::read_indices(a, pa), test::read_indices(b, pb));
+    for (const auto& [name, accessor] : pa.attributes)
+      EXPECT_EQ(test::read_accessor<glm::vec3>(a, accessor),
+                test::read_accessor<glm::vec3>(b, pb.attributes.at(name)))
+          << name;
+  }
+  // Referenced arrays are read at write time: a later change shows in the file.
+  positions_a[0] = glm::vec3(0.5f, 0.25f, 0.0f);
+  referenced.write(dir / "referenced.glb");
+  const tinygltf::Model c = test::read_glb(dir / "referenced.glb");
+  const int joined = test::mesh_of_node(c, "joined");
+  ASSERT_GE(joined, 0);
+  EXPECT_EQ(
+      test::read_accessor<glm::vec3>(c, c.meshes[size_t(joined)].primitives[0].attributes.at("POSITION"))[0],
+      glm::vec3(0.5f, 0.25f, 0.0f));
+}
+
 TEST(GlbBuilder, MergedMeshRejectsPartsThatDiffer) {
   const std::vector<glm::vec3> positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   const std::vector<glm::vec3> normals(3, glm::vec3(0, 0, 1));
