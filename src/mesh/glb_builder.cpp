@@ -31,22 +31,6 @@ struct GlbBuilder::Impl {
 
   std::vector<unsigned char>& bytes() { return model.buffers[0].data; }
 
-  // Appends raw bytes as a new buffer view (4-byte aligned); returns its index.
-  int add_view(const void* data, size_t size, int target) {
-    std::vector<unsigned char>& buffer = bytes();
-    buffer.resize((buffer.size() + 3) & ~size_t(3), 0);
-    tinygltf::BufferView view;
-    view.buffer = 0;
-    view.byteOffset = buffer.size();
-    view.byteLength = size;
-    view.target = target;
-    const auto* begin = static_cast<const unsigned char*>(data);
-    buffer.insert(buffer.end(), begin, begin + size);
-    buffer.resize((buffer.size() + 3) & ~size_t(3), 0);  // keeps the GLB chunk free of extra padding
-    model.bufferViews.push_back(view);
-    return int(model.bufferViews.size() - 1);
-  }
-
   // Starts a buffer view at the buffer's next 4-byte boundary; finish_view closes it. Returns its offset.
   size_t begin_view() {
     std::vector<unsigned char>& buffer = bytes();
@@ -65,6 +49,28 @@ struct GlbBuilder::Impl {
     return int(model.bufferViews.size() - 1);
   }
 
+  // Appends raw bytes as a new buffer view (4-byte aligned); returns its index.
+  int add_view(const void* data, size_t size, int target) {
+    const size_t offset = begin_view();
+    buffer_sink()(static_cast<const unsigned char*>(data), size);
+    return finish_view(offset, target);
+  }
+
+  // A sink that appends to the held bytes.
+  Sink buffer_sink() {
+    return [&buffer = bytes()](const unsigned char* data, size_t size) {
+      buffer.insert(buffer.end(), data, data + size);
+    };
+  }
+
+  // Grows the held bytes' storage to at least `capacity`, advised as huge pages before it is written.
+  void grow(size_t capacity) {
+    std::vector<unsigned char>& buffer = bytes();
+    if (capacity <= buffer.capacity()) return;
+    buffer.reserve(capacity);
+    advise_huge_pages(buffer.data() + buffer.size(), buffer.capacity() - buffer.size());
+  }
+
   // Hands fix(v) for every value to `sink`, through a small block so that no copy of a whole array is made.
   template <class T, class Fix>
   static void emit_fixed(std::span<const T> values, Fix fix, const Sink& sink) {
@@ -78,10 +84,7 @@ struct GlbBuilder::Impl {
   }
   template <class T, class Fix>
   void append_fixed(std::span<const T> values, Fix fix) {
-    std::vector<unsigned char>& buffer = bytes();
-    emit_fixed(values, fix, [&buffer](const unsigned char* data, size_t size) {
-      buffer.insert(buffer.end(), data, data + size);
-    });
+    emit_fixed(values, fix, buffer_sink());
   }
 
   // A buffer view whose bytes are made from the caller's arrays only when the file is written; it lies
@@ -199,10 +202,7 @@ struct GlbBuilder::Impl {
                                                 emit_all](const Sink& sink) { emit_all(kept, sink); });
     } else {
       const size_t offset = begin_view();
-      std::vector<unsigned char>& buffer = bytes();
-      emit_all(parts, [&buffer](const unsigned char* data, size_t size) {
-        buffer.insert(buffer.end(), data, data + size);
-      });
+      emit_all(parts, buffer_sink());
       indices.bufferView = finish_view(offset, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
     }
     indices.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
@@ -250,21 +250,16 @@ struct GlbBuilder::Impl {
   void reserve_for(std::span<const GlbPrimitive> parts) {
     size_t needed = 0;
     for (const GlbPrimitive& p : parts) needed += GlbBuilder::primitive_bytes(p);
-    std::vector<unsigned char>& buffer = bytes();
-    if (buffer.size() + needed > buffer.capacity()) {
-      buffer.reserve(std::max(2 * buffer.capacity(), buffer.size() + needed));
-      advise_huge_pages(buffer.data() + buffer.size(), buffer.capacity() - buffer.size());
-    }
+    const std::vector<unsigned char>& buffer = bytes();
+    if (buffer.size() + needed > buffer.capacity())
+      grow(std::max(2 * buffer.capacity(), buffer.size() + needed));
   }
 };
 
 GlbBuilder::GlbBuilder() : impl_(std::make_unique<Impl>()) {}
 
 void GlbBuilder::reserve(size_t bytes) {
-  std::vector<unsigned char>& buffer = impl_->bytes();
-  if (buffer.size() + bytes <= buffer.capacity()) return;
-  buffer.reserve(buffer.size() + bytes);
-  advise_huge_pages(buffer.data() + buffer.size(), buffer.capacity() - buffer.size());
+  impl_->grow(impl_->bytes().size() + bytes);
 }
 
 size_t GlbBuilder::primitive_bytes(const GlbPrimitive& p) {

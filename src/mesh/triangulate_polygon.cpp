@@ -95,11 +95,11 @@ class EarClipper {
     for (size_t k = 0; k < n_; ++k) update(k);
   }
 
-  // Appends the triangles as corner numbers; false when some step finds no ear (then nothing is added).
+  // Appends the triangles as corner numbers; false when some step finds no ear (`corners` then holds
+  // the ears cut so far, for the caller to drop).
   bool run(std::vector<glm::uvec3>& corners) {
     size_t remaining = n_, at = 0, tried = 0;
-    std::vector<glm::uvec3> found;
-    found.reserve(n_ - 2);
+    corners.reserve(corners.size() + n_ - 2);
     while (remaining > 3) {
       if (tried == remaining) return false;  // a full lap without an ear
       if (!ear(at)) {
@@ -108,7 +108,7 @@ class EarClipper {
         continue;
       }
       const size_t a = prev_[at], c = next_[at];
-      found.push_back({uint32_t(a), uint32_t(at), uint32_t(c)});
+      corners.push_back({uint32_t(a), uint32_t(at), uint32_t(c)});
       next_[a] = c;
       prev_[c] = a;
       update(a);
@@ -117,8 +117,7 @@ class EarClipper {
       at = c;
       tried = 0;
     }
-    found.push_back({uint32_t(prev_[at]), uint32_t(at), uint32_t(next_[at])});
-    corners.insert(corners.end(), found.begin(), found.end());
+    corners.push_back({uint32_t(prev_[at]), uint32_t(at), uint32_t(next_[at])});
     return true;
   }
 
