@@ -30,6 +30,8 @@ constexpr int kDirectionBits = 12;
 constexpr float kEmpty = -1.0e7f;         // empty grid slots hold a position this far away: never a conflict
 constexpr float kMaxRadiusRatio = 64.0f;  // grids and paddings grow with r_max / r_min
 constexpr size_t kCopyBlock = 8;          // floats copied at a time from a fine-grid row
+// collect() reads the upper level for query radii of at least this many upper cells.
+constexpr float kUpperFromCells = 1.0f;
 
 // 4096 unit vectors (x then y): a candidate's angle is one table lookup instead of a sin/cos pair.
 struct DirectionTable {
@@ -65,14 +67,17 @@ void validate(const Image<float>& detail, const Image<uint8_t>& mask, const Samp
                      std::to_string(int(kMaxRadiusRatio)) + " r_min");
 }
 
-// A coarse grid cell: the first kSlots samples that fell into it (its count is kept apart; a count above
-// kSlots means it overflowed, and its samples are then read from the fine grid). Half a cache line: most
-// cells of the grid a throw reads hold no sample or one.
+// A coarse grid cell: the first Slots samples that fell into it (its count is kept apart; a count above
+// Slots means it overflowed, and its samples are then read from the finer level). The lower level's cells
+// are half a cache line, the upper level's a whole one: most cells a throw reads hold a sample or two.
+template <uint32_t Slots>
 struct CoarseCell {
-  static constexpr uint32_t kSlots = 4;
+  static constexpr uint32_t kSlots = Slots;
   float x[kSlots], y[kSlots];
 };
-static_assert(sizeof(CoarseCell) == 32);
+using LowerCell = CoarseCell<4>;
+using UpperCell = CoarseCell<8>;
+static_assert(sizeof(LowerCell) == 32 && sizeof(UpperCell) == 64);
 
 // An active sample: what a throw needs of its parent, kept in the active list itself.
 struct ActiveSample {
@@ -84,10 +89,12 @@ struct ActiveSample {
 // (about 4 bytes per canvas pixel each for the radius image and the fine grid, 1 for the coarse grid).
 struct Workspace {
   ScratchArray<float> radius, grid_x, grid_y, near_x, near_y, candidates;
-  ScratchArray<CoarseCell> coarse;
-  ScratchArray<uint8_t> coarse_count;
-  ScratchArray<uint64_t> open;
+  ScratchArray<LowerCell> lower;
+  ScratchArray<UpperCell> upper;
+  ScratchArray<uint8_t> lower_count, upper_count;
+  ScratchArray<uint64_t> open, tiles_open;
   ScratchArray<ActiveSample> active;
+  ScratchArray<uint32_t> tile_size;
   ScratchArray<int32_t> hits;
   std::vector<Seed> seeds;
 };
@@ -98,10 +105,15 @@ Workspace& workspace() {
 
 // All state of one sampling run; buffers are sized once, so the loops never allocate.
 //
-// Two grids index the samples. The fine grid (cell s = r_min/√2, so at most one sample per cell) keeps
-// x and y in separate arrays. For large query radii it would take hundreds of mostly empty probes, so a
-// coarse grid of f×f fine cells answers those instead. Every test is exact: the result is that of testing
-// each candidate against all samples, in Bridson's order.
+// Three grids index the samples, all aligned to the fine one. The fine grid (cell s = r_min/√2, so at most
+// one sample per cell) keeps x and y in separate arrays. For large query radii it would take hundreds of
+// mostly empty probes, so two coarse levels answer those instead: the lower of f×f fine cells (f the power
+// of two at or above r_largest / r_min, at most 8), the upper of 2f×2f. A query reads the level whose cells
+// suit its radius, and an overflowed cell sends it one level down. Every test is exact: the result is that
+// of testing each candidate against all samples, in the order the header documents.
+//
+// The active list is kept per tile of 2^t×2^t fine cells (about 96 px): the front works through one tile
+// at a time, so its grid cells and radius pixels stay in the core's cache.
 class Sampler {
  public:
   Sampler(const Image<float>& detail, const Image<uint8_t>& mask, const SamplerParams& params, Workspace& w)
@@ -115,34 +127,42 @@ class Sampler {
     const float r_largest = std::max(params.r_max, params.background_radius);
     cell_ = params.r_min / std::numbers::sqrt2_v<float>;
     inv_cell_ = 1.0f / cell_;
+    lower_shift_ = sampler_detail::lower_level_shift(params.r_min, r_largest);
+    levels_ = lower_shift_ > 0;
+    const int upper_cells = 1 << (lower_shift_ + 1);  // fine cells across an upper-level cell
     // Candidates land up to 2 r_largest outside the canvas; the radius image and the grids are padded so
     // that they can be looked up there without bounds checks (the padding is not samplable). Queries
-    // reach 3 r_largest + 0.01 from a sample.
+    // reach 3 r_largest + 0.01 from a sample. The fine grid's padding is a whole number of upper cells, so
+    // that every level's cell is a block of fine cells.
     border_ = int(std::ceil(2.0f * r_largest)) + 2;
     const float reach = 3.0f * r_largest + 1.0f;
     fine_collect_limit_ = 2.5f * params.r_min + 1.0f;
+    upper_collect_from_ = kUpperFromCells * float(upper_cells) * cell_;
     screen_exact_ = 1.45f * cell_;
     occupancy_check_below_ = params.r_min * 1.001f;
-    pad_ = int(std::ceil(reach * inv_cell_)) + 2;
-    grid_width_ = int(std::ceil(float(width_) * inv_cell_)) + 2 * pad_;
-    const int grid_height = int(std::ceil(float(height_) * inv_cell_)) + 2 * pad_;
+    pad_ = (int(std::ceil(reach * inv_cell_)) + 2 + upper_cells - 1) / upper_cells * upper_cells;
+    // +1: a position just below the canvas edge may round onto the next cell.
+    const int cells_x = int(std::ceil(float(width_) * inv_cell_)) + 1;
+    const int cells_y = int(std::ceil(float(height_) * inv_cell_)) + 1;
+    grid_width_ = cells_x + 2 * pad_;
+    const int grid_height = cells_y + 2 * pad_;
     const size_t cells = size_t(grid_width_) * size_t(grid_height);
     w_.grid_x.resize(cells + kCopyBlock);
     w_.grid_y.resize(cells + kCopyBlock);
     w_.grid_x.fill(kEmpty);
     w_.grid_y.fill(kEmpty);
-
-    factor_ = std::clamp(int(std::ceil(r_largest / params.r_min)), 1, 8);
-    if (factor_ > 1) {
-      coarse_cell_ = cell_ * float(factor_);
-      inv_coarse_cell_ = 1.0f / coarse_cell_;
-      coarse_pad_ = int(std::ceil(reach * inv_coarse_cell_)) + 2;
-      coarse_width_ = int(std::ceil(float(width_) * inv_coarse_cell_)) + 2 * coarse_pad_;
-      const int coarse_height = int(std::ceil(float(height_) * inv_coarse_cell_)) + 2 * coarse_pad_;
+    if (levels_) {
       // Slots at and past a cell's count are never read, so only the counts need clearing.
-      w_.coarse.resize(size_t(coarse_width_) * size_t(coarse_height));
-      w_.coarse_count.resize(w_.coarse.size());
-      w_.coarse_count.fill(0);
+      lower_width_ = (grid_width_ >> lower_shift_) + 1;
+      upper_width_ = (grid_width_ >> (lower_shift_ + 1)) + 1;
+      const size_t lower_cells = size_t(lower_width_) * size_t((grid_height >> lower_shift_) + 1);
+      const size_t upper_cells_total = size_t(upper_width_) * size_t((grid_height >> (lower_shift_ + 1)) + 1);
+      w_.lower.resize(lower_cells);
+      w_.lower_count.resize(lower_cells);
+      w_.lower_count.fill(0);
+      w_.upper.resize(upper_cells_total);
+      w_.upper_count.resize(upper_cells_total);
+      w_.upper_count.fill(0);
     }
 
     padded_width_ = width_ + 2 * border_;
@@ -161,20 +181,26 @@ class Sampler {
                                       params.r_max, params.r_min - params.r_max, outside);
     }
 
-    // One sample per fine cell bounds the count.
-    const size_t bound =
-        size_t(std::ceil(float(width_) * inv_cell_) * std::ceil(float(height_) * inv_cell_)) + 1;
+    // Active lists: one per tile, each with room for one sample per fine cell of its tile (the bound).
+    tile_shift_ = sampler_detail::tile_shift(cell_);
+    tiles_x_ = (cells_x >> tile_shift_) + 1;
+    const size_t tiles = size_t(tiles_x_) * size_t((cells_y >> tile_shift_) + 1);
+    tile_capacity_ = size_t(1) << (2 * tile_shift_);
+    w_.active.resize(tiles * tile_capacity_);
+    w_.tile_size.resize(tiles);
+    w_.tile_size.fill(0);
+    w_.tiles_open.resize((tiles + 63) / 64);
+    w_.tiles_open.fill(0);
     w_.seeds.clear();
-    w_.active.resize(bound);
     candidate_stride_ = (size_t(params.k) + kLanes - 1) / kLanes * kLanes;
     w_.candidates.resize(4 * candidate_stride_);
     w_.candidates.fill(0.0f);
     w_.hits.resize(kLanes);
     // collect() copies at most the fine cells of the box around a disk of radius `reach` grown by two
-    // coarse cells (and a coarse cell's slots past its count); a throw's accepted candidates join them.
-    const float span = 2.0f * (reach + 2.0f * cell_ * float(factor_)) * inv_cell_ + 4.0f;
+    // upper cells (and a cell's slots past its count); a throw's accepted candidates join them.
+    const float span = 2.0f * reach * inv_cell_ + 4.0f * float(upper_cells) + 4.0f;
     const size_t near_capacity =
-        std::min(cells, size_t(span * span)) + candidate_stride_ + CoarseCell::kSlots + kCopyBlock;
+        std::min(cells, size_t(span * span)) + candidate_stride_ + UpperCell::kSlots + kCopyBlock;
     w_.near_x.resize(near_capacity);
     w_.near_y.resize(near_capacity);
   }
@@ -197,15 +223,6 @@ class Sampler {
   // r(x) at a position up to border_ px outside the canvas, <= 0 where sampling is not allowed.
   float radius_at(float x, float y) const {
     return w_.radius[size_t(floor_int(y) + border_) * size_t(padded_width_) + size_t(floor_int(x) + border_)];
-  }
-
-  // Samples lie on the canvas (x, y >= 0), where truncation is floor.
-  size_t fine_index(float x, float y) const {
-    return size_t(int(y * inv_cell_) + pad_) * size_t(grid_width_) + size_t(int(x * inv_cell_) + pad_);
-  }
-  size_t coarse_index(float x, float y) const {
-    return size_t(int(y * inv_coarse_cell_) + coarse_pad_) * size_t(coarse_width_) +
-           size_t(int(x * inv_coarse_cell_) + coarse_pad_);
   }
 
   // Whether a sample closer than r lies in the 4×4 fine cells around (x, y), chosen on the side of the
@@ -234,32 +251,46 @@ class Sampler {
     return insert(x, y, r);
   }
 
+  template <class Cell>
+  static void add_to_cell(Cell& cell, uint8_t& count, float x, float y) {
+    if (count < Cell::kSlots) {
+      cell.x[count] = x;
+      cell.y[count] = y;
+    }
+    count += count <= Cell::kSlots;  // saturates at kSlots + 1 = overflowed
+  }
+
   // Adds a sample known to be conflict-free. False only if rounding put it in an occupied cell.
   bool insert(float x, float y, float r) {
-    const size_t cell = fine_index(x, y);
+    // Samples lie on the canvas (x, y >= 0), where truncation is floor.
+    const int col = int(x * inv_cell_), row = int(y * inv_cell_);
+    const size_t cell = size_t(row + pad_) * size_t(grid_width_) + size_t(col + pad_);
     // Two samples in one cell lie less than its diagonal (r_min, up to rounding) apart, so where r is
     // larger the conflict test has ruled that out already; at r_min itself rounding might not.
     if (r < occupancy_check_below_ && w_.grid_x[cell] != kEmpty) return false;
     w_.grid_x[cell] = x;
     w_.grid_y[cell] = y;
-    if (factor_ > 1) {
-      const size_t at = coarse_index(x, y);
-      uint8_t& count = w_.coarse_count[at];
-      if (count < CoarseCell::kSlots) {
-        w_.coarse[at].x[count] = x;
-        w_.coarse[at].y[count] = y;
-      }
-      count += count <= CoarseCell::kSlots;  // saturates at kSlots + 1 = overflowed
+    if (levels_) {
+      const int lower_row = (row + pad_) >> lower_shift_, lower_col = (col + pad_) >> lower_shift_;
+      const size_t lower = size_t(lower_row) * size_t(lower_width_) + size_t(lower_col);
+      add_to_cell(w_.lower[lower], w_.lower_count[lower], x, y);
+      const size_t upper = size_t(lower_row >> 1) * size_t(upper_width_) + size_t(lower_col >> 1);
+      add_to_cell(w_.upper[upper], w_.upper_count[upper], x, y);
     }
-    w_.active[active_size_++] = ActiveSample{x, y, r};
+    const size_t tile = size_t(row >> tile_shift_) * size_t(tiles_x_) + size_t(col >> tile_shift_);
+    uint32_t& size = w_.tile_size[tile];
+    if (size == 0) w_.tiles_open[tile >> 6] |= uint64_t(1) << (tile & 63);
+    w_.active[tile * tile_capacity_ + size++] = ActiveSample{x, y, r};
+    ++active_size_;
     w_.seeds.push_back(Seed{{x, y}, r, 0.0f});  // detail: filled in at the end, off the critical path
     return true;
   }
 
-  // Copies the fine-grid cells [col0, col1] of a row whole (empty cells hold far-away points), in blocks
-  // of kCopyBlock: both the grid and near_x/near_y have that much slack past their ends.
+  // Copies the fine-grid cells [col0, col1] of a row of the padded grid whole (empty cells hold far-away
+  // points), in blocks of kCopyBlock: both the grid and near_x/near_y have that much slack past their
+  // ends.
   size_t copy_fine_row(int row, int col0, int col1, size_t n) const {
-    const size_t base = size_t(row + pad_) * size_t(grid_width_) + size_t(pad_) + size_t(col0);
+    const size_t base = size_t(row) * size_t(grid_width_) + size_t(col0);
     const size_t count = size_t(col1 - col0 + 1);
     const float* xs = w_.grid_x.data() + base;
     const float* ys = w_.grid_y.data() + base;
@@ -272,43 +303,94 @@ class Sampler {
     return n + count;
   }
 
+  // Copies the samples of lower-level cell (row, col): its slots, or its fine cells if it overflowed.
+  size_t copy_lower_cell(int row, int col, size_t n) const {
+    const size_t at = size_t(row) * size_t(lower_width_) + size_t(col);
+    const uint32_t count = w_.lower_count[at];
+    if (count > LowerCell::kSlots) [[unlikely]] {
+      const int side = 1 << lower_shift_;
+      for (int sub = 0; sub < side; ++sub)
+        n = copy_fine_row(row * side + sub, col * side, col * side + side - 1, n);
+      return n;
+    }
+    // All slots, in use or not (a fixed-size copy); only the first `count` are kept.
+    std::memcpy(w_.near_x.data() + n, w_.lower[at].x, sizeof(LowerCell::x));
+    std::memcpy(w_.near_y.data() + n, w_.lower[at].y, sizeof(LowerCell::y));
+    return n + count;
+  }
+
   // Fills near_x/near_y with every sample closer than rho to (x, y), among others, and returns the count:
-  // the contents of the grid cells of the disk's bounding box, fine cells up to fine_collect_limit_
-  // (empty ones give far-away points), coarse ones beyond. The box holds a few more points than the disk,
-  // but its rows all have the same length, which the branch predictor learns: over the disk's rows of
-  // varying length the loop exits mispredicted and cost more than the extra tests. The conflict tests
-  // filter exactly; filtering here as well would cost a test per point for a few fewer.
+  // the contents of the grid cells of the disk's bounding box, on the fine grid up to fine_collect_limit_
+  // (empty cells give far-away points), on the upper level from upper_collect_from_, on the lower level
+  // between. The box holds a few more points than the disk, but its rows all have the same length, which
+  // the branch predictor learns: over the disk's rows of varying length the loop exits mispredicted and
+  // cost more than the extra tests. The conflict tests filter exactly.
   size_t collect(float x, float y, float rho) {
-    if (factor_ == 1 || rho <= fine_collect_limit_) {
-      const int row0 = floor_int((y - rho) * inv_cell_), row1 = floor_int((y + rho) * inv_cell_);
-      const int col0 = floor_int((x - rho) * inv_cell_), col1 = floor_int((x + rho) * inv_cell_);
-      size_t n = 0;
+    // Padded fine-grid coordinates of the box; every level's cell is a block of them.
+    const int row0 = floor_int((y - rho) * inv_cell_) + pad_, row1 = floor_int((y + rho) * inv_cell_) + pad_;
+    const int col0 = floor_int((x - rho) * inv_cell_) + pad_, col1 = floor_int((x + rho) * inv_cell_) + pad_;
+    size_t n = 0;
+    if (!levels_ || rho <= fine_collect_limit_) {
       for (int row = row0; row <= row1; ++row) n = copy_fine_row(row, col0, col1, n);
       return n;
     }
-    const int row0 = floor_int((y - rho) * inv_coarse_cell_), row1 = floor_int((y + rho) * inv_coarse_cell_);
-    const int col0 = floor_int((x - rho) * inv_coarse_cell_), col1 = floor_int((x + rho) * inv_coarse_cell_);
     float* __restrict near_x = w_.near_x.data();
     float* __restrict near_y = w_.near_y.data();
-    size_t n = 0;
-    for (int row = row0; row <= row1; ++row) {
-      const size_t base = size_t(row + coarse_pad_) * size_t(coarse_width_) + size_t(coarse_pad_);
-      const CoarseCell* __restrict cells = w_.coarse.data() + base;
-      const uint8_t* __restrict counts = w_.coarse_count.data() + base;
-      for (int col = col0; col <= col1; ++col) {
+    if (rho < upper_collect_from_) {
+      const int first_col = col0 >> lower_shift_, last_col = col1 >> lower_shift_;
+      for (int row = row0 >> lower_shift_; row <= row1 >> lower_shift_; ++row) {
+        const size_t base = size_t(row) * size_t(lower_width_);
+        const LowerCell* __restrict cells = w_.lower.data() + base;
+        const uint8_t* __restrict counts = w_.lower_count.data() + base;
+        for (int col = first_col; col <= last_col; ++col) {
+          const uint32_t count = counts[col];
+          if (count > LowerCell::kSlots) [[unlikely]] {
+            n = copy_lower_cell(row, col, n);
+            continue;
+          }
+          std::memcpy(near_x + n, cells[col].x, sizeof(LowerCell::x));
+          std::memcpy(near_y + n, cells[col].y, sizeof(LowerCell::y));
+          n += count;
+        }
+      }
+      return n;
+    }
+    const int shift = lower_shift_ + 1;
+    const int first_col = col0 >> shift, last_col = col1 >> shift;
+    for (int row = row0 >> shift; row <= row1 >> shift; ++row) {
+      const size_t base = size_t(row) * size_t(upper_width_);
+      const UpperCell* __restrict cells = w_.upper.data() + base;
+      const uint8_t* __restrict counts = w_.upper_count.data() + base;
+      for (int col = first_col; col <= last_col; ++col) {
         const uint32_t count = counts[col];
-        if (count > CoarseCell::kSlots) [[unlikely]] {  // overflowed: its f×f fine cells hold its samples
-          for (int sub = 0; sub < factor_; ++sub)
-            n = copy_fine_row(row * factor_ + sub, col * factor_, col * factor_ + factor_ - 1, n);
+        if (count > UpperCell::kSlots) [[unlikely]] {  // overflowed: its 2×2 lower cells hold its samples
+          for (int sub = 0; sub < 4; ++sub) n = copy_lower_cell(2 * row + (sub >> 1), 2 * col + (sub & 1), n);
           continue;
         }
-        // All slots, in use or not (a fixed-size copy); only the first `count` are kept.
-        std::memcpy(near_x + n, cells[col].x, sizeof(cells[col].x));
-        std::memcpy(near_y + n, cells[col].y, sizeof(cells[col].y));
+        std::memcpy(near_x + n, cells[col].x, sizeof(UpperCell::x));
+        std::memcpy(near_y + n, cells[col].y, sizeof(UpperCell::y));
         n += count;
       }
     }
     return n;
+  }
+
+  // Removes a uniformly random sample from the active list of the current tile, moving first to the
+  // lowest-numbered tile with active samples when the current one has none. active_size_ must be > 0.
+  ActiveSample take_active() {
+    if (w_.tile_size[tile_] == 0) {
+      size_t word = 0;
+      while (w_.tiles_open[word] == 0) ++word;
+      tile_ = word * 64 + size_t(std::countr_zero(w_.tiles_open[word]));
+    }
+    ActiveSample* list = w_.active.data() + tile_ * tile_capacity_;
+    uint32_t& size = w_.tile_size[tile_];
+    const size_t pick = rng_.below(size);
+    const ActiveSample parent = list[pick];
+    list[pick] = list[--size];
+    if (size == 0) w_.tiles_open[tile_ >> 6] &= ~(uint64_t(1) << (tile_ & 63));
+    --active_size_;
+    return parent;
   }
 
   // Bridson's loop: an active sample p throws k candidates into its annulus and retires. Every sample
@@ -325,9 +407,7 @@ class Sampler {
     float* cr2 = cr + candidate_stride_;
     const sampler_detail::RadiusImage radius{w_.radius.data(), padded_width_, border_};
     while (active_size_ > 0) {
-      const size_t pick = rng_.below(uint32_t(active_size_));
-      const ActiveSample parent = w_.active[pick];
-      w_.active[pick] = w_.active[--active_size_];
+      const ActiveSample parent = take_active();
       const float px = parent.x, py = parent.y, r = parent.radius;
       candidates_ += k;
       const float largest =
@@ -385,31 +465,6 @@ class Sampler {
       }
   }
 
-  // Clears the bits of `open` of the pixels whose centres lie inside the seed's disk.
-  void paint(const Seed& s) {
-    const float r = s.radius;
-    const int y0 = std::max(0, ceil_int(s.position.y - r - 0.5f));
-    const int y1 = std::min(height_ - 1, floor_int(s.position.y + r - 0.5f));
-    uint64_t* words = w_.open.data();
-    for (int y = y0; y <= y1; ++y) {
-      const float dy = float(y) + 0.5f - s.position.y;
-      const float half = std::sqrt(std::max(r * r - dy * dy, 0.0f));
-      const int x0 = std::max(0, ceil_int(s.position.x - half - 0.5f));
-      const int x1 = std::min(width_ - 1, floor_int(s.position.x + half - 0.5f));
-      if (x1 < x0) continue;
-      const size_t first = size_t(y) * size_t(width_) + size_t(x0), last = first + size_t(x1 - x0);
-      const size_t w0 = first >> 6, w1 = last >> 6;
-      const uint64_t from = ~uint64_t(0) << (first & 63), to = ~uint64_t(0) >> (63 - (last & 63));
-      if (w0 == w1) {
-        words[w0] &= ~(from & to);
-        continue;
-      }
-      words[w0] &= ~from;
-      for (size_t w = w0 + 1; w < w1; ++w) words[w] = 0;
-      words[w1] &= ~to;
-    }
-  }
-
   // Raster scan for samplable pixels no disk covers; a new front starts at each one whose own disk is
   // empty. Disconnected regions and thin parts the annulus jumped over get their samples here. `open`
   // holds one bit per pixel, so that the paint stays in cache.
@@ -425,7 +480,10 @@ class Sampler {
     if (pixels % 64 != 0) words[word_count - 1] &= ~uint64_t(0) >> (64 - pixels % 64);
     size_t painted = 0;
     const auto paint_new = [&] {
-      for (; painted < w_.seeds.size(); ++painted) paint(w_.seeds[painted]);
+      for (; painted < w_.seeds.size(); ++painted) {
+        const Seed& s = w_.seeds[painted];
+        sampler_detail::clear_disk_bits(words, width_, height_, s.position.x, s.position.y, s.radius);
+      }
     };
     paint_new();
     for (size_t w = 0; w < word_count; ++w)
@@ -451,14 +509,18 @@ class Sampler {
   float cell_ = 1.0f, inv_cell_ = 1.0f;
   int border_ = 0, padded_width_ = 0;   // of the radius image w_.radius
   int pad_ = 0, grid_width_ = 0;        // of the fine grid w_.grid_x, w_.grid_y
-  float fine_collect_limit_ = 0.0f;     // collect() reads the fine grid up to this radius, the coarse beyond
+  float fine_collect_limit_ = 0.0f;     // collect() reads the fine grid up to this radius,
+  float upper_collect_from_ = 0.0f;     // the upper level from this one, the lower level between
   float screen_exact_ = 0.0f;           // screen_conflict is exact up to this radius
   float occupancy_check_below_ = 0.0f;  // insert() checks the fine cell for samples of smaller radius
-  int factor_ = 1;                      // coarse cell = factor_ × factor_ fine cells
-  float coarse_cell_ = 1.0f, inv_coarse_cell_ = 1.0f;
-  int coarse_pad_ = 0, coarse_width_ = 0;
-  size_t active_size_ = 0;
-  size_t candidate_stride_ = 0;  // candidate slots per array (k rounded up to kLanes)
+  bool levels_ = false;                 // whether the coarse levels exist (r_largest > r_min)
+  int lower_shift_ = 0;                 // a lower cell is 2^lower_shift_ fine cells across, an upper twice that
+  int lower_width_ = 0, upper_width_ = 0;
+  int tile_shift_ = 0, tiles_x_ = 0;    // a tile is 2^tile_shift_ fine cells across
+  size_t tile_capacity_ = 0;            // active-list slots per tile: one per fine cell
+  size_t tile_ = 0;                     // the tile whose active list the front draws from
+  size_t active_size_ = 0;              // active samples, all tiles together
+  size_t candidate_stride_ = 0;         // candidate slots per array (k rounded up to kLanes)
   size_t candidates_ = 0, restarts_ = 0;
 };
 

@@ -52,32 +52,38 @@ inline float sample_radius(float detail, const SamplerParams& params) {
 /// when that is > 0; other pixels are not samplable.
 ///
 /// Algorithm: Bridson's active list over a background grid of cell s = r_min/√2 (so a cell holds at most
-/// one sample). A uniformly random active sample p with radius r' = r(p) throws k candidates c, uniform in
-/// angle and in distance over the annulus [r', 2r'], then leaves the list. A candidate is accepted when it
-/// lies on a samplable pixel and no sample q has |c − q| < r(c) (and, against float rounding, its fine
-/// cell (⌊x/s⌋, ⌊y/s⌋) is free). The samples searched are those of the grid cells a disk of radius
-/// 2r' + max r(c) around p overlaps (the dissertation's ⌈r'/(r_min/√2)⌉ + 1 cells, tightened to the
-/// exact set); the check uses the candidate's own radius, not r', which is what makes the spacing
-/// guarantee hold where the radius varies. When the front dies out, a raster scan looks for samplable
-/// pixels that no seed's disk (radius r(q)) covers and starts a new front from a point jittered inside
-/// each one whose own disk is empty: every connected region gets samples, whatever its shape.
+/// one sample). The list is kept per tile of 2^t × 2^t grid cells, t = sampler_detail::tile_shift(s)
+/// (about 96 px; a sample belongs to the tile of its cell (⌊x/s⌋, ⌊y/s⌋)): parents are drawn from one
+/// tile's list until it is empty, then from the first tile in raster order with active samples, so that
+/// the front works in cache. A uniformly random active sample p of that tile, with radius r' = r(p),
+/// throws k candidates c, uniform in angle and in distance over the annulus [r', 2r'], then leaves the
+/// list. A candidate is accepted when it lies on a samplable pixel and no sample q has |c − q| < r(c)
+/// (and, against float rounding, its fine cell (⌊x/s⌋, ⌊y/s⌋) is free). The samples searched are those
+/// of the grid cells a disk of radius 2r' + max r(c) around p overlaps (the dissertation's
+/// ⌈r'/(r_min/√2)⌉ + 1 cells, tightened to the exact set); the check uses the candidate's own radius, not
+/// r', which is what makes the spacing guarantee hold where the radius varies. When the front dies out,
+/// a raster scan looks for samplable pixels that no seed's disk (radius r(q)) covers and starts a new
+/// front from a point jittered inside each one whose own disk is empty: every connected region gets
+/// samples, whatever its shape.
 ///
 /// Random stream (all from Rng(seed, 0x5eed)): the first sample tries up to 64 points (uniform() · W,
-/// uniform() · H); each throw takes below(active count) for the parent, then next() as its key, and
-/// candidate t (t = 0..k−1) is at angle 2π(⌊h / 2^20⌋ + ½)/4096 and distance r'(1 + (h mod 2^20)/2^20)
-/// with h = sampler_detail::candidate_bits(key, t); the gap scan jitters x, then y, by uniform(0.25, 0.75).
+/// uniform() · H); each throw takes below(n), n the size of the tile's list, for the parent (whose slot
+/// the list's last sample then takes), then next() as its key, and candidate t (t = 0..k−1) is at angle
+/// 2π(⌊h / 2^20⌋ + ½)/4096 and distance r'(1 + (h mod 2^20)/2^20) with h =
+/// sampler_detail::candidate_bits(key, t); the gap scan jitters x, then y, by uniform(0.25, 0.75).
 ///
 /// Guarantees (up to float rounding, 1e-4 px):
 ///  - spacing: every pair of seeds p ≠ q has |p − q| ≥ min(r(p), r(q)); in fact each seed is at least its
 ///    own radius away from every seed inserted before it;
 ///  - every seed lies on a samplable pixel; Seed::radius = r(position), Seed::detail = clamp_detail(detail);
-///  - coverage (fill_gaps): every samplable pixel centre x has a seed q with |x − q| < max(r(q), r(x) +
-///  0.36),
-///    so no pixel is farther than 2·r(x) from a seed unless the radius halves within r_max of it;
+///  - coverage (fill_gaps): every samplable pixel centre x has a seed q with
+///    |x − q| < max(r(q), r(x) + 0.36), so no pixel is farther than 2·r(x) from a seed unless the radius
+///    halves within r_max of it;
 ///  - determinism: the same images and params give the same seeds in the same order, on every x86-64
 ///    machine (the vectorised loops round alike on every instruction set).
-/// Cost: per parent, one pass over the grid cells near it and k candidate tests vectorised over the
-/// candidates (AVX-512, AVX2 or SSE2, chosen at run time); no allocation inside the loops. The scratch
+/// Cost: per parent, one pass over the grid cells near it (on the fine grid or one of two coarser levels,
+/// whichever suits the radius) and k candidate tests vectorised over the candidates (AVX-512, AVX2 or
+/// SSE2, chosen at run time); no allocation inside the loops. The scratch
 /// memory (about 9 bytes per canvas pixel) stays with the calling thread for its next call: page faults
 /// of a fresh 1024² grid otherwise rival the sampling.
 ///

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <numbers>
 
 namespace relievo::sampler_detail {
 
@@ -60,6 +61,23 @@ uint32_t survivors(const int32_t* hit, const float* radius);
 
 /// Bit i set where bytes[i] != 0, for i < n <= 64.
 uint64_t nonzero_bits(const uint8_t* bytes, size_t n);
+
+/// log2 of the lower coarse level's cell in fine cells: the power of two at or above r_largest / r_min,
+/// at most 8 (the upper level's cell is twice as wide). 0 means the fine grid alone.
+inline int lower_level_shift(float r_min, float r_largest) {
+  const float ratio = r_largest / r_min;
+  int shift = 0;
+  while (shift < 3 && float(1 << shift) < ratio) ++shift;
+  return shift;
+}
+
+/// log2 of a tile's side in fine cells of side `cell` px: the power of two nearest to 96 px, from 2 to
+/// 2^10 cells. The front draws its parents from one tile's active list at a time.
+inline int tile_shift(float cell) {
+  int shift = 1;
+  while (shift < 10 && float(1 << shift) * cell * std::numbers::sqrt2_v<float> < 96.0f) ++shift;
+  return shift;
+}
 
 /// ⌈v⌉ and ⌊v⌋ for |v| < 2^31, without the library call baseline x86-64 needs for rounding.
 inline int ceil_int(float v) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <set>
 #include <utility>
@@ -25,6 +26,7 @@ class ReferenceSampler {
       : detail_(detail), mask_(mask), params_(params), rng_(params.seed, 0x5eed) {
     cell_ = params.r_min / std::numbers::sqrt2_v<float>;
     inv_cell_ = 1.0f / cell_;
+    tile_shift_ = sampler_detail::tile_shift(cell_);
   }
 
   std::vector<Seed> run() {
@@ -82,19 +84,29 @@ class ReferenceSampler {
       const float dx = q.position.x - x, dy = q.position.y - y;
       if (dx * dx + dy * dy < r * r) return false;
     }
-    if (!cells_.insert({int(x * inv_cell_), int(y * inv_cell_)}).second) return false;
-    active_.push_back(uint32_t(seeds_.size()));
+    const int col = int(x * inv_cell_), row = int(y * inv_cell_);
+    if (!cells_.insert({col, row}).second) return false;
+    active_[{row >> tile_shift_, col >> tile_shift_}].push_back(uint32_t(seeds_.size()));
     const int px = int(x), py = int(y);
     seeds_.push_back(Seed{{x, y}, r, clamp_detail(detail_(px, py))});
     return true;
   }
 
+  // Parents come from one tile's list until it is empty, then from the first tile in raster order that
+  // has active samples.
   void front() {
-    while (!active_.empty()) {
-      const size_t pick = rng_.below(uint32_t(active_.size()));
-      const Seed parent = seeds_[active_[pick]];
-      active_[pick] = active_.back();
-      active_.pop_back();
+    auto tile = active_.end();
+    while (true) {
+      if (tile == active_.end() || tile->second.empty()) {
+        std::erase_if(active_, [](const auto& entry) { return entry.second.empty(); });
+        if (active_.empty()) return;
+        tile = active_.begin();
+      }
+      std::vector<uint32_t>& list = tile->second;
+      const size_t pick = rng_.below(uint32_t(list.size()));
+      const Seed parent = seeds_[list[pick]];
+      list[pick] = list.back();
+      list.pop_back();
       const uint32_t key = rng_.next();
       for (int t = 0; t < params_.k; ++t) {
         const uint32_t bits = sampler_detail::candidate_bits(key, uint32_t(t));
@@ -127,7 +139,8 @@ class ReferenceSampler {
   Rng rng_;
   float cell_ = 1.0f, inv_cell_ = 1.0f;
   std::vector<Seed> seeds_;
-  std::vector<uint32_t> active_;
+  int tile_shift_ = 0;
+  std::map<std::pair<int, int>, std::vector<uint32_t>> active_;  // per tile (row, column)
   std::set<std::pair<int, int>> cells_;
 };
 
