@@ -30,6 +30,7 @@ constexpr int kDirectionBits = 12;
 constexpr float kEmpty = -1.0e7f;         // empty grid slots hold a position this far away: never a conflict
 constexpr float kMaxRadiusRatio = 64.0f;  // grids and paddings grow with r_max / r_min
 constexpr size_t kCopyBlock = 8;          // floats copied at a time from a fine-grid row
+constexpr size_t kKeepSlack = 16;         // floats keep_near may write past the points it keeps
 // collect() reads the upper level for query radii of at least this many upper cells.
 constexpr float kUpperFromCells = 1.0f;
 
@@ -199,8 +200,8 @@ class Sampler {
     // collect() copies at most the fine cells of the box around a disk of radius `reach` grown by two
     // upper cells (and a cell's slots past its count); a throw's accepted candidates join them.
     const float span = 2.0f * reach * inv_cell_ + 4.0f * float(upper_cells) + 4.0f;
-    const size_t near_capacity =
-        std::min(cells, size_t(span * span)) + candidate_stride_ + UpperCell::kSlots + kCopyBlock;
+    const size_t near_capacity = std::min(cells, size_t(span * span)) + candidate_stride_ +
+                                 UpperCell::kSlots + kCopyBlock + kKeepSlack;
     w_.near_x.resize(near_capacity);
     w_.near_y.resize(near_capacity);
   }
@@ -421,8 +422,11 @@ class Sampler {
           if (cr[t] > 0.0f && !screen_conflict(cx[t], cy[t], cr[t])) insert(cx[t], cy[t], cr[t]);
         continue;
       }
-      // Candidates lie less than 2r from p; the margin covers rounding.
-      size_t n = collect(px, py, 2.0f * r + largest + 0.01f);
+      // Candidates lie less than 2r from p; the margin covers rounding. Of the box's contents, only the
+      // samples within the disk can conflict: the conflict tests then take about half as many.
+      const float reach = 2.0f * r + largest + 0.01f;
+      size_t n = sampler_detail::keep_near(w_.near_x.data(), w_.near_y.data(), collect(px, py, reach), px, py,
+                                           reach);
       for (size_t first = 0; first < k; first += kLanes) {
         sampler_detail::conflict_lanes(cx + first, cy + first, cr2 + first, w_.near_x.data(),
                                        w_.near_y.data(), n, w_.hits.data());

@@ -1,6 +1,7 @@
 #include "strokes/sampler_kernels.h"
 
 #include "strokes/poisson_sampler.h"
+#include "strokes/sampler_avx512.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -8,10 +9,13 @@
 
 // Function multi-versioning: GCC and Clang on x86-64 with an ifunc-capable C library build each
 // RELIEVO_SIMD_CLONES function for every listed instruction set and pick one when the program loads.
+// The portable loops the explicit AVX-512 kernels replace are cloned for AVX2 and the baseline only.
 #if defined(__x86_64__) && defined(__gnu_linux__) && !defined(__clang_analyzer__)
 #define RELIEVO_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#define RELIEVO_SIMD_CLONES_BELOW_AVX512 __attribute__((target_clones("avx2", "default")))
 #else
 #define RELIEVO_SIMD_CLONES
+#define RELIEVO_SIMD_CLONES_BELOW_AVX512
 #endif
 
 namespace relievo::sampler_detail {
@@ -31,8 +35,8 @@ void conflict_lanes(const float* __restrict cx, const float* __restrict cy, cons
   for (size_t t = 0; t < kLanes; ++t) hit[t] = lanes[t];
 }
 
-RELIEVO_SIMD_CLONES
-float throw_candidates(const Throw& parent, const RadiusImage& radius, const float* __restrict dir_x,
+RELIEVO_SIMD_CLONES_BELOW_AVX512
+float throw_candidates_portable(const Throw& parent, const RadiusImage& radius, const float* __restrict dir_x,
                        const float* __restrict dir_y, size_t count, float* __restrict cx,
                        float* __restrict cy, float* __restrict cr, float* __restrict cr2) {
   const float px = parent.x, py = parent.y, r = parent.radius;
@@ -56,6 +60,28 @@ float throw_candidates(const Throw& parent, const RadiusImage& radius, const flo
   float result = 0.0f;
   for (size_t t = 0; t < kLanes; ++t) result = result > largest[t] ? result : largest[t];
   return result;
+}
+
+float throw_candidates(const Throw& parent, const RadiusImage& radius, const float* dir_x, const float* dir_y,
+                       size_t count, float* cx, float* cy, float* cr, float* cr2) {
+  if (has_avx512()) return throw_candidates_avx512(parent, radius, dir_x, dir_y, count, cx, cy, cr, cr2);
+  return throw_candidates_portable(parent, radius, dir_x, dir_y, count, cx, cy, cr, cr2);
+}
+
+size_t keep_near_portable(float* __restrict qx, float* __restrict qy, size_t n, float x, float y, float rho) {
+  size_t kept = 0;
+  for (size_t j = 0; j < n; ++j) {
+    const float px = qx[j], py = qy[j], dx = px - x, dy = py - y;
+    qx[kept] = px;
+    qy[kept] = py;
+    kept += size_t(dx * dx + dy * dy < rho * rho);
+  }
+  return kept;
+}
+
+size_t keep_near(float* qx, float* qy, size_t n, float x, float y, float rho) {
+  if (has_avx512()) return keep_near_avx512(qx, qy, n, x, y, rho);
+  return keep_near_portable(qx, qy, n, x, y, rho);
 }
 
 void fill_radius_row(float* __restrict row, const float* __restrict detail, const uint8_t* __restrict mask,

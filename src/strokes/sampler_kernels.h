@@ -40,6 +40,17 @@ struct RadiusImage {
 float throw_candidates(const Throw& parent, const RadiusImage& radius, const float* dir_x, const float* dir_y,
                        size_t count, float* cx, float* cy, float* cr, float* cr2);
 
+/// throw_candidates in plain loops, vectorised by the compiler (for AVX2 or the baseline): the same
+/// results, bit for bit, as the AVX-512 kernel throw_candidates uses where the processor has it.
+float throw_candidates_portable(const Throw& parent, const RadiusImage& radius, const float* dir_x,
+                                const float* dir_y, size_t count, float* cx, float* cy, float* cr, float* cr2);
+
+/// Keeps, in order and in place, the points (qx[j], qy[j]) of j < n that lie closer than rho to (x, y)
+/// (d² < rho², in float) and returns their count. Both arrays need 16 floats of room past n.
+size_t keep_near(float* qx, float* qy, size_t n, float x, float y, float rho);
+/// keep_near in a plain loop: the same result where AVX-512 is missing.
+size_t keep_near_portable(float* qx, float* qy, size_t n, float x, float y, float rho);
+
 /// The random bits of candidate t of a throw: a 32-bit finaliser of a Weyl sequence on the throw's key.
 inline uint32_t candidate_bits(uint32_t key, uint32_t t) {
   uint32_t h = key + (t + 1u) * 0x9e3779b9u;

@@ -1,0 +1,99 @@
+#include "strokes/sampler_avx512.h"
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+// GCC 12's AVX-512 intrinsics start some results from deliberately undefined registers
+// (_mm512_undefined_ps), which its uninitialised-use warnings flag once they are inlined here.
+#if !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#include <immintrin.h>
+#define RELIEVO_AVX512 __attribute__((target("avx512f")))
+#define RELIEVO_HAS_AVX512_KERNELS 1
+#else
+#define RELIEVO_HAS_AVX512_KERNELS 0
+#endif
+
+namespace relievo::sampler_detail {
+
+#if RELIEVO_HAS_AVX512_KERNELS
+
+bool has_avx512() {
+  static const bool available = __builtin_cpu_supports("avx512f");
+  return available;
+}
+
+RELIEVO_AVX512
+float throw_candidates_avx512(const Throw& parent, const RadiusImage& radius, const float* dir_x,
+                              const float* dir_y, size_t count, float* cx, float* cy, float* cr, float* cr2) {
+  const float* values = radius.values + radius.border * radius.stride + radius.border;
+  const __m512 px = _mm512_set1_ps(parent.x), py = _mm512_set1_ps(parent.y);
+  const __m512 r = _mm512_set1_ps(parent.radius);
+  const __m512i key = _mm512_set1_epi32(int(parent.key)), stride = _mm512_set1_epi32(int(radius.stride));
+  const __m512i weyl = _mm512_set1_epi32(int(0x9e3779b9u)), low_bits = _mm512_set1_epi32(0xfffff);
+  const __m512i mix1 = _mm512_set1_epi32(int(0x85ebca6bu)), mix2 = _mm512_set1_epi32(int(0xc2b2ae35u));
+  const __m512 one = _mm512_set1_ps(1.0f), step = _mm512_set1_ps(1.0f / 1048576.0f);
+  __m512i index = _mm512_setr_epi32(1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16);  // t + 1
+  __m512 largest = _mm512_setzero_ps();
+  for (size_t t = 0; t < count; t += 16) {
+    // candidate_bits, lane by lane.
+    __m512i h = _mm512_add_epi32(key, _mm512_mullo_epi32(index, weyl));
+    index = _mm512_add_epi32(index, _mm512_set1_epi32(16));
+    h = _mm512_xor_si512(h, _mm512_srli_epi32(h, 16));
+    h = _mm512_mullo_epi32(h, mix1);
+    h = _mm512_xor_si512(h, _mm512_srli_epi32(h, 13));
+    h = _mm512_mullo_epi32(h, mix2);
+    h = _mm512_xor_si512(h, _mm512_srli_epi32(h, 16));
+    const __m512i direction = _mm512_srli_epi32(h, 20);
+    const __m512 fraction = _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_and_si512(h, low_bits)), step);
+    const __m512 distance = _mm512_mul_ps(r, _mm512_add_ps(one, fraction));
+    const __m512 dx = _mm512_i32gather_ps(direction, dir_x, 4), dy = _mm512_i32gather_ps(direction, dir_y, 4);
+    const __m512 x = _mm512_add_ps(px, _mm512_mul_ps(dx, distance));
+    const __m512 y = _mm512_add_ps(py, _mm512_mul_ps(dy, distance));
+    const __m512i column = _mm512_cvt_roundps_epi32(x, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+    const __m512i row = _mm512_cvt_roundps_epi32(y, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+    const __m512i pixel = _mm512_add_epi32(_mm512_mullo_epi32(row, stride), column);
+    const __m512 rc = _mm512_i32gather_ps(pixel, values, 4);
+    _mm512_storeu_ps(cx + t, x);
+    _mm512_storeu_ps(cy + t, y);
+    _mm512_storeu_ps(cr + t, rc);
+    _mm512_storeu_ps(cr2 + t, _mm512_mul_ps(rc, rc));
+    largest = _mm512_max_ps(largest, rc);
+  }
+  return _mm512_reduce_max_ps(largest);
+}
+
+RELIEVO_AVX512
+size_t keep_near_avx512(float* qx, float* qy, size_t n, float x, float y, float rho) {
+  const __m512 cx = _mm512_set1_ps(x), cy = _mm512_set1_ps(y), rho2 = _mm512_set1_ps(rho * rho);
+  size_t kept = 0;
+  for (size_t j = 0; j < n; j += 16) {
+    const __mmask16 lanes = n - j >= 16 ? __mmask16(0xffff) : __mmask16((1u << (n - j)) - 1u);
+    const __m512 px = _mm512_maskz_loadu_ps(lanes, qx + j), py = _mm512_maskz_loadu_ps(lanes, qy + j);
+    const __m512 dx = _mm512_sub_ps(px, cx), dy = _mm512_sub_ps(py, cy);
+    const __m512 d2 = _mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy));
+    const __mmask16 near = _mm512_mask_cmp_ps_mask(lanes, d2, rho2, _CMP_LT_OQ);
+    // Compress into a register, then store whole: the memory form of compress is slow on some cores.
+    _mm512_storeu_ps(qx + kept, _mm512_maskz_compress_ps(near, px));
+    _mm512_storeu_ps(qy + kept, _mm512_maskz_compress_ps(near, py));
+    kept += size_t(__builtin_popcount(unsigned(near)));
+  }
+  return kept;
+}
+
+#else
+
+bool has_avx512() { return false; }
+
+float throw_candidates_avx512(const Throw& parent, const RadiusImage& radius, const float* dir_x,
+                              const float* dir_y, size_t count, float* cx, float* cy, float* cr, float* cr2) {
+  return throw_candidates_portable(parent, radius, dir_x, dir_y, count, cx, cy, cr, cr2);
+}
+
+size_t keep_near_avx512(float* qx, float* qy, size_t n, float x, float y, float rho) {
+  return keep_near_portable(qx, qy, n, x, y, rho);
+}
+
+#endif
+
+}  // namespace relievo::sampler_detail

@@ -1,0 +1,22 @@
+// Internal to the Poisson sampler: its kernels written out for AVX-512 (the compiler does not use the
+// hardware gathers on its own), for the dispatchers in sampler_kernels.cpp. Each gives the same bits as
+// its portable loop: the same IEEE operations in the same order, no fused multiply-add.
+#pragma once
+
+#include <cstddef>
+
+#include "strokes/sampler_kernels.h"
+
+namespace relievo::sampler_detail {
+
+/// Whether this processor runs the kernels below (AVX-512 F, detected once).
+bool has_avx512();
+
+/// throw_candidates with hardware gathers for the direction table and the radius image.
+float throw_candidates_avx512(const Throw& parent, const RadiusImage& radius, const float* dir_x,
+                              const float* dir_y, size_t count, float* cx, float* cy, float* cr, float* cr2);
+
+/// keep_near with compress instructions, 16 points at a time.
+size_t keep_near_avx512(float* qx, float* qy, size_t n, float x, float y, float rho);
+
+}  // namespace relievo::sampler_detail

@@ -1,0 +1,103 @@
+// The sampler's AVX-512 kernels against their portable loops, bit for bit: the samples must not depend on
+// the instruction set. Where the processor lacks AVX-512 both sides run the portable loops.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "strokes/sampler_avx512.h"
+#include "strokes/sampler_kernels.h"
+
+namespace relievo {
+namespace {
+
+using sampler_detail::RadiusImage;
+using sampler_detail::Throw;
+
+// Bit patterns, so that -0 and 0 or two NaNs are not taken for equal.
+std::vector<uint32_t> bits_of(const std::vector<float>& values) {
+  std::vector<uint32_t> bits(values.size());
+  for (size_t i = 0; i < values.size(); ++i) bits[i] = std::bit_cast<uint32_t>(values[i]);
+  return bits;
+}
+
+TEST(SamplerKernels, ThrowGivesTheSameCandidatesOnEveryInstructionSet) {
+  std::mt19937 random(17);
+  std::vector<float> dir_x(4096), dir_y(4096);
+  for (size_t i = 0; i < dir_x.size(); ++i) {
+    const double a = 2.0 * std::numbers::pi * (double(i) + 0.5) / 4096.0;
+    dir_x[i] = float(std::cos(a));
+    dir_y[i] = float(std::sin(a));
+  }
+  // A 96×80 radius image padded by 20 px, with unsamplable pixels (-1) here and there.
+  const int width = 96, height = 80, border = 20, stride = width + 2 * border;
+  std::vector<float> radius(size_t(stride) * size_t(height + 2 * border));
+  std::uniform_real_distribution<float> value(0.5f, 9.0f), unit(0.0f, 1.0f);
+  for (float& r : radius) r = unit(random) < 0.1f ? -1.0f : value(random);
+  const RadiusImage image{radius.data(), stride, border};
+  for (int round = 0; round < 200; ++round) {
+    const size_t count = round % 2 == 0 ? 32 : 64;
+    const Throw parent{unit(random) * float(width), unit(random) * float(height), 0.5f + 8.5f * unit(random),
+                       uint32_t(random())};
+    std::vector<float> a(4 * count), b(4 * count);
+    const float largest_a = sampler_detail::throw_candidates(parent, image, dir_x.data(), dir_y.data(), count,
+                                                             a.data(), a.data() + count, a.data() + 2 * count,
+                                                             a.data() + 3 * count);
+    const float largest_b = sampler_detail::throw_candidates_portable(
+        parent, image, dir_x.data(), dir_y.data(), count, b.data(), b.data() + count, b.data() + 2 * count,
+        b.data() + 3 * count);
+    ASSERT_EQ(bits_of(a), bits_of(b)) << "round " << round;
+    ASSERT_EQ(std::bit_cast<uint32_t>(largest_a), std::bit_cast<uint32_t>(largest_b));
+  }
+}
+
+TEST(SamplerKernels, KeepNearKeepsTheSamePointsInOrderOnEveryInstructionSet) {
+  std::mt19937 random(18);
+  std::uniform_real_distribution<float> coordinate(0.0f, 60.0f), unit(0.0f, 1.0f);
+  for (size_t n = 0; n <= 70; ++n) {
+    std::vector<float> x(n + 16), y(n + 16);
+    for (size_t j = 0; j < n; ++j) {
+      const bool empty = unit(random) < 0.3f;  // the grids' far-away empty slots
+      x[j] = empty ? -1.0e7f : coordinate(random);
+      y[j] = empty ? -1.0e7f : coordinate(random);
+    }
+    const float cx = coordinate(random), cy = coordinate(random), rho = 5.0f + 20.0f * unit(random);
+    std::vector<float> expected_x, expected_y;
+    for (size_t j = 0; j < n; ++j) {
+      const float dx = x[j] - cx, dy = y[j] - cy;
+      if (dx * dx + dy * dy < rho * rho) {
+        expected_x.push_back(x[j]);
+        expected_y.push_back(y[j]);
+      }
+    }
+    std::vector<float> ax = x, ay = y, bx = x, by = y;
+    const size_t kept_a = sampler_detail::keep_near(ax.data(), ay.data(), n, cx, cy, rho);
+    const size_t kept_b = sampler_detail::keep_near_portable(bx.data(), by.data(), n, cx, cy, rho);
+    ASSERT_EQ(kept_a, expected_x.size()) << "n = " << n;
+    ASSERT_EQ(kept_b, expected_x.size()) << "n = " << n;
+    ax.resize(kept_a);
+    ay.resize(kept_a);
+    bx.resize(kept_b);
+    by.resize(kept_b);
+    EXPECT_EQ(ax, expected_x);
+    EXPECT_EQ(ay, expected_y);
+    EXPECT_EQ(bx, expected_x);
+    EXPECT_EQ(by, expected_y);
+  }
+}
+
+TEST(SamplerKernels, ReportsWhetherTheAvx512KernelsRun) {
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+  EXPECT_EQ(sampler_detail::has_avx512(), bool(__builtin_cpu_supports("avx512f")));
+#else
+  EXPECT_FALSE(sampler_detail::has_avx512());
+#endif
+  if (!sampler_detail::has_avx512()) GTEST_SKIP() << "no AVX-512 here: both sides ran the portable loops";
+}
+
+}  // namespace
+}  // namespace relievo
