@@ -68,17 +68,19 @@ void validate(const Image<float>& detail, const Image<uint8_t>& mask, const Samp
                      std::to_string(int(kMaxRadiusRatio)) + " r_min");
 }
 
-// A coarse grid cell: the first Slots samples that fell into it (its count is kept apart; a count above
-// Slots means it overflowed, and its samples are then read from the finer level). The lower level's cells
-// are half a cache line, the upper level's a whole one: most cells a throw reads hold a sample or two.
-template <uint32_t Slots>
+// A coarse grid cell: the first kSlots samples that fell into it (its count is kept apart; a count above
+// kSlots means it overflowed, and its samples are then read from the level below). One cache line.
 struct CoarseCell {
-  static constexpr uint32_t kSlots = Slots;
+  static constexpr uint32_t kSlots = uint32_t(sampler_detail::kCellSlots);
   float x[kSlots], y[kSlots];
 };
-using LowerCell = CoarseCell<4>;
-using UpperCell = CoarseCell<8>;
-static_assert(sizeof(LowerCell) == 32 && sizeof(UpperCell) == 64);
+static_assert(sizeof(CoarseCell) == 64);
+
+// A coarse level: cells of 2^shift × 2^shift fine cells, `width` to a row of the padded grid.
+struct CoarseLevel {
+  ScratchArray<CoarseCell> cells;
+  ScratchArray<uint8_t> counts;
+};
 
 // An active sample: what a throw needs of its parent, kept in the active list itself.
 struct ActiveSample {
@@ -90,9 +92,8 @@ struct ActiveSample {
 // (about 4 bytes per canvas pixel each for the radius image and the fine grid, 1 for the coarse grid).
 struct Workspace {
   ScratchArray<float> radius, grid_x, grid_y, near_x, near_y, candidates;
-  ScratchArray<LowerCell> lower;
-  ScratchArray<UpperCell> upper;
-  ScratchArray<uint8_t> lower_count, upper_count;
+  CoarseLevel levels[2];  // lower, upper
+  ScratchArray<size_t> overflowed;
   ScratchArray<uint64_t> open, tiles_open;
   ScratchArray<ActiveSample> active;
   ScratchArray<uint32_t> tile_size;
@@ -128,9 +129,10 @@ class Sampler {
     const float r_largest = std::max(params.r_max, params.background_radius);
     cell_ = params.r_min / std::numbers::sqrt2_v<float>;
     inv_cell_ = 1.0f / cell_;
-    lower_shift_ = sampler_detail::lower_level_shift(params.r_min, r_largest);
-    levels_ = lower_shift_ > 0;
-    const int upper_cells = 1 << (lower_shift_ + 1);  // fine cells across an upper-level cell
+    level_shift_[0] = sampler_detail::lower_level_shift(params.r_min, r_largest);
+    level_shift_[1] = level_shift_[0] + 1;
+    levels_ = level_shift_[0] > 0;
+    const int upper_cells = 1 << level_shift_[1];  // fine cells across an upper-level cell
     // Candidates land up to 2 r_largest outside the canvas; the radius image and the grids are padded so
     // that they can be looked up there without bounds checks (the padding is not samplable). Queries
     // reach 3 r_largest + 0.01 from a sample. The fine grid's padding is a whole number of upper cells, so
@@ -152,19 +154,15 @@ class Sampler {
     w_.grid_y.resize(cells + kCopyBlock);
     w_.grid_x.fill(kEmpty);
     w_.grid_y.fill(kEmpty);
-    if (levels_) {
-      // Slots at and past a cell's count are never read, so only the counts need clearing.
-      lower_width_ = (grid_width_ >> lower_shift_) + 1;
-      upper_width_ = (grid_width_ >> (lower_shift_ + 1)) + 1;
-      const size_t lower_cells = size_t(lower_width_) * size_t((grid_height >> lower_shift_) + 1);
-      const size_t upper_cells_total = size_t(upper_width_) * size_t((grid_height >> (lower_shift_ + 1)) + 1);
-      w_.lower.resize(lower_cells);
-      w_.lower_count.resize(lower_cells);
-      w_.lower_count.fill(0);
-      w_.upper.resize(upper_cells_total);
-      w_.upper_count.resize(upper_cells_total);
-      w_.upper_count.fill(0);
-    }
+    if (levels_)
+      for (int level = 0; level < 2; ++level) {
+        // Slots at and past a cell's count are never read, so only the counts need clearing.
+        level_width_[level] = (grid_width_ >> level_shift_[level]) + 1;
+        const size_t count = size_t(level_width_[level]) * size_t((grid_height >> level_shift_[level]) + 1);
+        w_.levels[level].cells.resize(count);
+        w_.levels[level].counts.resize(count);
+        w_.levels[level].counts.fill(0);
+      }
 
     padded_width_ = width_ + 2 * border_;
     w_.radius.resize(size_t(padded_width_) * size_t(height_ + 2 * border_));
@@ -201,9 +199,11 @@ class Sampler {
     // upper cells (and a cell's slots past its count); a throw's accepted candidates join them.
     const float span = 2.0f * reach * inv_cell_ + 4.0f * float(upper_cells) + 4.0f;
     const size_t near_capacity = std::min(cells, size_t(span * span)) + candidate_stride_ +
-                                 UpperCell::kSlots + kCopyBlock + kKeepSlack;
+                                 CoarseCell::kSlots + kCopyBlock + kKeepSlack;
     w_.near_x.resize(near_capacity);
     w_.near_y.resize(near_capacity);
+    const size_t box_side = size_t(2.0f * reach * inv_cell_) / size_t(1 << level_shift_[0]) + 3;
+    w_.overflowed.resize(box_side * box_side);
   }
 
   SampleResult run() {
@@ -252,13 +252,15 @@ class Sampler {
     return insert(x, y, r);
   }
 
-  template <class Cell>
-  static void add_to_cell(Cell& cell, uint8_t& count, float x, float y) {
-    if (count < Cell::kSlots) {
-      cell.x[count] = x;
-      cell.y[count] = y;
+  void add_to_level(int level, int row, int col, float x, float y) {
+    const size_t at = size_t(row >> level_shift_[level]) * size_t(level_width_[level]) +
+                      size_t(col >> level_shift_[level]);
+    uint8_t& count = w_.levels[level].counts[at];
+    if (count < CoarseCell::kSlots) {
+      w_.levels[level].cells[at].x[count] = x;
+      w_.levels[level].cells[at].y[count] = y;
     }
-    count += count <= Cell::kSlots;  // saturates at kSlots + 1 = overflowed
+    count += count <= CoarseCell::kSlots;  // saturates at kSlots + 1 = overflowed
   }
 
   // Adds a sample known to be conflict-free. False only if rounding put it in an occupied cell.
@@ -272,11 +274,8 @@ class Sampler {
     w_.grid_x[cell] = x;
     w_.grid_y[cell] = y;
     if (levels_) {
-      const int lower_row = (row + pad_) >> lower_shift_, lower_col = (col + pad_) >> lower_shift_;
-      const size_t lower = size_t(lower_row) * size_t(lower_width_) + size_t(lower_col);
-      add_to_cell(w_.lower[lower], w_.lower_count[lower], x, y);
-      const size_t upper = size_t(lower_row >> 1) * size_t(upper_width_) + size_t(lower_col >> 1);
-      add_to_cell(w_.upper[upper], w_.upper_count[upper], x, y);
+      add_to_level(0, row + pad_, col + pad_, x, y);
+      add_to_level(1, row + pad_, col + pad_, x, y);
     }
     const size_t tile = size_t(row >> tile_shift_) * size_t(tiles_x_) + size_t(col >> tile_shift_);
     uint32_t& size = w_.tile_size[tile];
@@ -304,76 +303,60 @@ class Sampler {
     return n + count;
   }
 
-  // Copies the samples of lower-level cell (row, col): its slots, or its fine cells if it overflowed.
-  size_t copy_lower_cell(int row, int col, size_t n) const {
-    const size_t at = size_t(row) * size_t(lower_width_) + size_t(col);
-    const uint32_t count = w_.lower_count[at];
-    if (count > LowerCell::kSlots) [[unlikely]] {
-      const int side = 1 << lower_shift_;
-      for (int sub = 0; sub < side; ++sub)
-        n = copy_fine_row(row * side + sub, col * side, col * side + side - 1, n);
+  // Copies the samples of cell `at` of a coarse level: its slots, or if it overflowed the cells of the
+  // level below it (the fine grid below the lower level).
+  size_t copy_cell(int level, size_t at, size_t n) const {
+    const uint32_t count = w_.levels[level].counts[at];
+    if (count <= CoarseCell::kSlots) {
+      // All slots, in use or not (a fixed-size copy); only the first `count` are kept.
+      std::memcpy(w_.near_x.data() + n, w_.levels[level].cells[at].x, sizeof(CoarseCell::x));
+      std::memcpy(w_.near_y.data() + n, w_.levels[level].cells[at].y, sizeof(CoarseCell::y));
+      return n + count;
+    }
+    const int row = int(at / size_t(level_width_[level])), col = int(at % size_t(level_width_[level]));
+    if (level == 1) {
+      for (int sub = 0; sub < 4; ++sub)
+        n = copy_cell(0, size_t(2 * row + (sub >> 1)) * size_t(level_width_[0]) + size_t(2 * col + (sub & 1)), n);
       return n;
     }
-    // All slots, in use or not (a fixed-size copy); only the first `count` are kept.
-    std::memcpy(w_.near_x.data() + n, w_.lower[at].x, sizeof(LowerCell::x));
-    std::memcpy(w_.near_y.data() + n, w_.lower[at].y, sizeof(LowerCell::y));
-    return n + count;
+    const int side = 1 << level_shift_[0];
+    for (int sub = 0; sub < side; ++sub) n = copy_fine_row(row * side + sub, col * side, col * side + side - 1, n);
+    return n;
   }
 
-  // Fills near_x/near_y with every sample closer than rho to (x, y), among others, and returns the count:
-  // the contents of the grid cells of the disk's bounding box, on the fine grid up to fine_collect_limit_
-  // (empty cells give far-away points), on the upper level from upper_collect_from_, on the lower level
-  // between. The box holds a few more points than the disk, but its rows all have the same length, which
-  // the branch predictor learns: over the disk's rows of varying length the loop exits mispredicted and
-  // cost more than the extra tests. The conflict tests filter exactly.
+  // Fills near_x/near_y with the samples closer than rho to (x, y) and returns their count. They are
+  // read from the grid cells of the disk's bounding box: on the fine grid up to fine_collect_limit_, on
+  // the upper level from upper_collect_from_, on the lower level between; those outside the disk are
+  // dropped, which spares the conflict tests about half of their work.
   size_t collect(float x, float y, float rho) {
     // Padded fine-grid coordinates of the box; every level's cell is a block of them.
     const int row0 = floor_int((y - rho) * inv_cell_) + pad_, row1 = floor_int((y + rho) * inv_cell_) + pad_;
     const int col0 = floor_int((x - rho) * inv_cell_) + pad_, col1 = floor_int((x + rho) * inv_cell_) + pad_;
-    size_t n = 0;
+    float* near_x = w_.near_x.data();
+    float* near_y = w_.near_y.data();
     if (!levels_ || rho <= fine_collect_limit_) {
+      size_t n = 0;
       for (int row = row0; row <= row1; ++row) n = copy_fine_row(row, col0, col1, n);
+      return sampler_detail::keep_near(near_x, near_y, n, x, y, rho);
+    }
+    const int level = rho >= upper_collect_from_ ? 1 : 0;
+    const int shift = level_shift_[level];
+    sampler_detail::CellBox box;
+    box.cells = &w_.levels[level].cells.data()->x[0];
+    box.counts = w_.levels[level].counts.data();
+    box.stride = size_t(level_width_[level]);
+    box.first = size_t(row0 >> shift) * box.stride + size_t(col0 >> shift);
+    box.rows = (row1 >> shift) - (row0 >> shift) + 1;
+    box.cols = (col1 >> shift) - (col0 >> shift) + 1;
+    const sampler_detail::Collected got =
+        sampler_detail::collect_cells(box, x, y, rho, near_x, near_y, w_.overflowed.data());
+    size_t n = got.points;
+    if (got.overflowed == 0) [[likely]]
       return n;
-    }
-    float* __restrict near_x = w_.near_x.data();
-    float* __restrict near_y = w_.near_y.data();
-    if (rho < upper_collect_from_) {
-      const int first_col = col0 >> lower_shift_, last_col = col1 >> lower_shift_;
-      for (int row = row0 >> lower_shift_; row <= row1 >> lower_shift_; ++row) {
-        const size_t base = size_t(row) * size_t(lower_width_);
-        const LowerCell* __restrict cells = w_.lower.data() + base;
-        const uint8_t* __restrict counts = w_.lower_count.data() + base;
-        for (int col = first_col; col <= last_col; ++col) {
-          const uint32_t count = counts[col];
-          if (count > LowerCell::kSlots) [[unlikely]] {
-            n = copy_lower_cell(row, col, n);
-            continue;
-          }
-          std::memcpy(near_x + n, cells[col].x, sizeof(LowerCell::x));
-          std::memcpy(near_y + n, cells[col].y, sizeof(LowerCell::y));
-          n += count;
-        }
-      }
-      return n;
-    }
-    const int shift = lower_shift_ + 1;
-    const int first_col = col0 >> shift, last_col = col1 >> shift;
-    for (int row = row0 >> shift; row <= row1 >> shift; ++row) {
-      const size_t base = size_t(row) * size_t(upper_width_);
-      const UpperCell* __restrict cells = w_.upper.data() + base;
-      const uint8_t* __restrict counts = w_.upper_count.data() + base;
-      for (int col = first_col; col <= last_col; ++col) {
-        const uint32_t count = counts[col];
-        if (count > UpperCell::kSlots) [[unlikely]] {  // overflowed: its 2×2 lower cells hold its samples
-          for (int sub = 0; sub < 4; ++sub) n = copy_lower_cell(2 * row + (sub >> 1), 2 * col + (sub & 1), n);
-          continue;
-        }
-        std::memcpy(near_x + n, cells[col].x, sizeof(UpperCell::x));
-        std::memcpy(near_y + n, cells[col].y, sizeof(UpperCell::y));
-        n += count;
-      }
-    }
-    return n;
+    // Overflowed cells: their samples come from the level below, and are narrowed to the disk likewise.
+    size_t more = n;
+    for (size_t i = 0; i < got.overflowed; ++i) more = copy_cell(level, w_.overflowed[i], more);
+    return n + sampler_detail::keep_near(near_x + n, near_y + n, more - n, x, y, rho);
   }
 
   // Removes a uniformly random sample from the active list of the current tile, moving first to the
@@ -422,11 +405,8 @@ class Sampler {
           if (cr[t] > 0.0f && !screen_conflict(cx[t], cy[t], cr[t])) insert(cx[t], cy[t], cr[t]);
         continue;
       }
-      // Candidates lie less than 2r from p; the margin covers rounding. Of the box's contents, only the
-      // samples within the disk can conflict: the conflict tests then take about half as many.
-      const float reach = 2.0f * r + largest + 0.01f;
-      size_t n = sampler_detail::keep_near(w_.near_x.data(), w_.near_y.data(), collect(px, py, reach), px, py,
-                                           reach);
+      // Candidates lie less than 2r from p; the margin covers rounding.
+      size_t n = collect(px, py, 2.0f * r + largest + 0.01f);
       for (size_t first = 0; first < k; first += kLanes) {
         sampler_detail::conflict_lanes(cx + first, cy + first, cr2 + first, w_.near_x.data(),
                                        w_.near_y.data(), n, w_.hits.data());
@@ -518,8 +498,8 @@ class Sampler {
   float screen_exact_ = 0.0f;           // screen_conflict is exact up to this radius
   float occupancy_check_below_ = 0.0f;  // insert() checks the fine cell for samples of smaller radius
   bool levels_ = false;                 // whether the coarse levels exist (r_largest > r_min)
-  int lower_shift_ = 0;                 // a lower cell is 2^lower_shift_ fine cells across, an upper twice that
-  int lower_width_ = 0, upper_width_ = 0;
+  int level_shift_[2] = {0, 0};         // a lower cell is 2^level_shift_[0] fine cells across, an upper twice
+  int level_width_[2] = {0, 0};         // cells per row of each level
   int tile_shift_ = 0, tiles_x_ = 0;    // a tile is 2^tile_shift_ fine cells across
   size_t tile_capacity_ = 0;            // active-list slots per tile: one per fine cell
   size_t tile_ = 0;                     // the tile whose active list the front draws from

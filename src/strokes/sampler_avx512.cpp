@@ -8,7 +8,7 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 #include <immintrin.h>
-#define RELIEVO_AVX512 __attribute__((target("avx512f")))
+#define RELIEVO_AVX512 __attribute__((target("avx512f,avx512vl")))
 #define RELIEVO_HAS_AVX512_KERNELS 1
 #else
 #define RELIEVO_HAS_AVX512_KERNELS 0
@@ -19,7 +19,7 @@ namespace relievo::sampler_detail {
 #if RELIEVO_HAS_AVX512_KERNELS
 
 bool has_avx512() {
-  static const bool available = __builtin_cpu_supports("avx512f");
+  static const bool available = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
   return available;
 }
 
@@ -81,9 +81,46 @@ size_t keep_near_avx512(float* qx, float* qy, size_t n, float x, float y, float 
   return kept;
 }
 
+RELIEVO_AVX512
+Collected collect_cells_avx512(const CellBox& box, float x, float y, float rho, float* near_x, float* near_y,
+                               size_t* overflowed) {
+  const __m256 cx = _mm256_set1_ps(x), cy = _mm256_set1_ps(y), rho2 = _mm256_set1_ps(rho * rho);
+  Collected out;
+  // One loop over the whole box, the row change folded into the step: its exit is the only branch the
+  // predictor cannot learn.
+  const size_t next_row = box.stride - size_t(box.cols) + 1;
+  size_t at = box.first;
+  for (int i = box.rows * box.cols, col = 0; i > 0; --i) {
+    const uint32_t count = box.counts[at];
+    if (count > kCellSlots) [[unlikely]] {
+      overflowed[out.overflowed++] = at;
+    } else {
+      const float* cell = box.cells + 2 * kCellSlots * at;
+      const __m256 px = _mm256_loadu_ps(cell), py = _mm256_loadu_ps(cell + kCellSlots);
+      const __m256 dx = _mm256_sub_ps(px, cx), dy = _mm256_sub_ps(py, cy);
+      const __m256 d2 = _mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy));
+      const __mmask8 in_use = __mmask8((1u << count) - 1u);
+      const __mmask8 near = _mm256_mask_cmp_ps_mask(in_use, d2, rho2, _CMP_LT_OQ);
+      // Compress into a register, then store whole: the memory form of compress is slow on some cores.
+      _mm256_storeu_ps(near_x + out.points, _mm256_maskz_compress_ps(near, px));
+      _mm256_storeu_ps(near_y + out.points, _mm256_maskz_compress_ps(near, py));
+      out.points += size_t(__builtin_popcount(unsigned(near)));
+    }
+    const bool wrap = ++col == box.cols;
+    col = wrap ? 0 : col;
+    at += wrap ? next_row : 1;
+  }
+  return out;
+}
+
 #else
 
 bool has_avx512() { return false; }
+
+Collected collect_cells_avx512(const CellBox& box, float x, float y, float rho, float* near_x, float* near_y,
+                               size_t* overflowed) {
+  return collect_cells_portable(box, x, y, rho, near_x, near_y, overflowed);
+}
 
 float throw_candidates_avx512(const Throw& parent, const RadiusImage& radius, const float* dir_x,
                               const float* dir_y, size_t count, float* cx, float* cy, float* cr, float* cr2) {

@@ -9,7 +9,7 @@
 
 namespace relievo::sampler_detail {
 
-/// Whether this processor runs the kernels below (AVX-512 F, detected once).
+/// Whether this processor runs the kernels below (AVX-512 F and VL, detected once).
 bool has_avx512();
 
 /// throw_candidates with hardware gathers for the direction table and the radius image.
@@ -18,5 +18,9 @@ float throw_candidates_avx512(const Throw& parent, const RadiusImage& radius, co
 
 /// keep_near with compress instructions, 16 points at a time.
 size_t keep_near_avx512(float* qx, float* qy, size_t n, float x, float y, float rho);
+
+/// collect_cells with masked compares and compress instructions, a cell at a time.
+Collected collect_cells_avx512(const CellBox& box, float x, float y, float rho, float* near_x, float* near_y,
+                               size_t* overflowed);
 
 }  // namespace relievo::sampler_detail

@@ -84,6 +84,34 @@ size_t keep_near(float* qx, float* qy, size_t n, float x, float y, float rho) {
   return keep_near_portable(qx, qy, n, x, y, rho);
 }
 
+Collected collect_cells_portable(const CellBox& box, float x, float y, float rho, float* __restrict near_x,
+                                 float* __restrict near_y, size_t* __restrict overflowed) {
+  Collected out;
+  for (int row = 0; row < box.rows; ++row)
+    for (int col = 0; col < box.cols; ++col) {
+      const size_t at = box.first + size_t(row) * box.stride + size_t(col);
+      const uint32_t count = box.counts[at];
+      if (count > kCellSlots) {
+        overflowed[out.overflowed++] = at;
+        continue;
+      }
+      const float* cell = box.cells + 2 * kCellSlots * at;
+      for (uint32_t slot = 0; slot < count; ++slot) {
+        const float px = cell[slot], py = cell[kCellSlots + slot], dx = px - x, dy = py - y;
+        near_x[out.points] = px;
+        near_y[out.points] = py;
+        out.points += size_t(dx * dx + dy * dy < rho * rho);
+      }
+    }
+  return out;
+}
+
+Collected collect_cells(const CellBox& box, float x, float y, float rho, float* near_x, float* near_y,
+                        size_t* overflowed) {
+  if (has_avx512()) return collect_cells_avx512(box, x, y, rho, near_x, near_y, overflowed);
+  return collect_cells_portable(box, x, y, rho, near_x, near_y, overflowed);
+}
+
 void fill_radius_row(float* __restrict row, const float* __restrict detail, const uint8_t* __restrict mask,
                      size_t n, float r_max, float slope, float outside) {
   size_t x = 0;

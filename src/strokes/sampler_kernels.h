@@ -51,6 +51,33 @@ size_t keep_near(float* qx, float* qy, size_t n, float x, float y, float rho);
 /// keep_near in a plain loop: the same result where AVX-512 is missing.
 size_t keep_near_portable(float* qx, float* qy, size_t n, float x, float y, float rho);
 
+/// Floats a coarse grid cell holds: kCellSlots x coordinates, then kCellSlots y coordinates.
+constexpr size_t kCellSlots = 8;
+
+/// A box of coarse grid cells: `rows` × `cols` cells from cell `first`, rows `stride` cells apart. Cell i
+/// is the 2·kCellSlots floats at cells + 2·kCellSlots·i, of which the first counts[i] points are in use; a
+/// count above kCellSlots marks a cell that overflowed (its points are elsewhere).
+struct CellBox {
+  const float* cells = nullptr;
+  const uint8_t* counts = nullptr;
+  size_t first = 0, stride = 0;
+  int rows = 0, cols = 0;
+};
+
+/// The result of collect_cells: points appended, and overflowed cells listed.
+struct Collected {
+  size_t points = 0, overflowed = 0;
+};
+
+/// Appends to near_x/near_y, in cell order, the points in use of the box's cells that lie closer than rho
+/// to (x, y) (d² < rho², in float), and writes the index of each overflowed cell to `overflowed` (room for
+/// one per cell of the box). Both point arrays need kCellSlots floats of room past the last point.
+Collected collect_cells(const CellBox& box, float x, float y, float rho, float* near_x, float* near_y,
+                        size_t* overflowed);
+/// collect_cells in plain loops: the same result where AVX-512 is missing.
+Collected collect_cells_portable(const CellBox& box, float x, float y, float rho, float* near_x, float* near_y,
+                                 size_t* overflowed);
+
 /// The random bits of candidate t of a throw: a 32-bit finaliser of a Weyl sequence on the throw's key.
 inline uint32_t candidate_bits(uint32_t key, uint32_t t) {
   uint32_t h = key + (t + 1u) * 0x9e3779b9u;

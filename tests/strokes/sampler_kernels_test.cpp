@@ -90,9 +90,64 @@ TEST(SamplerKernels, KeepNearKeepsTheSamePointsInOrderOnEveryInstructionSet) {
   }
 }
 
+TEST(SamplerKernels, CollectCellsKeepsThePointsInTheDiskAndListsOverflowedCells) {
+  std::mt19937 random(19);
+  std::uniform_real_distribution<float> coordinate(0.0f, 80.0f), unit(0.0f, 1.0f);
+  constexpr size_t slots = sampler_detail::kCellSlots;
+  const size_t stride = 12, rows_total = 10;
+  for (int round = 0; round < 100; ++round) {
+    // Cells filled with random points (slots past a cell's count hold garbage, NaN included); some cells
+    // overflowed.
+    std::vector<float> cells(2 * slots * stride * rows_total);
+    std::vector<uint8_t> counts(stride * rows_total);
+    for (float& v : cells) v = unit(random) < 0.05f ? std::nanf("") : coordinate(random);
+    for (uint8_t& c : counts) c = uint8_t(unit(random) < 0.08f ? slots + 1 : size_t(unit(random) * float(slots + 1)));
+    sampler_detail::CellBox box{cells.data(), counts.data(), 0, stride, 0, 0};
+    box.rows = 1 + round % 6;
+    box.cols = 1 + (round / 6) % 7;
+    box.first = size_t(round % 3) * stride + size_t(round % 5);
+    const float x = coordinate(random), y = coordinate(random), rho = 3.0f + 30.0f * unit(random);
+    std::vector<float> expected_x, expected_y;
+    std::vector<size_t> expected_overflowed;
+    for (int row = 0; row < box.rows; ++row)
+      for (int col = 0; col < box.cols; ++col) {
+        const size_t at = box.first + size_t(row) * stride + size_t(col);
+        if (counts[at] > slots) {
+          expected_overflowed.push_back(at);
+          continue;
+        }
+        for (size_t slot = 0; slot < counts[at]; ++slot) {
+          const float px = cells[2 * slots * at + slot], py = cells[2 * slots * at + slots + slot];
+          const float dx = px - x, dy = py - y;
+          if (dx * dx + dy * dy < rho * rho) {
+            expected_x.push_back(px);
+            expected_y.push_back(py);
+          }
+        }
+      }
+    for (const bool wide : {true, false}) {
+      std::vector<float> near_x(box.rows * box.cols * slots + slots), near_y(near_x.size());
+      std::vector<size_t> overflowed(size_t(box.rows * box.cols));
+      const sampler_detail::Collected got =
+          wide ? sampler_detail::collect_cells(box, x, y, rho, near_x.data(), near_y.data(), overflowed.data())
+               : sampler_detail::collect_cells_portable(box, x, y, rho, near_x.data(), near_y.data(),
+                                                        overflowed.data());
+      ASSERT_EQ(got.points, expected_x.size()) << "round " << round << (wide ? " dispatched" : " portable");
+      ASSERT_EQ(got.overflowed, expected_overflowed.size());
+      near_x.resize(got.points);
+      near_y.resize(got.points);
+      overflowed.resize(got.overflowed);
+      EXPECT_EQ(near_x, expected_x);
+      EXPECT_EQ(near_y, expected_y);
+      EXPECT_EQ(overflowed, expected_overflowed);
+    }
+  }
+}
+
 TEST(SamplerKernels, ReportsWhetherTheAvx512KernelsRun) {
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-  EXPECT_EQ(sampler_detail::has_avx512(), bool(__builtin_cpu_supports("avx512f")));
+  EXPECT_EQ(sampler_detail::has_avx512(),
+            bool(__builtin_cpu_supports("avx512f")) && bool(__builtin_cpu_supports("avx512vl")));
 #else
   EXPECT_FALSE(sampler_detail::has_avx512());
 #endif
