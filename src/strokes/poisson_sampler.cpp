@@ -22,7 +22,6 @@ namespace {
 using sampler_detail::ceil_int;
 using sampler_detail::floor_int;
 using sampler_detail::kLanes;
-using sampler_detail::nonzero_bits;
 using sampler_detail::ScratchArray;
 using sampler_detail::survivors;
 
@@ -94,7 +93,8 @@ struct Workspace {
   ScratchArray<float> radius, grid_x, grid_y, near_x, near_y, candidates;
   CoarseLevel levels[2];  // lower, upper
   ScratchArray<size_t> overflowed;
-  ScratchArray<uint64_t> open, tiles_open;
+  ScratchArray<uint8_t> open;
+  ScratchArray<uint64_t> tiles_open;
   ScratchArray<ActiveSample> active;
   ScratchArray<uint32_t> tile_size;
   ScratchArray<int32_t> hits;
@@ -451,29 +451,31 @@ class Sampler {
 
   // Raster scan for samplable pixels no disk covers; a new front starts at each one whose own disk is
   // empty. Disconnected regions and thin parts the annulus jumped over get their samples here. `open`
-  // holds one bit per pixel, so that the paint stays in cache.
+  // holds a byte per pixel, nonzero while the pixel is samplable and uncovered.
   void fill_gaps() {
-    const size_t pixels = mask_.pixels.size(), word_count = (pixels + 63) / 64;
-    w_.open.resize(word_count);
-    uint64_t* words = w_.open.data();
-    const uint8_t* mask = mask_.pixels.data();
-    const bool everywhere = params_.background_radius > 0.0f;
-    for (size_t w = 0; w < word_count; ++w)
-      words[w] =
-          everywhere ? ~uint64_t(0) : nonzero_bits(mask + 64 * w, std::min<size_t>(64, pixels - 64 * w));
-    if (pixels % 64 != 0) words[word_count - 1] &= ~uint64_t(0) >> (64 - pixels % 64);
+    const size_t pixels = mask_.pixels.size();
+    w_.open.resize(pixels + 32);
+    uint8_t* open = w_.open.data();
+    if (params_.background_radius > 0.0f) {
+      std::memset(open, 1, pixels);
+    } else {
+      const uint8_t* mask = mask_.pixels.data();
+      for (size_t i = 0; i < pixels; ++i) open[i] = mask[i] != 0;
+    }
+    std::memset(open + pixels, 0, 32);
     size_t painted = 0;
     const auto paint_new = [&] {
-      for (; painted < w_.seeds.size(); ++painted) {
-        const Seed& s = w_.seeds[painted];
-        sampler_detail::clear_disk_bits(words, width_, height_, s.position.x, s.position.y, s.radius);
-      }
+      sampler_detail::clear_disks(open, width_, height_, w_.seeds.data() + painted, w_.seeds.size() - painted);
+      painted = w_.seeds.size();
     };
     paint_new();
-    for (size_t w = 0; w < word_count; ++w)
-      while (words[w] != 0) {  // painting may clear later bits of this word
-        const size_t i = w * 64 + size_t(std::countr_zero(words[w]));
-        words[w] &= words[w] - 1;
+    for (size_t first = 0; first < pixels; first += 8) {
+      uint64_t eight;  // the open bytes of eight pixels at once: most are covered
+      std::memcpy(&eight, open + first, sizeof(eight));
+      if (eight == 0) continue;
+      for (size_t i = first; i < std::min(first + 8, pixels); ++i) {
+        if (open[i] == 0) continue;  // covered from the start, or painted by a front started here
+        open[i] = 0;
         const float x = float(i % size_t(width_)) + rng_.uniform(0.25f, 0.75f);
         const float y = float(i / size_t(width_)) + rng_.uniform(0.25f, 0.75f);
         if (try_insert(x, y)) {
@@ -482,6 +484,7 @@ class Sampler {
           paint_new();
         }
       }
+    }
   }
 
   const Image<float>& detail_;

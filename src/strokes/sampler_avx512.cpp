@@ -1,5 +1,11 @@
 #include "strokes/sampler_avx512.h"
 
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+
+#include "strokes/sampler_grid.h"
+
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 // GCC 12's AVX-512 intrinsics start some results from deliberately undefined registers
 // (_mm512_undefined_ps), which its uninitialised-use warnings flag once they are inlined here.
@@ -8,7 +14,7 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 #include <immintrin.h>
-#define RELIEVO_AVX512 __attribute__((target("avx512f,avx512vl")))
+#define RELIEVO_AVX512 __attribute__((target("avx512f,avx512vl,avx512bw")))
 #define RELIEVO_HAS_AVX512_KERNELS 1
 #else
 #define RELIEVO_HAS_AVX512_KERNELS 0
@@ -19,7 +25,8 @@ namespace relievo::sampler_detail {
 #if RELIEVO_HAS_AVX512_KERNELS
 
 bool has_avx512() {
-  static const bool available = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
+  static const bool available = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+                                __builtin_cpu_supports("avx512bw");
   return available;
 }
 
@@ -113,9 +120,36 @@ Collected collect_cells_avx512(const CellBox& box, float x, float y, float rho, 
   return out;
 }
 
+RELIEVO_AVX512
+void clear_disks_avx512(uint8_t* open, int width, int height, const Seed* seeds, size_t count) {
+  alignas(16) int32_t starts[4], ends[4];
+  const __m256i zero = _mm256_setzero_si256();
+  for (size_t i = 0; i < count; ++i) {
+    const float x = seeds[i].position.x, y = seeds[i].position.y, r = seeds[i].radius;
+    const int y0 = std::max(0, ceil_int(y - r - 0.5f)), y1 = std::min(height - 1, floor_int(y + r - 0.5f));
+    for (int row = y0; row <= y1; row += 4) {
+      disk_spans(row, x, y, r, width, starts, ends);
+      for (int j = 0, rows = std::min(4, y1 - row + 1); j < rows; ++j) {
+        const int length = ends[j] - starts[j] + 1;  // <= 0: the row misses the disk's pixel centres
+        uint8_t* at = open + size_t(row + j) * size_t(width) + size_t(starts[j]);
+        if (length <= 32) [[likely]] {
+          const __mmask32 span = length > 0 ? __mmask32((uint64_t(1) << length) - 1u) : __mmask32(0);
+          _mm256_mask_storeu_epi8(at, span, zero);
+        } else {
+          std::memset(at, 0, size_t(length));
+        }
+      }
+    }
+  }
+}
+
 #else
 
 bool has_avx512() { return false; }
+
+void clear_disks_avx512(uint8_t* open, int width, int height, const Seed* seeds, size_t count) {
+  clear_disks_portable(open, width, height, seeds, count);
+}
 
 Collected collect_cells_avx512(const CellBox& box, float x, float y, float rho, float* near_x, float* near_y,
                                size_t* overflowed) {

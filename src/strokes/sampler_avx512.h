@@ -4,12 +4,13 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 #include "strokes/sampler_kernels.h"
 
 namespace relievo::sampler_detail {
 
-/// Whether this processor runs the kernels below (AVX-512 F and VL, detected once).
+/// Whether this processor runs the kernels below (AVX-512 F, VL and BW, detected once).
 bool has_avx512();
 
 /// throw_candidates with hardware gathers for the direction table and the radius image.
@@ -22,5 +23,8 @@ size_t keep_near_avx512(float* qx, float* qy, size_t n, float x, float y, float 
 /// collect_cells with masked compares and compress instructions, a cell at a time.
 Collected collect_cells_avx512(const CellBox& box, float x, float y, float rho, float* near_x, float* near_y,
                                size_t* overflowed);
+
+/// clear_disks with one masked store per row of up to 32 pixels.
+void clear_disks_avx512(uint8_t* open, int width, int height, const Seed* seeds, size_t count);
 
 }  // namespace relievo::sampler_detail

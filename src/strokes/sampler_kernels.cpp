@@ -1,7 +1,11 @@
 #include "strokes/sampler_kernels.h"
 
+#include <algorithm>
+#include <cstring>
+
 #include "strokes/poisson_sampler.h"
 #include "strokes/sampler_avx512.h"
+#include "strokes/sampler_grid.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -112,6 +116,26 @@ Collected collect_cells(const CellBox& box, float x, float y, float rho, float* 
   return collect_cells_portable(box, x, y, rho, near_x, near_y, overflowed);
 }
 
+void clear_disks_portable(uint8_t* open, int width, int height, const Seed* seeds, size_t count) {
+  alignas(16) int32_t starts[4], ends[4];
+  for (size_t i = 0; i < count; ++i) {
+    const float x = seeds[i].position.x, y = seeds[i].position.y, r = seeds[i].radius;
+    const int y0 = std::max(0, ceil_int(y - r - 0.5f)), y1 = std::min(height - 1, floor_int(y + r - 0.5f));
+    for (int row = y0; row <= y1; row += 4) {
+      disk_spans(row, x, y, r, width, starts, ends);
+      for (int j = 0, rows = std::min(4, y1 - row + 1); j < rows; ++j)
+        if (ends[j] >= starts[j])
+          std::memset(open + size_t(row + j) * size_t(width) + size_t(starts[j]), 0,
+                      size_t(ends[j] - starts[j] + 1));
+    }
+  }
+}
+
+void clear_disks(uint8_t* open, int width, int height, const Seed* seeds, size_t count) {
+  if (has_avx512()) return clear_disks_avx512(open, width, height, seeds, count);
+  clear_disks_portable(open, width, height, seeds, count);
+}
+
 void fill_radius_row(float* __restrict row, const float* __restrict detail, const uint8_t* __restrict mask,
                      size_t n, float r_max, float slope, float outside) {
   size_t x = 0;
@@ -149,20 +173,6 @@ uint32_t survivors(const int32_t* hit, const float* radius) {
 #else
   for (size_t t = 0; t < kLanes; ++t) bits |= uint32_t(hit[t] == 0 && radius[t] > 0.0f) << t;
 #endif
-  return bits;
-}
-
-uint64_t nonzero_bits(const uint8_t* bytes, size_t n) {
-  uint64_t bits = 0;
-  size_t i = 0;
-#if defined(__SSE2__)
-  for (; i + 16 <= n; i += 16) {
-    const __m128i zero =
-        _mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(bytes + i)), _mm_setzero_si128());
-    bits |= uint64_t(uint32_t(~_mm_movemask_epi8(zero)) & 0xffffu) << i;
-  }
-#endif
-  for (; i < n; ++i) bits |= uint64_t(bytes[i] != 0) << i;
   return bits;
 }
 

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <numbers>
 
+#include "strokes/stroke.h"
+
 namespace relievo::sampler_detail {
 
 /// Candidates tested together against one parent's neighbourhood.
@@ -78,6 +80,13 @@ Collected collect_cells(const CellBox& box, float x, float y, float rho, float* 
 Collected collect_cells_portable(const CellBox& box, float x, float y, float rho, float* near_x, float* near_y,
                                  size_t* overflowed);
 
+/// Sets to 0 the bytes of the pixels whose centres lie inside the seeds' disks (position, radius), in a
+/// row-major map of one byte per pixel of a width×height image with 32 bytes of room past its end. The
+/// pixels of a disk's row are those of sampler_detail::disk_spans.
+void clear_disks(uint8_t* open, int width, int height, const Seed* seeds, size_t count);
+/// clear_disks in plain loops: the same result where AVX-512 is missing.
+void clear_disks_portable(uint8_t* open, int width, int height, const Seed* seeds, size_t count);
+
 /// The random bits of candidate t of a throw: a 32-bit finaliser of a Weyl sequence on the throw's key.
 inline uint32_t candidate_bits(uint32_t key, uint32_t t) {
   uint32_t h = key + (t + 1u) * 0x9e3779b9u;
@@ -97,8 +106,6 @@ void fill_radius_row(float* row, const float* detail, const uint8_t* mask, size_
 /// samplable pixel (radius[t] > 0), for t < kLanes.
 uint32_t survivors(const int32_t* hit, const float* radius);
 
-/// Bit i set where bytes[i] != 0, for i < n <= 64.
-uint64_t nonzero_bits(const uint8_t* bytes, size_t n);
 
 /// log2 of the lower coarse level's cell in fine cells: the power of two at or above r_largest / r_min,
 /// at most 8 (the upper level's cell is twice as wide). 0 means the fine grid alone.

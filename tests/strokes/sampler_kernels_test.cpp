@@ -2,6 +2,7 @@
 // the instruction set. Where the processor lacks AVX-512 both sides run the portable loops.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -144,10 +145,45 @@ TEST(SamplerKernels, CollectCellsKeepsThePointsInTheDiskAndListsOverflowedCells)
   }
 }
 
+TEST(SamplerKernels, ClearDisksClearsThePixelCentresInsideEachDisk) {
+  std::mt19937 random(20);
+  const int width = 150, height = 110;
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  std::vector<Seed> seeds;
+  for (int i = 0; i < 300; ++i) {
+    // Radii up to 40 px: rows longer than 32 pixels take the long path. Some disks hang over the edges.
+    const float r = i % 10 == 0 ? 17.0f + 23.0f * unit(random) : 0.3f + 8.0f * unit(random);
+    seeds.push_back(Seed{{-5.0f + unit(random) * float(width + 10), -5.0f + unit(random) * float(height + 10)}, r, 0.0f});
+  }
+  // The rows of a disk as the header defines them, pixel by pixel.
+  std::vector<uint8_t> expected(size_t(width) * size_t(height), 1);
+  for (const Seed& s : seeds)
+    for (int y = 0; y < height; ++y) {
+      const float dy = float(y) + 0.5f - s.position.y;
+      if (float(y) < std::ceil(s.position.y - s.radius - 0.5f) || float(y) > std::floor(s.position.y + s.radius - 0.5f))
+        continue;
+      const float half = std::sqrt(std::max(s.radius * s.radius - dy * dy, 0.0f));
+      for (int x = 0; x < width; ++x)
+        if (float(x) >= std::ceil(s.position.x - half - 0.5f) && float(x) <= std::floor(s.position.x + half - 0.5f))
+          expected[size_t(y) * size_t(width) + size_t(x)] = 0;
+    }
+  for (const bool wide : {true, false}) {
+    std::vector<uint8_t> open(expected.size() + 32, 1);
+    if (wide)
+      sampler_detail::clear_disks(open.data(), width, height, seeds.data(), seeds.size());
+    else
+      sampler_detail::clear_disks_portable(open.data(), width, height, seeds.data(), seeds.size());
+    for (size_t i = expected.size(); i < open.size(); ++i) EXPECT_EQ(open[i], 1) << "wrote past the map";
+    open.resize(expected.size());
+    EXPECT_EQ(open, expected) << (wide ? "dispatched" : "portable");
+  }
+}
+
 TEST(SamplerKernels, ReportsWhetherTheAvx512KernelsRun) {
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-  EXPECT_EQ(sampler_detail::has_avx512(),
-            bool(__builtin_cpu_supports("avx512f")) && bool(__builtin_cpu_supports("avx512vl")));
+  EXPECT_EQ(sampler_detail::has_avx512(), bool(__builtin_cpu_supports("avx512f")) &&
+                                              bool(__builtin_cpu_supports("avx512vl")) &&
+                                              bool(__builtin_cpu_supports("avx512bw")));
 #else
   EXPECT_FALSE(sampler_detail::has_avx512());
 #endif
