@@ -177,25 +177,36 @@ TEST(SamplePoisson, SameSeedSameSamplesOtherSeedOtherSamples) {
 }
 
 TEST(SamplePoisson, ReusedOrFreshScratchGivesTheSameSamples) {
-  // The scratch memory a larger call left behind (stale grids, a longer seed list) must not show.
+  // The scratch memory earlier calls left behind (grids of other sizes and cell layouts, whose taken
+  // cells each call clears again, a longer seed list) must not show.
   const Image<float> big_detail = smooth_random_field(320, 240, 8);
   const Image<uint8_t> big_mask(320, 240, 1);
   const Image<float> detail = smooth_random_field(200, 150, 3);
   const Image<uint8_t> mask = blob_mask(200, 150, 3, 5);
   SamplerParams params;
   params.seed = 9;
+  SamplerParams other = params;  // finer cells, other coarse levels
+  other.r_min = 1.5f;
+  other.r_max = 11.0f;
+  SamplerParams one_radius = params;  // no coarse levels at all
+  one_radius.r_min = one_radius.r_max = 3.0f;
   release_sampler_scratch();
   const SampleResult fresh = sample_poisson(detail, mask, params);
-  (void)sample_poisson(big_detail, big_mask, params);
-  const SampleResult reused = sample_poisson(detail, mask, params);
+  std::vector<SampleResult> reused;
+  (void)sample_poisson(big_detail, big_mask, other);
+  reused.push_back(sample_poisson(detail, mask, params));  // a smaller grid than the one left clear
+  reused.push_back(sample_poisson(detail, mask, params));  // the same grid again
+  (void)sample_poisson(big_detail, big_mask, one_radius);
+  reused.push_back(sample_poisson(detail, mask, params));
+  (void)sample_poisson(detail, mask, other);
+  reused.push_back(sample_poisson(detail, mask, params));
   release_sampler_scratch();
-  const SampleResult released = sample_poisson(detail, mask, params);
+  reused.push_back(sample_poisson(detail, mask, params));
   ASSERT_GT(fresh.seeds.size(), 100u);
-  ASSERT_EQ(reused.seeds.size(), fresh.seeds.size());
-  ASSERT_EQ(released.seeds.size(), fresh.seeds.size());
-  for (size_t i = 0; i < fresh.seeds.size(); ++i) {
-    EXPECT_EQ(reused.seeds[i].position, fresh.seeds[i].position);
-    EXPECT_EQ(released.seeds[i].position, fresh.seeds[i].position);
+  for (size_t run = 0; run < reused.size(); ++run) {
+    ASSERT_EQ(reused[run].seeds.size(), fresh.seeds.size()) << "run " << run;
+    for (size_t i = 0; i < fresh.seeds.size(); ++i)
+      ASSERT_EQ(reused[run].seeds[i].position, fresh.seeds[i].position) << "run " << run << ", seed " << i;
   }
 }
 
