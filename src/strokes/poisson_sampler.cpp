@@ -184,7 +184,11 @@ class Sampler {
     tile_shift_ = sampler_detail::tile_shift(cell_);
     tiles_x_ = (cells_x >> tile_shift_) + 1;
     const size_t tiles = size_t(tiles_x_) * size_t((cells_y >> tile_shift_) + 1);
-    tile_capacity_ = size_t(1) << (2 * tile_shift_);
+    // A tile holds at most one sample per fine cell, and fewer than its area (grown by the spacing) over
+    // the area of a disk of half the spacing: samples lie at least r_min apart, and so do their disks.
+    const double tile_side = double(cell_) * double(1 << tile_shift_), spacing = 0.999 * double(params.r_min);
+    const double packing = 4.0 / std::numbers::pi * (tile_side / spacing + 1.0) * (tile_side / spacing + 1.0);
+    tile_capacity_ = std::min(size_t(1) << (2 * tile_shift_), size_t(packing) + 1);
     w_.active.resize(tiles * tile_capacity_);
     w_.tile_size.resize(tiles);
     w_.tile_size.fill(0);
@@ -504,7 +508,7 @@ class Sampler {
   int level_shift_[2] = {0, 0};         // a lower cell is 2^level_shift_[0] fine cells across, an upper twice
   int level_width_[2] = {0, 0};         // cells per row of each level
   int tile_shift_ = 0, tiles_x_ = 0;    // a tile is 2^tile_shift_ fine cells across
-  size_t tile_capacity_ = 0;            // active-list slots per tile: one per fine cell
+  size_t tile_capacity_ = 0;            // active-list slots per tile: as many as it can hold samples
   size_t tile_ = 0;                     // the tile whose active list the front draws from
   size_t active_size_ = 0;              // active samples, all tiles together
   size_t candidate_stride_ = 0;         // candidate slots per array (k rounded up to kLanes)

@@ -83,9 +83,9 @@ inline float sample_radius(float detail, const SamplerParams& params) {
 ///    machine (the vectorised loops round alike on every instruction set).
 /// Cost: per parent, one pass over the grid cells near it (on the fine grid or one of two coarser levels,
 /// whichever suits the radius) and k candidate tests vectorised over the candidates (AVX-512, AVX2 or
-/// SSE2, chosen at run time); no allocation inside the loops. The scratch
-/// memory (about 9 bytes per canvas pixel) stays with the calling thread for its next call: page faults
-/// of a fresh 1024² grid otherwise rival the sampling.
+/// SSE2, chosen at run time); no allocation inside the loops. The scratch memory (about 27 MiB for a
+/// 1024² canvas at r_min = 2 px, more for smaller r_min) stays with the calling thread for its next call:
+/// page faults of a fresh 1024² grid otherwise rival the sampling.
 ///
 /// @param detail  W×H detail in [0, 1] (values outside are clamped)
 /// @param mask    W×H, nonzero = may be sampled (canvas coverage)
@@ -94,8 +94,8 @@ inline float sample_radius(float detail, const SamplerParams& params) {
 SampleResult sample_poisson(const Image<float>& detail, const Image<uint8_t>& mask,
                             const SamplerParams& params = {});
 
-/// Frees the scratch memory that sample_poisson keeps for the calling thread's next call (about 9 bytes
-/// per pixel of the largest canvas it sampled): for jobs that sample once and need the memory after.
+/// Frees the scratch memory that sample_poisson keeps for the calling thread's next call (see
+/// sample_poisson): for jobs that sample once and need the memory after.
 void release_sampler_scratch();
 
 }  // namespace relievo
