@@ -30,7 +30,10 @@ constexpr float kEmpty = -1.0e7f;         // empty grid slots hold a position th
 constexpr float kMaxRadiusRatio = 64.0f;  // grids and paddings grow with r_max / r_min
 constexpr size_t kCopyBlock = 8;          // floats copied at a time from a fine-grid row
 constexpr size_t kKeepSlack = 16;         // floats keep_near may write past the points it keeps
-// collect() reads the upper level for query radii of at least this many upper cells.
+// Coarse levels, each of cells twice as wide as the one below. A third gains ~6 % where r = r_max
+// everywhere and costs ~2 % where r = r_min.
+constexpr int kLevels = 2;
+// collect() reads a level for query radii of at least this many of its cells.
 constexpr float kUpperFromCells = 1.0f;
 
 // 4096 unit vectors (x then y): a candidate's angle is one table lookup instead of a sin/cos pair.
@@ -91,7 +94,7 @@ struct ActiveSample {
 // (about 4 bytes per canvas pixel each for the radius image and the fine grid, 1 for the coarse grid).
 struct Workspace {
   ScratchArray<float> radius, grid_x, grid_y, near_x, near_y, candidates;
-  CoarseLevel levels[2];  // lower, upper
+  CoarseLevel levels[kLevels];  // from the lowest (finest) up
   ScratchArray<size_t> overflowed;
   ScratchArray<uint8_t> open;
   ScratchArray<uint64_t> tiles_open;
@@ -130,9 +133,9 @@ class Sampler {
     cell_ = params.r_min / std::numbers::sqrt2_v<float>;
     inv_cell_ = 1.0f / cell_;
     level_shift_[0] = sampler_detail::lower_level_shift(params.r_min, r_largest);
-    level_shift_[1] = level_shift_[0] + 1;
+    for (int level = 1; level < kLevels; ++level) level_shift_[level] = level_shift_[level - 1] + 1;
     levels_ = level_shift_[0] > 0;
-    const int upper_cells = 1 << level_shift_[1];  // fine cells across an upper-level cell
+    const int upper_cells = 1 << level_shift_[kLevels - 1];  // fine cells across a top-level cell
     // Candidates land up to 2 r_largest outside the canvas; the radius image and the grids are padded so
     // that they can be looked up there without bounds checks (the padding is not samplable). Queries
     // reach 3 r_largest + 0.01 from a sample. The fine grid's padding is a whole number of upper cells, so
@@ -140,7 +143,8 @@ class Sampler {
     border_ = int(std::ceil(2.0f * r_largest)) + 2;
     const float reach = 3.0f * r_largest + 1.0f;
     fine_collect_limit_ = 2.5f * params.r_min + 1.0f;
-    upper_collect_from_ = kUpperFromCells * float(upper_cells) * cell_;
+    for (int level = 1; level < kLevels; ++level)
+      collect_from_[level - 1] = kUpperFromCells * float(1 << level_shift_[level]) * cell_;
     screen_exact_ = 1.45f * cell_;
     occupancy_check_below_ = params.r_min * 1.001f;
     pad_ = (int(std::ceil(reach * inv_cell_)) + 2 + upper_cells - 1) / upper_cells * upper_cells;
@@ -155,7 +159,7 @@ class Sampler {
     w_.grid_x.fill(kEmpty);
     w_.grid_y.fill(kEmpty);
     if (levels_)
-      for (int level = 0; level < 2; ++level) {
+      for (int level = 0; level < kLevels; ++level) {
         // Slots at and past a cell's count are never read, so only the counts need clearing.
         level_width_[level] = (grid_width_ >> level_shift_[level]) + 1;
         const size_t count = size_t(level_width_[level]) * size_t((grid_height >> level_shift_[level]) + 1);
@@ -277,10 +281,8 @@ class Sampler {
     if (r < occupancy_check_below_ && w_.grid_x[cell] != kEmpty) return false;
     w_.grid_x[cell] = x;
     w_.grid_y[cell] = y;
-    if (levels_) {
-      add_to_level(0, row + pad_, col + pad_, x, y);
-      add_to_level(1, row + pad_, col + pad_, x, y);
-    }
+    if (levels_)
+      for (int level = 0; level < kLevels; ++level) add_to_level(level, row + pad_, col + pad_, x, y);
     const size_t tile = size_t(row >> tile_shift_) * size_t(tiles_x_) + size_t(col >> tile_shift_);
     uint32_t& size = w_.tile_size[tile];
     if (size == 0) w_.tiles_open[tile >> 6] |= uint64_t(1) << (tile & 63);
@@ -318,9 +320,10 @@ class Sampler {
       return n + count;
     }
     const int row = int(at / size_t(level_width_[level])), col = int(at % size_t(level_width_[level]));
-    if (level == 1) {
+    if (level > 0) {
       for (int sub = 0; sub < 4; ++sub)
-        n = copy_cell(0, size_t(2 * row + (sub >> 1)) * size_t(level_width_[0]) + size_t(2 * col + (sub & 1)), n);
+        n = copy_cell(level - 1,
+                      size_t(2 * row + (sub >> 1)) * size_t(level_width_[level - 1]) + size_t(2 * col + (sub & 1)), n);
       return n;
     }
     const int side = 1 << level_shift_[0];
@@ -330,8 +333,8 @@ class Sampler {
 
   // Fills near_x/near_y with the samples closer than rho to (x, y) and returns their count. They are
   // read from the grid cells of the disk's bounding box: on the fine grid up to fine_collect_limit_, on
-  // the upper level from upper_collect_from_, on the lower level between; those outside the disk are
-  // dropped, which spares the conflict tests about half of their work.
+  // the coarsest level whose cells are no wider than rho above it; those outside the disk are dropped,
+  // which spares the conflict tests about half of their work.
   size_t collect(float x, float y, float rho) {
     // Padded fine-grid coordinates of the box; every level's cell is a block of them.
     const int row0 = floor_int((y - rho) * inv_cell_) + pad_, row1 = floor_int((y + rho) * inv_cell_) + pad_;
@@ -343,7 +346,8 @@ class Sampler {
       for (int row = row0; row <= row1; ++row) n = copy_fine_row(row, col0, col1, n);
       return sampler_detail::keep_near(near_x, near_y, n, x, y, rho);
     }
-    const int level = rho >= upper_collect_from_ ? 1 : 0;
+    int level = 0;
+    for (int up = 0; up + 1 < kLevels; ++up) level += rho >= collect_from_[up];
     const int shift = level_shift_[level];
     sampler_detail::CellBox box;
     box.cells = &w_.levels[level].cells.data()->x[0];
@@ -501,12 +505,12 @@ class Sampler {
   int border_ = 0, padded_width_ = 0;   // of the radius image w_.radius
   int pad_ = 0, grid_width_ = 0;        // of the fine grid w_.grid_x, w_.grid_y
   float fine_collect_limit_ = 0.0f;     // collect() reads the fine grid up to this radius,
-  float upper_collect_from_ = 0.0f;     // the upper level from this one, the lower level between
+  float collect_from_[kLevels - 1] = {};  // collect() reads level l + 1 from radius collect_from_[l] on
   float screen_exact_ = 0.0f;           // screen_conflict is exact up to this radius
   float occupancy_check_below_ = 0.0f;  // insert() checks the fine cell for samples of smaller radius
   bool levels_ = false;                 // whether the coarse levels exist (r_largest > r_min)
-  int level_shift_[2] = {0, 0};         // a lower cell is 2^level_shift_[0] fine cells across, an upper twice
-  int level_width_[2] = {0, 0};         // cells per row of each level
+  int level_shift_[kLevels] = {};       // a level's cells are 2^level_shift_ fine cells across
+  int level_width_[kLevels] = {};       // cells per row of each level
   int tile_shift_ = 0, tiles_x_ = 0;    // a tile is 2^tile_shift_ fine cells across
   size_t tile_capacity_ = 0;            // active-list slots per tile: as many as it can hold samples
   size_t tile_ = 0;                     // the tile whose active list the front draws from
