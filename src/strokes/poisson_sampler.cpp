@@ -184,7 +184,7 @@ class Sampler {
                                       params.r_max, params.r_min - params.r_max, outside);
     }
 
-    // Active lists: one per tile, each with room for one sample per fine cell of its tile (the bound).
+    // Active lists: one per tile, each with room for every sample the tile can hold.
     tile_shift_ = sampler_detail::tile_shift(cell_);
     tiles_x_ = (cells_x >> tile_shift_) + 1;
     const size_t tiles = size_t(tiles_x_) * size_t((cells_y >> tile_shift_) + 1);
