@@ -84,11 +84,6 @@ struct CoarseLevel {
   ScratchArray<uint8_t> counts;
 };
 
-// An active sample: what a throw needs of its parent, kept in the active list itself.
-struct ActiveSample {
-  float x, y, radius;
-};
-
 // The scratch memory of a run, kept per thread between runs: a fresh 1024² grid costs as much in page
 // faults as the sampling itself, so the same thread reuses the blocks of its previous call instead
 // (about 4 bytes per canvas pixel each for the radius image and the fine grid, 1 for the coarse grid).
@@ -98,7 +93,7 @@ struct Workspace {
   ScratchArray<size_t> overflowed;
   ScratchArray<uint8_t> open;
   ScratchArray<uint64_t> tiles_open;
-  ScratchArray<ActiveSample> active;
+  ScratchArray<uint32_t> active;  // per tile: indices into `seeds`
   ScratchArray<uint32_t> tile_size;
   ScratchArray<int32_t> hits;
   std::vector<Seed> seeds;
@@ -286,7 +281,7 @@ class Sampler {
     const size_t tile = size_t(row >> tile_shift_) * size_t(tiles_x_) + size_t(col >> tile_shift_);
     uint32_t& size = w_.tile_size[tile];
     if (size == 0) w_.tiles_open[tile >> 6] |= uint64_t(1) << (tile & 63);
-    w_.active[tile * tile_capacity_ + size++] = ActiveSample{x, y, r};
+    w_.active[tile * tile_capacity_ + size++] = uint32_t(w_.seeds.size());
     ++active_size_;
     w_.seeds.push_back(Seed{{x, y}, r, 0.0f});  // detail: filled in at the end, off the critical path
     return true;
@@ -369,16 +364,16 @@ class Sampler {
 
   // Removes a uniformly random sample from the active list of the current tile, moving first to the
   // lowest-numbered tile with active samples when the current one has none. active_size_ must be > 0.
-  ActiveSample take_active() {
+  Seed take_active() {
     if (w_.tile_size[tile_] == 0) {
       size_t word = 0;
       while (w_.tiles_open[word] == 0) ++word;
       tile_ = word * 64 + size_t(std::countr_zero(w_.tiles_open[word]));
     }
-    ActiveSample* list = w_.active.data() + tile_ * tile_capacity_;
+    uint32_t* list = w_.active.data() + tile_ * tile_capacity_;
     uint32_t& size = w_.tile_size[tile_];
     const size_t pick = rng_.below(size);
-    const ActiveSample parent = list[pick];
+    const Seed parent = w_.seeds[list[pick]];
     list[pick] = list[--size];
     if (size == 0) w_.tiles_open[tile_ >> 6] &= ~(uint64_t(1) << (tile_ & 63));
     --active_size_;
@@ -399,8 +394,8 @@ class Sampler {
     float* cr2 = cr + candidate_stride_;
     const sampler_detail::RadiusImage radius{w_.radius.data(), padded_width_, border_};
     while (active_size_ > 0) {
-      const ActiveSample parent = take_active();
-      const float px = parent.x, py = parent.y, r = parent.radius;
+      const Seed parent = take_active();
+      const float px = parent.position.x, py = parent.position.y, r = parent.radius;
       candidates_ += k;
       const float largest =
           sampler_detail::throw_candidates({px, py, r, rng_.next()}, radius, directions.x.data(),

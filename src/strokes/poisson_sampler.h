@@ -83,7 +83,7 @@ inline float sample_radius(float detail, const SamplerParams& params) {
 ///    machine (the vectorised loops round alike on every instruction set).
 /// Cost: per parent, one pass over the grid cells near it (on the fine grid or one of two coarser levels,
 /// whichever suits the radius) and k candidate tests vectorised over the candidates (AVX-512, AVX2 or
-/// SSE2, chosen at run time); no allocation inside the loops. The scratch memory (about 27 MiB for a
+/// SSE2, chosen at run time); no allocation inside the loops. The scratch memory (about 23 MiB for a
 /// 1024² canvas at r_min = 2 px, more for smaller r_min) stays with the calling thread for its next call:
 /// page faults of a fresh 1024² grid otherwise rival the sampling.
 ///
