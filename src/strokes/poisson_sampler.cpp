@@ -23,7 +23,6 @@ using sampler_detail::ceil_int;
 using sampler_detail::floor_int;
 using sampler_detail::kLanes;
 using sampler_detail::ScratchArray;
-using sampler_detail::survivors;
 
 constexpr int kDirectionBits = 12;
 constexpr float kEmpty = -1.0e7f;         // empty grid slots hold a position this far away: never a conflict
@@ -95,7 +94,6 @@ struct Workspace {
   ScratchArray<uint64_t> tiles_open;
   ScratchArray<uint32_t> active;  // per tile: indices into `seeds`
   ScratchArray<uint32_t> tile_size;
-  ScratchArray<int32_t> hits;
   std::vector<Seed> seeds;
 };
 Workspace& workspace() {
@@ -197,7 +195,6 @@ class Sampler {
     candidate_stride_ = (size_t(params.k) + kLanes - 1) / kLanes * kLanes;
     w_.candidates.resize(4 * candidate_stride_);
     w_.candidates.fill(0.0f);
-    w_.hits.resize(kLanes);
     // collect() copies at most the fine cells of the box around a disk of radius `reach` grown by two
     // upper cells (and a cell's slots past its count); a throw's accepted candidates join them.
     const float span = 2.0f * reach * inv_cell_ + 4.0f * float(upper_cells) + 4.0f;
@@ -411,11 +408,10 @@ class Sampler {
       // Candidates lie less than 2r from p; the margin covers rounding.
       size_t n = collect(px, py, 2.0f * r + largest + 0.01f);
       for (size_t first = 0; first < k; first += kLanes) {
-        sampler_detail::conflict_lanes(cx + first, cy + first, cr2 + first, w_.near_x.data(),
-                                       w_.near_y.data(), n, w_.hits.data());
+        uint32_t open = sampler_detail::surviving_lanes(cx + first, cy + first, cr + first, cr2 + first,
+                                                        w_.near_x.data(), w_.near_y.data(), n);
         const size_t siblings = n;  // candidates accepted from here on
         const size_t lanes = std::min(kLanes, k - first);
-        uint32_t open = survivors(w_.hits.data(), cr + first);
         if (lanes < kLanes) open &= (1u << lanes) - 1u;
         for (; open != 0; open &= open - 1u) {
           const size_t t = first + size_t(std::countr_zero(open));

@@ -121,6 +121,27 @@ Collected collect_cells_avx512(const CellBox& box, float x, float y, float rho, 
 }
 
 RELIEVO_AVX512
+uint32_t surviving_lanes_avx512(const float* cx, const float* cy, const float* cr, const float* cr2,
+                                const float* qx, const float* qy, size_t n) {
+  static_assert(kLanes == 32);
+  const __m512 x0 = _mm512_loadu_ps(cx), x1 = _mm512_loadu_ps(cx + 16);
+  const __m512 y0 = _mm512_loadu_ps(cy), y1 = _mm512_loadu_ps(cy + 16);
+  const __m512 r0 = _mm512_loadu_ps(cr2), r1 = _mm512_loadu_ps(cr2 + 16);
+  __mmask16 hit0 = 0, hit1 = 0;
+  for (size_t j = 0; j < n; ++j) {
+    const __m512 x = _mm512_set1_ps(qx[j]), y = _mm512_set1_ps(qy[j]);
+    const __m512 ax = _mm512_sub_ps(x0, x), ay = _mm512_sub_ps(y0, y);
+    const __m512 bx = _mm512_sub_ps(x1, x), by = _mm512_sub_ps(y1, y);
+    hit0 |= _mm512_cmp_ps_mask(_mm512_add_ps(_mm512_mul_ps(ax, ax), _mm512_mul_ps(ay, ay)), r0, _CMP_LT_OQ);
+    hit1 |= _mm512_cmp_ps_mask(_mm512_add_ps(_mm512_mul_ps(bx, bx), _mm512_mul_ps(by, by)), r1, _CMP_LT_OQ);
+  }
+  const __m512 zero = _mm512_setzero_ps();
+  const __mmask16 on0 = _mm512_cmp_ps_mask(_mm512_loadu_ps(cr), zero, _CMP_GT_OQ);
+  const __mmask16 on1 = _mm512_cmp_ps_mask(_mm512_loadu_ps(cr + 16), zero, _CMP_GT_OQ);
+  return (uint32_t(on0 & ~hit0) | (uint32_t(on1 & ~hit1) << 16));
+}
+
+RELIEVO_AVX512
 void clear_disks_avx512(uint8_t* open, int width, int height, const Seed* seeds, size_t count) {
   alignas(16) int32_t starts[4], ends[4];
   const __m256i zero = _mm256_setzero_si256();
@@ -149,6 +170,11 @@ bool has_avx512() { return false; }
 
 void clear_disks_avx512(uint8_t* open, int width, int height, const Seed* seeds, size_t count) {
   clear_disks_portable(open, width, height, seeds, count);
+}
+
+uint32_t surviving_lanes_avx512(const float* cx, const float* cy, const float* cr, const float* cr2,
+                                const float* qx, const float* qy, size_t n) {
+  return surviving_lanes_portable(cx, cy, cr, cr2, qx, qy, n);
 }
 
 Collected collect_cells_avx512(const CellBox& box, float x, float y, float rho, float* near_x, float* near_y,

@@ -24,6 +24,10 @@ size_t keep_near_avx512(float* qx, float* qy, size_t n, float x, float y, float 
 Collected collect_cells_avx512(const CellBox& box, float x, float y, float rho, float* near_x, float* near_y,
                                size_t* overflowed);
 
+/// surviving_lanes with the candidates in two registers and the hits kept in mask registers.
+uint32_t surviving_lanes_avx512(const float* cx, const float* cy, const float* cr, const float* cr2,
+                                const float* qx, const float* qy, size_t n);
+
 /// clear_disks with one masked store per row of up to 32 pixels.
 void clear_disks_avx512(uint8_t* open, int width, int height, const Seed* seeds, size_t count);
 

@@ -24,10 +24,12 @@
 
 namespace relievo::sampler_detail {
 
-RELIEVO_SIMD_CLONES
+namespace {
+
+// hit[t] = -1 when candidate t lies closer than its radius to one of the points, else 0.
+RELIEVO_SIMD_CLONES_BELOW_AVX512
 void conflict_lanes(const float* __restrict cx, const float* __restrict cy, const float* __restrict cr2,
-                    const float* __restrict qx, const float* __restrict qy, size_t n,
-                    int32_t* __restrict hit) {
+                    const float* __restrict qx, const float* __restrict qy, size_t n, int32_t* __restrict hit) {
   int32_t lanes[kLanes] = {};
   for (size_t j = 0; j < n; ++j) {
     const float x = qx[j], y = qy[j];
@@ -37,6 +39,37 @@ void conflict_lanes(const float* __restrict cx, const float* __restrict cy, cons
     }
   }
   for (size_t t = 0; t < kLanes; ++t) hit[t] = lanes[t];
+}
+
+// Bit t set where hit[t] == 0 and radius[t] > 0.
+uint32_t survivors(const int32_t* hit, const float* radius) {
+  uint32_t bits = 0;
+#if defined(__SSE2__)
+  for (size_t g = 0; g < kLanes / 4; ++g) {
+    const __m128 clear = _mm_castsi128_ps(
+        _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(hit + 4 * g)), _mm_setzero_si128()));
+    const __m128 on_canvas = _mm_cmpgt_ps(_mm_loadu_ps(radius + 4 * g), _mm_setzero_ps());
+    bits |= uint32_t(_mm_movemask_ps(_mm_and_ps(clear, on_canvas))) << (4 * g);
+  }
+#else
+  for (size_t t = 0; t < kLanes; ++t) bits |= uint32_t(hit[t] == 0 && radius[t] > 0.0f) << t;
+#endif
+  return bits;
+}
+
+}  // namespace
+
+uint32_t surviving_lanes_portable(const float* cx, const float* cy, const float* cr, const float* cr2,
+                                  const float* qx, const float* qy, size_t n) {
+  alignas(64) int32_t hit[kLanes];
+  conflict_lanes(cx, cy, cr2, qx, qy, n, hit);
+  return survivors(hit, cr);
+}
+
+uint32_t surviving_lanes(const float* cx, const float* cy, const float* cr, const float* cr2, const float* qx,
+                         const float* qy, size_t n) {
+  if (has_avx512()) return surviving_lanes_avx512(cx, cy, cr, cr2, qx, qy, n);
+  return surviving_lanes_portable(cx, cy, cr, cr2, qx, qy, n);
 }
 
 RELIEVO_SIMD_CLONES_BELOW_AVX512
@@ -161,19 +194,5 @@ void fill_radius_row(float* __restrict row, const float* __restrict detail, cons
   for (; x < n; ++x) row[x] = mask[x] != 0 ? r_max + slope * clamp_detail(detail[x]) : outside;
 }
 
-uint32_t survivors(const int32_t* hit, const float* radius) {
-  uint32_t bits = 0;
-#if defined(__SSE2__)
-  for (size_t g = 0; g < kLanes / 4; ++g) {
-    const __m128 clear = _mm_castsi128_ps(
-        _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(hit + 4 * g)), _mm_setzero_si128()));
-    const __m128 on_canvas = _mm_cmpgt_ps(_mm_loadu_ps(radius + 4 * g), _mm_setzero_ps());
-    bits |= uint32_t(_mm_movemask_ps(_mm_and_ps(clear, on_canvas))) << (4 * g);
-  }
-#else
-  for (size_t t = 0; t < kLanes; ++t) bits |= uint32_t(hit[t] == 0 && radius[t] > 0.0f) << t;
-#endif
-  return bits;
-}
 
 }  // namespace relievo::sampler_detail

@@ -15,10 +15,13 @@ namespace relievo::sampler_detail {
 /// Candidates tested together against one parent's neighbourhood.
 constexpr size_t kLanes = 32;
 
-/// hit[t] = -1 when candidate t (of kLanes: cx, cy, squared radius cr2) lies closer than its radius to
-/// one of the n points (qx[j], qy[j]), else 0. Strictly closer: d² < cr2.
-void conflict_lanes(const float* cx, const float* cy, const float* cr2, const float* qx, const float* qy,
-                    size_t n, int32_t* hit);
+/// Bit t (t < kLanes) set when candidate t (cx, cy, radius cr, squared radius cr2) lies on a samplable
+/// pixel (cr[t] > 0) and no point (qx[j], qy[j]), j < n, lies closer than its radius (d² < cr2[t]).
+uint32_t surviving_lanes(const float* cx, const float* cy, const float* cr, const float* cr2, const float* qx,
+                         const float* qy, size_t n);
+/// surviving_lanes in plain loops: the same result where AVX-512 is missing.
+uint32_t surviving_lanes_portable(const float* cx, const float* cy, const float* cr, const float* cr2,
+                                  const float* qx, const float* qy, size_t n);
 
 /// The parameters of one parent's candidate throw.
 struct Throw {
@@ -101,10 +104,6 @@ inline uint32_t candidate_bits(uint32_t key, uint32_t t) {
 /// row[x] = r_max + slope · clamp_detail(detail[x]) where mask[x] != 0, else `outside`, for x < n.
 void fill_radius_row(float* row, const float* detail, const uint8_t* mask, size_t n, float r_max, float slope,
                      float outside);
-
-/// Bit t set when candidate t of a batch survived the conflict test (hit[t] == 0) and lies on a
-/// samplable pixel (radius[t] > 0), for t < kLanes.
-uint32_t survivors(const int32_t* hit, const float* radius);
 
 
 /// log2 of the lower coarse level's cell in fine cells: the power of two at or above r_largest / r_min,

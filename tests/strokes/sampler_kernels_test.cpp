@@ -56,6 +56,41 @@ TEST(SamplerKernels, ThrowGivesTheSameCandidatesOnEveryInstructionSet) {
   }
 }
 
+TEST(SamplerKernels, SurvivingLanesAreTheCandidatesOnCanvasWithNoPointInTheirDisk) {
+  std::mt19937 random(21);
+  std::uniform_real_distribution<float> coordinate(0.0f, 40.0f), unit(0.0f, 1.0f);
+  constexpr size_t lanes = sampler_detail::kLanes;
+  for (size_t n = 0; n <= 50; ++n) {
+    std::vector<float> cx(lanes), cy(lanes), cr(lanes), cr2(lanes), qx(n), qy(n);
+    for (size_t t = 0; t < lanes; ++t) {
+      cx[t] = coordinate(random);
+      cy[t] = coordinate(random);
+      cr[t] = unit(random) < 0.15f ? -1.0f : 0.5f + 6.0f * unit(random);  // some off the samplable pixels
+      cr2[t] = cr[t] * cr[t];
+    }
+    for (size_t j = 0; j < n; ++j) {
+      qx[j] = coordinate(random);
+      qy[j] = coordinate(random);
+    }
+    uint32_t expected = 0;
+    for (size_t t = 0; t < lanes; ++t) {
+      bool clear = cr[t] > 0.0f;
+      for (size_t j = 0; j < n; ++j) {
+        const float dx = cx[t] - qx[j], dy = cy[t] - qy[j];
+        clear = clear && !(dx * dx + dy * dy < cr2[t]);
+      }
+      expected |= uint32_t(clear) << t;
+    }
+    EXPECT_EQ(sampler_detail::surviving_lanes(cx.data(), cy.data(), cr.data(), cr2.data(), qx.data(), qy.data(), n),
+              expected)
+        << "n = " << n;
+    EXPECT_EQ(sampler_detail::surviving_lanes_portable(cx.data(), cy.data(), cr.data(), cr2.data(), qx.data(),
+                                                       qy.data(), n),
+              expected)
+        << "n = " << n;
+  }
+}
+
 TEST(SamplerKernels, KeepNearKeepsTheSamePointsInOrderOnEveryInstructionSet) {
   std::mt19937 random(18);
   std::uniform_real_distribution<float> coordinate(0.0f, 60.0f), unit(0.0f, 1.0f);
