@@ -147,7 +147,7 @@ void clear_disks_avx512(uint8_t* open, int width, int height, const Seed* seeds,
   const __m256i zero = _mm256_setzero_si256();
   for (size_t i = 0; i < count; ++i) {
     const float x = seeds[i].position.x, y = seeds[i].position.y, r = seeds[i].radius;
-    const int y0 = std::max(0, ceil_int(y - r - 0.5f)), y1 = std::min(height - 1, floor_int(y + r - 0.5f));
+    const auto [y0, y1] = disk_rows(y, r, height);
     for (int row = y0; row <= y1; row += 4) {
       disk_spans(row, x, y, r, width, starts, ends);
       for (int j = 0, rows = std::min(4, y1 - row + 1); j < rows; ++j) {

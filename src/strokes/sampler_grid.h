@@ -10,6 +10,7 @@
 #include <memory>
 #include <new>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "core/memory.h"
@@ -92,6 +93,11 @@ inline bool any_closer(const float* xs, const float* ys, size_t rows, size_t row
     }
   return hit;
 #endif
+}
+
+/// The rows [first, last] of a height-pixel image whose centres lie within r of y (none when last < first).
+inline std::pair<int, int> disk_rows(float y, float r, int height) {
+  return {std::max(0, ceil_int(y - r - 0.5f)), std::min(height - 1, floor_int(y + r - 0.5f))};
 }
 
 /// The pixel spans of rows row..row+3 of the disk (x, y, r): row row + i holds the pixel centres within

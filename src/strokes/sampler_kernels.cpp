@@ -12,14 +12,12 @@
 #endif
 
 // Function multi-versioning: GCC and Clang on x86-64 with an ifunc-capable C library build each
-// RELIEVO_SIMD_CLONES function for every listed instruction set and pick one when the program loads.
-// The portable loops the explicit AVX-512 kernels replace are cloned for AVX2 and the baseline only.
+// RELIEVO_SIMD_CLONES function for AVX2 and the baseline and pick one when the program loads. Where the
+// processor has AVX-512, the kernels of sampler_avx512.cpp run instead.
 #if defined(__x86_64__) && defined(__gnu_linux__) && !defined(__clang_analyzer__)
-#define RELIEVO_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#define RELIEVO_SIMD_CLONES_BELOW_AVX512 __attribute__((target_clones("avx2", "default")))
+#define RELIEVO_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define RELIEVO_SIMD_CLONES
-#define RELIEVO_SIMD_CLONES_BELOW_AVX512
 #endif
 
 namespace relievo::sampler_detail {
@@ -27,7 +25,7 @@ namespace relievo::sampler_detail {
 namespace {
 
 // hit[t] = -1 when candidate t lies closer than its radius to one of the points, else 0.
-RELIEVO_SIMD_CLONES_BELOW_AVX512
+RELIEVO_SIMD_CLONES
 void conflict_lanes(const float* __restrict cx, const float* __restrict cy, const float* __restrict cr2,
                     const float* __restrict qx, const float* __restrict qy, size_t n, int32_t* __restrict hit) {
   int32_t lanes[kLanes] = {};
@@ -72,7 +70,7 @@ uint32_t surviving_lanes(const float* cx, const float* cy, const float* cr, cons
   return surviving_lanes_portable(cx, cy, cr, cr2, qx, qy, n);
 }
 
-RELIEVO_SIMD_CLONES_BELOW_AVX512
+RELIEVO_SIMD_CLONES
 float throw_candidates_portable(const Throw& parent, const RadiusImage& radius, const float* __restrict dir_x,
                        const float* __restrict dir_y, size_t count, float* __restrict cx,
                        float* __restrict cy, float* __restrict cr, float* __restrict cr2) {
@@ -153,7 +151,7 @@ void clear_disks_portable(uint8_t* open, int width, int height, const Seed* seed
   alignas(16) int32_t starts[4], ends[4];
   for (size_t i = 0; i < count; ++i) {
     const float x = seeds[i].position.x, y = seeds[i].position.y, r = seeds[i].radius;
-    const int y0 = std::max(0, ceil_int(y - r - 0.5f)), y1 = std::min(height - 1, floor_int(y + r - 0.5f));
+    const auto [y0, y1] = disk_rows(y, r, height);
     for (int row = y0; row <= y1; row += 4) {
       disk_spans(row, x, y, r, width, starts, ends);
       for (int j = 0, rows = std::min(4, y1 - row + 1); j < rows; ++j)
