@@ -23,3 +23,13 @@ endforeach()
 if(RELIEVO_BUILD_VIEWER)
   add_subdirectory(view)
 endif()
+
+# Every product of generate (all styles, --solid, --maps), canvas, strokes and meshes on the bundled models,
+# hashed: the same input and seed must give the same bytes as recorded in golden/products.sha256.
+# Re-record after an intended change of the pictures: tests/golden/products.sh RELIEVO . OUT > tests/golden/products.sha256
+if(TARGET relievo)
+  add_test(NAME relievo_golden_products
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/products.sh $<TARGET_FILE:relievo> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/output/golden --check ${CMAKE_CURRENT_SOURCE_DIR}/golden/products.sha256)
+  set_tests_properties(relievo_golden_products PROPERTIES TIMEOUT 300)
+endif()
