@@ -9,6 +9,7 @@
 #include "canvas/raster.h"
 #include "core/error.h"
 #include "core/report.h"
+#include "relief/bristles.h"
 
 namespace relievo {
 namespace {
@@ -20,6 +21,9 @@ void check_mesh(const StrokeMesh& mesh, size_t index) {
   };
   if (mesh.normals.size() != n || mesh.colors.size() != n)
     fail("positions, normals and colours differ in count");
+  if (!mesh.footprint_of.empty() && mesh.footprint_of.size() != n) fail("footprint_of differs in count");
+  for (const uint8_t f : mesh.footprint_of)
+    if (f >= mesh.footprints.size()) fail("footprint index out of range");
   for (const glm::uvec3& t : mesh.triangles)
     if (t.x >= n || t.y >= n || t.z >= n) fail("triangle index out of range");
   for (const glm::vec3& p : mesh.positions)
@@ -31,21 +35,56 @@ inline float edge(glm::vec2 a, glm::vec2 b, glm::vec2 c) {
   return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
 }
 
-// Writes one triangle (vertices in height-field pixel coordinates, heights z, colours) into the field at
-// the pixel centres it covers (the canvas rasterizer's top-left rule, orthographic: affine weights).
-// Keeps the maximum height and the colour of the highest paint.
-void rasterize_triangle(const glm::vec2 p[3], const float z[3], const glm::vec3 c[3], Image<float>& depth,
-                        Relief* relief) {
-  const std::array<ScreenVertex, 3> v = {ScreenVertex{p[0], 0.0f, 1.0f}, ScreenVertex{p[1], 0.0f, 1.0f},
-                                         ScreenVertex{p[2], 0.0f, 1.0f}};
+// One triangle to rasterize: vertices in height-field pixel coordinates, heights above the canvas (z),
+// the mesh's own heights above the paint beneath (own), colours, and the footprints under its corners.
+struct TriangleInput {
+  glm::vec2 p[3];
+  float z[3], own[3];
+  glm::vec3 c[3];
+  const StrokeMesh* mesh = nullptr;  // footprints and marks; null = no marks
+  uint8_t footprint[3] = {0, 0, 0};
+  float crest = 0.0f;
+};
+
+// The footprint under relief point xy among the triangle's corners' footprints.
+const Footprint& footprint_at(const TriangleInput& t, glm::vec2 xy) {
+  const auto& f = t.mesh->footprints;
+  if (t.footprint[0] == t.footprint[1] && t.footprint[1] == t.footprint[2]) return f[t.footprint[0]];
+  size_t best = t.footprint[0];
+  float best_distance = footprint_distance(f[best], xy, FootprintShape::capsule);
+  for (int k = 1; k < 3; ++k) {
+    if (t.footprint[k] == best) continue;
+    const float d = footprint_distance(f[t.footprint[k]], xy, FootprintShape::capsule);
+    if (d < best_distance) best_distance = d, best = t.footprint[k];
+  }
+  return f[best];
+}
+
+// Writes one triangle into the field at the pixel centres it covers (the canvas rasterizer's top-left
+// rule, orthographic: affine weights), with its mesh's brush marks. Keeps the maximum height and the
+// colour of the highest paint.
+void rasterize_triangle(const TriangleInput& t, Image<float>& depth, Relief* relief) {
+  const std::array<ScreenVertex, 3> v = {ScreenVertex{t.p[0], 0.0f, 1.0f}, ScreenVertex{t.p[1], 0.0f, 1.0f},
+                                         ScreenVertex{t.p[2], 0.0f, 1.0f}};
   constexpr RasterOptions kOptions{CullMode::none, DepthTest::always, false};
   rasterize_screen_triangle(v, depth, kOptions, [&](const Fragment& f) {
     const glm::vec3 b = f.barycentric;
-    const float height = b.x * z[0] + b.y * z[1] + b.z * z[2];
+    float height = b.x * t.z[0] + b.y * t.z[1] + b.z * t.z[2];
+    float scale = 1.0f;
+    glm::vec2 tangent(0.0f);
+    if (t.mesh) {
+      const glm::vec2 xy = relief->pixel_to_relief({float(f.x) + 0.5f, float(f.y) + 0.5f});
+      const float own = b.x * t.own[0] + b.y * t.own[1] + b.z * t.own[2];
+      const BrushSample mark = brush_sample(t.mesh->marks, footprint_at(t, xy), xy, own, t.crest, relief->cell);
+      height += mark.height - own;
+      scale = mark.color_scale;
+      tangent = {mark.tangent.x, -mark.tangent.y};
+    }
     const size_t k = relief->height.index(f.x, f.y);
     if (relief->painted.pixels[k] && height < relief->height.pixels[k]) return;
     relief->height.pixels[k] = std::max(height, relief->height.pixels[k]);
-    relief->color.pixels[k] = b.x * c[0] + b.y * c[1] + b.z * c[2];
+    relief->color.pixels[k] = glm::clamp(scale * (b.x * t.c[0] + b.y * t.c[1] + b.z * t.c[2]), 0.0f, 1.0f);
+    relief->direction.pixels[k] = tangent;
     relief->painted.pixels[k] = 1;
   });
 }
@@ -56,6 +95,7 @@ std::vector<uint32_t> painters_order(std::span<const StrokeMesh> meshes) {
   std::vector<uint32_t> order(meshes.size());
   std::iota(order.begin(), order.end(), 0u);
   std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+    if (meshes[a].layer != meshes[b].layer) return meshes[a].layer < meshes[b].layer;
     if (meshes[a].weight != meshes[b].weight) return meshes[a].weight > meshes[b].weight;
     if (meshes[a].group != meshes[b].group) return meshes[a].group < meshes[b].group;
     return a < b;
@@ -67,11 +107,15 @@ namespace {
 
 // Lifts one mesh onto the field (with pile), tilting its normals by the base's slope, and paints it in.
 void place(StrokeMesh* mesh, const ComposeParams& params, Image<float>& depth, std::vector<glm::vec2>& pixel,
-           Relief* relief) {
+           std::vector<float>& own, Relief* relief) {
   pixel.resize(mesh->positions.size());
+  own.resize(mesh->positions.size());
   const float cell = relief->cell;
+  float crest = 0.0f;
   for (size_t v = 0; v < mesh->positions.size(); ++v) {
     glm::vec3& position = mesh->positions[v];
+    own[v] = position.z;
+    crest = std::max(crest, position.z);
     pixel[v] = relief->relief_to_pixel({position.x, position.y});
     if (!params.pile) continue;
     const glm::vec2 p = pixel[v];
@@ -89,11 +133,20 @@ void place(StrokeMesh* mesh, const ComposeParams& params, Image<float>& depth, s
                      (2.0f * cell);  // rows go down
     n = glm::normalize(glm::vec3(n.x - bx * n.z, n.y - by * n.z, n.z));
   }
+  const bool marked = !mesh->footprint_of.empty();
+  TriangleInput input;
+  input.mesh = marked ? mesh : nullptr;
+  input.crest = crest;
   for (const glm::uvec3& t : mesh->triangles) {
-    const glm::vec2 p[3] = {pixel[t.x], pixel[t.y], pixel[t.z]};
-    const float z[3] = {mesh->positions[t.x].z, mesh->positions[t.y].z, mesh->positions[t.z].z};
-    const glm::vec3 c[3] = {mesh->colors[t.x], mesh->colors[t.y], mesh->colors[t.z]};
-    rasterize_triangle(p, z, c, depth, relief);
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t v = t[k];
+      input.p[k] = pixel[v];
+      input.z[k] = mesh->positions[v].z;
+      input.own[k] = own[v];
+      input.c[k] = mesh->colors[v];
+      if (marked) input.footprint[k] = mesh->footprint_of[v];
+    }
+    rasterize_triangle(input, depth, relief);
   }
   relief->report.vertices += mesh->positions.size();
   relief->report.triangles += mesh->triangles.size();
@@ -118,13 +171,15 @@ Relief compose_with(std::span<const StrokeMesh> meshes, CanvasSize canvas, const
   relief.height = Image<float>(w, h, 0.0f);
   relief.color = Image<glm::vec3>(w, h, params.canvas_color);
   relief.painted = Image<uint8_t>(w, h, 0);
+  relief.direction = Image<glm::vec2>(w, h, glm::vec2(0.0f));
   relief.order = painters_order(meshes);
   relief.meshes.reserve(meshes.size());
   Image<float> depth(w, h, 1.0f);  // the rasterizer's viewport; no depth test here
   std::vector<glm::vec2> pixel;
+  std::vector<float> own;
   for (uint32_t index : relief.order) {
     relief.meshes.push_back(take(index));
-    place(&relief.meshes.back(), params, depth, pixel, &relief);
+    place(&relief.meshes.back(), params, depth, pixel, own, &relief);
   }
 
   double sum = 0.0;

@@ -52,6 +52,9 @@ struct Relief {
   Image<float> height;
   Image<glm::vec3> color;  ///< linear RGB of the top-most paint at each pixel centre (canvas colour if none)
   Image<uint8_t> painted;  ///< 1 where a stroke covers the pixel centre
+  /// Unit direction of the top-most paint's stroke at each pixel centre, image axes (x right, rows down);
+  /// zero where unpainted or where that mesh carries no footprints.
+  Image<glm::vec2> direction;
   float cell = 0.0f;       ///< relief units per height-field pixel (1 / W')
   float aspect = 0.0f;     ///< relief-space canvas height (canvas H / W); the canvas spans [0,1]×[0,aspect]
   ComposeReport report;
@@ -62,16 +65,19 @@ struct Relief {
   glm::vec2 relief_to_pixel(glm::vec2 relief) const { return {relief.x / cell, (aspect - relief.y) / cell}; }
 };
 
-/// The painter's order: indices of `meshes` sorted by weight, heaviest (closest to a silhouette, the
-/// outside) first; ties by group, then by input index, so the order is total and deterministic.
+/// The painter's order: indices of `meshes` sorted by depth layer, farthest first (so nearer surfaces are
+/// painted over farther ones), then by weight, heaviest (closest to a silhouette, the outside) first; ties
+/// by group, then by input index, so the order is total and deterministic.
 std::vector<uint32_t> painters_order(std::span<const StrokeMesh> meshes);
 
 /// Places every mesh in painter's order. With params.pile, each vertex of a mesh is lifted by the height
 /// field left by the meshes before it (bilinear at the vertex), so impasto piles up, and its normal is
 /// tilted by the slope ∇b of that base (exact for a height-field surface: n' ∝ (n.xy − ∇b·n.z, n.z)).
 /// The mesh is then rasterized into the field at the pixel centres it covers (the canvas rasterizer,
-/// raster.h, orthographic from +z), keeping the maximum height and the top-most paint's colour. Meshes
-/// outside the canvas are clipped, not rejected.
+/// raster.h, orthographic from +z), keeping the maximum height and the top-most paint's colour. A mesh
+/// with footprints carries brush marks (relief/bristles.h): at each pixel its own height (above the base)
+/// and colour are those of brush_sample on the footprint under the pixel (chosen among its triangle's
+/// vertices' footprints). Meshes outside the canvas are clipped, not rejected.
 /// @throws InputError when canvas is empty or a mesh's arrays disagree in size or index out of range.
 Relief compose(std::span<const StrokeMesh> meshes, CanvasSize canvas, const ComposeParams& params = {});
 /// The same, moving the meshes into the result instead of copying them (`meshes` is left empty).

@@ -190,6 +190,28 @@ void visit_strokes(V& v, StrokeParams& s) {
   v.field("window_ratio", s.merge.ratio);
   v.field("angle_threshold", s.merge.angle_threshold);
   v.field("max_group_size", s.merge.max_group_size);
+  v.field("curved", s.shape.curved);
+  v.field("path_steps", s.shape.streamline.steps);
+  v.field("max_turn", s.shape.streamline.max_turn_degrees);
+  v.field("depth_layers", s.depth_layers);
+  v.field("lightness_jitter", s.colors.lightness_jitter);
+  v.field("chroma_jitter", s.colors.chroma_jitter);
+  v.field("hue_jitter", s.colors.hue_jitter);
+  v.field("group_drift", s.colors.group_drift);
+}
+
+template <class V>
+void visit_marks(V& v, BrushMarks& m) {
+  v.field("enabled", m.enabled);
+  v.field("bristle_spacing", m.bristle_spacing);
+  v.field("spacing_jitter", m.spacing_jitter);
+  v.field("ridge_depth", m.ridge_depth);
+  v.field("load_jitter", m.load_jitter);
+  v.field("start_load", m.start_load);
+  v.field("tail", m.tail);
+  v.field("streaks", m.streaks);
+  v.field("plateau", m.plateau);
+  v.field("edge_ridge", m.edge_ridge);
 }
 
 // The one list of parameters and their JSON names.
@@ -228,6 +250,7 @@ void visit(V& v, GenerateParams& p) {
     v.field("smooth_iterations", p.relief.smooth.iterations);
     v.field("smooth_lambda", p.relief.smooth.lambda);
     v.field("threads", p.relief.threads);
+    v.section("marks", [&] { visit_marks(v, p.relief.marks); });
   });
   v.section("compose", [&] {
     v.field("resolution", p.compose.resolution);
@@ -289,6 +312,8 @@ GenerateParams style_preset(Style style) {
   p.style = style;
   p.relief.style = style;
   p.material = material_preset(style);
+  p.strokes.colors = stroke_colors(style);
+  p.relief.marks = brush_marks(style);
   p.relief_glb.canvas_color = p.compose.canvas_color;
   // Reliefs stand ~50× higher than impasto: a higher light keeps their shadows from swallowing the relief.
   if (is_relief(style)) p.light_offset = {-0.8f, 0.6f, 1.2f};

@@ -56,7 +56,10 @@ bool mesh_polygon(const Polygon& polygon, std::span<const Footprint> relief_foot
   Polygon centred = polygon;
   for (glm::vec2& q : centred.points) q -= origin;
   std::vector<Footprint> footprints(relief_footprints.begin(), relief_footprints.end());
-  for (Footprint& f : footprints) f.center -= origin;
+  for (Footprint& f : footprints) {
+    f.center -= origin;
+    for (int k = 0; k < f.path_points; ++k) f.path[size_t(k)] -= origin;
+  }
   const TriangulateResult flat = triangulate(centred);
   local.triangulate = clock.lap_ms();
   if (!flat.ok()) {
@@ -111,6 +114,7 @@ MeshingResult build_stroke_meshes(const std::vector<Stroke>& strokes, const std:
   if (canvas_width <= 0 || canvas_height <= 0)
     throw InputError("canvas", "size " + std::to_string(canvas_width) + "x" + std::to_string(canvas_height) +
                                    " is not positive");
+  validate_brush_marks(params.marks);
   Stopwatch wall;
   std::vector<GroupOutput> outputs(groups.size());
   parallel_for(groups.size(), params.threads, [&](size_t g) {
@@ -138,6 +142,12 @@ MeshingResult build_stroke_meshes(const std::vector<Stroke>& strokes, const std:
       }
       mesh.group = uint32_t(g);
       mesh.weight = group.weight;
+      mesh.layer = group.layer;
+      mesh.marks = params.marks;
+      if (mesh.footprint_of.size() == mesh.positions.size())
+        mesh.footprints = footprints;
+      else
+        mesh.footprint_of.clear();
       o.meshes.push_back(std::move(mesh));
     }
   });

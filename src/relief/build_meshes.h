@@ -24,6 +24,7 @@ struct ReliefParams {
   SpineParams spine;
   InflateParams inflate;  ///< height_ratio ≤ 0 (the default) = height_ratio(style)
   SmoothParams smooth;
+  BrushMarks marks;  ///< the marks the tool leaves (bristles.h); handed to every mesh, applied by compose
   unsigned threads = 0;  ///< worker threads; 0 = all cores. The result does not depend on it.
 };
 

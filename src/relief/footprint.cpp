@@ -2,8 +2,27 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "strokes/streamline.h"
 
 namespace relievo {
+
+namespace {
+
+// The centre line as points (a straight footprint gives its two ends).
+int centre_line(const Footprint& f, std::array<glm::vec2, kStrokePathPoints>* points) {
+  if (f.path_points >= 2) {
+    std::copy(f.path.begin(), f.path.begin() + f.path_points, points->begin());
+    return f.path_points;
+  }
+  const glm::vec2 half = (f.half_length - f.half_width) * f.direction;
+  (*points)[0] = f.center - half;
+  (*points)[1] = f.center + half;
+  return 2;
+}
+
+}  // namespace
 
 bool stroke_footprint(const Stroke& stroke, float min_width_px, Footprint* out) {
   const float length = stroke.length_px(), width = stroke.width_px();
@@ -14,30 +33,98 @@ bool stroke_footprint(const Stroke& stroke, float min_width_px, Footprint* out) 
   const float w = std::max(width, std::max(min_width_px, 1e-3f));
   const float l = std::max(length, w);
   const float dir_len = glm::length(dir);
-  out->center = stroke.position;
-  out->direction = dir_len > 1e-6f ? dir / dir_len : glm::vec2(1.0f, 0.0f);
-  out->half_length = 0.5f * l;
-  out->half_width = 0.5f * w;
-  out->color = glm::clamp(stroke.color, glm::vec3(0.0f), glm::vec3(1.0f));
-  if (!std::isfinite(out->color.x + out->color.y + out->color.z)) out->color = glm::vec3(0.5f);
+  Footprint f;
+  f.center = stroke.position;
+  f.direction = dir_len > 1e-6f ? dir / dir_len : glm::vec2(1.0f, 0.0f);
+  f.half_length = 0.5f * l;
+  f.half_width = 0.5f * w;
+  f.key = stroke.key;
+  f.color = glm::clamp(stroke.color, glm::vec3(0.0f), glm::vec3(1.0f));
+  if (!std::isfinite(f.color.x + f.color.y + f.color.z)) f.color = glm::vec3(0.5f);
+  const int n = std::min<int>(stroke.path_points, kStrokePathPoints);
+  if (n >= 2) {
+    float arc = 0.0f;
+    for (int k = 0; k + 1 < n; ++k) {
+      const glm::vec2 a = stroke.path[size_t(k)], b = stroke.path[size_t(k + 1)];
+      if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(b.x) || !std::isfinite(b.y)) return false;
+      arc += glm::distance(a, b);
+    }
+    f.path_points = uint8_t(n);
+    std::copy(stroke.path.begin(), stroke.path.begin() + n, f.path.begin());
+    f.center = point_at_arc(stroke.path.data(), n, 0.5f * arc);
+    const glm::vec2 chord = stroke.path[size_t(n - 1)] - stroke.path[0];
+    if (glm::length(chord) > 1e-6f) f.direction = glm::normalize(chord);
+    f.half_length = 0.5f * arc + f.half_width;
+  }
+  *out = f;
   return true;
 }
 
-float footprint_distance(const Footprint& f, glm::vec2 p, FootprintShape shape) {
-  const glm::vec2 d = p - f.center;
-  const float u = glm::dot(d, f.direction), v = f.direction.x * d.y - f.direction.y * d.x;
-  if (shape == FootprintShape::capsule) {
-    const float half_segment = f.half_length - f.half_width;
-    const float along = std::max(std::abs(u) - half_segment, 0.0f);
-    return std::sqrt(along * along + v * v) - f.half_width;
+FootprintFrame footprint_frame(const Footprint& f, glm::vec2 p) {
+  std::array<glm::vec2, kStrokePathPoints> points;
+  const int n = centre_line(f, &points);
+  FootprintFrame best;
+  float best_distance = std::numeric_limits<float>::infinity(), start = 0.0f;
+  for (int k = 0; k + 1 < n; ++k) {
+    const glm::vec2 a = points[size_t(k)], ab = points[size_t(k + 1)] - a;
+    const float segment2 = glm::dot(ab, ab), segment = std::sqrt(segment2);
+    float t = segment2 > 0.0f ? glm::dot(p - a, ab) / segment2 : 0.0f;
+    // The first segment reaches back past the start, the last one on past the end.
+    if (k > 0) t = std::max(t, 0.0f);
+    if (k + 2 < n) t = std::min(t, 1.0f);
+    const glm::vec2 q = a + t * ab, d = p - q;
+    const float tc = std::clamp(t, 0.0f, 1.0f);
+    const float distance = glm::length(p - (a + tc * ab));
+    if (distance < best_distance) {
+      best_distance = distance;
+      const glm::vec2 u = segment > 0.0f ? ab / segment : f.direction;
+      best.along = start + t * segment;
+      best.tangent = u;
+      const float side = u.x * d.y - u.y * d.x;
+      best.across = side < 0.0f ? -glm::length(d) : glm::length(d);
+    }
+    start += segment;
   }
-  // Ellipse: the distance along the ray from the centre, |d| − r_e, with r_e the ellipse's radius in
-  // that direction (|d| / r for r the radius in the unit-circle frame).
+  best.length = start;
+  return best;
+}
+
+float footprint_distance(const Footprint& f, glm::vec2 p, FootprintShape shape) {
+  if (f.path_points < 2) {
+    const glm::vec2 d = p - f.center;
+    const float u = glm::dot(d, f.direction), v = f.direction.x * d.y - f.direction.y * d.x;
+    if (shape == FootprintShape::capsule) {
+      const float half_segment = f.half_length - f.half_width;
+      const float along = std::max(std::abs(u) - half_segment, 0.0f);
+      return std::sqrt(along * along + v * v) - f.half_width;
+    }
+    // Ellipse: the distance along the ray from the centre, |d| − r_e, with r_e the ellipse's radius in
+    // that direction (|d| / r for r the radius in the unit-circle frame).
+    const float eu = u / f.half_length, ev = v / f.half_width;
+    const float r = std::sqrt(eu * eu + ev * ev);
+    if (r < 1e-12f) return -f.half_width;
+    const float axis = std::sqrt(u * u + v * v) / r;
+    return (r - 1.0f) * axis;
+  }
+  if (shape == FootprintShape::capsule) {
+    // Curved capsule: the centre line swept by the disc, so the distance to the nearest segment.
+    float best = std::numeric_limits<float>::infinity();
+    for (int k = 0; k + 1 < f.path_points; ++k) {
+      const glm::vec2 a = f.path[size_t(k)], ab = f.path[size_t(k + 1)] - a, ap = p - a;
+      const float segment2 = glm::dot(ab, ab);
+      const float t = segment2 > 0.0f ? std::clamp(glm::dot(ap, ab) / segment2, 0.0f, 1.0f) : 0.0f;
+      const glm::vec2 d = ap - t * ab;
+      best = std::min(best, glm::dot(d, d));
+    }
+    return std::sqrt(best) - f.half_width;
+  }
+  // Curved ellipse: the ellipse in the centre line's frame (arc length along it, distance across it).
+  const FootprintFrame frame = footprint_frame(f, p);
+  const float u = frame.along - 0.5f * frame.length, v = frame.across;
   const float eu = u / f.half_length, ev = v / f.half_width;
   const float r = std::sqrt(eu * eu + ev * ev);
   if (r < 1e-12f) return -f.half_width;
-  const float axis = std::sqrt(u * u + v * v) / r;
-  return (r - 1.0f) * axis;
+  return (r - 1.0f) * std::sqrt(u * u + v * v) / r;
 }
 
 size_t footprint_under(std::span<const Footprint> footprints, glm::vec2 p, FootprintShape shape) {

@@ -1,7 +1,10 @@
 // Footprint: the area one stroke covers on the canvas — a capsule (stadium) or an ellipse of
-// length_px × width_px along the stroke direction — with its colour, in canvas pixels (y down).
+// length_px × width_px along the stroke's centre line, which may be curved — with its colour, in canvas
+// pixels (y down) or, after footprint_in_relief, in relief space.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <glm/glm.hpp>
 #include <span>
 #include <vector>
@@ -11,16 +14,20 @@
 namespace relievo {
 
 enum class FootprintShape {
-  capsule,  ///< a segment of length L − W swept by a disc of diameter W (exact signed distance)
-  ellipse,  ///< semi-axes L/2 and W/2 (signed distance approximated by scaling the radial error)
+  capsule,  ///< the centre line (length L − W) swept by a disc of diameter W (exact signed distance)
+  ellipse,  ///< semi-axes L/2 and W/2 about the centre line (signed distance approximated)
 };
 
 struct Footprint {
-  glm::vec2 center{0.0f};           ///< pixels
-  glm::vec2 direction{1.0f, 0.0f};  ///< unit long axis
-  float half_length = 0.5f;         ///< pixels, ≥ half_width
+  glm::vec2 center{0.0f};           ///< pixels; the midpoint (by arc length) of the centre line
+  glm::vec2 direction{1.0f, 0.0f};  ///< unit long axis (the centre line's chord)
+  float half_length = 0.5f;         ///< pixels, ≥ half_width: half the centre line's arc plus half_width
   float half_width = 0.5f;          ///< pixels, > 0
   glm::vec3 color{0.0f};            ///< linear RGB
+  uint32_t key = 0;                 ///< the stroke's random key
+  uint8_t path_points = 0;          ///< ≥ 2: the centre line is `path`; 0: the straight segment through
+                                    ///< center along direction, of length 2 (half_length − half_width)
+  std::array<glm::vec2, kStrokePathPoints> path{};  ///< start to end
 };
 
 /// The footprint of a stroke; widths below min_width_px are raised to it, lengths below the width too.
@@ -29,6 +36,18 @@ bool stroke_footprint(const Stroke& stroke, float min_width_px, Footprint* out);
 
 /// Signed distance in pixels from p to the footprint's outline: negative inside.
 float footprint_distance(const Footprint& footprint, glm::vec2 p, FootprintShape shape);
+
+/// Where p lies in a footprint's own frame.
+struct FootprintFrame {
+  float along = 0.0f;   ///< arc length from the stroke's start to p's nearest centre-line point, in
+                        ///< [0, 2·(half_length − half_width)]; beyond the ends it keeps going (< 0, > length)
+  float across = 0.0f;  ///< signed distance from the centre line (positive to the left of the heading)
+  float length = 0.0f;  ///< the centre line's arc length
+  glm::vec2 tangent{1.0f, 0.0f};  ///< unit heading of the centre line at the nearest point
+};
+
+/// p in the footprint's frame (see FootprintFrame).
+FootprintFrame footprint_frame(const Footprint& footprint, glm::vec2 p);
 
 /// The index of the footprint "under" p: the one p lies deepest inside, else the nearest (smallest
 /// signed distance; ties go to the lower index). footprints must not be empty.

@@ -17,6 +17,8 @@ Footprint footprint_in_relief(const Footprint& f, int canvas_width, int canvas_h
   r.direction = {f.direction.x, -f.direction.y};
   r.half_length = f.half_length / w;
   r.half_width = f.half_width / w;
+  for (int k = 0; k < f.path_points; ++k)
+    r.path[size_t(k)] = {f.path[size_t(k)].x / w, (float(canvas_height) - f.path[size_t(k)].y) / w};
   return r;
 }
 
@@ -140,10 +142,14 @@ InflateResult inflate(const SpineMesh& spine, std::span<const Footprint> footpri
   } else if (footprints.size() == 1) {
     std::fill(mesh.colors.begin(), mesh.colors.end(), footprints[0].color);
   } else {
-    for (size_t v = 0; v < mesh.positions.size(); ++v)
-      mesh.colors[v] =
-          footprints[footprint_under(footprints, glm::vec2(mesh.positions[v]), params.shape)].color;
+    mesh.footprint_of.resize(mesh.positions.size());
+    for (size_t v = 0; v < mesh.positions.size(); ++v) {
+      const size_t under = footprint_under(footprints, glm::vec2(mesh.positions[v]), params.shape);
+      mesh.colors[v] = footprints[under].color;
+      mesh.footprint_of[v] = uint8_t(std::min<size_t>(under, 255));
+    }
   }
+  if (footprints.size() == 1) mesh.footprint_of.assign(mesh.positions.size(), 0);
   if (params.normals) mesh.normals = vertex_normals(mesh.positions, mesh.triangles);
   return result;
 }

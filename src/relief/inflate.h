@@ -43,7 +43,8 @@ struct InflateResult {
 
 /// @param spine       the subdivided mesh with its spine, relief space
 /// @param footprints  the group's stroke footprints in relief space (see footprint_in_relief); empty →
-///                    every vertex takes `fallback_color`
+///                    every vertex takes `fallback_color`. Otherwise mesh.footprint_of records the
+///                    footprint under each vertex (the one its colour comes from).
 InflateResult inflate(const SpineMesh& spine, std::span<const Footprint> footprints, glm::vec3 fallback_color,
                       const InflateParams& params = {});
 

@@ -5,6 +5,9 @@
 #include <glm/glm.hpp>
 #include <vector>
 
+#include "relief/bristles.h"
+#include "relief/footprint.h"
+
 namespace relievo {
 
 struct StrokeMesh {
@@ -16,6 +19,12 @@ struct StrokeMesh {
   std::vector<uint8_t> spine;         ///< #V 1 on the spine
   uint32_t group = 0;                 ///< index of the group it was made from
   float weight = 0.0f;                ///< painter's order key (heavier = painted first, outermost)
+  int32_t layer = 0;                  ///< depth layer, the first painter's order key (lower = farther = first)
+  /// Brush marks (see bristles.h), applied where the mesh is laid on the canvas: the group's stroke
+  /// footprints in relief space and, per vertex, the index of the footprint under it. Empty = no marks.
+  std::vector<Footprint> footprints;
+  std::vector<uint8_t> footprint_of;  ///< #V or empty
+  BrushMarks marks;
 };
 
 }  // namespace relievo

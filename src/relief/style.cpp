@@ -25,6 +25,8 @@ std::string_view style_name(Style style) {
       return "bronze";
     case Style::stone:
       return "stone";
+    case Style::knife:
+      return "knife";
   }
   return "oil";
 }
@@ -32,11 +34,45 @@ std::string_view style_name(Style style) {
 Style parse_style(std::string_view name) {
   for (Style s : kAllStyles)
     if (style_name(s) == name) return s;
-  throw UsageError("unknown style '" + std::string(name) + "' (expected oil, clay, bronze or stone)");
+  throw UsageError("unknown style '" + std::string(name) + "' (expected oil, clay, bronze, stone or knife)");
 }
 
 float height_ratio(Style style) {
   return is_relief(style) ? kOilRatio * kReliefToOilHeight : kOilRatio;
+}
+
+}  // namespace relievo
+
+namespace relievo {
+
+StrokeColorParams stroke_colors(Style style) {
+  StrokeColorParams p;
+  if (is_relief(style)) {
+    p.lightness_jitter = p.chroma_jitter = p.hue_jitter = 0.0f;
+  } else if (style == Style::knife) {
+    p.lightness_jitter = 0.025f;
+    p.chroma_jitter = 0.10f;
+    p.hue_jitter = 4.0f;
+  }
+  return p;
+}
+
+BrushMarks brush_marks(Style style) {
+  BrushMarks m;
+  if (style == Style::oil) {
+    m.enabled = true;
+  } else if (style == Style::knife) {
+    // A knife drags a few shallow lines through a flat slab of paint and leaves ridges along its edges.
+    m.enabled = true;
+    m.bristle_spacing = 0.009f;
+    m.ridge_depth = 0.12f;
+    m.start_load = 0.2f;
+    m.tail = 0.15f;
+    m.streaks = 0.03f;
+    m.plateau = 0.55f;
+    m.edge_ridge = 0.6f;
+  }
+  return m;
 }
 
 }  // namespace relievo

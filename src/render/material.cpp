@@ -6,6 +6,7 @@ MaterialPreset material_preset(Style style) {
   MaterialPreset p;
   switch (style) {
     case Style::oil:
+    case Style::knife:
       p.shading = {0.25f, 0.75f, 0.45f, 60.0f, 0.0f};
       p.pbr_roughness = 0.3f;
       break;

@@ -1,8 +1,11 @@
 #include "strokes/make_strokes.h"
 
+#include <algorithm>
 #include <string>
 
 #include "core/error.h"
+#include "core/rng.h"
+#include "strokes/depth_layers.h"
 
 namespace relievo {
 
@@ -21,8 +24,16 @@ StrokeSet make_strokes(const Canvas& canvas, const StrokeParams& params) {
   set.seeds = std::move(samples.seeds);
   ShapeResult shaped = shape_strokes(canvas, set.seeds, params.shape);
   set.strokes = std::move(shaped.strokes);
+  // One key per stroke from its own stream, so a stroke's randomness does not depend on the others.
+  for (size_t i = 0; i < set.strokes.size(); ++i) {
+    Stroke& s = set.strokes[i];
+    s.key = Rng(params.seed, 0x7374726fu + i).next();
+    if ((s.key & 1u) && s.path_points >= 2) std::reverse(s.path.begin(), s.path.begin() + s.path_points);
+  }
   MergeResult merged = merge_strokes(set.strokes, params.merge);
   set.groups = std::move(merged.groups);
+  jitter_stroke_colors(&set.strokes, &set.groups, params.colors);
+  assign_depth_layers(set.strokes, &set.groups, params.depth_layers);
 
   StrokeReport& r = set.report;
   r.seeds = set.seeds.size();

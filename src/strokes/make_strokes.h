@@ -11,6 +11,7 @@
 #include "strokes/poisson_sampler.h"
 #include "strokes/shape_strokes.h"
 #include "strokes/stroke.h"
+#include "strokes/stroke_colors.h"
 
 namespace relievo {
 
@@ -18,6 +19,8 @@ struct StrokeParams {
   SamplerParams sampler;  ///< its seed is replaced by `seed`
   ShapeParams shape;
   MergeParams merge;
+  StrokeColorParams colors;  ///< per-stroke colour jitter and its drift along a group
+  int depth_layers = 6;      ///< depth bins of the painter's order (see assign_depth_layers); 1 = weight only
   uint64_t seed = 1;      ///< the one random stream of the stage
 };
 
@@ -43,7 +46,9 @@ struct StrokeSet {
 
 /// Samples the canvas's covered pixels (object_id != kBackground; plus the background when
 /// params.sampler.background_radius > 0) with radius from canvas.detail, shapes a stroke per seed and
-/// merges the strokes into groups. Same canvas and params → same output.
+/// merges the strokes into groups. Each stroke gets a random key from the seed (which also picks the end
+/// its curved centre line starts from); colours are then jittered along the groups (jitter_stroke_colors)
+/// and the groups binned into depth layers (assign_depth_layers). Same canvas and params → same output.
 /// @throws InputError when a canvas layer is missing or mis-sized, or any params are out of range.
 StrokeSet make_strokes(const Canvas& canvas, const StrokeParams& params = {});
 

@@ -1,6 +1,7 @@
 #include "strokes/shape_strokes.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -25,6 +26,7 @@ void validate(const Canvas& canvas, const ShapeParams& p) {
   require_layer(canvas.shade, canvas, "shade");
   require_layer(canvas.silhouette_distance, canvas, "silhouette_distance");
   require_layer(canvas.tangent, canvas, "tangent");
+  if (p.curved) require_layer(canvas.silhouette, canvas, "silhouette");
   if (p.color == ColorSource::albedo) require_layer(canvas.albedo, canvas, "albedo");
   if (p.direction == DirectionSource::curvature) require_layer(canvas.principal_direction, canvas, "principal_direction");
   if (p.blur_radius > 0.0f) require_layer(canvas.detail, canvas, "detail");
@@ -34,6 +36,12 @@ void validate(const Canvas& canvas, const ShapeParams& p) {
   if (!(p.gradient_full > 0.0f)) throw InputError("shape_strokes: gradient_full must be > 0");
   if (p.direction_window < 0 || p.direction_window > 32) throw InputError("shape_strokes: direction_window must be in [0, 32]");
   if (!(p.blur_radius >= 0.0f) || p.blur_radius > 1024.0f) throw InputError("shape_strokes: blur_radius must be in [0, 1024]");
+  if (p.color_samples_across < 1 || p.color_samples_across > 9)
+    throw InputError("shape_strokes: color_samples_across must be in [1, 9]");
+  if (p.curved && (p.streamline.steps < 2 || p.streamline.steps > kStrokePathPoints - 1))
+    throw InputError("shape_strokes: streamline steps must be in [2, " + std::to_string(kStrokePathPoints - 1) + "]");
+  if (!(p.streamline.max_turn_degrees > 0.0f && p.streamline.max_turn_degrees <= 180.0f))
+    throw InputError("shape_strokes: streamline max_turn_degrees must be in (0, 180]");
 }
 
 float luminance(glm::vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
@@ -98,12 +106,15 @@ class Shaper {
     s.detail = seed.detail;
     s.direction = direction(seed.position, x, y, s.object, fallbacks);
     s.weight = 1.0f / (params_.weight_epsilon + std::max(0.0f, sample_bilinear(canvas_.silhouette_distance, seed.position)));
-    s.color = color(x, y, seed.detail);
     const glm::vec2 g = luminance_gradient(x, y, s.object);
     const float t = std::min(1.0f, glm::length(g) / params_.gradient_full);
     s.length = 0.5f + (params_.length_max - 0.5f) * t;
     s.width = 1.0f - s.length;
     s.size = params_.size_max + (params_.size_min - params_.size_max) * std::clamp(seed.detail, 0.0f, 1.0f);
+    s.depth = canvas_.depth.empty() ? 0.0f : canvas_.depth(x, y);
+    if (!std::isfinite(s.depth)) s.depth = 0.0f;
+    if (params_.curved) trace_path(&s);
+    s.color = footprint_color(s, x, y);
     return s;
   }
 
@@ -184,6 +195,70 @@ class Shaper {
     }
     if (axis == glm::vec2(0.0f)) axis = {1.0f, 0.0f};
     return axis;
+  }
+
+  // The centre line: a streamline of the stroke's own direction field, which the footprint then follows.
+  void trace_path(Stroke* s) const {
+    const float segment = std::max(0.0f, s->length_px() - s->width_px());
+    if (segment < 0.5f) return;  // a round dab: nothing to follow
+    const int32_t object = s->object;
+    size_t ignored = 0;
+    const AxisField field = [&](glm::vec2 p) {
+      const int px = int(std::floor(p.x)), py = int(std::floor(p.y));
+      if (!same_object(px, py, object)) return glm::vec2(0.0f);
+      return direction(p, px, py, object, &ignored);
+    };
+    const StepTest stays = [&](glm::vec2 a, glm::vec2 b) {
+      const int n = std::max(1, int(std::ceil(glm::distance(a, b))));
+      for (int k = 1; k <= n; ++k) {
+        const glm::vec2 q = glm::mix(a, b, float(k) / float(n));
+        const int px = int(std::floor(q.x)), py = int(std::floor(q.y));
+        if (!same_object(px, py, object) || canvas_.silhouette(px, py)) return false;
+      }
+      return true;
+    };
+    const Streamline line = trace_streamline(s->position, s->direction, segment, field, stays, params_.streamline);
+    if (line.count < 2) {
+      s->path_points = 0;
+      s->length = s->width;  // stuck between silhouettes: a dab as long as it is wide
+      return;
+    }
+    s->path_points = uint8_t(line.count);
+    std::copy(line.points.begin(), line.points.begin() + line.count, s->path.begin());
+    s->length = std::max(s->width, s->width + line.length / s->size);
+    const glm::vec2 chord = line.points[size_t(line.count - 1)] - line.points[0];
+    if (glm::length(chord) > 1e-6f) s->direction = canonical_axis(chord);
+  }
+
+  // The mean colour over the footprint: every centre-line point and points across the width through it.
+  glm::vec3 footprint_color(const Stroke& s, int x, int y) const {
+    std::array<glm::vec2, kStrokePathPoints> line{};
+    int count = s.path_points;
+    if (count >= 2) {
+      std::copy(s.path.begin(), s.path.begin() + count, line.begin());
+    } else {
+      const glm::vec2 half = 0.5f * std::max(0.0f, s.length_px() - s.width_px()) * s.direction;
+      line[0] = s.position - half, line[1] = s.position, line[2] = s.position + half;
+      count = 3;
+    }
+    const int across = params_.color_samples_across;
+    glm::vec3 sum(0.0f);
+    int samples = 0;
+    for (int k = 0; k < count; ++k) {
+      const glm::vec2 tangent = line[size_t(std::min(k + 1, count - 1))] - line[size_t(std::max(k - 1, 0))];
+      const float length = glm::length(tangent);
+      const glm::vec2 u = length > 1e-6f ? tangent / length : s.direction;
+      const glm::vec2 normal(-u.y, u.x);
+      for (int j = 0; j < across; ++j) {
+        const float offset = across == 1 ? 0.0f : (float(j) / float(across - 1) - 0.5f) * 0.8f * s.width_px();
+        const glm::vec2 q = line[size_t(k)] + offset * normal;
+        const int px = int(std::floor(q.x)), py = int(std::floor(q.y));
+        if (!same_object(px, py, s.object)) continue;
+        sum += color(px, py, s.detail);
+        ++samples;
+      }
+    }
+    return samples > 0 ? sum / float(samples) : color(x, y, s.detail);
   }
 
   glm::vec3 color(int x, int y, float detail) const {

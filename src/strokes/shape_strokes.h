@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "canvas/canvas.h"
+#include "strokes/streamline.h"
 #include "strokes/stroke.h"
 
 namespace relievo {
@@ -36,6 +37,13 @@ struct ShapeParams {
   /// detail = 0 shrinking linearly to none where detail = 1 (detail as the blur mask), so low-detail
   /// regions abstract away. Only covered pixels are averaged, so the background never bleeds in.
   float blur_radius = 0.0f;
+  /// Curved strokes: the centre line follows the direction field from the seed both ways (see
+  /// trace_streamline); false = straight capsules along the seed's direction.
+  bool curved = true;
+  StreamlineParams streamline;
+  /// Samples across the footprint (per centre-line point) whose colours are averaged into the stroke's
+  /// one colour; 1 = the centre line only.
+  int color_samples_across = 3;
 };
 
 struct ShapeReport {
@@ -55,7 +63,12 @@ struct ShapeResult {
 ///    Where the chosen field is undefined (zero), the contour tangent is used; where that is undefined
 ///    too, the distance gradient turned 90° averaged over a 5×5 window, else (1, 0).
 ///  - weight = 1 / (ε + silhouette_distance), interpolated bilinearly;
-///  - color = shade or albedo at the pixel (or the detail-masked blur of it);
+///  - path (when params.curved): the streamline of the same direction field through the seed, of arc length
+///    length_px − width_px, ending at silhouettes, object changes and sharp turns; length then follows the
+///    traced arc (a line cut short makes a shorter stroke); direction becomes the path's chord;
+///  - color = the mean of shade or albedo (or the detail-masked blur of it) over the footprint: along the
+///    centre line and across it, same-object pixels only;
+///  - depth = the canvas depth at the seed;
 ///  - length = 0.5 + (length_max − 0.5) · min(1, |∇luminance| / gradient_full), where the gradient is
 ///    a central difference of the shade's luminance over pixels of the same object; width = 1 − length;
 ///  - size = lerp(size_max, size_min, detail) px; object = object_id; detail = the seed's detail.

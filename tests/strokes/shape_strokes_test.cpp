@@ -141,6 +141,7 @@ TEST(ShapeStrokes, LengthWidthSizeColourObjectFollowTheCanvas) {
   params.size_min = 10.0f;
   params.size_max = 30.0f;
   params.length_max = 0.9f;
+  params.curved = false;  // the rule's own lengths (a curved line may end early and shorten its stroke)
   const std::vector<Seed> seeds = seeds_on(c);
   const ShapeResult r = shape_strokes(c, seeds, params);
   ASSERT_EQ(r.strokes.size(), seeds.size());
@@ -153,7 +154,7 @@ TEST(ShapeStrokes, LengthWidthSizeColourObjectFollowTheCanvas) {
     EXPECT_LE(s.length, 0.9f + 1e-6f);
     EXPECT_FLOAT_EQ(s.width, 1.0f - s.length);
     EXPECT_NEAR(s.size, 30.0f - 20.0f * seeds[i].detail, 1e-4f);
-    EXPECT_EQ(s.color, c.shade(x, y));
+    EXPECT_LT(glm::distance(s.color, c.shade(x, y)), 0.08f);  // the mean over its footprint
     EXPECT_EQ(s.object, c.object_id(x, y));
     EXPECT_EQ(s.detail, seeds[i].detail);
     long_seen = long_seen || s.length > 0.6f;
@@ -162,7 +163,7 @@ TEST(ShapeStrokes, LengthWidthSizeColourObjectFollowTheCanvas) {
   params.color = ColorSource::albedo;
   const ShapeResult a = shape_strokes(c, seeds, params);
   for (size_t i = 0; i < seeds.size(); ++i)
-    EXPECT_EQ(a.strokes[i].color, c.albedo(int(seeds[i].position.x), int(seeds[i].position.y)));
+    EXPECT_LT(glm::distance(a.strokes[i].color, c.albedo(int(seeds[i].position.x), int(seeds[i].position.y))), 0.08f);
 }
 
 TEST(ShapeStrokes, GradientDirectionRunsAlongImageEdges) {
