@@ -16,7 +16,7 @@ namespace relievo {
 struct BrushMarks {
   bool enabled = false;            ///< false: the stroke keeps its smooth inflated surface
   float bristle_spacing = 0.004f;  ///< canvas widths between neighbouring bristle ridges, on average; > 0
-  float spacing_jitter = 0.5f;     ///< [0, 1]: each bristle sits up to ± this × spacing / 2 off its lattice place
+  float spacing_jitter = 0.4f;     ///< [0, 1]: each bristle sits up to ± this × spacing / 2 off its lattice place
   float ridge_depth = 0.5f;        ///< [0, 1]: how deep the grooves between bristles cut, × the local height
   float load_jitter = 0.5f;        ///< [0, 1]: bristle loads spread over [1 − this, 1]
   float start_load = 0.5f;         ///< ≥ 0: the start carries 1 + this times the mean paint, the end less

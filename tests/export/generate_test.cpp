@@ -187,7 +187,7 @@ TEST(GenerateParams, PresetsRoundTripThroughJson) {
     EXPECT_EQ(params_to_json(read), j);
   }
   const json presets = builtin_presets();
-  EXPECT_EQ(presets.size(), 4u);
+  EXPECT_EQ(presets.size(), kAllStyles.size());
   EXPECT_GT(presets["oil"]["material"]["shininess"].get<float>(),
             presets["clay"]["material"]["shininess"].get<float>());
 }
