@@ -46,18 +46,34 @@ struct TriangleInput {
   float crest = 0.0f;
 };
 
-// The footprint under relief point xy among the triangle's corners' footprints.
-const Footprint& footprint_at(const TriangleInput& t, glm::vec2 xy) {
+// The footprints under relief point xy among the triangle's corners' footprints: the nearest, and the
+// share of the runner-up where the two meet (0 away from the seam, ½ on it), so marks blend across the
+// seam between two strokes instead of stepping.
+struct FootprintBlend {
+  const Footprint* nearest = nullptr;
+  const Footprint* other = nullptr;
+  float share = 0.0f;
+};
+
+FootprintBlend footprints_at(const TriangleInput& t, glm::vec2 xy, float seam) {
   const auto& f = t.mesh->footprints;
-  if (t.footprint[0] == t.footprint[1] && t.footprint[1] == t.footprint[2]) return f[t.footprint[0]];
-  size_t best = t.footprint[0];
-  float best_distance = footprint_distance(f[best], xy, FootprintShape::capsule);
-  for (int k = 1; k < 3; ++k) {
-    if (t.footprint[k] == best) continue;
-    const float d = footprint_distance(f[t.footprint[k]], xy, FootprintShape::capsule);
-    if (d < best_distance) best_distance = d, best = t.footprint[k];
+  FootprintBlend blend{&f[t.footprint[0]], nullptr, 0.0f};
+  if (t.footprint[0] == t.footprint[1] && t.footprint[1] == t.footprint[2]) return blend;
+  float d[3];
+  for (int k = 0; k < 3; ++k) d[k] = footprint_distance(f[t.footprint[k]], xy, FootprintShape::capsule);
+  int best = 0;
+  for (int k = 1; k < 3; ++k)
+    if (d[k] < d[best]) best = k;
+  int second = -1;
+  for (int k = 0; k < 3; ++k)
+    if (t.footprint[k] != t.footprint[best] && (second < 0 || d[k] < d[second])) second = k;
+  blend.nearest = &f[t.footprint[best]];
+  const float gap = d[second] - d[best];
+  if (gap < seam) {
+    blend.other = &f[t.footprint[second]];
+    blend.share = 0.5f * (1.0f - gap / seam);
   }
-  return f[best];
+  return blend;
 }
 
 // Writes one triangle into the field at the pixel centres it covers (the canvas rasterizer's top-left
@@ -75,7 +91,13 @@ void rasterize_triangle(const TriangleInput& t, Image<float>& depth, Relief* rel
     if (t.mesh) {
       const glm::vec2 xy = relief->pixel_to_relief({float(f.x) + 0.5f, float(f.y) + 0.5f});
       const float own = b.x * t.own[0] + b.y * t.own[1] + b.z * t.own[2];
-      const BrushSample mark = brush_sample(t.mesh->marks, footprint_at(t, xy), xy, own, t.crest, relief->cell);
+      const FootprintBlend under = footprints_at(t, xy, 6.0f * relief->cell);
+      BrushSample mark = brush_sample(t.mesh->marks, *under.nearest, xy, own, t.crest, relief->cell);
+      if (under.other) {
+        const BrushSample next = brush_sample(t.mesh->marks, *under.other, xy, own, t.crest, relief->cell);
+        mark.height += under.share * (next.height - mark.height);
+        mark.color_scale += under.share * (next.color_scale - mark.color_scale);
+      }
       height += mark.height - own;
       scale = mark.color_scale;
       tangent = {mark.tangent.x, -mark.tangent.y};

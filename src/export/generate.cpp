@@ -87,6 +87,7 @@ GenerateResult generate(const fs::path& model_path, const fs::path& folder, cons
   Stopwatch total;
   check_params(params_in);
   GenerateParams params = params_in;
+  resolve_lengths(&params);
   params.relief.style = params.style;
   params.strokes.seed = params.seed;
   Progress progress("generate", progress_wanted(options.quiet));

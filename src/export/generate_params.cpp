@@ -1,6 +1,7 @@
 #include "export/generate_params.h"
 
 #include <cstdio>
+#include <cmath>
 #include <cstdlib>
 #include <set>
 #include <string_view>
@@ -57,6 +58,15 @@ class Writer {
   void field(const char* key, bool& v) { (*current_)[key] = v; }
 
   void field(const char* key, glm::vec3& v) { (*current_)[key] = {tidy(v.x), tidy(v.y), tidy(v.z)}; }
+  void field(const char* key, CanvasLength& v) {
+    if (!v.pixels) {
+      (*current_)[key] = tidy(v.value);
+      return;
+    }
+    char text[40];
+    std::snprintf(text, sizeof text, "%.7gpx", double(v.value));
+    (*current_)[key] = std::string(text);
+  }
   template <class E>
   void choice(const char* key, E& v, const EnumNames<E>& names) {
     for (const auto& [value, name] : names.names)
@@ -125,6 +135,24 @@ class Reader {
       v = {(*j)[0].get<float>(), (*j)[1].get<float>(), (*j)[2].get<float>()};
     }
   }
+  void field(const char* key, CanvasLength& v) {
+    const json* j = find(key);
+    if (!j) return;
+    const char* expected = "expected a fraction of the canvas width (a number >= 0) or pixels (\"12px\")";
+    if (j->is_number()) {
+      const float value = j->get<float>();
+      if (!(value >= 0.0f) || !std::isfinite(value)) fail(key, expected);
+      v = {value, false};
+      return;
+    }
+    if (!j->is_string()) fail(key, expected);
+    const std::string text = j->get<std::string>();
+    char* end = nullptr;
+    const float value = std::strtof(text.c_str(), &end);
+    if (end == text.c_str() || std::string(end) != "px" || !(value >= 0.0f) || !std::isfinite(value))
+      fail(key, expected);
+    v = {value, true};
+  }
   template <class E>
   void choice(const char* key, E& v, const EnumNames<E>& names) {
     if (const json* j = find(key)) {
@@ -171,22 +199,22 @@ class Reader {
 };
 
 template <class V>
-void visit_strokes(V& v, StrokeParams& s) {
-  v.field("r_min", s.sampler.r_min);
-  v.field("r_max", s.sampler.r_max);
+void visit_strokes(V& v, StrokeParams& s, CanvasLengths& lengths) {
+  v.field("r_min", lengths.r_min);
+  v.field("r_max", lengths.r_max);
   v.field("k", s.sampler.k);
   v.field("background_radius", s.sampler.background_radius);
   v.field("fill_gaps", s.sampler.fill_gaps);
   v.choice("direction", s.shape.direction, kDirections);
   v.choice("color", s.shape.color, kColors);
   v.field("weight_epsilon", s.shape.weight_epsilon);
-  v.field("size_min", s.shape.size_min);
-  v.field("size_max", s.shape.size_max);
+  v.field("size_min", lengths.size_min);
+  v.field("size_max", lengths.size_max);
   v.field("length_max", s.shape.length_max);
   v.field("gradient_full", s.shape.gradient_full);
   v.field("direction_window", s.shape.direction_window);
   v.field("blur_radius", s.shape.blur_radius);
-  v.field("window_length", s.merge.window_length);
+  v.field("window_length", lengths.window_length);
   v.field("window_ratio", s.merge.ratio);
   v.field("angle_threshold", s.merge.angle_threshold);
   v.field("max_group_size", s.merge.max_group_size);
@@ -231,7 +259,7 @@ void visit(V& v, GenerateParams& p) {
     v.choice("albedo", p.canvas.albedo_source, kAlbedos);
     v.field("base_color", p.canvas.base_color);
   });
-  v.section("strokes", [&] { visit_strokes(v, p.strokes); });
+  v.section("strokes", [&] { visit_strokes(v, p.strokes, p.lengths); });
   v.section("relief", [&] {
     v.field("height_ratio", p.relief.inflate.height_ratio);
     v.field("profile_samples", p.relief.inflate.profile_samples);
@@ -240,7 +268,7 @@ void visit(V& v, GenerateParams& p) {
     v.choice("footprint", p.relief.outline.shape, kShapes);
     p.relief.inflate.shape = p.relief.outline.shape;
     v.field("min_width_px", p.relief.outline.min_width_px);
-    v.field("closing_radius_px", p.relief.outline.closing_radius_px);
+    v.field("closing_radius", p.lengths.closing_radius);
     v.field("simplify_px", p.relief.outline.simplify_px);
     v.field("edge_length_px", p.relief.outline.edge_length_px);
     v.field("min_area_px", p.relief.outline.min_area_px);
@@ -317,7 +345,19 @@ GenerateParams style_preset(Style style) {
   p.relief_glb.canvas_color = p.compose.canvas_color;
   // Reliefs stand ~50× higher than impasto: a higher light keeps their shadows from swallowing the relief.
   if (is_relief(style)) p.light_offset = {-0.8f, 0.6f, 1.2f};
+  resolve_lengths(&p);
   return p;
+}
+
+void resolve_lengths(GenerateParams* p) {
+  const int w = p->canvas.width;
+  const CanvasLengths& l = p->lengths;
+  p->strokes.sampler.r_min = l.r_min.px(w);
+  p->strokes.sampler.r_max = l.r_max.px(w);
+  p->strokes.shape.size_min = l.size_min.px(w);
+  p->strokes.shape.size_max = l.size_max.px(w);
+  p->strokes.merge.window_length = l.window_length.px(w);
+  p->relief.outline.closing_radius_px = l.closing_radius.px(w);
 }
 
 json params_to_json(const GenerateParams& params) {

@@ -23,11 +23,32 @@
 
 namespace relievo {
 
+/// A length a user sets: a fraction of the canvas width (so one job is the same picture at any
+/// resolution), or pixels. JSON: a number is a fraction; a string "12px" is pixels.
+struct CanvasLength {
+  float value = 0.0f;
+  bool pixels = false;
+  /// The length in pixels on a canvas `canvas_width` pixels wide.
+  float px(int canvas_width) const { return pixels ? value : value * float(canvas_width); }
+};
+
+/// The lengths of the job that scale with the canvas; resolve_lengths writes them into the stage params.
+/// Heights scale already (they are ratios of the stroke widths).
+struct CanvasLengths {
+  CanvasLength r_min{0.00195f};           ///< sampler radius where detail = 1 (2 px at 1024)
+  CanvasLength r_max{0.0078f};            ///< sampler radius where detail = 0 (8 px at 1024)
+  CanvasLength size_min{0.0117f};         ///< stroke size where detail = 1 (12 px at 1024)
+  CanvasLength size_max{0.039f};          ///< stroke size where detail = 0 (40 px at 1024)
+  CanvasLength window_length{0.0234f};    ///< merge window, long side (24 px at 1024)
+  CanvasLength closing_radius{0.00195f};  ///< outline closing disc (2 px at 1024)
+};
+
 struct GenerateParams {
   Style style = Style::oil;
   uint64_t seed = 1;     ///< every random choice of the run
   CanvasParams canvas;   ///< size, camera framing (yaw/pitch), canvas shading
-  StrokeParams strokes;  ///< sampler, shaping, merging (seed comes from `seed`)
+  CanvasLengths lengths;  ///< sizes as fractions of the canvas width (or pixels), see resolve_lengths
+  StrokeParams strokes;  ///< sampler, shaping, merging (seed comes from `seed`); pixel sizes from `lengths`
   ReliefParams relief;   ///< outline, spine, inflate, smooth (style from `style`)
   ComposeParams compose;
   BakeParams bake;
@@ -44,8 +65,14 @@ struct GenerateParams {
   SolidParams solid_params;     ///< width_mm (--width-mm), base, scale, grid
 };
 
-/// The built-in preset of a style: defaults everywhere, the style's material, seed 1.
+/// The built-in preset of a style: defaults everywhere, the style's stroke shapes, colour variation, tool
+/// marks and material, seed 1; its lengths resolved at its canvas width.
 GenerateParams style_preset(Style style);
+
+/// Writes params->lengths, in pixels at params->canvas.width, into the stage params: sampler r_min/r_max,
+/// stroke size_min/size_max, merge window_length and outline closing_radius_px. generate() calls it, so
+/// the stage fields it sets are derived, not inputs.
+void resolve_lengths(GenerateParams* params);
 
 /// Every parameter as JSON: {"style", "seed", "canvas": {...}, "strokes": {...}, "relief": {...},
 /// "compose": {...}, "maps": {...}, "material": {...}, "preview": {...}, "outline": {...}, "planar": {...},

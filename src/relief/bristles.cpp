@@ -52,8 +52,9 @@ float bristle_profile(const BrushMarks& m, uint32_t key, float across, float t) 
     const float centre = (float(k) + 0.5f + 0.5f * m.spacing_jitter * (unit(mix(key, k, 2)) * 2.0f - 1.0f)) * s - offset;
     const float load = 1.0f - m.load_jitter * unit(mix(key, k, 3));
     // A bristle runs dry somewhere in the tail, sooner the less paint it holds.
-    const float dry = 1.0f - m.tail * unit(mix(key, k, 4)) * (1.5f - load);
-    const float wet = 1.0f - smoothstep(dry, dry + 0.08f, t);
+    // The paint thins out over a good part of the length (a sudden end would be a step across the stroke).
+    const float dry = 1.0f - m.tail * (0.4f + 0.6f * unit(mix(key, k, 4))) * (1.5f - load);
+    const float wet = 1.0f - 0.85f * smoothstep(dry - 0.1f, dry + 0.35f, t);
     const float d = (across - centre) / (0.6f * s);
     ridge = std::max(ridge, load * wet * std::max(0.0f, 1.0f - d * d));
   }

@@ -17,10 +17,10 @@ struct BrushMarks {
   bool enabled = false;            ///< false: the stroke keeps its smooth inflated surface
   float bristle_spacing = 0.004f;  ///< canvas widths between neighbouring bristle ridges, on average; > 0
   float spacing_jitter = 0.4f;     ///< [0, 1]: each bristle sits up to ± this × spacing / 2 off its lattice place
-  float ridge_depth = 0.5f;        ///< [0, 1]: how deep the grooves between bristles cut, × the local height
+  float ridge_depth = 0.7f;        ///< [0, 1]: how deep the grooves between bristles cut, × the local height
   float load_jitter = 0.5f;        ///< [0, 1]: bristle loads spread over [1 − this, 1]
-  float start_load = 0.5f;         ///< ≥ 0: the start carries 1 + this times the mean paint, the end less
-  float tail = 0.35f;              ///< [0, 1]: the last fraction of the stroke over which bristles run dry
+  float start_load = 0.25f;        ///< ≥ 0: the start carries 1 + this times the mean paint, the end less
+  float tail = 0.25f;              ///< [0, 1]: the last fraction of the stroke over which bristles run dry
   float streaks = 0.08f;           ///< [0, 1]: ± fraction of the colour's brightness the bristles modulate
   float plateau = 0.0f;            ///< [0, 1], 0 = off (brush): caps the stroke at this × its crest (knife)
   float edge_ridge = 0.0f;         ///< ≥ 0: knife ridges along the edges, × the capped height

@@ -49,9 +49,9 @@ float height_ratio(Style style);
 /// (60 % of the jitter carried from stroke to stroke). Reliefs: none (their colour is the material).
 StrokeColorParams stroke_colors(Style style);
 
-/// The marks a style's tool leaves. Oil: bristle ridges 0.004 canvas widths apart (± 20 %), grooves half
-/// the paint deep, loads in [0.5, 1], 50 % more paint at the start, bristles running dry over the last
-/// 35 %, ± 8 % brightness streaks. Knife: a flat top at 55 % of the crest with ridges along both edges
+/// The marks a style's tool leaves. Oil: bristle ridges 0.004 canvas widths apart (± 20 %), grooves 70 %
+/// of the paint deep, loads in [0.5, 1], 25 % more paint at the start, bristles running dry over the last
+/// quarter, ± 8 % brightness streaks. Knife: a flat top at 55 % of the crest with ridges along both edges
 /// (+ 60 %), faint drag lines. Reliefs: none.
 BrushMarks brush_marks(Style style);
 

@@ -13,6 +13,7 @@ GenerateParams interactive_settings(Style style) {
   GenerateParams settings = style_preset(style);
   settings.canvas.width = 512;
   settings.canvas.height = 0;
+  resolve_lengths(&settings);  // the panel then edits the stage sizes in pixels
   return settings;
 }
 
