@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cmath>
+#include <algorithm>
 #include <cstdlib>
 #include <set>
 #include <string_view>
@@ -211,13 +212,14 @@ void visit_strokes(V& v, StrokeParams& s, CanvasLengths& lengths) {
   v.field("size_min", lengths.size_min);
   v.field("size_max", lengths.size_max);
   v.field("length_max", s.shape.length_max);
-  v.field("gradient_full", s.shape.gradient_full);
+  v.field("gradient_full", lengths.gradient_full);
   v.field("direction_window", s.shape.direction_window);
   v.field("blur_radius", s.shape.blur_radius);
   v.field("window_length", lengths.window_length);
   v.field("window_ratio", s.merge.ratio);
   v.field("angle_threshold", s.merge.angle_threshold);
   v.field("max_group_size", s.merge.max_group_size);
+  v.field("across_weight", s.merge.across_weight);
   v.field("curved", s.shape.curved);
   v.field("path_steps", s.shape.streamline.steps);
   v.field("max_turn", s.shape.streamline.max_turn_degrees);
@@ -341,6 +343,24 @@ GenerateParams style_preset(Style style) {
   p.relief.style = style;
   p.material = material_preset(style);
   p.strokes.colors = stroke_colors(style);
+  if (style == Style::oil) {
+    // Long, thin strokes merged along their direction into long groups: the brush follows the form.
+    p.lengths.gradient_full = 3.0f;
+    p.lengths.window_length = {0.06f, false};
+    p.strokes.merge.ratio = 6.0f;
+    p.strokes.merge.across_weight = 4.0f;
+    p.strokes.merge.max_group_size = 32;
+  } else if (style == Style::knife) {
+    // Wide, flat slabs: big strokes kept near the rule's widest, merged into short, broad groups.
+    p.lengths.size_min = {0.02f, false};
+    p.lengths.size_max = {0.05f, false};
+    p.lengths.gradient_full = 60.0f;
+    p.strokes.shape.length_max = 0.6f;
+    p.lengths.window_length = {0.05f, false};
+    p.strokes.merge.ratio = 2.5f;
+    p.strokes.merge.across_weight = 2.0f;
+    p.strokes.merge.max_group_size = 8;
+  }
   p.relief.marks = brush_marks(style);
   p.relief_glb.canvas_color = p.compose.canvas_color;
   // Reliefs stand ~50× higher than impasto: a higher light keeps their shadows from swallowing the relief.
@@ -358,6 +378,7 @@ void resolve_lengths(GenerateParams* p) {
   p->strokes.shape.size_max = l.size_max.px(w);
   p->strokes.merge.window_length = l.window_length.px(w);
   p->relief.outline.closing_radius_px = l.closing_radius.px(w);
+  p->strokes.shape.gradient_full = l.gradient_full / float(std::max(1, w));
 }
 
 json params_to_json(const GenerateParams& params) {

@@ -41,6 +41,8 @@ struct CanvasLengths {
   CanvasLength size_max{0.039f};          ///< stroke size where detail = 0 (40 px at 1024)
   CanvasLength window_length{0.0234f};    ///< merge window, long side (24 px at 1024)
   CanvasLength closing_radius{0.00195f};  ///< outline closing disc (2 px at 1024)
+  /// Luminance change per canvas width at which a stroke reaches its longest (0.02 per px at 1024).
+  float gradient_full = 20.5f;
 };
 
 struct GenerateParams {
@@ -70,7 +72,8 @@ struct GenerateParams {
 GenerateParams style_preset(Style style);
 
 /// Writes params->lengths, in pixels at params->canvas.width, into the stage params: sampler r_min/r_max,
-/// stroke size_min/size_max, merge window_length and outline closing_radius_px. generate() calls it, so
+/// stroke size_min/size_max, merge window_length, outline closing_radius_px and the per-pixel
+/// gradient_full. generate() calls it, so
 /// the stage fields it sets are derived, not inputs.
 void resolve_lengths(GenerateParams* params);
 

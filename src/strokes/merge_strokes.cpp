@@ -21,6 +21,8 @@ void validate(const MergeParams& p) {
   if (!(p.ratio >= 1.0f) || !std::isfinite(p.ratio)) throw InputError("merge_strokes: ratio must be >= 1");
   if (!(p.angle_threshold >= 0.0f && p.angle_threshold <= 90.0f))
     throw InputError("merge_strokes: angle_threshold must be in [0, 90] degrees");
+  if (!(p.across_weight >= 1.0f) || !std::isfinite(p.across_weight))
+    throw InputError("merge_strokes: across_weight must be >= 1");
 }
 
 // An oriented rectangle: centre, unit long axis u, half extents along u and across it.
@@ -166,6 +168,7 @@ MergeResult merge_strokes(const std::vector<Stroke>& strokes, const MergeParams&
   std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return strokes[a].weight > strokes[b].weight; });
 
   const float half_long = 0.5f * params.window_length, half_short = half_long / params.ratio;
+  const float across_weight2 = params.across_weight * params.across_weight;
   const float cos_threshold = std::cos(params.angle_threshold * std::numbers::pi_v<float> / 180.0f);
   const auto window_of = [&](uint32_t i) {
     return Window{strokes[i].position, unit_or_x(strokes[i].direction), half_long, half_short};
@@ -195,7 +198,7 @@ MergeResult merge_strokes(const std::vector<Stroke>& strokes, const MergeParams&
         const float along = glm::dot(d, w.u), across = glm::dot(d, v);
         if (std::abs(along) > w.half_long || std::abs(across) > w.half_short || item.object != object) return;
         if (std::abs(glm::dot(w.u, item.direction)) < cos_threshold) return;
-        const float distance = along * along + across * across;
+        const float distance = along * along + across_weight2 * across * across;
         if (distance < best_distance || (distance == best_distance && item.index < best)) {
           best_distance = distance;
           best = item.index;

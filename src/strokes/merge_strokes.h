@@ -14,6 +14,10 @@ struct MergeParams {
   float ratio = 1.618f;           ///< long side : short side of the window (the golden ratio); >= 1
   float angle_threshold = 20.0f;  ///< degrees in [0, 90]: largest angle between a member and the next one
   size_t max_group_size = 16;     ///< members per group at most; 0 = unlimited
+  /// ≥ 1: how much more an offset across the centre's direction counts than one along it when the
+  /// nearest candidate is chosen (1 = plain Euclidean nearest, the paper's rule); larger values grow
+  /// groups along the strokes rather than sideways.
+  float across_weight = 1.0f;
 };
 
 struct MergeReport {
@@ -36,7 +40,7 @@ struct MergeResult {
 /// unchecked stroke starts a group; its window is the group's first window. At each step, among the
 /// unchecked strokes of the same object whose position lies inside the current centre's window and whose
 /// direction is within angle_threshold of the centre's (undirected), the nearest (ties: lower index)
-/// is the candidate. It joins the group and becomes the next centre if its own window overlaps the
+/// is the candidate, distance measured as along² + (across_weight · across)² in the centre's frame. It joins the group and becomes the next centre if its own window overlaps the
 /// first window; otherwise, or when there is no candidate, or the group has max_group_size members, the
 /// group is closed. A uniform grid of cells window_length / 4 wide finds the strokes in a window, so the
 /// cost is about linear in the number of strokes.

@@ -1,6 +1,6 @@
 # Tests of stage 'export'.
 relievo_add_test(relievo_export_test
-  SOURCES export_test.cpp generate_test.cpp
+  SOURCES export_test.cpp generate_test.cpp brush_strokes_test.cpp
   DEPENDS relievo_export TinyGLTF::TinyGLTF)
 
 # The relievo command line itself: generate and styles (exit codes, one-line errors, quiet runs).
