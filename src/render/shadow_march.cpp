@@ -8,9 +8,9 @@ namespace relievo {
 
 ShadowMarcher::ShadowMarcher(const Image<float>& heights, float cell, float aspect, float top)
     : width_(heights.width), height_(heights.height), cell_(cell), aspect_(aspect), top_(top) {
-  const int pw = width_ + 2;
-  padded_.resize(size_t(pw) * size_t(height_ + 2));
-  for (int y = 0; y < height_ + 2; ++y)
+  const int pw = width_ + 3;
+  padded_.resize(size_t(pw) * size_t(height_ + 3));
+  for (int y = 0; y < height_ + 3; ++y)
     for (int x = 0; x < pw; ++x) padded_[size_t(y) * size_t(pw) + size_t(x)] = heights.clamped(x - 1, y - 1);
   tiles_x_ = (width_ + kTile - 1) / kTile;
   tiles_y_ = (height_ + kTile - 1) / kTile;
@@ -28,12 +28,13 @@ ShadowMarcher::ShadowMarcher(const Image<float>& heights, float cell, float aspe
 
 float ShadowMarcher::height_at_texel(glm::vec2 t) const {
   // Beyond half a texel outside the map both taps clamp to the border texel: clamp the position there,
-  // then the padded copy needs no per-tap clamping.
+  // then the padded copy needs no per-tap clamping. At the far clamp (fx = width) the second tap has weight
+  // zero but is still read: the copy has two border columns and rows on the far side for it.
   const float fx = std::clamp(t.x, -0.5f, float(width_) + 0.5f) - 0.5f;
   const float fy = std::clamp(t.y, -0.5f, float(height_) + 0.5f) - 0.5f;
   const int x0 = int(fx + 1.0f) - 1, y0 = int(fy + 1.0f) - 1;  // floor, as fx, fy ≥ −1
   const float wx = fx - float(x0), wy = fy - float(y0);
-  const size_t pw = size_t(width_ + 2);
+  const size_t pw = size_t(width_ + 3);
   const float* row = padded_.data() + size_t(y0 + 1) * pw + size_t(x0 + 1);
   const float top = row[0] + (row[1] - row[0]) * wx;
   const float bottom = row[pw] + (row[pw + 1] - row[pw]) * wx;

@@ -36,7 +36,7 @@ class ShadowMarcher {
   static constexpr int kTile = 8;  ///< texels per tile side
   int width_ = 0, height_ = 0;
   float cell_, aspect_, top_;
-  std::vector<float> padded_;  ///< (width + 2) × (height + 2), the map with its border repeated
+  std::vector<float> padded_;  ///< (width + 3) × (height + 3): the map, its border repeated once before and twice after
   int tiles_x_ = 0, tiles_y_ = 0;
   std::vector<float>
       tile_max_;  ///< over each tile grown by 2 texels on every side (bilinear footprint + slack)
