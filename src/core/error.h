@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/printable.h"
+
 namespace relievo {
 
 /// Exit codes of every Relievo program.
@@ -15,10 +17,13 @@ enum ExitCode : int {
   kExitFailure = 3,    ///< anything else: I/O, geometry, GL
 };
 
-/// Base of all Relievo errors. what() is one line, suitable for stderr as is.
+/// Base of all Relievo errors. what() is one line, suitable for stderr as is: the message goes through
+/// printable(), so bytes quoted from an input (a file name, a token) cannot break the line or act on
+/// the terminal.
 class Error : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit Error(const std::string& message) : std::runtime_error(printable(message)) {}
+  explicit Error(const char* message) : Error(std::string(message)) {}
   /// The process exit code this error maps to.
   virtual int exit_code() const noexcept { return kExitFailure; }
 };

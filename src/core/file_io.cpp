@@ -1,12 +1,14 @@
 #include "core/file_io.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 
 #include "core/error.h"
 
@@ -15,17 +17,33 @@ namespace relievo {
 namespace fs = std::filesystem;
 
 std::vector<uint8_t> read_file(const fs::path& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError(path.string(), "no such file");
-  if (fs::is_directory(path, ec)) throw InputError(path.string(), "is a directory, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), std::string("cannot open: ") + std::strerror(errno));
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  in.seekg(0, std::ios::beg);
-  std::vector<uint8_t> bytes(size_t(std::max<std::streamoff>(size, 0)));
-  if (!bytes.empty() && !in.read(reinterpret_cast<char*>(bytes.data()), size))
-    throw InputError(path.string(), "read failed");
+  // Opened without blocking and checked on the open descriptor: a FIFO or a device named as an input
+  // must be refused at once, not waited on (opening a FIFO for reading blocks until a writer appears),
+  // and the file checked is the file read.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    if (errno == ENOENT || errno == ENOTDIR) throw InputError(path.string(), "no such file");
+    throw InputError(path.string(), std::string("cannot open: ") + std::strerror(errno));
+  }
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat status {};
+  if (::fstat(fd, &status) != 0)
+    throw InputError(path.string(), std::string("cannot read: ") + std::strerror(errno));
+  if (S_ISDIR(status.st_mode)) throw InputError(path.string(), "is a directory, not a file");
+  if (!S_ISREG(status.st_mode))
+    throw InputError(path.string(), "is not a regular file (a FIFO, socket or device); refused");
+  std::vector<uint8_t> bytes(size_t(std::max<off_t>(status.st_size, 0)));
+  size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t got = ::read(fd, bytes.data() + done, bytes.size() - done);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) throw InputError(path.string(), std::string("read failed: ") + std::strerror(errno));
+    if (got == 0) throw InputError(path.string(), "read failed: the file shrank while it was read");
+    done += size_t(got);
+  }
   return bytes;
 }
 

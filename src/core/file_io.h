@@ -10,7 +10,8 @@
 
 namespace relievo {
 
-/// Reads a whole file. Throws InputError (missing, unreadable, a directory).
+/// Reads a whole regular file. Throws InputError: missing, unreadable, a directory, or not a regular
+/// file (a FIFO, socket or device is refused without blocking on it).
 std::vector<uint8_t> read_file(const std::filesystem::path& path);
 
 /// Writes bytes to path atomically. Creates missing parent folders. Throws IoError.

@@ -1,4 +1,4 @@
-// load_mesh: reads a painted mesh from OBJ, PLY, OFF/COFF, STL (OpenMesh) or glTF/GLB (tinygltf).
+// load_mesh: reads a painted mesh from OBJ, PLY, OFF/COFF, STL or glTF/GLB (JSON through tinygltf).
 #pragma once
 
 #include <cstddef>
@@ -35,15 +35,26 @@ struct LoadedMesh {
 
 /// Loads a mesh; colours become linear RGBA in [0, 1] (grey 0.5 with red 0.5 when absent), normals are
 /// computed when absent, polygons are triangulated, zero-area faces dropped and counted.
-/// The format follows the extension (case-insensitive): .obj (`v x y z [r g b]`, polygons), .ply (ASCII
+/// The format follows the extension (case-insensitive): .obj (`v x y z [r g b]`, `vn`, `vt`, polygons
+/// with v, v/vt, v//vn, v/vt/vn and negative corners), .ply (ASCII
 /// and binary), .off (OFF/COFF/NOFF/CNOFF), .stl (ASCII and binary; vertices welded), .gltf/.glb (every
 /// triangle primitive of the default scene, node transforms applied, one object per node instance).
 /// 8-bit colours (PLY, COFF, OBJ written as 0..255) are taken as stored value / 255 without an sRGB
 /// decode: painted detail is authored as a plain number, so the stored number is what the painter meant.
 /// Polygons are split as fans from their first corner when convex and by ear clipping when concave
 /// (see triangulate_polygon); self-intersecting ones are fanned with a warning.
+///
+/// Limits (hostile files are refused, not obeyed): the model and every resource it names must be regular
+/// files (FIFOs, sockets, devices and folders are refused without blocking); glTF buffer and image URIs
+/// must be data URIs or relative paths inside the model's folder (no "..", no absolute paths, no
+/// schemes); the finished mesh has at most 50,000,000 vertices and 50,000,000 triangles (counted before
+/// anything is allocated for them, glTF instances and split polygons included); a polygon has at most
+/// 65,536 corners, and a non-convex one at most 4,096 (kMaxSplitCorners); a glTF scene is walked through
+/// at most 1,000,000 node instances; glTF JSON nests at most 256 levels deep; every count in a file is
+/// checked against the bytes that hold it. Bytes of the file quoted in a message are escaped (printable).
 /// @throws InputError naming the file and the reason: missing, empty, truncated or garbled file, unknown
-///         extension, NaN/Inf coordinates, out-of-range face indices, no faces (or only degenerate ones).
+///         extension, NaN/Inf coordinates, out-of-range face indices, no faces (or only degenerate ones),
+///         a non-regular file, a limit above exceeded.
 LoadedMesh load_mesh(const std::filesystem::path& path);
 
 /// The one-line warning a command prints when a model has no vertex colours (report.had_colors false).

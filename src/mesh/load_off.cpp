@@ -54,7 +54,7 @@ T number(std::string_view token, const std::string& file, const std::string& whe
   T value{};
   const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
   if (error != std::errc() || end != token.data() + token.size())
-    throw InputError(file, where + "'" + std::string(token) + "' is not a number");
+    throw InputError(file, where + "'" + printable_excerpt(token) + "' is not a number");
   return value;
 }
 
@@ -85,6 +85,8 @@ PolygonSoup read_off(const std::vector<uint8_t>& bytes, const std::string& file)
     throw InputError(file, "truncated: the header declares " + std::to_string(vertex_count) +
                                " vertices and " + std::to_string(face_count) +
                                " faces, more than the file can hold");
+  check_limit(vertex_count, kMaxVertices, "vertices", file);
+  check_limit(face_count, kMaxTriangles, "faces", file);
 
   PolygonSoup soup;
   soup.positions.reserve(vertex_count);
@@ -126,8 +128,10 @@ PolygonSoup read_off(const std::vector<uint8_t>& bytes, const std::string& file)
       throw InputError(file, "truncated: " + std::to_string(face_count) + " faces declared, " +
                                  std::to_string(f) + " found");
     const size_t size = number<size_t>(tokens[0], file, where);
-    if (tokens.size() < size + 1)
-      throw InputError(file, where + "the face has fewer indices than it declares");
+    // Compared without `size + 1`, which wraps for a declared size of 2^64 - 1.
+    if (size > tokens.size() - 1)
+      throw InputError(file, where + "the face declares " + printable_excerpt(tokens[0]) +
+                                 " corners but lists only " + std::to_string(tokens.size() - 1) + " values");
     for (size_t k = 1; k <= size; ++k) soup.corners.push_back(number<int64_t>(tokens[k], file, where));
     soup.face_sizes.push_back(uint32_t(size));  // trailing values are a face colour, not used
   }

@@ -105,7 +105,7 @@ PlyHeader parse_header(std::string_view text, const std::string& file) {
       else if (w[1] == "binary_big_endian")
         header.format = PlyFormat::binary_big_endian;
       else
-        throw InputError(file, where + "unknown format '" + std::string(w[1]) + "'");
+        throw InputError(file, where + "unknown format '" + printable_excerpt(w[1]) + "'");
       format_seen = true;
     } else if (w[0] == "element") {
       size_t count = 0;
@@ -121,14 +121,14 @@ PlyHeader parse_header(std::string_view text, const std::string& file) {
         property = {std::string(w[4]), *item_type, true, *count_type};
       } else if (w.size() == 3) {
         const auto type = parse_type(w[1]);
-        if (!type) throw InputError(file, where + "unknown property type '" + std::string(w[1]) + "'");
+        if (!type) throw InputError(file, where + "unknown property type '" + printable_excerpt(w[1]) + "'");
         property = {std::string(w[2]), *type, false, PlyType::uint8};
       } else {
         throw InputError(file, where + "malformed property line");
       }
       header.elements.back().properties.push_back(property);
     } else {
-      throw InputError(file, where + "unknown keyword '" + std::string(w[0]) + "'");
+      throw InputError(file, where + "unknown keyword '" + printable_excerpt(w[0]) + "'");
     }
   }
   if (!format_seen) throw InputError(file, "PLY header has no format line");
@@ -193,7 +193,7 @@ class PlyBody {
     double value = 0.0;
     const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
     if (error != std::errc() || end != token.data() + token.size())
-      throw InputError(file_, "'" + std::string(token) + "' in " + context + " is not a number");
+      throw InputError(file_, "'" + printable_excerpt(token) + "' in " + context + " is not a number");
     return value;
   }
 
@@ -244,11 +244,13 @@ PolygonSoup read_ply(const std::vector<uint8_t>& bytes, const std::string& file)
   bool vertices_seen = false, faces_seen = false;
   std::vector<double> row;
   for (const PlyElement& element : header.elements) {
-    const size_t minimum = minimum_row_size(element, header.format);
-    if (minimum > 0 && element.count > body.remaining() / minimum + 1)
+    // A row takes at least one byte even when the element has no properties: a count is never trusted
+    // beyond the bytes that follow (an empty element of 10^18 rows would otherwise be looped over).
+    const size_t minimum = std::max<size_t>(1, minimum_row_size(element, header.format));
+    if (element.count > body.remaining() / minimum + 1)
       throw InputError(file, "truncated: the header declares " + std::to_string(element.count) + " " +
-                                 element.name + " elements, but only " + std::to_string(body.remaining()) +
-                                 " bytes of data follow");
+                                 printable_excerpt(element.name) + " elements, but only " +
+                                 std::to_string(body.remaining()) + " bytes of data follow");
     const bool is_vertex = element.name == "vertex", is_face = element.name == "face";
     const int x = property_index(element, {"x"}), y = property_index(element, {"y"}),
               z = property_index(element, {"z"});
@@ -261,7 +263,8 @@ PolygonSoup read_ply(const std::vector<uint8_t>& bytes, const std::string& file)
     if (is_vertex) {
       if (x < 0 || y < 0 || z < 0) throw InputError(file, "the vertex element has no x, y and z properties");
       vertices_seen = true;
-      soup.positions.reserve(element.count);
+      check_limit(soup.positions.size() + uint64_t(element.count), kMaxVertices, "vertices", file);
+      soup.positions.reserve(soup.positions.size() + element.count);
     }
     const bool has_normals = is_vertex && nx >= 0 && ny >= 0 && nz >= 0;
     const bool has_colors = is_vertex && color[0] >= 0 && color[1] >= 0 && color[2] >= 0;
@@ -274,7 +277,10 @@ PolygonSoup read_ply(const std::vector<uint8_t>& bytes, const std::string& file)
           face_list = int(i);
       if (face_list < 0) throw InputError(file, "the face element has no vertex_indices list");
       faces_seen = true;
-      soup.face_sizes.reserve(element.count);
+      check_limit(soup.face_sizes.size() + uint64_t(element.count), kMaxTriangles, "faces", file);
+      soup.face_sizes.reserve(soup.face_sizes.size() + element.count);
+      // Object indices stay parallel to the faces when only some face elements carry them.
+      if (face_object >= 0) soup.face_objects.resize(soup.face_sizes.size(), 0);
     }
     row.resize(element.properties.size());
     for (size_t item = 0; item < element.count; ++item) {
@@ -291,6 +297,9 @@ PolygonSoup read_ply(const std::vector<uint8_t>& bytes, const std::string& file)
         for (size_t k = 0; k < size_t(length); ++k) {
           const double value = body.read(property.type, context);
           if (int(p) != face_list) continue;
+          // Checked before the conversion: a float-typed index of inf, NaN or 1e300 has no integer value.
+          if (!(std::abs(value) <= 9007199254740992.0))
+            throw InputError(file, context + " has a vertex index out of range");
           if (value != std::floor(value)) throw InputError(file, context + " has a non-integer vertex index");
           soup.corners.push_back(int64_t(value));
         }
@@ -313,6 +322,7 @@ PolygonSoup read_ply(const std::vector<uint8_t>& bytes, const std::string& file)
         soup.colors.push_back(c);
       }
     }
+    if (is_face && !soup.face_objects.empty()) soup.face_objects.resize(soup.face_sizes.size(), 0);
   }
   if (!vertices_seen) throw InputError(file, "the PLY file has no vertex element");
   if (!faces_seen) throw InputError(file, "no faces (the PLY file has no face element)");

@@ -53,6 +53,7 @@ PolygonSoup read_binary_stl(const std::vector<uint8_t>& bytes, const std::string
     throw InputError(file, "truncated or not an STL file: the header declares " +
                                std::to_string(triangle_count) + " triangles (" + std::to_string(needed) +
                                " bytes), the file has " + std::to_string(bytes.size()) + " bytes");
+  check_limit(triangle_count, kMaxTriangles, "triangles", file);
   PolygonSoup soup;
   VertexWelder welder(&soup);
   soup.face_sizes.reserve(triangle_count);
@@ -94,10 +95,12 @@ PolygonSoup read_ascii_stl(const std::vector<uint8_t>& bytes, const std::string&
         const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), value);
         if (number.empty()) throw InputError(file, "truncated: the file ends inside a vertex");
         if (error != std::errc() || end != number.data() + number.size())
-          throw InputError(file, "vertex coordinate '" + std::string(number) + "' is not a number");
+          throw InputError(file, "vertex coordinate '" + printable_excerpt(number) + "' is not a number");
         if (!std::isfinite(value))
-          throw InputError(file, "vertex coordinate '" + std::string(number) + "' is not finite");
+          throw InputError(file, "vertex coordinate '" + printable_excerpt(number) + "' is not finite");
       }
+      if (loop.size() == kMaxPolygonCorners)
+        throw InputError(file, "a facet has more than " + std::to_string(kMaxPolygonCorners) + " vertices");
       loop.push_back(welder.index({c[0], c[1], c[2]}));
     } else if (token == "endloop") {
       if (loop.size() < 3) throw InputError(file, "a facet has fewer than three vertices");

@@ -37,9 +37,35 @@ void check_vertex_data(const PolygonSoup& soup, const std::string& file) {
   }
 }
 
+// The face data agree with each other (a reader that got them out of step is a bug, but one that must not
+// read past a vector), and the finished mesh stays under the ceilings: checked before any allocation.
+void check_face_data(const PolygonSoup& soup, const std::string& file) {
+  check_limit(soup.positions.size(), kMaxVertices, "vertices", file);
+  uint64_t corners = 0, triangles = 0;
+  for (size_t face = 0; face < soup.face_sizes.size(); ++face) {
+    const uint32_t size = soup.face_sizes[face];
+    if (size > kMaxPolygonCorners)
+      throw InputError(file, "face " + std::to_string(face) + " has " + std::to_string(size) +
+                                 " corners, more than the limit of " + std::to_string(kMaxPolygonCorners));
+    corners += size;
+    triangles += size > 2 ? size - 2 : 0;
+  }
+  check_limit(triangles, kMaxTriangles, "triangles", file);
+  if (corners != soup.corners.size() ||
+      (!soup.face_objects.empty() && soup.face_objects.size() != soup.face_sizes.size()))
+    throw InputError(file, "inconsistent face data (corner or object counts do not match the faces)");
+}
+
 }  // namespace
 
+void check_limit(uint64_t count, uint64_t limit, const std::string& what, const std::string& file) {
+  if (count > limit)
+    throw InputError(file, what + ": " + std::to_string(count) + " exceeds the limit of " +
+                               std::to_string(limit));
+}
+
 LoadedMesh finish_polygon_soup(PolygonSoup soup, const std::string& file, const std::string& format) {
+  check_face_data(soup, file);
   check_vertex_data(soup, file);
   const size_t vertex_count = soup.positions.size();
 
@@ -73,6 +99,10 @@ LoadedMesh finish_polygon_soup(PolygonSoup soup, const std::string& file, const 
     start += size;
     split.clear();
     const PolygonShape shape = triangulate_polygon(soup.positions, polygon, split);
+    if (shape == PolygonShape::too_large)
+      throw InputError(file, "face " + std::to_string(face) + " is a non-convex polygon of " +
+                                 std::to_string(size) + " corners; such polygons are split only up to " +
+                                 std::to_string(kMaxSplitCorners) + " corners");
     if (size > 3) ++report.polygons_triangulated;
     if (shape == PolygonShape::concave) ++report.polygons_concave;
     if (shape == PolygonShape::not_simple && size > 3) ++report.polygons_not_simple;

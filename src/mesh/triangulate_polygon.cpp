@@ -102,6 +102,7 @@ class EarClipper {
     corners.reserve(corners.size() + n_ - 2);
     while (remaining > 3) {
       if (tried == remaining) return false;  // a full lap without an ear
+      if (steps_ > kEarTestBudget) return false;
       if (!ear(at)) {
         at = next_[at];
         ++tried;
@@ -130,11 +131,12 @@ class EarClipper {
     reflex_[k] = !(orient(a, b, c) > 1e-12 * scale);
   }
 
-  bool ear(size_t k) const {
+  bool ear(size_t k) {
     if (reflex_[k]) return false;
     const size_t ia = prev_[k], ic = next_[k];
     const Point a = points_[ia], b = points_[k], c = points_[ic];
     for (size_t j = next_[ic]; j != ia; j = next_[j]) {
+      ++steps_;
       if (!reflex_[j]) continue;
       const Point p = points_[j];
       if (p == a || p == b || p == c) continue;  // a repeated corner (a bridge to a hole) does not block
@@ -147,6 +149,10 @@ class EarClipper {
   size_t n_;
   std::vector<size_t> prev_, next_;
   std::vector<bool> reflex_;
+  // Corners looked at by the ear tests so far; a polygon that needs more than the budget (a crafted polygon
+  // without ears at most steps would otherwise cost O(n³)) is left to the fan.
+  static constexpr size_t kEarTestBudget = 200'000'000;
+  size_t steps_ = 0;
 };
 
 }  // namespace
@@ -179,6 +185,7 @@ PolygonShape triangulate_polygon(const std::vector<glm::vec3>& positions, std::s
     add_fan(kept, triangles);
     return PolygonShape::convex;
   }
+  if (points.size() > kMaxSplitCorners) return PolygonShape::too_large;
   std::vector<glm::uvec3> corners;
   if (edges_cross(points) || !EarClipper(points).run(corners)) {
     add_fan(polygon, triangles);
