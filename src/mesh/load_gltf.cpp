@@ -14,6 +14,8 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/file_io.h"
+#include "mesh/gltf_input.h"
 #include "mesh/polygon_soup.h"
 
 namespace relievo {
@@ -30,6 +32,54 @@ std::string one_line(std::string text) {
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
   for (size_t i = 0; (i = text.find('\n', i)) != std::string::npos;) text.replace(i, 1, "; ");
   return text;
+}
+
+// tinygltf's file access, confined to regular files inside the model's folder (after symbolic links
+// are resolved). tinygltf also looks in the working folder when a resource is not beside the model;
+// read_resource refuses what it finds there unless that lies inside the model's folder too. The URIs
+// were checked before (check_gltf_json); this is the second line of defence, against links.
+struct ResourceFolder {
+  std::filesystem::path path;
+  std::string file;
+  std::string refusal;  // why a resource was refused, reported instead of tinygltf's message
+};
+
+bool inside_folder(const std::string& candidate, const ResourceFolder& folder) {
+  std::error_code ec;
+  const std::filesystem::path base = std::filesystem::weakly_canonical(
+      folder.path.empty() ? std::filesystem::path(".") : folder.path, ec);
+  if (ec) return false;
+  const std::filesystem::path target = std::filesystem::weakly_canonical(candidate, ec);
+  if (ec) return false;
+  const auto [mismatch, _] = std::mismatch(base.begin(), base.end(), target.begin(), target.end());
+  return mismatch == base.end() && target != base;
+}
+
+bool resource_exists(const std::string& candidate, void*) {
+  std::error_code ec;
+  return std::filesystem::exists(candidate, ec);
+}
+
+std::string unexpanded_path(const std::string& path, void*) {
+  return path;  // tinygltf's default expands shell words ($HOME, ~) in the URI
+}
+
+bool read_resource(std::vector<unsigned char>* out, std::string* error, const std::string& candidate, void* user) {
+  ResourceFolder& folder = *static_cast<ResourceFolder*>(user);
+  try {
+    if (!inside_folder(candidate, folder))
+      throw InputError(candidate, "resolves outside the model's folder; refused");
+    *out = read_file(candidate);
+    return true;
+  } catch (const InputError& e) {
+    if (folder.refusal.empty()) folder.refusal = std::string("resource ") + e.what();
+    if (error) *error += e.what();
+    return false;
+  }
+}
+
+bool refuse_write(std::string*, const std::string&, const std::vector<unsigned char>&, void*) {
+  return false;
 }
 
 int component_count(int type) {
@@ -113,19 +163,28 @@ class GltfReader {
   GltfReader(const tinygltf::Model& model, const std::string& file) : model_(model), file_(file) {}
 
   PolygonSoup read() {
-    const std::vector<int> roots = root_nodes();
-    if (model_.nodes.empty() && model_.scenes.empty()) {
-      for (size_t m = 0; m < model_.meshes.size(); ++m)
-        add_mesh(int(m), glm::dmat4(1.0));  // a bare mesh library
-    } else {
-      for (int root : roots) visit(root, glm::dmat4(1.0), 0);
-    }
+    // The sizes are added up over every instance first, so that a file whose instancing or accessor
+    // counts would expand past the ceilings is refused before anything is allocated for it.
+    uint64_t vertices = 0, triangles = 0;
+    walk([&](int mesh, const glm::dmat4&) {
+      const MeshSize size = mesh_size(mesh);
+      vertices += size.vertices;
+      triangles += size.triangles;
+      check_limit(vertices, kMaxVertices, "vertices after instancing", file_);
+      check_limit(triangles, kMaxTriangles, "triangles after instancing", file_);
+    });
+    walk([&](int mesh, const glm::dmat4& world) { add_mesh(mesh, world); });
     if (!any_colors_) soup_.colors.clear();
     if (!all_normals_) soup_.normals.clear();
     return std::move(soup_);
   }
 
  private:
+  struct MeshSize {
+    uint64_t vertices = 0;
+    uint64_t triangles = 0;
+  };
+
   [[noreturn]] void fail(const std::string& reason) const { throw InputError(file_, reason); }
 
   // The default scene's nodes, else scene 0's, else every node that is no other node's child.
@@ -146,6 +205,11 @@ class GltfReader {
     return roots;
   }
 
+  static bool surface_mode(int mode) {
+    return mode == TINYGLTF_MODE_TRIANGLES || mode == TINYGLTF_MODE_TRIANGLE_STRIP ||
+           mode == TINYGLTF_MODE_TRIANGLE_FAN;
+  }
+
   static glm::dmat4 local_transform(const tinygltf::Node& node) {
     if (node.matrix.size() == 16) return glm::make_mat4(node.matrix.data());  // column-major, as glTF
     glm::dmat4 m(1.0);
@@ -158,14 +222,83 @@ class GltfReader {
     return m;
   }
 
-  void visit(int index, const glm::dmat4& parent, size_t depth) {
-    if (index < 0 || size_t(index) >= model_.nodes.size())
-      fail("scene refers to missing node " + std::to_string(index));
-    if (depth > model_.nodes.size()) fail("the node hierarchy has a cycle");
-    const tinygltf::Node& node = model_.nodes[size_t(index)];
-    const glm::dmat4 world = parent * local_transform(node);
-    if (node.mesh >= 0) add_mesh(node.mesh, world);
-    for (int child : node.children) visit(child, world, depth + 1);
+  // Calls `instance(mesh, world)` for every mesh instance of the scene, in depth-first order (a node's
+  // mesh before its children's). Iterative, so a deep hierarchy cannot overflow the stack; a node met
+  // again below itself is a cycle; nodes shared by several parents are walked once per path, at most
+  // kMaxNodeInstances node instances in all.
+  template <class Instance>
+  void walk(Instance instance) const {
+    if (model_.nodes.empty() && model_.scenes.empty()) {
+      for (size_t m = 0; m < model_.meshes.size(); ++m) instance(int(m), glm::dmat4(1.0));  // a bare library
+      return;
+    }
+    struct Frame {
+      int node;
+      glm::dmat4 world;
+      size_t next_child = 0;
+    };
+    std::vector<Frame> path;
+    std::vector<bool> on_path(model_.nodes.size(), false);
+    size_t visited = 0;
+    const auto enter = [&](int index, const glm::dmat4& parent) {
+      if (index < 0 || size_t(index) >= model_.nodes.size())
+        fail("scene refers to missing node " + std::to_string(index));
+      if (on_path[size_t(index)]) fail("the node hierarchy has a cycle");
+      if (++visited > kMaxNodeInstances)
+        fail("the scene has more than " + std::to_string(kMaxNodeInstances) +
+             " node instances (nodes shared by many parents multiply)");
+      const tinygltf::Node& node = model_.nodes[size_t(index)];
+      path.push_back({index, parent * local_transform(node)});
+      on_path[size_t(index)] = true;
+      if (node.mesh >= 0) instance(node.mesh, path.back().world);
+    };
+    for (int root : root_nodes()) {
+      enter(root, glm::dmat4(1.0));
+      while (!path.empty()) {
+        Frame& top = path.back();
+        const std::vector<int>& children = model_.nodes[size_t(top.node)].children;
+        if (top.next_child < children.size()) {
+          const glm::dmat4 world = top.world;  // enter() may reallocate the path
+          enter(children[top.next_child++], world);
+        } else {
+          on_path[size_t(top.node)] = false;
+          path.pop_back();
+        }
+      }
+    }
+  }
+
+  // Vertices and triangles one instance of the mesh adds, from its accessors' counts (checked against
+  // their buffer views, so no count here is larger than the file can back).
+  MeshSize mesh_size(int mesh_index) const {
+    if (mesh_index < 0 || size_t(mesh_index) >= model_.meshes.size())
+      fail("node refers to missing mesh " + std::to_string(mesh_index));
+    MeshSize size;
+    for (const tinygltf::Primitive& primitive : model_.meshes[size_t(mesh_index)].primitives) {
+      const int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
+      const auto position = primitive.attributes.find("POSITION");
+      if (!surface_mode(mode) || position == primitive.attributes.end()) continue;  // skipped or reported later
+      const size_t vertices = checked_count(position->second, "POSITION");
+      const size_t corners = primitive.indices >= 0 ? checked_count(primitive.indices, "indices") : vertices;
+      size.vertices += vertices;
+      size.triangles += mode == TINYGLTF_MODE_TRIANGLES ? corners / 3 : (corners > 2 ? corners - 2 : 0);
+    }
+    return size;
+  }
+
+  // The accessor's element count after checking its layout (view bounds, or the ceiling when it has no
+  // buffer view and is all zeros plus sparse values).
+  size_t checked_count(int index, const char* what) const {
+    if (index < 0 || size_t(index) >= model_.accessors.size())
+      fail(std::string(what) + " refers to missing accessor " + std::to_string(index));
+    const tinygltf::Accessor& accessor = model_.accessors[size_t(index)];
+    const size_t element_size = component_size(accessor.componentType) * size_t(component_count(accessor.type));
+    if (element_size == 0) fail(std::string(what) + " accessor has an unknown type or component type");
+    if (accessor.bufferView >= 0)
+      view_bytes(accessor.bufferView, accessor.byteOffset, accessor.count, element_size, what);
+    else
+      check_limit(accessor.count, 3 * uint64_t(kMaxTriangles), std::string(what) + " accessor count", file_);
+    return accessor.count;
   }
 
   void add_mesh(int mesh_index, const glm::dmat4& world) {
@@ -181,9 +314,7 @@ class GltfReader {
   void add_primitive(const tinygltf::Primitive& primitive, const glm::dmat4& world, uint32_t object,
                      const std::string& what) {
     const int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
-    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
-        mode != TINYGLTF_MODE_TRIANGLE_FAN)
-      return;  // points and lines have no surface
+    if (!surface_mode(mode)) return;  // points and lines have no surface
     const auto attribute = [&](const char* name) {
       const auto it = primitive.attributes.find(name);
       return it == primitive.attributes.end() ? -1 : it->second;
@@ -199,6 +330,7 @@ class GltfReader {
           glm::vec3(world * glm::dvec4(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2], 1.0)));
 
     if (attribute("NORMAL") >= 0) {
+      if (checked_count(attribute("NORMAL"), "NORMAL") != count) fail(what + ": NORMAL and POSITION counts differ");
       const std::vector<double> normals = read_accessor(attribute("NORMAL"), {3}, false, what + " NORMAL");
       if (normals.size() != positions.size()) fail(what + ": NORMAL and POSITION counts differ");
       soup_.normals.resize(base);
@@ -214,6 +346,7 @@ class GltfReader {
     soup_.colors.resize(base, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
     if (attribute("COLOR_0") >= 0) {
       const int accessor = attribute("COLOR_0");
+      if (checked_count(accessor, "COLOR_0") != count) fail(what + ": COLOR_0 and POSITION counts differ");
       const std::vector<double> colors = read_accessor(accessor, {3, 4}, true, what + " COLOR_0");
       const size_t components = size_t(component_count(model_.accessors[size_t(accessor)].type));
       if (colors.size() != count * components) fail(what + ": COLOR_0 and POSITION counts differ");
@@ -270,6 +403,7 @@ class GltfReader {
     if (element_size == 0) fail(what + " has an unknown component type");
     const bool normalized =
         accessor.normalized || (force_normalized && accessor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT);
+    checked_count(index, what.c_str());  // bounds the allocation below
     std::vector<double> values(accessor.count * size_t(width), 0.0);
     if (accessor.bufferView >= 0) {
       const auto [data, stride] =
@@ -287,15 +421,18 @@ class GltfReader {
   void apply_sparse(const tinygltf::Accessor& accessor, int width, bool normalized,
                     std::vector<double>* values, const std::string& what) const {
     const auto& sparse = accessor.sparse;
-    if (sparse.count < 0) fail(what + ": negative sparse count");
+    if (sparse.count < 0 || size_t(sparse.count) > accessor.count)
+      fail(what + ": sparse count " + std::to_string(sparse.count) + " is outside 0.." +
+           std::to_string(accessor.count));
+    if (sparse.indices.byteOffset < 0 || sparse.values.byteOffset < 0) fail(what + ": negative sparse byteOffset");
     const size_t count = size_t(sparse.count);
     const size_t index_size = component_size(sparse.indices.componentType);
     const size_t value_size = component_size(accessor.componentType);
     if (index_size == 0) fail(what + ": bad sparse index type");
     const auto [index_data, index_stride] = view_bytes(
-        sparse.indices.bufferView, size_t(std::max(0, sparse.indices.byteOffset)), count, index_size, what);
+        sparse.indices.bufferView, size_t(sparse.indices.byteOffset), count, index_size, what);
     const auto [value_data, value_stride] =
-        view_bytes(sparse.values.bufferView, size_t(std::max(0, sparse.values.byteOffset)), count,
+        view_bytes(sparse.values.bufferView, size_t(sparse.values.byteOffset), count,
                    value_size * size_t(width), what);
     for (size_t i = 0; i < count; ++i) {
       const double target = decode(index_data + i * index_stride, sparse.indices.componentType, false);
@@ -319,9 +456,10 @@ class GltfReader {
     if (stride < element_size) fail(what + ": byte stride smaller than an element");
     if (view.byteOffset > buffer.size() || view.byteLength > buffer.size() - view.byteOffset)
       fail(what + ": buffer view runs past the end of its buffer (truncated file?)");
-    const size_t needed = count == 0 ? 0 : offset + (count - 1) * stride + element_size;
-    if (count > 0 && (count - 1 > (std::numeric_limits<size_t>::max() - element_size - offset) / stride ||
-                      needed > view.byteLength))
+    // Every step stays below view.byteLength, so no sum or product here can wrap (an offset of
+    // 2^64 - 8 or a count of 2^61 is just too large).
+    if (count > 0 && (offset > view.byteLength || element_size > view.byteLength - offset ||
+                      count - 1 > (view.byteLength - offset - element_size) / stride))
       fail(what + ": accessor runs past the end of its buffer view (truncated file?)");
     return {buffer.data() + view.byteOffset + offset, stride};
   }
@@ -339,25 +477,35 @@ class GltfReader {
 PolygonSoup read_gltf(const std::vector<uint8_t>& bytes, const std::string& path, bool binary) {
   if (bytes.size() > std::numeric_limits<unsigned int>::max())
     throw InputError(path, "file too large for the glTF reader");
+  // tinygltf parses only what these checks passed: a sound GLB container, shallow JSON, integer fields
+  // in range and resource URIs inside the model's folder.
+  const std::string_view json = binary ? glb_json_chunk(bytes, path)
+                                       : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  check_json_depth(json, path);
+  check_gltf_json(json, path);
+
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&skip_image, nullptr);
+  ResourceFolder folder{std::filesystem::path(path).parent_path(), path, {}};
+  loader.SetFsCallbacks({&resource_exists, &unexpanded_path, &read_resource, &refuse_write, &folder});
   tinygltf::Model model;
   std::string error, warning;
-  const std::string base_dir = std::filesystem::path(path).parent_path().string();
+  const std::string base_dir = folder.path.string();
   const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &error, &warning, bytes.data(),
                                                        unsigned(bytes.size()), base_dir)
                          : loader.LoadASCIIFromString(&model, &error, &warning,
                                                       reinterpret_cast<const char*>(bytes.data()),
                                                       unsigned(bytes.size()), base_dir);
+  if (!folder.refusal.empty()) throw InputError(path, folder.refusal);
   if (!ok)
     throw InputError(path, std::string(binary ? "invalid GLB" : "invalid glTF") +
                                (error.empty() ? std::string() : ": " + one_line(error)));
   // Compressed geometry would read as empty buffers; say so instead of reporting degenerate faces.
   for (const std::string& extension : model.extensionsRequired)
     if (extension == "KHR_draco_mesh_compression" || extension == "EXT_meshopt_compression")
-      throw InputError(path, "requires the unsupported glTF extension " + extension);
+      throw InputError(path, "requires the unsupported glTF extension " + printable_excerpt(extension));
   PolygonSoup soup = GltfReader(model, path).read();
-  if (!warning.empty()) soup.warnings.push_back(one_line(warning));
+  if (!warning.empty()) soup.warnings.push_back(printable(one_line(warning)));
   return soup;
 }
 
