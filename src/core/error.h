@@ -12,9 +12,9 @@ namespace relievo {
 /// Exit codes of every Relievo program.
 enum ExitCode : int {
   kExitSuccess = 0,
-  kExitUsage = 1,      ///< bad command line
-  kExitBadInput = 2,   ///< missing, garbled or unusable input
-  kExitFailure = 3,    ///< anything else: I/O, geometry, GL
+  kExitUsage = 1,     ///< bad command line
+  kExitBadInput = 2,  ///< missing, garbled or unusable input
+  kExitFailure = 3,   ///< anything else: I/O, geometry, GL
 };
 
 /// Base of all Relievo errors. what() is one line, suitable for stderr as is: the message goes through

@@ -95,7 +95,8 @@ void write_file_atomic(const fs::path& path, std::span<const uint8_t> bytes) {
 }
 
 void write_file_atomic(const fs::path& path, const std::string& text) {
-  write_file_atomic(path, std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
+  write_file_atomic(path,
+                    std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
 }
 
 }  // namespace relievo

@@ -15,7 +15,7 @@ uint32_t load_le32(const uint8_t* p) {
   return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
 }
 
-constexpr uint32_t kGlbMagic = 0x46546C67;  // "glTF"
+constexpr uint32_t kGlbMagic = 0x46546C67;   // "glTF"
 constexpr uint32_t kChunkJson = 0x4E4F534A;  // "JSON"
 constexpr uint32_t kChunkBin = 0x004E4942;   // "BIN\0"
 
@@ -61,7 +61,9 @@ class JsonChecker {
   }
 
  private:
-  [[noreturn]] void fail(const std::string& reason) const { throw InputError(file_, "invalid glTF: " + reason); }
+  [[noreturn]] void fail(const std::string& reason) const {
+    throw InputError(file_, "invalid glTF: " + reason);
+  }
 
   // The elements of root[key] with their positions as text; root[key] must be an array of objects.
   std::vector<std::pair<std::string, const Json&>> items(const Json& root, const char* key) const {
@@ -79,7 +81,8 @@ class JsonChecker {
   void value_in_range(const Json& v, uint64_t max, const std::string& what) const {
     if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<int64_t>() >= 0))
       fail(what + " is not a non-negative integer");
-    if (v.get<uint64_t>() > max) fail(what + " is " + std::to_string(v.get<uint64_t>()) + ", above " + std::to_string(max));
+    if (v.get<uint64_t>() > max)
+      fail(what + " is " + std::to_string(v.get<uint64_t>()) + ", above " + std::to_string(max));
   }
 
   void integer(const Json& object, const char* key, uint64_t max, const std::string& where,
@@ -163,10 +166,12 @@ std::string_view glb_json_chunk(const std::vector<uint8_t>& bytes, const std::st
   const auto fail = [&](const std::string& reason) { throw InputError(file, "invalid GLB: " + reason); };
   if (bytes.size() < 20) fail("shorter than the 12-byte header and one chunk header");
   if (load_le32(bytes.data()) != kGlbMagic) fail("it does not start with 'glTF'");
-  if (load_le32(bytes.data() + 4) != 2) fail("version " + std::to_string(load_le32(bytes.data() + 4)) + ", expected 2");
+  if (load_le32(bytes.data() + 4) != 2)
+    fail("version " + std::to_string(load_le32(bytes.data() + 4)) + ", expected 2");
   const uint64_t length = load_le32(bytes.data() + 8);
   if (length != bytes.size())
-    fail("the header declares " + std::to_string(length) + " bytes, the file has " + std::to_string(bytes.size()));
+    fail("the header declares " + std::to_string(length) + " bytes, the file has " +
+         std::to_string(bytes.size()));
   uint64_t at = 12;
   std::string_view json;
   for (int chunk = 0; at < length; ++chunk) {
@@ -174,7 +179,8 @@ std::string_view glb_json_chunk(const std::vector<uint8_t>& bytes, const std::st
     const uint64_t chunk_length = load_le32(bytes.data() + at);
     const uint32_t type = load_le32(bytes.data() + at + 4);
     at += 8;
-    const std::string what = "chunk " + std::to_string(chunk) + " (" + std::to_string(chunk_length) + " bytes)";
+    const std::string what =
+        "chunk " + std::to_string(chunk) + " (" + std::to_string(chunk_length) + " bytes)";
     if (chunk_length > length - at) fail(what + " runs past the end of the file");
     if (chunk_length % 4 != 0) fail(what + " is not a multiple of 4 bytes long");
     if (chunk == 0 && (type != kChunkJson || chunk_length == 0)) fail("the first chunk is not a JSON chunk");
@@ -202,7 +208,8 @@ void check_json_depth(std::string_view json, const std::string& file) {
       in_string = true;
     } else if (c == '[' || c == '{') {
       if (++depth > kMaxJsonDepth)
-        throw InputError(file, "invalid glTF: JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+        throw InputError(
+            file, "invalid glTF: JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
     } else if ((c == ']' || c == '}') && depth > 0) {
       --depth;
     }
@@ -228,7 +235,8 @@ std::string resource_uri_problem(std::string_view uri) {
     return "a URI scheme or drive letter; only data URIs and relative paths are read";
   for (size_t start = 0;;) {
     const size_t end = path.find('/', start);
-    const std::string_view name = std::string_view(path).substr(start, end == std::string::npos ? end : end - start);
+    const std::string_view name =
+        std::string_view(path).substr(start, end == std::string::npos ? end : end - start);
     if (name.empty() || name == "." || name == "..")
       return "'.', '..' and empty path parts are not allowed; resources must lie inside the model's folder";
     if (end == std::string::npos) break;

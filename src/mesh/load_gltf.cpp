@@ -46,8 +46,8 @@ struct ResourceFolder {
 
 bool inside_folder(const std::string& candidate, const ResourceFolder& folder) {
   std::error_code ec;
-  const std::filesystem::path base = std::filesystem::weakly_canonical(
-      folder.path.empty() ? std::filesystem::path(".") : folder.path, ec);
+  const std::filesystem::path base =
+      std::filesystem::weakly_canonical(folder.path.empty() ? std::filesystem::path(".") : folder.path, ec);
   if (ec) return false;
   const std::filesystem::path target = std::filesystem::weakly_canonical(candidate, ec);
   if (ec) return false;
@@ -64,7 +64,8 @@ std::string unexpanded_path(const std::string& path, void*) {
   return path;  // tinygltf's default expands shell words ($HOME, ~) in the URI
 }
 
-bool read_resource(std::vector<unsigned char>* out, std::string* error, const std::string& candidate, void* user) {
+bool read_resource(std::vector<unsigned char>* out, std::string* error, const std::string& candidate,
+                   void* user) {
   ResourceFolder& folder = *static_cast<ResourceFolder*>(user);
   try {
     if (!inside_folder(candidate, folder))
@@ -277,7 +278,8 @@ class GltfReader {
     for (const tinygltf::Primitive& primitive : model_.meshes[size_t(mesh_index)].primitives) {
       const int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
       const auto position = primitive.attributes.find("POSITION");
-      if (!surface_mode(mode) || position == primitive.attributes.end()) continue;  // skipped or reported later
+      if (!surface_mode(mode) || position == primitive.attributes.end())
+        continue;  // skipped or reported later
       const size_t vertices = checked_count(position->second, "POSITION");
       const size_t corners = primitive.indices >= 0 ? checked_count(primitive.indices, "indices") : vertices;
       size.vertices += vertices;
@@ -292,7 +294,8 @@ class GltfReader {
     if (index < 0 || size_t(index) >= model_.accessors.size())
       fail(std::string(what) + " refers to missing accessor " + std::to_string(index));
     const tinygltf::Accessor& accessor = model_.accessors[size_t(index)];
-    const size_t element_size = component_size(accessor.componentType) * size_t(component_count(accessor.type));
+    const size_t element_size =
+        component_size(accessor.componentType) * size_t(component_count(accessor.type));
     if (element_size == 0) fail(std::string(what) + " accessor has an unknown type or component type");
     if (accessor.bufferView >= 0)
       view_bytes(accessor.bufferView, accessor.byteOffset, accessor.count, element_size, what);
@@ -330,7 +333,8 @@ class GltfReader {
           glm::vec3(world * glm::dvec4(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2], 1.0)));
 
     if (attribute("NORMAL") >= 0) {
-      if (checked_count(attribute("NORMAL"), "NORMAL") != count) fail(what + ": NORMAL and POSITION counts differ");
+      if (checked_count(attribute("NORMAL"), "NORMAL") != count)
+        fail(what + ": NORMAL and POSITION counts differ");
       const std::vector<double> normals = read_accessor(attribute("NORMAL"), {3}, false, what + " NORMAL");
       if (normals.size() != positions.size()) fail(what + ": NORMAL and POSITION counts differ");
       soup_.normals.resize(base);
@@ -424,16 +428,16 @@ class GltfReader {
     if (sparse.count < 0 || size_t(sparse.count) > accessor.count)
       fail(what + ": sparse count " + std::to_string(sparse.count) + " is outside 0.." +
            std::to_string(accessor.count));
-    if (sparse.indices.byteOffset < 0 || sparse.values.byteOffset < 0) fail(what + ": negative sparse byteOffset");
+    if (sparse.indices.byteOffset < 0 || sparse.values.byteOffset < 0)
+      fail(what + ": negative sparse byteOffset");
     const size_t count = size_t(sparse.count);
     const size_t index_size = component_size(sparse.indices.componentType);
     const size_t value_size = component_size(accessor.componentType);
     if (index_size == 0) fail(what + ": bad sparse index type");
-    const auto [index_data, index_stride] = view_bytes(
-        sparse.indices.bufferView, size_t(sparse.indices.byteOffset), count, index_size, what);
-    const auto [value_data, value_stride] =
-        view_bytes(sparse.values.bufferView, size_t(sparse.values.byteOffset), count,
-                   value_size * size_t(width), what);
+    const auto [index_data, index_stride] =
+        view_bytes(sparse.indices.bufferView, size_t(sparse.indices.byteOffset), count, index_size, what);
+    const auto [value_data, value_stride] = view_bytes(
+        sparse.values.bufferView, size_t(sparse.values.byteOffset), count, value_size * size_t(width), what);
     for (size_t i = 0; i < count; ++i) {
       const double target = decode(index_data + i * index_stride, sparse.indices.componentType, false);
       if (!(target >= 0.0) || target >= double(accessor.count)) fail(what + ": sparse index out of range");
@@ -479,8 +483,9 @@ PolygonSoup read_gltf(const std::vector<uint8_t>& bytes, const std::string& path
     throw InputError(path, "file too large for the glTF reader");
   // tinygltf parses only what these checks passed: a sound GLB container, shallow JSON, integer fields
   // in range and resource URIs inside the model's folder.
-  const std::string_view json = binary ? glb_json_chunk(bytes, path)
-                                       : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  const std::string_view json =
+      binary ? glb_json_chunk(bytes, path)
+             : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   check_json_depth(json, path);
   check_gltf_json(json, path);
 

@@ -100,7 +100,7 @@ class ObjReader {
     if (tokens.size() == 5) value(tokens[4], "vertex");
     if (tokens.size() >= 7) {
       const glm::vec3 c(value(tokens[4], "vertex"), value(tokens[5], "vertex"), value(tokens[6], "vertex"));
-      if (tokens.size() == 8) value(tokens[7], "vertex");  // alpha: colours here are opaque
+      if (tokens.size() == 8) value(tokens[7], "vertex");            // alpha: colours here are opaque
       colors_.resize(soup_.positions.size() - 1, glm::vec3(-1.0f));  // -1: no colour given
       colors_.push_back(c);
       largest_color_ = std::max({largest_color_, c.r, c.g, c.b});
@@ -108,7 +108,8 @@ class ObjReader {
   }
 
   // An index of a corner part, 1-based or negative (relative), checked against the `defined` elements.
-  size_t index(std::string_view part, size_t defined, const char* what, std::string_view corner) const {
+  size_t index(std::string_view part, size_t defined, const char* what, const char* plural,
+               std::string_view corner) const {
     int64_t i = 0;
     const auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), i);
     if (error != std::errc() || end != part.data() + part.size() || i == 0)
@@ -116,7 +117,7 @@ class ObjReader {
     const int64_t absolute = i < 0 ? int64_t(defined) + i + 1 : i;
     if (absolute < 1 || absolute > int64_t(defined))
       fail_here("face refers to " + std::string(what) + " " + std::to_string(i) + ", but only " +
-                std::to_string(defined) + " " + what + "s are defined before it");
+                std::to_string(defined) + " " + plural + " are defined before it");
     return size_t(absolute - 1);
   }
 
@@ -139,16 +140,18 @@ class ObjReader {
         if (slash == std::string_view::npos) break;
         start = slash + 1;
       }
-      if (part_count == 2 && parts[1].empty()) fail_here("bad face corner '" + printable_excerpt(corner) + "'");
-      const size_t v = index(parts[0], soup_.positions.size(), "vertex", corner);
+      if (part_count == 2 && parts[1].empty())
+        fail_here("bad face corner '" + printable_excerpt(corner) + "'");
+      const size_t v = index(parts[0], soup_.positions.size(), "vertex", "vertices", corner);
       soup_.corners.push_back(int64_t(v));
       if (part_count >= 2 && !parts[1].empty()) {
-        const size_t t = index(parts[1], texcoords_.size(), "texture coordinate", corner);
+        const size_t t =
+            index(parts[1], texcoords_.size(), "texture coordinate", "texture coordinates", corner);
         soup_.corner_texcoords.resize(soup_.corners.size() - 1, glm::vec2(0.0f));
         soup_.corner_texcoords.push_back(texcoords_[t]);
       }
       if (part_count == 3) {
-        const size_t n = index(parts[2], normals_.size(), "normal", corner);
+        const size_t n = index(parts[2], normals_.size(), "normal", "normals", corner);
         corner_normals_.resize(soup_.positions.size(), kNoNormal);
         corner_normals_[v] = n;  // a vertex takes the normal of its last corner
       }
@@ -188,7 +191,7 @@ class ObjReader {
   PolygonSoup soup_;
   std::vector<glm::vec3> normals_;
   std::vector<glm::vec2> texcoords_;
-  std::vector<glm::vec3> colors_;     // -1: the vertex had no colour
+  std::vector<glm::vec3> colors_;       // -1: the vertex had no colour
   std::vector<size_t> corner_normals_;  // per vertex: the normal of its last corner, or kNoNormal
   float largest_color_ = 0.0f;
   uint32_t current_material_ = UINT32_MAX;

@@ -60,8 +60,8 @@ void check_face_data(const PolygonSoup& soup, const std::string& file) {
 
 void check_limit(uint64_t count, uint64_t limit, const std::string& what, const std::string& file) {
   if (count > limit)
-    throw InputError(file, what + ": " + std::to_string(count) + " exceeds the limit of " +
-                               std::to_string(limit));
+    throw InputError(file,
+                     what + ": " + std::to_string(count) + " exceeds the limit of " + std::to_string(limit));
 }
 
 LoadedMesh finish_polygon_soup(PolygonSoup soup, const std::string& file, const std::string& format) {

@@ -35,8 +35,8 @@ struct PolygonSoup {
   std::vector<std::string> material_names;      ///< OBJ `usemtl` names, each once, in order of first use
   /// #faces index into material_names (UINT32_MAX: before any `usemtl`), or empty when there is none.
   std::vector<uint32_t> face_materials;
-  size_t faces_dropped = 0;            ///< faces the reader already discarded as degenerate
-  std::vector<std::string> warnings;   ///< non-fatal reader messages, one line each
+  size_t faces_dropped = 0;           ///< faces the reader already discarded as degenerate
+  std::vector<std::string> warnings;  ///< non-fatal reader messages, one line each
 
   void add_face(std::initializer_list<int64_t> face) {
     corners.insert(corners.end(), face.begin(), face.end());

@@ -14,7 +14,7 @@ enum class PolygonShape {
   convex,      ///< every corner turns the same way, once around: the fan from the first corner
   concave,     ///< simple but with reflex corners: ear clipping
   not_simple,  ///< self-intersecting, zero-area or otherwise without ears: the fan from the first corner
-  too_large,   ///< not convex and more than kMaxSplitCorners corners: nothing appended (the caller refuses it)
+  too_large,  ///< not convex and more than kMaxSplitCorners corners: nothing appended (the caller refuses it)
 };
 
 /// The most corners a non-convex polygon may have to be split (the crossing test and ear clipping cost

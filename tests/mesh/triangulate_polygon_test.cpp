@@ -249,6 +249,39 @@ TEST(TriangulatePolygon, LoadedConcaveObjFaceCoversItsArea) {
   for (const glm::vec3& n : loaded.mesh.normals) EXPECT_NEAR(n.z, 1.0f, 1e-5f);
 }
 
+// A saw blade: a base below the x axis and `teeth` spikes above it; simple, with 3 teeth + 2 corners.
+std::vector<glm::dvec2> saw(int teeth) {
+  std::vector<glm::dvec2> outline = {{0, -1}, {2.0 * teeth, -1}};
+  for (int i = teeth - 1; i >= 0; --i)
+    outline.insert(outline.end(), {{2.0 * i + 2, 0}, {2.0 * i + 1.5, 10}, {2.0 * i + 1, 0}});
+  return outline;
+}
+
+TEST(TriangulatePolygon, ConvexPolygonAboveTheSplitLimitIsFanned) {
+  // 8,192 corners: twice the non-convex limit, and still few enough that single-precision corners on
+  // a circle keep every turn counter-clockwise.
+  const int n = 8192;
+  std::vector<glm::dvec2> circle;
+  for (int k = 0; k < n; ++k)
+    circle.emplace_back(std::cos(k * 2.0 * glm::pi<double>() / n), std::sin(k * 2.0 * glm::pi<double>() / n));
+  const PlacedPolygon p = place(circle, {0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+  std::vector<glm::uvec3> triangles;
+  EXPECT_EQ(triangulate_polygon(p.positions, p.indices, triangles), PolygonShape::convex);
+  EXPECT_EQ(triangles.size(), size_t(n - 2));
+}
+
+TEST(TriangulatePolygon, NonConvexPolygonsAreSplitUpToTheCornerLimit) {
+  const PlacedPolygon small = place(saw(1364), {0, 0, 0}, {1, 0, 0}, {0, 1, 0});  // 4,094 corners
+  std::vector<glm::uvec3> triangles;
+  ASSERT_LE(small.indices.size(), kMaxSplitCorners);
+  EXPECT_EQ(triangulate_polygon(small.positions, small.indices, triangles), PolygonShape::concave);
+  EXPECT_EQ(triangles.size(), small.indices.size() - 2);
+  const PlacedPolygon large = place(saw(1366), {0, 0, 0}, {1, 0, 0}, {0, 1, 0});  // 4,100 corners
+  triangles.clear();
+  EXPECT_EQ(triangulate_polygon(large.positions, large.indices, triangles), PolygonShape::too_large);
+  EXPECT_TRUE(triangles.empty());
+}
+
 TEST(TriangulatePolygon, LoadedSelfIntersectingFaceIsWarnedAbout) {
   const auto dir = test::output_dir("triangulate_obj_crossing");
   const LoadedMesh loaded =
