@@ -109,18 +109,37 @@ TEST(LoadHostile, EveryCraftedFileIsRefusedWithOnePrintableLine) {
   for (const Refusal& refusal : kRefusals) expect_refused(corpus(refusal.file), refusal.reason);
 }
 
+// The corpus' valid seeds (small well-formed files of each format the fuzzers start from): each loads.
+const char* const kValidSeeds[] = {
+    "obj/cube-colours.obj",          "ply/tetra-ascii.ply",  "ply/tetra-binary.ply",
+    "off/tetra.off",                 "stl/tri.stl",          "gltf/triangle-two-nodes.gltf",
+    "glb/triangle-two-nodes.glb",    "glb/tetra-painted.glb",
+};
+
+TEST(LoadHostile, EveryValidSeedLoads) {
+  for (const char* name : kValidSeeds) {
+    SCOPED_TRACE(name);
+    const LoadedMesh loaded = load_mesh(corpus(name));
+    EXPECT_GE(loaded.mesh.face_count(), 1u);
+  }
+}
+
 TEST(LoadHostile, EveryCorpusFileHasAnExpectation) {
   size_t listed = 0;
   for (const auto& entry : fs::recursive_directory_iterator(corpus(""))) {
     if (!entry.is_regular_file() || entry.path().extension() == ".py") continue;
     const std::string name = fs::relative(entry.path(), corpus("")).generic_string();
-    const bool valid = name == "gltf/node_chain_100k.gltf" || name == "ply/two_face_elements_one_object.ply";
+    // paint/, config/ and relief/ seed the other fuzz targets; this test covers the model readers.
+    if (name.starts_with("paint/") || name.starts_with("config/") || name.starts_with("relief/")) continue;
+    const bool valid = name == "gltf/node_chain_100k.gltf" || name == "ply/two_face_elements_one_object.ply" ||
+                       std::any_of(std::begin(kValidSeeds), std::end(kValidSeeds),
+                                   [&](const char* seed) { return name == seed; });
     const bool refused = std::any_of(std::begin(kRefusals), std::end(kRefusals),
                                      [&](const Refusal& r) { return name == r.file; });
     EXPECT_TRUE(valid || refused) << name << " has no expectation in this test";
     ++listed;
   }
-  EXPECT_EQ(listed, std::size(kRefusals) + 2);
+  EXPECT_EQ(listed, std::size(kRefusals) + 2 + std::size(kValidSeeds));
 }
 
 TEST(LoadHostile, DeepNodeChainLoadsWithoutRecursion) {
