@@ -3,16 +3,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/geometry.h"
+
 namespace relievo {
 
 namespace {
 
 using Point = glm::dvec2;
-
-// Twice the signed area of (a, b, c): > 0 when the three turn counter-clockwise.
-double orient(Point a, Point b, Point c) {
-  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-}
 
 void add_fan(std::span<const uint32_t> polygon, std::vector<glm::uvec3>& triangles) {
   for (size_t k = 1; k + 1 < polygon.size(); ++k)

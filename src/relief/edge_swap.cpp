@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/geometry.h"
+
 namespace relievo {
 
 void link_half_edges(SpineMesh* mesh) {
@@ -29,10 +31,6 @@ void link_half_edges(SpineMesh* mesh) {
 }
 
 namespace {
-
-double orient(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) {
-  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-}
 
 // > 0 when d lies inside the circle through the counter-clockwise triangle (a, b, c).
 double in_circle(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 d) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/geometry.h"
+
 namespace relievo {
 
 void Polygon::add_loop(std::span<const glm::vec2> loop_points) {
@@ -52,10 +54,6 @@ double point_segment_distance2(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
   const double t = len2 > 0.0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
   const glm::dvec2 d = p - (a + t * ab);
   return glm::dot(d, d);
-}
-
-double orient(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) {
-  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
 }
 
 bool segments_cross(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 d) {
