@@ -4,25 +4,17 @@
 #include <cmath>
 #include <limits>
 
+#include "core/srgb.h"
+
 namespace relievo {
 
-namespace {
-
-float srgb_encode(float linear) {
-  if (!(linear > 0.0f)) return 0.0f;
-  if (linear >= 1.0f) return 1.0f;
-  return linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
-}
-
-}  // namespace
-
 Image<Rgb8> srgb_image(const Image<glm::vec3>& linear) {
-  // A table over 4096 steps: exact to the 8-bit output and far cheaper than pow per channel.
-  constexpr int kSteps = 4096;
-  uint8_t table[kSteps + 1];
-  for (int i = 0; i <= kSteps; ++i) table[i] = to_unorm8(srgb_encode(float(i) / float(kSteps)));
+  // Each value is rounded to the nearest multiple of 1/4096 first (NaN to 0); on those grid values
+  // to_srgb_unorm8 is the formula's rounding exactly (tests/core/srgb_test.cpp).
+  constexpr float kSteps = 4096.0f;
   const auto encode = [&](float v) {
-    return table[int(std::clamp(std::isnan(v) ? 0.0f : v, 0.0f, 1.0f) * float(kSteps) + 0.5f)];
+    const int step = int(std::clamp(std::isnan(v) ? 0.0f : v, 0.0f, 1.0f) * kSteps + 0.5f);
+    return to_srgb_unorm8(float(step) / kSteps);
   };
   Image<Rgb8> result(linear.width, linear.height);
   for (size_t i = 0; i < linear.pixels.size(); ++i) {

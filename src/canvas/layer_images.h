@@ -9,7 +9,8 @@
 
 namespace relievo {
 
-/// Linear RGB in [0, 1] → sRGB-encoded 8-bit (IEC 61966-2-1 transfer curve), for display.
+/// Linear RGB in [0, 1] → sRGB-encoded 8-bit (IEC 61966-2-1 transfer curve), for display: each channel
+/// clamped to [0, 1] (NaN as 0), rounded to the nearest multiple of 1/4096, then encoded and rounded.
 Image<Rgb8> srgb_image(const Image<glm::vec3>& linear);
 
 /// View-space normals as 0.5 + 0.5 n per channel; background black.

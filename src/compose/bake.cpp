@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "compose/srgb.h"
 #include "core/error.h"
 #include "core/parallel.h"
 #include "core/report.h"
+#include "core/srgb.h"
 
 namespace relievo {
 namespace {

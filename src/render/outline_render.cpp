@@ -4,9 +4,9 @@
 #include <cstdint>
 
 #include "canvas/raster.h"
-#include "compose/srgb.h"
 #include "core/error.h"
 #include "core/report.h"
+#include "core/srgb.h"
 #include "render/shading.h"
 
 namespace relievo {

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "compose/srgb.h"
 #include "core/error.h"
 #include "core/parallel.h"
 #include "core/report.h"
+#include "core/srgb.h"
 #include "render/shadow_march.h"
 
 namespace relievo {

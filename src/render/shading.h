@@ -1,7 +1,7 @@
 // shading: the exact lighting maths of Relievo's CPU renders. The viewer's GLSL (shaders/lighting.glsl,
 // relief.frag, outline.vert/.frag) computes the same expressions, so a relief screenshot matches
 // preview.png and the GL outline matches outline.png. Everything here is linear light; images are
-// sRGB-encoded only when written (compose/srgb.h).
+// sRGB-encoded only when written (core/srgb.h).
 //
 // 1. Point light, Lambert + Blinn-Phong (shade_point), per texel of the relief maps:
 //      n          unit normal decoded from normal.png: normalize(rgb / 255 · 2 − 1)

@@ -6,11 +6,11 @@
 #include <filesystem>
 #include <numbers>
 
-#include "compose/srgb.h"
 #include "compose/stroke_domes.h"
 #include "core/error.h"
 #include "core/png.h"
 #include "core/rng.h"
+#include "core/srgb.h"
 #include "helpers.h"
 
 namespace relievo {
@@ -83,24 +83,6 @@ TEST(Bake, AlbedoIsTheTopPaintInSrgb) {
     }
   EXPECT_NEAR(srgb_decode(srgb_encode(0.3f)), 0.3f, 1e-6f);
   EXPECT_EQ(to_srgb8(glm::vec3(0.5f)).r, 188);  // the standard curve: 0.5 linear is 188/255 encoded
-}
-
-TEST(Srgb, TableEncodingEqualsTheFormula) {
-  int mismatches = 0;
-  for (int n = 0; n <= 200000; ++n) {
-    const float c = float(n) / 200000.0f;
-    const float code = srgb_encode(c) * 255.0f;
-    const uint8_t expected = to_unorm8(srgb_encode(c));
-    if (to_srgb_unorm8(c) == expected) continue;
-    // Only where the formula itself lands on a rounding boundary (float noise) may they differ, by one.
-    EXPECT_NEAR(code - std::floor(code), 0.5f, 1e-3f) << c;
-    EXPECT_LE(std::abs(int(to_srgb_unorm8(c)) - int(expected)), 1);
-    ++mismatches;
-  }
-  EXPECT_LT(mismatches, 20);
-  EXPECT_EQ(to_srgb_unorm8(-1.0f), 0);
-  EXPECT_EQ(to_srgb_unorm8(2.0f), 255);
-  EXPECT_EQ(to_srgb_unorm8(std::nanf("")), 0);
 }
 
 TEST(Bake, ReportMeasuresPaintedPixels) {

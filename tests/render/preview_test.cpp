@@ -5,10 +5,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "compose/srgb.h"
 #include "compose/stroke_domes.h"
 #include "core/error.h"
 #include "core/rng.h"
+#include "core/srgb.h"
 #include "render/material.h"
 #include "render/shadow_march.h"
 
