@@ -9,7 +9,7 @@ target_link_libraries(relievo_relief_cdt PRIVATE CGAL::CGAL glm::glm relievo_war
 
 relievo_add_library(relief
   SOURCES style.cpp polygon.cpp footprint.cpp contour.cpp outline.cpp $<TARGET_OBJECTS:relievo_relief_cdt>
-          spine_regions.cpp spine.cpp edge_swap.cpp spine_jags.cpp normals.cpp inflate.cpp poisson_profile.cpp
+          spine_regions.cpp spine.cpp edge_swap.cpp spine_jags.cpp inflate.cpp poisson_profile.cpp
           smooth.cpp mesh_checks.cpp build_meshes.cpp
   DEPENDS relievo_canvas relievo_strokes relievo_core glm::glm)
 target_link_libraries(relievo_relief PRIVATE $<LINK_ONLY:CGAL::CGAL>)

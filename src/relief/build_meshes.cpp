@@ -6,7 +6,7 @@
 #include "core/error.h"
 #include "core/parallel.h"
 #include "core/report.h"
-#include "relief/normals.h"
+#include "mesh/normals.h"
 #include "relief/spine_jags.h"
 #include "relief/triangulate.h"
 
@@ -84,7 +84,7 @@ bool mesh_polygon(const Polygon& polygon, std::span<const Footprint> relief_foot
       if (raise_spine_dips(spine_mesh.spine_edges, xy, z) > 0)
         for (size_t v = 0; v < xy.size(); ++v) mesh.positions[v].z = z[v];
     }
-    mesh.normals = vertex_normals(mesh.positions, mesh.triangles);
+    mesh.normals = fast_vertex_normals(mesh.positions, mesh.triangles);
   }
   // Back to canvas space; the outline vertices become exactly the polygon's points again.
   for (size_t v = 0; v < mesh.positions.size(); ++v)

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "relief/normals.h"
+#include "mesh/normals.h"
 #include "relief/poisson_profile.h"
 #include "relief/spine_jags.h"
 #include "relief/style.h"
@@ -144,7 +144,7 @@ InflateResult inflate(const SpineMesh& spine, std::span<const Footprint> footpri
       mesh.colors[v] =
           footprints[footprint_under(footprints, glm::vec2(mesh.positions[v]), params.shape)].color;
   }
-  if (params.normals) mesh.normals = vertex_normals(mesh.positions, mesh.triangles);
+  if (params.normals) mesh.normals = fast_vertex_normals(mesh.positions, mesh.triangles);
   return result;
 }
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <bit>
 
-#include "relief/float4.h"
+#include "core/float4.h"
 
 namespace relievo {
 

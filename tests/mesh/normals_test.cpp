@@ -1,7 +1,10 @@
-// vertex_normals: angle weighting makes a vertex normal independent of how its faces are triangulated.
+// vertex_normals: angle weighting makes a vertex normal independent of how its faces are triangulated;
+// fast_vertex_normals: the same normals to 1e-4, for any triangle count.
 #include "mesh/normals.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "helpers.h"
 
@@ -33,6 +36,37 @@ TEST(VertexNormals, IsolatedAndDegenerateVerticesGetAUnitNormal) {
   const std::vector<glm::vec3> normals =
       vertex_normals(positions, {{0, 1, 2}});  // collinear, plus a loose vertex
   for (const glm::vec3& n : normals) EXPECT_EQ(n, glm::vec3(0, 0, 1));
+}
+
+TEST(FastVertexNormals, MatchTheDoublePrecisionOnesForAnyTriangleCount) {
+  // 1 to 9 triangles of a fan (so not always whole groups of four), plus a zero-area one that must be
+  // ignored.
+  for (unsigned n = 1; n <= 9; ++n) {
+    std::vector<glm::vec3> p{{0, 0, 1}};
+    std::vector<glm::uvec3> t;
+    for (unsigned k = 0; k <= n; ++k) {
+      const float a = 0.5f * float(k);
+      p.push_back({std::cos(a), std::sin(a), 0.0f});
+    }
+    for (unsigned k = 0; k < n; ++k) t.push_back({0u, k + 1, k + 2});
+    t.push_back({1u, 1u, 2u});
+    const std::vector<glm::vec3> fast = fast_vertex_normals(p, t), exact = vertex_normals(p, t);
+    for (size_t v = 0; v < p.size(); ++v) {
+      EXPECT_NEAR(glm::length(fast[v]), 1.0f, 1e-5f) << n << " " << v;
+      EXPECT_GT(glm::dot(fast[v], exact[v]), 1.0f - 1e-4f) << n << " " << v;
+    }
+  }
+}
+
+TEST(FastVertexNormals, MatchOnACubeAndLeaveLooseVerticesUp) {
+  Mesh cube = test::make_cube();
+  cube.positions.push_back({7, 7, 7});  // used by no triangle
+  const std::vector<glm::vec3> fast = fast_vertex_normals(cube.positions, cube.triangles);
+  const std::vector<glm::vec3> exact = vertex_normals(cube.positions, cube.triangles);
+  for (size_t v = 0; v + 1 < cube.positions.size(); ++v)
+    EXPECT_GT(glm::dot(fast[v], exact[v]), 1.0f - 1e-4f) << v;
+  EXPECT_EQ(fast.back(), glm::vec3(0, 0, 1));
+  EXPECT_TRUE(fast_vertex_normals(std::vector<glm::vec3>{}, {}).empty());
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "mesh/normals.h"
 #include "relief/build_meshes.h"
 #include "relief/mesh_checks.h"
 #include "relief/outline_shapes.h"
@@ -150,6 +151,21 @@ TEST(Inflate, NoSpineVertexIsLowerThanBothItsSpineNeighbours) {
     const MeshCheck check = check_stroke_mesh(r.mesh, &p);
     EXPECT_EQ(check.spine_dips, 0u);
     EXPECT_TRUE(check.ok()) << check.failure;
+  }
+}
+
+// The stroke meshes' single-precision normals agree with the double-precision ones of loaded models.
+TEST(Inflate, NormalsMatchTheDoublePrecisionAngleWeightedSum) {
+  Rng rng(5, 0);
+  for (int i = 0; i < 6; ++i) {
+    const Polygon p = test::noisy_star(rng, {0.5f, 0.5f}, 0.01f, 0.04f, 3 + i, 61 + 13 * i, 0.1f);
+    const StrokeMesh mesh = inflate(spine(triangulate(p).mesh), {}, glm::vec3(0.5f)).mesh;
+    const std::vector<glm::vec3> exact = vertex_normals(mesh.positions, mesh.triangles);
+    ASSERT_EQ(mesh.normals.size(), mesh.positions.size());
+    for (size_t v = 0; v < exact.size(); ++v) {
+      EXPECT_NEAR(glm::length(mesh.normals[v]), 1.0f, 1e-5f) << v;
+      EXPECT_GT(glm::dot(mesh.normals[v], exact[v]), 1.0f - 1e-4f) << v;
+    }
   }
 }
 

@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "relief/build_meshes.h"
-#include "relief/normals.h"
+#include "mesh/normals.h"
 #include "relief/outline_shapes.h"
 #include "relief/triangulate.h"
 
@@ -90,7 +90,7 @@ BENCHMARK(BM_Group64_Smooth10)->Unit(benchmark::kMicrosecond);
 void BM_Group64_Normals(benchmark::State& state) {
   StrokeMesh mesh = inflate(spine(triangulate(sample().polygon).mesh), {}, glm::vec3(0.5f)).mesh;
   smooth(&mesh, SmoothParams{.iterations = 10});
-  for (auto _ : state) benchmark::DoNotOptimize(vertex_normals(mesh.positions, mesh.triangles).data());
+  for (auto _ : state) benchmark::DoNotOptimize(fast_vertex_normals(mesh.positions, mesh.triangles).data());
 }
 BENCHMARK(BM_Group64_Normals)->Unit(benchmark::kMicrosecond);
 

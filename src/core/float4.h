@@ -1,6 +1,6 @@
-// Float4: four floats in one SIMD register (SSE on x86-64, NEON on ARM) for the relief stage's inner loops,
-// through std::experimental::simd (libstdc++). Lane arithmetic is IEEE single precision like scalar code,
-// so kernels written with it can give bit for bit the results of their scalar form.
+// Float4: four floats in one SIMD register (SSE on x86-64, NEON on ARM) for inner loops of the mesh and
+// relief code, through std::experimental::simd (libstdc++). Lane arithmetic is IEEE single precision like
+// scalar code, so kernels written with it can give bit for bit the results of their scalar form.
 #pragma once
 
 #include <experimental/simd>
