@@ -30,6 +30,18 @@ PositionKey key_of(glm::vec3 p) {
 
 }  // namespace
 
+VertexCorners vertex_corners(size_t vertex_count, std::span<const glm::uvec3> triangles) {
+  VertexCorners at;
+  at.start.assign(vertex_count + 1, 0);
+  for (const glm::uvec3& t : triangles) ++at.start[t.x + 1], ++at.start[t.y + 1], ++at.start[t.z + 1];
+  for (size_t v = 0; v < vertex_count; ++v) at.start[v + 1] += at.start[v];
+  at.corners.resize(at.start.back());
+  std::vector<uint32_t> fill(at.start.begin(), at.start.end() - 1);
+  for (uint32_t f = 0; f < uint32_t(triangles.size()); ++f)
+    for (uint32_t k = 0; k < 3; ++k) at.corners[fill[triangles[f][k]]++] = 3 * f + k;
+  return at;
+}
+
 VertexAdjacency vertex_adjacency(const std::vector<glm::vec3>& positions,
                                  const std::vector<glm::uvec3>& triangles) {
   VertexAdjacency adjacency;
@@ -43,24 +55,29 @@ VertexAdjacency vertex_adjacency(const std::vector<glm::vec3>& positions,
     adjacency.group[v] = it->second;
   }
 
-  // Directed edge list between groups, both directions, then sorted and de-duplicated per row.
-  std::vector<std::pair<uint32_t, uint32_t>> edges;
-  edges.reserve(triangles.size() * 6);
-  for (const glm::uvec3& t : triangles)
-    for (int k = 0; k < 3; ++k) {
-      const uint32_t a = adjacency.group[t[k]], b = adjacency.group[t[(k + 1) % 3]];
-      if (a == b) continue;
-      edges.emplace_back(a, b);
-      edges.emplace_back(b, a);
-    }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-
+  // The triangles over groups; a group's neighbours are the other corners of the triangles at it, each
+  // row sorted and without repeats.
+  std::vector<glm::uvec3> welded(triangles.size());
+  for (size_t f = 0; f < triangles.size(); ++f) {
+    const glm::uvec3 t = triangles[f];
+    welded[f] = {adjacency.group[t.x], adjacency.group[t.y], adjacency.group[t.z]};
+  }
+  const VertexCorners at = vertex_corners(adjacency.group_count(), welded);
   adjacency.offsets.assign(adjacency.group_count() + 1, 0);
-  for (const auto& [a, b] : edges) ++adjacency.offsets[a + 1];
-  for (size_t g = 0; g < adjacency.group_count(); ++g) adjacency.offsets[g + 1] += adjacency.offsets[g];
-  adjacency.neighbors.reserve(edges.size());
-  for (const auto& [a, b] : edges) adjacency.neighbors.push_back(b);
+  adjacency.neighbors.reserve(2 * at.corners.size());
+  for (uint32_t g = 0; g < uint32_t(adjacency.group_count()); ++g) {
+    const auto row = adjacency.neighbors.end() - adjacency.neighbors.begin();
+    for (uint32_t i = at.start[g]; i < at.start[g + 1]; ++i) {
+      const glm::uvec3 t = welded[at.corners[i] / 3];
+      const uint32_t k = at.corners[i] % 3;
+      for (const uint32_t other : {t[(k + 1) % 3], t[(k + 2) % 3]})
+        if (other != g) adjacency.neighbors.push_back(other);
+    }
+    const auto first = adjacency.neighbors.begin() + row;
+    std::sort(first, adjacency.neighbors.end());
+    adjacency.neighbors.erase(std::unique(first, adjacency.neighbors.end()), adjacency.neighbors.end());
+    adjacency.offsets[g + 1] = uint32_t(adjacency.neighbors.size());
+  }
   return adjacency;
 }
 

@@ -1,3 +1,4 @@
+// vertex_corners: the triangle corners at every vertex, in compressed rows.
 // vertex_adjacency: the one-ring of every vertex, over vertices welded by position.
 // Many models repeat a vertex along seams (the Utah teapot's patch borders, UV or normal seams); welding
 // copies at the same position lets smoothing and curvature see across such seams.
@@ -5,9 +6,24 @@
 
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <span>
 #include <vector>
 
 namespace relievo {
+
+/// The corners at each vertex. Corner c = 3·f + k is corner k of triangle f (triangles[f][k]).
+struct VertexCorners {
+  std::vector<uint32_t> start;    ///< #V + 1; the corners at vertex v are corners[start[v], start[v+1])
+  std::vector<uint32_t> corners;  ///< 3·#F corner indices, each vertex's in increasing order
+
+  size_t count(uint32_t v) const { return start[v + 1] - start[v]; }
+};
+
+/// Groups the corners of a triangle list by vertex (a counting sort, linear time). A triangle that
+/// repeats a vertex lists it once per corner.
+/// @param vertex_count  #V
+/// @param triangles     #F vertex indices, each < #V (precondition)
+VertexCorners vertex_corners(size_t vertex_count, std::span<const glm::uvec3> triangles);
 
 /// Welded vertex groups and their one-rings in compressed-row form.
 struct VertexAdjacency {

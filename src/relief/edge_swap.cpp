@@ -4,27 +4,23 @@
 #include <cmath>
 
 #include "core/geometry.h"
+#include "mesh/vertex_adjacency.h"
 
 namespace relievo {
 
 void link_half_edges(SpineMesh* mesh) {
-  const size_t nv = mesh->vertices.size(), nf = mesh->triangles.size();
-  // Triangles incident to each vertex (compressed rows), then each half-edge u→v finds v→u among v's.
-  std::vector<uint32_t> start(nv + 1, 0), incident(nf * 3);
-  for (const glm::uvec3& t : mesh->triangles)
-    for (int k = 0; k < 3; ++k) ++start[t[k] + 1];
-  for (size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
-  std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-  for (uint32_t f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) incident[fill[mesh->triangles[f][k]]++] = f;
+  const size_t nf = mesh->triangles.size();
+  // Each half-edge u→v (corner k of f, u at it) finds v→u among the corners at v: the one whose next
+  // vertex is u. Should several match (a non-manifold edge), the last corner wins.
+  const VertexCorners at = vertex_corners(mesh->vertices.size(), mesh->triangles);
   mesh->opposite.assign(nf * 3, -1);
   for (uint32_t f = 0; f < nf; ++f) {
-    for (int k = 0; k < 3; ++k) {
+    for (uint32_t k = 0; k < 3; ++k) {
       const uint32_t u = mesh->triangles[f][k], v = mesh->triangles[f][(k + 1) % 3];
-      for (uint32_t i = start[v]; i < start[v + 1]; ++i) {
-        const glm::uvec3& t = mesh->triangles[incident[i]];
-        for (int j = 0; j < 3; ++j)
-          if (t[j] == v && t[(j + 1) % 3] == u) mesh->opposite[3 * f + k] = int32_t(3 * incident[i] + j);
+      for (uint32_t i = at.start[v]; i < at.start[v + 1]; ++i) {
+        const uint32_t corner = at.corners[i];
+        if (mesh->triangles[corner / 3][(corner % 3 + 1) % 3] == u)
+          mesh->opposite[3 * f + k] = int32_t(corner);
       }
     }
   }

@@ -4,6 +4,7 @@
 #include <bit>
 
 #include "core/float4.h"
+#include "mesh/vertex_adjacency.h"
 
 namespace relievo {
 
@@ -24,26 +25,22 @@ glm::vec3 umbrella(std::span<const glm::vec3> p, const OneRing& ring, size_t v) 
   return product[0] - product[1];
 }
 
-// The rows of one_ring, with beside each item the triangle it comes from (a row lists the triangles at its
-// vertex in mesh order). Each corner lists the vertex after it: around an interior vertex of an oriented
-// manifold every neighbour follows it in exactly one triangle, so each neighbour appears once.
+// The rows of one_ring, with beside each item the triangle it comes from (a row lists the corners at its
+// vertex in mesh order, vertex_corners). Each corner lists the vertex after it: around an interior vertex
+// of an oriented manifold every neighbour follows it in exactly one triangle, so each neighbour appears
+// once.
 OneRing one_ring_with_faces(size_t vertex_count, std::span<const glm::uvec3> triangles,
                             std::vector<uint32_t>* faces) {
+  VertexCorners at = vertex_corners(vertex_count, triangles);
   OneRing ring;
-  ring.start.assign(vertex_count + 1, 0);
-  for (const glm::uvec3& t : triangles) ++ring.start[t.x + 1], ++ring.start[t.y + 1], ++ring.start[t.z + 1];
-  for (size_t v = 0; v < vertex_count; ++v) ring.start[v + 1] += ring.start[v];
-  ring.items.resize(ring.start.back());
-  if (faces) faces->resize(ring.start.back());
-  std::vector<uint32_t> fill(ring.start.begin(), ring.start.end() - 1);
-  for (uint32_t f = 0; f < uint32_t(triangles.size()); ++f) {
-    const glm::uvec3 t = triangles[f];
-    const uint32_t a = fill[t.x]++, b = fill[t.y]++, c = fill[t.z]++;
-    ring.items[a] = t.y;
-    ring.items[b] = t.z;
-    ring.items[c] = t.x;
-    if (faces) (*faces)[a] = (*faces)[b] = (*faces)[c] = f;
+  ring.items.resize(at.corners.size());
+  if (faces) faces->resize(at.corners.size());
+  for (size_t i = 0; i < at.corners.size(); ++i) {
+    const uint32_t f = at.corners[i] / 3, k = at.corners[i] % 3;
+    ring.items[i] = triangles[f][(k + 1) % 3];
+    if (faces) (*faces)[i] = f;
   }
+  ring.start = std::move(at.start);
   return ring;
 }
 
