@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "mesh/manifold.h"
 
 namespace relievo {
 
@@ -73,23 +74,8 @@ double signed_volume(const SolidMesh& solid) {
 }
 
 bool is_closed_manifold(const SolidMesh& solid) {
-  // Every directed edge exactly once, and its reverse exactly once.
-  std::vector<uint64_t> directed;
-  directed.reserve(solid.triangles.size() * 3);
-  for (const glm::uvec3& t : solid.triangles) {
-    const uint32_t v[3] = {t.x, t.y, t.z};
-    for (int k = 0; k < 3; ++k) {
-      if (v[k] == v[(k + 1) % 3]) return false;
-      directed.push_back(uint64_t(v[k]) << 32 | v[(k + 1) % 3]);
-    }
-  }
-  std::sort(directed.begin(), directed.end());
-  if (std::adjacent_find(directed.begin(), directed.end()) != directed.end()) return false;
-  for (uint64_t e : directed) {
-    const uint64_t reverse = (e << 32) | (e >> 32);
-    if (!std::binary_search(directed.begin(), directed.end(), reverse)) return false;
-  }
-  return true;
+  const EdgeTopology topology = edge_topology(solid.positions.size(), solid.triangles);
+  return topology.manifold && topology.boundary_edges == 0;
 }
 
 }  // namespace relievo

@@ -36,8 +36,9 @@ SolidMesh relief_solid(const Image<float>& height, float aspect, const SolidPara
 /// The enclosed volume (divergence theorem), cubic metres; positive when the faces point outward.
 double signed_volume(const SolidMesh& solid);
 
-/// True when every undirected edge is used by exactly two faces, once in each direction (closed,
-/// consistently oriented, edge-manifold).
+/// True when the solid is a closed, consistently oriented 2-manifold (mesh/manifold.h): every edge is used
+/// by exactly two faces, once in each direction, the faces at each vertex form one fan, and every
+/// position is used.
 bool is_closed_manifold(const SolidMesh& solid);
 
 }  // namespace relievo

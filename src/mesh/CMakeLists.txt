@@ -4,5 +4,6 @@
 relievo_add_library(mesh
   SOURCES mesh.cpp normals.cpp polygon_soup.cpp triangulate_polygon.cpp load.cpp load_openmesh.cpp load_ply.cpp load_off.cpp load_stl.cpp
           load_gltf.cpp glb_builder.cpp save.cpp save_glb.cpp vertex_adjacency.cpp smooth_colors.cpp curvature.cpp paint.cpp paint_rules.cpp
+          manifold.cpp
   DEPENDS relievo_core glm::glm nlohmann_json::nlohmann_json)
 target_link_libraries(relievo_mesh PRIVATE OpenMeshCore TinyGLTF::TinyGLTF)

@@ -3,25 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <vector>
 
+#include "mesh/manifold.h"
 #include "relief/spine_jags.h"
 
 namespace relievo {
 
 namespace {
-
-struct HalfEdge {
-  uint64_t key;  ///< min << 32 | max
-  uint32_t from, to, face, corner;
-  bool operator<(const HalfEdge& o) const { return key < o.key || (key == o.key && face < o.face); }
-};
-
-uint32_t find(std::vector<uint32_t>& parent, uint32_t x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
 
 bool finite(glm::vec3 v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
@@ -47,56 +36,13 @@ MeshCheck check_stroke_mesh(const StrokeMesh& mesh, const Polygon* outline, cons
   }
 
   // Edges and manifoldness.
-  std::vector<HalfEdge> half;
-  half.reserve(nf * 3);
-  for (uint32_t f = 0; f < nf; ++f)
-    for (uint32_t k = 0; k < 3; ++k) {
-      const uint32_t u = mesh.triangles[f][k], v = mesh.triangles[f][(k + 1) % 3];
-      half.push_back({uint64_t(std::min(u, v)) << 32 | std::max(u, v), u, v, f, k});
-    }
-  std::sort(half.begin(), half.end());
-  std::vector<uint32_t> parent(nf * 3);
-  std::iota(parent.begin(), parent.end(), 0u);
-  std::vector<int64_t> boundary_next(nv, -1);
-  std::vector<uint8_t> on_boundary_edge(nv, 0), referenced(nv, 0);
-  size_t edges = 0;
-  c.manifold = true;
-  for (size_t i = 0; i < half.size();) {
-    size_t j = i;
-    while (j < half.size() && half[j].key == half[i].key) ++j;
-    ++edges;
-    if (j - i == 1) {
-      const HalfEdge& h = half[i];
-      if (boundary_next[h.from] >= 0) c.manifold = false;  // two boundary edges leave one vertex
-      boundary_next[h.from] = h.to;
-      on_boundary_edge[h.from] = on_boundary_edge[h.to] = 1;
-    } else if (j - i == 2 && half[i].from == half[i + 1].to) {
-      // Join the two corners at each end of the shared edge: a vertex's corners must form one fan.
-      for (uint32_t end : {half[i].from, half[i].to}) {
-        const auto corner = [&](const HalfEdge& h) {
-          const glm::uvec3 t = mesh.triangles[h.face];
-          return 3 * h.face + (t.x == end ? 0u : t.y == end ? 1u : 2u);
-        };
-        parent[find(parent, corner(half[i]))] = find(parent, corner(half[i + 1]));
-      }
-    } else {
-      c.manifold = false;
-    }
-    i = j;
-  }
-  std::vector<int64_t> fan(nv, -1);
-  for (uint32_t f = 0; f < nf; ++f)
-    for (uint32_t k = 0; k < 3; ++k) {
-      const uint32_t v = mesh.triangles[f][k], root = find(parent, 3 * f + k);
-      referenced[v] = 1;
-      if (fan[v] < 0)
-        fan[v] = root;
-      else if (fan[v] != int64_t(root))
-        c.manifold = false;
-    }
-  for (uint8_t r : referenced)
-    if (!r) c.manifold = false;
-  c.euler = int(nv) - int(edges) + int(nf);
+  const EdgeTopology topology = edge_topology(nv, mesh.triangles);
+  const std::vector<int64_t>& boundary_next = topology.boundary_next;
+  std::vector<uint8_t> on_boundary_edge(nv, 0);
+  for (size_t v = 0; v < nv; ++v)
+    if (boundary_next[v] >= 0) on_boundary_edge[v] = on_boundary_edge[size_t(boundary_next[v])] = 1;
+  c.manifold = topology.manifold;
+  c.euler = int(nv) - int(topology.edges.size()) + int(nf);
   if (!c.manifold)
     fail("not a 2-manifold (edge with > 2 faces, inconsistent orientation, pinched or unused vertex)");
 
@@ -176,11 +122,8 @@ MeshCheck check_stroke_mesh(const StrokeMesh& mesh, const Polygon* outline, cons
 
   // Spine dips, over the edges joining two spine vertices.
   std::vector<glm::uvec2> spine_edges;
-  for (size_t i = 0; i < half.size(); ++i) {
-    const HalfEdge& h = half[i];
-    if ((i == 0 || half[i - 1].key != h.key) && mesh.spine[h.from] && mesh.spine[h.to])
-      spine_edges.push_back({h.from, h.to});
-  }
+  for (const glm::uvec2& e : topology.edges)
+    if (mesh.spine[e.x] && mesh.spine[e.y]) spine_edges.push_back(e);
   std::vector<float> z(nv);
   for (size_t v = 0; v < nv; ++v)
     z[v] = mesh.spine[v] ? mesh.positions[v].z : std::numeric_limits<float>::max();
