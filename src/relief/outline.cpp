@@ -99,6 +99,99 @@ bool polygon_of(const std::vector<std::vector<glm::vec2>>& simplified, float edg
   return true;
 }
 
+// The footprints of the group's strokes; false (with out->skip_reason set) on a bad stroke index.
+bool gather_footprints(std::span<const Stroke> strokes, const Group& group, const OutlineParams& params,
+                       Outline* out) {
+  for (uint32_t index : group.strokes) {
+    if (index >= strokes.size()) {
+      out->skip_reason = kSkipBadStrokeIndex;
+      return false;
+    }
+    Footprint f;
+    if (stroke_footprint(strokes[index], params.min_width_px, &f))
+      out->footprints.push_back(f);
+    else
+      ++out->report.invalid_strokes;
+  }
+  out->report.footprints = out->footprints.size();
+  return true;
+}
+
+// Traces the mask, moves the loops to pixels and sorts them into outer loops (positive area) and holes;
+// each hole goes to the smallest piece containing it.
+std::vector<Piece> trace_pieces(const Mask& mask, const OutlineParams& params, OutlineReport* report) {
+  std::vector<Piece> pieces;
+  std::vector<std::vector<glm::vec2>> holes;
+  for (std::vector<glm::vec2>& loop : contour_loops(mask.inside)) {
+    for (glm::vec2& p : loop) p = mask.origin + mask.cell * p;
+    const double area = 0.5 * signed_area2(loop);
+    if (area > 0.0) {
+      ++report->pieces;
+      if (area < double(params.min_area_px))
+        ++report->dropped_pieces;
+      else
+        pieces.push_back({std::move(loop), {}});
+    } else if (-area < double(params.min_hole_area_px)) {
+      ++report->filled_holes;
+    } else {
+      holes.push_back(std::move(loop));
+    }
+  }
+  for (std::vector<glm::vec2>& hole : holes) {
+    size_t best = pieces.size();
+    double best_area = std::numeric_limits<double>::max();
+    for (size_t p = 0; p < pieces.size(); ++p) {
+      const double area = signed_area2(pieces[p].outer);
+      if (area < best_area && contains(pieces[p].outer, hole[0])) best = p, best_area = area;
+    }
+    if (best == pieces.size()) {
+      ++report->filled_holes;
+      continue;
+    }
+    pieces[best].holes.push_back(std::move(hole));
+  }
+  return pieces;
+}
+
+// The polygon of one piece: simplified loops resampled at `edge` px; when that is not simple, finer edges
+// (while the point budget allows), then the simplified loops as they are, then the outer loop alone.
+// False when nothing works.
+bool piece_polygon(const Piece& piece, float edge, const OutlineParams& params, int w, int h,
+                   OutlineReport* report, Polygon* polygon) {
+  std::vector<std::vector<glm::vec2>> simplified;
+  double total_perimeter = 0.0;
+  const auto add = [&](const std::vector<glm::vec2>& loop) {
+    std::vector<glm::vec2> s = simplify_closed(loop, params.simplify_px);
+    if (s.size() < 3 || std::abs(signed_area2(s)) <= 0.0) s = loop;
+    total_perimeter += perimeter(s);
+    simplified.push_back(std::move(s));
+  };
+  add(piece.outer);
+  for (const auto& hole : piece.holes) add(hole);
+  const float piece_edge =
+      std::max(edge, float(total_perimeter / double(std::max(3, params.max_polygon_points))));
+  const float min_separation = 0.05f * piece_edge;
+  const auto fits = [&](float e) {
+    return total_perimeter / double(e) <= double(params.max_polygon_points) + 0.5;
+  };
+  bool ok = polygon_of(simplified, piece_edge, min_separation, true, params, w, h, polygon);
+  for (float e : {0.5f * piece_edge, 0.25f * piece_edge}) {
+    if (ok || !fits(e)) break;
+    ++report->repairs;
+    ok = polygon_of(simplified, e, min_separation * 0.5f, true, params, w, h, polygon);
+  }
+  if (!ok) {
+    ++report->repairs;
+    ok = polygon_of(simplified, 0.0f, min_separation * 0.25f, true, params, w, h, polygon);
+  }
+  if (!ok && !piece.holes.empty()) {
+    ++report->repairs;
+    ok = polygon_of(simplified, piece_edge, min_separation, false, params, w, h, polygon);
+    if (ok) report->filled_holes += piece.holes.size();
+  }
+  return ok;
+}
+
 }  // namespace
 
 Outline outline_group(std::span<const Stroke> strokes, const Group& group, int canvas_width,
@@ -107,18 +200,7 @@ Outline outline_group(std::span<const Stroke> strokes, const Group& group, int c
     throw InputError("canvas", "size " + std::to_string(canvas_width) + "x" + std::to_string(canvas_height) +
                                    " is not positive");
   Outline out;
-  for (uint32_t index : group.strokes) {
-    if (index >= strokes.size()) {
-      out.skip_reason = kSkipBadStrokeIndex;
-      return out;
-    }
-    Footprint f;
-    if (stroke_footprint(strokes[index], params.min_width_px, &f))
-      out.footprints.push_back(f);
-    else
-      ++out.report.invalid_strokes;
-  }
-  out.report.footprints = out.footprints.size();
+  if (!gather_footprints(strokes, group, params, &out)) return out;
   if (out.footprints.empty()) {
     out.skip_reason = kSkipEmptyGroup;
     return out;
@@ -140,84 +222,17 @@ Outline outline_group(std::span<const Stroke> strokes, const Group& group, int c
   out.report.mask_height = mask.inside.height;
   out.report.cell_px = mask.cell;
 
-  // Trace, move to pixels, sort into outer loops (positive area) and holes.
-  std::vector<Piece> pieces;
-  std::vector<std::vector<glm::vec2>> holes;
-  for (std::vector<glm::vec2>& loop : contour_loops(mask.inside)) {
-    for (glm::vec2& p : loop) p = mask.origin + mask.cell * p;
-    const double area = 0.5 * signed_area2(loop);
-    if (area > 0.0) {
-      ++out.report.pieces;
-      if (area < double(params.min_area_px))
-        ++out.report.dropped_pieces;
-      else
-        pieces.push_back({std::move(loop), {}});
-    } else if (-area < double(params.min_hole_area_px)) {
-      ++out.report.filled_holes;
-    } else {
-      holes.push_back(std::move(loop));
-    }
-  }
-  for (std::vector<glm::vec2>& hole : holes) {
-    // The hole belongs to the smallest piece containing it.
-    size_t best = pieces.size();
-    double best_area = std::numeric_limits<double>::max();
-    for (size_t p = 0; p < pieces.size(); ++p) {
-      const double area = signed_area2(pieces[p].outer);
-      if (area < best_area && contains(pieces[p].outer, hole[0])) best = p, best_area = area;
-    }
-    if (best == pieces.size()) {
-      ++out.report.filled_holes;
-      continue;
-    }
-    pieces[best].holes.push_back(std::move(hole));
-  }
+  const std::vector<Piece> pieces = trace_pieces(mask, params, &out.report);
   if (pieces.empty()) {
     out.skip_reason = kSkipTooSmall;
     return out;
   }
-
-  float edge =
+  const float edge =
       params.edge_length_px > 0.0f ? params.edge_length_px : std::clamp(0.35f * median_width, 0.75f, 4.0f);
   out.report.edge_length_px = edge;
   for (const Piece& piece : pieces) {
-    std::vector<std::vector<glm::vec2>> simplified;
-    double total_perimeter = 0.0;
-    const auto add = [&](const std::vector<glm::vec2>& loop) {
-      std::vector<glm::vec2> s = simplify_closed(loop, params.simplify_px);
-      if (s.size() < 3 || std::abs(signed_area2(s)) <= 0.0) s = loop;
-      total_perimeter += perimeter(s);
-      simplified.push_back(std::move(s));
-    };
-    add(piece.outer);
-    for (const auto& hole : piece.holes) add(hole);
-    const float piece_edge =
-        std::max(edge, float(total_perimeter / double(std::max(3, params.max_polygon_points))));
-    const float min_separation = 0.05f * piece_edge;
-    const auto fits = [&](float e) {
-      return total_perimeter / double(e) <= double(params.max_polygon_points) + 0.5;
-    };
     Polygon polygon;
-    bool ok = polygon_of(simplified, piece_edge, min_separation, true, params, canvas_width, canvas_height,
-                         &polygon);
-    for (float e : {0.5f * piece_edge, 0.25f * piece_edge}) {
-      if (ok || !fits(e)) break;
-      ++out.report.repairs;
-      ok = polygon_of(simplified, e, min_separation * 0.5f, true, params, canvas_width, canvas_height,
-                      &polygon);
-    }
-    if (!ok) {
-      ++out.report.repairs;
-      ok = polygon_of(simplified, 0.0f, min_separation * 0.25f, true, params, canvas_width, canvas_height,
-                      &polygon);
-    }
-    if (!ok && !piece.holes.empty()) {
-      ++out.report.repairs;
-      ok = polygon_of(simplified, piece_edge, min_separation, false, params, canvas_width, canvas_height,
-                      &polygon);
-      if (ok) out.report.filled_holes += piece.holes.size();
-    }
-    if (!ok) {
+    if (!piece_polygon(piece, edge, params, canvas_width, canvas_height, &out.report, &polygon)) {
       ++out.report.unrepairable;
       continue;
     }
