@@ -77,6 +77,66 @@ glm::vec2 project_direction(const glm::mat4& view_projection, glm::vec3 p, glm::
   return length > 1e-12f && std::isfinite(length) ? pixel / length : glm::vec2(0.0f);
 }
 
+// Sizes and clears the layers a render writes (depth holds window depth until resolve_pixels).
+void reset_layers(int w, int h, bool principal, Canvas* canvas) {
+  canvas->width = w;
+  canvas->height = h;
+  canvas->depth.reset(w, h, std::numeric_limits<float>::infinity());
+  canvas->object_id.reset(w, h, kBackground);
+  canvas->normal.reset(w, h);
+  canvas->shade.reset(w, h);
+  canvas->albedo.reset(w, h);
+  canvas->detail.reset(w, h);
+  if (principal)
+    canvas->principal_direction.reset(w, h);
+  else
+    canvas->principal_direction = Image<glm::vec2>();
+}
+
+// Finishes the visible pixels in order: window depth → view depth (ndc z = (f + n) / (f - n) -
+// 2 f n / ((f - n) w), solved for w), the view-space point on the pixel centre's ray at that depth, and
+// its lighting. Shading here rather than per fragment keeps the rasterizer's inner loop small. Returns the
+// number of covered pixels.
+size_t resolve_pixels(const Camera& camera, const glm::mat4& camera_projection, const CanvasParams& params,
+                      Canvas* canvas) {
+  const int w = camera.width, h = camera.height;
+  const float distance = glm::length(camera.eye - camera.target);
+  const glm::vec3 default_light = distance * glm::vec3(-0.5f, 0.7f, 0.2f);
+  const glm::vec3 light = params.light_position.value_or(default_light);
+  const glm::vec3 light_direction =
+      glm::normalize(params.light_position ? light : default_light - glm::vec3(0.0f, 0.0f, -distance));
+  const float ambient = params.ambient, diffuse = params.diffuse;
+  const bool directional = params.directional_light;
+  const float near = camera.near_plane, far = camera.far_plane;
+  const float depth_scale = 2.0f * far * near, depth_offset = far + near, depth_slope = far - near;
+  const float infinity = std::numeric_limits<float>::infinity();
+  const float ray_x = 1.0f / camera_projection[0][0], ray_y = 1.0f / camera_projection[1][1];
+  const int32_t* object = canvas->object_id.pixels.data();
+  const glm::vec3 *normal = canvas->normal.pixels.data(), *albedo = canvas->albedo.pixels.data();
+  glm::vec3* shade = canvas->shade.pixels.data();
+  float* depth = canvas->depth.pixels.data();
+  size_t covered = 0;
+  for (int y = 0; y < h; ++y) {
+    const float ndc_y = 1.0f - 2.0f * (float(y) + 0.5f) / float(h);
+    for (int x = 0; x < w; ++x) {
+      const size_t i = size_t(y) * size_t(w) + size_t(x);
+      if (object[i] == kBackground) {
+        depth[i] = infinity;
+        continue;
+      }
+      ++covered;
+      const float view_depth = depth_scale / (depth_offset - (2.0f * depth[i] - 1.0f) * depth_slope);
+      depth[i] = view_depth;
+      const float ndc_x = 2.0f * (float(x) + 0.5f) / float(w) - 1.0f;
+      const glm::vec3 p(ndc_x * ray_x * view_depth, ndc_y * ray_y * view_depth, -view_depth);
+      const glm::vec3 to_light = directional ? light_direction : glm::normalize(light - p);
+      const float lambert = std::max(0.0f, glm::dot(normal[i], to_light));
+      shade[i] = albedo[i] * (ambient + diffuse * lambert);
+    }
+  }
+  return covered;
+}
+
 }  // namespace
 
 CanvasResult render_canvas(const Mesh& mesh, const CanvasParams& params) {
@@ -85,75 +145,47 @@ CanvasResult render_canvas(const Mesh& mesh, const CanvasParams& params) {
   return result;
 }
 
-void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, CanvasResult* result) {
-  validate(mesh, params);
-  result->camera = choose_camera(mesh, params);
-  result->report = CanvasReport{};
-  const Camera& camera = result->camera;
-  const int w = camera.width, h = camera.height;
-  Stopwatch clock;
-
-  const glm::mat4 view = camera.view(), camera_projection = camera.projection();
-  const glm::mat4 view_projection = camera_projection * view;
+void CanvasRenderer::transform_vertices(const Mesh& mesh, const glm::mat4& view,
+                                        const glm::mat4& projection) {
   const glm::mat3 view_rotation(view);  // lookAt is rigid: normals transform like directions
   const size_t n = mesh.positions.size();
   const bool vertex_normals = mesh.normals.size() == n, vertex_colors = mesh.colors.size() == n;
   const glm::vec4 grey(0.5f, 0.5f, 0.5f, 1.0f);
-  std::vector<glm::vec4>& clip = clip_;
-  clip.resize(n);
+  clip_.resize(n);
   vertices_.resize(n);
   for (size_t i = 0; i < n; ++i) {
     Vertex& v = vertices_[i];
     const glm::vec3 view_position(view * glm::vec4(mesh.positions[i], 1.0f));
-    clip[i] = v.clip = camera_projection * glm::vec4(view_position, 1.0f);
+    clip_[i] = v.clip = projection * glm::vec4(view_position, 1.0f);
     v.position = view_position;
     v.normal = vertex_normals ? view_rotation * mesh.normals[i] : glm::vec3(0.0f);
     v.color = vertex_colors ? mesh.colors[i] : grey;
   }
+}
 
-  Canvas& canvas = result->canvas;
-  canvas.width = w;
-  canvas.height = h;
-  canvas.depth.reset(w, h, std::numeric_limits<float>::infinity());  // window depth until converted below
-  canvas.object_id.reset(w, h, kBackground);
-  canvas.normal.reset(w, h);
-  canvas.shade.reset(w, h);
-  canvas.albedo.reset(w, h);
-  canvas.detail.reset(w, h);
-  const bool principal = params.principal_directions != nullptr;
-  if (principal)
-    canvas.principal_direction.reset(w, h);
-  else
-    canvas.principal_direction = Image<glm::vec2>();
-
-  const float distance = glm::length(camera.eye - camera.target);
-  const glm::vec3 default_light = distance * glm::vec3(-0.5f, 0.7f, 0.2f);
-  const glm::vec3 light = params.light_position.value_or(default_light);
-  const glm::vec3 light_direction =
-      glm::normalize(params.light_position ? light : default_light - glm::vec3(0.0f, 0.0f, -distance));
+void CanvasRenderer::draw_triangles(const Mesh& mesh, const CanvasParams& params,
+                                    const glm::mat4& view_projection, Canvas* canvas, CanvasReport* report) {
+  const int w = canvas->width, h = canvas->height;
+  const bool vertex_normals = mesh.normals.size() == mesh.positions.size();
   const bool two_sided = !params.cull_back_faces;
-
   // Triangles are drawn in screen-tile order, so the frame buffer and the vertices are visited coherently
   // whatever the mesh's face order; back faces are culled there already.
-  CanvasReport& report = result->report;
-  const std::vector<uint32_t>& order = order_.sort(mesh.triangles, clip, w, h, two_sided);
-  report.triangles_culled = order_.culled();
+  const std::vector<uint32_t>& order = order_.sort(mesh.triangles, clip_, w, h, two_sided);
+  report->triangles_culled = order_.culled();
 
-  // The z-buffer keeps the nearest fragment, which writes the interpolated layers (the bunny overdraws
-  // by about 1%, so this costs less than a second pass gathering vertex data per pixel).
+  // The z-buffer keeps the nearest fragment, which writes the interpolated layers: an overdrawn pixel is
+  // written again, instead of a second pass gathering vertex data per pixel.
   RasterOptions options;
   options.cull = CullMode::none;
   // Locals, not members, in the fragment code: the compiler cannot keep a member in a register across
   // the float stores below (they might alias it).
-  const float ambient = params.ambient, diffuse = params.diffuse;
   const bool use_base_color = params.albedo_source == AlbedoSource::base;
   const glm::vec3 base_color = glm::clamp(params.base_color, 0.0f, 1.0f);
-  const bool directional = params.directional_light;
-  int32_t* out_object = canvas.object_id.pixels.data();
-  glm::vec3 *out_normal = canvas.normal.pixels.data(), *out_albedo = canvas.albedo.pixels.data(),
-            *out_shade = canvas.shade.pixels.data();
-  float* out_detail = canvas.detail.pixels.data();
-  glm::vec2* out_principal = principal ? canvas.principal_direction.pixels.data() : nullptr;
+  const bool principal = params.principal_directions != nullptr;
+  int32_t* out_object = canvas->object_id.pixels.data();
+  glm::vec3 *out_normal = canvas->normal.pixels.data(), *out_albedo = canvas->albedo.pixels.data();
+  float* out_detail = canvas->detail.pixels.data();
+  glm::vec2* out_principal = principal ? canvas->principal_direction.pixels.data() : nullptr;
   const std::vector<glm::uvec3>& sorted = order_.sorted_triangles();
   for (size_t k = 0; k < order.size(); ++k) {
     const uint32_t f = order[k];
@@ -182,7 +214,7 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
       d2 = glm::dot(d[t.z], d0) < 0.0f ? -d[t.z] : d[t.z];
     }
     const RasterOutcome outcome = rasterize_triangle(
-        triangle_clip, canvas.depth, options, [&](const Fragment& fragment) RELIEVO_INLINE {
+        triangle_clip, canvas->depth, options, [&](const Fragment& fragment) RELIEVO_INLINE {
           const size_t i = size_t(fragment.y) * size_t(w) + size_t(fragment.x);
           const glm::vec3 b = fragment.barycentric;
           glm::vec3 normal = b.x * n0 + b.y * n1 + b.z * n2;
@@ -200,41 +232,29 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
                 b.x * d0 + b.y * d1 + b.z * d2, w, h);
         });
     if (outcome == RasterOutcome::drawn)
-      ++report.triangles_drawn;
+      ++report->triangles_drawn;
     else if (outcome == RasterOutcome::culled)
-      ++report.triangles_culled;
+      ++report->triangles_culled;
     else
-      ++report.triangles_clipped;
+      ++report->triangles_clipped;
   }
+}
 
-  // Finish the visible pixels in order: window depth → view depth (ndc z = (f + n) / (f - n) -
-  // 2 f n / ((f - n) w), solved for w), the view-space point on the pixel centre's ray at that depth, and
-  // its lighting. Shading here rather than per fragment keeps the rasterizer's inner loop small.
-  const float near = camera.near_plane, far = camera.far_plane;
-  const float depth_scale = 2.0f * far * near, depth_offset = far + near, depth_slope = far - near;
-  const float infinity = std::numeric_limits<float>::infinity();
-  const float ray_x = 1.0f / camera_projection[0][0], ray_y = 1.0f / camera_projection[1][1];
-  float* depth = canvas.depth.pixels.data();
-  size_t covered = 0;
-  for (int y = 0; y < h; ++y) {
-    const float ndc_y = 1.0f - 2.0f * (float(y) + 0.5f) / float(h);
-    for (int x = 0; x < w; ++x) {
-      const size_t i = size_t(y) * size_t(w) + size_t(x);
-      if (out_object[i] == kBackground) {
-        depth[i] = infinity;
-        continue;
-      }
-      ++covered;
-      const float view_depth = depth_scale / (depth_offset - (2.0f * depth[i] - 1.0f) * depth_slope);
-      depth[i] = view_depth;
-      const float ndc_x = 2.0f * (float(x) + 0.5f) / float(w) - 1.0f;
-      const glm::vec3 p(ndc_x * ray_x * view_depth, ndc_y * ray_y * view_depth, -view_depth);
-      const glm::vec3 to_light = directional ? light_direction : glm::normalize(light - p);
-      const float lambert = std::max(0.0f, glm::dot(out_normal[i], to_light));
-      out_shade[i] = out_albedo[i] * (ambient + diffuse * lambert);
-    }
-  }
-  report.covered_pixels = covered;
+void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, CanvasResult* result) {
+  validate(mesh, params);
+  result->camera = choose_camera(mesh, params);
+  result->report = CanvasReport{};
+  const Camera& camera = result->camera;
+  const int w = camera.width, h = camera.height;
+  CanvasReport& report = result->report;
+  Canvas& canvas = result->canvas;
+  Stopwatch clock;
+
+  const glm::mat4 view = camera.view(), camera_projection = camera.projection();
+  transform_vertices(mesh, view, camera_projection);
+  reset_layers(w, h, params.principal_directions != nullptr, &canvas);
+  draw_triangles(mesh, params, camera_projection * view, &canvas, &report);
+  report.covered_pixels = resolve_pixels(camera, camera_projection, params, &canvas);
   if (report.covered_pixels == 0)
     throw InputError("the model covers no pixel of the canvas (" + std::to_string(w) + "x" +
                      std::to_string(h) + ", " + std::to_string(mesh.triangles.size()) +

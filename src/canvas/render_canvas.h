@@ -84,6 +84,13 @@ class CanvasRenderer {
     glm::vec3 normal;    ///< view space, as given (zero without vertex normals)
     glm::vec4 color;
   };
+  /// Fills clip_ and vertices_ from the mesh.
+  void transform_vertices(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection);
+  /// The visibility pass: every triangle, in screen-tile order, into the z-buffer and the interpolated
+  /// layers of `canvas` (sized and cleared).
+  void draw_triangles(const Mesh& mesh, const CanvasParams& params, const glm::mat4& view_projection,
+                      Canvas* canvas, CanvasReport* report);
+
   std::vector<glm::vec4> clip_;
   std::vector<Vertex> vertices_;
   ScreenTileOrder order_;
