@@ -36,8 +36,8 @@ struct SmoothReport {
   size_t held_back = 0;  ///< vertex steps whose planar part was withheld by the guard
 };
 
-/// One-ring adjacency in compressed rows, built once per mesh (a flat array is several times cheaper to
-/// build and walk than a half-edge mesh, which matters at ~2,000 triangles per stroke): items[start[v] …
+/// One-ring adjacency in compressed rows, built once per mesh (a flat array, cheaper to build and walk
+/// than a half-edge mesh for the many small stroke meshes): items[start[v] …
 /// start[v+1]) lists, for each triangle at v, the vertex following v in it. For an interior vertex of an
 /// oriented 2-manifold that is each neighbour exactly once; boundary vertices (which never move) miss one.
 struct OneRing {

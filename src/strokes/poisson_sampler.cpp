@@ -17,6 +17,32 @@
 
 namespace relievo {
 
+// Algorithm: Bridson's active list over a background grid of cell s = r_min/√2 (so a cell holds at most
+// one sample). The list is kept per tile of 2^t × 2^t grid cells, t = sampler_detail::tile_shift(s)
+// (about 96 px; a sample belongs to the tile of its cell (⌊x/s⌋, ⌊y/s⌋)): parents are drawn from one
+// tile's list until it is empty, then from the first tile in raster order with active samples, so that
+// the front works in cache. A uniformly random active sample p of that tile, with radius r' = r(p),
+// throws k candidates c, uniform in angle and in distance over the annulus [r', 2r'], then leaves the
+// list. A candidate is accepted when it lies on a samplable pixel and no sample q has |c − q| < r(c)
+// (and, against float rounding, its fine cell (⌊x/s⌋, ⌊y/s⌋) is free). The samples searched are those
+// of the grid cells a disk of radius 2r' + max r(c) around p overlaps (the dissertation's
+// ⌈r'/(r_min/√2)⌉ + 1 cells, tightened to the exact set); the check uses the candidate's own radius, not
+// r', which is what makes the spacing guarantee hold where the radius varies. When the front dies out,
+// a raster scan looks for samplable pixels that no seed's disk (radius r(q)) covers and starts a new
+// front from a point jittered inside each one whose own disk is empty: every connected region gets
+// samples, whatever its shape.
+//
+// Random stream (all from Rng(seed, 0x5eed)): the first sample tries up to 64 points (uniform() · W,
+// uniform() · H); each throw takes below(n), n the size of the tile's list, for the parent (whose slot
+// the list's last sample then takes), then next() as its key, and candidate t (t = 0..k−1) is at angle
+// 2π(⌊h / 2^20⌋ + ½)/4096 and distance r'(1 + (h mod 2^20)/2^20) with h =
+// sampler_detail::candidate_bits(key, t); the gap scan jitters x, then y, by uniform(0.25, 0.75).
+//
+// Cost: per parent, one pass over the grid cells near it (on the fine grid or one of two coarser levels,
+// whichever suits the radius) and k candidate tests vectorised over the candidates (AVX-512, AVX2 or
+// SSE2, chosen at run time); no allocation inside the loops. The scratch memory stays with the calling
+// thread for its next call.
+
 namespace {
 
 using sampler_detail::ceil_int;
@@ -29,8 +55,7 @@ constexpr float kEmpty = -1.0e7f;         // empty grid slots hold a position th
 constexpr float kMaxRadiusRatio = 64.0f;  // grids and paddings grow with r_max / r_min
 constexpr size_t kCopyBlock = 8;          // floats copied at a time from a fine-grid row
 constexpr size_t kKeepSlack = 16;         // floats keep_near may write past the points it keeps
-// Coarse levels, each of cells twice as wide as the one below. A third gains ~6 % where r = r_max
-// everywhere and costs ~2 % where r = r_min.
+// Coarse levels, each of cells twice as wide as the one below (tools/bench/README.md on why two).
 constexpr int kLevels = 2;
 // collect() reads a level for query radii of at least this many of its cells.
 constexpr float kUpperFromCells = 1.0f;
@@ -83,9 +108,9 @@ struct CoarseLevel {
   ScratchArray<uint8_t> counts;
 };
 
-// The scratch memory of a run, kept per thread between runs: a fresh 1024² grid costs as much in page
-// faults as the sampling itself, so the same thread reuses the blocks of its previous call instead
-// (about 4 bytes per canvas pixel each for the radius image and the fine grid, 1 for the coarse grid).
+// The scratch memory of a run, kept per thread between runs: the same thread reuses the blocks of its
+// previous call instead of faulting in fresh ones (4 bytes per canvas pixel each for the radius image and
+// the fine grid, 1 for the coarse grid).
 struct Workspace {
   ScratchArray<float> radius, grid_x, grid_y, near_x, near_y, candidates;
   CoarseLevel levels[kLevels];  // from the lowest (finest) up

@@ -45,32 +45,13 @@ inline float sample_radius(float detail, const SamplerParams& params) {
   return params.r_max + (params.r_min - params.r_max) * clamp_detail(detail);
 }
 
-/// Variable-radius Poisson disk samples on the pixels where `mask` is nonzero.
+/// Variable-radius Poisson disk samples on the pixels where `mask` is nonzero (Bridson's active list
+/// with per-candidate radii and a gap-filling scan; poisson_sampler.cpp describes the algorithm and the
+/// order in which it draws from Rng(seed, 0x5eed)).
 ///
 /// Definitions: a position x (continuous, pixels, origin top-left) lies in pixel (⌊x⌋, ⌊y⌋); its radius
 /// r(x) is sample_radius(detail at that pixel) on mask pixels, params.background_radius on the others
 /// when that is > 0; other pixels are not samplable.
-///
-/// Algorithm: Bridson's active list over a background grid of cell s = r_min/√2 (so a cell holds at most
-/// one sample). The list is kept per tile of 2^t × 2^t grid cells, t = sampler_detail::tile_shift(s)
-/// (about 96 px; a sample belongs to the tile of its cell (⌊x/s⌋, ⌊y/s⌋)): parents are drawn from one
-/// tile's list until it is empty, then from the first tile in raster order with active samples, so that
-/// the front works in cache. A uniformly random active sample p of that tile, with radius r' = r(p),
-/// throws k candidates c, uniform in angle and in distance over the annulus [r', 2r'], then leaves the
-/// list. A candidate is accepted when it lies on a samplable pixel and no sample q has |c − q| < r(c)
-/// (and, against float rounding, its fine cell (⌊x/s⌋, ⌊y/s⌋) is free). The samples searched are those
-/// of the grid cells a disk of radius 2r' + max r(c) around p overlaps (the dissertation's
-/// ⌈r'/(r_min/√2)⌉ + 1 cells, tightened to the exact set); the check uses the candidate's own radius, not
-/// r', which is what makes the spacing guarantee hold where the radius varies. When the front dies out,
-/// a raster scan looks for samplable pixels that no seed's disk (radius r(q)) covers and starts a new
-/// front from a point jittered inside each one whose own disk is empty: every connected region gets
-/// samples, whatever its shape.
-///
-/// Random stream (all from Rng(seed, 0x5eed)): the first sample tries up to 64 points (uniform() · W,
-/// uniform() · H); each throw takes below(n), n the size of the tile's list, for the parent (whose slot
-/// the list's last sample then takes), then next() as its key, and candidate t (t = 0..k−1) is at angle
-/// 2π(⌊h / 2^20⌋ + ½)/4096 and distance r'(1 + (h mod 2^20)/2^20) with h =
-/// sampler_detail::candidate_bits(key, t); the gap scan jitters x, then y, by uniform(0.25, 0.75).
 ///
 /// Guarantees (up to float rounding, 1e-4 px):
 ///  - spacing: every pair of seeds p ≠ q has |p − q| ≥ min(r(p), r(q)); in fact each seed is at least its
@@ -81,11 +62,8 @@ inline float sample_radius(float detail, const SamplerParams& params) {
 ///    halves within r_max of it;
 ///  - determinism: the same images and params give the same seeds in the same order, on every x86-64
 ///    machine (the vectorised loops round alike on every instruction set).
-/// Cost: per parent, one pass over the grid cells near it (on the fine grid or one of two coarser levels,
-/// whichever suits the radius) and k candidate tests vectorised over the candidates (AVX-512, AVX2 or
-/// SSE2, chosen at run time); no allocation inside the loops. The scratch memory (about 23 MiB for a
-/// 1024² canvas at r_min = 2 px, more for smaller r_min) stays with the calling thread for its next call:
-/// page faults of a fresh 1024² grid otherwise rival the sampling.
+///
+/// The scratch memory stays with the calling thread for its next call (release_sampler_scratch frees it).
 ///
 /// @param detail  W×H detail in [0, 1] (values outside are clamped)
 /// @param mask    W×H, nonzero = may be sampled (canvas coverage)

@@ -1,5 +1,5 @@
-// pick_mesh: the first triangle a ray hits (CPU, brute force Möller–Trumbore over every triangle; about
-// 1 ms for the 70k-triangle Stanford bunny, well inside a frame).
+// pick_mesh: the first triangle a ray hits (CPU, brute force Möller–Trumbore over every triangle, fast
+// enough for one pick per frame on models of the size of the Stanford bunny).
 #pragma once
 
 #include <cstdint>
