@@ -1,13 +1,15 @@
-// relievo generate MODEL [-o DIR] [--style oil|clay|bronze|stone] [--size N] [--seed N] [--config FILE]
-//   [--yaw D --pitch D] [--light x,y,z] [--albedo vertex|base] [--base-color r,g,b] [--turntable N] [--split-groups] [--maps] [--solid [--width-mm W]]
-//   [--quiet]
+// relievo generate MODEL [-o DIR] [--style NAME] [--size N] [--seed N] [--config FILE] [--yaw D --pitch D]
+//   [--light x,y,z] [--albedo vertex|base] [--base-color r,g,b] [--turntable N] [--split-groups] [--maps]
+//   [--solid [--width-mm W]] [--quiet]
 // The main job: the whole pipeline into one folder (see export/generate.h for the files and report.json).
-// Parameters come from the style's built-in preset, then the --config file, then the flags given.
+// Parameters come from the style's built-in preset, then the --config file, then the flags given. Every
+// flag is range-checked as it is parsed (exit 1); the config's fields when it is read (exit 2).
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "app/commands.h"
+#include "app/shared_options.h"
 #include "core/error.h"
 #include "core/report.h"
 #include "export/generate.h"
@@ -21,9 +23,8 @@ struct GenerateCommandOptions {
   std::string output = "out";
   std::string style;
   std::string config;
-  int size = 0;
+  CameraOptions camera;
   uint64_t seed = 0;
-  float yaw = 0.0f, pitch = 0.0f;
   std::vector<float> light;
   std::string albedo;
   std::vector<float> base_color;
@@ -34,8 +35,14 @@ struct GenerateCommandOptions {
 };
 
 struct Flags {
-  CLI::Option *style, *size, *seed, *config, *yaw, *pitch, *light, *albedo, *base_color, *turntable, *width_mm;
+  CLI::Option *style, *seed, *config, *light, *albedo, *base_color, *turntable, *width_mm;
 };
+
+std::vector<std::string> albedo_names() {
+  std::vector<std::string> names;
+  for (const auto& [name, value] : albedo_choices()) names.push_back(name);
+  return names;
+}
 
 GenerateParams resolve_params(const GenerateCommandOptions& o, const Flags& f) {
   nlohmann::json config;
@@ -48,12 +55,11 @@ GenerateParams resolve_params(const GenerateCommandOptions& o, const Flags& f) {
   }
   GenerateParams params = style_preset(style);
   if (f.config->count()) apply_params_json(config, o.config, &params);
-  if (f.size->count()) params.canvas.width = o.size;
+  o.camera.apply(params.canvas);
   if (f.seed->count()) params.seed = o.seed;
-  if (f.yaw->count()) params.canvas.framing.yaw_degrees = o.yaw;
-  if (f.pitch->count()) params.canvas.framing.pitch_degrees = o.pitch;
   if (f.light->count()) params.light_offset = {o.light[0], o.light[1], o.light[2]};
-  if (f.albedo->count()) params.canvas.albedo_source = o.albedo == "base" ? AlbedoSource::base : AlbedoSource::vertex;
+  for (const auto& [name, value] : albedo_choices())
+    if (f.albedo->count() && name == o.albedo) params.canvas.albedo_source = value;
   if (f.base_color->count()) {
     params.canvas.base_color = {o.base_color[0], o.base_color[1], o.base_color[2]};
     if (!f.albedo->count()) params.canvas.albedo_source = AlbedoSource::base;
@@ -66,6 +72,34 @@ GenerateParams resolve_params(const GenerateCommandOptions& o, const Flags& f) {
   return params;
 }
 
+void add_look_options(CLI::App* cmd, GenerateCommandOptions& o, Flags& f) {
+  f.light = add_light_option(*cmd, "--light", o.light,
+                             "Preview light x,y,z from the canvas centre, in canvas widths (z above it)",
+                             -100, 100);
+  f.albedo = cmd->add_option("--albedo", o.albedo,
+                             "Albedo of the canvas: vertex (the vertex colours) or base (one base colour; "
+                             "the vertex colours then carry only the detail paint)")
+                 ->check(CLI::IsMember(albedo_names()));
+  f.base_color = cmd->add_option("--base-color", o.base_color,
+                                 "Linear RGB base colour r,g,b in [0, 1] (implies --albedo base)")
+                     ->expected(3)
+                     ->delimiter(',')
+                     ->check(finite_range(0, 1));
+  f.turntable = cmd->add_option("--turntable", o.turntable,
+                                "Also write N previews preview_000.png... with the light circling")
+                    ->check(finite_range(0, 3600));
+}
+
+void add_export_options(CLI::App* cmd, GenerateCommandOptions& o, Flags& f) {
+  cmd->add_flag("--split-groups", o.split_groups, "relief.glb: one node per stroke group");
+  cmd->add_flag("--maps", o.maps, "relief.glb: add a plane carrying the baked maps as textures");
+  CLI::Option* solid = cmd->add_flag("--solid", o.solid,
+                                     "Also write relief_solid.glb: a closed, watertight solid for printing");
+  f.width_mm = cmd->add_option("--width-mm", o.width_mm, "Physical width of the solid, mm (default 150)")
+                   ->check(finite_range(1, 10000))
+                   ->needs(solid);
+}
+
 }  // namespace
 
 void add_generate_command(CLI::App& app) {
@@ -75,42 +109,15 @@ void add_generate_command(CLI::App& app) {
                                      "Run the whole pipeline: relief meshes, relief maps, relit previews, "
                                      "outline and planar-stroke renders, glTF files and report.json");
   cmd->add_option("MODEL", options->model, "Vertex-painted model (OBJ, PLY, OFF, STL, glTF/GLB)")->required();
-  cmd->add_option("-o,--output", options->output, "Output folder (created when missing)")
-      ->capture_default_str();
-  flags->style = cmd->add_option("--style", options->style, "oil (impasto), clay, bronze or stone (relief)")
-                     ->check(CLI::IsMember({"oil", "clay", "bronze", "stone"}));
-  flags->size = cmd->add_option("--size", options->size, "Canvas width in pixels (default 1024)")
-                    ->check(CLI::Range(16, 8192));
+  add_output_option(*cmd, options->output, false)->capture_default_str();
+  flags->style = add_style_option(*cmd, options->style, "Style preset");
+  add_camera_options(*cmd, options->camera);
   flags->seed = cmd->add_option("--seed", options->seed, "Seed of every random choice (default 1)");
   flags->config = cmd->add_option("--config", options->config,
-                                  "JSON file overriding preset parameters "
-                                  "(see `relievo styles`)");
-  flags->yaw = cmd->add_option("--yaw", options->yaw, "Camera yaw about the model's +y axis, degrees");
-  flags->pitch = cmd->add_option("--pitch", options->pitch, "Camera elevation, degrees, in (-90, 90)");
-  flags->light = cmd->add_option("--light", options->light,
-                                 "Preview light x,y,z from the canvas centre, in canvas widths (z above it)")
-                     ->expected(3)
-                     ->delimiter(',');
-  flags->albedo = cmd->add_option("--albedo", options->albedo,
-                                  "Albedo of the canvas: vertex (the vertex colours) or base (one base colour; "
-                                  "the vertex colours then carry only the detail paint)")
-                      ->check(CLI::IsMember({"vertex", "base"}));
-  flags->base_color = cmd->add_option("--base-color", options->base_color,
-                                      "Linear RGB base colour r,g,b in [0, 1] (implies --albedo base)")
-                          ->expected(3)
-                          ->delimiter(',')
-                          ->check(CLI::Range(0.0f, 1.0f));
-  flags->turntable = cmd->add_option("--turntable", options->turntable,
-                                     "Also write N previews preview_000.png... with the light circling")
-                         ->check(CLI::Range(0, 3600));
-  cmd->add_flag("--split-groups", options->split_groups, "relief.glb: one node per stroke group");
-  cmd->add_flag("--maps", options->maps, "relief.glb: add a plane carrying the baked maps as textures");
-  CLI::Option* solid = cmd->add_flag("--solid", options->solid,
-                                     "Also write relief_solid.glb: a closed, watertight solid for printing");
-  flags->width_mm =
-      cmd->add_option("--width-mm", options->width_mm, "Physical width of the solid, mm (default 150)")
-          ->check(CLI::PositiveNumber)
-          ->needs(solid);
+                                  "JSON file overriding preset parameters (layout: `relievo styles`; "
+                                  "ranges: `relievo styles --ranges`)");
+  add_look_options(cmd, *options, *flags);
+  add_export_options(cmd, *options, *flags);
   add_common_options(cmd, &options->common);
 
   cmd->callback([options, flags] {

@@ -1,5 +1,5 @@
-// relievo meshes MODEL -o DIR [--style oil|clay|bronze|stone] [--seed N] [--size N] [--r-min PX]
-//   [--r-max PX] [--k N] [--direction contour|gradient|curvature] [--angle DEG] [--window PX]
+// relievo meshes MODEL -o DIR [--style oil|clay|bronze|stone] [--seed N] [--size N] [--yaw D] [--pitch D]
+//   [--r-min PX] [--r-max PX] [--k N] [--direction contour|gradient|curvature] [--angle DEG] [--window PX]
 //   [--profile ellipse|poisson] [--samples N] [--smooth N] [--closing PX] [--height-ratio R]
 //   [--threads N] [--quiet]
 // Renders the model's canvas, makes its strokes and groups, and turns every group into a volumetric
@@ -8,7 +8,8 @@
 //                with vertex normals and colours (linear RGB × 255, as save_mesh writes them) and a face
 //                property `object` = the group each triangle belongs to
 //   report.json  counts (groups, meshed, meshes, skipped by reason, vertices, triangles), height mean
-//                and max (relief units), the parameters and per-stage timings.
+//                and max (relief units), the parameters, per-stage timings ("timings_ms") and the
+//                meshing sub-stages summed over groups ("relief_timings_ms").
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -21,7 +22,10 @@
 #include "core/file_io.h"
 #include "core/progress.h"
 #include "core/report.h"
+#include "export/generate_params.h"
 #include "mesh/save.h"
+#include "pipeline/pipeline.h"
+#include "pipeline/staged_folder.h"
 #include "relief/build_meshes.h"
 #include "relief/style.h"
 #include "strokes/make_strokes.h"
@@ -42,6 +46,12 @@ struct MeshesOptions {
   unsigned threads = 0;
   CommonOptions common;
 };
+
+std::vector<std::string> profile_names() {
+  std::vector<std::string> names;
+  for (const auto& [name, value] : profile_choices()) names.push_back(name);
+  return names;
+}
 
 // All stroke meshes as one Mesh; each face's object is its group (save_mesh writes it as `object`).
 Mesh combined(const std::vector<StrokeMesh>& meshes) {
@@ -92,7 +102,7 @@ nlohmann::json report_json(const MeshesOptions& o, const ReliefParams& relief, c
             {"closing_radius_px", relief.outline.closing_radius_px},
             {"prune", relief.spine.prune},
             {"edge_swaps", relief.spine.edge_swaps}}},
-          {"relief_ms",
+          {"relief_timings_ms",
            {{"outline", r.ms.outline},
             {"triangulate", r.ms.triangulate},
             {"spine", r.ms.spine},
@@ -101,48 +111,51 @@ nlohmann::json report_json(const MeshesOptions& o, const ReliefParams& relief, c
             {"wall", r.ms.wall}}}};
 }
 
-void run_meshes(const MeshesOptions& o) {
-  const Verbosity verbosity{o.common.quiet};
-  Progress progress("meshes", progress_wanted(o.common.quiet));
-  Stopwatch total, clock;
-  const StrokedModel stroked = stroke_model(o.strokes, verbosity, &progress);
-  const CanvasResult& canvas = stroked.canvas;
-  const StrokeSet& set = stroked.strokes;
-  clock.lap_ms();
-
-  progress.stage("meshes");
-  ReliefParams relief;
-  relief.style = parse_style(o.style);
-  relief.inflate.profile = o.profile == "poisson" ? Profile::poisson : Profile::ellipse;
+// The pipeline's parameters: the style's preset with the stroke and relief options.
+PipelineParams meshes_params(const MeshesOptions& o) {
+  PipelineParams params;
+  params.style = parse_style(o.style);
+  apply_stroke_options(o.strokes, &params);
+  ReliefParams& relief = params.relief;
+  for (const auto& [name, value] : profile_choices())
+    if (name == o.profile) relief.inflate.profile = value;
   relief.inflate.profile_samples = o.samples;
   relief.inflate.height_ratio = o.height_ratio;
   relief.smooth.iterations = o.smooth;
   relief.outline.closing_radius_px = o.closing;
   relief.threads = o.threads;
-  const MeshingResult meshing =
-      build_stroke_meshes(set.strokes, set.groups, canvas.canvas.width, canvas.canvas.height, relief);
-  const double meshes_ms = clock.lap_ms();
+  return params;
+}
+
+void run_meshes(const MeshesOptions& o) {
+  const Verbosity verbosity{o.common.quiet};
+  Progress progress("meshes", progress_wanted(o.common.quiet));
+  StageTimer timer([&progress](const std::string& stage) { progress.stage(stage); });
+  const PipelineParams params = meshes_params(o);
+  const LoadedMesh loaded = load_command_model(o.strokes.model, verbosity, timer);
+  const PipelineResult run = run_command_pipeline(o.strokes.model, loaded.mesh, params, Stage::meshes, timer);
+  const MeshingResult& meshing = run.meshing;
+  const StrokeSet& set = run.strokes;
   if (meshing.meshes.empty())
     throw InputError(o.strokes.model,
                      "none of its " + std::to_string(set.groups.size()) + " stroke groups could be meshed");
 
-  progress.stage("write");
-  const std::filesystem::path dir(o.output);
-  ensure_directory(dir);
-  save_mesh(dir / "strokes.ply", combined(meshing.meshes));
-  const double write_ms = clock.lap_ms();
-  nlohmann::json report = report_json(o, relief, meshing.report);
+  timer.begin("write");
+  StagedFolder folder(o.output);
+  save_mesh(folder.path() / "strokes.ply", combined(meshing.meshes));
+  timer.end();
+  nlohmann::json report = report_json(o, relief_stage_params(params), meshing.report);
   report["model"] = o.strokes.model;
   report["parameters"] = stroke_options_json(o.strokes);
-  report["canvas"] = {{"width", canvas.canvas.width}, {"height", canvas.canvas.height}};
+  report["canvas"] = {{"width", run.width}, {"height", run.height}};
   report["strokes"] = {
       {"seeds", set.report.seeds}, {"strokes", set.report.strokes}, {"groups", set.report.groups}};
-  report["timings_ms"] = {{"load", stroked.load_ms},     {"canvas", stroked.canvas_ms}, {"strokes", stroked.strokes_ms},
-                          {"meshes", meshes_ms}, {"write", write_ms},   {"total", total.elapsed_ms()}};
+  report["timings_ms"] = timer.json();
   report["peak_memory_mib"] = peak_memory_mib();
-  write_json(dir / "report.json", report);
+  write_json(folder.path() / "report.json", report);
+  folder.publish();
   progress.finish();
-  announce(o.common, "wrote " + (dir / "strokes.ply").string() + " and report.json (" +
+  announce(o.common, "wrote " + folder.final_path("strokes.ply").string() + " and report.json (" +
                          std::to_string(meshing.report.meshes) + " stroke meshes from " +
                          std::to_string(meshing.report.groups) + " groups, " +
                          std::to_string(meshing.report.skipped_total()) + " skipped)");
@@ -156,31 +169,29 @@ void add_meshes_command(CLI::App& app) {
                                      "Turn a model's stroke groups into volumetric stroke meshes; write "
                                      "strokes.ply (relief space) and report.json");
   add_stroke_options(cmd, &o->strokes);
-  cmd->add_option("-o,--output", o->output, "Output folder (created when missing)")->required();
-  cmd->add_option("--style", o->style, "Impasto oil, or a clay, bronze or stone relief (about 50x higher)")
-      ->check(CLI::IsMember({"oil", "clay", "bronze", "stone"}))
-      ->capture_default_str();
+  add_output_option(*cmd, o->output, true);
+  add_style_option(*cmd, o->style, "Impasto oil, or a relief about 50x higher")->capture_default_str();
   cmd->add_option("--profile", o->profile,
                   "Inflation profile: quarter ellipse along spine-boundary edges, or "
                   "the square root of a Poisson solution")
-      ->check(CLI::IsMember({"ellipse", "poisson"}))
+      ->check(CLI::IsMember(profile_names()))
       ->capture_default_str();
   cmd->add_option("--samples", o->samples, "Points inserted on each spine-to-boundary edge")
-      ->check(CLI::Range(0, 32))
+      ->check(finite_range(0, 32))
       ->capture_default_str();
   cmd->add_option("--smooth", o->smooth, "Umbrella smoothing passes")
-      ->check(CLI::Range(0, 1000))
+      ->check(finite_range(0, 1000))
       ->capture_default_str();
   cmd->add_option("--closing", o->closing, "Disc radius of the outline's morphological closing, pixels")
-      ->check(CLI::Range(0.0f, 64.0f))
+      ->check(finite_range(0, 64))
       ->capture_default_str();
   cmd->add_option("--height-ratio", o->height_ratio,
                   "Spine height per unit of spine-to-outline distance; 0 = the "
                   "style's calibrated ratio")
-      ->check(CLI::Range(0.0f, 1000.0f))
+      ->check(finite_range(0, 1000))
       ->capture_default_str();
   cmd->add_option("--threads", o->threads, "Worker threads; 0 = all cores (the output does not depend on it)")
-      ->check(CLI::Range(0u, 256u))
+      ->check(finite_range(0, 256))
       ->capture_default_str();
   add_common_options(cmd, &o->common);
   cmd->callback([o] { run_meshes(*o); });

@@ -1,4 +1,4 @@
-// relievo strokes MODEL -o DIR [--seed N] [--size N] [--r-min PX] [--r-max PX] [--k N]
+// relievo strokes MODEL -o DIR [--seed N] [--size N] [--yaw D] [--pitch D] [--r-min PX] [--r-max PX] [--k N]
 //   [--direction contour|gradient|curvature] [--angle DEG] [--window PX] [--quiet]
 // Renders the model's canvas, samples, shapes and merges its strokes and writes:
 //   strokes.png  the planar stroke render (sRGB)
@@ -26,6 +26,8 @@
 #include "core/png.h"
 #include "core/progress.h"
 #include "core/report.h"
+#include "pipeline/pipeline.h"
+#include "pipeline/staged_folder.h"
 #include "strokes/make_strokes.h"
 #include "strokes/planar_render.h"
 
@@ -109,22 +111,16 @@ nlohmann::json strokes_json(const Canvas& canvas, const StrokeSet& set) {
           {"groups", std::move(groups)}};
 }
 
-void run_strokes(const StrokesOptions& o) {
-  const Verbosity verbosity{o.common.quiet};
-  Progress progress("strokes", progress_wanted(o.common.quiet));
-  Stopwatch total, clock;
-  const StrokedModel stroked = stroke_model(o.strokes, verbosity, &progress);
-  const LoadedMesh& loaded = stroked.loaded;
-  const CanvasResult& canvas = stroked.canvas;
-  const StrokeSet& set = stroked.strokes;
-  const StrokeParams& params = stroked.params;
-  clock.lap_ms();
+// strokes.png and groups.png: the planar render of the strokes, and every stroke as a thin dash along its
+// axis in its group's colour, so both the grouping and the directions show.
+struct StrokeRenders {
+  PlanarRender strokes, groups;
+  double painted_fraction = 0.0;
+};
 
-  progress.stage("render");
-  PlanarParams planar;
-  planar.seed = o.strokes.seed;
-  // groups.png: every stroke as a thin dash along its axis in its group's colour, so both the grouping
-  // and the directions show.
+StrokeRenders render_strokes(const PipelineResult& run, const PipelineParams& params) {
+  const StrokeSet& set = run.strokes;
+  const PlanarParams planar = planar_stage_params(params, PlanarParams{});
   std::vector<Stroke> flat = set.strokes;
   for (size_t g = 0; g < set.groups.size(); ++g)
     for (const uint32_t i : set.groups[g].strokes) {
@@ -135,69 +131,85 @@ void run_strokes(const StrokesOptions& o) {
   flat_params.jitter = 0.0f;
   flat_params.min_width_px = 2.0f;
   // The two renders are independent and single-threaded: side by side.
-  PlanarRender render, groups;
+  StrokeRenders renders;
   parallel_for(2, 0, [&](size_t i) {
     if (i == 0)
-      render = render_planar(set.strokes, canvas.canvas.width, canvas.canvas.height, planar);
+      renders.strokes = render_planar(set.strokes, run.width, run.height, planar);
     else
-      groups = render_planar(flat, canvas.canvas.width, canvas.canvas.height, flat_params);
+      renders.groups = render_planar(flat, run.width, run.height, flat_params);
   });
-  Image<uint8_t> mask(canvas.canvas.width, canvas.canvas.height, 0);
-  for (size_t i = 0; i < mask.pixels.size(); ++i)
-    mask.pixels[i] = canvas.canvas.object_id.pixels[i] != kBackground;
-  const double painted = painted_fraction(render, mask);
-  const double render_ms = clock.lap_ms();
+  const Canvas& canvas = run.canvas.canvas;
+  Image<uint8_t> mask(canvas.width, canvas.height, 0);
+  for (size_t i = 0; i < mask.pixels.size(); ++i) mask.pixels[i] = canvas.object_id.pixels[i] != kBackground;
+  renders.painted_fraction = painted_fraction(renders.strokes, mask);
+  return renders;
+}
 
-  progress.stage("write");
-  const std::filesystem::path dir(o.output);
-  ensure_directory(dir);
+nlohmann::json strokes_report(const StrokesOptions& o, const LoadedMesh& loaded, const PipelineResult& run,
+                              const PipelineParams& params, double painted) {
+  const StrokeReport& r = run.strokes.report;
+  nlohmann::json parameters = stroke_options_json(o.strokes);
+  parameters["window_ratio"] = params.strokes.merge.ratio;
+  parameters["max_group_size"] = params.strokes.merge.max_group_size;
+  parameters["size_min"] = params.strokes.shape.size_min;
+  parameters["size_max"] = params.strokes.shape.size_max;
+  return {
+      {"model", o.strokes.model},
+      {"load", load_report_json(loaded.report)},
+      {"parameters", parameters},
+      {"canvas",
+       {{"width", run.width}, {"height", run.height}, {"covered_pixels", run.canvas.report.covered_pixels}}},
+      {"counts",
+       {{"seeds", r.seeds},
+        {"strokes", r.strokes},
+        {"groups", r.groups},
+        {"singletons", r.singletons},
+        {"largest_group", r.largest_group},
+        {"mean_group_size", r.groups ? double(r.strokes) / double(r.groups) : 0.0},
+        {"sampler_fronts", r.restarts},
+        {"fallback_directions", r.fallback_directions},
+        {"painted_fraction", painted}}}};
+}
+
+void run_strokes(const StrokesOptions& o) {
+  const Verbosity verbosity{o.common.quiet};
+  Progress progress("strokes", progress_wanted(o.common.quiet));
+  StageTimer timer([&progress](const std::string& stage) { progress.stage(stage); });
+  PipelineParams params;
+  apply_stroke_options(o.strokes, &params);
+  const LoadedMesh loaded = load_command_model(o.strokes.model, verbosity, timer);
+  const PipelineResult run =
+      run_command_pipeline(o.strokes.model, loaded.mesh, params, Stage::strokes, timer);
+  const StrokeSet& set = run.strokes;
+
+  timer.begin("render");
+  const StrokeRenders renders = render_strokes(run, params);
+
+  timer.begin("write");
+  StagedFolder folder(o.output);
+  const std::filesystem::path dir = folder.path();
   // Independent files, mostly PNG encoding: one per core at a time.
   const std::function<void()> writes[] = {
-      [&] { write_png(dir / "strokes.png", srgb_image(render.color)); },
-      [&] { write_png(dir / "seeds.png", seeds_image(canvas.canvas, set.seeds)); },
-      [&] { write_png(dir / "groups.png", srgb_image(groups.color)); },
-      [&] { write_file_atomic(dir / "strokes.json", strokes_json(canvas.canvas, set).dump()); },
+      [&] { write_png(dir / "strokes.png", srgb_image(renders.strokes.color)); },
+      [&] { write_png(dir / "seeds.png", seeds_image(run.canvas.canvas, set.seeds)); },
+      [&] { write_png(dir / "groups.png", srgb_image(renders.groups.color)); },
+      [&] { write_file_atomic(dir / "strokes.json", strokes_json(run.canvas.canvas, set).dump()); },
   };
   parallel_for(std::size(writes), 0, [&](size_t i) { writes[i](); });
-  const double write_ms = clock.lap_ms();
+  timer.end();
 
-  const StrokeReport& r = set.report;
-  nlohmann::json parameters = stroke_options_json(o.strokes);
-  parameters["window_ratio"] = params.merge.ratio;
-  parameters["max_group_size"] = params.merge.max_group_size;
-  parameters["size_min"] = params.shape.size_min;
-  parameters["size_max"] = params.shape.size_max;
-  const nlohmann::json report = {{"model", o.strokes.model},
-                                 {"load", load_report_json(loaded.report)},
-                                 {"parameters", parameters},
-                                 {"canvas",
-                                  {{"width", canvas.canvas.width},
-                                   {"height", canvas.canvas.height},
-                                   {"covered_pixels", canvas.report.covered_pixels}}},
-                                 {"counts",
-                                  {{"seeds", r.seeds},
-                                   {"strokes", r.strokes},
-                                   {"groups", r.groups},
-                                   {"singletons", r.singletons},
-                                   {"largest_group", r.largest_group},
-                                   {"mean_group_size", r.groups ? double(r.strokes) / double(r.groups) : 0.0},
-                                   {"sampler_fronts", r.restarts},
-                                   {"fallback_directions", r.fallback_directions},
-                                   {"painted_fraction", painted}}},
-                                 {"timings_ms",
-                                  {{"load", stroked.load_ms},
-                                   {"canvas", stroked.canvas_ms},
-                                   {"sample", r.ms_sample},
-                                   {"shape", r.ms_shape},
-                                   {"merge", r.ms_merge},
-                                   {"render", render_ms},
-                                   {"write", write_ms},
-                                   {"total", total.elapsed_ms()}}},
-                                 {"peak_memory_mib", peak_memory_mib()}};
+  nlohmann::json report = strokes_report(o, loaded, run, params, renders.painted_fraction);
+  timer.add("sample", set.report.ms_sample);
+  timer.add("shape", set.report.ms_shape);
+  timer.add("merge", set.report.ms_merge);
+  report["timings_ms"] = timer.json();
+  report["peak_memory_mib"] = peak_memory_mib();
   write_json(dir / "report.json", report);
+  folder.publish();
   progress.finish();
-  announce(o.common, "wrote " + dir.string() + "/{strokes,seeds,groups}.png, strokes.json and report.json (" +
-                         std::to_string(r.strokes) + " strokes in " + std::to_string(r.groups) + " groups)");
+  announce(o.common, "wrote " + o.output + "/{strokes,seeds,groups}.png, strokes.json and report.json (" +
+                         std::to_string(set.report.strokes) + " strokes in " +
+                         std::to_string(set.report.groups) + " groups)");
 }
 
 }  // namespace
@@ -208,7 +220,7 @@ void add_strokes_command(CLI::App& app) {
                                      "Sample, shape and merge a model's painterly strokes; write the planar "
                                      "stroke render, seeds, groups, strokes.json and report.json");
   add_stroke_options(cmd, &o->strokes);
-  cmd->add_option("-o,--output", o->output, "Output folder (created when missing)")->required();
+  add_output_option(*cmd, o->output, true);
   add_common_options(cmd, &o->common);
   cmd->callback([o] { run_strokes(*o); });
 }

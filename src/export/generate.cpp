@@ -1,11 +1,10 @@
 #include "export/generate.h"
 
-#include <algorithm>
+#include <cstdio>
 #include <future>
+#include <optional>
 #include <string>
 
-#include "compose/bake.h"
-#include "compose/compose.h"
 #include "compose/srgb.h"
 #include "core/error.h"
 #include "core/file_io.h"
@@ -16,14 +15,13 @@
 #include "export/outline_glb.h"
 #include "export/relief_glb.h"
 #include "export/solid.h"
-#include "mesh/curvature.h"
 #include "mesh/load.h"
-#include "relief/build_meshes.h"
+#include "pipeline/pipeline.h"
+#include "pipeline/stage_timer.h"
+#include "pipeline/staged_folder.h"
 #include "render/outline_render.h"
 #include "render/preview.h"
-#include "strokes/make_strokes.h"
 #include "strokes/planar_render.h"
-#include "strokes/poisson_sampler.h"
 
 #ifndef RELIEVO_VERSION
 #define RELIEVO_VERSION "0.0.0"
@@ -39,162 +37,92 @@ json vec3_json(glm::vec3 v) {
   return {v.x, v.y, v.z};
 }
 
-void check_params(const GenerateParams& p) {
-  const auto fail = [](const std::string& why) { throw InputError("parameters", why); };
-  if (p.turntable < 0 || p.turntable > 3600) fail("turntable must be in [0, 3600]");
-  if (p.preview.shadow_max < 1) fail("preview.shadow_max must be at least 1");
-  if (p.outline.bands < 2) fail("outline.bands must be at least 2");
-  if (!(p.outline.hull.t_min >= 0.0f) || !(p.outline.hull.t_max >= 0.0f))
-    fail("outline widths must be non-negative");
-  const Material& m = p.material.shading;
-  if (!(m.shininess > 0.0f) || !(m.ambient >= 0.0f) || !(m.diffuse >= 0.0f) || !(m.specular >= 0.0f))
-    fail("material: shininess must be positive, ambient/diffuse/specular non-negative");
-  if (!(p.material.tint_amount >= 0.0f && p.material.tint_amount <= 1.0f))
-    fail("material.tint_amount must be in [0, 1]");
-  if (p.compose.resolution < 0 || p.bake.resolution < 0) fail("map resolutions must be non-negative");
-  if (p.solid && (!(p.solid_params.width_mm > 0.0f) || !(p.solid_params.base_mm > 0.0f) ||
-                  !(p.solid_params.relief_scale > 0.0f) || p.solid_params.max_cells < 1))
-    fail("solid: width_mm, base_mm and relief_scale must be positive, solid_cells at least 1");
+LoadedMesh load_model(const fs::path& path, const Verbosity& verbosity, StageTimer& timer) {
+  timer.begin("load");
+  LoadedMesh loaded = load_mesh(path);
+  if (!loaded.report.had_colors) warn(verbosity, missing_colors_warning(path));
+  for (const std::string& warning : loaded.report.warnings) warn(verbosity, path.string() + ": " + warning);
+  timer.end();
+  return loaded;
 }
 
-// Records the wall time of each stage and shows it on the progress line.
-class Stages {
- public:
-  Stages(Progress* progress) : progress_(progress) {}
-  void begin(const std::string& name) {
-    name_ = name;
-    progress_->stage(name);
-    clock_.lap_ms();
-  }
-  void end() { ms_[name_] = ms_.value(name_, 0.0) + clock_.lap_ms(); }
-  json& ms() { return ms_; }
-
- private:
-  Progress* progress_;
-  Stopwatch clock_;
-  std::string name_;
-  json ms_ = json::object();
-};
-
-}  // namespace
-
-std::string relievo_version() {
-  return RELIEVO_VERSION;
-}
-
-GenerateResult generate(const fs::path& model_path, const fs::path& folder, const GenerateParams& params_in,
-                        const GenerateOptions& options) {
-  Stopwatch total;
-  check_params(params_in);
-  GenerateParams params = params_in;
-  params.relief.style = params.style;
-  params.strokes.seed = params.seed;
-  Progress progress("generate", progress_wanted(options.quiet));
-  Stages stages(&progress);
-
-  stages.begin("load");
-  const LoadedMesh loaded = load_mesh(model_path);
-  const Verbosity verbosity{options.quiet};
-  if (!loaded.report.had_colors) warn(verbosity, missing_colors_warning(model_path));
-  for (const std::string& warning : loaded.report.warnings)
-    warn(verbosity, model_path.string() + ": " + warning);
-  stages.end();
-
-  // The G-buffer is needed only to make the strokes: free it before the memory-hungry stages.
-  Camera camera;
-  int width = 0, height = 0;
-  StrokeSet strokes;
-  {
-    stages.begin("canvas");
-    CanvasParams canvas_params = params.canvas;
-    std::vector<glm::vec3> directions;
-    if (params.strokes.shape.direction == DirectionSource::curvature) {
-      directions = principal_directions(loaded.mesh);
-      canvas_params.principal_directions = &directions;
-    }
-    const CanvasResult canvas = render_canvas(loaded.mesh, canvas_params);
-    stages.end();
-    camera = canvas.camera;
-    width = canvas.canvas.width;
-    height = canvas.canvas.height;
-    stages.begin("strokes");
-    strokes = make_strokes(canvas.canvas, params.strokes);
-    release_sampler_scratch();  // sampled once per job: its scratch memory is better used by later stages
-    stages.end();
-  }
-
-  // The input is good: from here on files are written. Work that needs only the model or the strokes
-  // (outline render, outline.glb, planar render) runs on a side lane beside the relief chain, which
-  // leaves a core idle in its single-threaded stages.
-  ensure_directory(folder);
-  OutlineGlbParams outline_glb;
-  outline_glb.hull = params.outline.hull;
-  outline_glb.surface_color = params.outline.base_color;
-  outline_glb.outline_color = params.outline.outline_color;
-  PlanarParams planar_params = params.planar;
-  planar_params.seed = params.seed;
-  json side_ms = json::object();
-  std::future<void> model_lane = std::async(std::launch::async, [&] {
+// Work that needs only the model or the strokes (outline render, outline.glb, planar render) runs on a
+// side lane beside the relief chain, which leaves a core idle in its single-threaded stages.
+std::future<json> start_model_lane(const Mesh& model, const PipelineResult& run, const GenerateParams& params,
+                                   const fs::path& folder) {
+  return std::async(std::launch::async, [&model, &run, &params, folder] {
+    json ms = json::object();
     Stopwatch clock;
-    write_png(folder / "outline.png", render_outline(loaded.mesh, camera, params.outline).image);
-    side_ms["outline"] = clock.lap_ms();
-    write_outline_glb(folder / "outline.glb", loaded.mesh, outline_glb);
-    side_ms["outline_glb"] = clock.lap_ms();
-    const PlanarRender planar = render_planar(strokes.strokes, width, height, planar_params);
-    Image<Rgb8> image(width, height);
+    write_png(folder / "outline.png", render_outline(model, run.canvas.camera, params.outline).image);
+    ms["outline"] = clock.lap_ms();
+    OutlineGlbParams outline_glb;
+    outline_glb.hull = params.outline.hull;
+    outline_glb.surface_color = params.outline.base_color;
+    outline_glb.outline_color = params.outline.outline_color;
+    write_outline_glb(folder / "outline.glb", model, outline_glb);
+    ms["outline_glb"] = clock.lap_ms();
+    const PlanarRender planar =
+        render_planar(run.strokes.strokes, run.width, run.height, planar_stage_params(params, params.planar));
+    Image<Rgb8> image(run.width, run.height);
     for (size_t k = 0; k < image.pixels.size(); ++k) image.pixels[k] = to_srgb8(planar.color.pixels[k]);
     write_png(folder / "strokes.png", image);
-    side_ms["strokes_render"] = clock.lap_ms();
+    ms["strokes_render"] = clock.lap_ms();
+    return ms;
   });
+}
 
-  stages.begin("meshes");
-  MeshingResult meshing = build_stroke_meshes(strokes.strokes, strokes.groups, width, height, params.relief);
-  for (StrokeMesh& mesh : meshing.meshes)
-    for (glm::vec3& c : mesh.colors) c = styled_albedo(params.material, c);
-  stages.end();
+// What the relief lane reports: relief.glb's counts and, with --solid, the solid's.
+struct ReliefLaneReport {
+  GlbReport relief_glb;
+  json solid = nullptr;
+  json ms = json::object();
+};
 
-  stages.begin("compose");
-  const Relief relief = compose(std::move(meshing.meshes), {width, height}, params.compose);
-  stages.end();
-
-  stages.begin("bake");
-  const ReliefMaps maps = bake(relief, params.bake);
-  stages.end();
-
-  // The glTF files of the relief on a second side lane, beside the previews.
-  ReliefGlbParams relief_glb = params.relief_glb;
-  relief_glb.canvas_color = params.compose.canvas_color;
-  GlbReport relief_report;
-  json solid_json = nullptr;
-  json export_ms = json::object();
-  std::future<void> relief_lane = std::async(std::launch::async, [&] {
+// The glTF files of the relief on a second side lane, beside the previews.
+std::future<ReliefLaneReport> start_relief_lane(const PipelineResult& run, const GenerateParams& params,
+                                                const fs::path& folder) {
+  return std::async(std::launch::async, [&run, &params, folder] {
+    ReliefLaneReport lane;
     Stopwatch clock;
-    relief_report = write_relief_glb(folder / "relief.glb", relief, params.material,
-                                     params.maps ? &maps : nullptr, relief_glb);
-    export_ms["relief_glb"] = clock.lap_ms();
-    if (!params.solid) return;
-    const SolidMesh solid = relief_solid(relief.height, relief.aspect, params.solid_params);
+    lane.relief_glb =
+        write_relief_glb(folder / "relief.glb", run.relief, params.material,
+                         params.maps ? &run.maps : nullptr, params.relief_glb, params.compose.canvas_color);
+    lane.ms["relief_glb"] = clock.lap_ms();
+    if (!params.solid) return lane;
+    const SolidMesh solid = relief_solid(run.relief.height, run.relief.aspect, params.solid_params);
     const GlbReport solid_report = write_solid_glb(folder / "relief_solid.glb", solid, params.material);
-    solid_json = {{"vertices", solid.positions.size()},
+    lane.solid = {{"vertices", solid.positions.size()},
                   {"triangles", solid.triangles.size()},
                   {"volume_mm3", signed_volume(solid) * 1e9},
                   {"closed", is_closed_manifold(solid)},
                   {"bytes", solid_report.bytes}};
-    export_ms["solid_glb"] = clock.lap_ms();
+    lane.ms["solid_glb"] = clock.lap_ms();
+    return lane;
   });
+}
 
-  stages.begin("preview");
-  params.preview.light = light_from_offset(params.light_offset, maps.aspect);
-  const Preview preview = render_preview(maps, params.material.shading, params.preview);
+// The relit preview and the turntable frames.
+struct Previews {
+  glm::vec3 light{0.0f};
+  Preview main;
   std::vector<Image<Rgb8>> turntable;
-  for (const glm::vec3& light : turntable_lights(params.preview.light, maps.aspect, params.turntable)) {
-    PreviewParams frame = params.preview;
-    frame.light = light;
-    turntable.push_back(render_preview(maps, params.material.shading, frame).image);
-  }
-  stages.end();
+};
 
-  stages.begin("write_maps");
+Previews render_previews(const ReliefMaps& maps, const GenerateParams& params) {
+  Previews previews;
+  PreviewParams frame = params.preview;
+  frame.light = previews.light = light_from_offset(params.light_offset, maps.aspect);
+  previews.main = render_preview(maps, params.material.shading, frame);
+  for (const glm::vec3& light : turntable_lights(previews.light, maps.aspect, params.turntable)) {
+    frame.light = light;
+    previews.turntable.push_back(render_preview(maps, params.material.shading, frame).image);
+  }
+  return previews;
+}
+
+// Writes the maps and previews, one PNG per core at a time; returns their names in writing order.
+std::vector<std::string> write_maps(const ReliefMaps& maps, const Previews& previews,
+                                    const fs::path& folder) {
   struct PngJob {
     std::string name;
     const Image<Rgb8>* rgb = nullptr;
@@ -203,11 +131,11 @@ GenerateResult generate(const fs::path& model_path, const fs::path& folder, cons
   std::vector<PngJob> pngs = {{"height.png", nullptr, &maps.height},
                               {"normal.png", &maps.normal, nullptr},
                               {"albedo.png", &maps.albedo, nullptr},
-                              {"preview.png", &preview.image, nullptr}};
-  for (size_t k = 0; k < turntable.size(); ++k) {
-    char name[32];
+                              {"preview.png", &previews.main.image, nullptr}};
+  for (size_t k = 0; k < previews.turntable.size(); ++k) {
+    char name[48];
     std::snprintf(name, sizeof name, "preview_%03zu.png", k);
-    pngs.push_back({name, &turntable[k], nullptr});
+    pngs.push_back({name, &previews.turntable[k], nullptr});
   }
   parallel_for(pngs.size(), 0, [&](size_t k) {
     const PngJob& job = pngs[k];
@@ -217,64 +145,93 @@ GenerateResult generate(const fs::path& model_path, const fs::path& folder, cons
       write_png(folder / job.name, *job.rgb);
     }
   });
-  stages.end();
+  std::vector<std::string> names;
+  for (const PngJob& job : pngs) names.push_back(job.name);
+  return names;
+}
 
-  stages.begin("join");
-  model_lane.get();  // rethrows a side lane's failure
-  relief_lane.get();
-  stages.end();
-  GenerateResult result;
-  for (const PngJob& job : pngs) result.files.push_back(folder / job.name);
-  for (const char* name : {"strokes.png", "outline.png", "relief.glb", "outline.glb"})
-    result.files.push_back(folder / name);
-  if (params.solid) result.files.push_back(folder / "relief_solid.glb");
-  progress.finish();
-
-  json& report = result.report;
+// report.json without "files", "timings_ms" and "peak_memory_mib".
+json job_report(const fs::path& model_path, const LoadedMesh& loaded, const PipelineResult& run,
+                const Previews& previews, const ReliefLaneReport& lane, const GenerateParams& params) {
+  json report;
   report["version"] = relievo_version();
   report["model"] = model_path.string();
   report["style"] = std::string(style_name(params.style));
   report["seed"] = params.seed;
   report["load"] = load_report_json(loaded.report);
-  json skipped = json::object();
-  for (const auto& [reason, count] : meshing.report.skipped) skipped[reason] = count;
-  report["counts"] = {{"model_vertices", loaded.report.vertices},
-                      {"model_faces", loaded.report.faces},
-                      {"seeds", strokes.seeds.size()},
-                      {"strokes", strokes.strokes.size()},
-                      {"groups", strokes.groups.size()},
-                      {"meshed", meshing.report.meshed},
-                      {"meshes", meshing.report.meshes},
-                      {"skipped", skipped},
-                      {"skipped_total", meshing.report.skipped_total()},
-                      {"vertices", relief.report.vertices},
-                      {"triangles", relief.report.triangles},
-                      {"painted_pixels", maps.report.painted_pixels}};
-  report["height"] = {{"mean", maps.report.height_mean}, {"max", maps.report.height_max}};
-  report["maps"] = {{"width", maps.report.width},
-                    {"height", maps.report.height},
-                    {"height_scale", maps.height_scale},
-                    {"pixel_size", maps.cell}};
-  report["preview"] = {{"light_position", vec3_json(params.preview.light)},
-                       {"shadowed_pixels", preview.report.shadowed_pixels},
+  json counts = pipeline_counts_json(run);
+  counts["model_vertices"] = loaded.report.vertices;
+  counts["model_faces"] = loaded.report.faces;
+  report["counts"] = counts;
+  report["height"] = {{"mean", run.maps.report.height_mean}, {"max", run.maps.report.height_max}};
+  report["maps"] = {{"width", run.maps.report.width},
+                    {"height", run.maps.report.height},
+                    {"height_scale", run.maps.height_scale},
+                    {"pixel_size", run.maps.cell}};
+  report["preview"] = {{"light_position", vec3_json(previews.light)},
+                       {"shadowed_pixels", previews.main.report.shadowed_pixels},
                        {"turntable", params.turntable}};
-  report["relief_glb"] = {{"nodes", relief_report.nodes},
-                          {"vertices", relief_report.vertices},
-                          {"triangles", relief_report.triangles},
-                          {"bytes", relief_report.bytes}};
-  if (!solid_json.is_null()) report["solid"] = solid_json;
+  report["relief_glb"] = {{"nodes", lane.relief_glb.nodes},
+                          {"vertices", lane.relief_glb.vertices},
+                          {"triangles", lane.relief_glb.triangles},
+                          {"bytes", lane.relief_glb.bytes}};
+  if (!lane.solid.is_null()) report["solid"] = lane.solid;
   report["parameters"] = params_to_json(params);
-  json files = json::array();
-  for (const fs::path& file : result.files) files.push_back(file.filename().string());
-  files.push_back("report.json");
-  report["files"] = files;
-  for (const auto& [stage, ms] : side_ms.items()) stages.ms()[stage] = ms;
-  for (const auto& [stage, ms] : export_ms.items()) stages.ms()[stage] = ms;
-  stages.ms()["total"] = total.elapsed_ms();
-  report["ms"] = stages.ms();
-  report["peak_memory_mib"] = peak_memory_mib();
-  write_json(folder / "report.json", report);
-  result.files.push_back(folder / "report.json");
+  return report;
+}
+
+}  // namespace
+
+std::string relievo_version() {
+  return RELIEVO_VERSION;
+}
+
+GenerateResult generate(const fs::path& model_path, const fs::path& folder, const GenerateParams& params,
+                        const GenerateOptions& options) {
+  check_params(params, "parameters");
+  if (folder.empty()) throw UsageError("the output folder must not be empty");
+  Progress progress("generate", progress_wanted(options.quiet));
+  StageTimer timer([&progress](const std::string& stage) { progress.stage(stage); });
+  const LoadedMesh loaded = load_model(model_path, Verbosity{options.quiet}, timer);
+
+  // The input is good once the strokes are made: from then on the products are written into a staging
+  // folder, published together at the end (nothing is left of a job that fails on the way).
+  std::optional<StagedFolder> staged;
+  PipelineResult run;
+  std::future<json> model_lane;
+  PipelineOptions pipeline{.until = Stage::bake, .release_sampler_scratch = true, .timer = &timer};
+  pipeline.after_stage = [&](Stage stage, const PipelineResult& so_far) {
+    if (stage != Stage::strokes) return;
+    staged.emplace(folder);
+    model_lane = start_model_lane(loaded.mesh, so_far, params, staged->path());
+  };
+  run_pipeline(PipelineInput{loaded.mesh, params}, pipeline, &run);
+  if (!staged) throw GeometryError("style " + std::string(style_name(params.style)) + " made no strokes");
+  std::future<ReliefLaneReport> relief_lane = start_relief_lane(run, params, staged->path());
+
+  timer.begin("preview");
+  const Previews previews = render_previews(run.maps, params);
+  timer.begin("write_maps");
+  std::vector<std::string> names = write_maps(run.maps, previews, staged->path());
+  timer.begin("join");
+  const json side_ms = model_lane.get();  // rethrows a side lane's failure
+  const ReliefLaneReport lane = relief_lane.get();
+  timer.end();
+  for (const char* name : {"strokes.png", "outline.png", "relief.glb", "outline.glb"}) names.push_back(name);
+  if (params.solid) names.push_back("relief_solid.glb");
+  names.push_back("report.json");
+  progress.finish();
+
+  GenerateResult result;
+  result.report = job_report(model_path, loaded, run, previews, lane, params);
+  result.report["files"] = names;
+  for (const json& ms : {side_ms, lane.ms})
+    for (const auto& [stage, value] : ms.items()) timer.add(stage, value.get<double>());
+  result.report["timings_ms"] = timer.json();
+  result.report["peak_memory_mib"] = peak_memory_mib();
+  write_json(staged->path() / "report.json", result.report);
+  staged->publish();
+  for (const std::string& name : names) result.files.push_back(staged->final_path(name));
   return result;
 }
 

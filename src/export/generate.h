@@ -1,7 +1,9 @@
 // generate: the whole job of `relievo generate` — load the painted model, render the canvas, make and
 // merge the strokes, mesh the groups, compose the relief, bake its maps, render the relit preview (and a
 // turntable), the outline and the planar strokes, export the glTF files — and write everything with
-// report.json into one folder. Every file is written atomically: a file with a final name is complete.
+// report.json into one folder. The stages are run_pipeline's (pipeline/pipeline.h). All or nothing: the
+// products are written into a hidden sibling of the folder and published together at the end
+// (pipeline/staged_folder.h), so a job that fails leaves none of its files behind.
 //
 // Files (in `folder`): height.png (16-bit), normal.png, albedo.png, preview.png [preview_000.png …],
 // strokes.png, outline.png, relief.glb, outline.glb [relief_solid.glb], report.json (written last).
@@ -15,12 +17,12 @@
 //   "preview": {"light_position", "shadowed_pixels", "turntable"},
 //   "relief_glb": {"nodes", "vertices", "triangles", "bytes"}, ["solid": {"vertices", "triangles",
 //   "volume_mm3", "closed", "bytes"}],
-//   "ms": {"load", "canvas", "strokes", "meshes", "compose", "bake", "preview", "write_maps", "join" — the
-//          main lane — and "outline", "outline_glb", "strokes_render", "relief_glb", ["solid_glb"] — side
-//          lanes that overlap it — and "total" (wall)}, "peak_memory_mib" (core peak_memory_mib),
-//   "parameters": params_to_json(params), "files": [names]}
-// Only "ms" and "peak_memory_mib" vary between runs with the same input and parameters; every other byte
-// of every file is determined by them.
+//   "timings_ms": {"load", ["curvature"], "canvas", "strokes", "meshes", "albedo", "compose", "bake",
+//          "preview", "write_maps", "join" — the main lane — and "outline", "outline_glb", "strokes_render",
+//          "relief_glb", ["solid_glb"] — side lanes that overlap it — and "total" (wall)},
+//   "peak_memory_mib" (core peak_memory_mib), "parameters": params_to_json(params), "files": [names]}
+// Only "timings_ms" and "peak_memory_mib" vary between runs with the same input and parameters; every other
+// byte of every file is determined by them.
 #pragma once
 
 #include <filesystem>
@@ -38,11 +40,12 @@ struct GenerateOptions {
 
 struct GenerateResult {
   nlohmann::json report;                     ///< what report.json holds
-  std::vector<std::filesystem::path> files;  ///< every file written, in writing order (report.json last)
+  std::vector<std::filesystem::path> files;  ///< every file published, folder / name (report.json last)
 };
 
-/// Runs the job. Creates `folder` when missing.
-/// @throws InputError for a bad model or parameters, GeometryError / IoError for failures on the way.
+/// Runs the job. Creates `folder` when missing; files of other names already there are left alone.
+/// @throws UsageError for an empty folder path; InputError for a bad model or parameters outside their
+///         ranges (check_params); GeometryError / IoError for failures on the way (nothing is published).
 GenerateResult generate(const std::filesystem::path& model, const std::filesystem::path& folder,
                         const GenerateParams& params, const GenerateOptions& options = {});
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "pipeline/style_family.h"
 
 static_assert(std::is_same_v<size_t, uint64_t>, "size_t parameters are read and written as uint64_t");
 
@@ -21,6 +22,35 @@ double tidy(float value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.7g", double(value));
   return std::strtod(text, nullptr);
+}
+
+// The documented range of a numeric parameter; `checked` false = any value of its type.
+struct Range {
+  double lo = 0.0, hi = 0.0;
+  bool checked = false;
+};
+constexpr Range in(double lo, double hi) {
+  return {lo, hi, true};
+}
+constexpr Range kAny{};
+
+std::string number_text(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g", v);
+  return text;
+}
+
+std::string range_text(Range r) {
+  std::string text = "[";
+  text += number_text(r.lo);
+  text += ", ";
+  text += number_text(r.hi);
+  text += "]";
+  return text;
+}
+
+bool inside(double v, Range r) {
+  return !r.checked || (v >= r.lo && v <= r.hi);  // false for NaN
 }
 
 template <class E>
@@ -50,13 +80,15 @@ class Writer {
     body();
     current_ = parent;
   }
-  void field(const char* key, float& v) { (*current_)[key] = tidy(v); }
-  void field(const char* key, int& v) { (*current_)[key] = v; }
-  void field(const char* key, unsigned& v) { (*current_)[key] = v; }
-  void field(const char* key, uint64_t& v) { (*current_)[key] = v; }
+  void field(const char* key, float& v, Range = kAny) { (*current_)[key] = tidy(v); }
+  void field(const char* key, int& v, Range = kAny) { (*current_)[key] = v; }
+  void field(const char* key, unsigned& v, Range = kAny) { (*current_)[key] = v; }
+  void field(const char* key, uint64_t& v, Range = kAny) { (*current_)[key] = v; }
   void field(const char* key, bool& v) { (*current_)[key] = v; }
 
-  void field(const char* key, glm::vec3& v) { (*current_)[key] = {tidy(v.x), tidy(v.y), tidy(v.z)}; }
+  void field(const char* key, glm::vec3& v, Range = kAny) {
+    (*current_)[key] = {tidy(v.x), tidy(v.y), tidy(v.z)};
+  }
   template <class E>
   void choice(const char* key, E& v, const EnumNames<E>& names) {
     for (const auto& [value, name] : names.names)
@@ -86,28 +118,32 @@ class Reader {
     body();
     finish_frame();
   }
-  void field(const char* key, float& v) {
+  void field(const char* key, float& v, Range range = kAny) {
     if (const json* j = find(key)) {
       if (!j->is_number()) fail(key, "expected a number");
+      check(key, j->get<double>(), range);
       v = j->get<float>();
     }
   }
-  void field(const char* key, int& v) {
+  void field(const char* key, int& v, Range range = kAny) {
     if (const json* j = find(key)) {
       if (!j->is_number_integer()) fail(key, "expected an integer");
+      check(key, j->get<double>(), range);
       v = j->get<int>();
     }
   }
-  void field(const char* key, unsigned& v) {
+  void field(const char* key, unsigned& v, Range range = kAny) {
     if (const json* j = find(key)) {
       if (!j->is_number_integer() || j->get<long long>() < 0) fail(key, "expected a non-negative integer");
+      check(key, j->get<double>(), range);
       v = j->get<unsigned>();
     }
   }
-  void field(const char* key, uint64_t& v) {
+  void field(const char* key, uint64_t& v, Range range = kAny) {
     if (const json* j = find(key)) {
       if (!j->is_number_unsigned() && !(j->is_number_integer() && j->get<long long>() >= 0))
         fail(key, "expected a non-negative integer");
+      check(key, j->get<double>(), range);
       v = j->get<uint64_t>();
     }
   }
@@ -117,11 +153,12 @@ class Reader {
       v = j->get<bool>();
     }
   }
-  void field(const char* key, glm::vec3& v) {
+  void field(const char* key, glm::vec3& v, Range range = kAny) {
     if (const json* j = find(key)) {
       if (!j->is_array() || j->size() != 3 || !(*j)[0].is_number() || !(*j)[1].is_number() ||
           !(*j)[2].is_number())
         fail(key, "expected an array of three numbers");
+      for (size_t i = 0; i < 3; ++i) check(key, (*j)[i].get<double>(), range);
       v = {(*j)[0].get<float>(), (*j)[1].get<float>(), (*j)[2].get<float>()};
     }
   }
@@ -159,6 +196,9 @@ class Reader {
   [[noreturn]] void fail(const std::string& key, const std::string& why) const {
     throw InputError(source_, frames_.back().path + key + ": " + why);
   }
+  void check(const std::string& key, double value, Range range) const {
+    if (!inside(value, range)) fail(key, number_text(value) + " is outside " + range_text(range));
+  }
   void finish_frame() {
     const Frame& frame = frames_.back();
     for (const auto& [key, value] : frame.object->items())
@@ -170,116 +210,199 @@ class Reader {
   std::vector<Frame> frames_;
 };
 
+// Checks every visited value against its range.
+class Checker {
+ public:
+  explicit Checker(std::string source) : source_(std::move(source)) {}
+
+  template <class Body>
+  void section(const char* key, Body&& body) {
+    const std::string parent = path_;
+    path_ += std::string(key) + ".";
+    body();
+    path_ = parent;
+  }
+  template <class T>
+  void field(const char* key, T& v, Range range = kAny) {
+    if (!inside(double(v), range))
+      throw InputError(source_,
+                       path_ + key + ": " + number_text(double(v)) + " is outside " + range_text(range));
+  }
+  void field(const char* key, glm::vec3& v, Range range = kAny) {
+    for (int i = 0; i < 3; ++i) field(key, v[i], range);
+  }
+  void field(const char*, bool&) {}
+  template <class E>
+  void choice(const char*, E&, const EnumNames<E>&) {}
+
+ private:
+  std::string source_;
+  std::string path_;
+};
+
+// Writes the range of every ranged field as [lo, hi].
+class RangeWriter {
+ public:
+  json result = json::object();
+
+  template <class Body>
+  void section(const char* key, Body&& body) {
+    json* parent = current_;
+    json& child = (*current_)[key] = json::object();
+    current_ = &child;
+    body();
+    current_ = parent;
+  }
+  template <class T>
+  void field(const char* key, T&, Range range = kAny) {
+    if (range.checked) (*current_)[key] = {range.lo, range.hi};
+  }
+  void field(const char*, bool&) {}
+  template <class E>
+  void choice(const char*, E&, const EnumNames<E>&) {}
+
+ private:
+  json* current_ = &result;
+};
+
 template <class V>
 void visit_strokes(V& v, StrokeParams& s) {
-  v.field("r_min", s.sampler.r_min);
-  v.field("r_max", s.sampler.r_max);
-  v.field("k", s.sampler.k);
-  v.field("background_radius", s.sampler.background_radius);
+  v.field("r_min", s.sampler.r_min, in(0.5, 512));
+  v.field("r_max", s.sampler.r_max, in(0.5, 512));
+  v.field("k", s.sampler.k, in(1, 1000));
+  v.field("background_radius", s.sampler.background_radius, in(0, 512));
   v.field("fill_gaps", s.sampler.fill_gaps);
   v.choice("direction", s.shape.direction, kDirections);
   v.choice("color", s.shape.color, kColors);
-  v.field("weight_epsilon", s.shape.weight_epsilon);
-  v.field("size_min", s.shape.size_min);
-  v.field("size_max", s.shape.size_max);
-  v.field("length_max", s.shape.length_max);
-  v.field("gradient_full", s.shape.gradient_full);
-  v.field("direction_window", s.shape.direction_window);
-  v.field("blur_radius", s.shape.blur_radius);
-  v.field("window_length", s.merge.window_length);
-  v.field("window_ratio", s.merge.ratio);
-  v.field("angle_threshold", s.merge.angle_threshold);
-  v.field("max_group_size", s.merge.max_group_size);
+  v.field("weight_epsilon", s.shape.weight_epsilon, in(0.001, 1000));
+  v.field("size_min", s.shape.size_min, in(0.5, 1024));
+  v.field("size_max", s.shape.size_max, in(0.5, 1024));
+  v.field("length_max", s.shape.length_max, in(0.5, 1));
+  v.field("gradient_full", s.shape.gradient_full, in(1e-5, 10));
+  v.field("direction_window", s.shape.direction_window, in(0, 64));
+  v.field("blur_radius", s.shape.blur_radius, in(0, 64));
+  v.field("window_length", s.merge.window_length, in(0.5, 4096));
+  v.field("window_ratio", s.merge.ratio, in(1, 100));
+  v.field("angle_threshold", s.merge.angle_threshold, in(0, 90));
+  v.field("max_group_size", s.merge.max_group_size, in(0, 100000));
 }
 
-// The one list of parameters and their JSON names.
+template <class V>
+void visit_canvas(V& v, CanvasParams& c) {
+  v.field("size", c.width, in(16, 8192));
+  v.field("height", c.height, in(0, 8192));
+  v.field("yaw", c.framing.yaw_degrees, in(-3600, 3600));
+  v.field("pitch", c.framing.pitch_degrees, in(-89, 89));
+  v.field("fov", c.framing.fov_y_degrees, in(1, 170));
+  v.field("margin", c.framing.margin, in(0, 0.95));
+  v.field("ambient", c.ambient, in(0, 1));
+  v.field("diffuse", c.diffuse, in(0, 1));
+  v.field("depth_discontinuity", c.depth_discontinuity, in(1e-4, 10));
+  v.choice("albedo", c.albedo_source, kAlbedos);
+  v.field("base_color", c.base_color, in(0, 1));
+}
+
+template <class V>
+void visit_relief(V& v, ReliefParams& r) {
+  v.field("height_ratio", r.inflate.height_ratio, in(0, 1000));
+  v.field("profile_samples", r.inflate.profile_samples, in(0, 32));
+  v.choice("profile", r.inflate.profile, kProfiles);
+  v.field("fix_jags", r.inflate.fix_jags);
+  v.choice("footprint", r.outline.shape, kShapes);  // the inflation's shape follows it (pipeline_params.h)
+  v.field("min_width_px", r.outline.min_width_px, in(0, 64));
+  v.field("closing_radius_px", r.outline.closing_radius_px, in(0, 64));
+  v.field("simplify_px", r.outline.simplify_px, in(0, 16));
+  v.field("edge_length_px", r.outline.edge_length_px, in(0, 256));
+  v.field("min_area_px", r.outline.min_area_px, in(0, 1e6));
+  v.field("max_polygon_points", r.outline.max_polygon_points, in(16, 100000));
+  v.field("prune", r.spine.prune);
+  v.field("edge_swaps", r.spine.edge_swaps);
+  v.field("smooth_iterations", r.smooth.iterations, in(0, 1000));
+  v.field("smooth_lambda", r.smooth.lambda, in(0, 2));
+  v.field("threads", r.threads, in(0, 256));
+}
+
+template <class V>
+void visit_looks(V& v, GenerateParams& p) {
+  v.section("material", [&] {
+    v.field("ambient", p.material.shading.ambient, in(0, 1));
+    v.field("diffuse", p.material.shading.diffuse, in(0, 2));
+    v.field("specular", p.material.shading.specular, in(0, 4));
+    v.field("shininess", p.material.shading.shininess, in(0.01, 4096));
+    v.field("metallic", p.material.shading.metallic, in(0, 1));
+    v.field("tint", p.material.tint, in(0, 1));
+    v.field("tint_amount", p.material.tint_amount, in(0, 1));
+    v.field("pbr_metallic", p.material.pbr_metallic, in(0, 1));
+    v.field("pbr_roughness", p.material.pbr_roughness, in(0, 1));
+  });
+  v.section("preview", [&] {
+    v.field("light", p.light_offset, in(-100, 100));
+    v.field("self_shadowing", p.preview.self_shadowing);
+    v.field("shadow_max", p.preview.shadow_max, in(1, 4096));
+    v.field("turntable", p.turntable, in(0, 3600));
+  });
+  v.section("outline", [&] {
+    v.field("t_min", p.outline.hull.t_min, in(0, 1));
+    v.field("t_max", p.outline.hull.t_max, in(0, 1));
+    v.field("constant_width", p.outline.hull.constant_width);
+    v.field("silhouette_only", p.outline.silhouette_only);
+    v.field("bands", p.outline.bands, in(2, 64));
+    v.field("ambient", p.outline.ambient, in(0, 1));
+    v.field("outline_color", p.outline.outline_color, in(0, 1));
+    v.field("base_color", p.outline.base_color, in(0, 1));
+    v.field("light_direction", p.outline.light_direction, in(-1, 1));
+    v.field("background", p.outline.background, in(0, 1));
+  });
+  v.section("planar", [&] {
+    v.field("background", p.planar.background, in(0, 1));
+    v.field("opacity", p.planar.opacity, in(0.001, 1));
+    v.field("min_width_px", p.planar.min_width_px, in(0, 64));
+    v.field("jitter", p.planar.jitter, in(0, 1));
+  });
+}
+
+// The one list of parameters, their JSON names and their documented ranges.
 template <class V>
 void visit(V& v, GenerateParams& p) {
   v.field("seed", p.seed);
-  v.section("canvas", [&] {
-    v.field("size", p.canvas.width);
-    v.field("height", p.canvas.height);
-    v.field("yaw", p.canvas.framing.yaw_degrees);
-    v.field("pitch", p.canvas.framing.pitch_degrees);
-    v.field("fov", p.canvas.framing.fov_y_degrees);
-    v.field("margin", p.canvas.framing.margin);
-    v.field("ambient", p.canvas.ambient);
-    v.field("diffuse", p.canvas.diffuse);
-    v.field("depth_discontinuity", p.canvas.depth_discontinuity);
-    v.choice("albedo", p.canvas.albedo_source, kAlbedos);
-    v.field("base_color", p.canvas.base_color);
-  });
+  v.section("canvas", [&] { visit_canvas(v, p.canvas); });
   v.section("strokes", [&] { visit_strokes(v, p.strokes); });
-  v.section("relief", [&] {
-    v.field("height_ratio", p.relief.inflate.height_ratio);
-    v.field("profile_samples", p.relief.inflate.profile_samples);
-    v.choice("profile", p.relief.inflate.profile, kProfiles);
-    v.field("fix_jags", p.relief.inflate.fix_jags);
-    v.choice("footprint", p.relief.outline.shape, kShapes);
-    p.relief.inflate.shape = p.relief.outline.shape;
-    v.field("min_width_px", p.relief.outline.min_width_px);
-    v.field("closing_radius_px", p.relief.outline.closing_radius_px);
-    v.field("simplify_px", p.relief.outline.simplify_px);
-    v.field("edge_length_px", p.relief.outline.edge_length_px);
-    v.field("min_area_px", p.relief.outline.min_area_px);
-    v.field("max_polygon_points", p.relief.outline.max_polygon_points);
-    v.field("prune", p.relief.spine.prune);
-    v.field("edge_swaps", p.relief.spine.edge_swaps);
-    v.field("smooth_iterations", p.relief.smooth.iterations);
-    v.field("smooth_lambda", p.relief.smooth.lambda);
-    v.field("threads", p.relief.threads);
-  });
+  v.section("relief", [&] { visit_relief(v, p.relief); });
   v.section("compose", [&] {
-    v.field("resolution", p.compose.resolution);
+    v.field("resolution", p.compose.resolution, in(0, 8192));
     v.field("pile", p.compose.pile);
-    v.field("canvas_color", p.compose.canvas_color);
+    v.field("canvas_color", p.compose.canvas_color, in(0, 1));
   });
-  v.section("maps", [&] { v.field("resolution", p.bake.resolution); });
-  v.section("material", [&] {
-    v.field("ambient", p.material.shading.ambient);
-    v.field("diffuse", p.material.shading.diffuse);
-    v.field("specular", p.material.shading.specular);
-    v.field("shininess", p.material.shading.shininess);
-    v.field("metallic", p.material.shading.metallic);
-    v.field("tint", p.material.tint);
-    v.field("tint_amount", p.material.tint_amount);
-    v.field("pbr_metallic", p.material.pbr_metallic);
-    v.field("pbr_roughness", p.material.pbr_roughness);
-  });
-  v.section("preview", [&] {
-    v.field("light", p.light_offset);
-    v.field("self_shadowing", p.preview.self_shadowing);
-    v.field("shadow_max", p.preview.shadow_max);
-    v.field("turntable", p.turntable);
-  });
-  v.section("outline", [&] {
-    v.field("t_min", p.outline.hull.t_min);
-    v.field("t_max", p.outline.hull.t_max);
-    v.field("constant_width", p.outline.hull.constant_width);
-    v.field("silhouette_only", p.outline.silhouette_only);
-    v.field("bands", p.outline.bands);
-    v.field("ambient", p.outline.ambient);
-    v.field("outline_color", p.outline.outline_color);
-    v.field("base_color", p.outline.base_color);
-    v.field("light_direction", p.outline.light_direction);
-    v.field("background", p.outline.background);
-  });
-  v.section("planar", [&] {
-    v.field("background", p.planar.background);
-    v.field("opacity", p.planar.opacity);
-    v.field("min_width_px", p.planar.min_width_px);
-    v.field("jitter", p.planar.jitter);
-  });
+  v.section("maps", [&] { v.field("resolution", p.bake.resolution, in(0, 8192)); });
+  visit_looks(v, p);
   v.section("export", [&] {
     v.field("split_groups", p.relief_glb.split_groups);
     v.field("maps", p.maps);
-    v.field("canvas_depth", p.relief_glb.canvas_depth);
+    v.field("canvas_depth", p.relief_glb.canvas_depth, in(0, 1));
     v.field("solid", p.solid);
-    v.field("width_mm", p.solid_params.width_mm);
-    v.field("base_mm", p.solid_params.base_mm);
-    v.field("relief_scale", p.solid_params.relief_scale);
-    v.field("solid_cells", p.solid_params.max_cells);
+    v.field("width_mm", p.solid_params.width_mm, in(1, 10000));
+    v.field("base_mm", p.solid_params.base_mm, in(0.1, 1000));
+    v.field("relief_scale", p.solid_params.relief_scale, in(0.01, 1000));
+    v.field("solid_cells", p.solid_params.max_cells, in(1, 4096));
   });
+}
+
+// The rules between parameters that ranges alone cannot say.
+void check_rules(const GenerateParams& p, const std::string& source) {
+  const auto fail = [&](const std::string& why) { throw InputError(source, why); };
+  const SamplerParams& s = p.strokes.sampler;
+  if (s.r_max < s.r_min) fail("strokes.r_max must be at least strokes.r_min");
+  if (s.r_max > 64.0f * s.r_min) fail("strokes.r_max must be at most 64 times strokes.r_min");
+  if (p.strokes.shape.size_max < p.strokes.shape.size_min)
+    fail("strokes.size_max must be at least strokes.size_min");
+  if (p.outline.light_direction == glm::vec3(0.0f)) fail("outline.light_direction must not be zero");
+}
+
+template <class E>
+std::vector<std::pair<std::string, E>> choices(const EnumNames<E>& names) {
+  std::vector<std::pair<std::string, E>> list;
+  for (const auto& [value, name] : names.names) list.emplace_back(std::string(name), value);
+  return list;
 }
 
 }  // namespace
@@ -287,9 +410,7 @@ void visit(V& v, GenerateParams& p) {
 GenerateParams style_preset(Style style) {
   GenerateParams p;
   p.style = style;
-  p.relief.style = style;
   p.material = material_preset(style);
-  p.relief_glb.canvas_color = p.compose.canvas_color;
   // Reliefs stand ~50× higher than impasto: a higher light keeps their shadows from swallowing the relief.
   if (is_relief(style)) p.light_offset = {-0.8f, 0.6f, 1.2f};
   return p;
@@ -310,6 +431,33 @@ void apply_params_json(const json& config, const std::string& source, GeneratePa
   reader.skip("style");
   visit(reader, *params);
   reader.finish();
+  check_rules(*params, source);
+}
+
+void check_params(const GenerateParams& params, const std::string& source) {
+  GenerateParams copy = params;
+  Checker checker(source);
+  visit(checker, copy);
+  check_rules(params, source);
+}
+
+json parameter_ranges() {
+  GenerateParams any;
+  RangeWriter writer;
+  visit(writer, any);
+  return writer.result;
+}
+
+std::vector<std::pair<std::string, DirectionSource>> direction_choices() {
+  return choices(kDirections);
+}
+
+std::vector<std::pair<std::string, Profile>> profile_choices() {
+  return choices(kProfiles);
+}
+
+std::vector<std::pair<std::string, AlbedoSource>> albedo_choices() {
+  return choices(kAlbedos);
 }
 
 bool config_style(const json& config, const std::string& source, Style* style) {
@@ -326,7 +474,7 @@ bool config_style(const json& config, const std::string& source, Style* style) {
 
 json builtin_presets() {
   json presets = json::object();
-  for (Style s : kAllStyles) presets[std::string(style_name(s))] = params_to_json(style_preset(s));
+  for (Style s : registered_styles()) presets[std::string(style_name(s))] = params_to_json(style_preset(s));
   return presets;
 }
 

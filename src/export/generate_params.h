@@ -7,12 +7,15 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "canvas/render_canvas.h"
 #include "compose/bake.h"
 #include "compose/compose.h"
 #include "export/relief_glb.h"
 #include "export/solid.h"
+#include "pipeline/pipeline_params.h"
 #include "relief/build_meshes.h"
 #include "relief/style.h"
 #include "render/material.h"
@@ -23,25 +26,19 @@
 
 namespace relievo {
 
-struct GenerateParams {
-  Style style = Style::oil;
-  uint64_t seed = 1;     ///< every random choice of the run
-  CanvasParams canvas;   ///< size, camera framing (yaw/pitch), canvas shading
-  StrokeParams strokes;  ///< sampler, shaping, merging (seed comes from `seed`)
-  ReliefParams relief;   ///< outline, spine, inflate, smooth (style from `style`)
-  ComposeParams compose;
-  BakeParams bake;
-  MaterialPreset material;                    ///< preview, viewer and glTF material of the style
+/// The stage chain's parameters (style, seed, canvas … material: pipeline/pipeline_params.h, each held
+/// once) and what generate does with its products: previews, outline, planar render, glTF files.
+struct GenerateParams : PipelineParams {
   glm::vec3 light_offset{-0.8f, 0.6f, 0.6f};  ///< preview light from the canvas centre, canvas widths
                                               ///< (--light); the relief presets raise it to z = 1.2
-  PreviewParams preview;        ///< its light is set from light_offset
-  int turntable = 0;            ///< extra previews with the light circling (--turntable N)
-  OutlineRenderParams outline;  ///< outline.png; its hull widths also shape outline.glb
-  PlanarParams planar;          ///< strokes.png (its seed comes from `seed`)
-  ReliefGlbParams relief_glb;   ///< split_groups (--split-groups)
-  bool maps = false;            ///< relief.glb gets the textured maps plane (--maps)
-  bool solid = false;           ///< also write relief_solid.glb (--solid)
-  SolidParams solid_params;     ///< width_mm (--width-mm), base, scale, grid
+  PreviewParams preview;                      ///< its light is set from light_offset
+  int turntable = 0;                          ///< extra previews with the light circling (--turntable N)
+  OutlineRenderParams outline;                ///< outline.png; its hull widths also shape outline.glb
+  PlanarParams planar;                        ///< strokes.png (its seed comes from `seed`)
+  ReliefGlbParams relief_glb;  ///< split_groups (--split-groups); the backing plane is compose.canvas_color
+  bool maps = false;           ///< relief.glb gets the textured maps plane (--maps)
+  bool solid = false;          ///< also write relief_solid.glb (--solid)
+  SolidParams solid_params;    ///< width_mm (--width-mm), base, scale, grid
 };
 
 /// The built-in preset of a style: defaults everywhere, the style's material, seed 1.
@@ -53,14 +50,30 @@ GenerateParams style_preset(Style style);
 nlohmann::json params_to_json(const GenerateParams& params);
 
 /// Overrides the parameters present in `json` (same layout as params_to_json; any subset; "style" is
-/// ignored here — pick the preset first with config_style). Strict: unknown keys, wrong types and
-/// out-of-range enum names are errors.
+/// ignored here — pick the preset first with config_style). Strict: unknown keys, wrong types,
+/// out-of-range enum names and numbers outside their documented range (parameter_ranges) are errors.
 /// @param source  names the input in errors (the config file)
 /// @throws InputError "<source>: <key path>: <reason>"
 void apply_params_json(const nlohmann::json& json, const std::string& source, GenerateParams* params);
 
 /// The style a config names ("style": "clay"), if any. @throws InputError for a bad name or type.
 bool config_style(const nlohmann::json& json, const std::string& source, Style* style);
+
+/// Checks every parameter against its documented range (parameter_ranges) and the cross-field rules
+/// (r_min <= r_max <= 64 r_min, size_min <= size_max, a non-zero outline light direction).
+/// @param source  names the parameters in errors
+/// @throws InputError "<source>: <key path>: <value> is outside [lo, hi]" (or the rule broken)
+void check_params(const GenerateParams& params, const std::string& source);
+
+/// The documented range of every numeric parameter, in the layout of params_to_json: {"canvas": {"size":
+/// [16, 8192], ...}, ...} (`relievo styles --ranges`). Parameters without an entry take any value of their
+/// type (seed: any non-negative integer; booleans and names).
+nlohmann::json parameter_ranges();
+
+/// The names of an enumerated parameter, for command-line validators: {name, value} pairs.
+std::vector<std::pair<std::string, DirectionSource>> direction_choices();
+std::vector<std::pair<std::string, Profile>> profile_choices();
+std::vector<std::pair<std::string, AlbedoSource>> albedo_choices();
 
 /// {"oil": params_to_json(style_preset(oil)), "clay": ..., "bronze": ..., "stone": ...}
 nlohmann::json builtin_presets();

@@ -52,13 +52,13 @@ int add_plane(GlbBuilder& glb, const std::string& name, float aspect, float z, i
 
 GlbReport write_relief_glb(const std::filesystem::path& path, const Relief& relief,
                            const MaterialPreset& material, const ReliefMaps* maps,
-                           const ReliefGlbParams& params) {
+                           const ReliefGlbParams& params, glm::vec3 canvas_color) {
   Stopwatch clock;
   GlbBuilder glb;
   const int paint = style_material(glb, "paint", material);
   GlbMaterial canvas;
   canvas.name = "canvas";
-  canvas.base_color = glm::vec4(params.canvas_color, 1.0f);
+  canvas.base_color = glm::vec4(canvas_color, 1.0f);
   canvas.roughness = 1.0f;
   const int canvas_material = glb.add_material(canvas);
 

@@ -14,25 +14,26 @@
 
 #include "compose/bake.h"
 #include "compose/compose.h"
-#include "mesh/glb_builder.h"
 #include "export/solid.h"
+#include "mesh/glb_builder.h"
 #include "render/material.h"
 
 namespace relievo {
 
 struct ReliefGlbParams {
-  bool split_groups = false;                    ///< one node per stroke group (else one merged mesh)
-  glm::vec3 canvas_color{0.86f, 0.83f, 0.76f};  ///< linear RGB of the backing canvas plane
-  float canvas_depth = 2e-4f;                   ///< the plane lies this far below z = 0 (relief units),
-                                                ///< so stroke bases do not fight it for depth
-  float maps_offset = 1.1f;                     ///< x offset of the maps plane from the canvas, relief units
+  bool split_groups = false;   ///< one node per stroke group (else one merged mesh)
+  float canvas_depth = 2e-4f;  ///< the plane lies this far below z = 0 (relief units),
+                               ///< so stroke bases do not fight it for depth
+  float maps_offset = 1.1f;    ///< x offset of the maps plane from the canvas, relief units
 };
 
-/// Writes relief.glb atomically. `maps` (optional) adds the textured relief plane.
+/// Writes relief.glb atomically. `maps` (optional) adds the textured relief plane; `canvas_color` (linear
+/// RGB) is the backing plane's, the unpainted canvas of the composition (ComposeParams::canvas_color).
 /// @throws GeometryError for inconsistent meshes, IoError when writing fails.
 GlbReport write_relief_glb(const std::filesystem::path& path, const Relief& relief,
                            const MaterialPreset& material, const ReliefMaps* maps = nullptr,
-                           const ReliefGlbParams& params = {});
+                           const ReliefGlbParams& params = {},
+                           glm::vec3 canvas_color = ComposeParams{}.canvas_color);
 
 /// Writes the solid as one mesh (POSITION, indices) with the style's material. Throws IoError.
 GlbReport write_solid_glb(const std::filesystem::path& path, const SolidMesh& solid,

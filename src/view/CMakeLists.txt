@@ -15,7 +15,7 @@ add_custom_command(
   VERBATIM)
 
 set(view_stage_libraries)
-foreach(stage export render compose relief strokes canvas mesh core)
+foreach(stage export pipeline render compose relief strokes canvas mesh core)
   if(TARGET relievo_${stage})
     list(APPEND view_stage_libraries relievo_${stage})
   endif()

@@ -1,7 +1,7 @@
-// regenerate: the pipeline of `relievo generate` on the painted model, in memory, as the viewer's
-// Regenerate runs it on its worker thread — render_canvas → make_strokes → build_stroke_meshes (colours
-// styled by the material) → compose → bake — producing the Scene parts the modes show: relief maps,
-// placed stroke meshes, planar strokes. The settings are generate's own GenerateParams, so every
+// regenerate: the pipeline of `relievo generate` (run_pipeline, pipeline/pipeline.h) on the painted model,
+// in memory, as the viewer's Regenerate runs it on its worker thread — canvas → strokes → meshes →
+// albedo → compose → bake — producing the Scene parts the modes show: relief maps, placed stroke meshes,
+// planar strokes. The settings are generate's own GenerateParams, so every
 // parameter the panel edits is the stage's real one and a generate folder's report reproduces its run.
 #pragma once
 
@@ -15,8 +15,8 @@ namespace relievo::view {
 /// The interactive default: the style's preset at a 512-pixel canvas (generate's default is 1024).
 GenerateParams interactive_settings(Style style);
 
-/// Runs the pipeline, reporting each stage to `progress`. Deterministic for a model and settings. With
-/// DirectionSource::curvature the principal directions are computed from the model first.
+/// Runs the pipeline, reporting each stage (stage_name, and "curvature" when the strokes follow the
+/// principal directions) to `progress`. Deterministic for a model and settings.
 /// @throws relievo::Error from the stages (e.g. InputError when the model covers no canvas pixel).
 Scene regenerate(const Mesh& model, const GenerateParams& settings, JobProgress& progress);
 

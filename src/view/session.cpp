@@ -58,17 +58,8 @@ Session::Session(const ViewOptions& options, Scene scene)
   state_.model.look = pipeline_.outline;
   state_.material_style = pipeline_.style;
   state_.relief.material = pipeline_.material.shading;  // exactly the preview's, custom values included
-  if (!options.material.empty()) apply_material(parse_style(options.material));
-  if (!options.shading.empty()) {
-    if (options.shading == "toon")
-      state_.model.shading = ModelShading::toon;
-    else if (options.shading == "lambert")
-      state_.model.shading = ModelShading::lambert;
-    else if (options.shading == "colors")
-      state_.model.shading = ModelShading::vertex_colors;
-    else
-      throw UsageError("--shading '" + options.shading + "' is not one of toon, lambert, colors");
-  }
+  if (options.material) apply_material(*options.material);
+  if (options.shading) state_.model.shading = *options.shading;
   state_.relief.self_shadowing = !options.no_shadows;
   state_.model.look.silhouette_only = options.silhouette_only;
   state_.model.look.hull.constant_width = options.constant_width;
@@ -83,7 +74,9 @@ Session::Session(const ViewOptions& options, Scene scene)
   const glm::vec2 extent = scene_.extent();
   if (!options.light.empty()) {
     // z defaults to generate's preview light height.
-    state_.relief.light = light_from_offset(parse_light(options.light, pipeline_.light_offset.z), extent.y);
+    const std::vector<float>& l = options.light;
+    const glm::vec3 offset(l[0], l[1], l.size() == 3 ? l[2] : pipeline_.light_offset.z);
+    state_.relief.light = light_from_offset(offset, extent.y);
     state_.light_follows_mouse = false;
   } else {
     state_.relief.light = scene_.light.value_or(light_from_offset(pipeline_.light_offset, extent.y));

@@ -47,10 +47,17 @@ ViewMode parse_mode(const std::string& text) {
   throw UsageError("--mode '" + text + "' is not one of model, relief, mesh, strokes");
 }
 
-glm::vec3 parse_light(const std::string& text, float default_z) {
-  const std::vector<float> v = parse_numbers(text, "--light");
-  if (v.size() != 2 && v.size() != 3) throw UsageError("--light '" + text + "' needs x,y or x,y,z");
-  return {v[0], v[1], v.size() == 3 ? v[2] : default_z};
+std::vector<std::string> mode_names() {
+  std::vector<std::string> names;
+  for (ViewMode m : {ViewMode::model, ViewMode::relief, ViewMode::mesh, ViewMode::strokes})
+    names.emplace_back(mode_name(m));
+  return names;
+}
+
+std::vector<std::pair<std::string, ModelShading>> shading_choices() {
+  return {{"toon", ModelShading::toon},
+          {"lambert", ModelShading::lambert},
+          {"colors", ModelShading::vertex_colors}};
 }
 
 glm::vec2 parse_point(const std::string& text, const std::string& option) {
@@ -77,10 +84,6 @@ BrushSettings parse_brush(const std::string& text, BrushSettings brush) {
   brush.radius = v[0];
   if (v.size() == 2) brush.strength = v[1];
   return brush;
-}
-
-bool light_has_z(const std::string& text) {
-  return parse_numbers(text, "--light").size() == 3;
 }
 
 glm::ivec2 parse_size(const std::string& text) {

@@ -1,4 +1,5 @@
-// ViewOptions: what relievo-view was asked to do, and parsing of its option values.
+// ViewOptions: what relievo-view was asked to do, and the parsers of its option values that CLI11 calls
+// (src/app/view_main.cpp declares the options; every value is checked there before a window opens).
 //   relievo-view INPUT [--mode model|relief|mesh|strokes] [--light x,y[,z]] [--size WxH] [--frames N]
 //                [--screenshot FILE] ...
 // INPUT is a model file (OBJ, PLY, OFF, STL, glTF/GLB) or a `relievo generate` output folder.
@@ -8,8 +9,11 @@
 #include <glm/glm.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "relief/style.h"
+#include "view/model_renderer.h"
 #include "view/vertex_brush.h"
 
 namespace relievo::view {
@@ -20,10 +24,10 @@ enum class ViewMode { model = 1, relief = 2, mesh = 3, strokes = 4 };
 const char* mode_name(ViewMode mode);
 /// "model", "relief", "mesh" or "strokes". @throws UsageError otherwise.
 ViewMode parse_mode(const std::string& text);
-/// "x,y" or "x,y,z" (finite numbers). @throws UsageError otherwise.
-glm::vec3 parse_light(const std::string& text, float default_z);
-/// True when the text had a third (z) component.
-bool light_has_z(const std::string& text);
+/// The names of --mode, in key order.
+std::vector<std::string> mode_names();
+/// The model shadings by their --shading names: toon, lambert, colors.
+std::vector<std::pair<std::string, ModelShading>> shading_choices();
 /// The brush of --paint over `defaults`: "MODE[,RADIUS[,STRENGTH]]". @throws UsageError when malformed.
 BrushSettings parse_brush(const std::string& text, BrushSettings defaults);
 /// "x,y" (finite numbers) of option `option`. @throws UsageError otherwise.
@@ -34,7 +38,7 @@ glm::ivec2 parse_size(const std::string& text);
 struct ViewOptions {
   std::filesystem::path input;
   std::optional<ViewMode> mode;      ///< default: relief for a generate folder, model for a model file
-  std::string light;                 ///< --light as given ("x,y[,z]"), empty = default / from report.json
+  std::vector<float> light;          ///< --light x,y[,z] (2 or 3 values), empty = default / from report.json
   glm::ivec2 size{1280, 800};        ///< framebuffer size, pixels
   int frames = 0;                    ///< > 0: render this many frames then exit (automation)
   std::filesystem::path screenshot;  ///< PNG written after the last frame (automation; 1 frame by default)
@@ -42,23 +46,23 @@ struct ViewOptions {
   std::filesystem::path window_screenshot;  ///< PNG of the whole window, panel included (documentation)
   bool side_by_side = false;                ///< the outlined model beside its relief
   bool headless = false;                    ///< automated runs without X: EGL surfaceless, no window or panel
-  bool panel = false;               ///< show the parameter panel in automated runs (always shown otherwise)
-  std::string material;             ///< relief / mesh material preset; empty = the style's
-  std::string shading;              ///< model shading: "toon", "lambert" or "colors"; empty = toon
-  bool no_shadows = false;          ///< relief: self-shadowing off
-  bool moving_light = false;        ///< automated runs: the light circles the canvas over the frames
-  int regenerate_runs = 0;          ///< automated runs: regenerate this many more times after the frames
-                                    ///< and record the warm request → first-frame timings
-  bool silhouette_only = false;     ///< model: depth test off in the hull pass
-  bool constant_width = false;      ///< model: outline width × view distance
-  std::optional<float> yaw, pitch;  ///< the canvas camera, degrees, as `relievo generate --yaw/--pitch`:
-                                    ///< regenerated reliefs and the model view (default: the parameters')
-  std::optional<glm::vec2> tilt;    ///< relief and mesh views turned by (yaw, pitch) degrees
-  std::vector<glm::vec2> paint;     ///< automated runs: brush dabs at these pixels (origin top-left) before
-                                    ///< the first frame, in model mode (the left pane side by side)
-  std::string brush;                ///< --paint brush: "MODE[,RADIUS[,STRENGTH]]", MODE add | erase | smooth,
-                                    ///< RADIUS a fraction of the bounding radius; empty = the panel's brush
-  std::filesystem::path save;       ///< automated runs: save the (painted) model here after the frames
+  bool panel = false;             ///< show the parameter panel in automated runs (always shown otherwise)
+  std::optional<Style> material;  ///< relief / mesh material preset; none = the style's
+  std::optional<ModelShading> shading;  ///< model shading; none = toon
+  bool no_shadows = false;              ///< relief: self-shadowing off
+  bool moving_light = false;            ///< automated runs: the light circles the canvas over the frames
+  int regenerate_runs = 0;              ///< automated runs: regenerate this many more times after the frames
+                                        ///< and record the warm request → first-frame timings
+  bool silhouette_only = false;         ///< model: depth test off in the hull pass
+  bool constant_width = false;          ///< model: outline width × view distance
+  std::optional<float> yaw, pitch;      ///< the canvas camera, degrees, as `relievo generate --yaw/--pitch`:
+                                        ///< regenerated reliefs and the model view (default: the parameters')
+  std::optional<glm::vec2> tilt;        ///< relief and mesh views turned by (yaw, pitch) degrees
+  std::vector<glm::vec2> paint;  ///< automated runs: brush dabs at these pixels (origin top-left) before
+                                 ///< the first frame, in model mode (the left pane side by side)
+  std::string brush;             ///< --paint brush: "MODE[,RADIUS[,STRENGTH]]", MODE add | erase | smooth,
+                                 ///< RADIUS a fraction of the bounding radius; empty = the panel's brush
+  std::filesystem::path save;    ///< automated runs: save the (painted) model here after the frames
 
   bool automated() const { return frames > 0 || !screenshot.empty() || !window_screenshot.empty(); }
   int frame_count() const { return frames > 0 ? frames : 1; }

@@ -62,7 +62,7 @@ TEST(CanvasCommand, WritesEveryLayerAndAReport) {
   EXPECT_EQ(report["counts"]["triangles_culled"].get<int>(), 6);
   EXPECT_EQ(report["parameters"]["size"].get<int>(), 96);
   EXPECT_TRUE(report["timings_ms"].contains("raster"));
-  EXPECT_TRUE(report["timings_ms"].contains("render"));
+  EXPECT_TRUE(report["timings_ms"].contains("canvas"));
   EXPECT_TRUE(report["timings_ms"].contains("write"));
   // The detail layer carries the painted red (0 at x = -1, 1 at x = +1): the visible +x face is all 255,
   // the front face fades to near 0 at its left edge.
@@ -129,7 +129,13 @@ TEST(CanvasCommand, UsageErrorsExitOne) {
   std::string err;
   EXPECT_EQ(run("canvas " + model.string() + " -o " + (dir / "out").string() + " --light 1,2", dir, &err), 1);
   EXPECT_EQ(run("canvas " + model.string() + " -o " + (dir / "out").string() + " --pitch 95", dir, &err), 1);
+  EXPECT_EQ(run("canvas " + model.string() + " -o " + (dir / "out").string() + " --light 1,nan,2", dir, &err),
+            1);
+  EXPECT_NE(err.find("--light"), std::string::npos) << err;
+  EXPECT_EQ(run("canvas " + model.string() + " -o " + (dir / "out").string() + " --light 1,2,1e7", dir, &err),
+            1);
   EXPECT_EQ(run("canvas " + model.string(), dir, &err), 1);  // no -o
+  EXPECT_EQ(run("canvas " + model.string() + " -o ''", dir, &err), 1);
   EXPECT_FALSE(fs::exists(dir / "out"));
   EXPECT_EQ(run("canvas --help", dir, &err), 0);
 }

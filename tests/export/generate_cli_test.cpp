@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/file_io.h"
 #include "core/report.h"
@@ -115,14 +117,110 @@ TEST(GenerateCli, BadInputExitsTwoWithOneLine) {
 TEST(GenerateCli, UsageErrorsExitOne) {
   const fs::path dir = test::output_dir("cli_generate_usage");
   const std::string model = write_model(dir).string();
-  const std::vector<std::string> usages = {
-      "generate '" + model + "' --style wood", "generate '" + model + "' --width-mm 80",
-      "generate '" + model + "' --light 1,2", "generate", "generate '" + model + "' --size 0"};
+  const std::string out = " -o '" + (dir / "out").string() + "'";
+  const std::vector<std::string> usages = {"generate '" + model + "' --style wood",
+                                           "generate '" + model + "' --width-mm 80",
+                                           "generate '" + model + "' --light 1,2",
+                                           "generate",
+                                           "generate '" + model + "' --size 0",
+                                           "generate '" + model + "' --light nan,0,0" + out,
+                                           "generate '" + model + "' --light 0,inf,0" + out,
+                                           "generate '" + model + "' --light 0,0,1e9" + out,
+                                           "generate '" + model + "' --turntable -1" + out,
+                                           "generate '" + model + "' --base-color 0,2,0" + out,
+                                           "generate '" + model + "' --yaw nan" + out};
   for (const std::string& args : usages) {
     const test::ProgramRun run = relievo(args);
     EXPECT_EQ(run.code, 1) << args;
     EXPECT_EQ(lines(run.err), 1u) << args << ": " << run.err;
   }
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  const test::ProgramRun light = relievo("generate '" + model + "' --light nan,0,0" + out);
+  EXPECT_NE(light.err.find("--light"), std::string::npos) << light.err;
+  EXPECT_NE(light.err.find("[-100, 100]"), std::string::npos) << light.err;
+}
+
+// Every command takes the camera and output options from one shared group: the same ranges, the same
+// exit code.
+TEST(GenerateCli, EveryCommandRejectsTheSameBadCameraAndAnEmptyOutput) {
+  const fs::path dir = test::output_dir("cli_shared_options");
+  const std::string model = write_model(dir).string();
+  const fs::path before = fs::current_path();
+  for (const char* command : {"generate", "canvas", "strokes", "meshes"}) {
+    const std::string head = std::string(command) + " '" + model + "'";
+    for (const std::string& bad : {std::string(" --pitch 90"), std::string(" --pitch -90"),
+                                   std::string(" --yaw inf"), std::string(" --size 8193")}) {
+      const test::ProgramRun run = relievo(head + " -o '" + (dir / "out").string() + "'" + bad);
+      EXPECT_EQ(run.code, 1) << command << bad;
+      EXPECT_EQ(lines(run.err), 1u) << command << bad << ": " << run.err;
+      EXPECT_NE(run.err.find(bad.substr(1, bad.find(' ', 1) - 1)), std::string::npos) << run.err;
+    }
+    const test::ProgramRun empty = relievo(head + " -o '' --size 64");
+    EXPECT_EQ(empty.code, 1) << command << ": " << empty.err;
+    EXPECT_NE(empty.err.find("--output"), std::string::npos) << empty.err;
+  }
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  for (const char* product : {"report.json", "preview.png", "shade.png", "strokes.png", "strokes.ply"})
+    EXPECT_FALSE(fs::exists(before / product)) << product << " written into the current folder";
+}
+
+TEST(GenerateCli, ConfigFieldsOutsideTheirRangeExitTwoNamingFieldAndRange) {
+  const fs::path dir = test::output_dir("cli_config_ranges");
+  const std::string model = write_model(dir).string();
+  const std::vector<std::pair<std::string, std::string>> configs = {
+      {R"({"strokes": {"r_min": 0.01}})", "strokes.r_min: 0.01 is outside [0.5, 512]"},
+      {R"({"relief": {"smooth_iterations": 2000000000}})",
+       "relief.smooth_iterations: 2000000000 is outside [0, 1000]"},
+      {R"({"strokes": {"k": 100000}})", "strokes.k: 100000 is outside [1, 1000]"},
+      {R"({"relief": {"profile_samples": 5000}})", "relief.profile_samples: 5000 is outside [0, 32]"},
+      {R"({"compose": {"resolution": 100000}})", "compose.resolution: 100000 is outside [0, 8192]"},
+      {R"({"maps": {"resolution": 20000}})", "maps.resolution: 20000 is outside [0, 8192]"},
+      {R"({"preview": {"light": [0, 0, 1e30]}})", "preview.light: 1e+30 is outside [-100, 100]"},
+      {R"({"relief": {"threads": 4294967296}})", "relief.threads: 4294967296 is outside [0, 256]"},
+      {R"({"strokes": {"r_min": 4, "r_max": 3}})", "strokes.r_max must be at least strokes.r_min"}};
+  for (const auto& [text, message] : configs) {
+    write_file_atomic(dir / "config.json", text);
+    const test::ProgramRun run = relievo("generate '" + model + "' -o '" + (dir / "out").string() +
+                                         "' --config '" + (dir / "config.json").string() + "'");
+    EXPECT_EQ(run.code, 2) << text;
+    EXPECT_EQ(lines(run.err), 1u) << run.err;
+    EXPECT_NE(run.err.find(message), std::string::npos) << text << ": " << run.err;
+  }
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// A job whose products cannot all be published leaves none of them: here a folder stands where
+// relief.glb goes, which the job finds only after every stage (the previews, outline.png, outline.glb
+// and strokes.png already written).
+TEST(GenerateCli, AFailedJobPublishesNoProduct) {
+  const fs::path dir = test::output_dir("cli_generate_all_or_nothing");
+  const std::string model = write_model(dir).string();
+  fs::create_directories(dir / "out" / "relief.glb");
+  write_file_atomic(dir / "out" / "notes.txt", std::string("kept"));
+  const test::ProgramRun run =
+      relievo("generate '" + model + "' -o '" + (dir / "out").string() + "' --size 64 --quiet");
+  EXPECT_EQ(run.code, 3) << run.err;
+  EXPECT_EQ(lines(run.err), 1u) << run.err;
+  EXPECT_NE(run.err.find("relief.glb"), std::string::npos) << run.err;
+  std::vector<std::string> left;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir / "out"))
+    left.push_back(e.path().filename());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"notes.txt", "relief.glb"}));
+  for (const fs::directory_entry& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+
+  // Once the way is clear the same job publishes everything, beside the files already there.
+  fs::remove(dir / "out" / "relief.glb");
+  const test::ProgramRun again =
+      relievo("generate '" + model + "' -o '" + (dir / "out").string() + "' --size 64 --quiet");
+  ASSERT_EQ(again.code, 0) << again.err;
+  const nlohmann::json report = read_json(dir / "out" / "report.json");
+  for (const nlohmann::json& name : report["files"])
+    EXPECT_TRUE(fs::is_regular_file(dir / "out" / name.get<std::string>())) << name;
+  EXPECT_TRUE(fs::exists(dir / "out" / "notes.txt"));
+  EXPECT_TRUE(report["timings_ms"].contains("meshes"));
+  EXPECT_FALSE(report.contains("ms"));
 }
 
 TEST(StylesCli, PrintsTheFourPresetsAsJson) {
@@ -135,6 +233,23 @@ TEST(StylesCli, PrintsTheFourPresetsAsJson) {
   ASSERT_EQ(run.code, 0);
   const nlohmann::json clay = nlohmann::json::parse(run.out);
   EXPECT_EQ(clay["style"], "clay");
+  // Every preset value lies in its documented range.
+  const test::ProgramRun printed = relievo("styles --ranges");
+  ASSERT_EQ(printed.code, 0);
+  const nlohmann::json ranges = nlohmann::json::parse(printed.out);
+  EXPECT_EQ(ranges["strokes"]["r_min"], nlohmann::json::array({0.5, 512.0}));
+  size_t checked = 0;
+  for (const auto& [style, preset] : presets.items())
+    for (const auto& [section, fields] : ranges.items())
+      for (const auto& [key, range] : fields.items()) {
+        const nlohmann::json& value = preset.at(section).at(key);
+        for (const nlohmann::json& v : value.is_array() ? value : nlohmann::json::array({value})) {
+          EXPECT_GE(v.get<double>(), range[0].get<double>()) << style << " " << section << "." << key;
+          EXPECT_LE(v.get<double>(), range[1].get<double>()) << style << " " << section << "." << key;
+          ++checked;
+        }
+      }
+  EXPECT_GT(checked, 4u * 60u);
   // A printed preset is a valid config.
   write_file_atomic(dir / "clay.json", run.out);
   const test::ProgramRun generate =

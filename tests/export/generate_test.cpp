@@ -42,7 +42,7 @@ GenerateParams small_params(Style style) {
 }
 
 json without_timings(json report) {
-  report.erase("ms");
+  report.erase("timings_ms");
   report.erase("peak_memory_mib");
   return report;
 }
@@ -81,9 +81,10 @@ TEST(Generate, WritesEveryProductWithAConsistentReport) {
   EXPECT_GE(report["height"]["max"].get<float>(), report["height"]["mean"].get<float>());
   EXPECT_TRUE(report["solid"]["closed"].get<bool>());
   EXPECT_GT(report["solid"]["volume_mm3"].get<double>(), 0.0);
-  for (const char* stage :
-       {"load", "canvas", "strokes", "meshes", "compose", "bake", "preview", "outline", "total"})
-    EXPECT_TRUE(report["ms"].contains(stage)) << stage;
+  for (const char* stage : {"load", "canvas", "strokes", "meshes", "albedo", "compose", "bake", "preview",
+                            "write_maps", "outline", "relief_glb", "solid_glb", "total"})
+    EXPECT_TRUE(report["timings_ms"].contains(stage)) << stage;
+  EXPECT_FALSE(report.contains("ms"));
   EXPECT_GT(report["peak_memory_mib"].get<double>(), 0.0);
   EXPECT_EQ(report["parameters"], params_to_json(params));
 

@@ -96,6 +96,15 @@ TEST_F(MeshesCommand, ReliefStylesStandAboutFiftyTimesHigher) {
 TEST_F(MeshesCommand, BadInputFailsWithTypedExitCodesAndWritesNothing) {
   EXPECT_EQ(meshes("bad_style", {"--style", "marble"}), 1);
   EXPECT_FALSE(fs::exists(dir() / "bad_style" / "strokes.ply"));
+  for (const std::vector<std::string>& bad :
+       std::vector<std::vector<std::string>>{{"--pitch", "90"},
+                                             {"--samples", "33"},
+                                             {"--smooth", "nan"},
+                                             {"--r-min", "4", "--r-max", "3"},
+                                             {"--profile", "cone"},
+                                             {"--threads", "-1"}})
+    EXPECT_EQ(meshes("bad_option", bad), 1) << bad.front();
+  EXPECT_FALSE(fs::exists(dir() / "bad_option"));
   const fs::path missing = dir() / "missing";
   EXPECT_EQ(run_relievo({"meshes", (dir() / "nope.ply").string(), "-o", missing.string(), "--quiet"}), 2);
   EXPECT_FALSE(fs::exists(missing / "strokes.ply"));

@@ -19,13 +19,13 @@ TEST(ViewOptions, ParsesModes) {
   EXPECT_THROW(parse_mode(""), UsageError);
 }
 
-TEST(ViewOptions, ParsesLights) {
-  EXPECT_EQ(parse_light("0.25,-0.5", 0.6f), glm::vec3(0.25f, -0.5f, 0.6f));
-  EXPECT_EQ(parse_light("1,2,3", 0.6f), glm::vec3(1, 2, 3));
-  EXPECT_TRUE(light_has_z("1,2,3"));
-  EXPECT_FALSE(light_has_z("1,2"));
-  for (const char* bad : {"", "1", "1,2,3,4", "a,b", "1,,2", "1,nan", "1,inf", "1;2"})
-    EXPECT_THROW(parse_light(bad, 0.0f), UsageError) << bad;
+TEST(ViewOptions, ChoiceNamesParseBack) {
+  for (const std::string& name : mode_names()) EXPECT_EQ(mode_name(parse_mode(name)), name);
+  EXPECT_EQ(mode_names().size(), 4u);
+  std::vector<ModelShading> shadings;
+  for (const auto& [name, shading] : shading_choices()) shadings.push_back(shading);
+  EXPECT_EQ(shadings, (std::vector<ModelShading>{ModelShading::toon, ModelShading::lambert,
+                                                 ModelShading::vertex_colors}));
 }
 
 TEST(ViewOptions, ParsesSizes) {

@@ -1,0 +1,81 @@
+#include "app/shared_options.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "pipeline/style_family.h"
+
+namespace relievo {
+
+namespace {
+
+std::string number_text(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+}  // namespace
+
+CLI::Validator finite_range(double lo, double hi) {
+  std::string range = "[";
+  range += number_text(lo);
+  range += ", ";
+  range += number_text(hi);
+  range += "]";
+  return CLI::Validator(
+      [lo, hi, range](std::string& input) -> std::string {
+        double v = 0.0;
+        if (!CLI::detail::lexical_cast(input, v) || !std::isfinite(v))
+          return "'" + input + "' is not a finite number (range " + range + ")";
+        if (v < lo || v > hi) return input + " is outside " + range;
+        return {};
+      },
+      "in " + range);
+}
+
+CLI::Option* add_output_option(CLI::App& command, std::string& folder, bool required) {
+  CLI::Option* option = command.add_option("-o,--output", folder, "Output folder (created when missing)")
+                            ->check(CLI::Validator(
+                                [](std::string& input) {
+                                  return input.empty() ? std::string("the folder must not be empty") : "";
+                                },
+                                "FOLDER"));
+  if (required) option->required();
+  return option;
+}
+
+void CameraOptions::apply(CanvasParams& canvas) const {
+  if (size_option && size_option->count()) canvas.width = size;
+  if (yaw_option && yaw_option->count()) canvas.framing.yaw_degrees = yaw;
+  if (pitch_option && pitch_option->count()) canvas.framing.pitch_degrees = pitch;
+}
+
+void add_camera_options(CLI::App& command, CameraOptions& camera, bool with_size) {
+  if (with_size)
+    camera.size_option = command.add_option("--size", camera.size, "Canvas width (and height) in pixels")
+                             ->check(finite_range(16, 8192))
+                             ->capture_default_str();
+  camera.yaw_option =
+      command.add_option("--yaw", camera.yaw, "Camera rotation about the model's +y axis, degrees")
+          ->check(finite_range(-3600, 3600))
+          ->capture_default_str();
+  camera.pitch_option = command.add_option("--pitch", camera.pitch, "Camera elevation, degrees")
+                            ->check(finite_range(-89, 89))
+                            ->capture_default_str();
+}
+
+CLI::Option* add_light_option(CLI::App& command, const std::string& name, std::vector<float>& light,
+                              const std::string& help, double lo, double hi, size_t min_values) {
+  return command.add_option(name, light, help)
+      ->expected(int(min_values), 3)
+      ->delimiter(',')
+      ->check(finite_range(lo, hi));
+}
+
+CLI::Option* add_style_option(CLI::App& command, std::string& style, const std::string& help,
+                              const std::string& name) {
+  return command.add_option(name, style, help + ": " + style_list())->check(CLI::IsMember(style_names()));
+}
+
+}  // namespace relievo

@@ -1,0 +1,48 @@
+// The option groups the commands share, parsed and range-checked by CLI11 before any work starts: the
+// output folder, the canvas camera (size, yaw, pitch), a light vector, the style (its choices from the
+// style-family table). A value outside its documented range is a usage error (exit 1) with one line
+// naming the option and the range.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "canvas/render_canvas.h"
+#include "relief/style.h"
+
+namespace relievo {
+
+/// Accepts a finite number in [lo, hi] (CLI::Range lets NaN through); for a list option, each item.
+CLI::Validator finite_range(double lo, double hi);
+
+/// Adds -o,--output FOLDER (never empty).
+CLI::Option* add_output_option(CLI::App& command, std::string& folder, bool required);
+
+/// The canvas camera options: --size N (pixels, [16, 8192]), --yaw D ([-3600, 3600] degrees about the
+/// model's +y axis), --pitch D ([-89, 89] degrees of elevation). Their defaults are CanvasParams'.
+struct CameraOptions {
+  int size = CanvasParams{}.width;
+  float yaw = FramingParams{}.yaw_degrees;
+  float pitch = FramingParams{}.pitch_degrees;
+  CLI::Option* size_option = nullptr;  ///< null when the command has no --size
+  CLI::Option* yaw_option = nullptr;
+  CLI::Option* pitch_option = nullptr;
+
+  /// Writes the options given on the command line into `canvas` (the others keep its values).
+  void apply(CanvasParams& canvas) const;
+};
+
+/// Adds --yaw and --pitch, and --size unless `with_size` is false (a command whose --size means another
+/// thing).
+void add_camera_options(CLI::App& command, CameraOptions& camera, bool with_size = true);
+
+/// Adds a light option `name` taking `min_values` to 3 comma-separated finite numbers in [lo, hi].
+CLI::Option* add_light_option(CLI::App& command, const std::string& name, std::vector<float>& light,
+                              const std::string& help, double lo, double hi, size_t min_values = 3);
+
+/// Adds --style NAME (or another option name), one of the registered styles (style_family.h).
+CLI::Option* add_style_option(CLI::App& command, std::string& style, const std::string& help,
+                              const std::string& name = "--style");
+
+}  // namespace relievo
