@@ -67,10 +67,35 @@ void add_camera_options(CLI::App& command, CameraOptions& camera, bool with_size
 
 CLI::Option* add_light_option(CLI::App& command, const std::string& name, std::vector<float>& light,
                               const std::string& help, double lo, double hi, size_t min_values) {
-  return command.add_option(name, light, help)
-      ->expected(int(min_values), 3)
-      ->delimiter(',')
-      ->check(finite_range(lo, hi));
+  // One token "x,y[,z]": a list option would take a following positional argument as its next value.
+  const CLI::Validator number = finite_range(lo, hi);
+  const std::string counts = min_values == 3 ? "x,y,z" : "x,y or x,y,z";
+  const auto split = [](const std::string& text) {
+    std::vector<std::string> items;
+    size_t start = 0;
+    for (size_t comma; (comma = text.find(',', start)) != std::string::npos; start = comma + 1)
+      items.push_back(text.substr(start, comma - start));
+    items.push_back(text.substr(start));
+    return items;
+  };
+  const CLI::Validator check(
+      [number, counts, split, min_values](std::string& input) -> std::string {
+        const std::vector<std::string> items = split(input);
+        if (items.size() < min_values || items.size() > 3) return "'" + input + "' is not " + counts;
+        for (std::string item : items)
+          if (const std::string why = number(item); !why.empty()) return why;
+        return {};
+      },
+      counts + " " + number.get_description());
+  return command
+      .add_option_function<std::string>(
+          name,
+          [&light, split](const std::string& text) {
+            light.clear();
+            for (const std::string& item : split(text)) light.push_back(std::stof(item));
+          },
+          help)
+      ->check(check);
 }
 
 CLI::Option* add_style_option(CLI::App& command, std::string& style, const std::string& help,
