@@ -168,7 +168,8 @@ TEST(GenerateCli, ConfigFieldsOutsideTheirRangeExitTwoNamingFieldAndRange) {
   const fs::path dir = test::output_dir("cli_config_ranges");
   const std::string model = write_model(dir).string();
   const std::vector<std::pair<std::string, std::string>> configs = {
-      {R"({"strokes": {"r_min": 0.01}})", "strokes.r_min: 0.01 is outside [0.5, 512]"},
+      {R"({"strokes": {"r_min": 0.75}})", "strokes.r_min: 0.75 is outside [0.0001, 0.5]"},
+      {R"({"strokes": {"r_min": "2 pixels"}})", "strokes.r_min: expected a fraction of the canvas width"},
       {R"({"relief": {"smooth_iterations": 2000000000}})",
        "relief.smooth_iterations: 2000000000 is outside [0, 1000]"},
       {R"({"strokes": {"k": 100000}})", "strokes.k: 100000 is outside [1, 1000]"},
@@ -177,7 +178,8 @@ TEST(GenerateCli, ConfigFieldsOutsideTheirRangeExitTwoNamingFieldAndRange) {
       {R"({"maps": {"resolution": 20000}})", "maps.resolution: 20000 is outside [0, 8192]"},
       {R"({"preview": {"light": [0, 0, 1e30]}})", "preview.light: 1e+30 is outside [-100, 100]"},
       {R"({"relief": {"threads": 4294967296}})", "relief.threads: 4294967296 is outside [0, 256]"},
-      {R"({"strokes": {"r_min": 4, "r_max": 3}})", "strokes.r_max must be at least strokes.r_min"}};
+      {R"({"strokes": {"r_min": 0.004, "r_max": 0.003}})", "strokes.r_max must be at least strokes.r_min"},
+      {R"({"strokes": {"r_min": "4px", "r_max": "3px"}})", "strokes.r_max must be at least strokes.r_min"}};
   for (const auto& [text, message] : configs) {
     write_file_atomic(dir / "config.json", text);
     const test::ProgramRun run = relievo("generate '" + model + "' -o '" + (dir / "out").string() +
