@@ -35,6 +35,22 @@ TEST(PaintersOrder, HeaviestFirstAndTotal) {
   for (int s : seen) EXPECT_EQ(s, 1);
 }
 
+TEST(Compose, StrokesOfANearerObjectLieOverAFartherOne) {
+  // Two overlapping domes: the farther one (layer 0) is the lighter, so weight alone would paint it last,
+  // over the nearer one; the depth layer paints the nearer one (layer 1) over it.
+  const glm::vec3 near_color(0.1f, 0.8f, 0.1f), far_color(0.8f, 0.1f, 0.1f);
+  std::vector<StrokeMesh> meshes = {test::make_dome({0.45f, 0.375f}, 0.2f, 0.01f, near_color, 8, 24, 5.0f, 0),
+                                    test::make_dome({0.55f, 0.375f}, 0.2f, 0.01f, far_color, 8, 24, 1.0f, 1)};
+  meshes[0].layer = 1;
+  meshes[1].layer = 0;
+  const Relief relief = compose(meshes, {200, 150});  // paint piles on paint: the later lies on top
+  const glm::vec3 middle = relief.color(100, 75);  // inside both
+  EXPECT_LT(glm::distance(middle, near_color), 0.05f);
+  EXPECT_EQ(relief.order[0], 1u);
+  meshes[0].layer = meshes[1].layer = 0;  // same layer: the weight order (outside in) decides
+  EXPECT_LT(glm::distance(compose(meshes, {200, 150}).color(100, 75), far_color), 0.05f);
+}
+
 TEST(Compose, FieldEqualsMeshSurfaceAtPixelCentres) {
   const std::vector<StrokeMesh> meshes = test::make_random_domes(40, 11, 0.75f);
   const Relief relief = compose(meshes, {200, 150});
