@@ -1,8 +1,8 @@
 # relievo_mesh: the painted mesh (load, save, normals, curvature, vertex painting).
 # OpenMesh is confined to load_openmesh.cpp and tinygltf to load_gltf.cpp / glb_builder.cpp (GLB writing,
-# shared with the export stage).
+# shared with the export stage) and gltf_materials.cpp; stb_image to texture.cpp.
 relievo_add_library(mesh
   SOURCES mesh.cpp normals.cpp polygon_soup.cpp triangulate_polygon.cpp load.cpp load_openmesh.cpp load_ply.cpp load_off.cpp load_stl.cpp
-          load_gltf.cpp glb_builder.cpp save.cpp save_glb.cpp vertex_adjacency.cpp smooth_colors.cpp curvature.cpp paint.cpp paint_rules.cpp
+          load_gltf.cpp gltf_materials.cpp texture.cpp soup_appearance.cpp glb_builder.cpp save.cpp save_glb.cpp vertex_adjacency.cpp smooth_colors.cpp curvature.cpp paint.cpp paint_rules.cpp
   DEPENDS relievo_core glm::glm nlohmann_json::nlohmann_json)
-target_link_libraries(relievo_mesh PRIVATE OpenMeshCore TinyGLTF::TinyGLTF)
+target_link_libraries(relievo_mesh PRIVATE OpenMeshCore TinyGLTF::TinyGLTF PkgConfig::STB)

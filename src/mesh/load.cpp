@@ -60,6 +60,8 @@ nlohmann::json load_report_json(const LoadReport& report) {
           {"faces_dropped", report.faces_dropped},
           {"vertices_removed", report.vertices_removed},
           {"objects", report.objects},
+          {"materials", report.materials},
+          {"textures", report.textures},
           {"warnings", report.warnings}};
 }
 

@@ -25,6 +25,8 @@ struct LoadReport {
   bool had_normals = false;           ///< the file carried vertex normals (else computed, angle-weighted)
   size_t vertices_removed = 0;        ///< vertices no kept face refers to, removed
   uint32_t objects = 1;               ///< scene objects (glTF node/mesh instances; 1 for other formats)
+  size_t materials = 0;               ///< materials read (glTF materials, OBJ newmtl, PLY TextureFile)
+  size_t textures = 0;                ///< base-colour images decoded (failed ones are warnings instead)
   std::vector<std::string> warnings;  ///< non-fatal problems the reader reported, one line each
 };
 
@@ -51,7 +53,7 @@ std::string missing_colors_warning(const std::filesystem::path& path);
 
 /// The report as the "load" object of the commands' report.json: format, vertices, faces, had_colors,
 /// had_normals, polygons_triangulated, polygons_concave, polygons_not_simple, faces_dropped,
-/// vertices_removed, objects and warnings.
+/// vertices_removed, objects, materials, textures and warnings.
 nlohmann::json load_report_json(const LoadReport& report);
 
 }  // namespace relievo

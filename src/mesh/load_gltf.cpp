@@ -14,17 +14,12 @@
 #include <limits>
 
 #include "core/error.h"
+#include "mesh/gltf_materials.h"
 #include "mesh/polygon_soup.h"
 
 namespace relievo {
 
 namespace {
-
-// Images are not needed (only vertex colours are), so they are neither decoded nor required.
-bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
-                void*) {
-  return true;
-}
 
 std::string one_line(std::string text) {
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
@@ -110,7 +105,10 @@ double decode(const uint8_t* p, int component_type, bool normalized) {
 
 class GltfReader {
  public:
-  GltfReader(const tinygltf::Model& model, const std::string& file) : model_(model), file_(file) {}
+  GltfReader(const tinygltf::Model& model, const std::string& file, const GltfImages& images)
+      : model_(model), file_(file), texcoord_sets_(gltf_texcoord_sets(model)) {
+    images.read_materials(model, &soup_);
+  }
 
   PolygonSoup read() {
     const std::vector<int> roots = root_nodes();
@@ -238,11 +236,16 @@ class GltfReader {
       for (size_t i = 0; i < count; ++i) indices.push_back(i);
     }
 
+    const GltfPrimitiveAppearance appearance(
+        primitive, count, texcoord_sets_,
+        [this](int accessor, const std::string& name) { return read_accessor(accessor, {2}, false, name); }, file_,
+        what);
     const bool mirrored = glm::determinant(glm::dmat3(world)) < 0.0;  // a mirroring transform flips winding
     const auto add = [&](uint64_t a, uint64_t b, uint64_t c) {
       if (mirrored) std::swap(b, c);
       soup_.add_face({int64_t(base + a), int64_t(base + b), int64_t(base + c)});
       soup_.face_objects.push_back(object);
+      appearance.add_face(&soup_, a, b, c);
     };
     const size_t n = indices.size();
     if (mode == TINYGLTF_MODE_TRIANGLES) {
@@ -329,6 +332,7 @@ class GltfReader {
   const tinygltf::Model& model_;
   const std::string& file_;
   PolygonSoup soup_;
+  int texcoord_sets_ = 0;
   uint32_t next_object_ = 0;
   bool any_colors_ = false;
   bool all_normals_ = true;
@@ -340,10 +344,11 @@ PolygonSoup read_gltf(const std::vector<uint8_t>& bytes, const std::string& path
   if (bytes.size() > std::numeric_limits<unsigned int>::max())
     throw InputError(path, "file too large for the glTF reader");
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(&skip_image, nullptr);
+  GltfImages images(std::filesystem::path(path).parent_path());
+  images.attach(&loader);
   tinygltf::Model model;
   std::string error, warning;
-  const std::string base_dir = std::filesystem::path(path).parent_path().string();
+  const std::string& base_dir = images.base_dir();
   const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &error, &warning, bytes.data(),
                                                        unsigned(bytes.size()), base_dir)
                          : loader.LoadASCIIFromString(&model, &error, &warning,
@@ -356,7 +361,8 @@ PolygonSoup read_gltf(const std::vector<uint8_t>& bytes, const std::string& path
   for (const std::string& extension : model.extensionsRequired)
     if (extension == "KHR_draco_mesh_compression" || extension == "EXT_meshopt_compression")
       throw InputError(path, "requires the unsupported glTF extension " + extension);
-  PolygonSoup soup = GltfReader(model, path).read();
+  PolygonSoup soup = GltfReader(model, path, images).read();
+  warning = GltfImages::without_image_warnings(warning);
   if (!warning.empty()) soup.warnings.push_back(one_line(warning));
   return soup;
 }

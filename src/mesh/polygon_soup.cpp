@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "mesh/normals.h"
+#include "mesh/soup_appearance.h"
 #include "mesh/triangulate_polygon.h"
 
 namespace relievo {
@@ -50,6 +51,7 @@ LoadedMesh finish_polygon_soup(PolygonSoup soup, const std::string& file, const 
   report.warnings = soup.warnings;
   Mesh& mesh = result.mesh;
   const bool has_objects = !soup.face_objects.empty();
+  SoupAppearance appearance(soup, file);
 
   // Triangulate every face (fans for convex polygons, ear clipping for concave ones), checking its
   // indices and dropping degenerate triangles.
@@ -70,6 +72,7 @@ LoadedMesh finish_polygon_soup(PolygonSoup soup, const std::string& file, const 
                                    " vertices");
       polygon.push_back(uint32_t(index));
     }
+    if (!appearance.empty()) appearance.begin_face(face, start, polygon);
     start += size;
     split.clear();
     const PolygonShape shape = triangulate_polygon(soup.positions, polygon, split);
@@ -83,6 +86,7 @@ LoadedMesh finish_polygon_soup(PolygonSoup soup, const std::string& file, const 
       }
       mesh.triangles.push_back(t);
       if (has_objects) mesh.face_objects.push_back(soup.face_objects[face]);
+      if (!appearance.empty()) appearance.keep(t);
     }
   }
   if (report.polygons_not_simple > 0)
@@ -120,12 +124,15 @@ LoadedMesh finish_polygon_soup(PolygonSoup soup, const std::string& file, const 
                                          : glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
   }
   if (!normals_usable) mesh.normals = vertex_normals(mesh.positions, mesh.triangles);
+  appearance.finish(&soup, &mesh);
 
   report.vertices = mesh.positions.size();
   report.faces = mesh.triangles.size();
   report.had_colors = colors_present;
   report.had_normals = normals_usable;
   report.objects = mesh.object_count();
+  report.materials = mesh.materials.size();
+  report.textures = mesh.textures.size();
   return result;
 }
 

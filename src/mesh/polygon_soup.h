@@ -20,6 +20,12 @@ struct PolygonSoup {
   std::vector<int64_t> corners;        ///< vertex indices of all faces, face after face (unchecked)
   std::vector<uint32_t> face_sizes;    ///< #faces corner counts (>= 3 expected; fewer is an error)
   std::vector<uint32_t> face_objects;  ///< #faces object indices, or empty (all object 0)
+  /// Appearance (see Mesh): per texture-coordinate set, one (u, v) per entry of `corners` (top-left
+  /// origin), or empty; material index per face (-1 none), or empty; the materials and their textures.
+  std::vector<std::vector<glm::vec2>> corner_texcoords;
+  std::vector<int32_t> face_materials;
+  std::vector<MeshMaterial> materials;
+  std::vector<MeshTexture> textures;
   size_t faces_dropped = 0;            ///< faces the reader already discarded as degenerate
   std::vector<std::string> warnings;   ///< non-fatal reader messages, one line each
 

@@ -1,0 +1,244 @@
+#include "mesh/texture.h"
+
+#include <stb_image.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <system_error>
+
+namespace relievo {
+
+namespace {
+
+using Texel = glm::u8vec4;
+
+struct SrgbTables {
+  std::array<float, 256> to_linear{};
+  std::array<float, 255> thresholds{};  // linear value halfway (in sRGB) between code k and k + 1
+  SrgbTables() {
+    const auto decode = [](double s) { return s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4); };
+    for (int k = 0; k < 256; ++k) to_linear[size_t(k)] = float(decode(k / 255.0));
+    for (int k = 0; k < 255; ++k) thresholds[size_t(k)] = float(decode((k + 0.5) / 255.0));
+  }
+  // Encoding by table look-up rounds exactly as rounding the sRGB curve's value would.
+  uint8_t encode(float linear) const {
+    return uint8_t(std::upper_bound(thresholds.begin(), thresholds.end(), linear) - thresholds.begin());
+  }
+};
+
+const SrgbTables& srgb_tables() {
+  static const SrgbTables tables;
+  return tables;
+}
+
+std::string size_text(int w, int h) {
+  return std::to_string(w) + "x" + std::to_string(h);
+}
+
+// One level of the chain: each texel averages the 2×2 box above it in linear light; an odd side's last
+// texel takes in the extra row or column so that every texel of the level above counts.
+Image<Texel> halve(const Image<Texel>& src) {
+  const SrgbTables& t = srgb_tables();
+  const int w = std::max(1, src.width / 2), h = std::max(1, src.height / 2);
+  Image<Texel> dst(w, h);
+  for (int y = 0; y < h; ++y) {
+    const int y0 = std::min(2 * y, src.height - 1);
+    const int y1 = (y == h - 1) ? src.height - 1 : std::min(2 * y + 1, src.height - 1);
+    for (int x = 0; x < w; ++x) {
+      const int x0 = std::min(2 * x, src.width - 1);
+      const int x1 = (x == w - 1) ? src.width - 1 : std::min(2 * x + 1, src.width - 1);
+      glm::vec4 sum(0.0f);
+      int count = 0;
+      for (int sy = y0; sy <= y1; ++sy)
+        for (int sx = x0; sx <= x1; ++sx) {
+          const Texel& c = src(sx, sy);
+          sum += glm::vec4(t.to_linear[c.r], t.to_linear[c.g], t.to_linear[c.b], float(c.a) / 255.0f);
+          ++count;
+        }
+      sum /= float(count);
+      dst(x, y) = Texel(t.encode(sum.r), t.encode(sum.g), t.encode(sum.b),
+                        uint8_t(std::lround(std::clamp(sum.a, 0.0f, 1.0f) * 255.0f)));
+    }
+  }
+  return dst;
+}
+
+std::vector<Image<Texel>> mip_chain(const Image<Texel>& base) {
+  std::vector<Image<Texel>> levels;
+  const Image<Texel>* above = &base;
+  while (above->width > 1 || above->height > 1) {
+    levels.push_back(halve(*above));
+    above = &levels.back();
+  }
+  return levels;
+}
+
+// Texel index folded into [0, n) by the wrap mode; the coordinate has been brought near [0, n) already.
+int wrap_index(int i, int n, TextureWrap wrap) {
+  switch (wrap) {
+    case TextureWrap::clamp:
+      return std::clamp(i, 0, n - 1);
+    case TextureWrap::mirror: {
+      const int period = 2 * n;
+      int m = i % period;
+      if (m < 0) m += period;
+      return m < n ? m : period - 1 - m;
+    }
+    case TextureWrap::repeat:
+    default: {
+      int m = i % n;
+      return m < 0 ? m + n : m;
+    }
+  }
+}
+
+// Brings a coordinate into one period of its wrap mode, so that texel indices stay small integers
+// whatever the model's coordinates (and NaN reads as 0).
+float fold(float u, TextureWrap wrap) {
+  if (!std::isfinite(u)) return std::isnan(u) ? 0.0f : (u > 0.0f ? 1.0f : 0.0f);
+  switch (wrap) {
+    case TextureWrap::clamp:
+      return std::clamp(u, -1.0f, 2.0f);
+    case TextureWrap::mirror:
+      return u - 2.0f * std::floor(0.5f * u);
+    case TextureWrap::repeat:
+    default:
+      return u - std::floor(u);
+  }
+}
+
+glm::vec4 linear_texel(const Texel& c) {
+  const SrgbTables& t = srgb_tables();
+  return {t.to_linear[c.r], t.to_linear[c.g], t.to_linear[c.b], float(c.a) * (1.0f / 255.0f)};
+}
+
+}  // namespace
+
+float srgb8_to_linear(uint8_t value) {
+  return srgb_tables().to_linear[value];
+}
+
+DecodedTexture decode_texture(const uint8_t* data, size_t size) {
+  DecodedTexture result;
+  if (data == nullptr || size == 0) {
+    result.problem = "empty image data";
+    return result;
+  }
+  if (size > size_t(std::numeric_limits<int>::max())) {
+    result.problem = "image data too large";
+    return result;
+  }
+  int w = 0, h = 0, channels = 0;
+  if (!stbi_info_from_memory(data, int(size), &w, &h, &channels)) {
+    const char* reason = stbi_failure_reason();
+    result.problem = std::string("not a decodable PNG or JPEG image") + (reason ? std::string(" (") + reason + ")" : "");
+    return result;
+  }
+  if (w > kMaxTextureSide || h > kMaxTextureSide) {
+    result.problem = "image is " + size_text(w, h) + ", larger than the " + size_text(kMaxTextureSide, kMaxTextureSide) +
+                     " limit";
+    return result;
+  }
+  stbi_uc* pixels = stbi_load_from_memory(data, int(size), &w, &h, &channels, 4);
+  if (pixels == nullptr || w <= 0 || h <= 0) {
+    const char* reason = stbi_failure_reason();
+    if (pixels) stbi_image_free(pixels);
+    result.problem = std::string("image data could not be decoded") + (reason ? std::string(" (") + reason + ")" : "");
+    return result;
+  }
+  result.image.reset(w, h);
+  std::copy(pixels, pixels + size_t(w) * size_t(h) * 4, reinterpret_cast<uint8_t*>(result.image.pixels.data()));
+  stbi_image_free(pixels);
+  return result;
+}
+
+std::string texture_path_problem(const std::filesystem::path& folder, const std::string& reference) {
+  namespace fs = std::filesystem;
+  if (reference.empty()) return "empty texture path";
+  if (reference.find(':') != std::string::npos && reference.find("://") != std::string::npos)
+    return "texture '" + reference + "' is a URL; only files beside the model are read";
+  const fs::path path(reference);
+  if (path.is_absolute() || path.has_root_name() || path.has_root_directory() || reference.front() == '/' ||
+      reference.front() == '\\')
+    return "texture '" + reference + "' is an absolute path; only files inside the model's folder are read";
+  for (const fs::path& part : path)
+    if (part == "..") return "texture '" + reference + "' leaves the model's folder (\"..\"); refused";
+  std::error_code error;
+  const fs::path full = folder / path;
+  const fs::file_status status = fs::status(full, error);
+  if (error || !fs::exists(status)) return "texture '" + reference + "' not found (" + full.string() + ")";
+  if (!fs::is_regular_file(status)) return "texture '" + reference + "' is not a regular file";
+  return {};
+}
+
+DecodedTexture read_texture_file(const std::filesystem::path& folder, const std::string& reference) {
+  DecodedTexture result;
+  result.problem = texture_path_problem(folder, reference);
+  if (!result.ok()) return result;
+  std::ifstream in(folder / reference, std::ios::binary);
+  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in.good() && !in.eof()) {
+    result.problem = "texture '" + reference + "' could not be read";
+    return result;
+  }
+  result = decode_texture(bytes.data(), bytes.size());
+  if (!result.ok()) result.problem = "texture '" + reference + "': " + result.problem;
+  return result;
+}
+
+void build_mips(MeshTexture* texture) {
+  texture->mips = texture->image.empty() ? std::vector<Image<Texel>>() : mip_chain(texture->image);
+}
+
+TextureSampler::TextureSampler(const MeshTexture& texture, const MeshMaterial& material)
+    : wrap_s_(material.wrap_s), wrap_t_(material.wrap_t), mag_(material.mag_filter), min_(material.min_filter) {
+  levels_.push_back(&texture.image);
+  if (texture.mips.empty() && !texture.image.empty()) own_mips_ = mip_chain(texture.image);
+  for (const Image<Texel>& level : texture.mips.empty() ? own_mips_ : texture.mips) levels_.push_back(&level);
+  // KHR_texture_transform's T · R · S; rotating by +r maps (1, 0) to (cos r, −sin r) in uv, which is the
+  // extension's "counter-clockwise" with v pointing down (its example: offset (0, 1), rotation π/2 and
+  // scale ½ read the lower-left quadrant).
+  const TextureTransform& t = material.transform;
+  const float c = std::cos(t.rotation), s = std::sin(t.rotation);
+  linear_ = glm::mat2(c, -s, s, c) * glm::mat2(t.scale.x, 0.0f, 0.0f, t.scale.y);
+  offset_ = t.offset;
+}
+
+glm::vec4 TextureSampler::level_sample(int level, glm::vec2 uv, TextureFilter filter) const {
+  const Image<Texel>& image = *levels_[size_t(level)];
+  const int w = image.width, h = image.height;
+  const float u = fold(uv.x, wrap_s_) * float(w), v = fold(uv.y, wrap_t_) * float(h);
+  if (filter == TextureFilter::nearest) {
+    const int x = wrap_index(int(std::floor(u)), w, wrap_s_), y = wrap_index(int(std::floor(v)), h, wrap_t_);
+    return linear_texel(image(x, y));
+  }
+  const float fx = u - 0.5f, fy = v - 0.5f;
+  const float x0f = std::floor(fx), y0f = std::floor(fy);
+  const float tx = fx - x0f, ty = fy - y0f;
+  const int x0 = int(x0f), y0 = int(y0f);
+  const int xa = wrap_index(x0, w, wrap_s_), xb = wrap_index(x0 + 1, w, wrap_s_);
+  const int ya = wrap_index(y0, h, wrap_t_), yb = wrap_index(y0 + 1, h, wrap_t_);
+  const glm::vec4 a = linear_texel(image(xa, ya)), b = linear_texel(image(xb, ya));
+  const glm::vec4 c = linear_texel(image(xa, yb)), d = linear_texel(image(xb, yb));
+  return (a * (1.0f - tx) + b * tx) * (1.0f - ty) + (c * (1.0f - tx) + d * tx) * ty;
+}
+
+glm::vec4 TextureSampler::sample(glm::vec2 uv, glm::vec2 duv_dx, glm::vec2 duv_dy) const {
+  const glm::vec2 size(float(levels_[0]->width), float(levels_[0]->height));
+  const glm::vec2 p = transformed(uv);
+  const glm::vec2 dx = linear_ * duv_dx * size, dy = linear_ * duv_dy * size;
+  const float rho_squared = std::max(glm::dot(dx, dx), glm::dot(dy, dy));
+  // λ = log2 ρ; magnification (λ ≤ 0, or an unknown footprint) reads level 0 with the mag filter.
+  if (!(rho_squared > 1.0f)) return level_sample(0, p, mag_);
+  const float lod = std::min(0.5f * std::log2(rho_squared), float(levels_.size() - 1));
+  const int lower = int(lod);
+  const float blend = lod - float(lower);
+  const glm::vec4 a = level_sample(lower, p, min_);
+  if (blend <= 0.0f || lower + 1 >= int(levels_.size())) return a;
+  return a + (level_sample(lower + 1, p, min_) - a) * blend;
+}
+
+}  // namespace relievo
