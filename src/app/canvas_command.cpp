@@ -92,6 +92,7 @@ void run_canvas(const CanvasOptions& options) {
   const std::vector<std::pair<std::string, std::function<void(const std::filesystem::path&)>>> layers = {
       {"shade.png", [&](const std::filesystem::path& p) { write_png(p, srgb_image(canvas.shade)); }},
       {"albedo.png", [&](const std::filesystem::path& p) { write_png(p, srgb_image(canvas.albedo)); }},
+      {"target.png", [&](const std::filesystem::path& p) { write_png(p, srgb_image(canvas.target)); }},
       {"normal.png", [&](const std::filesystem::path& p) { write_png(p, normal_image(canvas)); }},
       {"depth.png",
        [&](const std::filesystem::path& p) { write_png16(p, depth_image(canvas, &nearest, &farthest)); }},
@@ -136,7 +137,7 @@ void run_canvas(const CanvasOptions& options) {
         {"triangles_culled", r.triangles_culled},
         {"triangles_clipped", r.triangles_clipped}}},
       {"images",
-       {{"colour", "shade.png and albedo.png are sRGB-encoded from the linear layers"},
+       {{"colour", "shade.png, albedo.png and target.png are sRGB-encoded from the linear layers"},
         {"depth_png_nearest", nearest},
         {"depth_png_farthest", farthest},
         {"silhouette_distance_png_scale_pixels", distance_scale}}},
@@ -144,6 +145,7 @@ void run_canvas(const CanvasOptions& options) {
        {{"load", load_ms},
         {"render", render_ms},
         {"raster", r.raster_ms},
+        {"appearance", r.appearance_ms},
         {"distance", r.distance_ms},
         {"write", write_ms},
         {"total", total.elapsed_ms()}}},
@@ -151,7 +153,7 @@ void run_canvas(const CanvasOptions& options) {
   write_json(dir / "report.json", report);
   progress.finish();
   announce(options.common, "wrote " + dir.string() +
-                               "/{shade,albedo,normal,depth,detail,silhouette_distance,tangent}.png"
+                               "/{shade,albedo,target,normal,depth,detail,silhouette_distance,tangent}.png"
                                " and report.json (" +
                                std::to_string(r.covered_pixels) + " pixels covered)");
 }
@@ -161,7 +163,7 @@ void run_canvas(const CanvasOptions& options) {
 void add_canvas_command(CLI::App& app) {
   auto options = std::make_shared<CanvasOptions>();
   CLI::App* cmd = app.add_subcommand("canvas",
-                                     "Render a model's G-buffer (shade, albedo, normal, depth, detail, "
+                                     "Render a model's G-buffer (shade, albedo, target, normal, depth, detail, "
                                      "silhouette distance, tangent) as PNG layers and report.json");
   cmd->add_option("MODEL", options->model, "Mesh file (OBJ, PLY, OFF, STL, glTF, GLB)")->required();
   cmd->add_option("-o,--output", options->output, "Output folder")->required();

@@ -1,5 +1,5 @@
 // relievo generate MODEL [-o DIR] [--style oil|clay|bronze|stone] [--size N] [--seed N] [--config FILE]
-//   [--yaw D --pitch D] [--light x,y,z] [--albedo vertex|base] [--base-color r,g,b] [--turntable N] [--split-groups] [--maps] [--solid [--width-mm W]]
+//   [--yaw D --pitch D] [--light x,y,z] [--albedo auto|texture|vertex|base] [--base-color r,g,b] [--turntable N] [--split-groups] [--maps] [--solid [--width-mm W]]
 //   [--quiet]
 // The main job: the whole pipeline into one folder (see export/generate.h for the files and report.json).
 // Parameters come from the style's built-in preset, then the --config file, then the flags given.
@@ -37,6 +37,13 @@ struct Flags {
   CLI::Option *style, *size, *seed, *config, *yaw, *pitch, *light, *albedo, *base_color, *turntable, *width_mm;
 };
 
+AlbedoSource parse_albedo_source(const std::string& name) {
+  if (name == "texture") return AlbedoSource::texture;
+  if (name == "vertex") return AlbedoSource::vertex;
+  if (name == "base") return AlbedoSource::base;
+  return AlbedoSource::automatic;
+}
+
 GenerateParams resolve_params(const GenerateCommandOptions& o, const Flags& f) {
   nlohmann::json config;
   if (f.config->count()) config = read_json(o.config);
@@ -53,11 +60,8 @@ GenerateParams resolve_params(const GenerateCommandOptions& o, const Flags& f) {
   if (f.yaw->count()) params.canvas.framing.yaw_degrees = o.yaw;
   if (f.pitch->count()) params.canvas.framing.pitch_degrees = o.pitch;
   if (f.light->count()) params.light_offset = {o.light[0], o.light[1], o.light[2]};
-  if (f.albedo->count()) params.canvas.albedo_source = o.albedo == "base" ? AlbedoSource::base : AlbedoSource::vertex;
-  if (f.base_color->count()) {
-    params.canvas.base_color = {o.base_color[0], o.base_color[1], o.base_color[2]};
-    if (!f.albedo->count()) params.canvas.albedo_source = AlbedoSource::base;
-  }
+  if (f.albedo->count()) params.canvas.albedo_source = parse_albedo_source(o.albedo);
+  if (f.base_color->count()) params.canvas.base_color = {o.base_color[0], o.base_color[1], o.base_color[2]};
   if (f.turntable->count()) params.turntable = o.turntable;
   if (o.split_groups) params.relief_glb.split_groups = true;
   if (o.maps) params.maps = true;
@@ -92,11 +96,12 @@ void add_generate_command(CLI::App& app) {
                      ->expected(3)
                      ->delimiter(',');
   flags->albedo = cmd->add_option("--albedo", options->albedo,
-                                  "Albedo of the canvas: vertex (the vertex colours) or base (one base colour; "
-                                  "the vertex colours then carry only the detail paint)")
-                      ->check(CLI::IsMember({"vertex", "base"}));
+                                  "Colours of the painting: auto (default: the base-colour texture, else the "
+                                  "material's colour, else --base-color), texture (the texture, else "
+                                  "--base-color), vertex (the vertex colours) or base (--base-color only)")
+                      ->check(CLI::IsMember({"auto", "texture", "vertex", "base"}));
   flags->base_color = cmd->add_option("--base-color", options->base_color,
-                                      "Linear RGB base colour r,g,b in [0, 1] (implies --albedo base)")
+                                      "Linear RGB colour r,g,b in [0, 1] where no material gives one")
                           ->expected(3)
                           ->delimiter(',')
                           ->check(CLI::Range(0.0f, 1.0f));

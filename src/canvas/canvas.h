@@ -16,8 +16,10 @@ inline constexpr int32_t kBackground = -1;
 struct Canvas {
   int width = 0;
   int height = 0;
-  Image<glm::vec3> shade;                ///< albedo × (ambient + Lambert), linear RGB
-  Image<glm::vec3> albedo;               ///< interpolated vertex colour, linear RGB
+  Image<glm::vec3> shade;                ///< the canvas light on the form: ambient + Lambert, grey, linear
+  Image<glm::vec3> albedo;               ///< the appearance: base colour (texture, material, base colour or
+                                         ///< vertex colour, see AlbedoSource), linear RGB
+  Image<glm::vec3> target;               ///< what a painter paints: albedo × shade, linear RGB
   Image<glm::vec3> normal;               ///< unit view-space normal (zero on background)
   Image<float> depth;                    ///< view-space distance along -z (camera units); +inf on background
   Image<float> detail;                   ///< interpolated red channel in [0, 1]; 0 on background

@@ -8,6 +8,7 @@
 #include <string>
 #include <type_traits>
 
+#include "canvas/appearance.h"
 #include "canvas/contour_field.h"
 #include "canvas/distance_transform.h"
 #include "canvas/raster.h"
@@ -119,7 +120,12 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
   canvas.normal.reset(w, h);
   canvas.shade.reset(w, h);
   canvas.albedo.reset(w, h);
+  canvas.target.reset(w, h);
   canvas.detail.reset(w, h);
+  const bool materials = (params.albedo_source == AlbedoSource::automatic ||
+                          params.albedo_source == AlbedoSource::texture) &&
+                         has_appearance(mesh);
+  if (materials) face_id_.reset(w, h, -1);
   const bool principal = params.principal_directions != nullptr;
   if (principal)
     canvas.principal_direction.reset(w, h);
@@ -146,12 +152,13 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
   // Locals, not members, in the fragment code: the compiler cannot keep a member in a register across
   // the float stores below (they might alias it).
   const float ambient = params.ambient, diffuse = params.diffuse;
-  const bool use_base_color = params.albedo_source == AlbedoSource::base;
+  const bool use_vertex_color = params.albedo_source == AlbedoSource::vertex;
   const glm::vec3 base_color = glm::clamp(params.base_color, 0.0f, 1.0f);
   const bool directional = params.directional_light;
   int32_t* out_object = canvas.object_id.pixels.data();
   glm::vec3 *out_normal = canvas.normal.pixels.data(), *out_albedo = canvas.albedo.pixels.data(),
-            *out_shade = canvas.shade.pixels.data();
+            *out_shade = canvas.shade.pixels.data(), *out_target = canvas.target.pixels.data();
+  int32_t* out_face = materials ? face_id_.pixels.data() : nullptr;
   float* out_detail = canvas.detail.pixels.data();
   glm::vec2* out_principal = principal ? canvas.principal_direction.pixels.data() : nullptr;
   const std::vector<glm::uvec3>& sorted = order_.sorted_triangles();
@@ -191,7 +198,8 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
           const glm::vec3 color = glm::clamp(b.x * c0 + b.y * c1 + b.z * c2, 0.0f, 1.0f);
           out_object[i] = object;
           out_normal[i] = normal;
-          out_albedo[i] = use_base_color ? base_color : color;
+          out_albedo[i] = use_vertex_color ? color : base_color;
+          if (out_face) out_face[i] = int32_t(f);
           out_detail[i] = color.r;
           if (out_principal)
             out_principal[i] = project_direction(
@@ -205,6 +213,14 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
       ++report.triangles_culled;
     else
       ++report.triangles_clipped;
+  }
+
+  if (materials) {
+    Stopwatch appearance_clock;
+    AppearanceParams appearance;
+    appearance.factors = params.albedo_source == AlbedoSource::automatic;
+    resolve_appearance(mesh, clip, face_id_, appearance, &canvas.albedo);
+    report.appearance_ms = appearance_clock.lap_ms();
   }
 
   // Finish the visible pixels in order: window depth → view depth (ndc z = (f + n) / (f - n) -
@@ -231,7 +247,9 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
       const glm::vec3 p(ndc_x * ray_x * view_depth, ndc_y * ray_y * view_depth, -view_depth);
       const glm::vec3 to_light = directional ? light_direction : glm::normalize(light - p);
       const float lambert = std::max(0.0f, glm::dot(out_normal[i], to_light));
-      out_shade[i] = out_albedo[i] * (ambient + diffuse * lambert);
+      const float light_amount = ambient + diffuse * lambert;
+      out_shade[i] = glm::vec3(light_amount);
+      out_target[i] = out_albedo[i] * light_amount;
     }
   }
   report.covered_pixels = covered;

@@ -16,10 +16,14 @@
 
 namespace relievo {
 
-/// Where the albedo (and so the shade and the strokes' colours) comes from.
+/// Where the albedo (and so the target and the strokes' colours) comes from. The vertex colours are the
+/// control channel (red = detail) and become colour only with `vertex`.
 enum class AlbedoSource {
-  vertex,  ///< the interpolated vertex colour (the red channel then tints the picture as well)
-  base,    ///< one base colour everywhere: the vertex colours carry only the detail paint in red
+  automatic,  ///< the material's base-colour texture × its factor where it has one, else the factor,
+              ///< else (no material) base_color
+  texture,    ///< the base-colour texture × factor where there is one, base_color everywhere else
+  vertex,     ///< the interpolated vertex colour (the red channel then tints the picture as well)
+  base,       ///< base_color everywhere, materials ignored
 };
 
 struct CanvasParams {
@@ -35,13 +39,14 @@ struct CanvasParams {
   bool directional_light = false;          ///< treat light_position as a direction (default: toward the
                                            ///< default point light from the target)
   float ambient = 0.25f;                   ///< ambient term of the shade, in [0, 1]
-  float diffuse = 0.75f;                   ///< weight of the Lambert term: shade = albedo × (ambient + diffuse·N·L)
+  float diffuse = 0.75f;                   ///< weight of the Lambert term: shade = ambient + diffuse·N·L,
+                                           ///< target = albedo × shade
   bool cull_back_faces = true;             ///< skip back faces (off: two-sided, normals flipped toward the eye)
   const std::vector<glm::vec3>* principal_directions = nullptr;  ///< optional #V model-space directions
                                            ///< (sign-free), projected into Canvas::principal_direction
   float depth_discontinuity = 0.05f;       ///< relative depth jump between neighbours that is a silhouette
-  AlbedoSource albedo_source = AlbedoSource::vertex;  ///< vertex colours or base_color as the albedo
-  glm::vec3 base_color{0.86f, 0.80f, 0.70f};  ///< linear RGB albedo when albedo_source is base
+  AlbedoSource albedo_source = AlbedoSource::automatic;  ///< see AlbedoSource
+  glm::vec3 base_color{0.86f, 0.80f, 0.70f};  ///< linear RGB albedo where no material gives one (see AlbedoSource)
 };
 
 /// Diagnostics of one render.
@@ -52,6 +57,7 @@ struct CanvasReport {
   size_t triangles_culled = 0;   ///< back faces skipped
   size_t triangles_clipped = 0;  ///< triangles entirely outside the view volume or degenerate on screen
   double raster_ms = 0.0;        ///< transform, visibility pass, attribute resolve and silhouettes
+  double appearance_ms = 0.0;    ///< of raster_ms: materials and texture sampling into the albedo
   double distance_ms = 0.0;      ///< distance transform, gradient and tangent
 };
 
@@ -62,7 +68,9 @@ struct CanvasResult {
 };
 
 /// Renders the G-buffer of a mesh. Missing colours count as grey 0.5 (detail 0.5); missing or mis-sized
-/// normals are replaced by face normals.
+/// normals are replaced by face normals. The albedo follows params.albedo_source; materials with
+/// base-colour textures are sampled with perspective-correct coordinates, bilinear within mip levels
+/// chosen from each pixel's footprint (see appearance.h).
 /// @throws InputError for an empty mesh, out-of-range indices, a zero-radius bounding sphere, a bad size
 ///         or a mis-sized principal_directions, and when the model covers no pixel of the canvas.
 CanvasResult render_canvas(const Mesh& mesh, const CanvasParams& params = {});
@@ -86,6 +94,7 @@ class CanvasRenderer {
   };
   std::vector<glm::vec4> clip_;
   std::vector<Vertex> vertices_;
+  Image<int32_t> face_id_;  ///< per-pixel face index, for the appearance pass of meshes with materials
   ScreenTileOrder order_;
 };
 

@@ -34,8 +34,11 @@ const EnumNames<FootprintShape> kShapes{
 const EnumNames<DirectionSource> kDirections{{{DirectionSource::contour, "contour"},
                                               {DirectionSource::gradient, "gradient"},
                                               {DirectionSource::curvature, "curvature"}}};
-const EnumNames<AlbedoSource> kAlbedos{{{AlbedoSource::vertex, "vertex"}, {AlbedoSource::base, "base"}}};
-const EnumNames<ColorSource> kColors{{{ColorSource::shade, "shade"}, {ColorSource::albedo, "albedo"}}};
+const EnumNames<AlbedoSource> kAlbedos{{{AlbedoSource::automatic, "auto"},
+                                        {AlbedoSource::texture, "texture"},
+                                        {AlbedoSource::vertex, "vertex"},
+                                        {AlbedoSource::base, "base"}}};
+const EnumNames<ColorSource> kColors{{{ColorSource::target, "target"}, {ColorSource::albedo, "albedo"}}};
 
 // Writes every visited field into a JSON object tree.
 class Writer {
@@ -292,6 +295,9 @@ GenerateParams style_preset(Style style) {
   p.relief_glb.canvas_color = p.compose.canvas_color;
   // Reliefs stand ~50× higher than impasto: a higher light keeps their shadows from swallowing the relief.
   if (is_relief(style)) p.light_offset = {-0.8f, 0.6f, 1.2f};
+  // A painting has the canvas light painted in; a relief is relit, so it takes the unlit colour, which its
+  // material then tints.
+  p.strokes.shape.color = is_relief(style) ? ColorSource::albedo : ColorSource::target;
   return p;
 }
 

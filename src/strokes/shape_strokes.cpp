@@ -22,7 +22,7 @@ void require_layer(const Image<T>& layer, const Canvas& canvas, const char* name
 
 void validate(const Canvas& canvas, const ShapeParams& p) {
   require_layer(canvas.object_id, canvas, "object_id");
-  require_layer(canvas.shade, canvas, "shade");
+  require_layer(canvas.target, canvas, "target");
   require_layer(canvas.silhouette_distance, canvas, "silhouette_distance");
   require_layer(canvas.tangent, canvas, "tangent");
   if (p.color == ColorSource::albedo) require_layer(canvas.albedo, canvas, "albedo");
@@ -81,7 +81,7 @@ class Shaper {
  public:
   Shaper(const Canvas& canvas, const ShapeParams& params) : canvas_(canvas), params_(params) {
     luminance_ = Image<float>(canvas.width, canvas.height);
-    for (size_t i = 0; i < luminance_.pixels.size(); ++i) luminance_.pixels[i] = luminance(canvas.shade.pixels[i]);
+    for (size_t i = 0; i < luminance_.pixels.size(); ++i) luminance_.pixels[i] = luminance(canvas.target.pixels[i]);
     if (params.blur_radius > 0.0f) blur_.emplace(color_layer(), canvas.object_id);
     const int r = params.direction_window;
     const float sigma = std::max(1.0f, 0.5f * float(r));
@@ -109,7 +109,7 @@ class Shaper {
 
  private:
   const Image<glm::vec3>& color_layer() const {
-    return params_.color == ColorSource::albedo ? canvas_.albedo : canvas_.shade;
+    return params_.color == ColorSource::albedo ? canvas_.albedo : canvas_.target;
   }
 
   bool same_object(int x, int y, int32_t object) const {

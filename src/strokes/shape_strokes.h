@@ -18,12 +18,13 @@ enum class DirectionSource {
   curvature,  ///< the canvas `principal_direction` layer (projected principal curvature directions)
 };
 
-/// Which canvas colour a stroke takes.
-enum class ColorSource { shade, albedo };
+/// Which canvas colour a stroke takes: the lit appearance (painting: the shading painted in) or the
+/// unlit base colour (reliefs, whose own relighting gives the shading).
+enum class ColorSource { target, albedo };
 
 struct ShapeParams {
   DirectionSource direction = DirectionSource::contour;
-  ColorSource color = ColorSource::shade;
+  ColorSource color = ColorSource::target;
   float weight_epsilon = 1.0f;  ///< px: weight = 1 / (ε + silhouette distance); > 0
   float size_min = 12.0f;       ///< px: stroke size where detail = 1
   float size_max = 40.0f;       ///< px: stroke size where detail = 0; >= size_min
@@ -55,9 +56,9 @@ struct ShapeResult {
 ///    Where the chosen field is undefined (zero), the contour tangent is used; where that is undefined
 ///    too, the distance gradient turned 90° averaged over a 5×5 window, else (1, 0).
 ///  - weight = 1 / (ε + silhouette_distance), interpolated bilinearly;
-///  - color = shade or albedo at the pixel (or the detail-masked blur of it);
+///  - color = target or albedo at the pixel (or the detail-masked blur of it);
 ///  - length = 0.5 + (length_max − 0.5) · min(1, |∇luminance| / gradient_full), where the gradient is
-///    a central difference of the shade's luminance over pixels of the same object; width = 1 − length;
+///    a central difference of the target's luminance over pixels of the same object; width = 1 − length;
 ///  - size = lerp(size_max, size_min, detail) px; object = object_id; detail = the seed's detail.
 /// @throws InputError when a layer it needs is missing or not width × height (principal_direction only
 ///         for DirectionSource::curvature), or the params are out of range.

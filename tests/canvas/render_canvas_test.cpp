@@ -138,6 +138,7 @@ TEST(RenderCanvas, DetailEqualsTheRedChannelAtVertices) {
   const Mesh grid = grid_on_pixel_centres(camera, 4, &rng);
   CanvasParams params;
   params.camera = camera;
+  params.albedo_source = AlbedoSource::vertex;
   const CanvasResult result = render_canvas(grid, params);
   // Vertices on the right and bottom rim sit on edges the fill rule does not own; check the others.
   const int nx = camera.width / 4 - 1, ny = camera.height / 4 - 1;
@@ -202,7 +203,8 @@ TEST(RenderCanvas, LayersAreConsistent) {
       const float detail = c.detail(x, y);
       EXPECT_TRUE(detail >= 0.0f && detail <= 1.0f);
       for (int k = 0; k < 3; ++k)
-        EXPECT_LE(c.shade(x, y)[k], c.albedo(x, y)[k] * (params.ambient + params.diffuse) + 1e-5f);
+        EXPECT_LE(c.target(x, y)[k], c.albedo(x, y)[k] * (params.ambient + params.diffuse) + 1e-5f);
+      EXPECT_LE(c.shade(x, y).r, params.ambient + params.diffuse + 1e-5f);
     }
   EXPECT_EQ(covered, result.report.covered_pixels);
   // Sphere depth: between the camera distance minus and plus the radius.

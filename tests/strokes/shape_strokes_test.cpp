@@ -153,7 +153,7 @@ TEST(ShapeStrokes, LengthWidthSizeColourObjectFollowTheCanvas) {
     EXPECT_LE(s.length, 0.9f + 1e-6f);
     EXPECT_FLOAT_EQ(s.width, 1.0f - s.length);
     EXPECT_NEAR(s.size, 30.0f - 20.0f * seeds[i].detail, 1e-4f);
-    EXPECT_EQ(s.color, c.shade(x, y));
+    EXPECT_EQ(s.color, c.target(x, y));
     EXPECT_EQ(s.object, c.object_id(x, y));
     EXPECT_EQ(s.detail, seeds[i].detail);
     long_seen = long_seen || s.length > 0.6f;
@@ -169,7 +169,7 @@ TEST(ShapeStrokes, GradientDirectionRunsAlongImageEdges) {
   // Shade varies with x only: the edges (isophotes) are vertical, so strokes are vertical.
   Canvas c = test::make_disc_canvas(160, 160, {{{80.0f, 80.0f}, 70.0f, 0}});
   for (int y = 0; y < c.height; ++y)
-    for (int x = 0; x < c.width; ++x) c.shade(x, y) = glm::vec3(float(x) / 160.0f);
+    for (int x = 0; x < c.width; ++x) c.target(x, y) = glm::vec3(float(x) / 160.0f);
   ShapeParams params;
   params.direction = DirectionSource::gradient;
   const ShapeResult r = shape_strokes(c, seeds_on(c), params);
@@ -178,7 +178,7 @@ TEST(ShapeStrokes, GradientDirectionRunsAlongImageEdges) {
   EXPECT_GE(double(vertical), 0.99 * double(r.strokes.size()));
   EXPECT_EQ(r.report.fallback_directions, 0u);
   // A flat image has no gradient: every stroke falls back to the contour.
-  for (auto& p : c.shade.pixels) p = glm::vec3(0.5f);
+  for (auto& p : c.target.pixels) p = glm::vec3(0.5f);
   const ShapeResult flat = shape_strokes(c, seeds_on(c), params);
   EXPECT_EQ(flat.report.fallback_directions, flat.strokes.size());
   EXPECT_GE(fraction_concentric(flat.strokes, c, {80.0f, 80.0f}, 6.0f), 0.95);
@@ -203,7 +203,7 @@ TEST(ShapeStrokes, BlurAbstractsLowDetailColoursOnly) {
                                     [](float x, float) { return x < 100.0f ? 0.0f : 1.0f; });
   for (int y = 0; y < c.height; ++y)
     for (int x = 0; x < c.width; ++x)
-      if (c.covered(x, y)) c.shade(x, y) = glm::vec3(((x / 2 + y / 2) % 2) ? 1.0f : 0.0f);
+      if (c.covered(x, y)) c.target(x, y) = glm::vec3(((x / 2 + y / 2) % 2) ? 1.0f : 0.0f);
   const std::vector<Seed> seeds = seeds_on(c);
   ShapeParams params;
   params.blur_radius = 8.0f;

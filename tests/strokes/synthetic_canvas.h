@@ -20,13 +20,14 @@ struct Disc {
 };
 
 /// A canvas of disjoint discs, each shaded as a sphere lit from the upper left. detail(x, y) gives the
-/// red channel at pixel centres (default 0.5). Background: object kBackground, detail 0, shade black.
+/// red channel at pixel centres (default 0.5). Background: object kBackground, detail 0, shade and target black.
 inline Canvas make_disc_canvas(int width, int height, const std::vector<Disc>& discs,
                                const std::function<float(float, float)>& detail = {}) {
   Canvas c;
   c.width = width;
   c.height = height;
   c.shade = Image<glm::vec3>(width, height, glm::vec3(0.0f));
+  c.target = Image<glm::vec3>(width, height, glm::vec3(0.0f));
   c.albedo = Image<glm::vec3>(width, height, glm::vec3(0.0f));
   c.normal = Image<glm::vec3>(width, height, glm::vec3(0.0f));
   c.depth = Image<float>(width, height, std::numeric_limits<float>::infinity());
@@ -74,7 +75,9 @@ inline Canvas make_disc_canvas(int width, int height, const std::vector<Disc>& d
       c.albedo(x, y) = albedo;
       c.normal(x, y) = n;
       c.depth(x, y) = 10.0f - n.z * inside->radius * 0.01f;
-      c.shade(x, y) = albedo * (0.2f + 0.8f * std::max(0.0f, glm::dot(n, light)));
+      const float lit = 0.2f + 0.8f * std::max(0.0f, glm::dot(n, light));
+      c.shade(x, y) = glm::vec3(lit);
+      c.target(x, y) = albedo * lit;
     }
   // Silhouette pixels: covered pixels with a 4-neighbour of another object.
   for (int y = 0; y < height; ++y)
