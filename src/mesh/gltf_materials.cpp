@@ -18,33 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// tinygltf asks for a file's existence before reading it, for buffers and images alike; both answer
-// only for regular files inside the model's folder reached without "..", so nothing outside is read.
-struct ConfinedFiles {
-  static bool exists(const std::string& path, void* user) {
-    const fs::path& folder = *static_cast<const fs::path*>(user);
-    const fs::path candidate(path);
-    for (const fs::path& part : candidate)
-      if (part == "..") return false;
-    const fs::path relative = candidate.lexically_normal().lexically_relative(folder.lexically_normal());
-    if (relative.empty() || *relative.begin() == "..") return false;
-    std::error_code error;
-    return fs::is_regular_file(fs::symlink_status(candidate, error)) && !error;
-  }
-  static std::string expand(const std::string& path, void*) { return path; }  // no shell expansion
-  static bool read(std::vector<unsigned char>* out, std::string* error, const std::string& path, void* user) {
-    if (!exists(path, user)) {
-      if (error) *error = "not a regular file inside the model's folder";
-      return false;
-    }
-    return tinygltf::ReadWholeFile(out, error, path, nullptr);
-  }
-  static bool write(std::string* error, const std::string&, const std::vector<unsigned char>&, void*) {
-    if (error) *error = "writing is not supported";
-    return false;
-  }
-};
-
 TextureWrap wrap_mode(int gl) {
   switch (gl) {
     case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE:
@@ -111,9 +84,7 @@ glm::vec4 base_color_factor(const std::vector<double>& factor) {
 
 }  // namespace
 
-GltfImages::GltfImages(fs::path folder) : folder_(folder.empty() ? fs::path(".") : std::move(folder)) {
-  base_dir_ = folder_.string();
-}
+GltfImages::GltfImages(fs::path folder) : folder_(folder.empty() ? fs::path(".") : std::move(folder)) {}
 
 bool GltfImages::capture(void* self, int index, const unsigned char* bytes, int size) {
   GltfImages& images = *static_cast<GltfImages*>(self);
@@ -132,9 +103,6 @@ void GltfImages::attach(tinygltf::TinyGLTF* loader) {
         return capture(self, index, bytes, size);
       },
       this);
-  tinygltf::FsCallbacks files{&ConfinedFiles::exists, &ConfinedFiles::expand, &ConfinedFiles::read,
-                              &ConfinedFiles::write, &folder_};
-  loader->SetFsCallbacks(files);
 }
 
 std::vector<uint8_t> GltfImages::image_bytes(const tinygltf::Model& model, int index, std::string* problem) const {
@@ -254,11 +222,13 @@ GltfPrimitiveAppearance::GltfPrimitiveAppearance(const tinygltf::Primitive& prim
 }
 
 void GltfPrimitiveAppearance::add_face(PolygonSoup* soup, uint64_t a, uint64_t b, uint64_t c) const {
-  if (!soup->materials.empty()) soup->face_materials.push_back(material_);
+  if (!soup->materials.empty()) soup->face_materials.push_back(material_ < 0 ? UINT32_MAX : uint32_t(material_));
   if (texcoords_.empty()) return;
-  soup->corner_texcoords.resize(texcoords_.size());
-  for (size_t set = 0; set < texcoords_.size(); ++set)
-    for (uint64_t v : {a, b, c}) soup->corner_texcoords[set].push_back(texcoords_[set][v]);
+  soup->extra_corner_texcoords.resize(texcoords_.size() - 1);
+  for (size_t set = 0; set < texcoords_.size(); ++set) {
+    std::vector<glm::vec2>& out = set == 0 ? soup->corner_texcoords : soup->extra_corner_texcoords[set - 1];
+    for (uint64_t v : {a, b, c}) out.push_back(texcoords_[set][v]);
+  }
 }
 
 }  // namespace relievo

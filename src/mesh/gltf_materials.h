@@ -1,7 +1,7 @@
 // gltf_materials: the appearance part of the glTF reader (internal to src/mesh, used by load_gltf.cpp):
-// images captured instead of decoded by tinygltf, external files confined to the model's folder, the
-// materials' base colours and textures, and the per-corner texture coordinates and per-face materials
-// of each primitive.
+// images captured instead of decoded by tinygltf, the materials' base colours and textures, and the
+// per-corner texture coordinates and per-face materials of each primitive. (load_gltf.cpp confines
+// tinygltf's file access to the model's folder.)
 #pragma once
 
 #include <cstdint>
@@ -20,8 +20,7 @@ struct Primitive;
 
 namespace relievo {
 
-/// The images of one glTF file as tinygltf hands them over (undecoded), and the file-system rule for
-/// external files: only regular files inside the model's folder, reached without "..".
+/// The images of one glTF file as tinygltf hands them over (undecoded).
 class GltfImages {
  public:
   /// @param folder  the model's folder ("" for the working directory)
@@ -29,10 +28,8 @@ class GltfImages {
   GltfImages(const GltfImages&) = delete;
   GltfImages& operator=(const GltfImages&) = delete;
 
-  /// Installs the image capture and the confined file-system callbacks (buffers obey the same rule).
+  /// Installs the image capture on the loader (instead of tinygltf's decoder).
   void attach(tinygltf::TinyGLTF* loader);
-  /// The folder as given to tinygltf as its base directory.
-  const std::string& base_dir() const { return base_dir_; }
 
   /// Reads the materials and decodes the images they use into soup->materials and soup->textures. An
   /// image that is missing, refused, unreadable, undecodable or too large becomes one warning in
@@ -48,7 +45,6 @@ class GltfImages {
   std::vector<uint8_t> image_bytes(const tinygltf::Model& model, int index, std::string* problem) const;
 
   std::filesystem::path folder_;
-  std::string base_dir_;
   std::vector<std::vector<uint8_t>> captured_;  // by image index: bytes of data-URI and external images
 };
 

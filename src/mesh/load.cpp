@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "mesh/obj_materials.h"
 #include "mesh/polygon_soup.h"
 
 namespace relievo {
@@ -35,8 +36,10 @@ LoadedMesh load_mesh(const std::filesystem::path& path) {
 
   const std::string format = extension.substr(1);
   PolygonSoup soup;
-  if (format == "obj")
+  if (format == "obj") {
     soup = read_obj(bytes, file);
+    read_obj_materials(path.parent_path(), &soup);
+  }
   else if (format == "ply")
     soup = read_ply(bytes, file);
   else if (format == "off")

@@ -8,15 +8,18 @@
 namespace relievo {
 
 SoupAppearance::SoupAppearance(const PolygonSoup& soup, const std::string& file) {
+  const auto check = [&](const std::vector<glm::vec2>& set) {
+    if (set.size() != soup.corners.size())
+      throw InputError(file, "texture coordinates for " + std::to_string(set.size()) + " of " +
+                                 std::to_string(soup.corners.size()) + " face corners");
+    sets_.push_back(&set);
+  };
   if (!soup.corner_texcoords.empty()) {
-    for (const std::vector<glm::vec2>& set : soup.corner_texcoords)
-      if (set.size() != soup.corners.size())
-        throw InputError(file, "texture coordinates for " + std::to_string(set.size()) + " of " +
-                                   std::to_string(soup.corners.size()) + " face corners");
-    texcoords_ = &soup.corner_texcoords;
-    corner_texcoords_.resize(soup.corner_texcoords.size());
+    check(soup.corner_texcoords);
+    for (const std::vector<glm::vec2>& set : soup.extra_corner_texcoords) check(set);
+    corner_texcoords_.resize(sets_.size());
   }
-  if (!soup.face_materials.empty()) {
+  if (!soup.face_materials.empty() && !soup.materials.empty()) {
     if (soup.face_materials.size() != soup.face_sizes.size())
       throw InputError(file, "materials for " + std::to_string(soup.face_materials.size()) + " of " +
                                  std::to_string(soup.face_sizes.size()) + " faces");
@@ -31,8 +34,11 @@ void SoupAppearance::begin_face(size_t face, size_t first_corner, std::span<cons
 }
 
 void SoupAppearance::keep(const glm::uvec3& triangle) {
-  if (materials_) face_materials_.push_back((*materials_)[face_]);
-  if (!texcoords_) return;
+  if (materials_) {
+    const uint32_t m = (*materials_)[face_];
+    face_materials_.push_back(m == UINT32_MAX || m > uint32_t(INT32_MAX) ? -1 : int32_t(m));
+  }
+  if (sets_.empty()) return;
   // The triangle's corners are corners of the face: find each one's position in it (the first one with
   // that vertex; a face that visits a vertex twice cannot tell its two corners apart).
   std::array<size_t, 3> corner{};
@@ -40,8 +46,8 @@ void SoupAppearance::keep(const glm::uvec3& triangle) {
     const auto it = std::find(polygon_.begin(), polygon_.end(), triangle[k]);
     corner[size_t(k)] = first_corner_ + size_t(it == polygon_.end() ? 0 : it - polygon_.begin());
   }
-  for (size_t set = 0; set < texcoords_->size(); ++set) {
-    const std::vector<glm::vec2>& uv = (*texcoords_)[set];
+  for (size_t set = 0; set < sets_.size(); ++set) {
+    const std::vector<glm::vec2>& uv = *sets_[set];
     corner_texcoords_[set].push_back({uv[corner[0]], uv[corner[1]], uv[corner[2]]});
   }
 }

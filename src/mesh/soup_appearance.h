@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <span>
+#include <vector>
 #include <string>
 
 #include "mesh/polygon_soup.h"
@@ -18,7 +19,7 @@ class SoupAppearance {
   /// @throws InputError when the soup's appearance arrays do not match its faces and corners.
   SoupAppearance(const PolygonSoup& soup, const std::string& file);
 
-  bool empty() const { return texcoords_ == nullptr && materials_ == nullptr; }
+  bool empty() const { return sets_.empty() && materials_ == nullptr; }
   /// The face about to be split: its index, the offset of its first corner and its vertex indices.
   void begin_face(size_t face, size_t first_corner, std::span<const uint32_t> polygon);
   /// A triangle of the current face (vertex indices, each one of the face's corners).
@@ -29,8 +30,8 @@ class SoupAppearance {
   void finish(PolygonSoup* soup, Mesh* mesh);
 
  private:
-  const std::vector<std::vector<glm::vec2>>* texcoords_ = nullptr;
-  const std::vector<int32_t>* materials_ = nullptr;
+  std::vector<const std::vector<glm::vec2>*> sets_;  // the soup's texture-coordinate sets, set 0 first
+  const std::vector<uint32_t>* materials_ = nullptr;
   size_t face_ = 0, first_corner_ = 0;
   std::span<const uint32_t> polygon_;
   std::vector<std::vector<std::array<glm::vec2, 3>>> corner_texcoords_;
