@@ -9,7 +9,10 @@
 #include "canvas/appearance.h"
 #include "canvas/render_canvas.h"
 #include "helpers.h"
+#include "mesh/load.h"
 #include "mesh/texture.h"
+#include "mesh/mesh_test_files.h"
+#include "mesh/textured_gltf.h"
 #include "texture_helpers.h"
 
 namespace relievo {
@@ -169,6 +172,41 @@ TEST(Appearance, TargetIsAlbedoTimesTheCanvasLight) {
       EXPECT_EQ(c.target(x, y), c.albedo(x, y) * light);
     }
   EXPECT_GT(covered, 1000u);
+}
+
+}  // namespace
+}  // namespace relievo
+
+namespace relievo {
+namespace {
+
+// The checkerboard quad as glTF and as OBJ (with OBJ's flipped v and per-face materials): the painted
+// albedo shows every cell's colour.
+TEST(Appearance, LoadedGltfAndObjQuadsShowEveryCell) {
+  const auto dir = test::output_dir("appearance_loaded");
+  write_png(dir / "checker.png", test::checkerboard());
+  test::GltfTestBuilder b;
+  const int mesh = test::add_textured_quad(b, true);
+  b.add("images", {{"uri", "checker.png"}});
+  b.add("textures", {{"source", 0}});
+  b.add("materials", test::textured_material(0));
+  b.add("materials", test::textured_material(0));
+  b.primitive(mesh, 0)["material"] = 0;
+  b.primitive(mesh, 1)["material"] = 1;
+  test::write_text(dir / "quad.gltf", b.text({b.node({{"mesh", mesh}})}));
+  test::write_text(dir / "quad.mtl", "newmtl a\nKd 1 1 1\nmap_Kd checker.png\nnewmtl b\nKd 1 1 1\nmap_Kd checker.png\n");
+  test::write_text(dir / "quad.obj",
+                   "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+                   "usemtl a\nf 1/1 2/2 3/3\nusemtl b\nf 1/1 3/3 4/4\n");
+  for (const char* name : {"quad.gltf", "quad.obj"}) {
+    const LoadedMesh loaded = load_mesh(dir / name);
+    ASSERT_EQ(loaded.mesh.materials.size(), 2u) << name;
+    EXPECT_EQ(loaded.mesh.face_materials, std::vector<int32_t>({0, 1})) << name;
+    CanvasParams params;
+    params.camera = front_camera(128);
+    SCOPED_TRACE(name);
+    expect_cells(render_canvas(loaded.mesh, params), 1.0f, cell_color);
+  }
 }
 
 }  // namespace

@@ -169,3 +169,59 @@ TEST(LoadMaterials, UndecodableTextureIsAWarning) {
 
 }  // namespace
 }  // namespace relievo
+
+namespace relievo {
+namespace {
+
+// The quad [-1, 1]² as OBJ: vt with OBJ's bottom-left origin, two faces with two materials.
+std::string quad_obj(const std::string& library) {
+  return "mtllib " + library +
+         "\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+         "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+         "usemtl checker\nf 1/1 2/2 3/3\nusemtl plain\nf 1/1 3/3 4/4\n";
+}
+
+TEST(LoadMaterials, ObjMtlKdAndMapKdWithTheVFlipped) {
+  const auto dir = test::output_dir("materials_obj");
+  std::filesystem::create_directories(dir / "maps");
+  write_png(dir / "maps" / "checker board.png", test::checkerboard());
+  test::write_text(dir / "quad materials.mtl",
+                   "newmtl checker\nKd 1 1 1\nmap_Kd -s 1 1 1 -bm 0.5 maps/checker board.png\n"
+                   "newmtl plain\nKd 0.8 0.1 0.1\n");
+  const LoadedMesh loaded = load_mesh(test::write_text(dir / "quad.obj", quad_obj("quad materials.mtl")));
+  const Mesh& m = loaded.mesh;
+  ASSERT_EQ(m.materials.size(), 2u);
+  EXPECT_EQ(m.materials[0].name, "checker");
+  ASSERT_EQ(m.materials[0].texture, 0);
+  EXPECT_EQ(m.materials[1].texture, -1);
+  EXPECT_NEAR(m.materials[1].base_color.r, 0.8f, 1e-6f);
+  EXPECT_EQ(m.face_materials, std::vector<int32_t>({0, 1}));
+  ASSERT_EQ(m.textures.size(), 1u);
+  EXPECT_EQ(m.textures[0].image.pixels, test::checkerboard().pixels);
+  ASSERT_EQ(m.corner_texcoords.size(), 1u);
+  for (size_t f = 0; f < 2; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const glm::vec3 p = m.positions[m.triangles[f][k]];
+      EXPECT_EQ(m.corner_texcoords[0][f][size_t(k)], glm::vec2(0.5f * (p.x + 1.0f), 0.5f * (1.0f - p.y)));
+    }
+  // The skipped map options are one warning.
+  ASSERT_EQ(loaded.report.warnings.size(), 1u);
+  EXPECT_NE(loaded.report.warnings[0].find("-s, -bm"), std::string::npos) << loaded.report.warnings[0];
+}
+
+TEST(LoadMaterials, ObjMissingLibraryAndTextureAreWarnings) {
+  const auto dir = test::output_dir("materials_obj_missing");
+  const LoadedMesh no_library = load_mesh(test::write_text(dir / "a.obj", quad_obj("nowhere.mtl")));
+  EXPECT_TRUE(no_library.mesh.materials.empty());
+  EXPECT_FALSE(no_library.report.warnings.empty());
+  test::write_text(dir / "b.mtl", "newmtl checker\nKd 0.5 0.5 0.5\nmap_Kd ../escape.png\nnewmtl plain\n");
+  const LoadedMesh refused = load_mesh(test::write_text(dir / "b.obj", quad_obj("b.mtl")));
+  ASSERT_EQ(refused.mesh.materials.size(), 2u);
+  EXPECT_EQ(refused.mesh.materials[0].texture, -1);
+  EXPECT_EQ(refused.mesh.materials[0].base_color, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+  ASSERT_EQ(refused.report.warnings.size(), 1u);
+  EXPECT_NE(refused.report.warnings[0].find(".."), std::string::npos);
+}
+
+}  // namespace
+}  // namespace relievo
