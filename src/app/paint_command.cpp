@@ -1,4 +1,4 @@
-// relievo paint MODEL --rules RULES.json -o OUT.(ply|glb) [--smooth N] [--quiet]: paints a model's vertex
+// relievo paint MODEL --rules RULES.json -o OUT.(ply|glb|obj) [--smooth N] [--quiet]: paints a model's vertex
 // colours (the red channel: detail / outline weight) by the rules of a JSON file and writes the result.
 #include <algorithm>
 #include <cctype>
@@ -31,8 +31,8 @@ void run_paint(const PaintOptions& options) {
   std::string extension = std::filesystem::path(options.output).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return char(std::tolower(c)); });
-  if (extension != ".ply" && extension != ".glb")
-    throw UsageError("-o " + options.output + ": the output must be a .ply or .glb file");
+  if (extension != ".ply" && extension != ".glb" && extension != ".obj")
+    throw UsageError("-o " + options.output + ": the output must be a .ply, .glb or .obj file");
 
   const Verbosity verbosity{options.common.quiet};
   Progress progress("paint", progress_wanted(options.common.quiet));
@@ -71,7 +71,7 @@ void add_paint_command(CLI::App& app) {
   cmd->add_option("MODEL", options->model, "Mesh file (OBJ, PLY, OFF, STL, glTF, GLB)")->required();
   cmd->add_option("--rules", options->rules, "Paint rules (JSON; see src/mesh/paint.h or models/README.md)")
       ->required();
-  cmd->add_option("-o,--output", options->output, "Painted mesh to write: .ply (binary) or .glb")->required();
+  cmd->add_option("-o,--output", options->output, "Painted mesh to write: .ply (binary), .glb or .obj (keeps texture coordinates and materials, with its .mtl)")->required();
   cmd->add_option("--smooth", options->smooth,
                   "Umbrella smoothing passes of the painted colours (overrides the rules "
                   "file's \"smooth\")")

@@ -40,8 +40,10 @@ LoadedMesh load_mesh(const std::filesystem::path& path) {
     soup = read_obj(bytes, file);
     read_obj_materials(path.parent_path(), &soup);
   }
-  else if (format == "ply")
+  else if (format == "ply") {
     soup = read_ply(bytes, file);
+    read_ply_materials(path.parent_path(), &soup);
+  }
   else if (format == "off")
     soup = read_off(bytes, file);
   else if (format == "stl")

@@ -38,6 +38,7 @@ struct PlyHeader {
   PlyFormat format = PlyFormat::ascii;
   std::vector<PlyElement> elements;
   size_t body_start = 0;
+  std::vector<std::string> texture_files;  // `comment TextureFile NAME` (MeshLab's convention)
 };
 
 size_t type_size(PlyType type) {
@@ -91,9 +92,18 @@ PlyHeader parse_header(std::string_view text, const std::string& file) {
   for (int line_number = 2;; ++line_number) {
     const size_t end = text.find('\n', position);
     if (end == std::string_view::npos) throw InputError(file, "truncated PLY header (no end_header line)");
-    const std::vector<std::string_view> w = words(text.substr(position, end - position));
+    const std::string_view line = text.substr(position, end - position);
+    const std::vector<std::string_view> w = words(line);
     position = end + 1;
     const std::string where = "PLY header line " + std::to_string(line_number) + ": ";
+    if (w.size() >= 3 && w[0] == "comment" && w[1] == "TextureFile") {
+      // The name is the rest of the line, spaces included.
+      std::string name(line.substr(line.find("TextureFile") + std::string_view("TextureFile").size()));
+      while (!name.empty() && (name.front() == ' ' || name.front() == '\t')) name.erase(name.begin());
+      while (!name.empty() && (name.back() == ' ' || name.back() == '\r' || name.back() == '\t')) name.pop_back();
+      header.texture_files.push_back(name);
+      continue;
+    }
     if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
     if (w[0] == "end_header") break;
     if (w[0] == "format") {
@@ -242,6 +252,7 @@ PolygonSoup read_ply(const std::vector<uint8_t>& bytes, const std::string& file)
   PlyBody body(text.substr(header.body_start), header.format, file);
   PolygonSoup soup;
   bool vertices_seen = false, faces_seen = false;
+  std::vector<glm::vec2> vertex_texcoords;
   std::vector<double> row;
   for (const PlyElement& element : header.elements) {
     // A row takes at least one byte even when the element has no properties: a count is never trusted
@@ -268,6 +279,8 @@ PolygonSoup read_ply(const std::vector<uint8_t>& bytes, const std::string& file)
     }
     const bool has_normals = is_vertex && nx >= 0 && ny >= 0 && nz >= 0;
     const bool has_colors = is_vertex && color[0] >= 0 && color[1] >= 0 && color[2] >= 0;
+    const int tex_u = property_index(element, {"s", "texture_u", "u"}), tex_v = property_index(element, {"t", "texture_v", "v"});
+    const bool has_texcoords = is_vertex && tex_u >= 0 && tex_v >= 0;
     int face_list = -1;
     const int face_object = is_face ? property_index(element, {"object"}) : -1;  // written by save_mesh
     if (is_face) {
@@ -321,11 +334,20 @@ PolygonSoup read_ply(const std::vector<uint8_t>& bytes, const std::string& file)
             c[k] = float(row[size_t(color[k])]) * color_scale(element.properties[size_t(color[k])].type);
         soup.colors.push_back(c);
       }
+      if (has_texcoords) vertex_texcoords.emplace_back(float(row[size_t(tex_u)]), float(row[size_t(tex_v)]));
     }
     if (is_face && !soup.face_objects.empty()) soup.face_objects.resize(soup.face_sizes.size(), 0);
   }
   if (!vertices_seen) throw InputError(file, "the PLY file has no vertex element");
   if (!faces_seen) throw InputError(file, "no faces (the PLY file has no face element)");
+  // Per-vertex coordinates become per-corner ones (as the file stores them: bottom-left origin).
+  if (!vertex_texcoords.empty() && vertex_texcoords.size() == soup.positions.size()) {
+    soup.corner_texcoords.reserve(soup.corners.size());
+    for (int64_t c : soup.corners)
+      soup.corner_texcoords.push_back(c >= 0 && uint64_t(c) < vertex_texcoords.size() ? vertex_texcoords[size_t(c)]
+                                                                                    : glm::vec2(0.0f));
+  }
+  soup.texture_files = header.texture_files;
   return soup;
 }
 

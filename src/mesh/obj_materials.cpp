@@ -162,4 +162,24 @@ void read_obj_materials(const fs::path& model_folder, PolygonSoup* soup) {
   for (uint32_t& m : soup->face_materials) m = m < remap.size() ? remap[m] : UINT32_MAX;
 }
 
+void read_ply_materials(const fs::path& model_folder, PolygonSoup* soup) {
+  for (glm::vec2& uv : soup->corner_texcoords) uv.y = 1.0f - uv.y;
+  if (soup->texture_files.empty() || soup->corner_texcoords.empty()) return;
+  const fs::path folder = model_folder.empty() ? fs::path(".") : model_folder;
+  if (soup->texture_files.size() > 1)
+    soup->warnings.push_back("only the first of " + std::to_string(soup->texture_files.size()) +
+                             " TextureFile comments is used");
+  DecodedTexture decoded = read_texture_file(folder, soup->texture_files[0]);
+  if (!decoded.ok()) {
+    soup->warnings.push_back(decoded.problem + "; the model has no texture");
+    return;
+  }
+  MeshMaterial material;
+  material.name = soup->texture_files[0];
+  material.texture = 0;
+  soup->textures.push_back(MeshTexture{(folder / soup->texture_files[0]).string(), std::move(decoded.image), {}});
+  soup->materials.push_back(material);
+  soup->face_materials.assign(soup->face_sizes.size(), 0);
+}
+
 }  // namespace relievo

@@ -19,4 +19,9 @@ namespace relievo {
 /// those faces fall back to their material's Kd, or to no material.
 void read_obj_materials(const std::filesystem::path& folder, PolygonSoup* soup);
 
+/// Completes a PLY soup from read_ply (MeshLab's convention): flips v, and when the header names a
+/// `comment TextureFile NAME` (relative to the PLY's folder; inside it) makes one material with that
+/// texture for every face. A texture that cannot be used is a warning, and the model gets no material.
+void read_ply_materials(const std::filesystem::path& folder, PolygonSoup* soup);
+
 }  // namespace relievo

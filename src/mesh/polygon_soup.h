@@ -29,14 +29,16 @@ struct PolygonSoup {
   std::vector<uint32_t> face_sizes;    ///< #faces corner counts (>= 3 expected; fewer is an error)
   std::vector<uint32_t> face_objects;  ///< #faces object indices, or empty (all object 0)
   /// Texture coordinates per corner (set 0: OBJ `vt`, glTF TEXCOORD_0), parallel to corners, or empty.
-  /// read_obj leaves them as in the file (bottom-left origin); read_obj_materials and the other readers
-  /// hand over top-left ones (glTF's). Corners without one in a file that has some are (0, 0).
+  /// read_obj and read_ply leave them as in the file (bottom-left origin), read_obj_materials and
+  /// read_ply_materials flip them;
+  /// glTF's are top-left already. Corners without one in a file that has some are (0, 0).
   std::vector<glm::vec2> corner_texcoords;
   std::vector<std::vector<glm::vec2>> extra_corner_texcoords;  ///< sets 1, 2, … (glTF), each parallel to corners
   std::vector<std::string> material_libraries;  ///< OBJ `mtllib` file names, in file order
   std::vector<std::string> material_names;      ///< OBJ `usemtl` names, each once, in order of first use
   /// #faces index into material_names (OBJ) or materials (UINT32_MAX: none), or empty when there is none.
   std::vector<uint32_t> face_materials;
+  std::vector<std::string> texture_files;  ///< PLY `comment TextureFile NAME` names, in file order
   std::vector<MeshMaterial> materials;  ///< what face_materials refers to once materials are read
   std::vector<MeshTexture> textures;    ///< the materials' decoded textures
   size_t faces_dropped = 0;           ///< faces the reader already discarded as degenerate

@@ -1,5 +1,7 @@
 #include "mesh/save.h"
 
+#include "mesh/save_obj.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -84,8 +86,10 @@ void save_mesh(const std::filesystem::path& path, const Mesh& mesh) {
     write_file_atomic(path, encode_ply(mesh));
   else if (extension == ".glb")
     write_file_atomic(path, encode_glb(mesh));
+  else if (extension == ".obj")
+    save_obj(path, mesh);
   else
-    throw InputError(path.string(), "cannot write '" + extension + "' files (expected .ply or .glb)");
+    throw InputError(path.string(), "cannot write '" + extension + "' files (expected .ply, .glb or .obj)");
 }
 
 }  // namespace relievo

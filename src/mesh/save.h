@@ -1,4 +1,4 @@
-// save_mesh: writes a painted mesh as binary PLY or GLB, atomically (no half-written file ever carries
+// save_mesh: writes a painted mesh as binary PLY, GLB or OBJ, atomically (no half-written file ever carries
 // the final name).
 #pragma once
 
@@ -16,6 +16,8 @@ namespace relievo {
 ///   object, a face property `uint object` (load_mesh reads it back into face_objects).
 /// - .glb: glTF 2.0 binary; one node and mesh per object, POSITION (with min/max), NORMAL, COLOR_0 as float
 ///   VEC4 and uint32 indices.
+/// - .obj: OBJ with `v x y z r g b`, the texture coordinates and materials, and its .mtl beside it
+///   (save_obj.h): the format that keeps a textured model's appearance.
 /// Missing normals are computed (angle-weighted) and missing colours written as grey 0.5.
 /// @throws InputError for an unknown extension, GeometryError when the attribute counts do not match the
 ///         vertex count or an index is out of range, IoError when writing fails.
