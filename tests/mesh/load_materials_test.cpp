@@ -225,3 +225,32 @@ TEST(LoadMaterials, ObjMissingLibraryAndTextureAreWarnings) {
 
 }  // namespace
 }  // namespace relievo
+
+namespace relievo {
+namespace {
+
+TEST(LoadMaterials, PlyTextureFileAndVertexTexcoords) {
+  const auto dir = test::output_dir("materials_ply");
+  write_png(dir / "checker board.png", test::checkerboard());
+  const std::string header =
+      "ply\nformat ascii 1.0\ncomment TextureFile checker board.png\nelement vertex 4\n"
+      "property float x\nproperty float y\nproperty float z\nproperty float s\nproperty float t\n"
+      "element face 2\nproperty list uchar int vertex_indices\nend_header\n";
+  const LoadedMesh loaded = load_mesh(test::write_text(
+      dir / "quad.ply", header + "-1 -1 0 0 0\n1 -1 0 1 0\n1 1 0 1 1\n-1 1 0 0 1\n3 0 1 2\n3 0 2 3\n"));
+  const Mesh& m = loaded.mesh;
+  ASSERT_EQ(m.materials.size(), 1u);
+  EXPECT_EQ(m.materials[0].texture, 0);
+  ASSERT_EQ(m.textures.size(), 1u);
+  EXPECT_EQ(m.face_materials, std::vector<int32_t>({0, 0}));
+  ASSERT_EQ(m.corner_texcoords.size(), 1u);
+  for (size_t f = 0; f < 2; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const glm::vec3 p = m.positions[m.triangles[f][k]];
+      EXPECT_EQ(m.corner_texcoords[0][f][size_t(k)], glm::vec2(0.5f * (p.x + 1.0f), 0.5f * (1.0f - p.y)));
+    }
+  EXPECT_TRUE(loaded.report.warnings.empty());
+}
+
+}  // namespace
+}  // namespace relievo

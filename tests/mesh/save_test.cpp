@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "core/png.h"
 #include "helpers.h"
+#include "texture_helpers.h"
 #include "mesh/load.h"
 
 namespace relievo {
@@ -80,8 +82,42 @@ TEST(SaveMesh, SameMeshSameBytes) {
 
 TEST(SaveMesh, UnknownExtensionWritesNothing) {
   const auto dir = test::output_dir("save_unknown");
-  EXPECT_THROW(save_mesh(dir / "sphere.obj", painted_sphere()), InputError);
+  EXPECT_THROW(save_mesh(dir / "sphere.stl", painted_sphere()), InputError);
   EXPECT_TRUE(std::filesystem::is_empty(dir));
+}
+
+TEST(SaveMesh, ObjKeepsColoursTextureCoordinatesAndMaterials) {
+  const auto dir = test::output_dir("save_obj");
+  write_png(dir / "checker.png", test::checkerboard());
+  Mesh quad = test::make_textured_quad(test::checkerboard());
+  quad.textures[0].source = (dir / "checker.png").string();
+  quad.colors = {{0.1f, 0.2f, 0.3f, 1.0f}, {0.4f, 0.5f, 0.6f, 1.0f}, {0.7f, 0.8f, 0.9f, 1.0f}, {1, 0, 0.5f, 1}};
+  MeshMaterial plain;
+  plain.name = "plain";
+  plain.base_color = {0.25f, 0.5f, 0.75f, 1.0f};
+  quad.materials.push_back(plain);
+  quad.face_materials = {1, 0};
+  save_mesh(dir / "quad.obj", quad);
+  ASSERT_TRUE(std::filesystem::exists(dir / "quad.mtl"));
+  const LoadedMesh loaded = load_mesh(dir / "quad.obj");
+  EXPECT_TRUE(loaded.report.warnings.empty());
+  const Mesh& m = loaded.mesh;
+  ASSERT_EQ(m.positions.size(), 4u);
+  for (size_t v = 0; v < 4; ++v) EXPECT_NEAR(glm::distance(m.colors[v], quad.colors[v]), 0.0f, 1e-5f);
+  EXPECT_EQ(m.triangles, quad.triangles);
+  ASSERT_EQ(m.materials.size(), 2u);
+  // Materials come back in order of first use: face 0's "plain" first.
+  EXPECT_EQ(m.materials[0].name, "plain");
+  EXPECT_EQ(m.materials[0].texture, -1);
+  EXPECT_NEAR(m.materials[0].base_color.b, 0.75f, 1e-6f);
+  EXPECT_EQ(m.materials[1].texture, 0);
+  EXPECT_EQ(m.face_materials, std::vector<int32_t>({0, 1}));
+  ASSERT_EQ(m.textures.size(), 1u);
+  EXPECT_EQ(m.textures[0].image.pixels, test::checkerboard().pixels);
+  ASSERT_EQ(m.corner_texcoords.size(), 1u);
+  for (size_t f = 0; f < 2; ++f)
+    for (size_t k = 0; k < 3; ++k)
+      EXPECT_NEAR(glm::distance(m.corner_texcoords[0][f][k], quad.corner_texcoords[0][f][k]), 0.0f, 1e-6f);
 }
 
 TEST(SaveMesh, LeavesNoTemporaryFiles) {
