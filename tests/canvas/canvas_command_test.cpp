@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +19,12 @@ namespace relievo {
 namespace {
 
 namespace fs = std::filesystem;
+
+// Linear → sRGB 8-bit, as the layer images encode colours.
+uint8_t to_rgb8_srgb(float linear) {
+  const float s = linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
+  return uint8_t(std::lround(std::clamp(s, 0.0f, 1.0f) * 255.0f));
+}
 
 // Runs the relievo binary; returns its exit code, stderr in *err.
 int run(const std::string& arguments, const fs::path& /*dir*/, std::string* err) {
@@ -39,7 +46,7 @@ fs::path write_cube(const fs::path& dir) {
   return path;
 }
 
-const char* const kLayers[] = {"shade.png",   "albedo.png", "normal.png",
+const char* const kLayers[] = {"shade.png",   "albedo.png", "target.png", "normal.png",
                                "depth.png",   "detail.png", "silhouette_distance.png",
                                "tangent.png", "report.json"};
 
@@ -76,6 +83,27 @@ TEST(CanvasCommand, WritesEveryLayerAndAReport) {
   }
   EXPECT_LT(lowest, 30);
   EXPECT_EQ(highest, 255);
+}
+
+TEST(CanvasCommand, MissingTextureIsAWarningNotAFailure) {
+  const fs::path dir = test::output_dir("canvas_command_missing_texture");
+  write_file_atomic(dir / "quad.mtl", std::string("newmtl m\nKd 0.2 0.4 0.6\nmap_Kd gone.png\n"));
+  write_file_atomic(dir / "quad.obj", std::string("mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+                                                  "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl m\n"
+                                                  "f 1/1 2/2 3/3 4/4\n"));
+  std::string err;
+  ASSERT_EQ(run("canvas " + (dir / "quad.obj").string() + " -o " + (dir / "out").string() + " --size 64 --yaw 0 --pitch 0",
+                dir, &err),
+            0)
+      << err;
+  EXPECT_NE(err.find("gone.png"), std::string::npos) << err;
+  const nlohmann::json report = read_json(dir / "out" / "report.json");
+  bool reported = false;
+  for (const auto& w : report["load"]["warnings"]) reported = reported || w.get<std::string>().find("gone.png") != std::string::npos;
+  EXPECT_TRUE(reported) << report["load"].dump();
+  // The material's Kd stands in for the texture.
+  const Image<Rgba8> albedo = read_png_rgba(dir / "out" / "albedo.png");
+  EXPECT_EQ(albedo(32, 32), Rgba8(to_rgb8_srgb(0.2f), to_rgb8_srgb(0.4f), to_rgb8_srgb(0.6f), 255));
 }
 
 TEST(CanvasCommand, SameInputSameImages) {
