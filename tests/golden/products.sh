@@ -16,7 +16,9 @@ run generate "$spot" -o "$out/spot-clay-solid" --style clay --yaw 150 --size 256
 run generate "$spot" -o "$out/spot-oil-split" --style oil --yaw 150 --size 256 --split-groups --seed 7
 run generate "$teapot" -o "$out/teapot-stone" --style stone --size 256
 run generate "$src/models/spot.obj" -o "$out/spot-obj-bronze" --style bronze --yaw 150 --size 192 --albedo base
+run generate "$src/models/spot-textured/spot_painted.obj" -o "$out/spot-textured-oil" --style oil --yaw 150 --size 256
 run canvas "$spot" -o "$out/canvas" --size 256 --yaw 150
+run canvas "$src/models/spot-textured/spot_painted.obj" -o "$out/canvas-textured" --size 256 --yaw 150
 run strokes "$spot" -o "$out/strokes" --seed 3
 run meshes "$spot" -o "$out/meshes" --style clay
 hashes=$(cd "$out" && find . -type f ! -name report.json | LC_ALL=C sort | xargs sha256sum)
