@@ -16,5 +16,6 @@ foreach(source ${bench_sources})
   target_link_libraries(relievo_bench_${stage} PRIVATE ${stage_libraries} benchmark::benchmark relievo_warnings)
   target_compile_definitions(relievo_bench_${stage} PRIVATE
     RELIEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    RELIEVO_SHARED_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/models")
+    RELIEVO_SHARED_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/models"
+    RELIEVO_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")  # for tests/helpers.h
 endforeach()
