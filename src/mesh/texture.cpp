@@ -76,22 +76,20 @@ std::vector<Image<Texel>> mip_chain(const Image<Texel>& base) {
   return levels;
 }
 
-// Texel index folded into [0, n) by the wrap mode; the coordinate has been brought near [0, n) already.
-int wrap_index(int i, int n, TextureWrap wrap) {
+// Texel index folded into [0, n) by the wrap mode. fold() has brought the coordinate within one period
+// already, so the index lies within a texel of it and comparisons replace integer division.
+inline int wrap_index(int i, int n, TextureWrap wrap) {
   switch (wrap) {
     case TextureWrap::clamp:
       return std::clamp(i, 0, n - 1);
     case TextureWrap::mirror: {
-      const int period = 2 * n;
-      int m = i % period;
-      if (m < 0) m += period;
-      return m < n ? m : period - 1 - m;
+      int m = i < 0 ? -1 - i : i;  // GL's mirrored repeat: texel -1 mirrors texel 0
+      if (m >= 2 * n) m = std::min(m - 2 * n, 2 * n - 1);
+      return m < n ? m : 2 * n - 1 - m;
     }
     case TextureWrap::repeat:
-    default: {
-      int m = i % n;
-      return m < 0 ? m + n : m;
-    }
+    default:
+      return i < 0 ? std::min(i + n, n - 1) : (i >= n ? std::max(i - n, 0) : i);
   }
 }
 
