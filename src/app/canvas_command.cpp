@@ -48,6 +48,7 @@ LayerScales write_layers(const Canvas& canvas, const std::filesystem::path& dir)
   const std::vector<std::pair<std::string, std::function<void(const std::filesystem::path&)>>> layers = {
       {"shade.png", [&](const std::filesystem::path& p) { write_png(p, srgb_image(canvas.shade)); }},
       {"albedo.png", [&](const std::filesystem::path& p) { write_png(p, srgb_image(canvas.albedo)); }},
+      {"target.png", [&](const std::filesystem::path& p) { write_png(p, srgb_image(canvas.target)); }},
       {"normal.png", [&](const std::filesystem::path& p) { write_png(p, normal_image(canvas)); }},
       {"depth.png",
        [&](const std::filesystem::path& p) {
@@ -117,19 +118,20 @@ void run_canvas(const CanvasOptions& options) {
         {"triangles_culled", r.triangles_culled},
         {"triangles_clipped", r.triangles_clipped}}},
       {"images",
-       {{"colour", "shade.png and albedo.png are sRGB-encoded from the linear layers"},
+       {{"colour", "shade.png, albedo.png and target.png are sRGB-encoded from the linear layers"},
         {"depth_png_nearest", scales.nearest},
         {"depth_png_farthest", scales.farthest},
         {"silhouette_distance_png_scale_pixels", scales.distance_scale}}},
       {"peak_memory_mib", peak_memory_mib()}};
   timer.add("raster", r.raster_ms);
+  timer.add("appearance", r.appearance_ms);
   timer.add("distance", r.distance_ms);
   report["timings_ms"] = timer.json();
   write_json(folder.path() / "report.json", report);
   folder.publish();
   progress.finish();
   announce(options.common, "wrote " + options.output +
-                               "/{shade,albedo,normal,depth,detail,silhouette_distance,tangent}.png"
+                               "/{shade,albedo,target,normal,depth,detail,silhouette_distance,tangent}.png"
                                " and report.json (" +
                                std::to_string(r.covered_pixels) + " pixels covered)");
 }
@@ -139,7 +141,7 @@ void run_canvas(const CanvasOptions& options) {
 void add_canvas_command(CLI::App& app) {
   auto options = std::make_shared<CanvasOptions>();
   CLI::App* cmd = app.add_subcommand("canvas",
-                                     "Render a model's G-buffer (shade, albedo, normal, depth, detail, "
+                                     "Render a model's G-buffer (shade, albedo, target, normal, depth, detail, "
                                      "silhouette distance, tangent) as PNG layers and report.json");
   cmd->add_option("MODEL", options->model, "Mesh file (OBJ, PLY, OFF, STL, glTF, GLB)")->required();
   add_output_option(*cmd, options->output, true);

@@ -1,5 +1,5 @@
 // relievo generate MODEL [-o DIR] [--style NAME] [--size N] [--seed N] [--config FILE] [--yaw D --pitch D]
-//   [--light x,y,z] [--albedo vertex|base] [--base-color r,g,b] [--turntable N] [--split-groups] [--maps]
+//   [--light x,y,z] [--albedo auto|texture|vertex|base] [--base-color r,g,b] [--turntable N] [--split-groups] [--maps]
 //   [--solid [--width-mm W]] [--quiet]
 // The main job: the whole pipeline into one folder (see export/generate.h for the files and report.json).
 // Parameters come from the style's built-in preset, then the --config file, then the flags given. Every
@@ -60,10 +60,7 @@ GenerateParams resolve_params(const GenerateCommandOptions& o, const Flags& f) {
   if (f.light->count()) params.light_offset = {o.light[0], o.light[1], o.light[2]};
   for (const auto& [name, value] : albedo_choices())
     if (f.albedo->count() && name == o.albedo) params.canvas.albedo_source = value;
-  if (f.base_color->count()) {
-    params.canvas.base_color = {o.base_color[0], o.base_color[1], o.base_color[2]};
-    if (!f.albedo->count()) params.canvas.albedo_source = AlbedoSource::base;
-  }
+  if (f.base_color->count()) params.canvas.base_color = {o.base_color[0], o.base_color[1], o.base_color[2]};
   if (f.turntable->count()) params.turntable = o.turntable;
   if (o.split_groups) params.relief_glb.split_groups = true;
   if (o.maps) params.maps = true;
@@ -77,11 +74,12 @@ void add_look_options(CLI::App* cmd, GenerateCommandOptions& o, Flags& f) {
                              "Preview light x,y,z from the canvas centre, in canvas widths (z above it)",
                              -100, 100);
   f.albedo = cmd->add_option("--albedo", o.albedo,
-                             "Albedo of the canvas: vertex (the vertex colours) or base (one base colour; "
-                             "the vertex colours then carry only the detail paint)")
+                             "Colours of the painting: auto (default: the base-colour texture, else the "
+                             "material's colour, else --base-color), texture (the texture, else "
+                             "--base-color), vertex (the vertex colours) or base (--base-color only)")
                  ->check(CLI::IsMember(albedo_names()));
   f.base_color = cmd->add_option("--base-color", o.base_color,
-                                 "Linear RGB base colour r,g,b in [0, 1] (implies --albedo base)")
+                                 "Linear RGB colour r,g,b in [0, 1] where no material gives one")
                      ->expected(3)
                      ->delimiter(',')
                      ->check(finite_range(0, 1));

@@ -8,6 +8,7 @@
 #include <string>
 #include <type_traits>
 
+#include "canvas/appearance.h"
 #include "canvas/contour_field.h"
 #include "canvas/distance_transform.h"
 #include "canvas/raster.h"
@@ -86,6 +87,7 @@ void reset_layers(int w, int h, bool principal, Canvas* canvas) {
   canvas->normal.reset(w, h);
   canvas->shade.reset(w, h);
   canvas->albedo.reset(w, h);
+  canvas->target.reset(w, h);
   canvas->detail.reset(w, h);
   if (principal)
     canvas->principal_direction.reset(w, h);
@@ -95,7 +97,7 @@ void reset_layers(int w, int h, bool principal, Canvas* canvas) {
 
 // Finishes the visible pixels in order: window depth → view depth (ndc z = (f + n) / (f - n) -
 // 2 f n / ((f - n) w), solved for w), the view-space point on the pixel centre's ray at that depth, and
-// its lighting. Shading here rather than per fragment keeps the rasterizer's inner loop small. Returns the
+// its lighting (shade, and target = albedo × shade). Shading here rather than per fragment keeps the rasterizer's inner loop small. Returns the
 // number of covered pixels.
 size_t resolve_pixels(const Camera& camera, const glm::mat4& camera_projection, const CanvasParams& params,
                       Canvas* canvas) {
@@ -113,7 +115,7 @@ size_t resolve_pixels(const Camera& camera, const glm::mat4& camera_projection, 
   const float ray_x = 1.0f / camera_projection[0][0], ray_y = 1.0f / camera_projection[1][1];
   const int32_t* object = canvas->object_id.pixels.data();
   const glm::vec3 *normal = canvas->normal.pixels.data(), *albedo = canvas->albedo.pixels.data();
-  glm::vec3* shade = canvas->shade.pixels.data();
+  glm::vec3 *shade = canvas->shade.pixels.data(), *target = canvas->target.pixels.data();
   float* depth = canvas->depth.pixels.data();
   size_t covered = 0;
   for (int y = 0; y < h; ++y) {
@@ -131,10 +133,18 @@ size_t resolve_pixels(const Camera& camera, const glm::mat4& camera_projection, 
       const glm::vec3 p(ndc_x * ray_x * view_depth, ndc_y * ray_y * view_depth, -view_depth);
       const glm::vec3 to_light = directional ? light_direction : glm::normalize(light - p);
       const float lambert = std::max(0.0f, glm::dot(normal[i], to_light));
-      shade[i] = albedo[i] * (ambient + diffuse * lambert);
+      const float light_amount = ambient + diffuse * lambert;
+      shade[i] = glm::vec3(light_amount);
+      target[i] = albedo[i] * light_amount;
     }
   }
   return covered;
+}
+
+// True when the albedo comes from the mesh's materials (the appearance pass runs).
+bool uses_materials(const Mesh& mesh, const CanvasParams& params) {
+  return (params.albedo_source == AlbedoSource::automatic || params.albedo_source == AlbedoSource::texture) &&
+         has_appearance(mesh);
 }
 
 }  // namespace
@@ -179,9 +189,12 @@ void CanvasRenderer::draw_triangles(const Mesh& mesh, const CanvasParams& params
   options.cull = CullMode::none;
   // Locals, not members, in the fragment code: the compiler cannot keep a member in a register across
   // the float stores below (they might alias it).
-  const bool use_base_color = params.albedo_source == AlbedoSource::base;
+  const bool use_vertex_color = params.albedo_source == AlbedoSource::vertex;
   const glm::vec3 base_color = glm::clamp(params.base_color, 0.0f, 1.0f);
   const bool principal = params.principal_directions != nullptr;
+  // Meshes with materials also record each pixel's face, for the appearance pass.
+  if (uses_materials(mesh, params)) face_id_.reset(w, h, -1);
+  int32_t* out_face = uses_materials(mesh, params) ? face_id_.pixels.data() : nullptr;
   int32_t* out_object = canvas->object_id.pixels.data();
   glm::vec3 *out_normal = canvas->normal.pixels.data(), *out_albedo = canvas->albedo.pixels.data();
   float* out_detail = canvas->detail.pixels.data();
@@ -223,7 +236,8 @@ void CanvasRenderer::draw_triangles(const Mesh& mesh, const CanvasParams& params
           const glm::vec3 color = glm::clamp(b.x * c0 + b.y * c1 + b.z * c2, 0.0f, 1.0f);
           out_object[i] = object;
           out_normal[i] = normal;
-          out_albedo[i] = use_base_color ? base_color : color;
+          out_albedo[i] = use_vertex_color ? color : base_color;
+          if (out_face) out_face[i] = int32_t(f);
           out_detail[i] = color.r;
           if (out_principal)
             out_principal[i] = project_direction(
@@ -254,6 +268,13 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
   transform_vertices(mesh, view, camera_projection);
   reset_layers(w, h, params.principal_directions != nullptr, &canvas);
   draw_triangles(mesh, params, camera_projection * view, &canvas, &report);
+  if (uses_materials(mesh, params)) {
+    Stopwatch appearance_clock;
+    AppearanceParams appearance;
+    appearance.factors = params.albedo_source == AlbedoSource::automatic;
+    resolve_appearance(mesh, clip_, face_id_, appearance, &canvas.albedo);
+    report.appearance_ms = appearance_clock.lap_ms();
+  }
   report.covered_pixels = resolve_pixels(camera, camera_projection, params, &canvas);
   if (report.covered_pixels == 0)
     throw InputError("the model covers no pixel of the canvas (" + std::to_string(w) + "x" +

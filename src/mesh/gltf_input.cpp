@@ -47,8 +47,11 @@ class JsonChecker {
       if (b.at("byteLength").get<uint64_t>() < 1) fail(where + ": byteLength must be at least 1");
       uri(b, where);
     }
+    // An image URI that may not be opened is not an error: the image is skipped with a warning (and
+    // load_gltf.cpp's file access refuses it all the same).
     for (const auto& [i, image] : items(root, "images")) {
-      uri(image, "image " + i);
+      const auto it = image.find("uri");
+      if (it != image.end() && !it->is_string()) fail("image " + i + " uri is not a string");
       integer(image, "bufferView", kMaxIndex, "image " + i);
     }
     for (const auto& [i, n] : items(root, "nodes")) {

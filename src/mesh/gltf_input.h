@@ -24,8 +24,9 @@ void check_json_depth(std::string_view json, const std::string& file);
 
 /// Checks the glTF JSON (already depth-checked) before tinygltf parses it: the numbers tinygltf stores
 /// in integer fields (indices, counts, offsets, lengths, strides) are non-negative integers in range,
-/// every buffer has a byteLength of at least 1, and every buffer and image URI is a data URI or a
-/// relative path of plain names inside the model's folder (see resource_uri_problem).
+/// every buffer has a byteLength of at least 1, and every buffer URI is a data URI or a relative path
+/// of plain names inside the model's folder (see resource_uri_problem). Image URIs need only be strings:
+/// an image that may not be opened becomes a warning when the materials are read.
 /// @throws InputError naming the field and the reason.
 void check_gltf_json(std::string_view json, const std::string& file);
 

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "mesh/obj_materials.h"
 #include "mesh/polygon_soup.h"
 
 namespace relievo {
@@ -35,10 +36,14 @@ LoadedMesh load_mesh(const std::filesystem::path& path) {
 
   const std::string format = extension.substr(1);
   PolygonSoup soup;
-  if (format == "obj")
+  if (format == "obj") {
     soup = read_obj(bytes, file);
-  else if (format == "ply")
+    read_obj_materials(path.parent_path(), &soup);
+  }
+  else if (format == "ply") {
     soup = read_ply(bytes, file);
+    read_ply_materials(path.parent_path(), &soup);
+  }
   else if (format == "off")
     soup = read_off(bytes, file);
   else if (format == "stl")
@@ -60,6 +65,8 @@ nlohmann::json load_report_json(const LoadReport& report) {
           {"faces_dropped", report.faces_dropped},
           {"vertices_removed", report.vertices_removed},
           {"objects", report.objects},
+          {"materials", report.materials},
+          {"textures", report.textures},
           {"warnings", report.warnings}};
 }
 

@@ -16,17 +16,12 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "mesh/gltf_input.h"
+#include "mesh/gltf_materials.h"
 #include "mesh/polygon_soup.h"
 
 namespace relievo {
 
 namespace {
-
-// Images are not needed (only vertex colours are), so they are neither decoded nor required.
-bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
-                void*) {
-  return true;
-}
 
 std::string one_line(std::string text) {
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
@@ -161,7 +156,10 @@ double decode(const uint8_t* p, int component_type, bool normalized) {
 
 class GltfReader {
  public:
-  GltfReader(const tinygltf::Model& model, const std::string& file) : model_(model), file_(file) {}
+  GltfReader(const tinygltf::Model& model, const std::string& file, const GltfImages& images)
+      : model_(model), file_(file), texcoord_sets_(gltf_texcoord_sets(model)) {
+    images.read_materials(model, &soup_);
+  }
 
   PolygonSoup read() {
     // The sizes are added up over every instance first, so that a file whose instancing or accessor
@@ -375,11 +373,16 @@ class GltfReader {
       for (size_t i = 0; i < count; ++i) indices.push_back(i);
     }
 
+    const GltfPrimitiveAppearance appearance(
+        primitive, count, texcoord_sets_,
+        [this](int accessor, const std::string& name) { return read_accessor(accessor, {2}, false, name); }, file_,
+        what);
     const bool mirrored = glm::determinant(glm::dmat3(world)) < 0.0;  // a mirroring transform flips winding
     const auto add = [&](uint64_t a, uint64_t b, uint64_t c) {
       if (mirrored) std::swap(b, c);
       soup_.add_face({int64_t(base + a), int64_t(base + b), int64_t(base + c)});
       soup_.face_objects.push_back(object);
+      appearance.add_face(&soup_, a, b, c);
     };
     const size_t n = indices.size();
     if (mode == TINYGLTF_MODE_TRIANGLES) {
@@ -471,6 +474,7 @@ class GltfReader {
   const tinygltf::Model& model_;
   const std::string& file_;
   PolygonSoup soup_;
+  int texcoord_sets_ = 0;
   uint32_t next_object_ = 0;
   bool any_colors_ = false;
   bool all_normals_ = true;
@@ -490,7 +494,8 @@ PolygonSoup read_gltf(const std::vector<uint8_t>& bytes, const std::string& path
   check_gltf_json(json, path);
 
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(&skip_image, nullptr);
+  GltfImages images(std::filesystem::path(path).parent_path());
+  images.attach(&loader);
   ResourceFolder folder{std::filesystem::path(path).parent_path(), path, {}};
   loader.SetFsCallbacks({&resource_exists, &unexpanded_path, &read_resource, &refuse_write, &folder});
   tinygltf::Model model;
@@ -501,7 +506,9 @@ PolygonSoup read_gltf(const std::vector<uint8_t>& bytes, const std::string& path
                          : loader.LoadASCIIFromString(&model, &error, &warning,
                                                       reinterpret_cast<const char*>(bytes.data()),
                                                       unsigned(bytes.size()), base_dir);
-  if (!folder.refusal.empty()) throw InputError(path, folder.refusal);
+  // A refused buffer fails the load; a refused image does not (its material keeps its factor, with a
+  // warning from the materials).
+  if (!ok && !folder.refusal.empty()) throw InputError(path, folder.refusal);
   if (!ok)
     throw InputError(path, std::string(binary ? "invalid GLB" : "invalid glTF") +
                                (error.empty() ? std::string() : ": " + one_line(error)));
@@ -509,7 +516,8 @@ PolygonSoup read_gltf(const std::vector<uint8_t>& bytes, const std::string& path
   for (const std::string& extension : model.extensionsRequired)
     if (extension == "KHR_draco_mesh_compression" || extension == "EXT_meshopt_compression")
       throw InputError(path, "requires the unsupported glTF extension " + printable_excerpt(extension));
-  PolygonSoup soup = GltfReader(model, path).read();
+  PolygonSoup soup = GltfReader(model, path, images).read();
+  warning = GltfImages::without_image_warnings(warning);
   if (!warning.empty()) soup.warnings.push_back(printable(one_line(warning)));
   return soup;
 }

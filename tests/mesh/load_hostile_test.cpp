@@ -75,7 +75,6 @@ const Refusal kRefusals[] = {
     {"gltf/buffer_uri_backslash.gltf", "is refused: backslashes"},
     {"gltf/buffer_uri_inner_dotdot.gltf", "uri 'sub/../../outside.bin' is refused"},
     {"gltf/buffer_uri_fifo.gltf", "not found"},  // no FIFO in the source tree: see BufferUriNamingAFifo
-    {"gltf/image_uri_dotdot.gltf", "image 0 uri '../texture.png' is refused"},
     {"gltf/buffer_byte_length_0.gltf", "byteLength must be at least 1"},
     {"gltf/buffer_view_index_wraps.gltf", "bufferView is 4294967296, above 2147483647"},
     {"gltf/stride_too_large.gltf", "byteStride is 4096, above 252"},
@@ -132,6 +131,7 @@ TEST(LoadHostile, EveryCorpusFileHasAnExpectation) {
     // paint/, config/ and relief/ seed the other fuzz targets; this test covers the model readers.
     if (name.starts_with("paint/") || name.starts_with("config/") || name.starts_with("relief/")) continue;
     const bool valid = name == "gltf/node_chain_100k.gltf" || name == "ply/two_face_elements_one_object.ply" ||
+                       name == "gltf/image_uri_dotdot.gltf" ||
                        std::any_of(std::begin(kValidSeeds), std::end(kValidSeeds),
                                    [&](const char* seed) { return name == seed; });
     const bool refused = std::any_of(std::begin(kRefusals), std::end(kRefusals),
@@ -139,7 +139,15 @@ TEST(LoadHostile, EveryCorpusFileHasAnExpectation) {
     EXPECT_TRUE(valid || refused) << name << " has no expectation in this test";
     ++listed;
   }
-  EXPECT_EQ(listed, std::size(kRefusals) + 2 + std::size(kValidSeeds));
+  EXPECT_EQ(listed, std::size(kRefusals) + 3 + std::size(kValidSeeds));
+}
+
+TEST(LoadHostile, ImageUriOutsideTheFolderIsNotRead) {
+  // An image no material uses is never opened; one a material uses is refused with a warning (see
+  // load_materials_test).
+  const LoadedMesh loaded = load_mesh(corpus("gltf/image_uri_dotdot.gltf"));
+  EXPECT_EQ(loaded.report.faces, 1u);
+  EXPECT_TRUE(loaded.mesh.textures.empty());
 }
 
 TEST(LoadHostile, DeepNodeChainLoadsWithoutRecursion) {

@@ -88,7 +88,7 @@ TEST(Streamline, RejectsBadSteps) {
 TEST(ShapeStrokes, CurvedStrokesBendWithTheContoursOfADisc) {
   Canvas canvas = test::make_disc_canvas(160, 160, {{{80.0f, 80.0f}, 70.0f, 0}});
   for (int y = 0; y < 160; ++y)
-    for (int x = 0; x < 160; ++x) canvas.shade(x, y) = glm::vec3(float(x + y) / 320.0f);  // a gradient everywhere
+    for (int x = 0; x < 160; ++x) canvas.target(x, y) = glm::vec3(float(x + y) / 320.0f);  // a gradient everywhere
   std::vector<Seed> seeds;
   for (float r : {30.0f, 45.0f, 60.0f})
     for (int k = 0; k < 8; ++k) {
@@ -122,7 +122,7 @@ TEST(ShapeStrokes, StrokeColourIsTheMeanOverItsFootprint) {
   // A disc coloured by x only: a horizontal stroke averages over its length, a vertical one does not.
   Canvas canvas = test::make_disc_canvas(120, 120, {{{60.0f, 60.0f}, 58.0f, 0}});
   for (int y = 0; y < 120; ++y)
-    for (int x = 0; x < 120; ++x) canvas.shade(x, y) = glm::vec3(float(x) / 120.0f, 0.5f, 0.5f);
+    for (int x = 0; x < 120; ++x) canvas.target(x, y) = glm::vec3(float(x) / 120.0f, 0.5f, 0.5f);
   ShapeParams params;
   params.curved = false;
   params.direction_window = 0;
@@ -132,11 +132,11 @@ TEST(ShapeStrokes, StrokeColourIsTheMeanOverItsFootprint) {
   // over x from about 48 to 72 px.
   const std::vector<Seed> seeds = {{{60.5f, 20.5f}, 4.0f, 0.0f}};
   const Stroke s = shape_strokes(canvas, seeds, params).strokes[0];
-  const float own = canvas.shade(60, 20).r;
+  const float own = canvas.target(60, 20).r;
   EXPECT_NEAR(s.color.r, own, 0.03f);  // symmetric about the seed: the mean is the seed's colour …
   // … but it is a mean: every colour along the stroke took part (checked on an asymmetric colour).
   for (int y = 0; y < 120; ++y)
-    for (int x = 0; x < 120; ++x) canvas.shade(x, y) = glm::vec3(x > 60 ? 1.0f : 0.0f, 0.5f, 0.5f);
+    for (int x = 0; x < 120; ++x) canvas.target(x, y) = glm::vec3(x > 60 ? 1.0f : 0.0f, 0.5f, 0.5f);
   const Stroke half = shape_strokes(canvas, seeds, params).strokes[0];
   EXPECT_GT(half.color.r, 0.3f);
   EXPECT_LT(half.color.r, 0.7f);
