@@ -16,9 +16,8 @@ namespace {
 
 // One job per process, whose stages allocate and free canvas-sized images (4–12 MiB each at 1024²) one
 // after the other. glibc serves such blocks with fresh mmap()s and hands freed heap tops back to the
-// system, so every stage page-faults its buffers in again; on virtual machines, where a fault is costly,
-// generate at 1024² spent ~10 % of its time so. Blocks up to 32 MiB (glibc's limit) come from the heap
-// instead and freed memory stays for the next stage: peak memory grows by a few percent.
+// system, so every stage would page-fault its buffers in again. Blocks up to 32 MiB (glibc's limit) come
+// from the heap instead and freed memory stays for the next stage, for a few percent more peak memory.
 void keep_freed_memory_for_the_next_stage() {
 #if defined(__GLIBC__)
   mallopt(M_MMAP_THRESHOLD, 32 << 20);

@@ -24,9 +24,10 @@ void append_bytes(std::vector<uint8_t>* out, void* data, int size) {
   out->insert(out->end(), bytes, bytes + size);
 }
 
-// stb's defaults, deflate level 8 and the best of the five PNG filters tried on every row, take about
-// 40 % longer on our renders than level 5 with the Paeth filter throughout, for files 0.5–3 % smaller.
-// Its settings are globals: set once, before the first encode, and never changed.
+// Deflate level 5 with the Paeth filter on every row instead of stb's defaults (level 8, the best of five
+// filters tried per row): the renders are smooth, so Paeth predicts them well and the extra search buys
+// little (tools/bench/README.md has the figures). stb's settings are globals: set once, before the first
+// encode, and never changed.
 void configure_stb_writer() {
   static const bool configured = [] {
     stbi_write_png_compression_level = 5;
