@@ -1,0 +1,59 @@
+// Form benchmarks: the bas-relief form base (gradients, compression, DCT guess, multigrid-preconditioned
+// conjugate gradients) of a synthetic sphere-and-box canvas at 512² and 1024², and its parts at 1024².
+// Single-threaded. Run with --benchmark_repetitions=5 --benchmark_report_aggregates_only=true.
+#include <benchmark/benchmark.h>
+
+#include "form/dct_poisson.h"
+#include "form/form_agreement.h"
+#include "form/form_base.h"
+#include "form/form_shapes.h"
+#include "form/gradient_field.h"
+
+namespace relievo {
+namespace {
+
+// The whole form_base call with the default parameters (compression α = 1, no unsharp masking).
+void BM_FormBaseSphereAndBox(benchmark::State& state) {
+  const int side = int(state.range(0));
+  const test::DepthScene scene = test::sphere_and_box(side, side);
+  FormReport report;
+  for (auto _ : state) {
+    FormResult result = form_base(scene.depth, scene.object_id);
+    benchmark::DoNotOptimize(result.height.pixels.data());
+    report = result.report;
+  }
+  state.counters["iterations"] = report.iterations;
+  state.counters["residual"] = report.residual;
+  state.counters["covered_px"] = double(report.covered_pixels);
+}
+BENCHMARK(BM_FormBaseSphereAndBox)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond);
+
+// The same with unsharp masking of the compressed gradients (σ = 0.004 canvas widths).
+void BM_FormBaseUnsharpSphereAndBox1024(benchmark::State& state) {
+  const test::DepthScene scene = test::sphere_and_box(1024, 1024);
+  FormParams params;
+  params.unsharp_amount = 0.5f;
+  for (auto _ : state) benchmark::DoNotOptimize(form_base(scene.depth, scene.object_id, params).height.pixels.data());
+}
+BENCHMARK(BM_FormBaseUnsharpSphereAndBox1024)->Unit(benchmark::kMillisecond);
+
+// One DCT-II / DCT-III Poisson solve of the whole 1024² rectangle (plans included).
+void BM_NeumannDct1024(benchmark::State& state) {
+  const test::DepthScene scene = test::sphere_and_box(1024, 1024);
+  const GradientField field = depth_gradients(scene.depth, scene.object_id, 0.05f);
+  for (auto _ : state) benchmark::DoNotOptimize(solve_neumann_dct(field.x).pixels.data());
+}
+BENCHMARK(BM_NeumannDct1024)->Unit(benchmark::kMillisecond);
+
+// The agreement score of a 1024² form with its canvas (σ = 8 px blur, cosines, rank correlation).
+void BM_FormAgreement1024(benchmark::State& state) {
+  const test::DepthScene scene = test::sphere_and_box(1024, 1024);
+  const Image<float> height = form_base(scene.depth, scene.object_id).height;
+  for (auto _ : state) benchmark::DoNotOptimize(form_agreement(height, scene.depth, scene.object_id).spearman);
+}
+BENCHMARK(BM_FormAgreement1024)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace relievo
+
+BENCHMARK_MAIN();
