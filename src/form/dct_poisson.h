@@ -2,6 +2,8 @@
 // (reflecting) boundaries, by the discrete cosine transform (FFTW's REDFT10 / REDFT01).
 #pragma once
 
+#include <memory>
+
 #include "core/image.h"
 
 namespace relievo {
@@ -13,5 +15,22 @@ namespace relievo {
 /// has mean 0.
 /// @throws Error when FFTW cannot plan the transforms.
 Image<float> solve_neumann_dct(const Image<float>& b);
+
+/// The same solve repeated: keeps the FFTW buffer and plans (FFTW_ESTIMATE) of the last size between
+/// calls. Not thread-safe; one per thread.
+class NeumannDctSolver {
+ public:
+  NeumannDctSolver();
+  ~NeumannDctSolver();
+  NeumannDctSolver(NeumannDctSolver&&) noexcept;
+  NeumannDctSolver& operator=(NeumannDctSolver&&) noexcept;
+
+  /// As solve_neumann_dct, into `u` (resized and overwritten).
+  void solve(const Image<float>& b, Image<float>* u);
+
+ private:
+  struct Plans;
+  std::unique_ptr<Plans> plans_;
+};
 
 }  // namespace relievo

@@ -52,31 +52,34 @@ size_t check_inputs(const Image<float>& depth, const Image<int32_t>& object_id) 
 
 }  // namespace
 
-FormResult form_base(const Image<float>& depth, const Image<int32_t>& object_id, const FormParams& params) {
+void FormBuilder::build(const Image<float>& depth, const Image<int32_t>& object_id, const FormParams& params,
+                        FormResult* out) {
   Stopwatch total;
   check_params(params);
-  FormResult result;
+  FormResult& result = *out;
   FormReport& report = result.report;
+  report = FormReport{};
   report.covered_pixels = check_inputs(depth, object_id);
-  result.height.reset(depth.width, depth.height, 0.0f);
   if (params.mode == FormMode::none || params.depth == 0.0f || report.covered_pixels == 0) {
+    result.height.reset(depth.width, depth.height, 0.0f);
     report.converged = true;
     report.total_ms = total.elapsed_ms();
-    return result;
+    return;
   }
 
   Stopwatch clock;
-  GradientField field = depth_gradients(depth, object_id, params.step_threshold);
-  compress_gradients(params.compression, &field);
-  unsharp_gradients(params.unsharp_amount, params.unsharp_radius * float(depth.width), &field);
-  report.step_edges = field.step_edges;
+  depth_gradients(depth, object_id, params.step_threshold, &field_);
+  compress_gradients(params.compression, &field_);
+  unsharp_gradients(params.unsharp_amount, params.unsharp_radius * float(depth.width), &field_);
+  report.step_edges = field_.step_edges;
   report.gradient_ms = clock.lap_ms();
 
   PoissonParams solver;
   solver.tolerance = params.tolerance;
   solver.max_iterations = params.max_iterations;
   PoissonReport solved;
-  result.height = integrate_gradients(field.x, field.y, coverage_mask(object_id), solver, &solved);
+  coverage_mask(object_id, &covered_);
+  solver_.integrate(field_.x, field_.y, covered_, solver, &result.height, &solved);
   report.iterations = solved.iterations;
   report.residual = solved.residual;
   report.converged = solved.converged;
@@ -99,6 +102,11 @@ FormResult form_base(const Image<float>& depth, const Image<int32_t>& object_id,
     report.max_height = params.depth;
   }
   report.total_ms = total.elapsed_ms();
+}
+
+FormResult form_base(const Image<float>& depth, const Image<int32_t>& object_id, const FormParams& params) {
+  FormResult result;
+  FormBuilder().build(depth, object_id, params, &result);
   return result;
 }
 

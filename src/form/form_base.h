@@ -22,6 +22,8 @@
 
 #include "canvas/canvas.h"
 #include "core/image.h"
+#include "form/gradient_field.h"
+#include "form/poisson_solver.h"
 
 namespace relievo {
 
@@ -82,6 +84,21 @@ FormResult form_base(const Image<float>& depth, const Image<int32_t>& object_id,
 inline FormResult form_base(const Canvas& canvas, const FormParams& params = {}) {
   return form_base(canvas.depth, canvas.object_id, params);
 }
+
+/// Computes form bases one after another, keeping its working memory (gradient field, coverage, solver)
+/// between calls: re-computing at the same size (a viewer following the camera) allocates nothing after
+/// the first call. Not thread-safe; one per thread.
+class FormBuilder {
+ public:
+  /// As form_base, into `result` (its height is resized and overwritten).
+  void build(const Image<float>& depth, const Image<int32_t>& object_id, const FormParams& params,
+             FormResult* result);
+
+ private:
+  GradientField field_;
+  Image<uint8_t> covered_;
+  PoissonSolver solver_;
+};
 
 /// The default form of a style (named as relief/style.h spells it): clay 0.12, bronze 0.10, stone 0.08
 /// (depth in relief units), oil: mode none. Other fields keep FormParams' defaults.

@@ -6,9 +6,14 @@
 
 namespace relievo {
 
+void coverage_mask(const Image<int32_t>& object_id, Image<uint8_t>* mask) {
+  mask->reset(object_id.width, object_id.height, 0);
+  for (size_t i = 0; i < mask->pixels.size(); ++i) mask->pixels[i] = object_id.pixels[i] >= 0 ? 1 : 0;
+}
+
 Image<uint8_t> coverage_mask(const Image<int32_t>& object_id) {
-  Image<uint8_t> mask(object_id.width, object_id.height, 0);
-  for (size_t i = 0; i < mask.pixels.size(); ++i) mask.pixels[i] = object_id.pixels[i] >= 0 ? 1 : 0;
+  Image<uint8_t> mask;
+  coverage_mask(object_id, &mask);
   return mask;
 }
 
@@ -24,9 +29,10 @@ double mean_covered_depth(const Image<float>& depth, const Image<int32_t>& objec
   return sum / double(count);
 }
 
-GradientField depth_gradients(const Image<float>& depth, const Image<int32_t>& object_id, float step_threshold) {
+void depth_gradients(const Image<float>& depth, const Image<int32_t>& object_id, float step_threshold,
+                     GradientField* result) {
   const int w = depth.width, h = depth.height;
-  GradientField field;
+  GradientField& field = *result;
   field.x.reset(w, h, 0.0f);
   field.y.reset(w, h, 0.0f);
   field.continuous_x.reset(w, h, 0);
@@ -54,6 +60,11 @@ GradientField depth_gradients(const Image<float>& depth, const Image<int32_t>& o
     }
   }
   field.step_edges = steps;
+}
+
+GradientField depth_gradients(const Image<float>& depth, const Image<int32_t>& object_id, float step_threshold) {
+  GradientField field;
+  depth_gradients(depth, object_id, step_threshold, &field);
   return field;
 }
 

@@ -35,6 +35,8 @@ inline bool is_depth_step(float a, float b, float threshold) {
 
 /// 1 where object_id >= 0 (covered), 0 elsewhere.
 Image<uint8_t> coverage_mask(const Image<int32_t>& object_id);
+/// The same into `mask`, reusing its storage.
+void coverage_mask(const Image<int32_t>& object_id, Image<uint8_t>* mask);
 
 /// Mean view depth over the covered pixels (the d̄ of the units above).
 /// @throws InputError when no pixel is covered.
@@ -45,6 +47,9 @@ double mean_covered_depth(const Image<float>& depth, const Image<int32_t>& objec
 /// `step_threshold`); every other edge gets gradient 0.
 /// Preconditions (form_base checks them): equal sizes, finite positive depth on covered pixels.
 GradientField depth_gradients(const Image<float>& depth, const Image<int32_t>& object_id, float step_threshold);
+/// The same into `field`, reusing its storage.
+void depth_gradients(const Image<float>& depth, const Image<int32_t>& object_id, float step_threshold,
+                     GradientField* field);
 
 /// Attenuates every pixel's gradient vector g = (x(i, j), y(i, j)) to g/|g| · (1/α) · log(1 + α|g|)
 /// (Weyrich et al. 2007): small slopes keep their value, large ones grow only logarithmically. α <= 0

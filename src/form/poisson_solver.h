@@ -25,6 +25,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 
 #include "core/image.h"
 
@@ -41,6 +42,25 @@ struct PoissonReport {
   bool converged = false;  ///< residual <= tolerance
   double dct_ms = 0.0;     ///< initial guess
   double solve_ms = 0.0;   ///< hierarchy set-up and conjugate gradients
+};
+
+/// Integrates gradient fields one after another, keeping its working memory (DCT buffer and plans,
+/// multigrid levels, conjugate-gradient vectors) between calls: re-solving at the same size (a viewer
+/// following the camera) allocates nothing after the first solve. Not thread-safe; one per thread.
+class PoissonSolver {
+ public:
+  PoissonSolver();
+  ~PoissonSolver();
+  PoissonSolver(PoissonSolver&&) noexcept;
+  PoissonSolver& operator=(PoissonSolver&&) noexcept;
+
+  /// As integrate_gradients, into `height` (resized and overwritten).
+  void integrate(const Image<float>& gx, const Image<float>& gy, const Image<uint8_t>& covered,
+                 const PoissonParams& params, Image<float>* height, PoissonReport* report = nullptr);
+
+ private:
+  struct Workspace;
+  std::unique_ptr<Workspace> workspace_;
 };
 
 /// Integrates the edge gradients gx, gy (W×H, gx(i, j) = desired h(i+1, j) − h(i, j), gy(i, j) = desired

@@ -1,5 +1,6 @@
 // Form benchmarks: the bas-relief form base (gradients, compression, DCT guess, multigrid-preconditioned
-// conjugate gradients) of a synthetic sphere-and-box canvas at 512² and 1024², and its parts at 1024².
+// conjugate gradients) of a synthetic sphere-and-box canvas at 512² and 1024², reusing memory and from
+// scratch, and its parts at 1024².
 // Single-threaded. Run with --benchmark_repetitions=5 --benchmark_report_aggregates_only=true.
 #include <benchmark/benchmark.h>
 
@@ -12,7 +13,26 @@
 namespace relievo {
 namespace {
 
-// The whole form_base call with the default parameters (compression α = 1, no unsharp masking).
+// The form base with the default parameters (compression α = 1, no unsharp masking) on a builder that
+// keeps its memory between calls, as a viewer re-computing the form after a camera move does.
+void BM_FormBuilderSphereAndBox(benchmark::State& state) {
+  const int side = int(state.range(0));
+  const test::DepthScene scene = test::sphere_and_box(side, side);
+  FormBuilder builder;
+  FormResult result;
+  for (auto _ : state) {
+    builder.build(scene.depth, scene.object_id, FormParams{}, &result);
+    benchmark::DoNotOptimize(result.height.pixels.data());
+  }
+  state.counters["iterations"] = result.report.iterations;
+  state.counters["residual"] = result.report.residual;
+  state.counters["gradient_ms"] = result.report.gradient_ms;
+  state.counters["dct_ms"] = result.report.dct_ms;
+  state.counters["solve_ms"] = result.report.solve_ms;
+}
+BENCHMARK(BM_FormBuilderSphereAndBox)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond);
+
+// The whole form_base call from scratch: fresh buffers (allocation and first-touch page faults) every time.
 void BM_FormBaseSphereAndBox(benchmark::State& state) {
   const int side = int(state.range(0));
   const test::DepthScene scene = test::sphere_and_box(side, side);
@@ -37,11 +57,16 @@ void BM_FormBaseUnsharpSphereAndBox1024(benchmark::State& state) {
 }
 BENCHMARK(BM_FormBaseUnsharpSphereAndBox1024)->Unit(benchmark::kMillisecond);
 
-// One DCT-II / DCT-III Poisson solve of the whole 1024² rectangle (plans included).
+// One DCT-II / DCT-III Poisson solve of the whole 1024² rectangle, plans and buffer kept.
 void BM_NeumannDct1024(benchmark::State& state) {
   const test::DepthScene scene = test::sphere_and_box(1024, 1024);
   const GradientField field = depth_gradients(scene.depth, scene.object_id, 0.05f);
-  for (auto _ : state) benchmark::DoNotOptimize(solve_neumann_dct(field.x).pixels.data());
+  NeumannDctSolver solver;
+  Image<float> u;
+  for (auto _ : state) {
+    solver.solve(field.x, &u);
+    benchmark::DoNotOptimize(u.pixels.data());
+  }
 }
 BENCHMARK(BM_NeumannDct1024)->Unit(benchmark::kMillisecond);
 
