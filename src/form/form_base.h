@@ -46,7 +46,9 @@ struct FormParams {
                                     ///< that is an occlusion step (as the canvas's depth_discontinuity), > 0
   float unsharp_amount = 0.0f;      ///< unsharp-masking gain on the compressed gradients; 0 = off, >= 0
   float unsharp_radius = 0.004f;    ///< σ of the unsharp mask's Gaussian, fraction of the canvas width, > 0
-  float tolerance = 1e-4f;          ///< solver stop: residual norm relative to the right-hand side's, > 0
+  float tolerance = 1e-3f;          ///< solver stop: residual norm relative to the right-hand side's, > 0;
+                                    ///< the heights then typically lie within ~10⁻⁴ · depth of a fully
+                                    ///< converged solve
   int max_iterations = 60;          ///< solver stop: conjugate-gradient iterations, >= 1
 };
 

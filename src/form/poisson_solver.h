@@ -17,7 +17,7 @@
 //      part, the constant one.
 //   2. Conjugate gradients on the Dirichlet system, preconditioned by one symmetric geometric multigrid
 //      V-cycle (red-black Gauss-Seidel, 2×2 cell-centred coarsening where a coarse cell is active when
-//      all of its pixels are covered, piecewise-constant transfers, Galerkin-scaled coarse operators).
+//      all of its pixels are covered, piecewise-constant transfers, rediscretised coarse operators).
 //      The V-cycle removes the smooth error that the boundary correction is made of in a few iterations,
 //      whatever the shape of the covered region; the DCT guess leaves little for it to remove.
 //   When no pixel is uncovered the system is singular (pure Neumann): the DCT solution is then exact and
@@ -32,7 +32,7 @@
 namespace relievo {
 
 struct PoissonParams {
-  float tolerance = 1e-4f;  ///< stop when ‖b − A h‖ <= tolerance · ‖b‖, > 0
+  float tolerance = 1e-3f;  ///< stop when ‖b − A h‖ <= tolerance · ‖b‖, > 0
   int max_iterations = 60;  ///< conjugate-gradient iterations at most, >= 1
 };
 

@@ -95,20 +95,22 @@ TEST(FormBase, CompressedHemisphereStaysMonotoneAndFlattensItsRim) {
   EXPECT_LT(slope_ratio(b.height), 0.8f * slope_ratio(a.height));
 }
 
-// A wall with a hemisphere bump and a box standing in front of it (object `box_id`, 0.3 units nearer:
-// an 8 % step), seen straight on.
-test::DepthScene box_in_front_of_wall(int32_t box_id) {
+// A wall at depth 4 with a hemisphere bump and a box standing in front of it (object `box_id`, at depth
+// `box_depth`), seen straight on.
+test::DepthScene box_in_front_of_wall(int32_t box_id, float box_depth) {
   test::DepthScene scene(256, 256);
   test::add_rectangle(&scene, 16, 16, 240, 240, 4.0f, 0);
   test::add_hemisphere(&scene, 80.0f, 128.0f, 50.0f, 4.0f, 1.0f / 256.0f, 0);
-  test::add_rectangle(&scene, 150, 80, 220, 176, 3.7f, box_id);
+  test::add_rectangle(&scene, 150, 80, 220, 176, box_depth, box_id);
   return scene;
 }
 
 TEST(FormBase, BoxInFrontOfAWallMeetsItWithoutACliffAndStaysFlat) {
-  for (const int32_t box_id : {1, 0}) {  // another object, or a depth step within one object
-    SCOPED_TRACE(box_id);
-    const test::DepthScene scene = box_in_front_of_wall(box_id);
+  // Cut by an object change and a depth step (8 %), by the depth step alone, by the object change alone
+  // (a 2.6 % jump, below the step threshold).
+  for (const auto& [box_id, box_depth] : {std::pair{1, 3.7f}, {0, 3.7f}, {1, 3.9f}}) {
+    SCOPED_TRACE(::testing::Message() << "box id " << box_id << ", depth " << box_depth);
+    const test::DepthScene scene = box_in_front_of_wall(box_id, box_depth);
     FormParams params;
     params.compression = 0.0f;
     const FormResult result = form_base(scene.depth, scene.object_id, params);
@@ -116,9 +118,9 @@ TEST(FormBase, BoxInFrontOfAWallMeetsItWithoutACliffAndStaysFlat) {
     EXPECT_GT(result.report.step_edges, 0u);
     EXPECT_NEAR(h(80, 128), params.depth, 0.01f * params.depth);  // the bump is the highest point
 
-    // Kept as a step, the box would stand 0.3 units above the wall: in form units that is 0.3 times the
+    // Kept as a step, the box would stand 4 − box_depth units above the wall: in form units that times the
     // scale that maps the bump's 50/256 units of nearness to its height.
-    const float cliff = 0.3f * h(80, 128) / (50.0f / 256.0f);
+    const float cliff = (4.0f - box_depth) * h(80, 128) / (50.0f / 256.0f);
     float across_edge = 0.0f, top_min = std::numeric_limits<float>::infinity(), top_max = 0.0f;
     for (int j = 80; j < 176; ++j) {
       across_edge = std::max({across_edge, std::abs(h(150, j) - h(149, j)), std::abs(h(219, j) - h(220, j))});
@@ -159,6 +161,21 @@ TEST(FormBase, IsZeroOutsideTheCoveredRegionAndNonNegativeInside) {
     }
   }
   EXPECT_GT(positive, ring * 9 / 10);
+}
+
+TEST(FormBase, DefaultToleranceIsCloseToAFullyConvergedSolve) {
+  const test::DepthScene scene = test::sphere_and_box(256, 256);
+  FormParams tight;
+  tight.tolerance = 1e-7f;
+  tight.max_iterations = 200;
+  const FormResult exact = form_base(scene.depth, scene.object_id, tight);
+  const FormResult fast = form_base(scene.depth, scene.object_id);
+  EXPECT_TRUE(exact.report.converged);
+  EXPECT_LT(fast.report.iterations, exact.report.iterations);
+  float error = 0.0f;
+  for (size_t p = 0; p < fast.height.pixels.size(); ++p)
+    error = std::max(error, std::abs(fast.height.pixels[p] - exact.height.pixels[p]));
+  EXPECT_LT(error, 5e-4f * tight.depth);
 }
 
 TEST(FormBase, ModeNoneAndZeroDepthGiveAFlatBase) {
