@@ -28,7 +28,8 @@ FftwPlan plan_r2r(int w, int h, float* data, fftwf_r2r_kind kind) {
   static std::mutex planner;
   const std::lock_guard<std::mutex> lock(planner);
   FftwPlan plan(fftwf_plan_r2r_2d(h, w, data, data, kind, kind, FFTW_ESTIMATE));
-  if (!plan) throw Error("form: FFTW could not plan a " + std::to_string(w) + "x" + std::to_string(h) + " DCT");
+  if (!plan)
+    throw Error("form: FFTW could not plan a " + std::to_string(w) + "x" + std::to_string(h) + " DCT");
   return plan;
 }
 
@@ -37,7 +38,7 @@ FftwPlan plan_r2r(int w, int h, float* data, fftwf_r2r_kind kind) {
 struct NeumannDctSolver::Plans {
   int w = 0, h = 0;
   std::unique_ptr<float, FftwFree> data;
-  FftwPlan forward, inverse;        // DCT-II and DCT-III in place on data
+  FftwPlan forward, inverse;              // DCT-II and DCT-III in place on data
   std::vector<float> inverse_eigenvalue;  // w × h: 1 / (4wh · λ_kl), 0 for the constant
 };
 
@@ -54,7 +55,8 @@ void NeumannDctSolver::solve(const Image<float>& b, Image<float>* u) {
     plans = Plans{};
     plans.data.reset(fftwf_alloc_real(n));
     if (!plans.data)
-      throw Error("form: FFTW could not allocate a " + std::to_string(w) + "x" + std::to_string(h) + " buffer");
+      throw Error("form: FFTW could not allocate a " + std::to_string(w) + "x" + std::to_string(h) +
+                  " buffer");
     advise_huge_pages(plans.data.get(), n * sizeof(float));
     plans.forward = plan_r2r(w, h, plans.data.get(), FFTW_REDFT10);
     plans.inverse = plan_r2r(w, h, plans.data.get(), FFTW_REDFT01);

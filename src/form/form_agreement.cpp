@@ -15,10 +15,10 @@ namespace {
 void check_inputs(const Image<float>& height, const Image<float>& depth, const Image<int32_t>& object_id) {
   if (height.empty() || height.width != depth.width || height.height != depth.height ||
       height.width != object_id.width || height.height != object_id.height)
-    throw InputError("agreement: height (" + std::to_string(height.width) + "x" + std::to_string(height.height) +
-                     "), depth (" + std::to_string(depth.width) + "x" + std::to_string(depth.height) +
-                     ") and object ids (" + std::to_string(object_id.width) + "x" +
-                     std::to_string(object_id.height) + ") must have one non-zero size");
+    throw InputError("agreement: height (" + std::to_string(height.width) + "x" +
+                     std::to_string(height.height) + "), depth (" + std::to_string(depth.width) + "x" +
+                     std::to_string(depth.height) + ") and object ids (" + std::to_string(object_id.width) +
+                     "x" + std::to_string(object_id.height) + ") must have one non-zero size");
   for (size_t p = 0; p < height.pixels.size(); ++p) {
     if (object_id.pixels[p] < 0) continue;
     if (!std::isfinite(depth.pixels[p]) || !(depth.pixels[p] > 0.0f) || !std::isfinite(height.pixels[p]))
@@ -69,8 +69,8 @@ double spearman(const Image<float>& height, const Image<float>& depth, const Ima
 
 }  // namespace
 
-Agreement form_agreement(const Image<float>& height, const Image<float>& depth, const Image<int32_t>& object_id,
-                         const AgreementParams& params) {
+Agreement form_agreement(const Image<float>& height, const Image<float>& depth,
+                         const Image<int32_t>& object_id, const AgreementParams& params) {
   check_inputs(height, depth, object_id);
   Agreement agreement;
   agreement.spearman = spearman(height, depth, object_id, &agreement.covered_pixels);

@@ -34,7 +34,7 @@ struct Agreement {
 /// @param depth      W×H view depth, finite and > 0 on covered pixels
 /// @param object_id  W×H object index; negative = not covered
 /// @throws InputError when the sizes differ or are zero, or a covered pixel's depth or height is not finite.
-Agreement form_agreement(const Image<float>& height, const Image<float>& depth, const Image<int32_t>& object_id,
-                         const AgreementParams& params = {});
+Agreement form_agreement(const Image<float>& height, const Image<float>& depth,
+                         const Image<int32_t>& object_id, const AgreementParams& params = {});
 
 }  // namespace relievo

@@ -28,23 +28,24 @@ void check_params(const FormParams& params) {
           "unsharp radius must be finite and > 0, got " + std::to_string(params.unsharp_radius));
   require(std::isfinite(params.tolerance) && params.tolerance > 0.0f,
           "solver tolerance must be finite and > 0, got " + std::to_string(params.tolerance));
-  require(params.max_iterations >= 1, "solver iterations must be >= 1, got " + std::to_string(params.max_iterations));
+  require(params.max_iterations >= 1,
+          "solver iterations must be >= 1, got " + std::to_string(params.max_iterations));
 }
 
 // Sizes agree and every covered pixel has a usable depth; returns the number of covered pixels.
 size_t check_inputs(const Image<float>& depth, const Image<int32_t>& object_id) {
   if (depth.empty() || depth.width != object_id.width || depth.height != object_id.height)
     throw InputError("form: depth (" + std::to_string(depth.width) + "x" + std::to_string(depth.height) +
-                     ") and object ids (" + std::to_string(object_id.width) + "x" + std::to_string(object_id.height) +
-                     ") must have one non-zero size");
+                     ") and object ids (" + std::to_string(object_id.width) + "x" +
+                     std::to_string(object_id.height) + ") must have one non-zero size");
   size_t covered = 0;
   for (int j = 0; j < depth.height; ++j)
     for (int i = 0; i < depth.width; ++i) {
       if (object_id(i, j) < 0) continue;
       const float d = depth(i, j);
       if (!std::isfinite(d) || !(d > 0.0f))
-        throw InputError("form: depth " + std::to_string(d) + " at covered pixel (" + std::to_string(i) + ", " +
-                         std::to_string(j) + ") is not a positive finite number");
+        throw InputError("form: depth " + std::to_string(d) + " at covered pixel (" + std::to_string(i) +
+                         ", " + std::to_string(j) + ") is not a positive finite number");
       ++covered;
     }
   return covered;
@@ -88,7 +89,8 @@ void FormBuilder::build(const Image<float>& depth, const Image<int32_t>& object_
 
   // Negative heights below a ten-thousandth of the range are solver noise around a rim at 0: clamped too,
   // but not counted.
-  const float raw_max = std::max(0.0f, *std::max_element(result.height.pixels.begin(), result.height.pixels.end()));
+  const float raw_max =
+      std::max(0.0f, *std::max_element(result.height.pixels.begin(), result.height.pixels.end()));
   for (float& h : result.height.pixels) {
     if (h >= 0.0f) continue;
     if (h < -1e-4f * raw_max) ++report.clamped_pixels;

@@ -37,19 +37,19 @@ struct FormParams {
   FormMode mode = FormMode::depth;  ///< none: zero base, nothing is computed
   float depth = 0.12f;              ///< height of the form's highest point, in relief units (fraction of the
                                     ///< canvas width, as every relief height; × canvas width = pixels), >= 0
-  float compression = 1.0f;         ///< α of g' = g/|g| · log(1 + α|g|) / α, applied to the pixel gradient
-                                    ///< g in relative slope units (gradient_field.h: depth change relative
-                                    ///< to the model's mean depth, per canvas width). Larger α flattens steep
-                                    ///< parts more; 0 = no compression (the form is then proportional to the
-                                    ///< nearness above the rim). >= 0
-  float step_threshold = 0.05f;     ///< relative depth jump |d_a − d_b| / min(d_a, d_b) between 4-neighbours
-                                    ///< that is an occlusion step (as the canvas's depth_discontinuity), > 0
-  float unsharp_amount = 0.0f;      ///< unsharp-masking gain on the compressed gradients; 0 = off, >= 0
-  float unsharp_radius = 0.004f;    ///< σ of the unsharp mask's Gaussian, fraction of the canvas width, > 0
-  float tolerance = 1e-3f;          ///< solver stop: residual norm relative to the right-hand side's, > 0;
-                                    ///< the heights then typically lie within ~10⁻⁴ · depth of a fully
-                                    ///< converged solve
-  int max_iterations = 60;          ///< solver stop: conjugate-gradient iterations, >= 1
+  float compression = 1.0f;       ///< α of g' = g/|g| · log(1 + α|g|) / α, applied to the pixel gradient
+                                  ///< g in relative slope units (gradient_field.h: depth change relative
+                                  ///< to the model's mean depth, per canvas width). Larger α flattens steep
+                                  ///< parts more; 0 = no compression (the form is then proportional to the
+                                  ///< nearness above the rim). >= 0
+  float step_threshold = 0.05f;   ///< relative depth jump |d_a − d_b| / min(d_a, d_b) between 4-neighbours
+                                  ///< that is an occlusion step (as the canvas's depth_discontinuity), > 0
+  float unsharp_amount = 0.0f;    ///< unsharp-masking gain on the compressed gradients; 0 = off, >= 0
+  float unsharp_radius = 0.004f;  ///< σ of the unsharp mask's Gaussian, fraction of the canvas width, > 0
+  float tolerance = 1e-3f;        ///< solver stop: residual norm relative to the right-hand side's, > 0;
+                                  ///< the heights then typically lie within ~10⁻⁴ · depth of a fully
+                                  ///< converged solve
+  int max_iterations = 60;        ///< solver stop: conjugate-gradient iterations, >= 1
 };
 
 /// Diagnostics of one form computation.
@@ -80,7 +80,8 @@ struct FormResult {
 /// @param object_id  W×H object index; negative (kBackground) = not covered
 /// @throws InputError when the sizes differ or are zero, when a covered pixel's depth is NaN, infinite or
 ///         not positive, or when a parameter is outside the range given in FormParams.
-FormResult form_base(const Image<float>& depth, const Image<int32_t>& object_id, const FormParams& params = {});
+FormResult form_base(const Image<float>& depth, const Image<int32_t>& object_id,
+                     const FormParams& params = {});
 
 /// The same from a canvas's depth and object_id layers.
 inline FormResult form_base(const Canvas& canvas, const FormParams& params = {}) {

@@ -62,7 +62,8 @@ void depth_gradients(const Image<float>& depth, const Image<int32_t>& object_id,
   field.step_edges = steps;
 }
 
-GradientField depth_gradients(const Image<float>& depth, const Image<int32_t>& object_id, float step_threshold) {
+GradientField depth_gradients(const Image<float>& depth, const Image<int32_t>& object_id,
+                              float step_threshold) {
   GradientField field;
   depth_gradients(depth, object_id, step_threshold, &field);
   return field;
@@ -119,7 +120,8 @@ void blur_pass(const std::vector<float>& weights, bool horizontal, Image<float>*
 
 }  // namespace
 
-Image<float> masked_gaussian_blur(const Image<float>& values, const Image<uint8_t>& mask, float sigma_pixels) {
+Image<float> masked_gaussian_blur(const Image<float>& values, const Image<uint8_t>& mask,
+                                  float sigma_pixels) {
   Image<float> weighted(values.width, values.height, 0.0f), weight(values.width, values.height, 0.0f);
   for (size_t p = 0; p < values.pixels.size(); ++p) {
     if (!mask.pixels[p]) continue;
@@ -131,7 +133,8 @@ Image<float> masked_gaussian_blur(const Image<float>& values, const Image<uint8_
   blur_pass(weights, true, &weighted, &weight);
   blur_pass(weights, false, &weighted, &weight);
   for (size_t p = 0; p < values.pixels.size(); ++p)
-    weighted.pixels[p] = mask.pixels[p] && weight.pixels[p] > 0.0f ? weighted.pixels[p] / weight.pixels[p] : 0.0f;
+    weighted.pixels[p] =
+        mask.pixels[p] && weight.pixels[p] > 0.0f ? weighted.pixels[p] / weight.pixels[p] : 0.0f;
   return weighted;
 }
 

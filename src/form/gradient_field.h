@@ -21,11 +21,11 @@ namespace relievo {
 /// (i+1, j), edge y(i, j) joins (i, j) to (i, j+1); edges leaving the grid (last column of x, last row of
 /// y) do not exist and hold 0.
 struct GradientField {
-  Image<float> x;                ///< W×H desired h(i+1, j) − h(i, j), relative slope units
-  Image<float> y;                ///< W×H desired h(i, j+1) − h(i, j), relative slope units
-  Image<uint8_t> continuous_x;   ///< W×H 1 where edge x joins two covered pixels of one surface (no step)
-  Image<uint8_t> continuous_y;   ///< W×H the same for edge y
-  size_t step_edges = 0;         ///< edges between covered pixels cut as occlusion steps
+  Image<float> x;               ///< W×H desired h(i+1, j) − h(i, j), relative slope units
+  Image<float> y;               ///< W×H desired h(i, j+1) − h(i, j), relative slope units
+  Image<uint8_t> continuous_x;  ///< W×H 1 where edge x joins two covered pixels of one surface (no step)
+  Image<uint8_t> continuous_y;  ///< W×H the same for edge y
+  size_t step_edges = 0;        ///< edges between covered pixels cut as occlusion steps
 };
 
 /// True when the relative jump |a − b| / min(a, b) of two view depths exceeds `threshold`.
@@ -46,7 +46,8 @@ double mean_covered_depth(const Image<float>& depth, const Image<int32_t>& objec
 /// covered, carry the same object id and their depths are not a step (is_depth_step with
 /// `step_threshold`); every other edge gets gradient 0.
 /// Preconditions (form_base checks them): equal sizes, finite positive depth on covered pixels.
-GradientField depth_gradients(const Image<float>& depth, const Image<int32_t>& object_id, float step_threshold);
+GradientField depth_gradients(const Image<float>& depth, const Image<int32_t>& object_id,
+                              float step_threshold);
 /// The same into `field`, reusing its storage.
 void depth_gradients(const Image<float>& depth, const Image<int32_t>& object_id, float step_threshold,
                      GradientField* field);

@@ -94,8 +94,8 @@ bool block_active(const Level& fine, int i, int j) {
   return true;
 }
 
-// The hierarchy: level 0 is the covered mask (top_level); a coarse cell is active when every pixel of its 2×2 block
-// inside the grid is active, so a coarse level keeps an inactive cell wherever the fine one has one and
+// The hierarchy: level 0 is the covered mask (top_level); a coarse cell is active when every pixel of its 2×2
+// block inside the grid is active, so a coarse level keeps an inactive cell wherever the fine one has one and
 // every coarse operator stays definite.
 void set_top_level(const Image<uint8_t>& covered, Hierarchy* hierarchy) {
   Level& level = hierarchy->levels[0];
@@ -250,7 +250,8 @@ bool shift_to_background(const Image<uint8_t>& covered, Image<float>* u) {
     }
   const float shift = has_background ? (ring_count > 0 ? float(ring_sum / double(ring_count)) : 0.0f)
                                      : *std::min_element(u->pixels.begin(), u->pixels.end());
-  for (size_t p = 0; p < u->pixels.size(); ++p) u->pixels[p] = covered.pixels[p] ? u->pixels[p] - shift : 0.0f;
+  for (size_t p = 0; p < u->pixels.size(); ++p)
+    u->pixels[p] = covered.pixels[p] ? u->pixels[p] - shift : 0.0f;
   return has_background;
 }
 
@@ -280,7 +281,8 @@ namespace {
 // residual lives in level 0's rhs and the preconditioned residual in its x, where the V-cycle reads and
 // writes them; p and q are scratch.
 CgOutcome conjugate_gradients(Hierarchy* hierarchy, const Image<float>& b, const PoissonParams& params,
-                              std::vector<float>* x, std::vector<float>* p_buffer, std::vector<float>* q_buffer) {
+                              std::vector<float>* x, std::vector<float>* p_buffer,
+                              std::vector<float>* q_buffer) {
   Level& top = hierarchy->levels[0];
   std::vector<float>& r = top.rhs;
   const std::vector<float>& z = top.x;
@@ -339,9 +341,9 @@ void PoissonSolver::integrate(const Image<float>& gx, const Image<float>& gy, co
   if (gx.empty() || gx.width != gy.width || gx.height != gy.height || gx.width != covered.width ||
       gx.height != covered.height)
     throw InputError("form: gradient and coverage images must have one non-zero size, got " +
-                     std::to_string(gx.width) + "x" + std::to_string(gx.height) + ", " + std::to_string(gy.width) +
-                     "x" + std::to_string(gy.height) + " and " + std::to_string(covered.width) + "x" +
-                     std::to_string(covered.height));
+                     std::to_string(gx.width) + "x" + std::to_string(gx.height) + ", " +
+                     std::to_string(gy.width) + "x" + std::to_string(gy.height) + " and " +
+                     std::to_string(covered.width) + "x" + std::to_string(covered.height));
   PoissonReport local;
   PoissonReport& out = report ? *report : local;
   out = PoissonReport{};
@@ -374,8 +376,9 @@ void PoissonSolver::integrate(const Image<float>& gx, const Image<float>& gy, co
   out.solve_ms = clock.lap_ms();
 }
 
-Image<float> integrate_gradients(const Image<float>& gx, const Image<float>& gy, const Image<uint8_t>& covered,
-                                 const PoissonParams& params, PoissonReport* report) {
+Image<float> integrate_gradients(const Image<float>& gx, const Image<float>& gy,
+                                 const Image<uint8_t>& covered, const PoissonParams& params,
+                                 PoissonReport* report) {
   Image<float> height;
   PoissonSolver().integrate(gx, gy, covered, params, &height, report);
   return height;

@@ -68,7 +68,8 @@ class PoissonSolver {
 /// ignored) over the covered pixels. Returns W×H heights, exactly 0 on uncovered pixels.
 /// @param covered  W×H, non-zero = unknown height; zero = background (h = 0)
 /// @throws InputError when the sizes differ or are zero; Error when FFTW cannot plan the transforms.
-Image<float> integrate_gradients(const Image<float>& gx, const Image<float>& gy, const Image<uint8_t>& covered,
-                                 const PoissonParams& params = {}, PoissonReport* report = nullptr);
+Image<float> integrate_gradients(const Image<float>& gx, const Image<float>& gy,
+                                 const Image<uint8_t>& covered, const PoissonParams& params = {},
+                                 PoissonReport* report = nullptr);
 
 }  // namespace relievo

@@ -15,7 +15,9 @@
 namespace relievo {
 namespace {
 
-float max_of(const Image<float>& image) { return *std::max_element(image.pixels.begin(), image.pixels.end()); }
+float max_of(const Image<float>& image) {
+  return *std::max_element(image.pixels.begin(), image.pixels.end());
+}
 
 // A hemisphere seen straight on, filling most of a w×w canvas.
 struct Hemisphere {
@@ -24,7 +26,9 @@ struct Hemisphere {
   explicit Hemisphere(int w) : scene(w, w), centre(0.5f * float(w)), radius(0.4f * float(w)) {
     test::add_hemisphere(&scene, centre, centre, radius, 4.0f, 1.0f / float(w));
   }
-  float nearness(int i, int j) const { return test::sphere_height(test::pixel_distance(i, j, centre, centre), radius); }
+  float nearness(int i, int j) const {
+    return test::sphere_height(test::pixel_distance(i, j, centre, centre), radius);
+  }
   // Mean nearness (pixels above the equator) of the covered pixels that touch the background: the level
   // at which the relief's rim meets the background.
   float rim_level() const {
@@ -70,7 +74,8 @@ TEST(FormBase, HemisphereIsMonotoneAndProportionalToItsNearnessAboveTheRim) {
   float error = 0.0f;
   for (int j = 0; j < 512; ++j)
     for (int i = 0; i < 512; ++i) {
-      if (test::pixel_distance(i, j, hemisphere.centre, hemisphere.centre) > hemisphere.radius - 3.0f) continue;
+      if (test::pixel_distance(i, j, hemisphere.centre, hemisphere.centre) > hemisphere.radius - 3.0f)
+        continue;
       const float expected = (hemisphere.nearness(i, j) - rim) / top;
       error = std::max(error, std::abs(result.height(i, j) / params.depth - expected));
     }
@@ -144,7 +149,8 @@ TEST(FormBase, IsZeroOutsideTheCoveredRegionAndNonNegativeInside) {
   for (int j = 0; j < 256; ++j)
     for (int i = 0; i < 256; ++i) {
       const float rho = test::pixel_distance(i, j, 40.0f, 40.0f);
-      if (rho < 30.0f && rho > 10.0f) scene.set(i, j, 3.5f - test::sphere_height(rho - 20.0f, 10.0f) / 256.0f, 2);
+      if (rho < 30.0f && rho > 10.0f)
+        scene.set(i, j, 3.5f - test::sphere_height(rho - 20.0f, 10.0f) / 256.0f, 2);
     }
   const FormResult result = form_base(scene.depth, scene.object_id);
   EXPECT_TRUE(result.report.converged);
@@ -196,8 +202,8 @@ TEST(FormBase, RejectsBadInput) {
   const test::DepthScene scene = test::sphere_and_box(32, 32);
   EXPECT_THROW(form_base(scene.depth, Image<int32_t>(32, 31, 0)), InputError);
   EXPECT_THROW(form_base(Image<float>(), Image<int32_t>()), InputError);
-  for (const float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(), 0.0f,
-                          -1.0f}) {
+  for (const float bad :
+       {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(), 0.0f, -1.0f}) {
     test::DepthScene broken = scene;
     broken.depth(16, 16) = bad;
     ASSERT_GE(broken.object_id(16, 16), 0);
@@ -226,7 +232,8 @@ TEST(FormDefaults, GiveEachStyleItsDepth) {
   EXPECT_EQ(form_defaults("clay").depth, 0.12f);
   EXPECT_EQ(form_defaults("bronze").depth, 0.10f);
   EXPECT_EQ(form_defaults("stone").depth, 0.08f);
-  for (const char* relief : {"clay", "bronze", "stone"}) EXPECT_EQ(form_defaults(relief).mode, FormMode::depth);
+  for (const char* relief : {"clay", "bronze", "stone"})
+    EXPECT_EQ(form_defaults(relief).mode, FormMode::depth);
   EXPECT_EQ(form_defaults("oil").mode, FormMode::none);
   EXPECT_THROW(form_defaults("wood"), UsageError);
 }

@@ -59,8 +59,8 @@ inline DepthScene sphere_and_box(int w, int h) {
   const float unit = 1.0f / float(w);  // the canvas is 1 camera unit wide
   add_rectangle(&scene, w / 16, h / 16, w - w / 16, h - h / 16, 4.0f, 0);
   add_hemisphere(&scene, 0.38f * float(w), 0.5f * float(h), 0.25f * float(w), 4.0f, unit, 0);
-  add_rectangle(&scene, int(0.68f * float(w)), int(0.3f * float(h)), int(0.85f * float(w)), int(0.7f * float(h)),
-                3.7f, 1);
+  add_rectangle(&scene, int(0.68f * float(w)), int(0.3f * float(h)), int(0.85f * float(w)),
+                int(0.7f * float(h)), 3.7f, 1);
   return scene;
 }
 

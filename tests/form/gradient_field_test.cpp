@@ -63,7 +63,8 @@ TEST(DepthGradients, StepsObjectChangesAndTheBackgroundGetZero) {
     EXPECT_EQ(field.x(i, 0), 0.0f) << i;
     EXPECT_EQ(field.continuous_x(i, 0), 0) << i;
   }
-  EXPECT_EQ(field.step_edges, 2u);  // the depth step and the object change; edges to the background are no steps
+  EXPECT_EQ(field.step_edges,
+            2u);  // the depth step and the object change; edges to the background are no steps
 }
 
 TEST(DepthGradients, ThresholdIsRelativeToDepth) {
@@ -118,9 +119,9 @@ TEST(UnsharpGradients, BoostsSmallFeaturesAndLeavesCutEdgesAtZero) {
   GradientField field = depth_gradients(scene.depth, scene.object_id, 0.05f);
   const float ramp = field.x(5, 3), ridge_up = field.x(19, 3);
   unsharp_gradients(1.0f, 3.0f, &field);
-  EXPECT_NEAR(field.x(5, 3), ramp, 0.02f * std::abs(ramp));      // far from the ridge: unchanged slope
-  EXPECT_GT(field.x(19, 3) - ramp, 1.5f * (ridge_up - ramp));    // the ridge's flank is sharpened
-  for (int i = 0; i < 41; ++i) EXPECT_EQ(field.y(i, 7), 0.0f);   // edges to the background stay 0
+  EXPECT_NEAR(field.x(5, 3), ramp, 0.02f * std::abs(ramp));     // far from the ridge: unchanged slope
+  EXPECT_GT(field.x(19, 3) - ramp, 1.5f * (ridge_up - ramp));   // the ridge's flank is sharpened
+  for (int i = 0; i < 41; ++i) EXPECT_EQ(field.y(i, 7), 0.0f);  // edges to the background stay 0
 }
 
 TEST(MaskedGaussianBlur, AveragesOnlyInsideTheMask) {

@@ -53,7 +53,8 @@ void BM_FormBaseUnsharpSphereAndBox1024(benchmark::State& state) {
   const test::DepthScene scene = test::sphere_and_box(1024, 1024);
   FormParams params;
   params.unsharp_amount = 0.5f;
-  for (auto _ : state) benchmark::DoNotOptimize(form_base(scene.depth, scene.object_id, params).height.pixels.data());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(form_base(scene.depth, scene.object_id, params).height.pixels.data());
 }
 BENCHMARK(BM_FormBaseUnsharpSphereAndBox1024)->Unit(benchmark::kMillisecond);
 
@@ -74,7 +75,8 @@ BENCHMARK(BM_NeumannDct1024)->Unit(benchmark::kMillisecond);
 void BM_FormAgreement1024(benchmark::State& state) {
   const test::DepthScene scene = test::sphere_and_box(1024, 1024);
   const Image<float> height = form_base(scene.depth, scene.object_id).height;
-  for (auto _ : state) benchmark::DoNotOptimize(form_agreement(height, scene.depth, scene.object_id).spearman);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(form_agreement(height, scene.depth, scene.object_id).spearman);
 }
 BENCHMARK(BM_FormAgreement1024)->Unit(benchmark::kMillisecond);
 
