@@ -12,7 +12,14 @@
 namespace relievo {
 namespace {
 
-void check_inputs(const Image<float>& height, const Image<float>& depth, const Image<int32_t>& object_id) {
+void check_inputs(const Image<float>& height, const Image<float>& depth, const Image<int32_t>& object_id,
+                  const AgreementParams& params) {
+  if (!std::isfinite(params.blur_sigma) || params.blur_sigma < 0.0f)
+    throw InputError("agreement: blur sigma must be finite and >= 0, got " +
+                     std::to_string(params.blur_sigma));
+  if (!std::isfinite(params.step_threshold) || !(params.step_threshold > 0.0f))
+    throw InputError("agreement: step threshold must be finite and > 0, got " +
+                     std::to_string(params.step_threshold));
   if (height.empty() || height.width != depth.width || height.height != depth.height ||
       height.width != object_id.width || height.height != object_id.height)
     throw InputError("agreement: height (" + std::to_string(height.width) + "x" +
@@ -71,7 +78,7 @@ double spearman(const Image<float>& height, const Image<float>& depth, const Ima
 
 Agreement form_agreement(const Image<float>& height, const Image<float>& depth,
                          const Image<int32_t>& object_id, const AgreementParams& params) {
-  check_inputs(height, depth, object_id);
+  check_inputs(height, depth, object_id, params);
   Agreement agreement;
   agreement.spearman = spearman(height, depth, object_id, &agreement.covered_pixels);
 

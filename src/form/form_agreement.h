@@ -33,7 +33,8 @@ struct Agreement {
 /// @param height     W×H heights (any unit)
 /// @param depth      W×H view depth, finite and > 0 on covered pixels
 /// @param object_id  W×H object index; negative = not covered
-/// @throws InputError when the sizes differ or are zero, or a covered pixel's depth or height is not finite.
+/// @throws InputError when the sizes differ or are zero, a covered pixel's depth or height is not finite,
+///         blur_sigma is negative or step_threshold not positive.
 Agreement form_agreement(const Image<float>& height, const Image<float>& depth,
                          const Image<int32_t>& object_id, const AgreementParams& params = {});
 

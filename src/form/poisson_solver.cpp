@@ -15,7 +15,7 @@ namespace relievo {
 namespace {
 
 // The coarse operator is the 5-point operator rediscretised on the 2h grid, scale ¼ per level. That is
-// twice the Galerkin operator of the piecewise-constant transfers used here (R A P = ½ · 5-point): the
+// half the Galerkin operator of the piecewise-constant transfers used here (R A P = ½ · 5-point), so the
 // coarse correction is doubled, which makes up for the weakness of constant interpolation.
 constexpr float kCoarseScale = 0.25f;
 // Levels stop coarsening below this many cells on the shorter side.

@@ -66,6 +66,12 @@ TEST(FormAgreement, RejectsBadInput) {
   test::DepthScene broken = scene;
   broken.depth(8, 8) = std::numeric_limits<float>::quiet_NaN();
   EXPECT_THROW(form_agreement(Image<float>(16, 16), broken.depth, broken.object_id), InputError);
+  AgreementParams params;
+  params.blur_sigma = -1.0f;
+  EXPECT_THROW(form_agreement(Image<float>(16, 16), scene.depth, scene.object_id, params), InputError);
+  params = {};
+  params.step_threshold = 0.0f;
+  EXPECT_THROW(form_agreement(Image<float>(16, 16), scene.depth, scene.object_id, params), InputError);
 }
 
 }  // namespace
