@@ -65,29 +65,34 @@ std::vector<uint32_t> painters_order(std::span<const StrokeMesh> meshes) {
 
 namespace {
 
-// Lifts one mesh onto the field (with pile), tilting its normals by the base's slope, and paints it in.
+// Lifts vertex v of a mesh (at height-field pixel p) by the field `under` and tilts its normal by the
+// field's slope.
+void lift_vertex(const Image<float>& under, float cell, glm::vec2 p, glm::vec3* position, glm::vec3* normal) {
+  const float base = sample_bilinear(under, p);
+  if (!(base > 0.0f)) return;
+  position->z += base;
+  // For a height-field surface z = f, n ∝ (−∇f, 1); lifting by b gives n' ∝ (n.xy − ∇b · n.z, n.z).
+  glm::vec3& n = *normal;
+  if (!(n.z > 0.0f)) return;
+  const float bx =
+      (sample_bilinear(under, p + glm::vec2(1, 0)) - sample_bilinear(under, p - glm::vec2(1, 0))) /
+      (2.0f * cell);
+  const float by =
+      (sample_bilinear(under, p - glm::vec2(0, 1)) - sample_bilinear(under, p + glm::vec2(0, 1))) /
+      (2.0f * cell);  // rows go down
+  n = glm::normalize(glm::vec3(n.x - bx * n.z, n.y - by * n.z, n.z));
+}
+
+// Lifts one mesh onto the field (with pile) or onto the base (without), tilting its normals by the slope
+// of what it stands on, and paints it in.
 void place(StrokeMesh* mesh, const ComposeParams& params, Image<float>& depth, std::vector<glm::vec2>& pixel,
            Relief* relief) {
   pixel.resize(mesh->positions.size());
-  const float cell = relief->cell;
+  const Image<float>* under = params.pile ? &relief->height : relief->base.empty() ? nullptr : &relief->base;
   for (size_t v = 0; v < mesh->positions.size(); ++v) {
     glm::vec3& position = mesh->positions[v];
     pixel[v] = relief->relief_to_pixel({position.x, position.y});
-    if (!params.pile) continue;
-    const glm::vec2 p = pixel[v];
-    const float base = sample_bilinear(relief->height, p);
-    if (!(base > 0.0f)) continue;
-    position.z += base;
-    // For a height-field surface z = f, n ∝ (−∇f, 1); lifting by b gives n' ∝ (n.xy − ∇b · n.z, n.z).
-    glm::vec3& n = mesh->normals[v];
-    if (!(n.z > 0.0f)) continue;
-    const float bx = (sample_bilinear(relief->height, p + glm::vec2(1, 0)) -
-                      sample_bilinear(relief->height, p - glm::vec2(1, 0))) /
-                     (2.0f * cell);
-    const float by = (sample_bilinear(relief->height, p - glm::vec2(0, 1)) -
-                      sample_bilinear(relief->height, p + glm::vec2(0, 1))) /
-                     (2.0f * cell);  // rows go down
-    n = glm::normalize(glm::vec3(n.x - bx * n.z, n.y - by * n.z, n.z));
+    if (under) lift_vertex(*under, relief->cell, pixel[v], &position, &mesh->normals[v]);
   }
   for (const glm::uvec3& t : mesh->triangles) {
     const glm::vec2 p[3] = {pixel[t.x], pixel[t.y], pixel[t.z]};
@@ -100,14 +105,54 @@ void place(StrokeMesh* mesh, const ComposeParams& params, Image<float>& depth, s
 }
 
 // compose() for either copied or moved meshes: take(index) yields the mesh to place.
+// The base sampled at the field's pixel centres (a copy when the sizes match); the field starts as it.
+void lay_base(const Image<float>& base, Relief* relief) {
+  for (float b : base.pixels)
+    if (!std::isfinite(b) || b < 0.0f)
+      throw InputError("compose", "form base heights must be finite and >= 0");
+  if (base.width == relief->height.width && base.height == relief->height.height) {
+    relief->base = base;
+  } else {
+    relief->base = Image<float>(relief->height.width, relief->height.height);
+    const float scale = float(base.width);  // base pixels per relief unit
+    for (int j = 0; j < relief->base.height; ++j)
+      for (int i = 0; i < relief->base.width; ++i) {
+        const glm::vec2 xy = relief->pixel_to_relief({float(i) + 0.5f, float(j) + 0.5f});
+        relief->base(i, j) = sample_bilinear(base, glm::vec2(xy.x, relief->aspect - xy.y) * scale);
+      }
+  }
+  relief->height = relief->base;
+}
+
+// The report's height statistics: of the whole field, of the base, and of the paint above the base.
+void height_statistics(Relief* relief) {
+  ComposeReport& report = relief->report;
+  double sum = 0.0, strokes_sum = 0.0;
+  const bool has_base = !relief->base.empty();
+  for (size_t k = 0; k < relief->height.pixels.size(); ++k) {
+    const float height = relief->height.pixels[k], base = has_base ? relief->base.pixels[k] : 0.0f;
+    report.height_max = std::max(report.height_max, height);
+    report.form_max = std::max(report.form_max, base);
+    if (!relief->painted.pixels[k]) continue;
+    ++report.painted_pixels;
+    sum += height;
+    strokes_sum += height - base;
+    report.strokes_max = std::max(report.strokes_max, height - base);
+  }
+  const double n = double(std::max<size_t>(report.painted_pixels, 1));
+  report.height_mean = float(sum / n);
+  report.strokes_mean = float(strokes_sum / n);
+}
+
 template <class Take>
 Relief compose_with(std::span<const StrokeMesh> meshes, CanvasSize canvas, const ComposeParams& params,
-                    Take&& take) {
+                    const Image<float>* base, Take&& take) {
   Stopwatch clock;
   if (canvas.width <= 0 || canvas.height <= 0)
     throw InputError("compose", "empty canvas (" + std::to_string(canvas.width) + "x" +
                                     std::to_string(canvas.height) + ")");
   if (params.resolution < 0) throw InputError("compose", "negative height-field resolution");
+  if (base && base->empty()) throw InputError("compose", "empty form base");
   for (size_t m = 0; m < meshes.size(); ++m) check_mesh(meshes[m], m);
 
   Relief relief;
@@ -118,6 +163,7 @@ Relief compose_with(std::span<const StrokeMesh> meshes, CanvasSize canvas, const
   relief.height = Image<float>(w, h, 0.0f);
   relief.color = Image<glm::vec3>(w, h, params.canvas_color);
   relief.painted = Image<uint8_t>(w, h, 0);
+  if (base) lay_base(*base, &relief);
   relief.order = painters_order(meshes);
   relief.meshes.reserve(meshes.size());
   Image<float> depth(w, h, 1.0f);  // the rasterizer's viewport; no depth test here
@@ -127,29 +173,23 @@ Relief compose_with(std::span<const StrokeMesh> meshes, CanvasSize canvas, const
     place(&relief.meshes.back(), params, depth, pixel, &relief);
   }
 
-  double sum = 0.0;
-  for (size_t k = 0; k < relief.height.pixels.size(); ++k) {
-    relief.report.height_max = std::max(relief.report.height_max, relief.height.pixels[k]);
-    if (!relief.painted.pixels[k]) continue;
-    ++relief.report.painted_pixels;
-    sum += relief.height.pixels[k];
-  }
+  height_statistics(&relief);
   relief.report.meshes = relief.meshes.size();
-  relief.report.height_mean =
-      relief.report.painted_pixels ? float(sum / double(relief.report.painted_pixels)) : 0.0f;
   relief.report.ms = clock.elapsed_ms();
   return relief;
 }
 
 }  // namespace
 
-Relief compose(std::span<const StrokeMesh> meshes, CanvasSize canvas, const ComposeParams& params) {
-  return compose_with(meshes, canvas, params, [&](uint32_t index) { return meshes[index]; });
+Relief compose(std::span<const StrokeMesh> meshes, CanvasSize canvas, const ComposeParams& params,
+               const Image<float>* base) {
+  return compose_with(meshes, canvas, params, base, [&](uint32_t index) { return meshes[index]; });
 }
 
-Relief compose(std::vector<StrokeMesh>&& meshes, CanvasSize canvas, const ComposeParams& params) {
+Relief compose(std::vector<StrokeMesh>&& meshes, CanvasSize canvas, const ComposeParams& params,
+               const Image<float>* base) {
   std::vector<StrokeMesh> input = std::move(meshes);
-  return compose_with(input, canvas, params, [&](uint32_t index) { return std::move(input[index]); });
+  return compose_with(input, canvas, params, base, [&](uint32_t index) { return std::move(input[index]); });
 }
 
 float surface_height(const StrokeMesh& mesh, glm::vec2 xy) {

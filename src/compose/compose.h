@@ -38,7 +38,10 @@ struct ComposeReport {
   size_t triangles = 0;       ///< over all placed meshes
   size_t painted_pixels = 0;  ///< height-field pixels covered by at least one stroke
   float height_mean = 0.0f;   ///< mean of the height field over painted pixels, relief units
-  float height_max = 0.0f;    ///< maximum of the height field, relief units
+  float height_max = 0.0f;    ///< maximum of the height field (form base and strokes), relief units
+  float form_max = 0.0f;      ///< maximum of the form base (0 without one), relief units
+  float strokes_mean = 0.0f;  ///< mean over painted pixels of the paint above the base (height − base)
+  float strokes_max = 0.0f;   ///< maximum over painted pixels of the paint above the base
   double ms = 0.0;            ///< wall time of compose
 };
 
@@ -50,6 +53,9 @@ struct Relief {
   /// top-left) has its centre at relief (pixel_to_relief({i + 0.5, j + 0.5})); the value there is the
   /// highest placed-mesh surface over that point.
   Image<float> height;
+  /// The form base under the strokes at the same pixels (bilinear from the base given to compose), relief
+  /// units; empty when compose had no base (the bare canvas at 0).
+  Image<float> base;
   Image<glm::vec3> color;  ///< linear RGB of the top-most paint at each pixel centre (canvas colour if none)
   Image<uint8_t> painted;  ///< 1 where a stroke covers the pixel centre
   float cell = 0.0f;       ///< relief units per height-field pixel (1 / W')
@@ -66,16 +72,22 @@ struct Relief {
 /// outside) first; ties by group, then by input index, so the order is total and deterministic.
 std::vector<uint32_t> painters_order(std::span<const StrokeMesh> meshes);
 
-/// Places every mesh in painter's order. With params.pile, each vertex of a mesh is lifted by the height
-/// field left by the meshes before it (bilinear at the vertex), so impasto piles up, and its normal is
-/// tilted by the slope ∇b of that base (exact for a height-field surface: n' ∝ (n.xy − ∇b·n.z, n.z)).
-/// The mesh is then rasterized into the field at the pixel centres it covers (the canvas rasterizer,
-/// raster.h, orthographic from +z), keeping the maximum height and the top-most paint's colour. Meshes
-/// outside the canvas are clipped, not rejected.
-/// @throws InputError when canvas is empty or a mesh's arrays disagree in size or index out of range.
-Relief compose(std::span<const StrokeMesh> meshes, CanvasSize canvas, const ComposeParams& params = {});
+/// Places every mesh in painter's order. The height field starts as the form base (`base`, when given:
+/// a height image in relief units spanning the canvas rectangle, e.g. the canvas-sized form_base result,
+/// sampled bilinearly at the field's pixel centres) or as the bare canvas at 0. With params.pile, each
+/// vertex of a mesh is lifted by the height field left by the base and the meshes before it (bilinear at
+/// the vertex), so impasto piles up; without, by the base alone. Its normal is tilted by the slope ∇b of
+/// what it was lifted onto (exact for a height-field surface: n' ∝ (n.xy − ∇b·n.z, n.z)). The mesh is
+/// then rasterized into the field at the pixel centres it covers (the canvas rasterizer, raster.h,
+/// orthographic from +z), keeping the maximum height and the top-most paint's colour. Meshes outside the
+/// canvas are clipped, not rejected.
+/// @throws InputError when canvas is empty, the base is empty or not finite and >= 0, or a mesh's arrays
+///         disagree in size or index out of range.
+Relief compose(std::span<const StrokeMesh> meshes, CanvasSize canvas, const ComposeParams& params = {},
+               const Image<float>* base = nullptr);
 /// The same, moving the meshes into the result instead of copying them (`meshes` is left empty).
-Relief compose(std::vector<StrokeMesh>&& meshes, CanvasSize canvas, const ComposeParams& params = {});
+Relief compose(std::vector<StrokeMesh>&& meshes, CanvasSize canvas, const ComposeParams& params = {},
+               const Image<float>* base = nullptr);
 
 /// The height of a placed mesh's surface over relief point xy (barycentric interpolation in the triangle
 /// containing xy, the highest when several do), or a negative value when no triangle contains it.

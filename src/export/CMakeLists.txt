@@ -2,6 +2,6 @@
 # the whole `generate` job and its style presets.
 relievo_add_library(export
   SOURCES relief_glb.cpp outline_glb.cpp solid.cpp generate_params.cpp generate.cpp
-  DEPENDS relievo_render relievo_compose relievo_relief relievo_strokes relievo_canvas relievo_mesh relievo_core
+  DEPENDS relievo_render relievo_form relievo_compose relievo_relief relievo_strokes relievo_canvas relievo_mesh relievo_core
           glm::glm nlohmann_json::nlohmann_json)
 target_compile_definitions(relievo_export PRIVATE RELIEVO_VERSION="${PROJECT_VERSION}")

@@ -48,11 +48,21 @@ int add_plane(GlbBuilder& glb, const std::string& name, float aspect, float z, i
   return glb.add_mesh(name, std::span<const GlbPrimitive>(&p, 1));
 }
 
+// The form base as the backing mesh, lowered by `depth` under the strokes standing on it.
+int add_form_mesh(GlbBuilder& glb, FormMesh& mesh, float depth, int material) {
+  for (glm::vec3& p : mesh.positions) p.z -= depth;
+  std::vector<uint32_t> indices;
+  indices.reserve(3 * mesh.triangles.size());
+  for (const glm::uvec3& t : mesh.triangles) indices.insert(indices.end(), {t.x, t.y, t.z});
+  const GlbPrimitive p{mesh.positions, mesh.normals, {}, {}, {}, indices, material, {}};
+  return glb.add_mesh("form", std::span<const GlbPrimitive>(&p, 1));
+}
+
 }  // namespace
 
-GlbReport write_relief_glb(const std::filesystem::path& path, const Relief& relief,
-                           const MaterialPreset& material, const ReliefMaps* maps,
-                           const ReliefGlbParams& params) {
+ReliefGlbReport write_relief_glb(const std::filesystem::path& path, const Relief& relief,
+                                 const MaterialPreset& material, const ReliefMaps* maps,
+                                 const ReliefGlbParams& params) {
   Stopwatch clock;
   GlbBuilder glb;
   const int paint = style_material(glb, "paint", material);
@@ -76,7 +86,16 @@ GlbReport write_relief_glb(const std::filesystem::path& path, const Relief& reli
     albedo_png = encode_png(maps->albedo);
     normal_png = encode_png(maps->normal);
   }
+  ReliefGlbReport report;
+  FormMesh form;
+  if (!relief.base.empty()) {
+    form = form_mesh(relief.base, relief.aspect, params.form_mesh);
+    report.form_vertices = form.positions.size();
+    report.form_triangles = form.triangles.size();
+    report.form_error = form.max_error;
+  }
   size_t bytes = albedo_png.size() + normal_png.size() + 4096;  // + the two planes and paddings
+  bytes += form.positions.size() * 2 * sizeof(glm::vec3) + form.triangles.size() * sizeof(glm::uvec3);
   if (params.split_groups)
     for (const GlbPrimitive& p : parts) bytes += GlbBuilder::primitive_bytes(p);
   glb.reserve(bytes);
@@ -89,8 +108,12 @@ GlbReport write_relief_glb(const std::filesystem::path& path, const Relief& reli
     // The joined strokes are as large as the file: read from the meshes as it is written, not copied.
     children.push_back(glb.add_node("strokes", glb.add_merged_mesh("strokes", parts, GlbArrays::referenced)));
   }
-  children.push_back(glb.add_node(
-      "canvas", add_plane(glb, "canvas", relief.aspect, -params.canvas_depth, canvas_material, false)));
+  if (relief.base.empty()) {
+    children.push_back(glb.add_node(
+        "canvas", add_plane(glb, "canvas", relief.aspect, -params.canvas_depth, canvas_material, false)));
+  } else {
+    children.push_back(glb.add_node("form", add_form_mesh(glb, form, params.canvas_depth, canvas_material)));
+  }
   if (maps) {
     const int albedo = glb.add_png_texture(albedo_png, "albedo");
     const int normal = glb.add_png_texture(normal_png, "normal");
@@ -101,7 +124,7 @@ GlbReport write_relief_glb(const std::filesystem::path& path, const Relief& reli
   }
   glb.add_root(glb.add_node("relief", -1, glm::vec3(-0.5f, -0.5f * relief.aspect, 0.0f), children));
 
-  GlbReport report = glb.counts();
+  static_cast<GlbReport&>(report) = glb.counts();
   report.bytes = glb.write(path);
   report.ms = clock.elapsed_ms();
   return report;

@@ -1,5 +1,7 @@
 // write_relief_glb: the composed relief as glTF (relief.glb) — the placed stroke meshes (POSITION, NORMAL,
-// COLOR_0, indices) with the style's PBR metallic-roughness material, a backing canvas plane, optionally
+// COLOR_0, indices) with the style's PBR metallic-roughness material, a backing canvas plane — or, when
+// the relief stands on a form base, the base itself as an adaptive mesh over the canvas (form_mesh.h;
+// flat parts take few triangles) with the canvas material — optionally
 // one node per group, and optionally a flat relief plane carrying the baked maps (normalTexture +
 // baseColorTexture) for viewers too light for the meshes.
 //
@@ -14,8 +16,9 @@
 
 #include "compose/bake.h"
 #include "compose/compose.h"
-#include "mesh/glb_builder.h"
 #include "export/solid.h"
+#include "form/form_mesh.h"
+#include "mesh/glb_builder.h"
 #include "render/material.h"
 
 namespace relievo {
@@ -26,13 +29,22 @@ struct ReliefGlbParams {
   float canvas_depth = 2e-4f;                   ///< the plane lies this far below z = 0 (relief units),
                                                 ///< so stroke bases do not fight it for depth
   float maps_offset = 1.1f;                     ///< x offset of the maps plane from the canvas, relief units
+  FormMeshParams form_mesh;                     ///< the base mesh's height tolerance and root cell size
 };
 
-/// Writes relief.glb atomically. `maps` (optional) adds the textured relief plane.
+struct ReliefGlbReport : GlbReport {
+  size_t form_vertices = 0;   ///< of the base mesh (0 without a base)
+  size_t form_triangles = 0;  ///< of the base mesh
+  float form_error = 0.0f;    ///< the base mesh's largest height deviation found while meshing, relief units
+};
+
+/// Writes relief.glb atomically. `maps` (optional) adds the textured relief plane. With a base
+/// (relief.base not empty) the backing is the base mesh, lowered by canvas_depth as the plane is, and the
+/// report's form_* fields describe it.
 /// @throws GeometryError for inconsistent meshes, IoError when writing fails.
-GlbReport write_relief_glb(const std::filesystem::path& path, const Relief& relief,
-                           const MaterialPreset& material, const ReliefMaps* maps = nullptr,
-                           const ReliefGlbParams& params = {});
+ReliefGlbReport write_relief_glb(const std::filesystem::path& path, const Relief& relief,
+                                 const MaterialPreset& material, const ReliefMaps* maps = nullptr,
+                                 const ReliefGlbParams& params = {});
 
 /// Writes the solid as one mesh (POSITION, indices) with the style's material. Throws IoError.
 GlbReport write_solid_glb(const std::filesystem::path& path, const SolidMesh& solid,

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -157,6 +158,56 @@ TEST(Compose, Deterministic) {
   const Relief a = compose(meshes, {128, 128}), b = compose(meshes, {128, 128});
   EXPECT_EQ(a.height.pixels, b.height.pixels);
   EXPECT_EQ(a.order, b.order);
+}
+
+// A smooth form base: a tilted plane 0.02 + 0.03 x over the whole canvas, sampled at pixel centres.
+Image<float> ramp_base(int w, int h) {
+  Image<float> base(w, h);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) base(i, j) = 0.02f + 0.03f * (float(i) + 0.5f) / float(w);
+  return base;
+}
+
+TEST(Compose, StrokesStandOnTheFormBase) {
+  const std::vector<StrokeMesh> domes = {make_dome({0.3f, 0.3f}, 0.1f, 0.02f),
+                                         make_dome({0.7f, 0.6f}, 0.08f, 0.015f)};
+  const Relief bare = compose(domes, {128, 96});
+  const Image<float> base = ramp_base(128, 96);
+  for (bool pile : {true, false}) {
+    ComposeParams params;
+    params.pile = pile;
+    const Relief on_base = compose(domes, {128, 96}, params, &base);
+    ASSERT_EQ(on_base.base.width, 128);
+    // Unpainted pixels show the base; painted ones the paint above it, as on the bare canvas.
+    for (size_t k = 0; k < base.pixels.size(); ++k) {
+      if (!on_base.painted.pixels[k]) {
+        EXPECT_FLOAT_EQ(on_base.height.pixels[k], base.pixels[k]);
+      } else {
+        EXPECT_NEAR(on_base.height.pixels[k] - base.pixels[k], bare.height.pixels[k], 2e-4f);
+      }
+    }
+    EXPECT_NEAR(on_base.report.strokes_max, bare.report.height_max, 2e-4f);
+    EXPECT_NEAR(on_base.report.strokes_mean, bare.report.height_mean, 1e-4f);
+    EXPECT_FLOAT_EQ(on_base.report.form_max, *std::max_element(base.pixels.begin(), base.pixels.end()));
+    EXPECT_GE(on_base.report.height_max, on_base.report.form_max);
+    // A lifted vertex tilts with the ramp: the dome's apex normal leans towards −x.
+    EXPECT_LT(on_base.meshes[0].normals[0].x, -0.01f);
+  }
+}
+
+TEST(Compose, BaseAtAnotherResolutionIsResampled) {
+  const Image<float> base = ramp_base(64, 48);
+  ComposeParams params;
+  params.resolution = 128;
+  const Relief relief = compose(std::vector<StrokeMesh>{}, {64, 48}, params, &base);
+  ASSERT_EQ(relief.base.width, 128);
+  ASSERT_EQ(relief.base.height, 96);
+  for (int i = 1; i < 127; ++i)
+    EXPECT_NEAR(relief.base(i, 50), 0.02f + 0.03f * (float(i) + 0.5f) / 128.0f, 1e-6f);
+  const Image<float> bad(8, 8, -1.0f);
+  EXPECT_THROW(compose(std::vector<StrokeMesh>{}, {8, 8}, {}, &bad), InputError);
+  const Image<float> empty;
+  EXPECT_THROW(compose(std::vector<StrokeMesh>{}, {8, 8}, {}, &empty), InputError);
 }
 
 TEST(Compose, RejectsBadInput) {

@@ -228,6 +228,45 @@ TEST(ReliefGlb, MapsPlaneCarriesNormalAndBaseColourTextures) {
   EXPECT_EQ(normal.mimeType, "image/png");
 }
 
+TEST(SolidMesh, WithAFormBaseStaysClosedAndHoldsTheBase) {
+  const Relief relief = test::sample_relief_on_base();
+  ASSERT_FALSE(relief.base.empty());
+  SolidParams params;
+  params.width_mm = 100.0f;
+  params.max_cells = 1000;
+  const SolidMesh solid = relief_solid(relief.height, relief.aspect, params);
+  EXPECT_TRUE(is_closed_manifold(solid));
+  const double flat = signed_volume(relief_solid(Image<float>(160, 120, 0.0f), relief.aspect, params));
+  double base = 0.0;
+  for (float z : relief.base.pixels) base += double(z);
+  base *= double(relief.cell) * double(relief.cell) * 0.1 * 0.1 * 0.1;  // relief units → metres
+  // The solid holds the slab, the base and the paint above it.
+  EXPECT_GT(signed_volume(solid), flat + 0.95 * base);
+  float top = 0.0f;
+  for (const glm::vec3& p : solid.positions) top = std::max(top, p.z);
+  EXPECT_GT(top, 0.003f + 0.1f * relief.report.form_max * 0.98f);
+}
+
+TEST(ReliefGlb, FormBaseIsAnAdaptiveMeshUnderTheStrokes) {
+  const fs::path dir = test::output_dir("relief_glb_form");
+  const Relief relief = test::sample_relief_on_base();
+  const ReliefGlbReport report = write_relief_glb(dir / "relief.glb", relief, material_preset(Style::clay));
+  EXPECT_GT(report.form_triangles, 0u);
+  EXPECT_LT(report.form_triangles, relief.height.pixels.size() / 4);
+  EXPECT_LE(report.form_error, ReliefGlbParams{}.form_mesh.tolerance);
+  const tinygltf::Model model = test::read_glb(dir / "relief.glb");
+  bool form = false, canvas = false;
+  for (const tinygltf::Node& node : model.nodes) {
+    form = form || node.name == "form";
+    canvas = canvas || node.name == "canvas";
+  }
+  EXPECT_TRUE(form);
+  EXPECT_FALSE(canvas);  // the base takes the flat plane's place
+  const ReliefGlbReport flat =
+      write_relief_glb(dir / "flat.glb", test::sample_relief(), material_preset(Style::oil));
+  EXPECT_EQ(flat.form_triangles, 0u);
+}
+
 TEST(SolidMesh, ClosedTwoManifoldWithPositiveVolume) {
   const Relief relief = test::sample_relief();
   SolidParams params;

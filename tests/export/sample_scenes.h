@@ -1,6 +1,8 @@
 // Small reliefs and models built in code, exported by the round-trip tests and by the validator samples.
 #pragma once
 
+#include <cmath>
+
 #include "compose/bake.h"
 #include "compose/compose.h"
 #include "compose/stroke_domes.h"
@@ -11,6 +13,18 @@ namespace relievo::test {
 
 inline Relief sample_relief() {
   return compose(make_random_domes(25, 17, 0.75f), {160, 120});
+}
+
+/// A round form base (height 0.1 at the top, 0 outside an ellipse) under sample_relief's strokes.
+inline Relief sample_relief_on_base() {
+  Image<float> base(160, 120, 0.0f);
+  for (int j = 0; j < base.height; ++j)
+    for (int i = 0; i < base.width; ++i) {
+      const float u = (float(i) + 0.5f) / 80.0f - 1.0f, v = (float(j) + 0.5f) / 60.0f - 1.0f;
+      const float r2 = (u * u + v * v) / 0.6f;
+      if (r2 < 1.0f) base(i, j) = 0.1f * std::sqrt(1.0f - r2);
+    }
+  return compose(make_random_domes(25, 17, 0.75f), {160, 120}, {}, &base);
 }
 
 /// A sphere painted red on one half, with a split-normal cube beside it (hard edges for the hull).

@@ -30,6 +30,10 @@ int main(int argc, char** argv) {
     write_relief_glb(dir / "relief_split.glb", relief, material_preset(Style::bronze), &maps, split);
     write_solid_glb(dir / "relief_solid.glb", relief_solid(relief.height, relief.aspect, {}),
                     material_preset(Style::stone));
+    const Relief on_base = test::sample_relief_on_base();
+    write_relief_glb(dir / "relief_form.glb", on_base, material_preset(Style::clay));
+    write_solid_glb(dir / "relief_form_solid.glb", relief_solid(on_base.height, on_base.aspect, {}),
+                    material_preset(Style::clay));
     OutlineGlbParams outline;
     outline.vertex_colors = true;
     write_outline_glb(dir / "outline.glb", test::sample_model(), outline);
