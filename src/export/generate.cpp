@@ -16,6 +16,8 @@
 #include "export/outline_glb.h"
 #include "export/relief_glb.h"
 #include "export/solid.h"
+#include "form/form_agreement.h"
+#include "form/form_base.h"
 #include "mesh/curvature.h"
 #include "mesh/load.h"
 #include "relief/build_meshes.h"
@@ -76,6 +78,46 @@ class Stages {
   json ms_ = json::object();
 };
 
+// The canvas layers the form was computed from, kept to judge the finished relief against.
+struct FormStage {
+  FormResult form;
+  Image<float> depth;
+  Image<int32_t> object_id;
+  bool on = false;
+};
+
+// The baked heights (decoded) at the canvas's pixel centres, compared with the canvas nearness.
+Agreement relief_agreement(const ReliefMaps& maps, const FormStage& stage, float step_threshold) {
+  Image<float> height(stage.depth.width, stage.depth.height);
+  const float to_map = float(maps.height.width) / float(stage.depth.width);
+  for (int j = 0; j < height.height; ++j)
+    for (int i = 0; i < height.width; ++i) {
+      const glm::vec2 p((float(i) + 0.5f) * to_map, (float(j) + 0.5f) * to_map);
+      const int x = std::clamp(int(p.x), 0, maps.height.width - 1),
+                y = std::clamp(int(p.y), 0, maps.height.height - 1);
+      height(i, j) = maps.height_at(x, y);
+    }
+  AgreementParams params;
+  params.step_threshold = step_threshold;
+  return form_agreement(height, stage.depth, stage.object_id, params);
+}
+
+json form_report_json(const FormParams& params, const FormStage& stage, const Agreement& agreement) {
+  if (!stage.on) return {{"mode", "none"}};
+  const FormReport& r = stage.form.report;
+  return {{"mode", "depth"},
+          {"depth", params.depth},
+          {"max", r.max_height},
+          {"covered_pixels", r.covered_pixels},
+          {"step_edges", r.step_edges},
+          {"clamped_pixels", r.clamped_pixels},
+          {"iterations", r.iterations},
+          {"residual", r.residual},
+          {"converged", r.converged},
+          {"agreement", agreement.gradient_cosine},
+          {"rank_correlation", agreement.spearman}};
+}
+
 }  // namespace
 
 std::string relievo_version() {
@@ -104,6 +146,7 @@ GenerateResult generate(const fs::path& model_path, const fs::path& folder, cons
   Camera camera;
   int width = 0, height = 0;
   StrokeSet strokes;
+  FormStage form;
   {
     stages.begin("canvas");
     CanvasParams canvas_params = params.canvas;
@@ -112,8 +155,14 @@ GenerateResult generate(const fs::path& model_path, const fs::path& folder, cons
       directions = principal_directions(loaded.mesh);
       canvas_params.principal_directions = &directions;
     }
-    const CanvasResult canvas = render_canvas(loaded.mesh, canvas_params);
+    CanvasResult canvas = render_canvas(loaded.mesh, canvas_params);
     stages.end();
+    form.on = params.form.mode != FormMode::none;
+    if (form.on) {
+      stages.begin("form");
+      form.form = form_base(canvas.canvas, params.form);
+      stages.end();
+    }
     camera = canvas.camera;
     width = canvas.canvas.width;
     height = canvas.canvas.height;
@@ -121,6 +170,10 @@ GenerateResult generate(const fs::path& model_path, const fs::path& folder, cons
     strokes = make_strokes(canvas.canvas, params.strokes);
     release_sampler_scratch();  // sampled once per job: its scratch memory is better used by later stages
     stages.end();
+    if (form.on) {
+      form.depth = std::move(canvas.canvas.depth);
+      form.object_id = std::move(canvas.canvas.object_id);
+    }
   }
 
   // The input is good: from here on files are written. Work that needs only the model or the strokes
@@ -154,17 +207,24 @@ GenerateResult generate(const fs::path& model_path, const fs::path& folder, cons
   stages.end();
 
   stages.begin("compose");
-  const Relief relief = compose(std::move(meshing.meshes), {width, height}, params.compose);
+  const Relief relief = compose(std::move(meshing.meshes), {width, height}, params.compose,
+                                form.on ? &form.form.height : nullptr);
   stages.end();
 
   stages.begin("bake");
   const ReliefMaps maps = bake(relief, params.bake);
   stages.end();
+  Agreement agreement;
+  if (form.on) {
+    stages.begin("agreement");
+    agreement = relief_agreement(maps, form, params.form.step_threshold);
+    stages.end();
+  }
 
   // The glTF files of the relief on a second side lane, beside the previews.
   ReliefGlbParams relief_glb = params.relief_glb;
   relief_glb.canvas_color = params.compose.canvas_color;
-  GlbReport relief_report;
+  ReliefGlbReport relief_report;
   json solid_json = nullptr;
   json export_ms = json::object();
   std::future<void> relief_lane = std::async(std::launch::async, [&] {
@@ -250,7 +310,12 @@ GenerateResult generate(const fs::path& model_path, const fs::path& folder, cons
                       {"vertices", relief.report.vertices},
                       {"triangles", relief.report.triangles},
                       {"painted_pixels", maps.report.painted_pixels}};
-  report["height"] = {{"mean", maps.report.height_mean}, {"max", maps.report.height_max}};
+  report["height"] = {{"mean", maps.report.height_mean},
+                      {"max", maps.report.height_max},
+                      {"form", {{"max", relief.report.form_max}}},
+                      {"strokes", {{"mean", relief.report.strokes_mean}, {"max", relief.report.strokes_max}}},
+                      {"total", {{"max", relief.report.height_max}}}};
+  report["form"] = form_report_json(params.form, form, agreement);
   report["maps"] = {{"width", maps.report.width},
                     {"height", maps.report.height},
                     {"height_scale", maps.height_scale},
@@ -261,6 +326,9 @@ GenerateResult generate(const fs::path& model_path, const fs::path& folder, cons
   report["relief_glb"] = {{"nodes", relief_report.nodes},
                           {"vertices", relief_report.vertices},
                           {"triangles", relief_report.triangles},
+                          {"form_vertices", relief_report.form_vertices},
+                          {"form_triangles", relief_report.form_triangles},
+                          {"form_error", relief_report.form_error},
                           {"bytes", relief_report.bytes}};
   if (!solid_json.is_null()) report["solid"] = solid_json;
   report["parameters"] = params_to_json(params);
@@ -270,6 +338,11 @@ GenerateResult generate(const fs::path& model_path, const fs::path& folder, cons
   report["files"] = files;
   for (const auto& [stage, ms] : side_ms.items()) stages.ms()[stage] = ms;
   for (const auto& [stage, ms] : export_ms.items()) stages.ms()[stage] = ms;
+  if (form.on) {
+    stages.ms()["form_gradients"] = form.form.report.gradient_ms;
+    stages.ms()["form_dct"] = form.form.report.dct_ms;
+    stages.ms()["form_solve"] = form.form.report.solve_ms;
+  }
   stages.ms()["total"] = total.elapsed_ms();
   report["ms"] = stages.ms();
   report["peak_memory_mib"] = peak_memory_mib();

@@ -1,5 +1,6 @@
 #include "export/generate_params.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <set>
@@ -35,6 +36,7 @@ const EnumNames<DirectionSource> kDirections{{{DirectionSource::contour, "contou
                                               {DirectionSource::gradient, "gradient"},
                                               {DirectionSource::curvature, "curvature"}}};
 const EnumNames<AlbedoSource> kAlbedos{{{AlbedoSource::vertex, "vertex"}, {AlbedoSource::base, "base"}}};
+const EnumNames<FormMode> kFormModes{{{FormMode::none, "none"}, {FormMode::depth, "depth"}}};
 const EnumNames<ColorSource> kColors{{{ColorSource::shade, "shade"}, {ColorSource::albedo, "albedo"}}};
 
 // Writes every visited field into a JSON object tree.
@@ -270,6 +272,16 @@ void visit(V& v, GenerateParams& p) {
     v.field("min_width_px", p.planar.min_width_px);
     v.field("jitter", p.planar.jitter);
   });
+  v.section("form", [&] {
+    v.choice("mode", p.form.mode, kFormModes);
+    v.field("depth", p.form.depth);
+    v.field("compression", p.form.compression);
+    v.field("step_threshold", p.form.step_threshold);
+    v.field("unsharp_amount", p.form.unsharp_amount);
+    v.field("unsharp_radius", p.form.unsharp_radius);
+    v.field("tolerance", p.form.tolerance);
+    v.field("max_iterations", p.form.max_iterations);
+  });
   v.section("export", [&] {
     v.field("split_groups", p.relief_glb.split_groups);
     v.field("maps", p.maps);
@@ -282,6 +294,21 @@ void visit(V& v, GenerateParams& p) {
   });
 }
 
+// The form's values within their ranges; the error names the field.
+void check_form_params(const FormParams& form, const std::string& source) {
+  const auto require = [&](bool ok, const char* key, const std::string& range) {
+    if (!ok) throw InputError(source, std::string("form.") + key + ": expected a number in " + range);
+  };
+  const auto within = [](float v, const float(&range)[2]) { return v >= range[0] && v <= range[1]; };
+  require(within(form.depth, kFormDepthRange), "depth", "[0, 0.5]");
+  require(within(form.compression, kFormCompressionRange), "compression", "[0, 100]");
+  require(form.step_threshold > 0.0f && std::isfinite(form.step_threshold), "step_threshold", "(0, inf)");
+  require(form.unsharp_amount >= 0.0f && std::isfinite(form.unsharp_amount), "unsharp_amount", "[0, inf)");
+  require(form.unsharp_radius > 0.0f && std::isfinite(form.unsharp_radius), "unsharp_radius", "(0, inf)");
+  require(form.tolerance > 0.0f && std::isfinite(form.tolerance), "tolerance", "(0, inf)");
+  require(form.max_iterations >= 1, "max_iterations", "[1, inf)");
+}
+
 }  // namespace
 
 GenerateParams style_preset(Style style) {
@@ -289,6 +316,7 @@ GenerateParams style_preset(Style style) {
   p.style = style;
   p.relief.style = style;
   p.material = material_preset(style);
+  p.form = form_defaults(style_name(style));
   p.relief_glb.canvas_color = p.compose.canvas_color;
   // Reliefs stand ~50× higher than impasto: a higher light keeps their shadows from swallowing the relief.
   if (is_relief(style)) p.light_offset = {-0.8f, 0.6f, 1.2f};
@@ -310,6 +338,7 @@ void apply_params_json(const json& config, const std::string& source, GeneratePa
   reader.skip("style");
   visit(reader, *params);
   reader.finish();
+  check_form_params(params->form, source);
 }
 
 bool config_style(const json& config, const std::string& source, Style* style) {

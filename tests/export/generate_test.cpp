@@ -143,9 +143,47 @@ TEST(Generate, ReliefStylesStandFiftyTimesHigherThanOil) {
   quiet.quiet = true;
   const GenerateResult oil = generate(model, dir / "oil", small_params(Style::oil), quiet);
   const GenerateResult clay = generate(model, dir / "clay", small_params(Style::clay), quiet);
-  const float ratio = clay.report["height"]["mean"].get<float>() / oil.report["height"]["mean"].get<float>();
+  // The strokes' own heights, above the form base clay stands on.
+  const float ratio = clay.report["height"]["strokes"]["mean"].get<float>() /
+                      oil.report["height"]["strokes"]["mean"].get<float>();
   EXPECT_GT(ratio, 20.0f);
   EXPECT_LT(ratio, 80.0f);
+}
+
+TEST(Generate, ClayStandsOnAFormBaseThatFollowsTheModel) {
+  const fs::path dir = test::output_dir("generate_form");
+  const fs::path model = fs::path(RELIEVO_SOURCE_DIR) / "models" / "spot.ply";
+  GenerateParams params = style_preset(Style::clay);
+  params.canvas.width = 256;
+  params.canvas.framing.yaw_degrees = 150.0f;
+  GenerateOptions quiet;
+  quiet.quiet = true;
+  const GenerateResult clay = generate(model, dir / "clay", params, quiet);
+  const json& height = clay.report["height"];
+  const float form_max = height["form"]["max"].get<float>(), total_max = height["total"]["max"].get<float>();
+  EXPECT_NEAR(form_max, params.form.depth, 1e-4f);  // relief units: canvas widths
+  EXPECT_GE(total_max, form_max);
+  EXPECT_GT(height["strokes"]["mean"].get<float>(), 0.0f);
+  EXPECT_GE(height["strokes"]["max"].get<float>(), height["strokes"]["mean"].get<float>());
+  EXPECT_LE(total_max, form_max + height["strokes"]["max"].get<float>() + 1e-5f);
+  const json& form = clay.report["form"];
+  EXPECT_EQ(form["mode"], "depth");
+  EXPECT_TRUE(form["converged"].get<bool>());
+  // The finished relief rises where the cow comes nearer.
+  EXPECT_GE(form["agreement"].get<double>(), 0.6);
+  EXPECT_GT(form["rank_correlation"].get<double>(), 0.0);
+  EXPECT_TRUE(clay.report["ms"].contains("form"));
+  // The base mesh of relief.glb is far smaller than the pixel grid.
+  EXPECT_GT(clay.report["relief_glb"]["form_triangles"].get<size_t>(), 0u);
+  EXPECT_LT(clay.report["relief_glb"]["form_triangles"].get<size_t>(), 256u * 256u / 4u);
+
+  // Oil has no form: no base, and the heights are the strokes' alone.
+  params = style_preset(Style::oil);
+  params.canvas.width = 160;
+  const GenerateResult oil = generate(model, dir / "oil", params, quiet);
+  EXPECT_EQ(oil.report["form"]["mode"], "none");
+  EXPECT_EQ(oil.report["height"]["form"]["max"].get<float>(), 0.0f);
+  EXPECT_EQ(oil.report["relief_glb"]["form_triangles"].get<size_t>(), 0u);
 }
 
 TEST(Generate, CurvatureDirectionsFollowThePrincipalDirections) {
@@ -222,6 +260,11 @@ TEST(GenerateParams, BadConfigsAreInputErrorsNamingTheKey) {
   EXPECT_EQ(message(R"({"style": "wood"})").rfind("config.json: style: unknown style", 0), 0u);
   EXPECT_EQ(message(R"([1, 2])"), "config.json: expected a JSON object of parameters");
   EXPECT_EQ(message(R"({"seed": -4})"), "config.json: seed: expected a non-negative integer");
+  EXPECT_EQ(message(R"({"form": {"depth": 0.9}})"), "config.json: form.depth: expected a number in [0, 0.5]");
+  EXPECT_EQ(message(R"({"form": {"compression": -1}})"),
+            "config.json: form.compression: expected a number in [0, 100]");
+  EXPECT_EQ(message(R"({"form": {"mode": "flat"}})"), "config.json: form.mode: expected one of none, depth");
+  EXPECT_EQ(message(R"({"form": {"mode": "depth", "depth": 0.2, "compression": 3}})"), "no error");
 }
 
 }  // namespace
