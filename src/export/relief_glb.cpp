@@ -62,13 +62,13 @@ int add_form_mesh(GlbBuilder& glb, FormMesh& mesh, float depth, int material) {
 
 ReliefGlbReport write_relief_glb(const std::filesystem::path& path, const Relief& relief,
                                  const MaterialPreset& material, const ReliefMaps* maps,
-                                 const ReliefGlbParams& params) {
+                                 const ReliefGlbParams& params, glm::vec3 canvas_color) {
   Stopwatch clock;
   GlbBuilder glb;
   const int paint = style_material(glb, "paint", material);
   GlbMaterial canvas;
   canvas.name = "canvas";
-  canvas.base_color = glm::vec4(params.canvas_color, 1.0f);
+  canvas.base_color = glm::vec4(canvas_color, 1.0f);
   canvas.roughness = 1.0f;
   const int canvas_material = glb.add_material(canvas);
 

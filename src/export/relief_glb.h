@@ -24,12 +24,11 @@
 namespace relievo {
 
 struct ReliefGlbParams {
-  bool split_groups = false;                    ///< one node per stroke group (else one merged mesh)
-  glm::vec3 canvas_color{0.86f, 0.83f, 0.76f};  ///< linear RGB of the backing canvas plane
-  float canvas_depth = 2e-4f;                   ///< the plane lies this far below z = 0 (relief units),
-                                                ///< so stroke bases do not fight it for depth
-  float maps_offset = 1.1f;                     ///< x offset of the maps plane from the canvas, relief units
-  FormMeshParams form_mesh;                     ///< the base mesh's height tolerance and root cell size
+  bool split_groups = false;   ///< one node per stroke group (else one merged mesh)
+  float canvas_depth = 2e-4f;  ///< the plane (or the form base) lies this far below the strokes' bases
+                               ///< (relief units), so they do not fight it for depth
+  float maps_offset = 1.1f;    ///< x offset of the maps plane from the canvas, relief units
+  FormMeshParams form_mesh;    ///< the base mesh's height tolerance and root cell size
 };
 
 struct ReliefGlbReport : GlbReport {
@@ -38,13 +37,15 @@ struct ReliefGlbReport : GlbReport {
   float form_error = 0.0f;    ///< the base mesh's largest height deviation found while meshing, relief units
 };
 
-/// Writes relief.glb atomically. `maps` (optional) adds the textured relief plane. With a base
-/// (relief.base not empty) the backing is the base mesh, lowered by canvas_depth as the plane is, and the
-/// report's form_* fields describe it.
+/// Writes relief.glb atomically. `maps` (optional) adds the textured relief plane; `canvas_color` (linear
+/// RGB) is the backing plane's, the unpainted canvas of the composition (ComposeParams::canvas_color).
+/// With a base (relief.base not empty) the backing is the base mesh in that colour, lowered by
+/// canvas_depth as the plane is, and the report's form_* fields describe it.
 /// @throws GeometryError for inconsistent meshes, IoError when writing fails.
 ReliefGlbReport write_relief_glb(const std::filesystem::path& path, const Relief& relief,
                                  const MaterialPreset& material, const ReliefMaps* maps = nullptr,
-                                 const ReliefGlbParams& params = {});
+                                 const ReliefGlbParams& params = {},
+                                 glm::vec3 canvas_color = ComposeParams{}.canvas_color);
 
 /// Writes the solid as one mesh (POSITION, indices) with the style's material. Throws IoError.
 GlbReport write_solid_glb(const std::filesystem::path& path, const SolidMesh& solid,
