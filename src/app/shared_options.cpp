@@ -111,18 +111,21 @@ void add_form_options(CLI::App& command, FormOptions& form) {
   std::vector<std::string> modes;
   for (const auto& [name, value] : form_mode_choices()) modes.push_back(name);
   CLI::Option_group* group = command.add_option_group("Form", "The bas-relief base under the strokes");
-  form.mode_option = group->add_option("--form", form.mode,
-                                       "Form base: none (strokes on a flat plaque) or depth (a bas-relief of "
-                                       "the model from the canvas depth; default for clay, bronze, stone)")
+  form.mode_option = group
+                         ->add_option("--form", form.mode,
+                                      "Form base: none (strokes on a flat plaque) or depth (a bas-relief of "
+                                      "the model from the canvas depth; default for clay, bronze, stone)")
                          ->check(CLI::IsMember(modes));
-  form.depth_option = group->add_option("--form-depth", form.depth,
-                                        "Height of the form's highest point, canvas widths (clay 0.12, "
-                                        "bronze 0.10, stone 0.08)")
+  form.depth_option = group
+                          ->add_option("--form-depth", form.depth,
+                                       "Height of the form's highest point, canvas widths (clay 0.12, "
+                                       "bronze 0.10, stone 0.08)")
                           ->check(finite_range(kFormDepthRange[0], kFormDepthRange[1]));
   form.compression_option =
-      group->add_option("--form-compression", form.compression,
-                        "Gradient compression alpha of the form: larger flattens steep parts more, 0 = none "
-                        "(default 1)")
+      group
+          ->add_option("--form-compression", form.compression,
+                       "Gradient compression alpha of the form: larger flattens steep parts more, 0 = none "
+                       "(default 1)")
           ->check(finite_range(kFormCompressionRange[0], kFormCompressionRange[1]));
 }
 

@@ -68,7 +68,8 @@ void run_pipeline(const PipelineInput& input, const PipelineOptions& options, Pi
   render_canvas_stage(input, timer, result);
   if (options.after_stage) options.after_stage(Stage::canvas, *result);
   if (options.until != Stage::canvas) form_stage(input, options, timer, result);
-  if (options.until != Stage::canvas && options.until != Stage::form) family.run(input, options, timer, result);
+  if (options.until != Stage::canvas && options.until != Stage::form)
+    family.run(input, options, timer, result);
   timer.end();
   result->timings_ms = timer.stages();
 }

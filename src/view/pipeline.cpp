@@ -3,6 +3,7 @@
 #include <map>
 #include <string>
 
+#include "form/form_mesh.h"
 #include "pipeline/pipeline.h"
 #include "render/preview.h"
 
@@ -13,10 +14,25 @@ namespace {
 // Where each stage starts on the progress bar (the meshes take most of the time).
 float stage_fraction(const std::string& stage) {
   static const std::map<std::string, float> kFractions = {
-      {"curvature", 0.02f}, {"canvas", 0.05f},  {"strokes", 0.2f}, {"meshes", 0.35f},
-      {"albedo", 0.72f},    {"compose", 0.75f}, {"bake", 0.9f}};
+      {"curvature", 0.02f}, {"canvas", 0.05f}, {"form", 0.12f},    {"strokes", 0.2f},
+      {"meshes", 0.35f},    {"albedo", 0.72f}, {"compose", 0.75f}, {"bake", 0.9f}};
   const auto it = kFractions.find(stage);
   return it == kFractions.end() ? 0.0f : it->second;
+}
+
+// The form base as one more mesh in the canvas colour, a hair below the strokes standing on it (as the
+// flat canvas plane of the mesh mode), so the mesh mode shows the bas-relief between the strokes.
+StrokeMesh form_base_mesh(const Relief& relief, glm::vec3 color) {
+  FormMesh form = form_mesh(relief.base, relief.aspect);
+  StrokeMesh mesh;
+  mesh.positions = std::move(form.positions);
+  for (glm::vec3& p : mesh.positions) p.z -= 1e-4f;
+  mesh.normals = std::move(form.normals);
+  mesh.colors.assign(mesh.positions.size(), color);
+  mesh.triangles = std::move(form.triangles);
+  mesh.boundary.assign(mesh.positions.size(), 0);
+  mesh.spine.assign(mesh.positions.size(), 0);
+  return mesh;
 }
 
 }  // namespace
@@ -34,6 +50,8 @@ Scene regenerate(const Mesh& model, const GenerateParams& settings, JobProgress&
   Scene scene;
   scene.relief = relief_images(run.maps);
   scene.stroke_meshes = std::move(run.relief.meshes);
+  if (!run.relief.base.empty())
+    scene.stroke_meshes.push_back(form_base_mesh(run.relief, settings.compose.canvas_color));
   scene.strokes = std::move(run.strokes.strokes);
   scene.canvas_size = {run.width, run.height};
   scene.canvas_color = settings.compose.canvas_color;

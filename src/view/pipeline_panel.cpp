@@ -45,6 +45,13 @@ void draw_pipeline_controls(GenerateParams& s) {
   slider("Merge window (px)", &s.strokes.merge.window_length, 1.0f, 128.0f, "%.1f");
   slider("Angle threshold", &s.strokes.merge.angle_threshold, 0.0f, 90.0f, "%.0f deg");
 
+  section("Form");
+  bool on_form = s.form.mode == FormMode::depth;
+  ImGui::Checkbox("Bas-relief base (depth)", &on_form);
+  s.form.mode = on_form ? FormMode::depth : FormMode::none;
+  slider("Form depth (canvas widths)", &s.form.depth, 0.0f, 0.5f, "%.3f");
+  slider("Form compression", &s.form.compression, 0.0f, 20.0f, "%.2f");
+
   section("Relief");
   slider("Height ratio (0 = style)", &s.relief.inflate.height_ratio, 0.0f, 2.0f, "%.3f");
   ImGui::SliderFloat3("Smoothing lambda", &s.relief.smooth.lambda.x, 0.0f, 1.5f);

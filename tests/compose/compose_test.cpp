@@ -169,8 +169,8 @@ Image<float> ramp_base(int w, int h) {
 }
 
 TEST(Compose, StrokesStandOnTheFormBase) {
-  const std::vector<StrokeMesh> domes = {make_dome({0.3f, 0.3f}, 0.1f, 0.02f),
-                                         make_dome({0.7f, 0.6f}, 0.08f, 0.015f)};
+  const std::vector<StrokeMesh> domes = {test::make_dome({0.3f, 0.3f}, 0.1f, 0.02f),
+                                         test::make_dome({0.7f, 0.6f}, 0.08f, 0.015f)};
   const Relief bare = compose(domes, {128, 96});
   const Image<float> base = ramp_base(128, 96);
   for (bool pile : {true, false}) {
