@@ -18,8 +18,8 @@
 namespace relievo {
 
 struct FormMeshParams {
-  float tolerance = 5e-4f;    ///< largest height deviation of a leaf from the field at its grid nodes,
-                              ///< height units (relief units: half a pixel at 1024 px), > 0
+  float tolerance = 1e-3f;    ///< largest height deviation of a leaf from the field at its grid nodes,
+                              ///< height units (relief units: one pixel at 1024 px), > 0
   int block = 64;             ///< root cell size in grid cells, a power of two in [1, 4096]
 };
 

@@ -15,14 +15,15 @@ inline Relief sample_relief() {
   return compose(make_random_domes(25, 17, 0.75f), {160, 120});
 }
 
-/// A round form base (height 0.1 at the top, 0 outside an ellipse) under sample_relief's strokes.
+/// A smooth round form base (height 0.1 at the top, cos² profile, 0 outside an ellipse) under
+/// sample_relief's strokes.
 inline Relief sample_relief_on_base() {
   Image<float> base(160, 120, 0.0f);
   for (int j = 0; j < base.height; ++j)
     for (int i = 0; i < base.width; ++i) {
       const float u = (float(i) + 0.5f) / 80.0f - 1.0f, v = (float(j) + 0.5f) / 60.0f - 1.0f;
       const float r2 = (u * u + v * v) / 0.6f;
-      if (r2 < 1.0f) base(i, j) = 0.1f * std::sqrt(1.0f - r2);
+      if (r2 < 1.0f) base(i, j) = 0.1f * std::pow(std::cos(1.5707964f * std::sqrt(r2)), 2.0f);
     }
   return compose(make_random_domes(25, 17, 0.75f), {160, 120}, {}, &base);
 }

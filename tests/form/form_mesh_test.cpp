@@ -11,7 +11,8 @@
 namespace relievo {
 namespace {
 
-// A round bump of height `top` over an ellipse in the middle of a W×H field, 0 around it (a form base).
+// A smooth round bump of height `top` (cos² profile) over an ellipse in the middle of a W×H field, 0
+// around it: a form base without creases.
 Image<float> bump_field(int w, int h, float top) {
   Image<float> field(w, h, 0.0f);
   for (int j = 0; j < h; ++j)
@@ -19,7 +20,7 @@ Image<float> bump_field(int w, int h, float top) {
       const float u = (float(i) + 0.5f) / float(w) * 2.0f - 1.0f,
                   v = (float(j) + 0.5f) / float(h) * 2.0f - 1.0f;
       const float r2 = (u * u + v * v) / 0.5f;
-      if (r2 < 1.0f) field(i, j) = top * std::sqrt(1.0f - r2);
+      if (r2 < 1.0f) field(i, j) = top * std::pow(std::cos(1.5707964f * std::sqrt(r2)), 2.0f);
     }
   return field;
 }
@@ -59,7 +60,7 @@ TEST(FormMesh, FewTrianglesWithinTheTolerance) {
   EXPECT_LE(mesh.max_error, params.tolerance);
   // Between grid nodes the field is the bilinear interpolation of pixel centres: the mesh may leave it by
   // a little more than at the nodes.
-  EXPECT_LT(largest_deviation(mesh, field), 2.0f * params.tolerance);
+  EXPECT_LT(largest_deviation(mesh, field), 1.5f * params.tolerance);
 }
 
 TEST(FormMesh, CrackFreeCoverOfTheCanvasFacingUp) {
