@@ -24,8 +24,9 @@ struct PipelineParams {
   Style style = Style::oil;  ///< the style preset (relief height ratio; material picked by style_preset)
   uint64_t seed = 1;         ///< every random choice of the run: sampler, planar render
   CanvasParams canvas;       ///< size, camera framing (yaw/pitch), canvas shading
-  FormParams form;           ///< the bas-relief base under the strokes (mode none: none; the presets
-                             ///< take form_defaults of the style: clay, bronze, stone on a base, oil not)
+  /// The bas-relief base under the strokes: none here, as for the default style (oil); the presets take
+  /// form_defaults of their style (clay, bronze and stone stand on a base).
+  FormParams form = form_defaults("oil");
   StrokeParams strokes;      ///< sampler, shaping, merging (their seeds come from `seed`)
   ReliefParams relief;       ///< outline, spine, inflate, smooth (style from `style`; the inflation's
                              ///< footprint shape from relief.outline.shape)

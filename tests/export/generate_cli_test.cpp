@@ -128,7 +128,10 @@ TEST(GenerateCli, UsageErrorsExitOne) {
                                            "generate '" + model + "' --light 0,0,1e9" + out,
                                            "generate '" + model + "' --turntable -1" + out,
                                            "generate '" + model + "' --base-color 0,2,0" + out,
-                                           "generate '" + model + "' --yaw nan" + out};
+                                           "generate '" + model + "' --yaw nan" + out,
+                                           "generate '" + model + "' --form flat" + out,
+                                           "generate '" + model + "' --form-depth 0.7" + out,
+                                           "generate '" + model + "' --form-compression -1" + out};
   for (const std::string& args : usages) {
     const test::ProgramRun run = relievo(args);
     EXPECT_EQ(run.code, 1) << args;
@@ -177,7 +180,10 @@ TEST(GenerateCli, ConfigFieldsOutsideTheirRangeExitTwoNamingFieldAndRange) {
       {R"({"maps": {"resolution": 20000}})", "maps.resolution: 20000 is outside [0, 8192]"},
       {R"({"preview": {"light": [0, 0, 1e30]}})", "preview.light: 1e+30 is outside [-100, 100]"},
       {R"({"relief": {"threads": 4294967296}})", "relief.threads: 4294967296 is outside [0, 256]"},
-      {R"({"strokes": {"r_min": 4, "r_max": 3}})", "strokes.r_max must be at least strokes.r_min"}};
+      {R"({"strokes": {"r_min": 4, "r_max": 3}})", "strokes.r_max must be at least strokes.r_min"},
+      {R"({"form": {"depth": 0.9}})", "form.depth: 0.9 is outside [0, 0.5]"},
+      {R"({"form": {"compression": 200}})", "form.compression: 200 is outside [0, 100]"},
+      {R"({"form": {"mode": "flat"}})", "form.mode: expected one of none, depth"}};
   for (const auto& [text, message] : configs) {
     write_file_atomic(dir / "config.json", text);
     const test::ProgramRun run = relievo("generate '" + model + "' -o '" + (dir / "out").string() +
@@ -233,6 +239,11 @@ TEST(StylesCli, PrintsTheFourPresetsAsJson) {
   ASSERT_EQ(run.code, 0);
   const nlohmann::json clay = nlohmann::json::parse(run.out);
   EXPECT_EQ(clay["style"], "clay");
+  EXPECT_EQ(clay["form"]["mode"], "depth");
+  EXPECT_FLOAT_EQ(clay["form"]["depth"].get<float>(), 0.12f);
+  EXPECT_EQ(presets["oil"]["form"]["mode"], "none");
+  EXPECT_FLOAT_EQ(presets["bronze"]["form"]["depth"].get<float>(), 0.10f);
+  EXPECT_FLOAT_EQ(presets["stone"]["form"]["depth"].get<float>(), 0.08f);
   // Every preset value lies in its documented range.
   const test::ProgramRun printed = relievo("styles --ranges");
   ASSERT_EQ(printed.code, 0);
@@ -257,6 +268,19 @@ TEST(StylesCli, PrintsTheFourPresetsAsJson) {
               "' --size 64 --quiet --config '" + (dir / "clay.json").string() + "'");
   EXPECT_EQ(generate.code, 0) << generate.err;
   EXPECT_EQ(read_json(dir / "out" / "report.json")["style"], "clay");
+  // The form options override the preset's form.
+  const test::ProgramRun flat =
+      relievo("generate '" + write_model(dir).string() + "' -o '" + (dir / "flat").string() +
+              "' --size 64 --quiet --style clay --form none");
+  EXPECT_EQ(flat.code, 0) << flat.err;
+  EXPECT_EQ(read_json(dir / "flat" / "report.json")["form"]["mode"], "none");
+  const test::ProgramRun deep =
+      relievo("generate '" + write_model(dir).string() + "' -o '" + (dir / "deep").string() +
+              "' --size 64 --quiet --style stone --form-depth 0.2 --form-compression 2");
+  EXPECT_EQ(deep.code, 0) << deep.err;
+  const nlohmann::json deep_report = read_json(dir / "deep" / "report.json");
+  EXPECT_NEAR(deep_report["height"]["form"]["max"].get<double>(), 0.2, 1e-5);
+  EXPECT_FLOAT_EQ(deep_report["parameters"]["form"]["compression"].get<float>(), 2.0f);
 }
 
 }  // namespace

@@ -102,13 +102,28 @@ TEST(Pipeline, AfterStageSeesEveryStageInOrderAndTheTimerNamesThem) {
     EXPECT_EQ(so_far.last, stage);
   };
   const PipelineResult result = run_pipeline(sphere(), params, options);
-  EXPECT_EQ(seen, (std::vector<Stage>{Stage::canvas, Stage::strokes, Stage::meshes, Stage::albedo,
-                                      Stage::compose}));
+  EXPECT_EQ(seen, (std::vector<Stage>{Stage::canvas, Stage::form, Stage::strokes, Stage::meshes,
+                                      Stage::albedo, Stage::compose}));
+  // Oil has no form base: its stage passes without being timed.
+  EXPECT_TRUE(result.form.height.empty());
   EXPECT_EQ(begun,
             (std::vector<std::string>{"curvature", "canvas", "strokes", "meshes", "albedo", "compose"}));
   EXPECT_EQ(result.timings_ms.size(), begun.size());
   EXPECT_EQ(timer.stages().size(), begun.size());
   EXPECT_GE(timer.json()["total"].get<double>(), timer.stages().at("meshes"));
+}
+
+TEST(Pipeline, ReliefStylesStandOnAFormBaseTimedAndJudged) {
+  PipelineParams params = small_params(Style::clay);
+  params.form = form_defaults("clay");
+  const PipelineResult result = run_pipeline(sphere(), params);
+  ASSERT_FALSE(result.form.height.empty());
+  EXPECT_EQ(result.form.height.width, result.width);
+  EXPECT_NEAR(result.relief.report.form_max, params.form.depth, 1e-5f);
+  EXPECT_GE(result.relief.report.height_max, result.relief.report.form_max);
+  EXPECT_TRUE(result.timings_ms.count("form"));
+  EXPECT_TRUE(result.timings_ms.count("agreement"));
+  EXPECT_GT(result.agreement.gradient_pixels, 0u);
 }
 
 TEST(Pipeline, DeterministicForTheSameInput) {
