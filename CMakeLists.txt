@@ -29,6 +29,8 @@ find_package(CLI11 REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# Single-precision FFTW for the DCT Poisson solve of the bas-relief form (Debian ships only pkg-config files).
+pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
 find_package(Threads REQUIRED)
 find_package(CGAL 5.5 REQUIRED)
 
@@ -62,7 +64,7 @@ function(relievo_add_library stage)
   target_link_libraries(relievo_${stage} PUBLIC ${ARG_DEPENDS} PRIVATE relievo_warnings)
 endfunction()
 
-set(RELIEVO_STAGES core mesh canvas strokes relief compose render pipeline export app)
+set(RELIEVO_STAGES core mesh canvas form strokes relief compose render pipeline export app)
 if(RELIEVO_BUILD_VIEWER)
   find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
   find_package(glfw3 3.3 REQUIRED)

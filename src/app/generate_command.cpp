@@ -1,6 +1,6 @@
 // relievo generate MODEL [-o DIR] [--style NAME] [--size N] [--seed N] [--config FILE] [--yaw D --pitch D]
-//   [--light x,y,z] [--albedo auto|texture|vertex|base] [--base-color r,g,b] [--turntable N] [--split-groups] [--maps]
-//   [--solid [--width-mm W]] [--quiet]
+//   [--light x,y,z] [--albedo auto|texture|vertex|base] [--base-color r,g,b] [--turntable N] [--split-groups]
+//   [--maps] [--form none|depth] [--form-depth F] [--form-compression A] [--solid [--width-mm W]] [--quiet]
 // The main job: the whole pipeline into one folder (see export/generate.h for the files and report.json).
 // Parameters come from the style's built-in preset, then the --config file, then the flags given. Every
 // flag is range-checked as it is parsed (exit 1); the config's fields when it is read (exit 2).
@@ -24,6 +24,7 @@ struct GenerateCommandOptions {
   std::string style;
   std::string config;
   CameraOptions camera;
+  FormOptions form;
   uint64_t seed = 0;
   std::vector<float> light;
   std::string albedo;
@@ -56,6 +57,7 @@ GenerateParams resolve_params(const GenerateCommandOptions& o, const Flags& f) {
   GenerateParams params = style_preset(style);
   if (f.config->count()) apply_params_json(config, o.config, &params);
   o.camera.apply(params.canvas);
+  o.form.apply(params.form);
   if (f.seed->count()) params.seed = o.seed;
   if (f.light->count()) params.light_offset = {o.light[0], o.light[1], o.light[2]};
   for (const auto& [name, value] : albedo_choices())
@@ -110,6 +112,7 @@ void add_generate_command(CLI::App& app) {
   add_output_option(*cmd, options->output, false)->capture_default_str();
   flags->style = add_style_option(*cmd, options->style, "Style preset");
   add_camera_options(*cmd, options->camera);
+  add_form_options(*cmd, options->form);
   flags->seed = cmd->add_option("--seed", options->seed, "Seed of every random choice (default 1)");
   flags->config = cmd->add_option("--config", options->config,
                                   "JSON file overriding preset parameters (layout: `relievo styles`; "

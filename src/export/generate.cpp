@@ -73,7 +73,7 @@ std::future<json> start_model_lane(const Mesh& model, const PipelineResult& run,
 
 // What the relief lane reports: relief.glb's counts and, with --solid, the solid's.
 struct ReliefLaneReport {
-  GlbReport relief_glb;
+  ReliefGlbReport relief_glb;
   json solid = nullptr;
   json ms = json::object();
 };
@@ -150,6 +150,34 @@ std::vector<std::string> write_maps(const ReliefMaps& maps, const Previews& prev
   return names;
 }
 
+// report.json's "height": the baked field's mean and maximum, and the composition's form base, the
+// strokes above it and their total, relief units.
+json height_json(const PipelineResult& run) {
+  const ComposeReport& r = run.relief.report;
+  return {{"mean", run.maps.report.height_mean},
+          {"max", run.maps.report.height_max},
+          {"form", {{"max", r.form_max}}},
+          {"strokes", {{"mean", r.strokes_mean}, {"max", r.strokes_max}}},
+          {"total", {{"max", r.height_max}}}};
+}
+
+// report.json's "form": the base's solve and how well the finished relief follows the model.
+json form_json(const PipelineResult& run, const GenerateParams& params) {
+  if (run.form.height.empty()) return {{"mode", "none"}};
+  const FormReport& r = run.form.report;
+  return {{"mode", "depth"},
+          {"depth", params.form.depth},
+          {"max", r.max_height},
+          {"covered_pixels", r.covered_pixels},
+          {"step_edges", r.step_edges},
+          {"clamped_pixels", r.clamped_pixels},
+          {"iterations", r.iterations},
+          {"residual", r.residual},
+          {"converged", r.converged},
+          {"agreement", run.agreement.gradient_cosine},
+          {"rank_correlation", run.agreement.spearman}};
+}
+
 // report.json without "files", "timings_ms" and "peak_memory_mib".
 json job_report(const fs::path& model_path, const LoadedMesh& loaded, const PipelineResult& run,
                 const Previews& previews, const ReliefLaneReport& lane, const GenerateParams& params) {
@@ -163,7 +191,8 @@ json job_report(const fs::path& model_path, const LoadedMesh& loaded, const Pipe
   counts["model_vertices"] = loaded.report.vertices;
   counts["model_faces"] = loaded.report.faces;
   report["counts"] = counts;
-  report["height"] = {{"mean", run.maps.report.height_mean}, {"max", run.maps.report.height_max}};
+  report["height"] = height_json(run);
+  report["form"] = form_json(run, params);
   report["maps"] = {{"width", run.maps.report.width},
                     {"height", run.maps.report.height},
                     {"height_scale", run.maps.height_scale},
@@ -174,6 +203,9 @@ json job_report(const fs::path& model_path, const LoadedMesh& loaded, const Pipe
   report["relief_glb"] = {{"nodes", lane.relief_glb.nodes},
                           {"vertices", lane.relief_glb.vertices},
                           {"triangles", lane.relief_glb.triangles},
+                          {"form_vertices", lane.relief_glb.form_vertices},
+                          {"form_triangles", lane.relief_glb.form_triangles},
+                          {"form_error", lane.relief_glb.form_error},
                           {"bytes", lane.relief_glb.bytes}};
   if (!lane.solid.is_null()) report["solid"] = lane.solid;
   report["parameters"] = params_to_json(params);
@@ -227,6 +259,11 @@ GenerateResult generate(const fs::path& model_path, const fs::path& folder, cons
   result.report["files"] = names;
   for (const json& ms : {side_ms, lane.ms})
     for (const auto& [stage, value] : ms.items()) timer.add(stage, value.get<double>());
+  if (!run.form.height.empty()) {
+    timer.add("form_gradients", run.form.report.gradient_ms);
+    timer.add("form_dct", run.form.report.dct_ms);
+    timer.add("form_solve", run.form.report.solve_ms);
+  }
   result.report["timings_ms"] = timer.json();
   result.report["peak_memory_mib"] = peak_memory_mib();
   write_json(staged->path() / "report.json", result.report);

@@ -68,6 +68,7 @@ const EnumNames<AlbedoSource> kAlbedos{{{AlbedoSource::automatic, "auto"},
                                         {AlbedoSource::texture, "texture"},
                                         {AlbedoSource::vertex, "vertex"},
                                         {AlbedoSource::base, "base"}}};
+const EnumNames<FormMode> kFormModes{{{FormMode::none, "none"}, {FormMode::depth, "depth"}}};
 const EnumNames<ColorSource> kColors{{{ColorSource::target, "target"}, {ColorSource::albedo, "albedo"}}};
 
 // Writes every visited field into a JSON object tree.
@@ -371,6 +372,16 @@ void visit(V& v, GenerateParams& p) {
   v.section("canvas", [&] { visit_canvas(v, p.canvas); });
   v.section("strokes", [&] { visit_strokes(v, p.strokes); });
   v.section("relief", [&] { visit_relief(v, p.relief); });
+  v.section("form", [&] {
+    v.choice("mode", p.form.mode, kFormModes);
+    v.field("depth", p.form.depth, in(kFormDepthRange[0], kFormDepthRange[1]));
+    v.field("compression", p.form.compression, in(kFormCompressionRange[0], kFormCompressionRange[1]));
+    v.field("step_threshold", p.form.step_threshold, in(1e-4, 10));
+    v.field("unsharp_amount", p.form.unsharp_amount, in(0, 100));
+    v.field("unsharp_radius", p.form.unsharp_radius, in(1e-4, 0.5));
+    v.field("tolerance", p.form.tolerance, in(1e-8, 1));
+    v.field("max_iterations", p.form.max_iterations, in(1, 10000));
+  });
   v.section("compose", [&] {
     v.field("resolution", p.compose.resolution, in(0, 8192));
     v.field("pile", p.compose.pile);
@@ -414,6 +425,7 @@ GenerateParams style_preset(Style style) {
   GenerateParams p;
   p.style = style;
   p.material = material_preset(style);
+  p.form = form_defaults(style_name(style));
   // Reliefs stand ~50× higher than impasto: a higher light keeps their shadows from swallowing the relief.
   if (is_relief(style)) p.light_offset = {-0.8f, 0.6f, 1.2f};
   // A painting has the canvas light painted in; a relief is relit, so it takes the unlit colour, which its
@@ -464,6 +476,10 @@ std::vector<std::pair<std::string, Profile>> profile_choices() {
 
 std::vector<std::pair<std::string, AlbedoSource>> albedo_choices() {
   return choices(kAlbedos);
+}
+
+std::vector<std::pair<std::string, FormMode>> form_mode_choices() {
+  return choices(kFormModes);
 }
 
 bool config_style(const json& config, const std::string& source, Style* style) {

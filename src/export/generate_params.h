@@ -46,7 +46,7 @@ GenerateParams style_preset(Style style);
 
 /// Every parameter as JSON: {"style", "seed", "canvas": {...}, "strokes": {...}, "relief": {...},
 /// "compose": {...}, "maps": {...}, "material": {...}, "preview": {...}, "outline": {...}, "planar": {...},
-/// "export": {...}}.
+/// "form": {"mode": "none"|"depth", "depth", "compression", ...}, "export": {...}}.
 nlohmann::json params_to_json(const GenerateParams& params);
 
 /// Overrides the parameters present in `json` (same layout as params_to_json; any subset; "style" is
@@ -74,6 +74,12 @@ nlohmann::json parameter_ranges();
 std::vector<std::pair<std::string, DirectionSource>> direction_choices();
 std::vector<std::pair<std::string, Profile>> profile_choices();
 std::vector<std::pair<std::string, AlbedoSource>> albedo_choices();
+std::vector<std::pair<std::string, FormMode>> form_mode_choices();
+
+/// The documented ranges of the form's depth (relief units: canvas widths) and compression (α), shared
+/// by --config and the command-line options.
+inline constexpr double kFormDepthRange[2] = {0.0, 0.5};
+inline constexpr double kFormCompressionRange[2] = {0.0, 100.0};
 
 /// {"oil": params_to_json(style_preset(oil)), "clay": ..., "bronze": ..., "stone": ...}
 nlohmann::json builtin_presets();

@@ -1,5 +1,6 @@
 #include "pipeline/painting.h"
 
+#include <algorithm>
 #include <string>
 #include <utility>
 
@@ -22,6 +23,27 @@ void begin(Stage stage, StageTimer& timer) {
   timer.begin(std::string(stage_name(stage)));
 }
 
+// The canvas layers a relief on a form base is judged against, kept past the canvas's release.
+struct FormLayers {
+  Image<float> depth;
+  Image<int32_t> object_id;
+};
+
+// The baked heights (decoded, nearest texel) at the canvas's pixel centres against the canvas nearness.
+Agreement relief_agreement(const ReliefMaps& maps, const FormLayers& layers, float step_threshold) {
+  Image<float> height(layers.depth.width, layers.depth.height);
+  const float to_map = float(maps.height.width) / float(layers.depth.width);
+  for (int j = 0; j < height.height; ++j)
+    for (int i = 0; i < height.width; ++i) {
+      const int x = std::min(int((float(i) + 0.5f) * to_map), maps.height.width - 1);
+      const int y = std::min(int((float(j) + 0.5f) * to_map), maps.height.height - 1);
+      height(i, j) = maps.height_at(x, y);
+    }
+  AgreementParams params;
+  params.step_threshold = step_threshold;
+  return form_agreement(height, layers.depth, layers.object_id, params);
+}
+
 }  // namespace
 
 void run_painting(const PipelineInput& input, const PipelineOptions& options, StageTimer& timer,
@@ -31,7 +53,15 @@ void run_painting(const PipelineInput& input, const PipelineOptions& options, St
   result->strokes = make_strokes(result->canvas.canvas, stroke_stage_params(params));
   if (options.release_sampler_scratch) release_sampler_scratch();
   const bool more = finish_stage(Stage::strokes, options, timer, result);
-  // The G-buffer is needed only to make the strokes: free it before the memory-hungry stages.
+  const bool on_form = !result->form.height.empty();
+  FormLayers layers;
+  // The G-buffer is needed only to make the strokes (and the depth to judge a form by): free the rest
+  // before the memory-hungry stages.
+  if (more && on_form) {
+    layers.depth = options.keep_canvas ? result->canvas.canvas.depth : std::move(result->canvas.canvas.depth);
+    layers.object_id =
+        options.keep_canvas ? result->canvas.canvas.object_id : std::move(result->canvas.canvas.object_id);
+  }
   if (more && !options.keep_canvas) result->canvas.canvas = Canvas{};
   if (!more) return;
 
@@ -46,12 +76,16 @@ void run_painting(const PipelineInput& input, const PipelineOptions& options, St
   if (!finish_stage(Stage::albedo, options, timer, result)) return;
 
   begin(Stage::compose, timer);
-  result->relief =
-      compose(std::move(result->meshing.meshes), {result->width, result->height}, params.compose);
+  result->relief = compose(std::move(result->meshing.meshes), {result->width, result->height}, params.compose,
+                           on_form ? &result->form.height : nullptr);
   if (!finish_stage(Stage::compose, options, timer, result)) return;
 
   begin(Stage::bake, timer);
   result->maps = bake(result->relief, params.bake);
+  if (on_form) {
+    timer.begin("agreement");
+    result->agreement = relief_agreement(result->maps, layers, params.form.step_threshold);
+  }
   finish_stage(Stage::bake, options, timer, result);
 }
 

@@ -11,6 +11,8 @@ std::string_view stage_name(Stage stage) {
   switch (stage) {
     case Stage::canvas:
       return "canvas";
+    case Stage::form:
+      return "form";
     case Stage::strokes:
       return "strokes";
     case Stage::meshes:
@@ -43,6 +45,19 @@ void render_canvas_stage(const PipelineInput& input, StageTimer& timer, Pipeline
   result->last = Stage::canvas;
 }
 
+// The form base of the canvas; with form mode none nothing is computed (the result stays empty).
+void form_stage(const PipelineInput& input, const PipelineOptions& options, StageTimer& timer,
+                PipelineResult* result) {
+  result->form = FormResult{};
+  if (input.params.form.mode != FormMode::none) {
+    timer.begin(std::string(stage_name(Stage::form)));
+    result->form = form_base(result->canvas.canvas, input.params.form);
+    timer.end();
+  }
+  result->last = Stage::form;
+  if (options.after_stage) options.after_stage(Stage::form, *result);
+}
+
 }  // namespace
 
 void run_pipeline(const PipelineInput& input, const PipelineOptions& options, PipelineResult* result) {
@@ -52,7 +67,9 @@ void run_pipeline(const PipelineInput& input, const PipelineOptions& options, Pi
   const StyleFamily& family = style_family(input.params.style);
   render_canvas_stage(input, timer, result);
   if (options.after_stage) options.after_stage(Stage::canvas, *result);
-  if (options.until != Stage::canvas) family.run(input, options, timer, result);
+  if (options.until != Stage::canvas) form_stage(input, options, timer, result);
+  if (options.until != Stage::canvas && options.until != Stage::form)
+    family.run(input, options, timer, result);
   timer.end();
   result->timings_ms = timer.stages();
 }

@@ -1,5 +1,6 @@
 // run_pipeline: the one stage chain of Relievo. It renders the model's canvas (G-buffer; principal
-// directions first when the strokes follow the curvature), then hands the canvas to the style family of
+// directions first when the strokes follow the curvature), computes the bas-relief form base from its depth
+// (form_base.h; the relief presets stand on one, oil does not), then hands the canvas to the style family of
 // params.style (style_family.h), whose stages run in order — for the painting family: strokes → meshes →
 // albedo → compose → bake — each timed by one StageTimer. A run can stop after any stage:
 //
@@ -19,6 +20,8 @@
 #include "canvas/render_canvas.h"
 #include "compose/bake.h"
 #include "compose/compose.h"
+#include "form/form_agreement.h"
+#include "form/form_base.h"
 #include "mesh/mesh.h"
 #include "pipeline/pipeline_params.h"
 #include "pipeline/stage_timer.h"
@@ -30,6 +33,7 @@ namespace relievo {
 /// The stages, in the order they run. Timer and progress names are stage_name's.
 enum class Stage {
   canvas,   ///< G-buffer of the model (and its principal directions, timed as "curvature")
+  form,     ///< the bas-relief base from the canvas depth (nothing is computed with form mode none)
   strokes,  ///< Poisson seeds, shaped strokes, groups
   meshes,   ///< one volumetric mesh per group piece (colours as sampled)
   albedo,   ///< mesh colours styled by the material
@@ -37,7 +41,7 @@ enum class Stage {
   bake,     ///< height, normal and albedo maps
 };
 
-/// "canvas", "strokes", "meshes", "albedo", "compose", "bake".
+/// "canvas", "form", "strokes", "meshes", "albedo", "compose", "bake".
 std::string_view stage_name(Stage stage);
 
 /// What a run works on.
@@ -70,6 +74,10 @@ struct PipelineResult {
                                ///< moves the meshes into relief.meshes
   Relief relief;               ///< composed meshes and height field
   ReliefMaps maps;             ///< baked maps
+  FormResult form;             ///< the form base (canvas-sized; empty height with form mode none)
+  /// With a form: the baked heights compared with the canvas nearness (form_agreement; timed as
+  /// "agreement" after the bake): how well the finished relief follows the model's shape.
+  Agreement agreement;
   std::map<std::string, double> timings_ms;  ///< the timer's stages when the run ended
 };
 
