@@ -244,6 +244,25 @@ int property_index(const PlyElement& element, std::initializer_list<std::string_
   return -1;
 }
 
+// A row takes at least one byte even when the element has no properties: a count is never trusted
+// beyond the bytes that follow (an empty element of 10^18 rows would otherwise be looped over).
+void check_element_fits(const PlyElement& element, PlyFormat format, size_t remaining, const std::string& file) {
+  const size_t minimum = std::max<size_t>(1, minimum_row_size(element, format));
+  if (element.count > remaining / minimum + 1)
+    throw InputError(file, "truncated: the header declares " + std::to_string(element.count) + " " +
+                               printable_excerpt(element.name) + " elements, but only " +
+                               std::to_string(remaining) + " bytes of data follow");
+}
+
+// Per-vertex coordinates become per-corner ones (as the file stores them: bottom-left origin).
+void spread_vertex_texcoords(const std::vector<glm::vec2>& vertex_texcoords, PolygonSoup* soup) {
+  if (vertex_texcoords.empty() || vertex_texcoords.size() != soup->positions.size()) return;
+  soup->corner_texcoords.reserve(soup->corners.size());
+  for (int64_t c : soup->corners)
+    soup->corner_texcoords.push_back(c >= 0 && uint64_t(c) < vertex_texcoords.size() ? vertex_texcoords[size_t(c)]
+                                                                                   : glm::vec2(0.0f));
+}
+
 }  // namespace
 
 PolygonSoup read_ply(const std::vector<uint8_t>& bytes, const std::string& file) {
@@ -255,13 +274,7 @@ PolygonSoup read_ply(const std::vector<uint8_t>& bytes, const std::string& file)
   std::vector<glm::vec2> vertex_texcoords;
   std::vector<double> row;
   for (const PlyElement& element : header.elements) {
-    // A row takes at least one byte even when the element has no properties: a count is never trusted
-    // beyond the bytes that follow (an empty element of 10^18 rows would otherwise be looped over).
-    const size_t minimum = std::max<size_t>(1, minimum_row_size(element, header.format));
-    if (element.count > body.remaining() / minimum + 1)
-      throw InputError(file, "truncated: the header declares " + std::to_string(element.count) + " " +
-                                 printable_excerpt(element.name) + " elements, but only " +
-                                 std::to_string(body.remaining()) + " bytes of data follow");
+    check_element_fits(element, header.format, body.remaining(), file);
     const bool is_vertex = element.name == "vertex", is_face = element.name == "face";
     const int x = property_index(element, {"x"}), y = property_index(element, {"y"}),
               z = property_index(element, {"z"});
@@ -340,13 +353,7 @@ PolygonSoup read_ply(const std::vector<uint8_t>& bytes, const std::string& file)
   }
   if (!vertices_seen) throw InputError(file, "the PLY file has no vertex element");
   if (!faces_seen) throw InputError(file, "no faces (the PLY file has no face element)");
-  // Per-vertex coordinates become per-corner ones (as the file stores them: bottom-left origin).
-  if (!vertex_texcoords.empty() && vertex_texcoords.size() == soup.positions.size()) {
-    soup.corner_texcoords.reserve(soup.corners.size());
-    for (int64_t c : soup.corners)
-      soup.corner_texcoords.push_back(c >= 0 && uint64_t(c) < vertex_texcoords.size() ? vertex_texcoords[size_t(c)]
-                                                                                    : glm::vec2(0.0f));
-  }
+  spread_vertex_texcoords(vertex_texcoords, &soup);
   soup.texture_files = header.texture_files;
   return soup;
 }
