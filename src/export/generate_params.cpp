@@ -71,8 +71,8 @@ const EnumNames<AlbedoSource> kAlbedos{{{AlbedoSource::automatic, "auto"},
 const EnumNames<FormMode> kFormModes{{{FormMode::none, "none"}, {FormMode::depth, "depth"}}};
 const EnumNames<ColorSource> kColors{{{ColorSource::target, "target"}, {ColorSource::albedo, "albedo"}}};
 
-// Writes every visited field into a JSON object tree.
-class Writer {
+// The object tree both writers fill: section() nests the fields its body writes under `key`.
+class TreeWriter {
  public:
   json result = json::object();
 
@@ -84,6 +84,14 @@ class Writer {
     body();
     current_ = parent;
   }
+
+ protected:
+  json* current_ = &result;
+};
+
+// Writes every visited field into a JSON object tree.
+class Writer : public TreeWriter {
+ public:
   void field(const char* key, float& v, Range = kAny) { (*current_)[key] = tidy(v); }
   void field(const char* key, int& v, Range = kAny) { (*current_)[key] = v; }
   void field(const char* key, unsigned& v, Range = kAny) { (*current_)[key] = v; }
@@ -98,9 +106,6 @@ class Writer {
     for (const auto& [value, name] : names.names)
       if (value == v) (*current_)[key] = std::string(name);
   }
-
- private:
-  json* current_ = &result;
 };
 
 // Reads the fields present in a JSON object tree; rejects unknown keys and wrong types.
@@ -245,18 +250,8 @@ class Checker {
 };
 
 // Writes the range of every ranged field as [lo, hi].
-class RangeWriter {
+class RangeWriter : public TreeWriter {
  public:
-  json result = json::object();
-
-  template <class Body>
-  void section(const char* key, Body&& body) {
-    json* parent = current_;
-    json& child = (*current_)[key] = json::object();
-    current_ = &child;
-    body();
-    current_ = parent;
-  }
   template <class T>
   void field(const char* key, T&, Range range = kAny) {
     if (range.checked) (*current_)[key] = {range.lo, range.hi};
@@ -264,9 +259,6 @@ class RangeWriter {
   void field(const char*, bool&) {}
   template <class E>
   void choice(const char*, E&, const EnumNames<E>&) {}
-
- private:
-  json* current_ = &result;
 };
 
 template <class V>
