@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "canvas/render_canvas.h"
+#include "form/form_base.h"
 #include "relief/style.h"
 
 namespace relievo {
@@ -40,6 +41,23 @@ void add_camera_options(CLI::App& command, CameraOptions& camera, bool with_size
 /// Adds a light option `name` taking `min_values` to 3 comma-separated finite numbers in [lo, hi].
 CLI::Option* add_light_option(CLI::App& command, const std::string& name, std::vector<float>& light,
                               const std::string& help, double lo, double hi, size_t min_values = 3);
+
+/// The form-base options: --form none|depth, --form-depth F (relief units: canvas widths, kFormDepthRange),
+/// --form-compression A (α, kFormCompressionRange). Those not given keep the style preset's values.
+struct FormOptions {
+  std::string mode;
+  float depth = 0.0f;
+  float compression = 0.0f;
+  CLI::Option* mode_option = nullptr;
+  CLI::Option* depth_option = nullptr;
+  CLI::Option* compression_option = nullptr;
+
+  /// Writes the options given on the command line into `form`.
+  void apply(FormParams& form) const;
+};
+
+/// Adds --form, --form-depth and --form-compression (in an option group "Form").
+void add_form_options(CLI::App& command, FormOptions& form);
 
 /// Adds --style NAME (or another option name), one of the registered styles (style_family.h).
 CLI::Option* add_style_option(CLI::App& command, std::string& style, const std::string& help,

@@ -12,14 +12,21 @@
 //   "load": mesh load_report_json (format, faces, polygons_concave, warnings, ...),
 //   "counts": {"model_vertices", "model_faces", "seeds", "strokes", "groups", "meshed", "meshes",
 //              "skipped": {reason: count}, "skipped_total", "vertices", "triangles", "painted_pixels"},
-//   "height": {"mean", "max"}          — the baked 16-bit field over painted pixels, relief units
+//   "height": {"mean", "max" — the baked 16-bit field over painted pixels, relief units —
+//              "form": {"max"}, "strokes": {"mean", "max"}, "total": {"max"}} — the composed field: the
+//              form base, the paint above it (over painted pixels), and both together, relief units
+//   "form": {"mode": "none"} or {"mode": "depth", "depth", "max", "covered_pixels", "step_edges",
+//            "clamped_pixels", "iterations", "residual", "converged", "agreement", "rank_correlation"}
+//            — the base's solve and form_agreement of the baked heights against the canvas nearness
 //   "maps": {"width", "height", "height_scale", "pixel_size"} — 65535 in height.png = height_scale
 //   "preview": {"light_position", "shadowed_pixels", "turntable"},
-//   "relief_glb": {"nodes", "vertices", "triangles", "bytes"}, ["solid": {"vertices", "triangles",
+//   "relief_glb": {"nodes", "vertices", "triangles", "form_vertices", "form_triangles", "form_error",
+//                  "bytes"}, ["solid": {"vertices", "triangles",
 //   "volume_mm3", "closed", "bytes"}],
-//   "timings_ms": {"load", ["curvature"], "canvas", "strokes", "meshes", "albedo", "compose", "bake",
-//          "preview", "write_maps", "join" — the main lane — and "outline", "outline_glb", "strokes_render",
-//          "relief_glb", ["solid_glb"] — side lanes that overlap it — and "total" (wall)},
+//   "timings_ms": {"load", ["curvature"], "canvas", ["form"], "strokes", "meshes", "albedo", "compose", "bake",
+//          ["agreement"], "preview", "write_maps", "join" — the main lane — and "outline", "outline_glb", "strokes_render",
+//          "relief_glb", ["solid_glb"] — side lanes that overlap it — ["form_gradients", "form_dct",
+//          "form_solve"] — parts of "form" — and "total" (wall)},
 //   "peak_memory_mib" (core peak_memory_mib), "parameters": params_to_json(params), "files": [names]}
 // Only "timings_ms" and "peak_memory_mib" vary between runs with the same input and parameters; every other
 // byte of every file is determined by them.

@@ -70,10 +70,11 @@ const EnumNames<AlbedoSource> kAlbedos{{{AlbedoSource::automatic, "auto"},
                                         {AlbedoSource::texture, "texture"},
                                         {AlbedoSource::vertex, "vertex"},
                                         {AlbedoSource::base, "base"}}};
+const EnumNames<FormMode> kFormModes{{{FormMode::none, "none"}, {FormMode::depth, "depth"}}};
 const EnumNames<ColorSource> kColors{{{ColorSource::target, "target"}, {ColorSource::albedo, "albedo"}}};
 
-// Writes every visited field into a JSON object tree.
-class Writer {
+// The object tree both writers fill: section() nests the fields its body writes under `key`.
+class TreeWriter {
  public:
   json result = json::object();
 
@@ -85,6 +86,14 @@ class Writer {
     body();
     current_ = parent;
   }
+
+ protected:
+  json* current_ = &result;
+};
+
+// Writes every visited field into a JSON object tree.
+class Writer : public TreeWriter {
+ public:
   void field(const char* key, float& v, Range = kAny) { (*current_)[key] = tidy(v); }
   void field(const char* key, int& v, Range = kAny) { (*current_)[key] = v; }
   void field(const char* key, unsigned& v, Range = kAny) { (*current_)[key] = v; }
@@ -108,9 +117,6 @@ class Writer {
     for (const auto& [value, name] : names.names)
       if (value == v) (*current_)[key] = std::string(name);
   }
-
- private:
-  json* current_ = &result;
 };
 
 // Reads the fields present in a JSON object tree; rejects unknown keys and wrong types.
@@ -277,18 +283,8 @@ class Checker {
 };
 
 // Writes the range of every ranged field as [lo, hi].
-class RangeWriter {
+class RangeWriter : public TreeWriter {
  public:
-  json result = json::object();
-
-  template <class Body>
-  void section(const char* key, Body&& body) {
-    json* parent = current_;
-    json& child = (*current_)[key] = json::object();
-    current_ = &child;
-    body();
-    current_ = parent;
-  }
   template <class T>
   void field(const char* key, T&, Range range = kAny) {
     if (range.checked) (*current_)[key] = {range.lo, range.hi};
@@ -296,9 +292,6 @@ class RangeWriter {
   void field(const char*, bool&) {}
   template <class E>
   void choice(const char*, E&, const EnumNames<E>&) {}
-
- private:
-  json* current_ = &result;
 };
 
 template <class V>
@@ -428,6 +421,16 @@ void visit(V& v, GenerateParams& p) {
   v.section("canvas", [&] { visit_canvas(v, p.canvas); });
   v.section("strokes", [&] { visit_strokes(v, p.strokes, p.lengths); });
   v.section("relief", [&] { visit_relief(v, p.relief, p.lengths); });
+  v.section("form", [&] {
+    v.choice("mode", p.form.mode, kFormModes);
+    v.field("depth", p.form.depth, in(kFormDepthRange[0], kFormDepthRange[1]));
+    v.field("compression", p.form.compression, in(kFormCompressionRange[0], kFormCompressionRange[1]));
+    v.field("step_threshold", p.form.step_threshold, in(1e-4, 10));
+    v.field("unsharp_amount", p.form.unsharp_amount, in(0, 100));
+    v.field("unsharp_radius", p.form.unsharp_radius, in(1e-4, 0.5));
+    v.field("tolerance", p.form.tolerance, in(1e-8, 1));
+    v.field("max_iterations", p.form.max_iterations, in(1, 10000));
+  });
   v.section("compose", [&] {
     v.field("resolution", p.compose.resolution, in(0, 8192));
     v.field("pile", p.compose.pile);
@@ -491,6 +494,8 @@ GenerateParams style_preset(Style style) {
     p.strokes.merge.max_group_size = 8;
   }
   p.relief.marks = brush_marks(style);
+  // The painting family paints on the bare canvas; the reliefs stand on their form base.
+  p.form = form_defaults(is_relief(style) ? style_name(style) : "oil");
   // Reliefs stand ~50× higher than impasto: a higher light keeps their shadows from swallowing the relief.
   if (is_relief(style)) p.light_offset = {-0.8f, 0.6f, 1.2f};
   // A painting has the canvas light painted in; a relief is relit, so it takes the unlit colour, which its
@@ -555,6 +560,10 @@ std::vector<std::pair<std::string, Profile>> profile_choices() {
 
 std::vector<std::pair<std::string, AlbedoSource>> albedo_choices() {
   return choices(kAlbedos);
+}
+
+std::vector<std::pair<std::string, FormMode>> form_mode_choices() {
+  return choices(kFormModes);
 }
 
 bool config_style(const json& config, const std::string& source, Style* style) {

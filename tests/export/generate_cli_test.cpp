@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -128,7 +129,10 @@ TEST(GenerateCli, UsageErrorsExitOne) {
                                            "generate '" + model + "' --light 0,0,1e9" + out,
                                            "generate '" + model + "' --turntable -1" + out,
                                            "generate '" + model + "' --base-color 0,2,0" + out,
-                                           "generate '" + model + "' --yaw nan" + out};
+                                           "generate '" + model + "' --yaw nan" + out,
+                                           "generate '" + model + "' --form flat" + out,
+                                           "generate '" + model + "' --form-depth 0.7" + out,
+                                           "generate '" + model + "' --form-compression -1" + out};
   for (const std::string& args : usages) {
     const test::ProgramRun run = relievo(args);
     EXPECT_EQ(run.code, 1) << args;
@@ -179,7 +183,10 @@ TEST(GenerateCli, ConfigFieldsOutsideTheirRangeExitTwoNamingFieldAndRange) {
       {R"({"preview": {"light": [0, 0, 1e30]}})", "preview.light: 1e+30 is outside [-100, 100]"},
       {R"({"relief": {"threads": 4294967296}})", "relief.threads: 4294967296 is outside [0, 256]"},
       {R"({"strokes": {"r_min": 0.004, "r_max": 0.003}})", "strokes.r_max must be at least strokes.r_min"},
-      {R"({"strokes": {"r_min": "4px", "r_max": "3px"}})", "strokes.r_max must be at least strokes.r_min"}};
+      {R"({"strokes": {"r_min": "4px", "r_max": "3px"}})", "strokes.r_max must be at least strokes.r_min"},
+      {R"({"form": {"depth": 0.9}})", "form.depth: 0.9 is outside [0, 0.5]"},
+      {R"({"form": {"compression": 200}})", "form.compression: 200 is outside [0, 100]"},
+      {R"({"form": {"mode": "flat"}})", "form.mode: expected one of none, depth"}};
   for (const auto& [text, message] : configs) {
     write_file_atomic(dir / "config.json", text);
     const test::ProgramRun run = relievo("generate '" + model + "' -o '" + (dir / "out").string() +
@@ -225,32 +232,43 @@ TEST(GenerateCli, AFailedJobPublishesNoProduct) {
   EXPECT_FALSE(report.contains("ms"));
 }
 
-TEST(StylesCli, PrintsTheFourPresetsAsJson) {
+TEST(StylesCli, PrintsThePresetsAsJson) {
   const fs::path dir = test::output_dir("cli_styles");
   test::ProgramRun run = relievo("styles");
   ASSERT_EQ(run.code, 0);
   const nlohmann::json presets = nlohmann::json::parse(run.out);
-  for (const char* style : {"oil", "clay", "bronze", "stone"}) EXPECT_TRUE(presets.contains(style)) << style;
+  for (const char* style : {"oil", "knife", "clay", "bronze", "stone"})
+    EXPECT_TRUE(presets.contains(style)) << style;
   run = relievo("styles --style clay");
   ASSERT_EQ(run.code, 0);
   const nlohmann::json clay = nlohmann::json::parse(run.out);
   EXPECT_EQ(clay["style"], "clay");
+  EXPECT_EQ(clay["form"]["mode"], "depth");
+  EXPECT_FLOAT_EQ(clay["form"]["depth"].get<float>(), 0.12f);
+  EXPECT_EQ(presets["oil"]["form"]["mode"], "none");
+  EXPECT_EQ(presets["knife"]["form"]["mode"], "none");
+  EXPECT_FLOAT_EQ(presets["bronze"]["form"]["depth"].get<float>(), 0.10f);
+  EXPECT_FLOAT_EQ(presets["stone"]["form"]["depth"].get<float>(), 0.08f);
   // Every preset value lies in its documented range.
   const test::ProgramRun printed = relievo("styles --ranges");
   ASSERT_EQ(printed.code, 0);
   const nlohmann::json ranges = nlohmann::json::parse(printed.out);
-  EXPECT_EQ(ranges["strokes"]["r_min"], nlohmann::json::array({0.5, 512.0}));
+  EXPECT_EQ(ranges["strokes"]["r_min"], nlohmann::json::array({0.0001, 0.5}));
   size_t checked = 0;
-  for (const auto& [style, preset] : presets.items())
-    for (const auto& [section, fields] : ranges.items())
-      for (const auto& [key, range] : fields.items()) {
-        const nlohmann::json& value = preset.at(section).at(key);
-        for (const nlohmann::json& v : value.is_array() ? value : nlohmann::json::array({value})) {
-          EXPECT_GE(v.get<double>(), range[0].get<double>()) << style << " " << section << "." << key;
-          EXPECT_LE(v.get<double>(), range[1].get<double>()) << style << " " << section << "." << key;
+  // Ranges nest like the presets (relief.marks is an object of its own).
+  const std::function<void(const nlohmann::json&, const nlohmann::json&, const std::string&)> check =
+      [&](const nlohmann::json& preset, const nlohmann::json& range, const std::string& where) {
+        if (range.is_object()) {
+          for (const auto& [key, inner] : range.items()) check(preset.at(key), inner, where + "." + key);
+          return;
+        }
+        for (const nlohmann::json& v : preset.is_array() ? preset : nlohmann::json::array({preset})) {
+          EXPECT_GE(v.get<double>(), range[0].get<double>()) << where;
+          EXPECT_LE(v.get<double>(), range[1].get<double>()) << where;
           ++checked;
         }
-      }
+      };
+  for (const auto& [style, preset] : presets.items()) check(preset, ranges, style);
   EXPECT_GT(checked, 4u * 60u);
   // A printed preset is a valid config.
   write_file_atomic(dir / "clay.json", run.out);
@@ -259,6 +277,19 @@ TEST(StylesCli, PrintsTheFourPresetsAsJson) {
               "' --size 64 --quiet --config '" + (dir / "clay.json").string() + "'");
   EXPECT_EQ(generate.code, 0) << generate.err;
   EXPECT_EQ(read_json(dir / "out" / "report.json")["style"], "clay");
+  // The form options override the preset's form.
+  const test::ProgramRun flat =
+      relievo("generate '" + write_model(dir).string() + "' -o '" + (dir / "flat").string() +
+              "' --size 64 --quiet --style clay --form none");
+  EXPECT_EQ(flat.code, 0) << flat.err;
+  EXPECT_EQ(read_json(dir / "flat" / "report.json")["form"]["mode"], "none");
+  const test::ProgramRun deep =
+      relievo("generate '" + write_model(dir).string() + "' -o '" + (dir / "deep").string() +
+              "' --size 64 --quiet --style stone --form-depth 0.2 --form-compression 2");
+  EXPECT_EQ(deep.code, 0) << deep.err;
+  const nlohmann::json deep_report = read_json(dir / "deep" / "report.json");
+  EXPECT_NEAR(deep_report["height"]["form"]["max"].get<double>(), 0.2, 1e-5);
+  EXPECT_FLOAT_EQ(deep_report["parameters"]["form"]["compression"].get<float>(), 2.0f);
 }
 
 }  // namespace
