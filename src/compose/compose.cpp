@@ -44,6 +44,7 @@ struct TriangleInput {
   const StrokeMesh* mesh = nullptr;  // footprints and marks; null = no marks
   uint8_t footprint[3] = {0, 0, 0};
   float crest = 0.0f;
+  bool replace = false;  // the paint is laid over what is there (true) or kept where the field is higher
 };
 
 // The footprints under relief point xy among the triangle's corners' footprints: the nearest, and the
@@ -103,8 +104,8 @@ void rasterize_triangle(const TriangleInput& t, Image<float>& depth, Relief* rel
       tangent = {mark.tangent.x, -mark.tangent.y};
     }
     const size_t k = relief->height.index(f.x, f.y);
-    if (relief->painted.pixels[k] && height < relief->height.pixels[k]) return;
-    relief->height.pixels[k] = std::max(height, relief->height.pixels[k]);
+    if (!t.replace && relief->painted.pixels[k] && height < relief->height.pixels[k]) return;
+    relief->height.pixels[k] = t.replace ? height : std::max(height, relief->height.pixels[k]);
     relief->color.pixels[k] = glm::clamp(scale * (b.x * t.c[0] + b.y * t.c[1] + b.z * t.c[2]), 0.0f, 1.0f);
     relief->direction.pixels[k] = tangent;
     relief->painted.pixels[k] = 1;
@@ -127,21 +128,33 @@ std::vector<uint32_t> painters_order(std::span<const StrokeMesh> meshes) {
 
 namespace {
 
-// Lifts vertex v of a mesh (at height-field pixel p) by the field `under` and tilts its normal by the
-// field's slope.
-void lift_vertex(const Image<float>& under, float cell, glm::vec2 p, glm::vec3* position, glm::vec3* normal) {
-  const float base = sample_bilinear(under, p);
+// What a stroke stands on: the field (base and paint, with pile) or the base alone.
+struct Support {
+  const Image<float>* field = nullptr;  // never null
+  const Image<float>* base = nullptr;   // null: the bare canvas at 0
+};
+
+// The support at p counting `share` of the paint above the base.
+float support_height(const Support& s, glm::vec2 p, float share) {
+  const float field = sample_bilinear(*s.field, p);
+  if (share >= 1.0f || s.field == s.base) return field;
+  const float base = s.base ? sample_bilinear(*s.base, p) : 0.0f;
+  return base + share * (field - base);
+}
+
+// Lifts a vertex (at height-field pixel p) by its support (bilinear, `share` of the paint) and tilts its
+// normal by that support's slope.
+void lift_vertex(const Support& support, float share, float cell, glm::vec2 p, glm::vec3* position,
+                 glm::vec3* normal) {
+  const float base = support_height(support, p, share);
   if (!(base > 0.0f)) return;
   position->z += base;
   // For a height-field surface z = f, n ∝ (−∇f, 1); lifting by b gives n' ∝ (n.xy − ∇b · n.z, n.z).
   glm::vec3& n = *normal;
   if (!(n.z > 0.0f)) return;
-  const float bx =
-      (sample_bilinear(under, p + glm::vec2(1, 0)) - sample_bilinear(under, p - glm::vec2(1, 0))) /
-      (2.0f * cell);
-  const float by =
-      (sample_bilinear(under, p - glm::vec2(0, 1)) - sample_bilinear(under, p + glm::vec2(0, 1))) /
-      (2.0f * cell);  // rows go down
+  const auto at = [&](glm::vec2 q) { return support_height(support, q, share); };
+  const float bx = (at(p + glm::vec2(1, 0)) - at(p - glm::vec2(1, 0))) / (2.0f * cell);
+  const float by = (at(p - glm::vec2(0, 1)) - at(p + glm::vec2(0, 1))) / (2.0f * cell);  // rows go down
   n = glm::normalize(glm::vec3(n.x - bx * n.z, n.y - by * n.z, n.z));
 }
 
@@ -152,18 +165,25 @@ void place(StrokeMesh* mesh, const ComposeParams& params, Image<float>& depth, s
   pixel.resize(mesh->positions.size());
   own.resize(mesh->positions.size());
   float crest = 0.0f;
-  const Image<float>* under = params.pile ? &relief->height : relief->base.empty() ? nullptr : &relief->base;
+  for (const glm::vec3& position : mesh->positions) crest = std::max(crest, position.z);
+  const Image<float>* base = relief->base.empty() ? nullptr : &relief->base;
+  const Support support{params.pile ? &relief->height : base, base};
+  // With a pile share below 1 the stroke sinks into the wet paint beneath by its own thickness: it rests
+  // on that share of the paint at its crest and on all of it at its edge, so it meets the paint round it
+  // without a step.
+  const float sink = params.pile ? 1.0f - params.pile_share : 0.0f;
   for (size_t v = 0; v < mesh->positions.size(); ++v) {
     glm::vec3& position = mesh->positions[v];
     own[v] = position.z;
-    crest = std::max(crest, position.z);
     pixel[v] = relief->relief_to_pixel({position.x, position.y});
-    if (under) lift_vertex(*under, relief->cell, pixel[v], &position, &mesh->normals[v]);
+    const float share = crest > 0.0f ? 1.0f - sink * std::clamp(position.z / crest, 0.0f, 1.0f) : 1.0f;
+    if (support.field) lift_vertex(support, share, relief->cell, pixel[v], &position, &mesh->normals[v]);
   }
   const bool marked = !mesh->footprint_of.empty();
   TriangleInput input;
   input.mesh = marked ? mesh : nullptr;
   input.crest = crest;
+  input.replace = params.pile && params.pile_share < 1.0f;
   for (const glm::uvec3& t : mesh->triangles) {
     for (int k = 0; k < 3; ++k) {
       const uint32_t v = t[k];
@@ -227,6 +247,8 @@ Relief compose_with(std::span<const StrokeMesh> meshes, CanvasSize canvas, const
     throw InputError("compose", "empty canvas (" + std::to_string(canvas.width) + "x" +
                                     std::to_string(canvas.height) + ")");
   if (params.resolution < 0) throw InputError("compose", "negative height-field resolution");
+  if (!(params.pile_share >= 0.0f && params.pile_share <= 1.0f))
+    throw InputError("compose", "pile_share must be in [0, 1]");
   if (base && base->empty()) throw InputError("compose", "empty form base");
   for (size_t m = 0; m < meshes.size(); ++m) check_mesh(meshes[m], m);
 

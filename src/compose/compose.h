@@ -30,6 +30,10 @@ struct ComposeParams {
                                                 ///< follows the height already there); false = every stroke
                                                 ///< stands on the bare canvas (heights combine by max)
   glm::vec3 canvas_color{0.86f, 0.83f, 0.76f};  ///< linear RGB of unpainted canvas in Relief::color
+  /// [0, 1], with pile: the share of the paint beneath (above the form base) a stroke rests on. 1 = on
+  /// top of it all; less = the brush pushes wet paint aside, so a stack of n strokes stands about
+  /// 1 / (1 − share) strokes high however many overlap, and the highest point is no outlier of the stacking.
+  float pile_share = 1.0f;
 };
 
 struct ComposeReport {
@@ -80,7 +84,8 @@ std::vector<uint32_t> painters_order(std::span<const StrokeMesh> meshes);
 /// a height image in relief units spanning the canvas rectangle, e.g. the canvas-sized form_base result,
 /// sampled bilinearly at the field's pixel centres) or as the bare canvas at 0. With params.pile, each
 /// vertex of a mesh is lifted by the height field left by the base and the meshes before it (bilinear at
-/// the vertex), so impasto piles up; without, by the base alone. Its normal is tilted by the slope ∇b of
+/// the vertex; the paint above the base counts by params.pile_share), so impasto piles up; without, by
+/// the base alone. Its normal is tilted by the slope ∇b of
 /// what it was lifted onto (exact for a height-field surface: n' ∝ (n.xy − ∇b·n.z, n.z)). The mesh is
 /// then rasterized into the field at the pixel centres it covers (the canvas rasterizer, raster.h,
 /// orthographic from +z), keeping the maximum height and the top-most paint's colour. A mesh with
@@ -88,7 +93,7 @@ std::vector<uint32_t> painters_order(std::span<const StrokeMesh> meshes);
 /// on) and colour are those of brush_sample on the footprint under the pixel (chosen among its triangle's
 /// vertices' footprints). Meshes outside the canvas are clipped, not rejected.
 /// @throws InputError when canvas is empty, the base is empty or not finite and >= 0, or a mesh's arrays
-///         disagree in size or index out of range.
+///         disagree in size or index out of range, or params.pile_share is outside [0, 1].
 Relief compose(std::span<const StrokeMesh> meshes, CanvasSize canvas, const ComposeParams& params = {},
                const Image<float>* base = nullptr);
 /// The same, moving the meshes into the result instead of copying them (`meshes` is left empty).

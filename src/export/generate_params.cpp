@@ -318,6 +318,7 @@ void visit_strokes(V& v, StrokeParams& s, CanvasLengths& lengths) {
   v.field("curved", s.shape.curved);
   v.field("path_steps", s.shape.streamline.steps, in(2, kStrokePathPoints - 1));
   v.field("max_turn", s.shape.streamline.max_turn_degrees, in(1, 180));
+  v.field("max_bend", s.shape.streamline.max_bend_degrees, in(1, 180));
   v.field("depth_layers", s.depth_layers, in(1, 64));
   v.field("lightness_jitter", s.colors.lightness_jitter, in(0, 1));
   v.field("chroma_jitter", s.colors.chroma_jitter, in(0, 1));
@@ -434,6 +435,7 @@ void visit(V& v, GenerateParams& p) {
   v.section("compose", [&] {
     v.field("resolution", p.compose.resolution, in(0, 8192));
     v.field("pile", p.compose.pile);
+    v.field("pile_share", p.compose.pile_share, in(0, 1));
     v.field("canvas_color", p.compose.canvas_color, in(0, 1));
   });
   v.section("maps", [&] { v.field("resolution", p.bake.resolution, in(0, 8192)); });
@@ -476,12 +478,20 @@ GenerateParams style_preset(Style style) {
   p.material = material_preset(style);
   p.strokes.colors = stroke_colors(style);
   if (style == Style::oil) {
-    // Long, thin strokes merged along their direction into long groups: the brush follows the form.
-    p.lengths.gradient_full = 3.0f;
+    // Loaded brush strokes: fewer, bigger strokes than the default, bent gently along the form and merged
+    // along their direction into long groups; a stroke rests on half the wet paint beneath it, so stacks
+    // stay a few strokes high.
+    p.lengths.r_min = {0.0035f, false};
+    p.lengths.r_max = {0.011f, false};
+    p.lengths.size_min = {0.018f, false};
+    p.lengths.size_max = {0.055f, false};
+    p.lengths.gradient_full = 6.0f;
     p.lengths.window_length = {0.06f, false};
+    p.strokes.shape.streamline.max_bend_degrees = 45.0f;
     p.strokes.merge.ratio = 6.0f;
     p.strokes.merge.across_weight = 4.0f;
     p.strokes.merge.max_group_size = 32;
+    p.compose.pile_share = 0.5f;
   } else if (style == Style::knife) {
     // Wide, flat slabs: big strokes kept near the rule's widest, merged into short, broad groups.
     p.lengths.size_min = {0.02f, false};

@@ -67,18 +67,21 @@ FootprintFrame footprint_frame(const Footprint& f, glm::vec2 p) {
   float best_distance = std::numeric_limits<float>::infinity(), start = 0.0f;
   for (int k = 0; k + 1 < n; ++k) {
     const glm::vec2 a = points[size_t(k)], ab = points[size_t(k + 1)] - a;
-    const float segment2 = glm::dot(ab, ab), segment = std::sqrt(segment2);
-    float t = segment2 > 0.0f ? glm::dot(p - a, ab) / segment2 : 0.0f;
+    const float segment = glm::length(ab);
+    // A segment of no length (a round dab's centre line is a point) runs along the footprint's axis, so
+    // its marks stay straight instead of ringing about the point.
+    const glm::vec2 u = segment > 1e-6f ? ab / segment : f.direction;
+    float s = glm::dot(p - a, u);  // arc length from a
     // The first segment reaches back past the start, the last one on past the end.
-    if (k > 0) t = std::max(t, 0.0f);
-    if (k + 2 < n) t = std::min(t, 1.0f);
-    const glm::vec2 q = a + t * ab, d = p - q;
-    const float tc = std::clamp(t, 0.0f, 1.0f);
-    const float distance = glm::length(p - (a + tc * ab));
-    if (distance < best_distance) {
+    if (k > 0) s = std::max(s, 0.0f);
+    if (k + 2 < n) s = std::min(s, segment);
+    const glm::vec2 d = p - (a + s * u);
+    const float distance = glm::length(p - (a + std::clamp(s, 0.0f, segment) * u));
+    // On a tie (points past a joint of zero-length segments) the last segment, which reaches on past the
+    // end, frames the point.
+    if (distance < best_distance || (k + 2 == n && distance <= best_distance)) {
       best_distance = distance;
-      const glm::vec2 u = segment > 0.0f ? ab / segment : f.direction;
-      best.along = start + t * segment;
+      best.along = start + s;
       best.tangent = u;
       const float side = u.x * d.y - u.y * d.x;
       best.across = side < 0.0f ? -glm::length(d) : glm::length(d);
@@ -127,12 +130,44 @@ float footprint_distance(const Footprint& f, glm::vec2 p, FootprintShape shape) 
   return (r - 1.0f) * std::sqrt(u * u + v * v) / r;
 }
 
+float footprint_distance_bound(const Footprint& f, glm::vec2 p, FootprintShape shape) {
+  // Every point of the area lies within half_length of the centre (the centre line's arc midpoint).
+  // For the curved ellipse the distance is measured in the (along, across) frame, whose radius is at
+  // least |p − centre| / √2.
+  const float reach = glm::length(p - f.center);
+  const float bound = shape == FootprintShape::ellipse && f.path_points >= 2 ? reach * 0.70710677f : reach;
+  // A little slack so rounding never makes the bound exceed the distance it bounds.
+  return bound - f.half_length - 1e-5f * (reach + f.half_length);
+}
+
+BoundingBox footprint_bounds(const Footprint& f, FootprintShape shape) {
+  if (shape == FootprintShape::ellipse || f.path_points < 2)
+    return {f.center - glm::vec2(f.half_length), f.center + glm::vec2(f.half_length)};
+  BoundingBox box{f.path[0], f.path[0]};
+  for (int k = 1; k < f.path_points; ++k) {
+    box.lo = glm::min(box.lo, f.path[size_t(k)]);
+    box.hi = glm::max(box.hi, f.path[size_t(k)]);
+  }
+  box.lo -= glm::vec2(f.half_width);
+  box.hi += glm::vec2(f.half_width);
+  return box;
+}
+
 size_t footprint_under(std::span<const Footprint> footprints, glm::vec2 p, FootprintShape shape) {
-  size_t best = 0;
-  float best_d = footprint_distance(footprints[0], p, shape);
+  // The footprint whose lower bound is least is measured first; the others only where their bound does
+  // not already rule them out. The answer is that of measuring them all.
+  size_t first = 0;
+  float first_bound = footprint_distance_bound(footprints[0], p, shape);
   for (size_t i = 1; i < footprints.size(); ++i) {
+    const float bound = footprint_distance_bound(footprints[i], p, shape);
+    if (bound < first_bound) first_bound = bound, first = i;
+  }
+  size_t best = first;
+  float best_d = footprint_distance(footprints[first], p, shape);
+  for (size_t i = 0; i < footprints.size(); ++i) {
+    if (i == first || footprint_distance_bound(footprints[i], p, shape) > best_d) continue;
     const float d = footprint_distance(footprints[i], p, shape);
-    if (d < best_d) best_d = d, best = i;
+    if (d < best_d || (d == best_d && i < best)) best_d = d, best = i;
   }
   return best;
 }

@@ -49,6 +49,17 @@ struct FootprintFrame {
 /// p in the footprint's frame (see FootprintFrame).
 FootprintFrame footprint_frame(const Footprint& footprint, glm::vec2 p);
 
+/// A lower bound of footprint_distance(footprint, p, shape), from the centre alone (cheap).
+float footprint_distance_bound(const Footprint& footprint, glm::vec2 p, FootprintShape shape);
+
+/// An axis-aligned box, pixels (or relief units, like the footprint it bounds).
+struct BoundingBox {
+  glm::vec2 lo{0.0f}, hi{0.0f};
+};
+
+/// A box holding the footprint's whole area (signed distance ≤ 0) for `shape`.
+BoundingBox footprint_bounds(const Footprint& footprint, FootprintShape shape);
+
 /// The index of the footprint "under" p: the one p lies deepest inside, else the nearest (smallest
 /// signed distance; ties go to the lower index). footprints must not be empty.
 size_t footprint_under(std::span<const Footprint> footprints, glm::vec2 p, FootprintShape shape);

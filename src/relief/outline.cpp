@@ -41,11 +41,13 @@ Mask rasterize(std::span<const Footprint> footprints, const OutlineParams& param
   constexpr float kFar = 1e30f;
   Image<float> distance(nx, ny, kFar);
   for (const Footprint& f : footprints) {
-    const float reach = f.half_length + r + 2.0f * cell;
-    const int i0 = std::max(0, int(std::floor((f.center.x - reach - mask.origin.x) / cell)));
-    const int i1 = std::min(nx - 1, int(std::ceil((f.center.x + reach - mask.origin.x) / cell)));
-    const int j0 = std::max(0, int(std::floor((f.center.y - reach - mask.origin.y) / cell)));
-    const int j1 = std::min(ny - 1, int(std::ceil((f.center.y + reach - mask.origin.y) / cell)));
+    // Nodes farther than r + 2 cells outside every footprint keep kFar: the closing decides them alone.
+    const float reach = r + 2.0f * cell;
+    const BoundingBox box = footprint_bounds(f, params.shape);
+    const int i0 = std::max(0, int(std::floor((box.lo.x - reach - mask.origin.x) / cell)));
+    const int i1 = std::min(nx - 1, int(std::ceil((box.hi.x + reach - mask.origin.x) / cell)));
+    const int j0 = std::max(0, int(std::floor((box.lo.y - reach - mask.origin.y) / cell)));
+    const int j1 = std::min(ny - 1, int(std::ceil((box.hi.y + reach - mask.origin.y) / cell)));
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i) {
         const glm::vec2 p = mask.origin + cell * glm::vec2(float(i), float(j));

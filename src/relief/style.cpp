@@ -61,6 +61,8 @@ BrushMarks brush_marks(Style style) {
   BrushMarks m;
   if (style == Style::oil) {
     m.enabled = true;
+    m.bristle_spacing = 0.0055f;
+    m.ridge_depth = 0.4f;
   } else if (style == Style::knife) {
     // A knife drags a few shallow lines through a flat slab of paint and leaves ridges along its edges.
     m.enabled = true;

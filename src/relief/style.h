@@ -49,7 +49,7 @@ float height_ratio(Style style);
 /// (60 % of the jitter carried from stroke to stroke). Reliefs: none (their colour is the material).
 StrokeColorParams stroke_colors(Style style);
 
-/// The marks a style's tool leaves. Oil: bristle ridges 0.004 canvas widths apart (± 20 %), grooves 70 %
+/// The marks a style's tool leaves. Oil: bristle ridges 0.0055 canvas widths apart (± 20 %), grooves 40 %
 /// of the paint deep, loads in [0.5, 1], 25 % more paint at the start, bristles running dry over the last
 /// quarter, ± 8 % brightness streaks. Knife: a flat top at 55 % of the crest with ridges along both edges
 /// (+ 60 %), faint drag lines. Reliefs: none.

@@ -16,6 +16,9 @@ namespace relievo {
 struct StreamlineParams {
   int steps = 8;                   ///< steps of the whole line, in [2, kStrokePathPoints − 1]
   float max_turn_degrees = 30.0f;  ///< a step that turns more than this from the last one ends that side
+  /// A step that would leave its side heading more than this from the seed's axis ends that side, so a
+  /// line bends at most twice this end to end and never curls into a spiral about a field singularity.
+  float max_bend_degrees = 180.0f;
 };
 
 /// A traced centre line.
@@ -34,9 +37,10 @@ using StepTest = std::function<bool(glm::vec2 a, glm::vec2 b)>;
 /// Traces a line of arc length `length` through `seed`, starting along `axis`: half of the steps forward,
 /// half backward, each a midpoint (RK2) step of length / steps. Every field sample is flipped to agree with
 /// the current heading, so a sign-free field gives a consistent line; an undefined sample keeps the
-/// heading. A side ends when a step fails `stays`, or turns more than max_turn_degrees; the steps it did
+/// heading. A side ends when a step fails `stays`, turns more than max_turn_degrees, or would head more
+/// than max_bend_degrees away from the seed's axis (that side's starting heading); the steps it did
 /// not take go to the other side, so the line keeps its length unless both sides end.
-/// @throws InputError when params.steps is out of range.
+/// @throws InputError when params.steps is out of range or an angle is outside (0, 180].
 Streamline trace_streamline(glm::vec2 seed, glm::vec2 axis, float length, const AxisField& field,
                             const StepTest& stays, const StreamlineParams& params = {});
 

@@ -117,6 +117,30 @@ TEST(Compose, LaterStrokeSitsOnThePaintBeneath) {
   EXPECT_GT(piled.report.height_mean, stood.report.height_mean);
 }
 
+TEST(Compose, PileShareLiftsAStrokeByThatShareOfThePaintBeneath) {
+  const glm::vec2 c(0.5f, 0.5f);
+  const float h1 = 0.02f, h2 = 0.005f;
+  const std::vector<StrokeMesh> meshes = {test::make_dome(c, 0.05f, h2, glm::vec3(0, 0, 1), 8, 32, 1.0f, 1),
+                                          test::make_dome(c, 0.3f, h1, glm::vec3(1, 0, 0), 16, 64, 5.0f, 0)};
+  ComposeParams half;
+  half.pile_share = 0.5f;
+  const Relief piled = compose(meshes, {300, 300}, half);
+  // The small dome's crest stands half the big one higher than its own height; the big one still shows
+  // round it.
+  EXPECT_NEAR(piled.height(150, 150), 0.5f * h1 + h2, 0.02f * (0.5f * h1 + h2));
+  EXPECT_NEAR(piled.color(150, 150).b, 1.0f, 1e-5f);
+  // Stacks converge: many equal domes on one spot stand about twice one dome with share ½.
+  std::vector<StrokeMesh> stack;
+  for (uint32_t k = 0; k < 12; ++k)
+    stack.push_back(test::make_dome(c, 0.2f, h1, glm::vec3(1, 0, 0), 16, 64, 1.0f, k));
+  const Relief high = compose(stack, {300, 300}, half);
+  EXPECT_GT(high.report.height_max, 1.9f * h1);
+  EXPECT_LT(high.report.height_max, 2.0f * h1 + 1e-4f);
+  ComposeParams bad;
+  bad.pile_share = 1.5f;
+  EXPECT_THROW(compose(meshes, {300, 300}, bad), InputError);
+}
+
 TEST(Compose, PiledNormalsFollowTheSlopeBeneath) {
   // A small flat-topped stroke on the right flank of a big dome: its normals lean right, as the flank does.
   const std::vector<StrokeMesh> meshes = {

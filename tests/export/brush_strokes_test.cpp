@@ -59,9 +59,11 @@ TEST(BrushStrokes, OilGroupsAreElongatedAndCarryBristleRidges) {
   EXPECT_GE(p.anisotropy.ratio(), 1.6);
 }
 
-TEST(BrushStrokes, TheSameJobAtTwoResolutionsIsTheSamePicture) {
-  const Painting small = paint_spot(Style::oil, 512), large = paint_spot(Style::oil, 1024);
-  std::printf("512: %zu groups, height mean %.5f max %.5f; 1024: %zu groups, mean %.5f max %.5f\n",
+// Every length of a job is a fraction of the canvas width, so a canvas four times wider paints the same
+// picture: as many groups and the same heights (Table 3's mean and max) within 15 %.
+TEST(BrushStrokes, TheSameJobAt512And2048PixelsIsTheSamePicture) {
+  const Painting small = paint_spot(Style::oil, 512), large = paint_spot(Style::oil, 2048);
+  std::printf("512: %zu groups, height mean %.5f max %.5f; 2048: %zu groups, mean %.5f max %.5f\n",
               small.strokes.groups.size(), small.maps.height_mean, small.maps.height_max,
               large.strokes.groups.size(), large.maps.height_mean, large.maps.height_max);
   const auto near = [](double a, double b) { return std::abs(a - b) <= 0.15 * std::max(a, b); };

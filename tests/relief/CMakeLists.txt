@@ -2,6 +2,7 @@
 relievo_add_test(relievo_relief_test
   SOURCES style_test.cpp polygon_test.cpp contour_test.cpp outline_test.cpp triangulate_test.cpp spine_test.cpp
           inflate_test.cpp smooth_test.cpp mesh_checks_test.cpp build_meshes_test.cpp bristles_test.cpp
+          footprint_test.cpp
   DEPENDS relievo_relief relievo_compose OpenMeshCore)
 
 # The stress run (tools/relief_stress): random outlines and stroke groups through the whole stage;

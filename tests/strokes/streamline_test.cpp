@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "core/error.h"
@@ -74,6 +75,25 @@ TEST(Streamline, StopsAtASharpTurn) {
   EXPECT_LT(line.count, 9);
   for (int k = 0; k < line.count; ++k) EXPECT_NEAR(line.points[size_t(k)].y, 0.0f, 1e-4f);
   EXPECT_NEAR(line.length, 2.0f * float(line.count - 1), 1e-4f);
+}
+
+TEST(Streamline, BendsNoFurtherThanMaxBendFromTheSeedsAxis) {
+  // A tight circle (radius 10) and a long line: unbounded, it would wind round more than half the circle.
+  const AxisField field = [](glm::vec2 p) { return circle_axis(p, false); };
+  const glm::vec2 seed(10.0f, 0.0f), axis(0.0f, 1.0f);
+  StreamlineParams params;
+  const Streamline free = trace_streamline(seed, axis, 40.0f, field, kAlways, params);
+  params.max_bend_degrees = 45.0f;
+  const Streamline bent = trace_streamline(seed, axis, 40.0f, field, kAlways, params);
+  EXPECT_EQ(free.count, 9);
+  EXPECT_LT(bent.count, free.count);
+  // Every step heads within 45° of the seed's axis (either way along it).
+  for (int k = 0; k + 1 < bent.count; ++k) {
+    const glm::vec2 step = glm::normalize(bent.points[size_t(k + 1)] - bent.points[size_t(k)]);
+    EXPECT_GE(std::abs(glm::dot(step, axis)), std::cos(0.25f * std::numbers::pi_v<float>) - 1e-4f) << k;
+  }
+  params.max_bend_degrees = 0.0f;
+  EXPECT_THROW(trace_streamline(seed, axis, 40.0f, field, kAlways, params), InputError);
 }
 
 TEST(Streamline, RejectsBadSteps) {
