@@ -128,34 +128,67 @@ std::vector<uint32_t> painters_order(std::span<const StrokeMesh> meshes) {
 
 namespace {
 
-// What a stroke stands on: the field (base and paint, with pile) or the base alone.
+// What a stroke stands on: the field (base and paint, with pile) or the base alone, sampled over a disc
+// of `radius` pixels (0 = bilinear at the point).
 struct Support {
   const Image<float>* field = nullptr;  // never null
   const Image<float>* base = nullptr;   // null: the bare canvas at 0
+  float radius = 0.0f;
 };
 
-// The support at p counting `share` of the paint above the base.
-float support_height(const Support& s, glm::vec2 p, float share) {
-  const float field = sample_bilinear(*s.field, p);
-  if (share >= 1.0f || s.field == s.base) return field;
-  const float base = s.base ? sample_bilinear(*s.base, p) : 0.0f;
-  return base + share * (field - base);
+// A height and its slope, per pixel (x right, y up).
+struct Slope {
+  float height = 0.0f;
+  glm::vec2 gradient{0.0f};
+};
+
+// `image` about pixel p: with radius 0 the bilinear value and the central differences one pixel either
+// way; else the mean of the centre and a ring of six at two thirds of the radius, and the ring's
+// least-squares slope (Σ f_k u_k / (3 ρ) for six unit directions u_k at radius ρ).
+Slope sample_slope(const Image<float>& image, glm::vec2 p, float radius) {
+  Slope s;
+  if (!(radius > 0.0f)) {
+    s.height = sample_bilinear(image, p);
+    s.gradient = {sample_bilinear(image, p + glm::vec2(1, 0)) - sample_bilinear(image, p - glm::vec2(1, 0)),
+                  sample_bilinear(image, p - glm::vec2(0, 1)) - sample_bilinear(image, p + glm::vec2(0, 1))};
+    s.gradient *= 0.5f;  // rows go down
+    return s;
+  }
+  constexpr float kRing[6][2] = {{1.0f, 0.0f},  {0.5f, 0.8660254f},   {-0.5f, 0.8660254f},
+                                 {-1.0f, 0.0f}, {-0.5f, -0.8660254f}, {0.5f, -0.8660254f}};
+  const float ring = radius * (2.0f / 3.0f);
+  float sum = sample_bilinear(image, p);
+  for (const auto& u : kRing) {
+    const float f = sample_bilinear(image, p + ring * glm::vec2(u[0], u[1]));
+    sum += f;
+    s.gradient += f * glm::vec2(u[0], -u[1]);  // rows go down
+  }
+  s.height = sum / 7.0f;
+  s.gradient /= 3.0f * ring;
+  return s;
 }
 
-// Lifts a vertex (at height-field pixel p) by its support (bilinear, `share` of the paint) and tilts its
-// normal by that support's slope.
+// The support at p counting `share` of the paint above the base.
+Slope support_slope(const Support& s, glm::vec2 p, float share) {
+  const Slope field = sample_slope(*s.field, p, s.radius);
+  if (share >= 1.0f || s.field == s.base) return field;
+  const Slope base = s.base ? sample_slope(*s.base, p, s.radius) : Slope{};
+  return {base.height + share * (field.height - base.height),
+          base.gradient + share * (field.gradient - base.gradient)};
+}
+
+// Lifts a vertex (at height-field pixel p) by its support (`share` of the paint) and tilts its normal by
+// that support's slope.
 void lift_vertex(const Support& support, float share, float cell, glm::vec2 p, glm::vec3* position,
                  glm::vec3* normal) {
-  const float base = support_height(support, p, share);
-  if (!(base > 0.0f)) return;
-  position->z += base;
+  const Slope under = support_slope(support, p, share);
+  if (!(under.height > 0.0f)) return;
+  position->z += under.height;
   // For a height-field surface z = f, n ∝ (−∇f, 1); lifting by b gives n' ∝ (n.xy − ∇b · n.z, n.z).
   glm::vec3& n = *normal;
   if (!(n.z > 0.0f)) return;
-  const auto at = [&](glm::vec2 q) { return support_height(support, q, share); };
-  const float bx = (at(p + glm::vec2(1, 0)) - at(p - glm::vec2(1, 0))) / (2.0f * cell);
-  const float by = (at(p - glm::vec2(0, 1)) - at(p + glm::vec2(0, 1))) / (2.0f * cell);  // rows go down
-  n = glm::normalize(glm::vec3(n.x - bx * n.z, n.y - by * n.z, n.z));
+  const glm::vec2 gradient = under.gradient / cell;
+  n = glm::normalize(glm::vec3(n.x - gradient.x * n.z, n.y - gradient.y * n.z, n.z));
 }
 
 // Lifts one mesh onto the field (with pile) or onto the base (without), tilting its normals by the slope
@@ -167,7 +200,7 @@ void place(StrokeMesh* mesh, const ComposeParams& params, Image<float>& depth, s
   float crest = 0.0f;
   for (const glm::vec3& position : mesh->positions) crest = std::max(crest, position.z);
   const Image<float>* base = relief->base.empty() ? nullptr : &relief->base;
-  const Support support{params.pile ? &relief->height : base, base};
+  const Support support{params.pile ? &relief->height : base, base, params.lift_radius / relief->cell};
   // With a pile share below 1 the stroke sinks into the wet paint beneath by its own thickness: it rests
   // on that share of the paint at its crest and on all of it at its edge, so it meets the paint round it
   // without a step.
@@ -247,6 +280,8 @@ Relief compose_with(std::span<const StrokeMesh> meshes, CanvasSize canvas, const
     throw InputError("compose", "empty canvas (" + std::to_string(canvas.width) + "x" +
                                     std::to_string(canvas.height) + ")");
   if (params.resolution < 0) throw InputError("compose", "negative height-field resolution");
+  if (!(params.lift_radius >= 0.0f) || !std::isfinite(params.lift_radius))
+    throw InputError("compose", "lift_radius must be finite and >= 0");
   if (!(params.pile_share >= 0.0f && params.pile_share <= 1.0f))
     throw InputError("compose", "pile_share must be in [0, 1]");
   if (base && base->empty()) throw InputError("compose", "empty form base");

@@ -34,6 +34,10 @@ struct ComposeParams {
   /// top of it all; less = the brush pushes wet paint aside, so a stack of n strokes stands about
   /// 1 / (1 − share) strokes high however many overlap, and the highest point is no outlier of the stacking.
   float pile_share = 1.0f;
+  /// Relief units (canvas widths), ≥ 0: a stroke rests on the paint beneath averaged over a disc of this
+  /// radius about each vertex, so it bridges the grooves of the marks under it the same way at any
+  /// resolution; 0 = the field at the vertex.
+  float lift_radius = 0.0f;
 };
 
 struct ComposeReport {
@@ -93,7 +97,8 @@ std::vector<uint32_t> painters_order(std::span<const StrokeMesh> meshes);
 /// on) and colour are those of brush_sample on the footprint under the pixel (chosen among its triangle's
 /// vertices' footprints). Meshes outside the canvas are clipped, not rejected.
 /// @throws InputError when canvas is empty, the base is empty or not finite and >= 0, or a mesh's arrays
-///         disagree in size or index out of range, or params.pile_share is outside [0, 1].
+///         disagree in size or index out of range, or params.pile_share is outside [0, 1] or
+///         params.lift_radius negative or not finite.
 Relief compose(std::span<const StrokeMesh> meshes, CanvasSize canvas, const ComposeParams& params = {},
                const Image<float>* base = nullptr);
 /// The same, moving the meshes into the result instead of copying them (`meshes` is left empty).

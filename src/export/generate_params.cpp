@@ -436,6 +436,7 @@ void visit(V& v, GenerateParams& p) {
     v.field("resolution", p.compose.resolution, in(0, 8192));
     v.field("pile", p.compose.pile);
     v.field("pile_share", p.compose.pile_share, in(0, 1));
+    v.field("lift_radius", p.compose.lift_radius, in(0, 0.05));
     v.field("canvas_color", p.compose.canvas_color, in(0, 1));
   });
   v.section("maps", [&] { v.field("resolution", p.bake.resolution, in(0, 8192)); });
@@ -479,8 +480,8 @@ GenerateParams style_preset(Style style) {
   p.strokes.colors = stroke_colors(style);
   if (style == Style::oil) {
     // Loaded brush strokes: fewer, bigger strokes than the default, bent gently along the form and merged
-    // along their direction into long groups; a stroke rests on half the wet paint beneath it, so stacks
-    // stay a few strokes high.
+    // along their direction into long groups; a stroke sinks into the wet paint beneath (resting on half
+    // of it at its crest), so stacks stay a few strokes high.
     p.lengths.r_min = {0.0035f, false};
     p.lengths.r_max = {0.011f, false};
     p.lengths.size_min = {0.018f, false};
@@ -488,10 +489,12 @@ GenerateParams style_preset(Style style) {
     p.lengths.gradient_full = 6.0f;
     p.lengths.window_length = {0.06f, false};
     p.strokes.shape.streamline.max_bend_degrees = 45.0f;
+    p.strokes.shape.streamline.steps = 4;  // a gentle bend needs few segments, and marks walk them all
     p.strokes.merge.ratio = 6.0f;
     p.strokes.merge.across_weight = 4.0f;
     p.strokes.merge.max_group_size = 32;
     p.compose.pile_share = 0.5f;
+    p.compose.lift_radius = 0.003f;  // bridges the bristle grooves beneath
   } else if (style == Style::knife) {
     // Wide, flat slabs: big strokes kept near the rule's widest, merged into short, broad groups.
     p.lengths.size_min = {0.02f, false};

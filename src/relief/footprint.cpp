@@ -92,6 +92,14 @@ FootprintFrame footprint_frame(const Footprint& f, glm::vec2 p) {
   return best;
 }
 
+float centre_segment_distance2(const Footprint& f, int k, glm::vec2 p) {
+  const glm::vec2 a = f.path[size_t(k)], ab = f.path[size_t(k + 1)] - a, ap = p - a;
+  const float segment2 = glm::dot(ab, ab);
+  const float t = segment2 > 0.0f ? std::clamp(glm::dot(ap, ab) / segment2, 0.0f, 1.0f) : 0.0f;
+  const glm::vec2 d = ap - t * ab;
+  return glm::dot(d, d);
+}
+
 float footprint_distance(const Footprint& f, glm::vec2 p, FootprintShape shape) {
   if (f.path_points < 2) {
     const glm::vec2 d = p - f.center;
@@ -112,13 +120,7 @@ float footprint_distance(const Footprint& f, glm::vec2 p, FootprintShape shape) 
   if (shape == FootprintShape::capsule) {
     // Curved capsule: the centre line swept by the disc, so the distance to the nearest segment.
     float best = std::numeric_limits<float>::infinity();
-    for (int k = 0; k + 1 < f.path_points; ++k) {
-      const glm::vec2 a = f.path[size_t(k)], ab = f.path[size_t(k + 1)] - a, ap = p - a;
-      const float segment2 = glm::dot(ab, ab);
-      const float t = segment2 > 0.0f ? std::clamp(glm::dot(ap, ab) / segment2, 0.0f, 1.0f) : 0.0f;
-      const glm::vec2 d = ap - t * ab;
-      best = std::min(best, glm::dot(d, d));
-    }
+    for (int k = 0; k + 1 < f.path_points; ++k) best = std::min(best, centre_segment_distance2(f, k, p));
     return std::sqrt(best) - f.half_width;
   }
   // Curved ellipse: the ellipse in the centre line's frame (arc length along it, distance across it).

@@ -49,6 +49,11 @@ struct FootprintFrame {
 /// p in the footprint's frame (see FootprintFrame).
 FootprintFrame footprint_frame(const Footprint& footprint, glm::vec2 p);
 
+/// The squared distance from p to segment k (path[k] to path[k + 1], k + 1 < path_points) of a curved
+/// footprint's centre line. A curved capsule's distance is sqrt of the least over its segments, minus
+/// half_width.
+float centre_segment_distance2(const Footprint& footprint, int k, glm::vec2 p);
+
 /// A lower bound of footprint_distance(footprint, p, shape), from the centre alone (cheap).
 float footprint_distance_bound(const Footprint& footprint, glm::vec2 p, FootprintShape shape);
 

@@ -40,20 +40,31 @@ Mask rasterize(std::span<const Footprint> footprints, const OutlineParams& param
             ny = std::max(2, int(std::ceil((hi.y - lo.y) / cell)));
   constexpr float kFar = 1e30f;
   Image<float> distance(nx, ny, kFar);
-  for (const Footprint& f : footprints) {
-    // Nodes farther than r + 2 cells outside every footprint keep kFar: the closing decides them alone.
-    const float reach = r + 2.0f * cell;
-    const BoundingBox box = footprint_bounds(f, params.shape);
-    const int i0 = std::max(0, int(std::floor((box.lo.x - reach - mask.origin.x) / cell)));
-    const int i1 = std::min(nx - 1, int(std::ceil((box.hi.x + reach - mask.origin.x) / cell)));
-    const int j0 = std::max(0, int(std::floor((box.lo.y - reach - mask.origin.y) / cell)));
-    const int j1 = std::min(ny - 1, int(std::ceil((box.hi.y + reach - mask.origin.y) / cell)));
+  // Nodes farther than r + 2 cells outside every footprint keep kFar: the closing decides them alone.
+  const float reach = r + 2.0f * cell;
+  // The nodes of box (grown by `grow`) on the grid, clipped to it: [i0, i1] × [j0, j1].
+  const auto visit = [&](BoundingBox box, float grow, const auto& value) {
+    const int i0 = std::max(0, int(std::floor((box.lo.x - grow - mask.origin.x) / cell)));
+    const int i1 = std::min(nx - 1, int(std::ceil((box.hi.x + grow - mask.origin.x) / cell)));
+    const int j0 = std::max(0, int(std::floor((box.lo.y - grow - mask.origin.y) / cell)));
+    const int j1 = std::min(ny - 1, int(std::ceil((box.hi.y + grow - mask.origin.y) / cell)));
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i) {
-        const glm::vec2 p = mask.origin + cell * glm::vec2(float(i), float(j));
         float& d = distance(i, j);
-        d = std::min(d, footprint_distance(f, p, params.shape));
+        d = std::min(d, value(mask.origin + cell * glm::vec2(float(i), float(j))));
       }
+  };
+  for (const Footprint& f : footprints) {
+    if (params.shape == FootprintShape::capsule && f.path_points >= 2) {
+      // A curved capsule is the union of its segments' capsules: each segment visits its own box only.
+      for (int k = 0; k + 1 < f.path_points; ++k) {
+        const glm::vec2 a = f.path[size_t(k)], b = f.path[size_t(k + 1)];
+        visit({glm::min(a, b), glm::max(a, b)}, f.half_width + reach,
+              [&](glm::vec2 p) { return std::sqrt(centre_segment_distance2(f, k, p)) - f.half_width; });
+      }
+      continue;
+    }
+    visit(footprint_bounds(f, params.shape), reach, [&](glm::vec2 p) { return footprint_distance(f, p, params.shape); });
   }
   mask.inside = Image<float>(nx, ny);
   if (r <= 0.0f) {

@@ -141,6 +141,22 @@ TEST(Compose, PileShareLiftsAStrokeByThatShareOfThePaintBeneath) {
   EXPECT_THROW(compose(meshes, {300, 300}, bad), InputError);
 }
 
+TEST(Compose, LiftRadiusRestsAStrokeOnTheMeanOfTheGroovesBeneath) {
+  // A small dome on a big one's crest. There the field is nearly flat, so a disc of 6 px lifts it as the
+  // point does; and the mean of a dome (concave) over a disc lies below its centre value.
+  const glm::vec2 c(0.5f, 0.5f);
+  const float h1 = 0.01f;
+  const std::vector<StrokeMesh> meshes = {test::make_dome(c, 0.05f, 0.004f, glm::vec3(0, 0, 1), 8, 32, 1.0f, 1),
+                                          test::make_dome(c, 0.3f, h1, glm::vec3(1, 0, 0), 16, 64, 5.0f, 0)};
+  ComposeParams disc;
+  disc.lift_radius = 0.02f;  // 6 px at 300
+  const Relief point = compose(meshes, {300, 300}), wide = compose(meshes, {300, 300}, disc);
+  EXPECT_NEAR(wide.height(150, 150), point.height(150, 150), 0.01f * point.height(150, 150));
+  EXPECT_LT(wide.meshes[1].positions[0].z, point.meshes[1].positions[0].z + 1e-7f);
+  disc.lift_radius = -1.0f;
+  EXPECT_THROW(compose(meshes, {300, 300}, disc), InputError);
+}
+
 TEST(Compose, PiledNormalsFollowTheSlopeBeneath) {
   // A small flat-topped stroke on the right flank of a big dome: its normals lean right, as the flank does.
   const std::vector<StrokeMesh> meshes = {
