@@ -32,4 +32,13 @@ if(TARGET relievo)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/products.sh $<TARGET_FILE:relievo> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/output/golden --check ${CMAKE_CURRENT_SOURCE_DIR}/golden/products.sha256)
   set_tests_properties(relievo_golden_products PROPERTIES TIMEOUT 300)
+  # The same bytes with one worker thread and with two: no output depends on the thread count.
+  foreach(threads 1 2)
+    add_test(NAME relievo_golden_products_threads_${threads}
+             COMMAND ${CMAKE_COMMAND} -E env RELIEVO_THREADS=${threads}
+                     bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/products.sh $<TARGET_FILE:relievo> ${PROJECT_SOURCE_DIR}
+                     ${CMAKE_CURRENT_BINARY_DIR}/output/golden-threads-${threads}
+                     --check ${CMAKE_CURRENT_SOURCE_DIR}/golden/products.sha256)
+    set_tests_properties(relievo_golden_products_threads_${threads} PROPERTIES TIMEOUT 300)
+  endforeach()
 endif()

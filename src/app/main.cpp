@@ -1,9 +1,13 @@
 // relievo: the command-line tool. Parses the command line, runs one subcommand and maps every failure to
 // a one-line message and an exit code: 0 success, 1 usage error, 2 bad input, 3 any other failure.
 #include <CLI/CLI.hpp>
+#include <charconv>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <new>
+#include <string>
+#include <string_view>
 
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -11,6 +15,8 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "core/parallel.h"
+#include "core/printable.h"
 
 namespace {
 
@@ -23,6 +29,22 @@ void keep_freed_memory_for_the_next_stage() {
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
 #endif
+}
+
+// RELIEVO_THREADS=N caps the worker threads of every parallel stage (unset or empty: all cores). The
+// outputs do not depend on it; batch runs use it to share a machine.
+constexpr unsigned kMaxThreads = 256;
+
+void apply_thread_count_from_environment() {
+  const char* value = std::getenv("RELIEVO_THREADS");
+  if (!value || !*value) return;
+  const std::string_view text(value);
+  unsigned threads = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), threads);
+  if (error != std::errc() || end != text.data() + text.size() || threads < 1 || threads > kMaxThreads)
+    throw relievo::UsageError("RELIEVO_THREADS is '" + relievo::printable(text) + "'; expected an integer in [1, " +
+                              std::to_string(kMaxThreads) + "]");
+  relievo::set_default_thread_count(threads);
 }
 
 }  // namespace
@@ -40,6 +62,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string(RELIEVO_VERSION));
   try {
     try {
+      apply_thread_count_from_environment();
       app.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {
       std::fputs(app.help().c_str(), stdout);

@@ -144,7 +144,7 @@ void run_meshes(const MeshesOptions& o) {
   StagedFolder folder(o.output);
   save_mesh(folder.path() / "strokes.ply", combined(meshing.meshes));
   timer.end();
-  nlohmann::json report = report_json(o, relief_stage_params(params), meshing.report);
+  nlohmann::json report = report_json(o, params.relief, meshing.report);
   report["model"] = o.strokes.model;
   report["parameters"] = stroke_options_json(o.strokes);
   report["canvas"] = {{"width", run.width}, {"height", run.height}};

@@ -120,7 +120,7 @@ struct StrokeRenders {
 
 StrokeRenders render_strokes(const PipelineResult& run, const PipelineParams& params) {
   const StrokeSet& set = run.strokes;
-  const PlanarParams planar = planar_stage_params(params, PlanarParams{});
+  const PlanarParams planar;
   std::vector<Stroke> flat = set.strokes;
   for (size_t g = 0; g < set.groups.size(); ++g)
     for (const uint32_t i : set.groups[g].strokes) {
@@ -134,9 +134,9 @@ StrokeRenders render_strokes(const PipelineResult& run, const PipelineParams& pa
   StrokeRenders renders;
   parallel_for(2, 0, [&](size_t i) {
     if (i == 0)
-      renders.strokes = render_planar(set.strokes, run.width, run.height, planar);
+      renders.strokes = render_planar(set.strokes, run.width, run.height, planar, params.seed);
     else
-      renders.groups = render_planar(flat, run.width, run.height, flat_params);
+      renders.groups = render_planar(flat, run.width, run.height, flat_params, params.seed);
   });
   const Canvas& canvas = run.canvas.canvas;
   Image<uint8_t> mask(canvas.width, canvas.height, 0);

@@ -62,7 +62,7 @@ std::future<json> start_model_lane(const Mesh& model, const PipelineResult& run,
     write_outline_glb(folder / "outline.glb", model, outline_glb);
     ms["outline_glb"] = clock.lap_ms();
     const PlanarRender planar =
-        render_planar(run.strokes.strokes, run.width, run.height, planar_stage_params(params, params.planar));
+        render_planar(run.strokes.strokes, run.width, run.height, params.planar, params.seed);
     Image<Rgb8> image(run.width, run.height);
     for (size_t k = 0; k < image.pixels.size(); ++k) image.pixels[k] = to_srgb8(planar.color.pixels[k]);
     write_png(folder / "strokes.png", image);

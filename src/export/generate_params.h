@@ -34,7 +34,7 @@ struct GenerateParams : PipelineParams {
   PreviewParams preview;                      ///< its light is set from light_offset
   int turntable = 0;                          ///< extra previews with the light circling (--turntable N)
   OutlineRenderParams outline;                ///< outline.png; its hull widths also shape outline.glb
-  PlanarParams planar;                        ///< strokes.png (its seed comes from `seed`)
+  PlanarParams planar;                        ///< strokes.png (drawn with `seed`)
   ReliefGlbParams relief_glb;  ///< split_groups (--split-groups); the backing plane is compose.canvas_color
   bool maps = false;           ///< relief.glb gets the textured maps plane (--maps)
   bool solid = false;          ///< also write relief_solid.glb (--solid)

@@ -2,6 +2,6 @@
 # and the strokes / meshes / canvas commands run and stop where they need, its stage timer, the style
 # family registry and the all-or-nothing output folder.
 relievo_add_library(pipeline
-  SOURCES pipeline_params.cpp stage_timer.cpp pipeline.cpp style_family.cpp painting.cpp staged_folder.cpp
+  SOURCES stage_timer.cpp pipeline.cpp style_family.cpp painting.cpp staged_folder.cpp
   DEPENDS relievo_render relievo_form relievo_compose relievo_relief relievo_strokes relievo_canvas relievo_mesh relievo_core
           glm::glm nlohmann_json::nlohmann_json)

@@ -50,7 +50,7 @@ void run_painting(const PipelineInput& input, const PipelineOptions& options, St
                   PipelineResult* result) {
   const PipelineParams& params = input.params;
   begin(Stage::strokes, timer);
-  result->strokes = make_strokes(result->canvas.canvas, stroke_stage_params(params));
+  result->strokes = make_strokes(result->canvas.canvas, params.strokes, params.seed);
   if (options.release_sampler_scratch) release_sampler_scratch();
   const bool more = finish_stage(Stage::strokes, options, timer, result);
   const bool on_form = !result->form.height.empty();
@@ -67,7 +67,7 @@ void run_painting(const PipelineInput& input, const PipelineOptions& options, St
 
   begin(Stage::meshes, timer);
   result->meshing = build_stroke_meshes(result->strokes.strokes, result->strokes.groups, result->width,
-                                        result->height, relief_stage_params(params));
+                                        result->height, params.relief, params.style);
   if (!finish_stage(Stage::meshes, options, timer, result)) return;
 
   begin(Stage::albedo, timer);

@@ -67,9 +67,8 @@ bool mesh_polygon(const Polygon& polygon, std::span<const Footprint> relief_foot
   const SpineMesh spine_mesh = spine(flat.mesh, params.spine);
   local.spine = clock.lap_ms();
   InflateParams inflate_params = params.inflate;
-  if (inflate_params.height_ratio <= 0.0f) inflate_params.height_ratio = height_ratio(params.style);
   inflate_params.normals = params.smooth.iterations <= 0;  // else computed once, after smoothing
-  InflateResult inflated = inflate(spine_mesh, footprints, fallback_color, inflate_params);
+  InflateResult inflated = inflate(spine_mesh, footprints, fallback_color, inflate_params, params.outline.shape);
   local.inflate = clock.lap_ms();
   StrokeMesh& mesh = inflated.mesh;
   SmoothReport smoothed;
@@ -107,7 +106,11 @@ bool mesh_polygon(const Polygon& polygon, std::span<const Footprint> relief_foot
 }
 
 MeshingResult build_stroke_meshes(const std::vector<Stroke>& strokes, const std::vector<Group>& groups,
-                                  int canvas_width, int canvas_height, const ReliefParams& params) {
+                                  int canvas_width, int canvas_height, const ReliefParams& relief_params,
+                                  Style style) {
+  // The style's height ratio wherever the parameters leave it open.
+  ReliefParams params = relief_params;
+  if (params.inflate.height_ratio <= 0.0f) params.inflate.height_ratio = height_ratio(style);
   if (canvas_width <= 0 || canvas_height <= 0)
     throw InputError("canvas", "size " + std::to_string(canvas_width) + "x" + std::to_string(canvas_height) +
                                    " is not positive");
@@ -145,8 +148,7 @@ MeshingResult build_stroke_meshes(const std::vector<Stroke>& strokes, const std:
   MeshingResult result;
   MeshingReport& report = result.report;
   report.groups = groups.size();
-  report.height_ratio =
-      params.inflate.height_ratio > 0.0f ? params.inflate.height_ratio : height_ratio(params.style);
+  report.height_ratio = params.inflate.height_ratio;
   double volume = 0.0, area = 0.0;
   for (GroupOutput& o : outputs) {
     if (!o.meshes.empty()) ++report.meshed;

@@ -19,10 +19,9 @@
 namespace relievo {
 
 struct ReliefParams {
-  Style style = Style::oil;  ///< sets inflate.height_ratio when that is ≤ 0
-  OutlineParams outline;
+  OutlineParams outline;  ///< its footprint shape is also the inflation's colour look-up shape
   SpineParams spine;
-  InflateParams inflate;  ///< height_ratio ≤ 0 (the default) = height_ratio(style)
+  InflateParams inflate;  ///< height_ratio ≤ 0 (the default) = height_ratio of the style given
   SmoothParams smooth;
   unsigned threads = 0;  ///< worker threads; 0 = all cores. The result does not depend on it.
 };
@@ -67,12 +66,14 @@ inline constexpr const char* kSkipInvalidMesh = "invalid_mesh";
 /// untriangulable) are skipped and counted, never thrown. Identical output for any thread count.
 /// @param strokes  the stroke list, pixels (origin top-left)
 /// @param groups   groups of stroke indices (Group::weight becomes StrokeMesh::weight)
+/// @param style    gives the inflation's height ratio when params.inflate.height_ratio ≤ 0
 /// @throws InputError when the canvas size is not positive.
 MeshingResult build_stroke_meshes(const std::vector<Stroke>& strokes, const std::vector<Group>& groups,
-                                  int canvas_width, int canvas_height, const ReliefParams& params = {});
+                                  int canvas_width, int canvas_height, const ReliefParams& params = {},
+                                  Style style = Style::oil);
 
 /// One polygon (relief space) through triangulate → spine → inflate → smooth → normals; colours from the
-/// relief-space footprints (or fallback_color). Returns false with `skip_reason` set when it cannot be
+/// relief-space footprints (or fallback_color); params.inflate.height_ratio ≤ 0 inflates at oil's ratio. Returns false with `skip_reason` set when it cannot be
 /// meshed. `times` (may be null) accumulates the stage timings.
 bool mesh_polygon(const Polygon& polygon, std::span<const Footprint> relief_footprints,
                   glm::vec3 fallback_color, const ReliefParams& params, StrokeMesh* out,

@@ -120,8 +120,8 @@ void poisson_heights(const SpineMesh& spine, float ratio, const InflateParams& p
 }
 
 // Each vertex takes the colour of the footprint under it (the fallback when there is none).
-void paint_vertices(std::span<const Footprint> footprints, glm::vec3 fallback_color,
-                    const InflateParams& params, StrokeMesh* mesh) {
+void paint_vertices(std::span<const Footprint> footprints, glm::vec3 fallback_color, FootprintShape shape,
+                    StrokeMesh* mesh) {
   mesh->colors.resize(mesh->positions.size());
   if (footprints.empty()) {
     std::fill(mesh->colors.begin(), mesh->colors.end(), fallback_color);
@@ -130,14 +130,14 @@ void paint_vertices(std::span<const Footprint> footprints, glm::vec3 fallback_co
   } else {
     for (size_t v = 0; v < mesh->positions.size(); ++v)
       mesh->colors[v] =
-          footprints[footprint_under(footprints, glm::vec2(mesh->positions[v]), params.shape)].color;
+          footprints[footprint_under(footprints, glm::vec2(mesh->positions[v]), shape)].color;
   }
 }
 
 }  // namespace
 
 InflateResult inflate(const SpineMesh& spine, std::span<const Footprint> footprints, glm::vec3 fallback_color,
-                      const InflateParams& params) {
+                      const InflateParams& params, FootprintShape shape) {
   InflateResult result;
   StrokeMesh& mesh = result.mesh;
   const size_t nv = spine.vertices.size();
@@ -175,7 +175,7 @@ InflateResult inflate(const SpineMesh& spine, std::span<const Footprint> footpri
   for (const glm::vec3& p : mesh.positions)
     result.report.height_max = std::max(result.report.height_max, p.z);
 
-  paint_vertices(footprints, fallback_color, params, &mesh);
+  paint_vertices(footprints, fallback_color, shape, &mesh);
   if (params.normals) mesh.normals = fast_vertex_normals(mesh.positions, mesh.triangles);
   return result;
 }

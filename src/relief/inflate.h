@@ -24,7 +24,6 @@ struct InflateParams {
   int profile_samples = 5;    ///< points inserted on each spine→boundary edge (≥ 0)
   Profile profile = Profile::ellipse;
   bool fix_jags = true;  ///< raise spine vertices lower than all their spine neighbours
-  FootprintShape shape = FootprintShape::capsule;  ///< footprint shape for the colour look-up
   bool normals = true;  ///< compute normals (false leaves them empty, for callers that smooth next)
 };
 
@@ -44,8 +43,9 @@ struct InflateResult {
 /// @param spine       the subdivided mesh with its spine, relief space
 /// @param footprints  the group's stroke footprints in relief space (see footprint_in_relief); empty →
 ///                    every vertex takes `fallback_color`
+/// @param shape       the footprints' shape, for the colour look-up
 InflateResult inflate(const SpineMesh& spine, std::span<const Footprint> footprints, glm::vec3 fallback_color,
-                      const InflateParams& params = {});
+                      const InflateParams& params = {}, FootprintShape shape = FootprintShape::capsule);
 
 /// A pixel-space footprint moved to relief space (x / W, (H − y) / W; lengths / W).
 Footprint footprint_in_relief(const Footprint& pixels, int canvas_width, int canvas_height);

@@ -6,7 +6,7 @@
 
 namespace relievo {
 
-StrokeSet make_strokes(const Canvas& canvas, const StrokeParams& params) {
+StrokeSet make_strokes(const Canvas& canvas, const StrokeParams& params, uint64_t seed) {
   if (canvas.object_id.width != canvas.width || canvas.object_id.height != canvas.height ||
       canvas.detail.width != canvas.width || canvas.detail.height != canvas.height)
     throw InputError("canvas", "the object_id and detail layers must be " + std::to_string(canvas.width) + "x" +
@@ -14,10 +14,8 @@ StrokeSet make_strokes(const Canvas& canvas, const StrokeParams& params) {
   Image<uint8_t> mask(canvas.width, canvas.height, 0);
   for (size_t i = 0; i < mask.pixels.size(); ++i) mask.pixels[i] = canvas.object_id.pixels[i] != kBackground;
 
-  SamplerParams sampler = params.sampler;
-  sampler.seed = params.seed;
   StrokeSet set;
-  SampleResult samples = sample_poisson(canvas.detail, mask, sampler);
+  SampleResult samples = sample_poisson(canvas.detail, mask, params.sampler, seed);
   set.seeds = std::move(samples.seeds);
   ShapeResult shaped = shape_strokes(canvas, set.seeds, params.shape);
   set.strokes = std::move(shaped.strokes);

@@ -15,10 +15,9 @@
 namespace relievo {
 
 struct StrokeParams {
-  SamplerParams sampler;  ///< its seed is replaced by `seed`
+  SamplerParams sampler;
   ShapeParams shape;
   MergeParams merge;
-  uint64_t seed = 1;      ///< the one random stream of the stage
 };
 
 struct StrokeReport {
@@ -43,8 +42,9 @@ struct StrokeSet {
 
 /// Samples the canvas's covered pixels (object_id != kBackground; plus the background when
 /// params.sampler.background_radius > 0) with radius from canvas.detail, shapes a stroke per seed and
-/// merges the strokes into groups. Same canvas and params → same output.
+/// merges the strokes into groups. Same canvas, params and seed → same output.
+/// @param seed  the stage's one random stream (the sampler's)
 /// @throws InputError when a canvas layer is missing or mis-sized, or any params are out of range.
-StrokeSet make_strokes(const Canvas& canvas, const StrokeParams& params = {});
+StrokeSet make_strokes(const Canvas& canvas, const StrokeParams& params = {}, uint64_t seed = 1);
 
 }  // namespace relievo

@@ -55,7 +55,8 @@ Image<float> bristle_texture(Rng rng) {
 
 }  // namespace
 
-PlanarRender render_planar(const std::vector<Stroke>& strokes, int width, int height, const PlanarParams& params) {
+PlanarRender render_planar(const std::vector<Stroke>& strokes, int width, int height, const PlanarParams& params,
+                           uint64_t seed) {
   Stopwatch clock;
   if (width < 0 || height < 0) throw InputError("render_planar: negative canvas size");
   if (!(params.opacity > 0.0f && params.opacity <= 1.0f)) throw InputError("render_planar: opacity must be in (0, 1]");
@@ -65,7 +66,7 @@ PlanarRender render_planar(const std::vector<Stroke>& strokes, int width, int he
   out.color = Image<glm::vec3>(width, height, params.background);
   out.alpha = Image<float>(width, height, 0.0f);
 
-  const Rng root(params.seed, 0xb415);
+  const Rng root(seed, 0xb415);
   std::vector<Image<float>> textures;
   for (int k = 0; k < kVariants; ++k) textures.push_back(bristle_texture(root.split(uint64_t(k))));
 

@@ -18,7 +18,6 @@ struct PlanarParams {
   float opacity = 1.0f;        ///< paint opacity multiplier in (0, 1]
   float min_width_px = 1.5f;   ///< px: quads are never drawn thinner (length 1 gives width 0)
   float jitter = 0.04f;        ///< per-stroke brightness variation, ± this fraction
-  uint64_t seed = 1;           ///< bristle textures and per-stroke variation
 };
 
 struct PlanarReport {
@@ -38,8 +37,10 @@ struct PlanarRender {
 ///
 /// Order: the painter's outside-in order of the volumetric paper — by weight descending (strokes near
 /// the silhouette first), ties by index — so inner strokes lie on top of outer ones.
+/// @param seed  chooses the bristle textures and the per-stroke variation
 /// @throws InputError when width or height is negative or the params are out of range.
-PlanarRender render_planar(const std::vector<Stroke>& strokes, int width, int height, const PlanarParams& params = {});
+PlanarRender render_planar(const std::vector<Stroke>& strokes, int width, int height, const PlanarParams& params = {},
+                           uint64_t seed = 1);
 
 /// The fraction of nonzero-mask pixels whose accumulated alpha reaches `threshold` (1 when the mask is empty).
 double painted_fraction(const PlanarRender& render, const Image<uint8_t>& mask, float threshold = 0.5f);

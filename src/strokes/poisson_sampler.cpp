@@ -139,13 +139,14 @@ Workspace& workspace() {
 // at a time, so its grid cells and radius pixels stay in the core's cache.
 class Sampler {
  public:
-  Sampler(const Image<float>& detail, const Image<uint8_t>& mask, const SamplerParams& params, Workspace& w)
+  Sampler(const Image<float>& detail, const Image<uint8_t>& mask, const SamplerParams& params, uint64_t seed,
+          Workspace& w)
       : detail_(detail),
         mask_(mask),
         params_(params),
         width_(detail.width),
         height_(detail.height),
-        rng_(params.seed, 0x5eed),
+        rng_(seed, 0x5eed),
         w_(w) {
     const float r_largest = std::max(params.r_max, params.background_radius);
     cell_ = params.r_min / std::numbers::sqrt2_v<float>;
@@ -542,11 +543,11 @@ void release_sampler_scratch() {
 }
 
 SampleResult sample_poisson(const Image<float>& detail, const Image<uint8_t>& mask,
-                            const SamplerParams& params) {
+                            const SamplerParams& params, uint64_t seed) {
   Stopwatch clock;
   validate(detail, mask, params);
   if (detail.empty()) return {};
-  Sampler sampler(detail, mask, params, workspace());
+  Sampler sampler(detail, mask, params, seed, workspace());
   SampleResult result = sampler.run();
   result.report.ms = clock.elapsed_ms();
   return result;

@@ -15,7 +15,6 @@ struct SamplerParams {
   float r_min = 2.0f;  ///< pixels: disk radius where detail = 1 (dense); > 0
   float r_max = 8.0f;  ///< pixels: disk radius where detail = 0 (sparse); in [r_min, 64 r_min]
   int k = 30;          ///< candidates each active sample throws into its annulus [r', 2r']; >= 1
-  uint64_t seed = 1;   ///< the random stream; same inputs + seed give the same samples
   /// Pixels, 0 = off. When > 0, pixels with mask 0 may be sampled too, with this fixed radius (sparse
   /// background strokes); it must be in [r_min, 64 r_min].
   float background_radius = 0.0f;
@@ -67,10 +66,11 @@ inline float sample_radius(float detail, const SamplerParams& params) {
 ///
 /// @param detail  W×H detail in [0, 1] (values outside are clamped)
 /// @param mask    W×H, nonzero = may be sampled (canvas coverage)
+/// @param seed    the random stream; the same images, params and seed give the same samples
 /// @throws InputError when the images differ in size, or r_min ≤ 0, r_max ∉ [r_min, 64 r_min], k < 1, or
 ///         a background_radius ∉ {0} ∪ [r_min, 64 r_min].
 SampleResult sample_poisson(const Image<float>& detail, const Image<uint8_t>& mask,
-                            const SamplerParams& params = {});
+                            const SamplerParams& params = {}, uint64_t seed = 1);
 
 /// Frees the scratch memory that sample_poisson keeps for the calling thread's next call (see
 /// sample_poisson): for jobs that sample once and need the memory after.

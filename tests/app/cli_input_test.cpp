@@ -155,6 +155,25 @@ TEST_F(CliInput, UnknownOptionIsAUsageError) {
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
 }
 
+TEST_F(CliInput, ABadThreadCountInTheEnvironmentIsAUsageError) {
+  const fs::path model = write_file(inputs_ / "triangle.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  for (const char* value : {"0", "-1", "two", "3x", "100000", "99999999999999999999"}) {
+    const test::ProgramRun r = test::run_program_line(
+        "env", "RELIEVO_THREADS=" + test::shell_quoted(value) + " " + test::shell_quoted(RELIEVO_BINARY) +
+                   " paint " + test::shell_quoted(model.string()) + " --rules " + test::shell_quoted(rules_.string()) +
+                   " -o " + test::shell_quoted((outputs_ / "X.ply").string()));
+    EXPECT_EQ(r.code, 1) << value << ": " << r.err;
+    EXPECT_NE(r.err.find("RELIEVO_THREADS"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+    EXPECT_TRUE(fs::is_empty(outputs_)) << value;
+  }
+  const test::ProgramRun one = test::run_program_line(
+      "env", "RELIEVO_THREADS=1 " + test::shell_quoted(RELIEVO_BINARY) + " paint " + test::shell_quoted(model.string()) +
+                 " --rules " + test::shell_quoted(rules_.string()) + " -o " +
+                 test::shell_quoted((outputs_ / "X.ply").string()) + " --quiet");
+  EXPECT_EQ(one.code, 0) << one.err;
+}
+
 TEST_F(CliInput, HelpExitsZero) {
   const test::ProgramRun r = run_relievo({"paint", "--help"});
   EXPECT_EQ(r.code, 0);

@@ -71,8 +71,6 @@ TEST(Pipeline, AlbedoStageStylesTheColoursOnly) {
 
 TEST(Pipeline, SeedAndStyleComeFromTheirOneField) {
   PipelineParams params = small_params();
-  params.strokes.seed = 77;          // a stage copy: ignored
-  params.strokes.sampler.seed = 78;  // likewise
   const PipelineResult a = run_pipeline(sphere(), params, {.until = Stage::strokes});
   const PipelineResult b = run_pipeline(sphere(), small_params(), {.until = Stage::strokes});
   ASSERT_EQ(a.strokes.seeds.size(), b.strokes.seeds.size());
@@ -82,12 +80,12 @@ TEST(Pipeline, SeedAndStyleComeFromTheirOneField) {
   const PipelineResult c = run_pipeline(sphere(), params, {.until = Stage::strokes});
   EXPECT_NE(c.strokes.seeds.front().position, b.strokes.seeds.front().position);
 
-  PipelineParams clay = small_params(Style::clay);
-  clay.relief.style = Style::oil;  // a stage copy: the style is params.style
+  // The style alone sets the relief meshes' height ratio.
+  PipelineParams clay = small_params();
+  clay.style = Style::clay;
   const PipelineResult oil = run_pipeline(sphere(), small_params(), {.until = Stage::meshes});
   const PipelineResult relief = run_pipeline(sphere(), clay, {.until = Stage::meshes});
   EXPECT_GT(relief.meshing.report.height_max, 20.0f * oil.meshing.report.height_max);
-  EXPECT_EQ(relief_stage_params(clay).style, Style::clay);
 }
 
 TEST(Pipeline, AfterStageSeesEveryStageInOrderAndTheTimerNamesThem) {

@@ -168,9 +168,7 @@ TEST(BuildMeshes, OilHeightsOnRealisticGroupsAreImpastoScale) {
   const MeshingResult oil = build_stroke_meshes(scene.strokes, scene.groups, 1024, 768);
   EXPECT_GT(oil.report.height_max, 0.0005f);
   EXPECT_LT(oil.report.height_max, 0.0032f);
-  ReliefParams clay;
-  clay.style = Style::clay;
-  const MeshingResult relief = build_stroke_meshes(scene.strokes, scene.groups, 1024, 768, clay);
+  const MeshingResult relief = build_stroke_meshes(scene.strokes, scene.groups, 1024, 768, {}, Style::clay);
   EXPECT_NEAR(relief.report.height_max / oil.report.height_max, 50.0f, 10.0f);
   EXPECT_NEAR(relief.report.height_mean / oil.report.height_mean, 50.0f, 10.0f);
 }

@@ -48,7 +48,7 @@ TEST(Inflate, ReliefStylesStandAboutFiftyTimesHigherThanOil) {
   const Polygon disc = test::disc_polygon({0.5f, 0.5f}, 0.01f, 48);
   const auto height_for = [&](Style style) {
     ReliefParams params;
-    params.style = style;
+    params.inflate.height_ratio = height_ratio(style);
     StrokeMesh mesh;
     std::string reason;
     EXPECT_TRUE(mesh_polygon(disc, {}, glm::vec3(0.5f), params, &mesh, &reason)) << reason;

@@ -76,10 +76,8 @@ TEST(MakeStrokes, PipelineOnARasterizedSceneOfTwoObjects) {
 TEST(MakeStrokes, SameSeedSameOutputOtherSeedOtherOutput) {
   const Canvas canvas = test::make_disc_canvas(200, 200, {{{100.0f, 100.0f}, 90.0f, 0}},
                                                [](float x, float y) { return (x + y) / 400.0f; });
-  StrokeParams params;
-  params.seed = 7;
-  params.sampler.seed = 12345;  // ignored: the stage seed wins
-  const StrokeSet a = make_strokes(canvas, params), b = make_strokes(canvas, params);
+  const StrokeParams params;
+  const StrokeSet a = make_strokes(canvas, params, 7), b = make_strokes(canvas, params, 7);
   ASSERT_EQ(a.strokes.size(), b.strokes.size());
   for (size_t i = 0; i < a.strokes.size(); ++i) {
     EXPECT_EQ(a.strokes[i].position, b.strokes[i].position);
@@ -88,11 +86,7 @@ TEST(MakeStrokes, SameSeedSameOutputOtherSeedOtherOutput) {
   }
   ASSERT_EQ(a.groups.size(), b.groups.size());
   for (size_t i = 0; i < a.groups.size(); ++i) EXPECT_EQ(a.groups[i].strokes, b.groups[i].strokes);
-  params.sampler.seed = 1;
-  const StrokeSet same = make_strokes(canvas, params);
-  EXPECT_EQ(same.strokes.size(), a.strokes.size());
-  params.seed = 8;
-  const StrokeSet other = make_strokes(canvas, params);
+  const StrokeSet other = make_strokes(canvas, params, 8);
   EXPECT_NE(other.strokes.front().position, a.strokes.front().position);
 }
 

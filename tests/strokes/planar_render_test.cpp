@@ -42,9 +42,7 @@ TEST(RenderPlanar, SameStrokesSameImage) {
   EXPECT_EQ(a.color.pixels, b.color.pixels);
   EXPECT_EQ(a.alpha.pixels, b.alpha.pixels);
   // The seed picks the bristle textures.
-  PlanarParams other;
-  other.seed = 99;
-  const PlanarRender c = render_planar(set.strokes, 320, 320, other);
+  const PlanarRender c = render_planar(set.strokes, 320, 320, {}, 99);
   EXPECT_NE(a.color.pixels, c.color.pixels);
 }
 

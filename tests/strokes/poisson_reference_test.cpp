@@ -22,8 +22,9 @@ namespace {
 
 class ReferenceSampler {
  public:
-  ReferenceSampler(const Image<float>& detail, const Image<uint8_t>& mask, const SamplerParams& params)
-      : detail_(detail), mask_(mask), params_(params), rng_(params.seed, 0x5eed) {
+  ReferenceSampler(const Image<float>& detail, const Image<uint8_t>& mask, const SamplerParams& params,
+                   uint64_t seed)
+      : detail_(detail), mask_(mask), params_(params), rng_(seed, 0x5eed) {
     cell_ = params.r_min / std::numbers::sqrt2_v<float>;
     inv_cell_ = 1.0f / cell_;
     tile_shift_ = sampler_detail::tile_shift(cell_);
@@ -145,9 +146,9 @@ class ReferenceSampler {
 };
 
 void expect_same_as_reference(const Image<float>& detail, const Image<uint8_t>& mask,
-                              const SamplerParams& params) {
-  const std::vector<Seed> expected = ReferenceSampler(detail, mask, params).run();
-  const std::vector<Seed> actual = sample_poisson(detail, mask, params).seeds;
+                              const SamplerParams& params, uint64_t seed) {
+  const std::vector<Seed> expected = ReferenceSampler(detail, mask, params, seed).run();
+  const std::vector<Seed> actual = sample_poisson(detail, mask, params, seed).seeds;
   ASSERT_GT(expected.size(), 100u);
   ASSERT_EQ(actual.size(), expected.size());
   size_t differing = 0;
@@ -157,47 +158,46 @@ void expect_same_as_reference(const Image<float>& detail, const Image<uint8_t>& 
   EXPECT_EQ(differing, 0u);
 }
 
-SamplerParams params_of(float r_min, float r_max, int k, uint64_t seed) {
+SamplerParams params_of(float r_min, float r_max, int k) {
   SamplerParams params;
   params.r_min = r_min;
   params.r_max = r_max;
   params.k = k;
-  params.seed = seed;
   return params;
 }
 
 TEST(PoissonReference, SmoothFieldOnBlobs) {
   expect_same_as_reference(test::smooth_random_field(200, 150, 21), test::blob_mask(200, 150, 21, 12),
-                           params_of(1.0f, 6.0f, 30, 4));
+                           params_of(1.0f, 6.0f, 30), 4);
 }
 
 TEST(PoissonReference, NoiseWithNaNsAndOneRadius) {
   Image<float> detail = test::noise_field(96, 80, 22);
   for (size_t i = 0; i < detail.pixels.size(); i += 37)
     detail.pixels[i] = std::numeric_limits<float>::quiet_NaN();
-  expect_same_as_reference(detail, Image<uint8_t>(96, 80, 1), params_of(2.0f, 2.0f, 7, 5));
+  expect_same_as_reference(detail, Image<uint8_t>(96, 80, 1), params_of(2.0f, 2.0f, 7), 5);
 }
 
 TEST(PoissonReference, BackgroundStrokesAndMoreCandidatesThanOneBatch) {
-  SamplerParams params = params_of(1.0f, 4.0f, 45, 6);
+  SamplerParams params = params_of(1.0f, 4.0f, 45);
   params.background_radius = 5.0f;
-  expect_same_as_reference(test::smooth_random_field(100, 70, 23), test::blob_mask(100, 70, 23, 4), params);
+  expect_same_as_reference(test::smooth_random_field(100, 70, 23), test::blob_mask(100, 70, 23, 4), params, 6);
 }
 
 TEST(PoissonReference, WideRadiusRangeWithoutGapFilling) {
-  SamplerParams params = params_of(0.75f, 12.0f, 30, 7);
+  SamplerParams params = params_of(0.75f, 12.0f, 30);
   params.fill_gaps = false;
-  expect_same_as_reference(test::smooth_random_field(160, 140, 24), Image<uint8_t>(160, 140, 1), params);
+  expect_same_as_reference(test::smooth_random_field(160, 140, 24), Image<uint8_t>(160, 140, 1), params, 7);
 }
 
 TEST(PoissonReference, LargestRadiusRatio) {
   expect_same_as_reference(test::smooth_random_field(220, 180, 25), Image<uint8_t>(220, 180, 1),
-                           params_of(0.5f, 32.0f, 30, 8));
+                           params_of(0.5f, 32.0f, 30), 8);
 }
 
 TEST(PoissonReference, SingleCandidatePerThrow) {
   expect_same_as_reference(test::smooth_random_field(150, 150, 26), test::blob_mask(150, 150, 26, 12),
-                           params_of(1.0f, 5.0f, 1, 9));
+                           params_of(1.0f, 5.0f, 1), 9);
 }
 
 }  // namespace

@@ -53,13 +53,12 @@ TEST(SamplePoisson, SpacingGuaranteeHoldsOnRandomDetailFields) {
   const int w = 240, h = 200;
   for (uint64_t seed = 1; seed <= 4; ++seed) {
     SamplerParams params;
-    params.seed = seed;
     params.r_min = 1.5f + float(seed) * 0.5f;
     params.r_max = params.r_min * (1.0f + float(seed));
     for (int kind = 0; kind < 2; ++kind) {
       const Image<float> detail = kind == 0 ? smooth_random_field(w, h, seed) : noise_field(w, h, seed);
       const Image<uint8_t> mask = blob_mask(w, h, seed, 6);
-      const SampleResult result = sample_poisson(detail, mask, params);
+      const SampleResult result = sample_poisson(detail, mask, params, seed);
       ASSERT_GT(result.seeds.size(), 20u) << "seed " << seed;
       expect_guarantees(result, detail, mask, params);
     }
@@ -88,9 +87,8 @@ TEST(SamplePoisson, DensityFollowsDetailAsTheSquaredRadiusRatio) {
     for (int x = 0; x < w / 2; ++x) detail(x, y) = 1.0f;
   const Image<uint8_t> mask(w, h, 1);
   for (uint64_t seed : {1u, 2u}) {
-    SamplerParams params;
-    params.seed = seed;
-    const SampleResult result = sample_poisson(detail, mask, params);
+    const SamplerParams params;
+    const SampleResult result = sample_poisson(detail, mask, params, seed);
     const float margin = 3.0f * params.r_max;
     auto count_in = [&](float x0, float x1) {
       size_t n = 0;
@@ -159,17 +157,15 @@ TEST(SamplePoisson, CoverageIsNearMaximalOnDisconnectedAndThinRegions) {
 TEST(SamplePoisson, SameSeedSameSamplesOtherSeedOtherSamples) {
   const Image<float> detail = smooth_random_field(200, 150, 3);
   const Image<uint8_t> mask = blob_mask(200, 150, 3, 5);
-  SamplerParams params;
-  params.seed = 42;
-  const SampleResult a = sample_poisson(detail, mask, params);
-  const SampleResult b = sample_poisson(detail, mask, params);
+  const SamplerParams params;
+  const SampleResult a = sample_poisson(detail, mask, params, 42);
+  const SampleResult b = sample_poisson(detail, mask, params, 42);
   ASSERT_EQ(a.seeds.size(), b.seeds.size());
   for (size_t i = 0; i < a.seeds.size(); ++i) {
     EXPECT_EQ(a.seeds[i].position, b.seeds[i].position);
     EXPECT_EQ(a.seeds[i].radius, b.seeds[i].radius);
   }
-  params.seed = 43;
-  const SampleResult c = sample_poisson(detail, mask, params);
+  const SampleResult c = sample_poisson(detail, mask, params, 43);
   size_t same = 0;
   for (size_t i = 0; i < std::min(a.seeds.size(), c.seeds.size()); ++i)
     same += a.seeds[i].position == c.seeds[i].position;
@@ -184,24 +180,23 @@ TEST(SamplePoisson, ReusedOrFreshScratchGivesTheSameSamples) {
   const Image<float> detail = smooth_random_field(200, 150, 3);
   const Image<uint8_t> mask = blob_mask(200, 150, 3, 5);
   SamplerParams params;
-  params.seed = 9;
   SamplerParams other = params;  // finer cells, other coarse levels
   other.r_min = 1.5f;
   other.r_max = 11.0f;
   SamplerParams one_radius = params;  // no coarse levels at all
   one_radius.r_min = one_radius.r_max = 3.0f;
   release_sampler_scratch();
-  const SampleResult fresh = sample_poisson(detail, mask, params);
+  const SampleResult fresh = sample_poisson(detail, mask, params, 9);
   std::vector<SampleResult> reused;
   (void)sample_poisson(big_detail, big_mask, other);
-  reused.push_back(sample_poisson(detail, mask, params));  // a smaller grid than the one left clear
-  reused.push_back(sample_poisson(detail, mask, params));  // the same grid again
+  reused.push_back(sample_poisson(detail, mask, params, 9));  // a smaller grid than the one left clear
+  reused.push_back(sample_poisson(detail, mask, params, 9));  // the same grid again
   (void)sample_poisson(big_detail, big_mask, one_radius);
-  reused.push_back(sample_poisson(detail, mask, params));
+  reused.push_back(sample_poisson(detail, mask, params, 9));
   (void)sample_poisson(detail, mask, other);
-  reused.push_back(sample_poisson(detail, mask, params));
+  reused.push_back(sample_poisson(detail, mask, params, 9));
   release_sampler_scratch();
-  reused.push_back(sample_poisson(detail, mask, params));
+  reused.push_back(sample_poisson(detail, mask, params, 9));
   ASSERT_GT(fresh.seeds.size(), 100u);
   for (size_t run = 0; run < reused.size(); ++run) {
     ASSERT_EQ(reused[run].seeds.size(), fresh.seeds.size()) << "run " << run;

@@ -20,8 +20,7 @@ std::vector<Seed> seeds_on(const Canvas& canvas, float r_min = 2.0f, float r_max
   SamplerParams p;
   p.r_min = r_min;
   p.r_max = r_max;
-  p.seed = seed;
-  return sample_poisson(canvas.detail, test::coverage_mask(canvas), p).seeds;
+  return sample_poisson(canvas.detail, test::coverage_mask(canvas), p, seed).seeds;
 }
 
 // A rasterized sphere (the real pipeline's canvas), 256 px.

@@ -50,9 +50,9 @@ const Fixture& fixture(Style style) {
     f->params = style_preset(style);
     f->model = load_mesh(default_model());
     f->canvas = render_canvas(f->model.mesh, f->params.canvas);
-    f->strokes = make_strokes(f->canvas.canvas, stroke_stage_params(f->params));
+    f->strokes = make_strokes(f->canvas.canvas, f->params.strokes, f->params.seed);
     f->meshes = build_stroke_meshes(f->strokes.strokes, f->strokes.groups, f->canvas.canvas.width,
-                                    f->canvas.canvas.height, relief_stage_params(f->params))
+                                    f->canvas.canvas.height, f->params.relief, f->params.style)
                     .meshes;
     f->relief = compose(f->meshes, {f->canvas.canvas.width, f->canvas.canvas.height}, f->params.compose);
     f->maps = bake(f->relief, f->params.bake);

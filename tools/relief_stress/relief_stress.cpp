@@ -84,7 +84,7 @@ Polygon random_outline(Rng& rng, int kind, std::string* name) {
 
 ReliefParams random_params(Rng& rng) {
   ReliefParams p;
-  p.style = kAllStyles[rng.below(4)];
+  p.inflate.height_ratio = height_ratio(kAllStyles[rng.below(4)]);
   p.inflate.profile_samples = int(rng.below(8));
   p.inflate.profile = rng.below(8) == 0 ? Profile::poisson : Profile::ellipse;
   p.smooth.iterations = int(rng.below(11));
@@ -129,8 +129,8 @@ int main(int argc, char** argv) {
     try {
       const ReliefParams params = random_params(rng);
       if (verbose && only >= 0)
-        std::printf("case %ld: style %s, samples %d, %s, iterations %d, prune %d, swaps %d\n", i,
-                    std::string(style_name(params.style)).c_str(), params.inflate.profile_samples,
+        std::printf("case %ld: height ratio %g, samples %d, %s, iterations %d, prune %d, swaps %d\n", i,
+                    double(params.inflate.height_ratio), params.inflate.profile_samples,
                     params.inflate.profile == Profile::poisson ? "poisson" : "ellipse",
                     params.smooth.iterations, int(params.spine.prune), int(params.spine.edge_swaps));
       if (kind == 6) {
