@@ -1,0 +1,4 @@
+# Stage 'batch': manifests of independent relievo jobs and their runners (GNU parallel, Slurm arrays).
+relievo_add_library(batch
+  SOURCES manifest.cpp batch.cpp
+  DEPENDS relievo_core nlohmann_json::nlohmann_json)
