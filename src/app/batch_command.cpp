@@ -27,6 +27,7 @@ struct BatchOptions {
   unsigned retries = 1;
   std::vector<std::string> ssh_logins;
   bool dry_run = false;
+  bool no_sheet = false;
   CommonOptions common;
 };
 
@@ -77,6 +78,7 @@ void add_batch_command(CLI::App& app) {
   cmd->add_option("--sshlogin", o->ssh_logins,
                   "Run jobs on this host too (parallel --sshlogin; ':' is this machine; same paths everywhere)");
   cmd->add_flag("--dry-run", o->dry_run, "Write the job list (and Slurm script), run and submit nothing");
+  cmd->add_flag("--no-sheet", o->no_sheet, "Do not write batch-sheet.png (the contact sheet of the jobs' pictures)");
   add_common_options(cmd, &o->common);
   cmd->callback([o, &app] {
     const std::filesystem::path manifest = o->manifest;
@@ -88,6 +90,7 @@ void add_batch_command(CLI::App& app) {
     params.retries = o->retries;
     params.ssh_logins = o->ssh_logins;
     params.dry_run = o->dry_run;
+    params.sheet = !o->no_sheet;
     params.manifest_folder = std::filesystem::absolute(manifest).parent_path();
     params.folder = o->output.empty() ? params.manifest_folder : std::filesystem::absolute(o->output);
     params.relievo = this_program();

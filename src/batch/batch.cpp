@@ -13,6 +13,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "batch/contact_sheet.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/parallel.h"
@@ -157,6 +158,16 @@ void submit_slurm(const BatchParams& params, BatchSummary* summary) {
   summary->submitted = true;
 }
 
+void write_sheet(const std::vector<BatchJob>& jobs, const BatchSummary& summary, const BatchParams& params) {
+  std::vector<fs::path> pictures;
+  for (size_t i = 0; i < jobs.size() && i < kMaxSheetJobs; ++i) {
+    const JobState state = summary.jobs[i].state;
+    const bool complete = state == JobState::done || state == JobState::skipped;
+    pictures.push_back(complete ? job_picture(params.manifest_folder / jobs[i].out) : fs::path());
+  }
+  write_png(params.folder / "batch-sheet.png", contact_sheet(pictures));
+}
+
 const char* state_name(JobState state) {
   switch (state) {
     case JobState::done:
@@ -186,10 +197,11 @@ bool job_complete(const BatchJob& job, const fs::path& manifest_folder) {
 }
 
 std::string job_command(const BatchJob& job, const BatchParams& params) {
-  std::string line = "cd " + quoted(params.manifest_folder.string()) + " && exec " + quoted(params.relievo.string()) +
-                     " " + quoted(job.command) + " " + quoted(job.model);
-  for (const std::string& option : job.options) line += " " + quoted(option);
-  return line + " -o " + quoted(job.out) + " --quiet";
+  std::string line("cd ");
+  line.append(quoted(params.manifest_folder.string())).append(" && exec ").append(quoted(params.relievo.string()));
+  for (const std::string* word : {&job.command, &job.model}) line.append(" ").append(quoted(*word));
+  for (const std::string& option : job.options) line.append(" ").append(quoted(option));
+  return line.append(" -o ").append(quoted(job.out)).append(" --quiet");
 }
 
 SlurmLimits slurm_limits(const std::vector<BatchJob>& jobs) {
@@ -259,8 +271,9 @@ BatchSummary run_batch(const std::vector<BatchJob>& jobs, const BatchParams& par
       fs::permissions(summary.script, fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
       submit_slurm(params, &summary);
     }
-  } else if (!params.dry_run && !to_run.empty()) {
-    run_parallel(jobs, to_run, params, &summary);
+  } else if (!params.dry_run) {
+    if (!to_run.empty()) run_parallel(jobs, to_run, params, &summary);
+    if (params.sheet) write_sheet(jobs, summary, params);
   }
   for (const JobOutcome& o : summary.jobs) {
     summary.done += o.state == JobState::done;

@@ -12,6 +12,8 @@
 //   batch-joblog.tsv      GNU parallel's job log (exit code, run time and host of every try)
 //   batch-logs/job-N.err  what job N (the Nth line of batch-jobs.txt) printed on stderr
 //   batch-summary.json    jobs done, skipped and failed (each failure with its error line), wall time
+//   batch-sheet.png       the contact sheet: each job's picture in manifest order (the first
+//                         kMaxSheetJobs jobs; runner parallel)
 //   relievo-batch.sbatch  the Slurm array script (runner slurm)
 #pragma once
 
@@ -35,7 +37,11 @@ struct BatchParams {
   std::filesystem::path folder;           ///< the batch folder (created)
   std::filesystem::path manifest_folder;  ///< where the jobs run (relative paths resolve here)
   std::filesystem::path relievo;          ///< the relievo program the jobs run
+  bool sheet = true;                      ///< write batch-sheet.png after a parallel run
 };
+
+/// The contact sheet shows at most this many jobs (the first ones).
+inline constexpr size_t kMaxSheetJobs = 256;
 
 enum class JobState { done, skipped, failed, pending };
 

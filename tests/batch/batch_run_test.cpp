@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include "batch/contact_sheet.h"
+#include "core/png.h"
 #include "helpers.h"
 #include "run_program.h"
 
@@ -55,6 +57,14 @@ TEST(Batch, RunsSixJobsWithTwoWorkersThenSkipsThemAll) {
   for (const char* out : {"spot-oil", "spot-clay", "teapot-stone", "spot-canvas", "teapot-strokes", "spot-meshes"})
     EXPECT_TRUE(fs::is_regular_file(dir / "out" / out / "report.json")) << out;
   EXPECT_TRUE(fs::is_regular_file(dir / "out/spot-clay/preview.png"));
+  // The contact sheet: six cells, three columns; the first holds the first job's preview.
+  const Image<Rgba8> sheet = read_png_rgba(dir / "batch-sheet.png");
+  const ContactSheetParams cells;
+  EXPECT_EQ(sheet.width, 3 * (cells.tile + cells.gap) + cells.gap);
+  EXPECT_EQ(sheet.height, 2 * (cells.tile + cells.gap) + cells.gap);
+  const Image<Rgb8> thumb = thumbnail(read_png_rgba(dir / "out/spot-oil/preview.png"), cells.tile, cells.paper);
+  const int ox = cells.gap + (cells.tile - thumb.width) / 2, oy = cells.gap + (cells.tile - thumb.height) / 2;
+  EXPECT_EQ(Rgb8(sheet(ox + thumb.width / 2, oy + thumb.height / 2)), thumb(thumb.width / 2, thumb.height / 2));
   // GNU parallel logged one try per job.
   std::istringstream log(text_of(dir / "batch-joblog.tsv"));
   size_t tries = 0;
