@@ -1,4 +1,5 @@
-// relievo canvas MODEL -o DIR [--size N] [--yaw D] [--pitch D] [--light X,Y,Z] [--directional] [--quiet]:
+// relievo canvas MODEL -o DIR [--size N] [--yaw D] [--pitch D] [--light X,Y,Z] [--directional]
+//                [--albedo auto|texture|vertex|base] [--base-color R,G,B] [--quiet]:
 // renders the CPU G-buffer of a model and writes its layers as PNG images plus report.json.
 #include <filesystem>
 #include <functional>
@@ -17,6 +18,7 @@
 #include "core/png.h"
 #include "core/progress.h"
 #include "core/report.h"
+#include "export/generate_params.h"
 #include "mesh/load.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/staged_folder.h"
@@ -31,11 +33,18 @@ struct CanvasOptions {
   CameraOptions camera;
   std::vector<float> light;  ///< x,y,z when given
   bool directional = false;
+  AlbedoOptions albedo;
   CommonOptions common;
 };
 
 nlohmann::json vec3_json(glm::vec3 v) {
   return nlohmann::json::array({v.x, v.y, v.z});
+}
+
+std::string albedo_name(AlbedoSource source) {
+  for (const auto& [name, value] : albedo_choices())
+    if (value == source) return name;
+  return "?";
 }
 
 // The layers as PNG files in `dir`; the depth and distance encodings' scales are returned for the report.
@@ -71,6 +80,7 @@ void run_canvas(const CanvasOptions& options) {
   PipelineParams pipeline;
   CanvasParams& params = pipeline.canvas;
   options.camera.apply(params);
+  options.albedo.apply(params);
   params.directional_light = options.directional;
   if (!options.light.empty())
     params.light_position = glm::vec3(options.light[0], options.light[1], options.light[2]);
@@ -98,6 +108,8 @@ void run_canvas(const CanvasOptions& options) {
         {"pitch_degrees", params.framing.pitch_degrees},
         {"light", params.light_position ? vec3_json(*params.light_position) : nlohmann::json("default")},
         {"directional_light", params.directional_light},
+        {"albedo", albedo_name(params.albedo_source)},
+        {"base_color", vec3_json(params.base_color)},
         {"ambient", params.ambient},
         {"diffuse", params.diffuse},
         {"cull_back_faces", params.cull_back_faces},
@@ -150,6 +162,7 @@ void add_canvas_command(CLI::App& app) {
                    "View-space light position x,y,z (camera units; default: a key light above-left)", -1e6,
                    1e6);
   cmd->add_flag("--directional", options->directional, "Treat --light as a direction toward the light");
+  add_albedo_options(*cmd, options->albedo, "the albedo and target layers");
   add_common_options(cmd, &options->common);
   cmd->callback([options] { run_canvas(*options); });
 }

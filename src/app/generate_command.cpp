@@ -27,8 +27,7 @@ struct GenerateCommandOptions {
   FormOptions form;
   uint64_t seed = 0;
   std::vector<float> light;
-  std::string albedo;
-  std::vector<float> base_color;
+  AlbedoOptions albedo;
   int turntable = 0;
   bool split_groups = false, maps = false, solid = false;
   float width_mm = 0.0f;
@@ -36,14 +35,8 @@ struct GenerateCommandOptions {
 };
 
 struct Flags {
-  CLI::Option *style, *seed, *config, *light, *albedo, *base_color, *turntable, *width_mm;
+  CLI::Option *style, *seed, *config, *light, *turntable, *width_mm;
 };
-
-std::vector<std::string> albedo_names() {
-  std::vector<std::string> names;
-  for (const auto& [name, value] : albedo_choices()) names.push_back(name);
-  return names;
-}
 
 GenerateParams resolve_params(const GenerateCommandOptions& o, const Flags& f) {
   nlohmann::json config;
@@ -60,9 +53,7 @@ GenerateParams resolve_params(const GenerateCommandOptions& o, const Flags& f) {
   o.form.apply(params.form);
   if (f.seed->count()) params.seed = o.seed;
   if (f.light->count()) params.light_offset = {o.light[0], o.light[1], o.light[2]};
-  for (const auto& [name, value] : albedo_choices())
-    if (f.albedo->count() && name == o.albedo) params.canvas.albedo_source = value;
-  if (f.base_color->count()) params.canvas.base_color = {o.base_color[0], o.base_color[1], o.base_color[2]};
+  o.albedo.apply(params.canvas);
   if (f.turntable->count()) params.turntable = o.turntable;
   if (o.split_groups) params.relief_glb.split_groups = true;
   if (o.maps) params.maps = true;
@@ -75,16 +66,7 @@ void add_look_options(CLI::App* cmd, GenerateCommandOptions& o, Flags& f) {
   f.light = add_light_option(*cmd, "--light", o.light,
                              "Preview light x,y,z from the canvas centre, in canvas widths (z above it)",
                              -100, 100);
-  f.albedo = cmd->add_option("--albedo", o.albedo,
-                             "Colours of the painting: auto (default: the base-colour texture, else the "
-                             "material's colour, else --base-color), texture (the texture, else "
-                             "--base-color), vertex (the vertex colours) or base (--base-color only)")
-                 ->check(CLI::IsMember(albedo_names()));
-  f.base_color = cmd->add_option("--base-color", o.base_color,
-                                 "Linear RGB colour r,g,b in [0, 1] where no material gives one")
-                     ->expected(3)
-                     ->delimiter(',')
-                     ->check(finite_range(0, 1));
+  add_albedo_options(*cmd, o.albedo, "the painting");
   f.turntable = cmd->add_option("--turntable", o.turntable,
                                 "Also write N previews preview_000.png... with the light circling")
                     ->check(finite_range(0, 3600));

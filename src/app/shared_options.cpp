@@ -129,6 +129,33 @@ void add_form_options(CLI::App& command, FormOptions& form) {
           ->check(finite_range(kFormCompressionRange[0], kFormCompressionRange[1]));
 }
 
+void AlbedoOptions::apply(CanvasParams& canvas) const {
+  if (source_option && source_option->count())
+    for (const auto& [name, value] : albedo_choices())
+      if (name == source) canvas.albedo_source = value;
+  if (base_color_option && base_color_option->count())
+    canvas.base_color = {base_color[0], base_color[1], base_color[2]};
+}
+
+void add_albedo_options(CLI::App& command, AlbedoOptions& albedo, const std::string& what) {
+  std::vector<std::string> names;
+  for (const auto& [name, value] : albedo_choices()) names.push_back(name);
+  albedo.source_option =
+      command
+          .add_option("--albedo", albedo.source,
+                      "Colours of " + what +
+                          ": auto (default: the base-colour texture, else the material's colour, else "
+                          "--base-color), texture (the texture, else --base-color), vertex (the vertex "
+                          "colours) or base (--base-color only)")
+          ->check(CLI::IsMember(names));
+  albedo.base_color_option = command
+                                 .add_option("--base-color", albedo.base_color,
+                                             "Linear RGB colour r,g,b in [0, 1] where no material gives one")
+                                 ->expected(3)
+                                 ->delimiter(',')
+                                 ->check(finite_range(0, 1));
+}
+
 CLI::Option* add_style_option(CLI::App& command, std::string& style, const std::string& help,
                               const std::string& name) {
   return command.add_option(name, style, help + ": " + style_list())->check(CLI::IsMember(style_names()));

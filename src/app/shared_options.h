@@ -59,6 +59,21 @@ struct FormOptions {
 /// Adds --form, --form-depth and --form-compression (in an option group "Form").
 void add_form_options(CLI::App& command, FormOptions& form);
 
+/// The appearance options: --albedo auto|texture|vertex|base (where the canvas colours come from) and
+/// --base-color r,g,b (linear, [0, 1]: the colour where no material gives one).
+struct AlbedoOptions {
+  std::string source;
+  std::vector<float> base_color;
+  CLI::Option* source_option = nullptr;
+  CLI::Option* base_color_option = nullptr;
+
+  /// Writes the options given on the command line into `canvas`.
+  void apply(CanvasParams& canvas) const;
+};
+
+/// Adds --albedo and --base-color; `what` names what takes the colours ("the painting", "the canvas").
+void add_albedo_options(CLI::App& command, AlbedoOptions& albedo, const std::string& what);
+
 /// Adds --style NAME (or another option name), one of the registered styles (style_family.h).
 CLI::Option* add_style_option(CLI::App& command, std::string& style, const std::string& help,
                               const std::string& name = "--style");

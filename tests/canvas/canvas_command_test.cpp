@@ -106,6 +106,31 @@ TEST(CanvasCommand, MissingTextureIsAWarningNotAFailure) {
   EXPECT_EQ(albedo(32, 32), Rgba8(to_rgb8_srgb(0.2f), to_rgb8_srgb(0.4f), to_rgb8_srgb(0.6f), 255));
 }
 
+TEST(CanvasCommand, AlbedoOptionsChooseTheColours) {
+  // The cube's vertex colours (red rising with x) become the albedo only with --albedo vertex; --albedo
+  // base paints --base-color; the default (auto) takes the base colour too, as the cube has no material.
+  const fs::path dir = test::output_dir("canvas_command_albedo");
+  const fs::path model = write_cube(dir);
+  std::string err;
+  const auto centre_albedo = [&](const std::string& options) {
+    const fs::path out = dir / ("out" + std::to_string(std::hash<std::string>()(options) % 100000));
+    EXPECT_EQ(run("canvas " + model.string() + " -o " + out.string() + " --size 64 --yaw 0 --pitch 0 -q " + options,
+                  dir, &err),
+              0)
+        << err;
+    return read_png_rgba(out / "albedo.png")(32, 32);
+  };
+  EXPECT_EQ(centre_albedo("--albedo base --base-color 0.2,0.4,0.6"),
+            Rgba8(to_rgb8_srgb(0.2f), to_rgb8_srgb(0.4f), to_rgb8_srgb(0.6f), 255));
+  EXPECT_EQ(centre_albedo("--base-color 0.2,0.4,0.6"), centre_albedo("--albedo base --base-color 0.2,0.4,0.6"));
+  const Rgba8 vertex = centre_albedo("--albedo vertex");
+  EXPECT_EQ(int(vertex.g), int(to_rgb8_srgb(0.5f)));
+  EXPECT_EQ(int(vertex.b), int(to_rgb8_srgb(0.2f)));
+  EXPECT_NE(run("canvas " + model.string() + " -o " + (dir / "bad").string() + " --albedo paint", dir, &err), 0);
+  EXPECT_FALSE(fs::exists(dir / "bad"));
+  EXPECT_EQ(run("canvas " + model.string() + " -o " + (dir / "bad").string() + " --base-color 2,0,0", dir, &err), 1);
+}
+
 TEST(CanvasCommand, SameInputSameImages) {
   const fs::path dir = test::output_dir("canvas_command_determinism");
   const fs::path model = write_cube(dir);
