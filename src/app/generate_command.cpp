@@ -1,6 +1,7 @@
 // relievo generate MODEL [-o DIR] [--style NAME] [--size N] [--seed N] [--config FILE] [--yaw D --pitch D]
 //   [--light x,y,z] [--albedo auto|texture|vertex|base] [--base-color r,g,b] [--turntable N] [--split-groups]
-//   [--maps] [--form none|depth] [--form-depth F] [--form-compression A] [--solid [--width-mm W]] [--quiet]
+//   [--maps] [--form none|depth] [--form-depth F] [--form-compression A] [--solid [--width-mm W]]
+//   [--palette CHART] [--mood POLE:AMOUNT]... [--palette-blend B] [--quiet]
 // The main job: the whole pipeline into one folder (see export/generate.h for the files and report.json).
 // Parameters come from the style's built-in preset, then the --config file, then the flags given. Every
 // flag is range-checked as it is parsed (exit 1); the config's fields when it is read (exit 2).
@@ -13,6 +14,8 @@
 #include "core/error.h"
 #include "core/report.h"
 #include "export/generate.h"
+#include "palette/apply_palette.h"
+#include "palette/builtin_charts.h"
 #include "relief/style.h"
 
 namespace relievo {
@@ -32,12 +35,37 @@ struct GenerateCommandOptions {
   int turntable = 0;
   bool split_groups = false, maps = false, solid = false;
   float width_mm = 0.0f;
+  std::string palette;
+  std::vector<std::string> moods;
+  float palette_blend = 0.0f;
   CommonOptions common;
 };
 
 struct Flags {
-  CLI::Option *style, *seed, *config, *light, *albedo, *base_color, *turntable, *width_mm;
+  CLI::Option *style, *seed, *config, *light, *albedo, *base_color, *turntable, *width_mm, *palette, *mood,
+      *palette_blend;
 };
+
+// --palette, --mood and --palette-blend over the config's "palette"; --mood names axes, and those it does
+// not name keep the config's amounts.
+void apply_palette_options(const GenerateCommandOptions& o, const Flags& f, PaletteParams* palette) {
+  if (f.palette->count() && o.palette != palette->chart) {
+    palette->chart = o.palette;
+    palette->colors = {};
+  }
+  if (f.mood->count()) {
+    const Mood given = parse_moods(o.moods);
+    for (const std::string& value : o.moods) {
+      const std::string pole = value.substr(0, value.find(':'));
+      if (pole == "energetic" || pole == "depressed") palette->mood.energetic = given.energetic;
+      if (pole == "warm" || pole == "cool") palette->mood.warm = given.warm;
+      if (pole == "soft" || pole == "hard") palette->mood.soft = given.soft;
+    }
+  }
+  if (f.palette_blend->count()) palette->blend = o.palette_blend;
+  // Read the chart now: a missing or malformed one exits 2 before the model is loaded.
+  resolve_palette(palette);
+}
 
 std::vector<std::string> albedo_names() {
   std::vector<std::string> names;
@@ -68,6 +96,7 @@ GenerateParams resolve_params(const GenerateCommandOptions& o, const Flags& f) {
   if (o.maps) params.maps = true;
   if (o.solid) params.solid = true;
   if (f.width_mm->count()) params.solid_params.width_mm = o.width_mm;
+  apply_palette_options(o, f, &params.palette);
   return params;
 }
 
@@ -88,6 +117,22 @@ void add_look_options(CLI::App* cmd, GenerateCommandOptions& o, Flags& f) {
   f.turntable = cmd->add_option("--turntable", o.turntable,
                                 "Also write N previews preview_000.png... with the light circling")
                     ->check(finite_range(0, 3600));
+}
+
+void add_palette_options(CLI::App* cmd, GenerateCommandOptions& o, Flags& f) {
+  f.palette = cmd->add_option("--palette", o.palette,
+                              "Colour chart the stroke colours are mapped onto (nearest by CIEDE2000): a "
+                              "built-in keyword (`relievo palette --list`) or a chart JSON file");
+  f.mood = cmd->add_option("--mood", o.moods,
+                           "Shift the chart (or, without one, the colours) toward a mood, POLE:AMOUNT with POLE "
+                           "energetic|depressed|warm|cool|soft|hard and AMOUNT in [-1, 1]; repeatable, once per axis")
+               ->expected(1)
+               ->allow_extra_args(false)
+               ->take_all();
+  f.palette_blend = cmd->add_option("--palette-blend", o.palette_blend,
+                                    "Share of the sampled colour kept in each stroke, [0, 1] (default 0: chart "
+                                    "colours only)")
+                        ->check(finite_range(kPaletteBlendRange[0], kPaletteBlendRange[1]));
 }
 
 void add_export_options(CLI::App* cmd, GenerateCommandOptions& o, Flags& f) {
@@ -119,6 +164,7 @@ void add_generate_command(CLI::App& app) {
                                   "ranges: `relievo styles --ranges`)");
   add_look_options(cmd, *options, *flags);
   add_export_options(cmd, *options, *flags);
+  add_palette_options(cmd, *options, *flags);
   add_common_options(cmd, &options->common);
 
   cmd->callback([options, flags] {

@@ -208,6 +208,7 @@ json job_report(const fs::path& model_path, const LoadedMesh& loaded, const Pipe
                           {"form_error", lane.relief_glb.form_error},
                           {"bytes", lane.relief_glb.bytes}};
   if (!lane.solid.is_null()) report["solid"] = lane.solid;
+  if (run.palette.applied) report["palette"] = palette_report_json(params.palette, run.palette);
   report["parameters"] = params_to_json(params);
   return report;
 }
@@ -218,9 +219,11 @@ std::string relievo_version() {
   return RELIEVO_VERSION;
 }
 
-GenerateResult generate(const fs::path& model_path, const fs::path& folder, const GenerateParams& params,
+GenerateResult generate(const fs::path& model_path, const fs::path& folder, const GenerateParams& requested,
                         const GenerateOptions& options) {
-  check_params(params, "parameters");
+  check_params(requested, "parameters");
+  GenerateParams params = requested;
+  resolve_palette(&params.palette);  // a bad chart fails here, before any work
   if (folder.empty()) throw UsageError("the output folder must not be empty");
   Progress progress("generate", progress_wanted(options.quiet));
   StageTimer timer([&progress](const std::string& stage) { progress.stage(stage); });

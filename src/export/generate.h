@@ -20,6 +20,8 @@
 //            — the base's solve and form_agreement of the baked heights against the canvas nearness
 //   "maps": {"width", "height", "height_scale", "pixel_size"} — 65535 in height.png = height_scale
 //   "preview": {"light_position", "shadowed_pixels", "turntable"},
+//   ["palette": apply_palette.h's palette_report_json — the chart painted with (name, source, colours
+//               after the mood), its uses, the mood and blend — only when a chart or mood was given],
 //   "relief_glb": {"nodes", "vertices", "triangles", "form_vertices", "form_triangles", "form_error",
 //                  "bytes"}, ["solid": {"vertices", "triangles",
 //   "volume_mm3", "closed", "bytes"}],

@@ -97,6 +97,7 @@ class Writer : public TreeWriter {
   void field(const char* key, unsigned& v, Range = kAny) { (*current_)[key] = v; }
   void field(const char* key, uint64_t& v, Range = kAny) { (*current_)[key] = v; }
   void field(const char* key, bool& v) { (*current_)[key] = v; }
+  void field(const char* key, std::string& v) { (*current_)[key] = v; }
 
   void field(const char* key, glm::vec3& v, Range = kAny) {
     (*current_)[key] = {tidy(v.x), tidy(v.y), tidy(v.z)};
@@ -160,6 +161,12 @@ class Reader {
     if (const json* j = find(key)) {
       if (!j->is_boolean()) fail(key, "expected true or false");
       v = j->get<bool>();
+    }
+  }
+  void field(const char* key, std::string& v) {
+    if (const json* j = find(key)) {
+      if (!j->is_string()) fail(key, "expected a string");
+      v = j->get<std::string>();
     }
   }
   void field(const char* key, glm::vec3& v, Range range = kAny) {
@@ -241,6 +248,7 @@ class Checker {
     for (int i = 0; i < 3; ++i) field(key, v[i], range);
   }
   void field(const char*, bool&) {}
+  void field(const char*, std::string&) {}
   template <class E>
   void choice(const char*, E&, const EnumNames<E>&) {}
 
@@ -257,6 +265,7 @@ class RangeWriter : public TreeWriter {
     if (range.checked) (*current_)[key] = {range.lo, range.hi};
   }
   void field(const char*, bool&) {}
+  void field(const char*, std::string&) {}
   template <class E>
   void choice(const char*, E&, const EnumNames<E>&) {}
 };
@@ -374,6 +383,15 @@ void visit(V& v, GenerateParams& p) {
     v.field("tolerance", p.form.tolerance, in(1e-8, 1));
     v.field("max_iterations", p.form.max_iterations, in(1, 10000));
   });
+  v.section("palette", [&] {
+    v.field("chart", p.palette.chart);
+    v.field("blend", p.palette.blend, in(kPaletteBlendRange[0], kPaletteBlendRange[1]));
+    v.section("mood", [&] {
+      v.field("energetic", p.palette.mood.energetic, in(-1, 1));
+      v.field("warm", p.palette.mood.warm, in(-1, 1));
+      v.field("soft", p.palette.mood.soft, in(-1, 1));
+    });
+  });
   v.section("compose", [&] {
     v.field("resolution", p.compose.resolution, in(0, 8192));
     v.field("pile", p.compose.pile);
@@ -439,7 +457,9 @@ void apply_params_json(const json& config, const std::string& source, GeneratePa
   Style style;
   config_style(config, source, &style);  // validates the name; the caller picked the preset from it
   reader.skip("style");
+  const std::string chart = params->palette.chart;
   visit(reader, *params);
+  if (params->palette.chart != chart) params->palette.colors = {};  // a new chart is read when it is used
   reader.finish();
   check_rules(*params, source);
 }

@@ -46,7 +46,8 @@ GenerateParams style_preset(Style style);
 
 /// Every parameter as JSON: {"style", "seed", "canvas": {...}, "strokes": {...}, "relief": {...},
 /// "compose": {...}, "maps": {...}, "material": {...}, "preview": {...}, "outline": {...}, "planar": {...},
-/// "form": {"mode": "none"|"depth", "depth", "compression", ...}, "export": {...}}.
+/// "form": {"mode": "none"|"depth", "depth", "compression", ...}, "palette": {"chart": "" | keyword | file,
+/// "blend", "mood": {"energetic", "warm", "soft"}}, "export": {...}}.
 nlohmann::json params_to_json(const GenerateParams& params);
 
 /// Overrides the parameters present in `json` (same layout as params_to_json; any subset; "style" is
@@ -80,6 +81,8 @@ std::vector<std::pair<std::string, FormMode>> form_mode_choices();
 /// by --config and the command-line options.
 inline constexpr double kFormDepthRange[2] = {0.0, 0.5};
 inline constexpr double kFormCompressionRange[2] = {0.0, 100.0};
+/// The documented range of the palette's blend (share of the sampled colour kept), shared likewise.
+inline constexpr double kPaletteBlendRange[2] = {0.0, 1.0};
 
 /// {"oil": params_to_json(style_preset(oil)), "clay": ..., "bronze": ..., "stone": ...}
 nlohmann::json builtin_presets();

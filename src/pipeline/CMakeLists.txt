@@ -3,5 +3,5 @@
 # family registry and the all-or-nothing output folder.
 relievo_add_library(pipeline
   SOURCES stage_timer.cpp pipeline.cpp style_family.cpp painting.cpp staged_folder.cpp
-  DEPENDS relievo_render relievo_form relievo_compose relievo_relief relievo_strokes relievo_canvas relievo_mesh relievo_core
+  DEPENDS relievo_render relievo_form relievo_compose relievo_relief relievo_palette relievo_strokes relievo_canvas relievo_mesh relievo_core
           glm::glm nlohmann_json::nlohmann_json)

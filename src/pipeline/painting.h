@@ -1,5 +1,5 @@
 // The painting family: volumetric painterly strokes over the canvas (impasto oil; clay, bronze and stone
-// reliefs). Stages: strokes (make_strokes) → meshes (build_stroke_meshes) → albedo (styled_albedo of the
+// reliefs). Stages: strokes (make_strokes, then the palette's apply_palette) → meshes (build_stroke_meshes) → albedo (styled_albedo of the
 // material) → compose → bake.
 #pragma once
 

@@ -34,7 +34,7 @@ namespace relievo {
 enum class Stage {
   canvas,   ///< G-buffer of the model (and its principal directions, timed as "curvature")
   form,     ///< the bas-relief base from the canvas depth (nothing is computed with form mode none)
-  strokes,  ///< Poisson seeds, shaped strokes, groups
+  strokes,  ///< Poisson seeds, shaped strokes, groups; their colours mapped onto the palette's chart
   meshes,   ///< one volumetric mesh per group piece (colours as sampled)
   albedo,   ///< mesh colours styled by the material
   compose,  ///< meshes in painter's order, combined height field
@@ -69,7 +69,8 @@ struct PipelineResult {
   Stage last = Stage::canvas;  ///< the last stage run
   CanvasResult canvas;         ///< camera, report and (see keep_canvas) the G-buffer
   int width = 0, height = 0;   ///< the canvas size, pixels
-  StrokeSet strokes;           ///< seeds, strokes, groups and their report
+  StrokeSet strokes;           ///< seeds, strokes, groups and their report (colours on the palette's chart)
+  PaletteReport palette;       ///< what the palette did to the stroke colours (applied false without one)
   MeshingResult meshing;       ///< stroke meshes (styled by the albedo stage) and their report; compose
                                ///< moves the meshes into relief.meshes
   Relief relief;               ///< composed meshes and height field

@@ -10,6 +10,7 @@
 #include "compose/bake.h"
 #include "compose/compose.h"
 #include "form/form_base.h"
+#include "palette/apply_palette.h"
 #include "relief/build_meshes.h"
 #include "relief/style.h"
 #include "render/material.h"
@@ -26,6 +27,7 @@ struct PipelineParams {
   /// form_defaults of their style (clay, bronze and stone stand on a base).
   FormParams form = form_defaults("oil");
   StrokeParams strokes;      ///< sampler, shaping, merging
+  PaletteParams palette;     ///< colour chart and mood the stroke colours are mapped onto (none by default)
   ReliefParams relief;       ///< outline, spine, inflate, smooth
   ComposeParams compose;     ///< its canvas_color is also relief.glb's backing plane
   BakeParams bake;
