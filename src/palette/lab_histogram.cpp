@@ -73,15 +73,24 @@ LabHistogram::LabHistogram(const LabHistogramParams& params) : bins_(params.bins
 
 void LabHistogram::add(const Image<Rgba8>& image) {
   const LabTables& t = tables();
-  // Sums in double: a bin may collect millions of pixels, whose float sum would drift.
+  // Paintings and textures repeat a colour over runs of pixels: the previous pixel's conversion is reused.
+  Rgb8 previous(0);
+  Lab lab = fast_lab(t, Rgba8(previous, 255));
+  size_t cell = 0;
+  bool have_cell = false;
   for (const Rgba8& p : image.pixels) {
     if (p.a < min_alpha_) continue;
-    const Lab lab = fast_lab(t, p);
-    const size_t cell = (size_t(bin_of(lab.x, 0.0f, 100.0f, bins_)) * size_t(bins_) +
-                         size_t(bin_of(lab.y, -128.0f, 128.0f, bins_))) *
-                            size_t(bins_) +
-                        size_t(bin_of(lab.z, -128.0f, 128.0f, bins_));
+    if (!have_cell || Rgb8(p) != previous) {
+      previous = Rgb8(p);
+      lab = fast_lab(t, p);
+      cell = (size_t(bin_of(lab.x, 0.0f, 100.0f, bins_)) * size_t(bins_) +
+              size_t(bin_of(lab.y, -128.0f, 128.0f, bins_))) *
+                 size_t(bins_) +
+             size_t(bin_of(lab.z, -128.0f, 128.0f, bins_));
+      have_cell = true;
+    }
     ++counts_[cell];
+    // Sums in double: a bin may collect millions of pixels, whose float sum would drift.
     sums_[cell] += glm::dvec3(lab);
     ++pixels_;
   }
