@@ -123,16 +123,18 @@ void add_palette_options(CLI::App* cmd, GenerateCommandOptions& o, Flags& f) {
   f.palette = cmd->add_option("--palette", o.palette,
                               "Colour chart the stroke colours are mapped onto (nearest by CIEDE2000): a "
                               "built-in keyword (`relievo palette --list`) or a chart JSON file");
-  f.mood = cmd->add_option("--mood", o.moods,
-                           "Shift the chart (or, without one, the colours) toward a mood, POLE:AMOUNT with POLE "
-                           "energetic|depressed|warm|cool|soft|hard and AMOUNT in [-1, 1]; repeatable, once per axis")
+  f.mood = cmd->add_option(
+                  "--mood", o.moods,
+                  "Shift the chart (or, without one, the colours) toward a mood, POLE:AMOUNT with POLE "
+                  "energetic|depressed|warm|cool|soft|hard and AMOUNT in [-1, 1]; repeatable, once per axis")
                ->expected(1)
                ->allow_extra_args(false)
                ->take_all();
-  f.palette_blend = cmd->add_option("--palette-blend", o.palette_blend,
-                                    "Share of the sampled colour kept in each stroke, [0, 1] (default 0: chart "
-                                    "colours only)")
-                        ->check(finite_range(kPaletteBlendRange[0], kPaletteBlendRange[1]));
+  f.palette_blend =
+      cmd->add_option("--palette-blend", o.palette_blend,
+                      "Share of the sampled colour kept in each stroke, [0, 1] (default 0: chart "
+                      "colours only)")
+          ->check(finite_range(kPaletteBlendRange[0], kPaletteBlendRange[1]));
 }
 
 void add_export_options(CLI::App* cmd, GenerateCommandOptions& o, Flags& f) {

@@ -66,9 +66,9 @@ void add_palette_command(CLI::App& app) {
   auto options = std::make_shared<PaletteCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
       "palette", "Make a colour chart from images or by keyword (JSON for `generate --palette`)");
-  CLI::Option* images =
-      cmd->add_option("--images", options->images, "Image files (PNG, JPEG) or folders of them to take colours from")
-          ->expected(1, 1 << 20);
+  CLI::Option* images = cmd->add_option("--images", options->images,
+                                        "Image files (PNG, JPEG) or folders of them to take colours from")
+                            ->expected(1, 1 << 20);
   CLI::Option* keyword =
       cmd->add_option("--keyword", options->keyword, "A built-in chart: painter or mood (see --list)")
           ->excludes(images);
@@ -96,7 +96,8 @@ void add_palette_command(CLI::App& app) {
       print_list();
       return;
     }
-    if (!images->count() && !keyword->count()) throw UsageError("palette: give --images, --keyword or --list");
+    if (!images->count() && !keyword->count())
+      throw UsageError("palette: give --images, --keyword or --list");
     if (!output->count()) throw UsageError("palette: -o CHART.json is required");
     const Mood mood = parse_moods(options->moods);
     const ColorChart chart = shift_chart(make_chart(*options), mood);

@@ -12,8 +12,8 @@ namespace relievo {
 namespace {
 
 struct Matcher {
-  std::vector<Lab> match;          // the chart as given
-  std::vector<glm::vec3> paint;    // its mood-shifted colours, linear RGB
+  std::vector<Lab> match;        // the chart as given
+  std::vector<glm::vec3> paint;  // its mood-shifted colours, linear RGB
 };
 
 size_t nearest(const std::vector<Lab>& chart, Lab color, float* distance) {
@@ -49,8 +49,8 @@ PaletteReport apply_palette(const PaletteParams& params, StrokeSet* strokes) {
   if (!params.active()) return report;
   if (!(params.blend >= 0.0f && params.blend <= 1.0f))
     throw InputError("palette blend " + std::to_string(params.blend) + " is outside [0, 1]");
-  const ColorChart base = params.colors.empty() && !params.chart.empty() ? load_chart_source(params.chart)
-                                                                         : params.colors;
+  const ColorChart base =
+      params.colors.empty() && !params.chart.empty() ? load_chart_source(params.chart) : params.colors;
   report.applied = true;
   Matcher matcher;
   if (!base.empty()) {
@@ -95,15 +95,16 @@ PaletteReport apply_palette(const PaletteParams& params, StrokeSet* strokes) {
 }
 
 nlohmann::json palette_report_json(const PaletteParams& params, const PaletteReport& report) {
-  nlohmann::json json = {{"chart", report.chart.empty() ? nlohmann::json(nullptr) : nlohmann::json(report.chart.name)},
-                         {"source", report.chart.source},
-                         {"mood", {{"energetic", params.mood.energetic}, {"warm", params.mood.warm},
-                                   {"soft", params.mood.soft}}},
-                         {"blend", params.blend},
-                         {"distance", "CIEDE2000"},
-                         {"strokes", report.strokes},
-                         {"groups", report.groups},
-                         {"mean_delta_e", report.mean_delta_e}};
+  nlohmann::json json = {
+      {"chart", report.chart.empty() ? nlohmann::json(nullptr) : nlohmann::json(report.chart.name)},
+      {"source", report.chart.source},
+      {"mood",
+       {{"energetic", params.mood.energetic}, {"warm", params.mood.warm}, {"soft", params.mood.soft}}},
+      {"blend", params.blend},
+      {"distance", "CIEDE2000"},
+      {"strokes", report.strokes},
+      {"groups", report.groups},
+      {"mean_delta_e", report.mean_delta_e}};
   json["colors"] = report.chart.empty() ? nlohmann::json::array() : chart_to_json(report.chart)["colors"];
   json["uses"] = report.uses;
   return json;

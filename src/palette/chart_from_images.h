@@ -26,10 +26,10 @@ struct ChartFromImagesParams {
 
 /// Diagnostics of a chart made from images.
 struct ChartFromImagesReport {
-  size_t images = 0;           ///< images read
-  uint64_t pixels = 0;         ///< pixels counted
-  size_t occupied_bins = 0;    ///< histogram bins clustered
-  int iterations = 0;          ///< k-means iterations
+  size_t images = 0;         ///< images read
+  uint64_t pixels = 0;       ///< pixels counted
+  size_t occupied_bins = 0;  ///< histogram bins clustered
+  int iterations = 0;        ///< k-means iterations
   bool converged = false;
 };
 

@@ -21,7 +21,8 @@ void draw_strip(const ColorChart& chart, int strip_height, Image<Rgb8>* image) {
     const double x1 = x0 + widths[k] / total * double(image->width);
     const Rgb8 color = to_srgb8(linear_in_gamut(chart.colors[k].lab));
     for (int y = 0; y < strip_height; ++y)
-      for (int x = int(std::lround(x0)); x < std::min(int(std::lround(x1)), image->width); ++x) (*image)(x, y) = color;
+      for (int x = int(std::lround(x0)); x < std::min(int(std::lround(x1)), image->width); ++x)
+        (*image)(x, y) = color;
     x0 = x1;
   }
 }
@@ -42,8 +43,10 @@ void draw_scatter(const ColorChart& chart, int top, Image<Rgb8>* image) {
     const glm::vec2 p = centre + scale * glm::vec2(c.lab.y, -c.lab.z);
     const float radius = 4.0f + 28.0f * std::sqrt(std::max(c.weight, 0.0f));
     const Rgb8 fill = to_srgb8(linear_in_gamut(c.lab));
-    for (int y = std::max(top, int(p.y - radius - 2)); y < std::min(image->height, int(p.y + radius + 2)); ++y)
-      for (int x = std::max(0, int(p.x - radius - 2)); x < std::min(image->width, int(p.x + radius + 2)); ++x) {
+    for (int y = std::max(top, int(p.y - radius - 2)); y < std::min(image->height, int(p.y + radius + 2));
+         ++y)
+      for (int x = std::max(0, int(p.x - radius - 2)); x < std::min(image->width, int(p.x + radius + 2));
+           ++x) {
         const float d = glm::length(glm::vec2(float(x) + 0.5f, float(y) + 0.5f) - p);
         if (d <= radius) (*image)(x, y) = d > radius - 1.5f ? Rgb8(40, 40, 40) : fill;
       }

@@ -119,8 +119,11 @@ json chart_to_json(const ColorChart& chart) {
     if (!c.name.empty()) entry["name"] = c.name;
     colors.push_back(entry);
   }
-  return {{"format", kChartFormat}, {"version", kChartVersion}, {"name", chart.name},
-          {"source", chart.source}, {"colors", colors}};
+  return {{"format", kChartFormat},
+          {"version", kChartVersion},
+          {"name", chart.name},
+          {"source", chart.source},
+          {"colors", colors}};
 }
 
 ColorChart chart_from_json(const json& j, const std::string& source) {
@@ -138,7 +141,8 @@ ColorChart chart_from_json(const json& j, const std::string& source) {
   chart.source = optional_string(j, "source", source, "");
   const auto colors = j.find("colors");
   if (colors == j.end() || !colors->is_array() || colors->empty() || colors->size() > kMaxChartColors)
-    throw InputError(source, "colors: expected an array of 1 to " + std::to_string(kMaxChartColors) + " colors");
+    throw InputError(source,
+                     "colors: expected an array of 1 to " + std::to_string(kMaxChartColors) + " colors");
   for (size_t k = 0; k < colors->size(); ++k)
     chart.colors.push_back(color_entry((*colors)[k], source, "colors[" + std::to_string(k) + "]"));
   normalize_weights(&chart);

@@ -26,9 +26,9 @@ namespace relievo {
 
 /// One colour of a chart.
 struct ChartColor {
-  Lab lab{0.0f};       ///< CIELAB (D65)
+  Lab lab{0.0f};        ///< CIELAB (D65)
   float weight = 1.0f;  ///< share of the chart (normalised to sum 1 by make_chart and chart_from_json)
-  std::string name;    ///< optional: what it is (a pigment name in the built-in charts)
+  std::string name;     ///< optional: what it is (a pigment name in the built-in charts)
 };
 
 /// A named palette.

@@ -40,7 +40,8 @@ Lab lab_from_linear(glm::vec3 c) {
 glm::vec3 linear_from_lab(Lab lab) {
   const float fy = (lab.x + 16.0f) / 116.0f;
   const float fx = fy + lab.y / 500.0f, fz = fy - lab.z / 200.0f;
-  const glm::vec3 xyz{kWhite.x * lab_f_inverse(fx), kWhite.y * lab_f_inverse(fy), kWhite.z * lab_f_inverse(fz)};
+  const glm::vec3 xyz{kWhite.x * lab_f_inverse(fx), kWhite.y * lab_f_inverse(fy),
+                      kWhite.z * lab_f_inverse(fz)};
   return {3.2404542f * xyz.x - 1.5371385f * xyz.y - 0.4985314f * xyz.z,
           -0.9692660f * xyz.x + 1.8760108f * xyz.y + 0.0415560f * xyz.z,
           0.0556434f * xyz.x - 0.2040259f * xyz.y + 1.0572252f * xyz.z};
@@ -95,7 +96,8 @@ float delta_e2000(Lab lab1, Lab lab2) {
   }
   const double rad = pi / 180.0;
   const double t = 1.0 - 0.17 * std::cos((hp_mean - 30.0) * rad) + 0.24 * std::cos(2.0 * hp_mean * rad) +
-                   0.32 * std::cos((3.0 * hp_mean + 6.0) * rad) - 0.20 * std::cos((4.0 * hp_mean - 63.0) * rad);
+                   0.32 * std::cos((3.0 * hp_mean + 6.0) * rad) -
+                   0.20 * std::cos((4.0 * hp_mean - 63.0) * rad);
   const double d_theta = 30.0 * std::exp(-std::pow((hp_mean - 275.0) / 25.0, 2.0));
   const double cp7 = std::pow(Cp_mean, 7.0);
   const double rc = 2.0 * std::sqrt(cp7 / (cp7 + std::pow(25.0, 7.0)));

@@ -101,7 +101,8 @@ Mood parse_moods(const std::vector<std::string>& values) {
       if (pole_name == p.name) pole = &p;
     if (!pole) fail("unknown pole '" + pole_name + "' (energetic, depressed, warm, cool, soft, hard)");
     float amount = 0.0f;
-    const auto [end, error] = std::from_chars(amount_text.data(), amount_text.data() + amount_text.size(), amount);
+    const auto [end, error] =
+        std::from_chars(amount_text.data(), amount_text.data() + amount_text.size(), amount);
     if (error != std::errc() || end != amount_text.data() + amount_text.size() || amount_text.empty())
       fail("the amount '" + amount_text + "' is not a number");
     if (!(amount >= -1.0f && amount <= 1.0f)) fail("the amount must lie in [-1, 1]");

@@ -17,9 +17,9 @@ namespace {
 constexpr int kCurveNodes = 4096;
 
 struct LabTables {
-  std::array<float, 256> decode{};            ///< linear value of each 8-bit sRGB code
+  std::array<float, 256> decode{};             ///< linear value of each 8-bit sRGB code
   std::array<float, kCurveNodes + 2> curve{};  ///< f(k / kCurveNodes), one spare node for t = 1
-  float to_xyz[3][3]{};                       ///< linear sRGB → XYZ / white (D65), row by row
+  float to_xyz[3][3]{};                        ///< linear sRGB → XYZ / white (D65), row by row
 };
 
 const LabTables& tables() {
@@ -63,7 +63,8 @@ int bin_of(float value, float lo, float hi, int bins) {
 
 }  // namespace
 
-LabHistogram::LabHistogram(const LabHistogramParams& params) : bins_(params.bins), min_alpha_(params.min_alpha) {
+LabHistogram::LabHistogram(const LabHistogramParams& params)
+    : bins_(params.bins), min_alpha_(params.min_alpha) {
   if (bins_ < 2 || bins_ > 256)
     throw InputError("histogram bins " + std::to_string(bins_) + " are outside [2, 256]");
   const size_t cells = size_t(bins_) * size_t(bins_) * size_t(bins_);

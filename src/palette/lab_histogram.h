@@ -13,7 +13,7 @@
 namespace relievo {
 
 struct LabHistogramParams {
-  int bins = 32;          ///< bins per axis: L* over [0, 100], a* and b* over [-128, 128]; [2, 256]
+  int bins = 32;            ///< bins per axis: L* over [0, 100], a* and b* over [-128, 128]; [2, 256]
   uint8_t min_alpha = 128;  ///< pixels with less alpha are left out (transparent background)
 };
 

@@ -107,7 +107,8 @@ TEST(ApplyPalette, BlendKeepsAShareOfTheSampledColour) {
     // b = 0.75 chart + 0.25 s: the chart colour it came from is (b − 0.25 s) / 0.75.
     const glm::vec3 target = (b - 0.25f * s) / 0.75f;
     float best = 1e9f;
-    for (const ChartColor& c : chart.colors) best = std::min(best, glm::length(target - linear_in_gamut(c.lab)));
+    for (const ChartColor& c : chart.colors)
+      best = std::min(best, glm::length(target - linear_in_gamut(c.lab)));
     EXPECT_LT(best, 1e-4f);
   }
 }
@@ -120,7 +121,8 @@ TEST(ApplyPalette, WithoutAPaletteNothingChanges) {
   StrokeSet copy = a.strokes;
   const PaletteReport report = apply_palette(PaletteParams{}, &copy);
   EXPECT_FALSE(report.applied);
-  for (size_t i = 0; i < copy.strokes.size(); ++i) EXPECT_EQ(copy.strokes[i].color, a.strokes.strokes[i].color);
+  for (size_t i = 0; i < copy.strokes.size(); ++i)
+    EXPECT_EQ(copy.strokes[i].color, a.strokes.strokes[i].color);
 }
 
 TEST(ApplyPalette, AMoodAloneShiftsTheSampledColours) {

@@ -24,7 +24,8 @@ const Rgba8 kColors[3] = {{200, 40, 30, 255}, {20, 120, 200, 255}, {240, 220, 90
 Image<Rgba8> three_bands(int width = 120, int height = 40) {
   Image<Rgba8> image(width, height);
   for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x) image(x, y) = x < width / 2 ? kColors[0] : x < width * 5 / 6 ? kColors[1] : kColors[2];
+    for (int x = 0; x < width; ++x)
+      image(x, y) = x < width / 2 ? kColors[0] : x < width * 5 / 6 ? kColors[1] : kColors[2];
   return image;
 }
 
@@ -58,7 +59,8 @@ TEST(ChartFromImages, NoisyBandsStillGiveTheirColours) {
   params.colors = 3;
   const ColorChart chart = chart_from_images({image}, params, 1);
   ASSERT_EQ(chart.colors.size(), 3u);
-  for (int k = 0; k < 3; ++k) EXPECT_LT(delta_e2000(chart.colors[size_t(k)].lab, lab_of(kColors[k])), 2.0f) << k;
+  for (int k = 0; k < 3; ++k)
+    EXPECT_LT(delta_e2000(chart.colors[size_t(k)].lab, lab_of(kColors[k])), 2.0f) << k;
 }
 
 TEST(ChartFromImages, TransparentPixelsAreLeftOut) {
@@ -77,7 +79,8 @@ TEST(ChartFromImages, TransparentPixelsAreLeftOut) {
 Image<Rgba8> gradient_image(uint64_t seed) {
   Image<Rgba8> image(64, 64);
   Rng rng(seed);
-  for (Rgba8& p : image.pixels) p = Rgba8(uint8_t(rng.below(256)), uint8_t(rng.below(256)), uint8_t(rng.below(256)), 255);
+  for (Rgba8& p : image.pixels)
+    p = Rgba8(uint8_t(rng.below(256)), uint8_t(rng.below(256)), uint8_t(rng.below(256)), 255);
   return image;
 }
 

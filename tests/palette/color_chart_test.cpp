@@ -48,7 +48,8 @@ TEST(ColorChart, HexColoursAreSrgb) {
   EXPECT_EQ(srgb_hex(c), "#ff8000");
   EXPECT_FALSE(parse_srgb_hex("ff8000", &c));
   EXPECT_FALSE(parse_srgb_hex("#ff80zz", &c));
-  const ColorChart chart = chart_from_json(json::parse(R"({"version": 1, "colors": [{"srgb": "#ffffff"}]})"), "x");
+  const ColorChart chart =
+      chart_from_json(json::parse(R"({"version": 1, "colors": [{"srgb": "#ffffff"}]})"), "x");
   EXPECT_NEAR(chart.colors[0].lab.x, 100.0f, 0.01f);
 }
 
@@ -57,14 +58,16 @@ TEST(ColorChart, MalformedChartsNameTheirFault) {
   EXPECT_EQ(error_of(R"({"colors": [{"srgb": "#ffffff"}]})"), "chart.json: version: expected the integer 1");
   EXPECT_EQ(error_of(R"({"version": 2, "colors": [{"srgb": "#ffffff"}]})"),
             "chart.json: version: 2 is not supported (expected 1)");
-  EXPECT_EQ(error_of(R"({"version": 1, "colors": []})"), "chart.json: colors: expected an array of 1 to 256 colors");
+  EXPECT_EQ(error_of(R"({"version": 1, "colors": []})"),
+            "chart.json: colors: expected an array of 1 to 256 colors");
   EXPECT_EQ(error_of(R"({"version": 1, "colors": [{"srgb": "red"}]})"),
             "chart.json: colors[0].srgb: expected \"#rrggbb\"");
   EXPECT_EQ(error_of(R"({"version": 1, "colors": [{"lab": [120, 0, 0]}]})"),
             "chart.json: colors[0].lab: L* must lie in [0, 100]");
   EXPECT_EQ(error_of(R"({"version": 1, "colors": [{"srgb": "#000000", "weight": -1}]})"),
             "chart.json: colors[0].weight: expected a finite number >= 0");
-  EXPECT_EQ(error_of(R"({"version": 1, "colors": [{"weight": 1}]})"), "chart.json: colors[0]: needs \"srgb\" or \"lab\"");
+  EXPECT_EQ(error_of(R"({"version": 1, "colors": [{"weight": 1}]})"),
+            "chart.json: colors[0]: needs \"srgb\" or \"lab\"");
   EXPECT_EQ(error_of(R"({"version": 1, "colours": []})"), "chart.json: colours: unknown key");
   EXPECT_EQ(error_of(R"({"version": 1, "colors": [{"srgb": "#000000", "hue": 3}]})"),
             "chart.json: colors[0].hue: unknown key");
@@ -92,7 +95,8 @@ TEST(BuiltinCharts, EveryKeywordGivesItsChart) {
       EXPECT_EQ(builtin_chart(alias).name, info.name);
     }
   }
-  for (const char* wanted : {"monet", "vangogh", "rembrandt", "vermeer", "spring", "autumn", "night", "pastel"})
+  for (const char* wanted :
+       {"monet", "vangogh", "rembrandt", "vermeer", "spring", "autumn", "night", "pastel"})
     EXPECT_TRUE(is_builtin_chart(wanted)) << wanted;
   EXPECT_TRUE(is_builtin_chart("Monet"));
   EXPECT_FALSE(is_builtin_chart("chart.json"));

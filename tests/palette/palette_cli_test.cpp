@@ -56,16 +56,16 @@ TEST(PaletteCli, ChartsFromImagesAreDeterministicWithTheSeed) {
   const fs::path images = dir / "images";
   fs::create_directories(images);
   for (int k = 0; k < 3; ++k) noise_png(images, "noise" + std::to_string(k) + ".png", uint64_t(k + 1));
-  ASSERT_EQ(relievo({"palette", "--images", images.string(), "-o", (dir / "a.json").string(), "--colours", "5",
-                     "--seed", "4", "--quiet"})
+  ASSERT_EQ(relievo({"palette", "--images", images.string(), "-o", (dir / "a.json").string(), "--colours",
+                     "5", "--seed", "4", "--quiet"})
                 .code,
             0);
-  ASSERT_EQ(relievo({"palette", "--images", images.string(), "-o", (dir / "b.json").string(), "--colours", "5",
-                     "--seed", "4", "--quiet"})
+  ASSERT_EQ(relievo({"palette", "--images", images.string(), "-o", (dir / "b.json").string(), "--colours",
+                     "5", "--seed", "4", "--quiet"})
                 .code,
             0);
-  ASSERT_EQ(relievo({"palette", "--images", images.string(), "-o", (dir / "c.json").string(), "--colours", "5",
-                     "--seed", "5", "--quiet"})
+  ASSERT_EQ(relievo({"palette", "--images", images.string(), "-o", (dir / "c.json").string(), "--colours",
+                     "5", "--seed", "5", "--quiet"})
                 .code,
             0);
   EXPECT_EQ(text_of(dir / "a.json"), text_of(dir / "b.json"));
@@ -95,9 +95,9 @@ TEST(PaletteCli, UnreadableImagesExit2WithNothingWritten) {
   const fs::path dir = test::output_dir("palette_cli_bad_images");
   std::ofstream(dir / "broken.png") << "\x89PNG but not really";
   const fs::path good = noise_png(dir, "good.png", 1);
-  for (const std::vector<std::string>& inputs :
-       {std::vector<std::string>{(dir / "broken.png").string()}, {good.string(), (dir / "missing.png").string()},
-        {(dir / "empty-folder").string()}}) {
+  for (const std::vector<std::string>& inputs : {std::vector<std::string>{(dir / "broken.png").string()},
+                                                 {good.string(), (dir / "missing.png").string()},
+                                                 {(dir / "empty-folder").string()}}) {
     if (inputs[0].find("empty-folder") != std::string::npos) fs::create_directories(inputs[0]);
     std::vector<std::string> arguments = {"palette", "--images"};
     arguments.insert(arguments.end(), inputs.begin(), inputs.end());
@@ -119,12 +119,12 @@ TEST(PaletteCli, MalformedChartsExit2BeforeGenerateWritesAnything) {
   const fs::path dir = test::output_dir("palette_cli_bad_chart");
   std::ofstream(dir / "garbled.json") << "{\"version\": 1, \"colors\": [";
   std::ofstream(dir / "wrong.json") << R"({"version": 1, "colors": [{"srgb": "#12345"}]})";
-  std::ofstream(dir / "config.json") << R"({"palette": {"chart": ")" + (dir / "wrong.json").string() + R"("}})";
-  const std::vector<std::vector<std::string>> cases = {
-      {"--palette", (dir / "garbled.json").string()},
-      {"--palette", (dir / "wrong.json").string()},
-      {"--palette", (dir / "missing.json").string()},
-      {"--config", (dir / "config.json").string()}};
+  std::ofstream(dir / "config.json") << R"({"palette": {"chart": ")" + (dir / "wrong.json").string() +
+                                            R"("}})";
+  const std::vector<std::vector<std::string>> cases = {{"--palette", (dir / "garbled.json").string()},
+                                                       {"--palette", (dir / "wrong.json").string()},
+                                                       {"--palette", (dir / "missing.json").string()},
+                                                       {"--config", (dir / "config.json").string()}};
   for (const std::vector<std::string>& extra : cases) {
     std::vector<std::string> arguments = {"generate", kSpot, "-o", (dir / "out").string(), "--size", "64"};
     arguments.insert(arguments.end(), extra.begin(), extra.end());
@@ -140,9 +140,9 @@ TEST(PaletteCli, MalformedChartsExit2BeforeGenerateWritesAnything) {
 
 TEST(PaletteCli, GenerateRecordsTheChartInTheReport) {
   const fs::path dir = test::output_dir("palette_cli_generate");
-  const test::ProgramRun run = relievo({"generate", kSpot, "-o", (dir / "out").string(), "--size", "96", "--yaw",
-                                        "150", "--palette", "autumn", "--mood", "depressed:0.4", "--mood",
-                                        "warm:0.2", "--palette-blend", "0.1", "--quiet"});
+  const test::ProgramRun run = relievo({"generate", kSpot, "-o", (dir / "out").string(), "--size", "96",
+                                        "--yaw", "150", "--palette", "autumn", "--mood", "depressed:0.4",
+                                        "--mood", "warm:0.2", "--palette-blend", "0.1", "--quiet"});
   ASSERT_EQ(run.code, 0) << run.err;
   const nlohmann::json report = nlohmann::json::parse(text_of(dir / "out" / "report.json"));
   ASSERT_TRUE(report.contains("palette"));

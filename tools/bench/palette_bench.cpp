@@ -30,7 +30,8 @@ Image<Rgba8> painting_like(uint64_t seed) {
     for (int x = 0; x < kSide; ++x) {
       Rgba8& p = image(x, y);
       for (int c = 0; c < 3; ++c) {
-        const float wave = 0.5f + 0.45f * std::sin(phase[c] + 0.004f * float(x * (c + 1)) + 0.003f * float(y * (3 - c)));
+        const float wave =
+            0.5f + 0.45f * std::sin(phase[c] + 0.004f * float(x * (c + 1)) + 0.003f * float(y * (3 - c)));
         p[c] = uint8_t(std::clamp(int(wave * 255.0f) + int(rng.below(17)) - 8, 0, 255));
       }
       p.a = 255;
@@ -47,8 +48,8 @@ void BM_ChartFrom20DecodedImages1024(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(chart_from_images(images, params, 1, &report));
   state.counters["bins"] = double(report.occupied_bins);
   state.counters["iterations"] = report.iterations;
-  state.counters["Mpixels/s"] =
-      benchmark::Counter(double(kImages) * kSide * kSide * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["Mpixels/s"] = benchmark::Counter(double(kImages) * kSide * kSide * 1e-6,
+                                                   benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_ChartFrom20DecodedImages1024)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond)->UseRealTime();
 
