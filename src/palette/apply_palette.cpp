@@ -14,6 +14,7 @@ namespace {
 struct Matcher {
   std::vector<Lab> match;        // the chart as given
   std::vector<glm::vec3> paint;  // its mood-shifted colours, linear RGB
+  std::vector<uint32_t> index;   // the chart's index of each (colours left out are skipped)
 };
 
 size_t nearest(const std::vector<Lab>& chart, Lab color, float* distance) {
@@ -56,8 +57,10 @@ PaletteReport apply_palette(const PaletteParams& params, StrokeSet* strokes) {
   if (!base.empty()) {
     report.chart = shift_chart(base, params.mood);
     for (size_t k = 0; k < base.colors.size(); ++k) {
+      if (!base.colors[k].enabled) continue;
       matcher.match.push_back(base.colors[k].lab);
       matcher.paint.push_back(linear_in_gamut(report.chart.colors[k].lab));
+      matcher.index.push_back(uint32_t(k));
     }
     report.uses.assign(base.colors.size(), 0);
   }
@@ -67,8 +70,9 @@ PaletteReport apply_palette(const PaletteParams& params, StrokeSet* strokes) {
     const Lab lab = lab_from_linear(sampled);
     if (matcher.match.empty())
       return mix(linear_in_gamut(shift_toward_mood(lab, params.mood)), sampled, params.blend);
-    *chosen = uint32_t(nearest(matcher.match, lab, distance));
-    return mix(matcher.paint[*chosen], sampled, params.blend);
+    const size_t k = nearest(matcher.match, lab, distance);
+    *chosen = matcher.index[k];
+    return mix(matcher.paint[k], sampled, params.blend);
   };
   std::vector<uint32_t> chosen(strokes->strokes.size(), 0);
   std::vector<float> distances(strokes->strokes.size(), 0.0f);

@@ -7,7 +7,8 @@
 //
 // Matching uses the chart as given and paints with its mood-shifted twin, so a mood changes the tint and
 // leaves the same stroke on the same chart entry. Without a chart a mood shifts the sampled colours
-// themselves. With blend 0 every stroke and group colour is exactly a (shifted) chart colour's linear RGB.
+// themselves (as they do when every chart colour is disabled). With blend 0 every stroke and group colour
+// is exactly the linear RGB of an enabled, shifted chart colour.
 #pragma once
 
 #include <cstddef>

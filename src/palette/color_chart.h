@@ -29,6 +29,7 @@ struct ChartColor {
   Lab lab{0.0f};        ///< CIELAB (D65)
   float weight = 1.0f;  ///< share of the chart (normalised to sum 1 by make_chart and chart_from_json)
   std::string name;     ///< optional: what it is (a pigment name in the built-in charts)
+  bool enabled = true;  ///< false: left out of the matching (the viewer's toggles; not in chart files)
 };
 
 /// A named palette.

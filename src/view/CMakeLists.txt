@@ -15,7 +15,7 @@ add_custom_command(
   VERBATIM)
 
 set(view_stage_libraries)
-foreach(stage export pipeline render compose relief strokes canvas mesh core)
+foreach(stage export pipeline render compose relief palette strokes canvas mesh core)
   if(TARGET relievo_${stage})
     list(APPEND view_stage_libraries relievo_${stage})
   endif()
@@ -26,7 +26,7 @@ relievo_add_library(view
     gl.cpp egl_context.cpp shader_source.cpp shader_program.cpp textures.cpp render_target.cpp window.cpp orbit_camera.cpp
     gpu_mesh.cpp model_renderer.cpp relief_renderer.cpp stroke_mesh_renderer.cpp planar_stroke_renderer.cpp
     brush_texture.cpp height_pyramid.cpp mesh_pick.cpp vertex_brush.cpp vertex_painter.cpp view_options.cpp scene.cpp
-    regenerate_worker.cpp pipeline.cpp pipeline_panel.cpp input.cpp gui.cpp panel.cpp session.cpp session_input.cpp
+    regenerate_worker.cpp pipeline.cpp pipeline_panel.cpp palette_panel.cpp input.cpp gui.cpp panel.cpp session.cpp session_input.cpp
     session_report.cpp viewer.cpp
     ${embedded_shaders_cpp}
   DEPENDS ${view_stage_libraries} OpenGL::GL OpenGL::EGL glfw PkgConfig::IMGUI Threads::Threads glm::glm

@@ -25,4 +25,9 @@ Scene regenerate(const Mesh& model, const GenerateParams& settings, JobProgress&
 /// height ratio, smoothing λ and iterations. The style is chosen with the material.
 void draw_pipeline_controls(GenerateParams& settings);
 
+/// The palette widgets (palette_panel.cpp): chart (built-in keywords), mood axes and blend, the chart as
+/// points in CIELAB space after the mood (drag to turn, click to leave a colour out of the matching) and
+/// the list of its colours. Called at the end of draw_pipeline_controls.
+void draw_palette_controls(GenerateParams& settings);
+
 }  // namespace relievo::view

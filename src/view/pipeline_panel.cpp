@@ -57,6 +57,8 @@ void draw_pipeline_controls(GenerateParams& s) {
   ImGui::SliderFloat3("Smoothing lambda", &s.relief.smooth.lambda.x, 0.0f, 1.5f);
   ImGui::SliderInt("Smoothing iterations", &s.relief.smooth.iterations, 0, 20);
   ImGui::Checkbox("Paint piles on paint", &s.compose.pile);
+
+  draw_palette_controls(s);
 }
 
 }  // namespace relievo::view

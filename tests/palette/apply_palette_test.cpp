@@ -74,6 +74,19 @@ TEST(ApplyPalette, EveryMeshColourIsAChartColour) {
   EXPECT_EQ(uses, run.strokes.strokes.size());
 }
 
+TEST(ApplyPalette, DisabledColoursAreNeverPainted) {
+  PipelineParams params = small_params(Style::oil);
+  params.palette.colors = builtin_chart("spring");
+  for (size_t k = 2; k < params.palette.colors.colors.size(); ++k) params.palette.colors.colors[k].enabled = false;
+  const PipelineResult run = run_pipeline(rainbow_sphere(), params, {.until = Stage::strokes});
+  ColorChart kept = run.palette.chart;
+  kept.colors.resize(2);
+  const std::set<Key> allowed = chart_linear_colors(kept);
+  for (const Stroke& s : run.strokes.strokes) ASSERT_TRUE(allowed.count(key(s.color)));
+  for (const Group& g : run.strokes.groups) ASSERT_TRUE(allowed.count(key(g.mean_color)));
+  for (size_t k = 2; k < run.palette.uses.size(); ++k) EXPECT_EQ(run.palette.uses[k], 0u);
+}
+
 TEST(ApplyPalette, OneColourChartPaintsEveryAlbedoPixel) {
   PipelineParams params = small_params(Style::clay);
   params.material.tint_amount = 0.0f;  // the material keeps the stroke colours as they are

@@ -1,9 +1,9 @@
-# Fuzz targets: one per reader (OBJ, PLY, OFF, STL, glTF, GLB, paint rules, --config) and one for point lists
+# Fuzz targets: one per reader (OBJ, PLY, OFF, STL, glTF, GLB, paint rules, --config, colour charts) and one for point lists
 # through the stroke-mesh chain. tools/fuzz/<name>.cpp (fuzz_<name>) becomes relievo_fuzz_<name>:
 # - with RELIEVO_FUZZ (clang): a libFuzzer program (`relievo_fuzz_obj CORPUS_DIR -max_total_time=600`);
 # - otherwise: a replayer that runs the target once over each file it is given; CTest replays the seed corpus
 #   tests/fuzz-corpus/<name>/ with it (relievo_fuzz_replay_<name>), so every case ever found stays fixed.
-set(relievo_fuzz_targets obj ply off stl gltf glb paint config relief)
+set(relievo_fuzz_targets obj ply off stl gltf glb paint config relief chart)
 set(relievo_fuzz_corpus ${PROJECT_SOURCE_DIR}/tests/fuzz-corpus)
 
 if(NOT RELIEVO_FUZZ)
