@@ -62,7 +62,9 @@ void draw_axes(ImDrawList* draw, const PlotView& view, ImVec2 centre, float scal
   const struct {
     Lab from, to;
     const char* label;
-  } axes[] = {{{50, -100, 0}, {50, 100, 0}, "a*"}, {{0, 0, 0}, {100, 0, 0}, "L*"}, {{50, 0, -100}, {50, 0, 100}, "b*"}};
+  } axes[] = {{{50, -100, 0}, {50, 100, 0}, "a*"},
+              {{0, 0, 0}, {100, 0, 0}, "L*"},
+              {{50, 0, -100}, {50, 0, 100}, "b*"}};
   for (const auto& axis : axes) {
     const ImVec2 a = project(axis.from, view, centre, scale, &depth);
     const ImVec2 b = project(axis.to, view, centre, scale, &depth);
@@ -89,11 +91,12 @@ int lab_plot(const ColorChart& chart, const ColorChart& shown) {
   ImDrawList* draw = ImGui::GetWindowDrawList();
   draw->AddRectFilled(origin, ImVec2(origin.x + kPlotSide, origin.y + kPlotSide), IM_COL32(40, 40, 44, 255));
   const ImVec2 centre(origin.x + 0.5f * kPlotSide, origin.y + 0.5f * kPlotSide);
-  const float scale = 0.5f * kPlotSide / 130.0f;
+  const float scale = 0.5f * kPlotSide / 105.0f;  // a* and b* of sRGB colours reach about ±100
   draw_axes(draw, view, centre, scale);
   std::vector<float> depth(chart.colors.size());
   std::vector<ImVec2> at(chart.colors.size());
-  for (size_t k = 0; k < chart.colors.size(); ++k) at[k] = project(shown.colors[k].lab, view, centre, scale, &depth[k]);
+  for (size_t k = 0; k < chart.colors.size(); ++k)
+    at[k] = project(shown.colors[k].lab, view, centre, scale, &depth[k]);
   std::vector<size_t> order(chart.colors.size());
   std::iota(order.begin(), order.end(), size_t(0));
   std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return depth[a] < depth[b]; });
@@ -149,15 +152,17 @@ void draw_palette_controls(GenerateParams& settings) {
   ImGui::SliderFloat("Warm / cool", &palette.mood.warm, -1.0f, 1.0f, "%+.2f");
   ImGui::SliderFloat("Soft / hard", &palette.mood.soft, -1.0f, 1.0f, "%+.2f");
   ImGui::SliderFloat("Blend (sampled colour kept)", &palette.blend, 0.0f, 1.0f, "%.2f");
-  if (palette.colors.empty() && is_builtin_chart(palette.chart)) palette.colors = builtin_chart(palette.chart);
+  if (palette.colors.empty() && is_builtin_chart(palette.chart))
+    palette.colors = builtin_chart(palette.chart);
   if (palette.colors.empty() && !palette.chart.empty()) {
     ImGui::TextWrapped("chart file '%s' is read at Regenerate", palette.chart.c_str());
     return;
   }
   if (palette.colors.empty()) return;
-  ImGui::TextUnformatted("Drag to turn; click a colour to leave it out or take it back.");
+  ImGui::TextWrapped("Drag to turn; click a colour to leave it out or take it back.");
   const int picked = lab_plot(palette.colors, shift_chart(palette.colors, palette.mood));
-  if (picked >= 0) palette.colors.colors[size_t(picked)].enabled = !palette.colors.colors[size_t(picked)].enabled;
+  if (picked >= 0)
+    palette.colors.colors[size_t(picked)].enabled = !palette.colors.colors[size_t(picked)].enabled;
   color_list(palette.colors);
 }
 

@@ -77,7 +77,8 @@ TEST(ApplyPalette, EveryMeshColourIsAChartColour) {
 TEST(ApplyPalette, DisabledColoursAreNeverPainted) {
   PipelineParams params = small_params(Style::oil);
   params.palette.colors = builtin_chart("spring");
-  for (size_t k = 2; k < params.palette.colors.colors.size(); ++k) params.palette.colors.colors[k].enabled = false;
+  for (size_t k = 2; k < params.palette.colors.colors.size(); ++k)
+    params.palette.colors.colors[k].enabled = false;
   const PipelineResult run = run_pipeline(rainbow_sphere(), params, {.until = Stage::strokes});
   ColorChart kept = run.palette.chart;
   kept.colors.resize(2);

@@ -20,7 +20,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const relievo::ColorChart shifted = relievo::shift_chart(chart, mood);
     for (const relievo::ChartColor& c : shifted.colors)
       if (!relievo::in_srgb_gamut(c.lab, 1e-2f)) std::abort();
-    if (relievo::chart_from_json(relievo::chart_to_json(shifted), "again").colors.size() != chart.colors.size())
+    if (relievo::chart_from_json(relievo::chart_to_json(shifted), "again").colors.size() !=
+        chart.colors.size())
       std::abort();
   });
   return 0;
