@@ -164,6 +164,9 @@ class GltfReader {
   PolygonSoup read() {
     // The sizes are added up over every instance first, so that a file whose instancing or accessor
     // counts would expand past the ceilings is refused before anything is allocated for it.
+    if (node_instances() > kMaxNodeInstances)
+      fail("the scene has more than " + std::to_string(kMaxNodeInstances) +
+           " node instances (nodes shared by many parents multiply)");
     uint64_t vertices = 0, triangles = 0;
     walk([&](int mesh, const glm::dmat4&) {
       const MeshSize size = mesh_size(mesh);
@@ -219,6 +222,39 @@ class GltfReader {
           glm::normalize(glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2])));
     if (node.scale.size() == 3) m = glm::scale(m, glm::dvec3(node.scale[0], node.scale[1], node.scale[2]));
     return m;
+  }
+
+  // How many node instances walk() would enter (a node under k parent instances counts k times), found
+  // without walking them: the counts flow from the roots down the hierarchy in topological order, each
+  // sum capped just past kMaxNodeInstances, in O(nodes + children). Nodes on a cycle are left out (walk()
+  // reports the cycle); missing children are skipped (walk() reports them).
+  uint64_t node_instances() const {
+    const size_t n = model_.nodes.size();
+    constexpr uint64_t cap = uint64_t(kMaxNodeInstances) + 1;
+    const auto add = [&](uint64_t a, uint64_t b) { return std::min(cap, a + b); };
+    const auto valid = [&](int index) { return index >= 0 && size_t(index) < n; };
+    std::vector<uint64_t> count(n, 0);
+    std::vector<uint32_t> parents(n, 0);
+    for (const tinygltf::Node& node : model_.nodes)
+      for (const int child : node.children)
+        if (valid(child)) ++parents[size_t(child)];
+    for (const int root : root_nodes())
+      if (valid(root)) count[size_t(root)] = add(count[size_t(root)], 1);
+    std::vector<size_t> ready;
+    for (size_t v = 0; v < n; ++v)
+      if (parents[v] == 0) ready.push_back(v);
+    uint64_t total = 0;
+    while (!ready.empty()) {
+      const size_t v = ready.back();
+      ready.pop_back();
+      total = add(total, count[v]);
+      for (const int child : model_.nodes[v].children) {
+        if (!valid(child)) continue;
+        count[size_t(child)] = add(count[size_t(child)], count[v]);
+        if (--parents[size_t(child)] == 0) ready.push_back(size_t(child));
+      }
+    }
+    return total;
   }
 
   // Calls `instance(mesh, world)` for every mesh instance of the scene, in depth-first order (a node's

@@ -9,7 +9,12 @@ relievo_add_test(relievo_relief_test
 add_executable(relievo_relief_stress ${PROJECT_SOURCE_DIR}/tools/relief_stress/relief_stress.cpp)
 target_include_directories(relievo_relief_stress PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(relievo_relief_stress PRIVATE relievo_relief relievo_warnings)
-add_test(NAME relief_stress_1000 COMMAND relievo_relief_stress --count 1000 --seed 1)
+# Under the sanitizers (several times slower) a quarter of the cases, the same seed.
+if(RELIEVO_SANITIZE)
+  add_test(NAME relief_stress_1000 COMMAND relievo_relief_stress --count 250 --seed 1)
+else()
+  add_test(NAME relief_stress_1000 COMMAND relievo_relief_stress --count 1000 --seed 1)
+endif()
 set_tests_properties(relief_stress_1000 PROPERTIES TIMEOUT 300)
 
 # `relievo meshes` end to end: runs the relievo binary itself.
