@@ -39,7 +39,8 @@ struct NeumannDctSolver::Plans {
   int w = 0, h = 0;
   std::unique_ptr<float, FftwFree> data;
   FftwPlan forward, inverse;              // DCT-II and DCT-III in place on data
-  std::vector<float> inverse_eigenvalue;  // w × h: 1 / (4wh · λ_kl), 0 for the constant
+  // λ_kl = eigenvalue_x[k] + eigenvalue_y[l], each 2 − 2 cos(π k / n), times 4wh (the transforms' gain).
+  std::vector<float> eigenvalue_x, eigenvalue_y;
 };
 
 NeumannDctSolver::NeumannDctSolver() : plans_(std::make_unique<Plans>()) {}
@@ -60,22 +61,27 @@ void NeumannDctSolver::solve(const Image<float>& b, Image<float>* u) {
     advise_huge_pages(plans.data.get(), n * sizeof(float));
     plans.forward = plan_r2r(w, h, plans.data.get(), FFTW_REDFT10);
     plans.inverse = plan_r2r(w, h, plans.data.get(), FFTW_REDFT01);
-    // REDFT10 followed by REDFT01 multiplies by 2w · 2h; fold that into the eigenvalue division.
-    const double pi = std::numbers::pi;
-    plans.inverse_eigenvalue.resize(n);
-    for (int l = 0; l < h; ++l)
-      for (int k = 0; k < w; ++k) {
-        const double eigenvalue = 4.0 - 2.0 * std::cos(pi * k / w) - 2.0 * std::cos(pi * l / h);
-        plans.inverse_eigenvalue[size_t(l) * size_t(w) + size_t(k)] =
-            k + l > 0 ? float(1.0 / (4.0 * double(w) * double(h) * eigenvalue)) : 0.0f;
-      }
+    // REDFT10 followed by REDFT01 multiplies by 2w · 2h; fold that into the eigenvalues.
+    const double pi = std::numbers::pi, gain = 4.0 * double(w) * double(h);
+    const auto eigenvalues = [&](int count, std::vector<float>* out) {
+      out->resize(size_t(count));
+      for (int k = 0; k < count; ++k) (*out)[size_t(k)] = float(gain * (2.0 - 2.0 * std::cos(pi * k / count)));
+    };
+    eigenvalues(w, &plans.eigenvalue_x);
+    eigenvalues(h, &plans.eigenvalue_y);
     plans.w = w;
     plans.h = h;
   }
   float* data = plans.data.get();
   std::copy(b.pixels.begin(), b.pixels.end(), data);
   fftwf_execute(plans.forward.get());
-  for (size_t p = 0; p < n; ++p) data[p] *= plans.inverse_eigenvalue[p];
+  for (int l = 0; l < h; ++l) {
+    float* row = data + size_t(l) * size_t(w);
+    const float ey = plans.eigenvalue_y[size_t(l)];
+    const float* ex = plans.eigenvalue_x.data();
+    for (int k = l == 0 ? 1 : 0; k < w; ++k) row[k] /= ex[k] + ey;
+  }
+  data[0] = 0.0f;  // the constant part (λ = 0): u has mean 0
   fftwf_execute(plans.inverse.get());
   u->reset(w, h, 0.0f);
   std::copy(data, data + n, u->pixels.begin());

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/parallel.h"
 
 namespace relievo {
 
@@ -93,49 +94,111 @@ std::vector<float> gaussian_weights(float sigma) {
   return weights;
 }
 
-// One separable pass of the weights over rows (horizontal) or columns, of two images at once; taps beyond
-// the ends of a line have zero weight.
-void blur_pass(const std::vector<float>& weights, bool horizontal, Image<float>* a, Image<float>* b) {
-  const int w = a->width, h = a->height, radius = int(weights.size()) - 1;
-  const int n = horizontal ? w : h, lines = horizontal ? h : w;
-  std::vector<float> line_a(static_cast<size_t>(n)), line_b(static_cast<size_t>(n));
-  for (int line = 0; line < lines; ++line) {
-    const auto at = [&](int k) { return horizontal ? a->index(k, line) : a->index(line, k); };
-    for (int k = 0; k < n; ++k) {
-      line_a[size_t(k)] = a->pixels[at(k)];
-      line_b[size_t(k)] = b->pixels[at(k)];
-    }
-    for (int k = 0; k < n; ++k) {
-      float sum_a = 0.0f, sum_b = 0.0f;
-      for (int t = std::max(-radius, -k); t <= std::min(radius, n - 1 - k); ++t) {
-        const float weight = weights[size_t(std::abs(t))];
-        sum_a += weight * line_a[size_t(k + t)];
-        sum_b += weight * line_b[size_t(k + t)];
-      }
-      a->pixels[at(k)] = sum_a;
-      b->pixels[at(k)] = sum_b;
-    }
+// The rows and columns [i0, i1) × [j0, j1) that hold the non-zero pixels of a mask; i0 = i1 when none.
+struct Box {
+  int i0 = 0, i1 = 0, j0 = 0, j1 = 0;
+};
+
+Box mask_box(const Image<uint8_t>& mask) {
+  Box box{mask.width, 0, mask.height, 0};
+  for (int j = 0; j < mask.height; ++j) {
+    const uint8_t* row = &mask.pixels[mask.index(0, j)];
+    int first = 0, last = mask.width - 1;
+    while (first < mask.width && !row[first]) ++first;
+    if (first == mask.width) continue;
+    while (!row[last]) --last;
+    box = {std::min(box.i0, first), std::max(box.i1, last + 1), std::min(box.j0, j), j + 1};
   }
+  if (box.i1 <= box.i0) box = Box{};
+  return box;
+}
+
+// Rows per work item of the blur's passes.
+constexpr int kBlurRows = 32;
+
+// The horizontal pass over the box: rows[r + j − j0] (width i1 − i0) takes Σ_t w_|t| · m·v at column i + t
+// for values (sums) and masks (weights). Each sum adds its taps in the order t = −r … r; the zero taps
+// beyond the box or the image add exact zeros, so every sum equals the one over the image's own pixels.
+void horizontal_pass(const Image<float>& values, const Image<uint8_t>& mask, const std::vector<float>& weights,
+                     const Box& box, unsigned threads, Image<float>* sums, Image<float>* counts) {
+  const int r = int(weights.size()) - 1, n = box.i1 - box.i0;
+  const int rows = box.j1 - box.j0, items = (rows + kBlurRows - 1) / kBlurRows;
+  parallel_for(size_t(items), threads, [&](size_t item) {
+    std::vector<float> line_v(size_t(n + 2 * r), 0.0f), line_m(size_t(n + 2 * r), 0.0f);
+    const int last = std::min(rows, (int(item) + 1) * kBlurRows);
+    for (int row = int(item) * kBlurRows; row < last; ++row) {
+      const int j = box.j0 + row;
+      for (int k = 0; k < n; ++k) {
+        const size_t p = values.index(box.i0 + k, j);
+        const bool in = mask.pixels[p] != 0;
+        line_v[size_t(r + k)] = in ? values.pixels[p] : 0.0f;
+        line_m[size_t(r + k)] = in ? 1.0f : 0.0f;
+      }
+      float* out_v = &sums->pixels[sums->index(0, r + row)];
+      float* out_m = &counts->pixels[counts->index(0, r + row)];
+      for (int t = -r; t <= r; ++t) {
+        const float w = weights[size_t(std::abs(t))];
+        const float* in_v = line_v.data() + r + t;
+        const float* in_m = line_m.data() + r + t;
+        for (int k = 0; k < n; ++k) {
+          out_v[k] += w * in_v[k];
+          out_m[k] += w * in_m[k];
+        }
+      }
+    }
+  });
+}
+
+// The vertical pass over the horizontal sums (r zero rows above and below the box) and the division, into
+// the box of `result`: Σ w·m·v / Σ w·m where the mask is set and the weight is positive, 0 elsewhere.
+void vertical_pass(const Image<float>& sums, const Image<float>& counts, const Image<uint8_t>& mask,
+                   const std::vector<float>& weights, const Box& box, unsigned threads, Image<float>* result) {
+  const int r = int(weights.size()) - 1, n = box.i1 - box.i0;
+  const int rows = box.j1 - box.j0, items = (rows + kBlurRows - 1) / kBlurRows;
+  parallel_for(size_t(items), threads, [&](size_t item) {
+    std::vector<float> acc_v(static_cast<size_t>(n)), acc_m(static_cast<size_t>(n));
+    const int last = std::min(rows, (int(item) + 1) * kBlurRows);
+    for (int row = int(item) * kBlurRows; row < last; ++row) {
+      std::fill(acc_v.begin(), acc_v.end(), 0.0f);
+      std::fill(acc_m.begin(), acc_m.end(), 0.0f);
+      for (int t = -r; t <= r; ++t) {
+        const float w = weights[size_t(std::abs(t))];
+        const float* in_v = &sums.pixels[sums.index(0, r + row + t)];
+        const float* in_m = &counts.pixels[counts.index(0, r + row + t)];
+        for (int k = 0; k < n; ++k) {
+          acc_v[size_t(k)] += w * in_v[k];
+          acc_m[size_t(k)] += w * in_m[k];
+        }
+      }
+      const int j = box.j0 + row;
+      for (int k = 0; k < n; ++k) {
+        const size_t p = mask.index(box.i0 + k, j);
+        result->pixels[p] = mask.pixels[p] && acc_m[size_t(k)] > 0.0f ? acc_v[size_t(k)] / acc_m[size_t(k)] : 0.0f;
+      }
+    }
+  });
 }
 
 }  // namespace
 
-Image<float> masked_gaussian_blur(const Image<float>& values, const Image<uint8_t>& mask,
-                                  float sigma_pixels) {
-  Image<float> weighted(values.width, values.height, 0.0f), weight(values.width, values.height, 0.0f);
-  for (size_t p = 0; p < values.pixels.size(); ++p) {
-    if (!mask.pixels[p]) continue;
-    weighted.pixels[p] = values.pixels[p];
-    weight.pixels[p] = 1.0f;
+Image<float> masked_gaussian_blur(const Image<float>& values, const Image<uint8_t>& mask, float sigma_pixels,
+                                  unsigned threads) {
+  Image<float> result(values.width, values.height, 0.0f);
+  if (!(sigma_pixels > 0.0f)) {
+    for (size_t p = 0; p < values.pixels.size(); ++p)
+      if (mask.pixels[p]) result.pixels[p] = values.pixels[p];
+    return result;
   }
-  if (!(sigma_pixels > 0.0f)) return weighted;
+  // Only the box around the masked pixels can hold a non-zero result; outside it the input is zero, so
+  // the passes run over the box alone (the horizontal sums with r rows of zeros above and below it).
+  const Box box = mask_box(mask);
+  if (box.i1 == box.i0) return result;
   const std::vector<float> weights = gaussian_weights(sigma_pixels);
-  blur_pass(weights, true, &weighted, &weight);
-  blur_pass(weights, false, &weighted, &weight);
-  for (size_t p = 0; p < values.pixels.size(); ++p)
-    weighted.pixels[p] =
-        mask.pixels[p] && weight.pixels[p] > 0.0f ? weighted.pixels[p] / weight.pixels[p] : 0.0f;
-  return weighted;
+  const int r = int(weights.size()) - 1;
+  Image<float> sums(box.i1 - box.i0, box.j1 - box.j0 + 2 * r, 0.0f), counts(sums.width, sums.height, 0.0f);
+  horizontal_pass(values, mask, weights, box, threads, &sums, &counts);
+  vertical_pass(sums, counts, mask, weights, box, threads, &result);
+  return result;
 }
 
 void unsharp_gradients(float amount, float sigma_pixels, GradientField* field) {

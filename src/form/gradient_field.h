@@ -64,7 +64,10 @@ void unsharp_gradients(float amount, float sigma_pixels, GradientField* field);
 
 /// Normalised Gaussian blur: Σ w·m·v / Σ w·m over the pixels where mask is non-zero, with w a Gaussian of
 /// standard deviation sigma_pixels (truncated at 3σ). 0 where the mask is 0 or no masked pixel lies
-/// within reach. sigma_pixels <= 0 returns the masked values.
-Image<float> masked_gaussian_blur(const Image<float>& values, const Image<uint8_t>& mask, float sigma_pixels);
+/// within reach. sigma_pixels <= 0 returns the masked values. Separable: a horizontal then a vertical pass
+/// over the box around the masked pixels, each tap sum in the order −r … r. Runs on up to `threads`
+/// threads (0 = default_thread_count()); the result does not depend on their number.
+Image<float> masked_gaussian_blur(const Image<float>& values, const Image<uint8_t>& mask, float sigma_pixels,
+                                  unsigned threads = 0);
 
 }  // namespace relievo

@@ -26,6 +26,13 @@ constexpr int kCoarsestSweeps = 16;
 constexpr size_t kMaxLevels = 32;
 // Red-black sweeps before and after the coarse correction.
 constexpr int kSmoothingSweeps = 2;
+// The DCT initial guess is solved on a grid this many times coarser per side when the model leaves some
+// background (the conjugate gradients then remove the fine error the coarse guess lacks, which the
+// multigrid smoother does in few iterations), and on the pixel grid when it covers everything (the DCT
+// solution is then the answer). 4 would leave more for the conjugate gradients than it saves.
+constexpr int kGuessCoarsening = 2;
+// Grids with a shorter side below this get their guess on the pixel grid.
+constexpr int kCoarseGuessMinSide = 64;
 
 // Makes *v n zeros, keeping its storage when large enough; new storage is advised as huge pages (every
 // buffer here is written all over at once, and first-touch page faults would cost more than the solve).
@@ -255,6 +262,50 @@ bool shift_to_background(const Image<uint8_t>& covered, Image<float>* u) {
   return has_background;
 }
 
+// b summed over the f × f blocks of the grid: the right-hand side of the same Poisson problem on the grid
+// f times coarser (its 5-point operator is f² times the fine one on smooth functions).
+void coarsen_rhs(const Image<float>& b, int f, Image<float>* coarse) {
+  coarse->reset((b.width + f - 1) / f, (b.height + f - 1) / f, 0.0f);
+  for (int j = 0; j < b.height; ++j) {
+    const float* row = &b.pixels[b.index(0, j)];
+    float* to = &coarse->pixels[coarse->index(0, j / f)];
+    for (int i = 0; i < b.width; ++i) to[i / f] += row[i];
+  }
+}
+
+// Bilinear interpolation of the cell-centred coarse solution at the pixel centres (pixel i sits at coarse
+// position (i + ½) / f − ½), clamped at the border.
+void interpolate_guess(const Image<float>& coarse, int f, Image<float>* u) {
+  const auto taps = [f](int n, int coarse_n, std::vector<int>* lo, std::vector<float>* weight) {
+    lo->resize(size_t(n));
+    weight->resize(size_t(n));
+    for (int i = 0; i < n; ++i) {
+      const float x = std::clamp((float(i) + 0.5f) / float(f) - 0.5f, 0.0f, float(coarse_n - 1));
+      const int x0 = std::min(int(x), std::max(coarse_n - 2, 0));
+      (*lo)[size_t(i)] = x0;
+      (*weight)[size_t(i)] = x - float(x0);
+    }
+  };
+  std::vector<int> x0, y0;
+  std::vector<float> wx, wy;
+  taps(u->width, coarse.width, &x0, &wx);
+  taps(u->height, coarse.height, &y0, &wy);
+  const int step_x = coarse.width > 1 ? 1 : 0;
+  const size_t step_y = coarse.height > 1 ? size_t(coarse.width) : 0;
+  for (int j = 0; j < u->height; ++j) {
+    const float* top = &coarse.pixels[coarse.index(0, y0[size_t(j)])];
+    const float* bottom = top + step_y;
+    const float v = wy[size_t(j)];
+    float* out = &u->pixels[u->index(0, j)];
+    for (int i = 0; i < u->width; ++i) {
+      const int k = x0[size_t(i)];
+      const float a = top[k] + (top[k + step_x] - top[k]) * wx[size_t(i)];
+      const float c = bottom[k] + (bottom[k + step_x] - bottom[k]) * wx[size_t(i)];
+      out[i] = a + (c - a) * v;
+    }
+  }
+}
+
 struct CgOutcome {
   int iterations = 0;
   double residual = 0.0;
@@ -265,7 +316,7 @@ struct CgOutcome {
 // Everything a solve allocates, kept for the next one.
 struct PoissonSolver::Workspace {
   NeumannDctSolver dct;
-  Image<float> b;
+  Image<float> b, coarse_b, coarse_u;
   Hierarchy hierarchy;
   std::vector<float> x, p, q;  // padded like level 0: solution, search direction, A p
 };
@@ -355,7 +406,15 @@ void PoissonSolver::integrate(const Image<float>& gx, const Image<float>& gy, co
     out.converged = true;
     return;
   }
-  ws.dct.solve(ws.b, &h);
+  const bool any_background = std::find(covered.pixels.begin(), covered.pixels.end(), 0) != covered.pixels.end();
+  if (any_background && std::min(gx.width, gx.height) >= kCoarseGuessMinSide) {
+    coarsen_rhs(ws.b, kGuessCoarsening, &ws.coarse_b);
+    ws.dct.solve(ws.coarse_b, &ws.coarse_u);
+    h.reset(gx.width, gx.height, 0.0f);
+    interpolate_guess(ws.coarse_u, kGuessCoarsening, &h);
+  } else {
+    ws.dct.solve(ws.b, &h);
+  }
   const bool has_background = shift_to_background(covered, &h);
   out.dct_ms = clock.lap_ms();
   if (!has_background) {

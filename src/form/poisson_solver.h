@@ -11,17 +11,20 @@
 //
 // Solver:
 //   1. Initial guess (dct_poisson.h): the same least-squares problem on the whole rectangle — the masked
-//      field is zero off the model, so its divergence is too — solved exactly by one DCT-II / DCT-III
-//      pair (FFTW). That solution is right up to a harmonic correction fixed by the background; shifting
-//      it so the mean over the ring of background pixels around the model is 0 takes out the largest
-//      part, the constant one.
+//      field is zero off the model, so its divergence is too — solved by one DCT-II / DCT-III pair
+//      (FFTW) on the grid two times coarser per side (b summed over 2×2 blocks, the solution bilinearly
+//      interpolated back), a quarter of the transform's cost; the fine detail it lacks is what the
+//      multigrid smoother removes first. That solution is right up to a harmonic correction fixed by the
+//      background; shifting it so the mean over the ring of background pixels around the model is 0
+//      takes out the largest part, the constant one. Grids with a side under 64 pixels take the guess on
+//      the pixel grid itself.
 //   2. Conjugate gradients on the Dirichlet system, preconditioned by one symmetric geometric multigrid
 //      V-cycle (red-black Gauss-Seidel, 2×2 cell-centred coarsening where a coarse cell is active when
 //      all of its pixels are covered, piecewise-constant transfers, rediscretised coarse operators).
 //      The V-cycle removes the smooth error that the boundary correction is made of in a few iterations,
 //      whatever the shape of the covered region; the DCT guess leaves little for it to remove.
-//   When no pixel is uncovered the system is singular (pure Neumann): the DCT solution is then exact and
-//   is returned shifted so its minimum is 0.
+//   When no pixel is uncovered the system is singular (pure Neumann): the DCT solution on the pixel grid is
+//   then exact and is returned shifted so its minimum is 0.
 #pragma once
 
 #include <cstdint>

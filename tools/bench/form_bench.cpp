@@ -1,14 +1,22 @@
 // Form benchmarks: the bas-relief form base (gradients, compression, DCT guess, multigrid-preconditioned
 // conjugate gradients) of a synthetic sphere-and-box canvas at 512² and 1024², reusing memory and from
 // scratch, and its parts at 1024².
-// Single-threaded. Run with --benchmark_repetitions=5 --benchmark_report_aggregates_only=true.
+// The Spot benchmarks take the canvas `relievo generate models/spot-textured/spot_painted.obj --style clay`
+// renders at 1024² and time what that command's form and agreement stages do.
+// Run with --benchmark_repetitions=5 --benchmark_report_aggregates_only=true.
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
+#include <memory>
+
+#include "canvas/render_canvas.h"
+#include "export/generate_params.h"
 #include "form/dct_poisson.h"
 #include "form/form_agreement.h"
 #include "form/form_base.h"
 #include "form/form_shapes.h"
 #include "form/gradient_field.h"
+#include "mesh/load.h"
 
 namespace relievo {
 namespace {
@@ -78,7 +86,50 @@ void BM_FormAgreement1024(benchmark::State& state) {
   for (auto _ : state)
     benchmark::DoNotOptimize(form_agreement(height, scene.depth, scene.object_id).spearman);
 }
-BENCHMARK(BM_FormAgreement1024)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FormAgreement1024)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+
+// The clay canvas of the default model (textured Spot) at 1024², rendered once.
+const Canvas& spot_canvas() {
+  static std::unique_ptr<CanvasResult> canvas;
+  if (!canvas) {
+    const GenerateParams params = style_preset(Style::clay);
+    const LoadedMesh model =
+        load_mesh(std::filesystem::path(RELIEVO_SOURCE_DIR) / "models" / "spot-textured" / "spot_painted.obj");
+    canvas = std::make_unique<CanvasResult>(render_canvas(model.mesh, params.canvas));
+  }
+  return canvas->canvas;
+}
+
+// The clay form of Spot from scratch, as the pipeline's form stage computes it.
+void BM_FormBaseSpot1024(benchmark::State& state) {
+  const Canvas& canvas = spot_canvas();
+  const FormParams params = form_defaults("clay");
+  FormReport report;
+  for (auto _ : state) {
+    FormResult result = form_base(canvas, params);
+    benchmark::DoNotOptimize(result.height.pixels.data());
+    report = result.report;
+  }
+  state.counters["iterations"] = report.iterations;
+  state.counters["gradient_ms"] = report.gradient_ms;
+  state.counters["dct_ms"] = report.dct_ms;
+  state.counters["solve_ms"] = report.solve_ms;
+}
+BENCHMARK(BM_FormBaseSpot1024)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+
+// The agreement of Spot's clay form with its canvas (what the pipeline scores after baking).
+void BM_FormAgreementSpot1024(benchmark::State& state) {
+  const Canvas& canvas = spot_canvas();
+  const Image<float> height = form_base(canvas, form_defaults("clay")).height;
+  Agreement agreement;
+  for (auto _ : state) {
+    agreement = form_agreement(height, canvas.depth, canvas.object_id);
+    benchmark::DoNotOptimize(agreement.spearman);
+  }
+  state.counters["cosine"] = agreement.gradient_cosine;
+  state.counters["spearman"] = agreement.spearman;
+}
+BENCHMARK(BM_FormAgreementSpot1024)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
 }  // namespace
 }  // namespace relievo
