@@ -20,6 +20,8 @@ Preview render_preview(const ReliefMaps& maps, const Material& material, const P
       maps.albedo.height != maps.height.height)
     throw InputError("preview", "empty or mis-sized relief maps");
   if (params.shadow_max < 1) throw InputError("preview", "shadow_max must be at least 1");
+  if (!std::isfinite(params.light_size) || params.light_size < 0.0f)
+    throw InputError("preview", "light_size must be a finite number >= 0");
   const int w = maps.height.width, h = maps.height.height;
 
   // The decoded heights (what a float height texture holds) and the sRGB decoding table.
@@ -33,7 +35,7 @@ Preview render_preview(const ReliefMaps& maps, const Material& material, const P
   for (int v = 0; v < 256; ++v) decode[size_t(v)] = srgb_decode(float(v) / 255.0f);
 
   const float cell = maps.cell, aspect = maps.aspect;
-  const ShadowMarcher marcher(heights, cell, aspect, top);
+  const ShadowMarcher marcher(heights, cell, aspect, top, params.self_shadowing ? params.light_size : 0.0f);
   const glm::vec3 view(0.0f, 0.0f, 1.0f);
 
   Preview preview;

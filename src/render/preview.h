@@ -20,6 +20,10 @@ struct PreviewParams {
   glm::vec3 light{-0.1f, 1.0f, 0.6f};  ///< point light, relief space (canvas width = 1; z above the canvas)
   bool self_shadowing = true;          ///< ray march toward the light (shading.h, formula 2)
   int shadow_max = 256;                ///< upper bound of shadow-march steps, ≥ 1 (the viewer's loop limit)
+  float light_size = 0.08f;            ///< the light's angular radius as a slope (tan, ≥ 0): occluders are
+                                       ///< low-passed over their penumbra (shading.h, formula 2b), so the
+                                       ///< shadow of a smooth rim stays smooth whatever strokes lie on it;
+                                       ///< 0 = a point light (formula 2, as the viewer draws)
 };
 
 struct PreviewReport {
@@ -33,7 +37,7 @@ struct Preview {
 };
 
 /// Renders the preview. Deterministic; parallel over rows.
-/// @throws InputError when the maps are empty or shadow_max < 1.
+/// @throws InputError when the maps are empty, shadow_max < 1 or light_size is negative or not finite.
 Preview render_preview(const ReliefMaps& maps, const Material& material, const PreviewParams& params = {});
 
 /// The relief-space light position for an offset from the canvas centre (0.5, aspect / 2, 0), in canvas

@@ -1,9 +1,17 @@
 // ShadowMarcher: render/shading.h formula 2 (the self-shadowing march toward a point light) on a decoded
 // height map, fast: samples are stepped in texel space on a border-padded copy of the map (no clamping
-// per tap), and a grid of tile maxima lets the march skip, a tile at a time, samples whose ray height
+// per tap), and a grid of tile bounds lets the march skip, a tile at a time, samples whose ray height
 // already clears the highest texel their bilinear footprint can reach. Skipped samples could never
 // register a hit (the ray only rises toward the light), so visibility() equals visibility_plain(),
 // sample for sample; both evaluate formula 2 (up to float rounding in where a sample lands).
+//
+// A light of size (formula 2b in shading.h): with light_size > 0 an occluder at horizontal distance s
+// from the shaded point is tested against the height low-passed over about light_size · s texels, the
+// penumbra a light of that angular radius throws there. The low-passed heights come from a pyramid of
+// the map (each level the previous one filtered with [1 3 3 1] / 8 and halved), interpolated between
+// the two levels around log2(light_size · s). Near the point the heights are the map's own, so small
+// strokes still shade their neighbours; far away the shadow follows the relief's smooth shape instead
+// of every stroke on its rim.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -15,12 +23,14 @@ namespace relievo {
 
 class ShadowMarcher {
  public:
-  /// @param heights  decoded heights, relief units, texel (i, j) centred at relief ((i + ½)·cell, aspect − (j
-  /// + ½)·cell)
-  /// @param top      the largest height (formula 2's `top`)
-  ShadowMarcher(const Image<float>& heights, float cell, float aspect, float top);
+  /// @param heights     decoded heights, relief units, texel (i, j) centred at relief ((i + ½)·cell,
+  ///                    aspect − (j + ½)·cell)
+  /// @param top         the largest height (formula 2's `top`)
+  /// @param light_size  the light's angular radius as a slope (tan), ≥ 0; 0 = a point light, formula 2
+  ///                    exactly
+  ShadowMarcher(const Image<float>& heights, float cell, float aspect, float top, float light_size = 0.0f);
 
-  /// 1 lit, 0 shadowed: formula 2 for surface point p (relief space) and a point light.
+  /// 1 lit, 0 shadowed: formula 2 (2b with a light size) for surface point p (relief space) and a light.
   float visibility(glm::vec3 p, glm::vec3 light, int shadow_max) const;
   /// The same without the tile skips: every sample evaluated (the reference for tests).
   float visibility_plain(glm::vec3 p, glm::vec3 light, int shadow_max) const;
@@ -28,18 +38,34 @@ class ShadowMarcher {
   /// The bilinear, border-clamped height at a continuous texel position (texel (i, j) centred at i + ½, j +
   /// ½).
   float height_at_texel(glm::vec2 t) const;
+  /// The occluder height the march tests at texel position t for a sample s texels (horizontally) away
+  /// from the shaded point: height_at_texel(t) when light_size · s ≤ 1, the low-passed height beyond.
+  float occluder_height(glm::vec2 t, float s) const;
 
  private:
+  // One level of the pyramid: level ℓ has texels 2^ℓ map texels wide.
+  struct Level {
+    int width = 0, height = 0;
+    float inverse_scale = 1.0f;  ///< 2^−ℓ
+    std::vector<float> padded;   ///< (width + 3) × (height + 3): the level, its border repeated once
+                                 ///< before and twice after
+    std::vector<float> bound;    ///< per map tile: the most a sample of this level or a coarser one can
+                                 ///< read from a position within one texel of the tile
+  };
+
   template <bool kSkip>
   float march(glm::vec3 p, glm::vec3 light, int shadow_max) const;
+  // The level (0 … levels − 1, fractional) for a sample s texels away.
+  float level_at(float s) const;
+  float level_height(const Level& level, glm::vec2 t) const;
+  void add_bounds();
 
-  static constexpr int kTile = 8;  ///< texels per tile side
+  static constexpr int kTile = 8;       ///< map texels per tile side
+  static constexpr int kMaxLevels = 7;  ///< penumbrae up to 64 texels wide
   int width_ = 0, height_ = 0;
-  float cell_, aspect_, top_;
-  std::vector<float> padded_;  ///< (width + 3) × (height + 3): the map, its border repeated once before and twice after
+  float cell_, aspect_, top_, light_size_;
   int tiles_x_ = 0, tiles_y_ = 0;
-  std::vector<float>
-      tile_max_;  ///< over each tile grown by 2 texels on every side (bilinear footprint + slack)
+  std::vector<Level> levels_;  ///< level 0 is the map; one level when light_size is 0
 };
 
 }  // namespace relievo

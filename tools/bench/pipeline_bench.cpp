@@ -90,16 +90,29 @@ void BM_Bake(benchmark::State& state) {
 }
 BENCHMARK(BM_Bake)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_Preview(benchmark::State& state, Style style) {
+// The preview with the default light size (penumbra-filtered occluders) and with a point light; process
+// CPU time, as the preview runs on every core.
+void BM_Preview(benchmark::State& state, Style style, float light_size) {
   const Fixture& f = fixture(style);
   PreviewParams params;
   params.light = light_from_offset(f.params.light_offset, f.maps.aspect);
+  params.light_size = light_size;
   for (auto _ : state)
     benchmark::DoNotOptimize(
         render_preview(f.maps, f.params.material.shading, params).report.shadowed_pixels);
 }
-BENCHMARK_CAPTURE(BM_Preview, oil, Style::oil)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Preview, clay, Style::clay)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Preview, oil, Style::oil, PreviewParams{}.light_size)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(BM_Preview, clay, Style::clay, PreviewParams{}.light_size)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(BM_Preview, oil_point_light, Style::oil, 0.0f)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(BM_Preview, clay_point_light, Style::clay, 0.0f)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
 
 void BM_OutlineRender(benchmark::State& state) {
   const Fixture& f = fixture(Style::oil);
