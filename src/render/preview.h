@@ -20,7 +20,7 @@ struct PreviewParams {
   glm::vec3 light{-0.1f, 1.0f, 0.6f};  ///< point light, relief space (canvas width = 1; z above the canvas)
   bool self_shadowing = true;          ///< ray march toward the light (shading.h, formula 2)
   int shadow_max = 256;                ///< upper bound of shadow-march steps, ≥ 1 (the viewer's loop limit)
-  float light_size = 0.08f;            ///< the light's angular radius as a slope (tan, ≥ 0): occluders are
+  float light_size = 0.12f;            ///< the light's angular radius as a slope (tan, ≥ 0): occluders are
                                        ///< low-passed over their penumbra (shading.h, formula 2b), so the
                                        ///< shadow of a smooth rim stays smooth whatever strokes lie on it;
                                        ///< 0 = a point light (formula 2, as the viewer draws)

@@ -77,6 +77,7 @@ TEST(ReliefScreenshot, MatchesTheCpuPreviewOnLitPixels) {
     const glm::vec3 offset(-0.5f, 0.3f, 0.35f);
     PreviewParams params;
     params.light = light_from_offset(offset, maps.aspect);
+    params.light_size = 0.0f;  // the viewer draws formula 2, a point light
     const Material material = material_preset(style).shading;
     const Preview preview = render_preview(maps, material, params);
     write_png(folder / "preview.png", preview.image);
