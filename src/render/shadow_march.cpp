@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 namespace relievo {
@@ -65,8 +67,7 @@ ShadowMarcher::ShadowMarcher(const Image<float>& heights, float cell, float aspe
 
 void ShadowMarcher::add_bounds() {
   const size_t tiles = size_t(tiles_x_) * size_t(tiles_y_);
-  for (size_t l = levels_.size(); l-- > 0;) {
-    Level& level = levels_[l];
+  for (Level& level : levels_) {
     const size_t pw = size_t(level.width + 3);
     // A sample within one map texel of tile (tx, ty) lies in [tx·kTile − 1, (tx + 1)·kTile + 1] (map
     // texels) and reads the level texels x0 = ⌊t / 2^ℓ − ½⌋ and x0 + 1, clamped to the level.
@@ -82,19 +83,32 @@ void ShadowMarcher::add_bounds() {
         int x0, x1, y0, y1;
         range(tx, level.width, &x0, &x1);
         range(ty, level.height, &y0, &y1);
-        float m = l + 1 < levels_.size() ? levels_[l + 1].bound[size_t(ty) * size_t(tiles_x_) + size_t(tx)]
-                                         : -std::numeric_limits<float>::infinity();
+        float m = -std::numeric_limits<float>::infinity();
         for (int y = y0; y <= y1; ++y)
           for (int x = x0; x <= x1; ++x) m = std::max(m, level.padded[size_t(y + 1) * pw + size_t(x + 1)]);
         level.bound[size_t(ty) * size_t(tiles_x_) + size_t(tx)] = m;
       }
   }
+  for (size_t l = levels_.size() - 1; l-- > 0;)
+    for (size_t k = 0; k < tiles; ++k) levels_[l].bound[k] = std::max(levels_[l].bound[k], levels_[l + 1].bound[k]);
+}
+
+float ShadowMarcher::bound(int tx, int ty, float level) const {
+  return levels_[size_t(level)].bound[size_t(ty) * size_t(tiles_x_) + size_t(tx)];
 }
 
 float ShadowMarcher::level_at(float s) const {
   const float radius = light_size_ * s;
   if (!(radius > 1.0f)) return 0.0f;
-  return std::min(std::log2(radius), float(levels_.size() - 1));
+  // log2 interpolated linearly between powers of two: for 2^ℓ ≤ radius < 2^(ℓ+1), ℓ + radius / 2^ℓ − 1,
+  // read off the float's exponent and mantissa.
+  uint32_t bits;
+  std::memcpy(&bits, &radius, sizeof bits);
+  const int exponent = int(bits >> 23) - 127;  // radius > 1: a normal positive float
+  const uint32_t mantissa_bits = (bits & 0x007fffffu) | 0x3f800000u;
+  float mantissa;
+  std::memcpy(&mantissa, &mantissa_bits, sizeof mantissa);
+  return std::min(float(exponent) + (mantissa - 1.0f), float(levels_.size() - 1));
 }
 
 float ShadowMarcher::level_height(const Level& level, glm::vec2 texel) const {
@@ -114,7 +128,10 @@ float ShadowMarcher::level_height(const Level& level, glm::vec2 texel) const {
 }
 
 float ShadowMarcher::occluder_height(glm::vec2 t, float s) const {
-  const float level = level_at(s);
+  return height_at_level(t, level_at(s));
+}
+
+float ShadowMarcher::height_at_level(glm::vec2 t, float level) const {
   const int l = int(level);
   const float h = level_height(levels_[size_t(l)], t);
   const float blend = level - float(l);
@@ -144,14 +161,13 @@ float ShadowMarcher::march(glm::vec3 p, glm::vec3 light, int shadow_max) const {
     const float f = float(i) * inverse_steps;
     const glm::vec2 t = p_t + f * d_t;
     const float z = p.z + f * d.z;
+    const float level = sized ? level_at(f * reach) : 0.0f;
     if constexpr (kSkip) {
       // Tile of the sample (truncation is floor here: negative positions clamp to tile 0 anyway).
       constexpr float kInverseTile = 1.0f / float(kTile);
       const int tx = t.x <= 0.0f ? 0 : std::min(int(t.x * kInverseTile), tiles_x_ - 1);
       const int ty = t.y <= 0.0f ? 0 : std::min(int(t.y * kInverseTile), tiles_y_ - 1);
-      // The bound of this sample's level covers every coarser one, which later samples use.
-      const size_t level = sized ? size_t(level_at(f * reach)) : 0;
-      if (z >= levels_[level].bound[size_t(ty) * size_t(tiles_x_) + size_t(tx)] - bias) {
+      if (z >= bound(tx, ty, level) - bias) {
         // No sample can hit while the ray stays within a texel of this tile: a sample there reads only
         // texels the tile's bound covers, and the ray only rises. Border tiles reach out to infinity, where clamped lookups read them. Jump past that box.
         const float lo_x = tx == 0 ? -far : float(tx * kTile) - 1.0f;
@@ -169,7 +185,7 @@ float ShadowMarcher::march(glm::vec3 p, glm::vec3 light, int shadow_max) const {
         continue;
       }
     }
-    if (z < (sized ? occluder_height(t, f * reach) : height_at_texel(t)) - bias) return 0.0f;
+    if (z < (sized ? height_at_level(t, level) : height_at_texel(t)) - bias) return 0.0f;
     ++i;
   }
   return 1.0f;

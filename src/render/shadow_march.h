@@ -9,7 +9,7 @@
 // from the shaded point is tested against the height low-passed over about light_size · s texels, the
 // penumbra a light of that angular radius throws there. The low-passed heights come from a pyramid of
 // the map (each level the previous one filtered with [1 3 3 1] / 8 and halved), interpolated between
-// the two levels around log2(light_size · s). Near the point the heights are the map's own, so small
+// the two levels around log2(light_size · s) (itself interpolated linearly between powers of two). Near the point the heights are the map's own, so small
 // strokes still shade their neighbours; far away the shadow follows the relief's smooth shape instead
 // of every stroke on its rim.
 #pragma once
@@ -50,18 +50,24 @@ class ShadowMarcher {
     std::vector<float> padded;   ///< (width + 3) × (height + 3): the level, its border repeated once
                                  ///< before and twice after
     std::vector<float> bound;    ///< per map tile: the most a sample of this level or a coarser one can
-                                 ///< read from a position within one texel of the tile
+                                 ///< read from a position within one texel of the tile (later samples of
+                                 ///< a march only use coarser levels)
   };
 
   template <bool kSkip>
   float march(glm::vec3 p, glm::vec3 light, int shadow_max) const;
   // The level (0 … levels − 1, fractional) for a sample s texels away.
   float level_at(float s) const;
+  // The most any sample from one at `level` (level_at of its distance) on, while within a texel of tile
+  // (tx, ty), can read.
+  float bound(int tx, int ty, float level) const;
+  // occluder_height at a level.
+  float height_at_level(glm::vec2 t, float level) const;
   float level_height(const Level& level, glm::vec2 t) const;
   void add_bounds();
 
   static constexpr int kTile = 8;       ///< map texels per tile side
-  static constexpr int kMaxLevels = 7;  ///< penumbrae up to 64 texels wide
+  static constexpr int kMaxLevels = 5;  ///< penumbrae up to 16 texels wide
   int width_ = 0, height_ = 0;
   float cell_, aspect_, top_, light_size_;
   int tiles_x_ = 0, tiles_y_ = 0;
