@@ -62,7 +62,7 @@ std::future<json> start_model_lane(const Mesh& model, const PipelineResult& run,
     write_outline_glb(folder / "outline.glb", model, outline_glb);
     ms["outline_glb"] = clock.lap_ms();
     const PlanarRender planar =
-        render_planar(run.strokes.strokes, run.width, run.height, planar_stage_params(params, params.planar));
+        render_planar(run.strokes.strokes, run.width, run.height, params.planar, params.seed);
     Image<Rgb8> image(run.width, run.height);
     for (size_t k = 0; k < image.pixels.size(); ++k) image.pixels[k] = to_srgb8(planar.color.pixels[k]);
     write_png(folder / "strokes.png", image);
@@ -208,6 +208,7 @@ json job_report(const fs::path& model_path, const LoadedMesh& loaded, const Pipe
                           {"form_error", lane.relief_glb.form_error},
                           {"bytes", lane.relief_glb.bytes}};
   if (!lane.solid.is_null()) report["solid"] = lane.solid;
+  if (run.palette.applied) report["palette"] = palette_report_json(params.palette, run.palette);
   report["parameters"] = params_to_json(params);
   return report;
 }
@@ -218,11 +219,12 @@ std::string relievo_version() {
   return RELIEVO_VERSION;
 }
 
-GenerateResult generate(const fs::path& model_path, const fs::path& folder, const GenerateParams& params_in,
+GenerateResult generate(const fs::path& model_path, const fs::path& folder, const GenerateParams& requested,
                         const GenerateOptions& options) {
-  check_params(params_in, "parameters");
-  GenerateParams params = params_in;
+  check_params(requested, "parameters");
+  GenerateParams params = requested;
   resolve_lengths(&params);
+  resolve_palette(&params.palette);  // a bad chart fails here, before any work
   if (folder.empty()) throw UsageError("the output folder must not be empty");
   Progress progress("generate", progress_wanted(options.quiet));
   StageTimer timer([&progress](const std::string& stage) { progress.stage(stage); });

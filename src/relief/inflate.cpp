@@ -122,8 +122,8 @@ void poisson_heights(const SpineMesh& spine, float ratio, const InflateParams& p
 }
 
 // Each vertex takes the colour of the footprint under it (the fallback when there is none).
-void paint_vertices(std::span<const Footprint> footprints, glm::vec3 fallback_color,
-                    const InflateParams& params, StrokeMesh* mesh) {
+void paint_vertices(std::span<const Footprint> footprints, glm::vec3 fallback_color, FootprintShape shape,
+                    StrokeMesh* mesh) {
   mesh->colors.resize(mesh->positions.size());
   if (footprints.empty()) {
     std::fill(mesh->colors.begin(), mesh->colors.end(), fallback_color);
@@ -133,7 +133,7 @@ void paint_vertices(std::span<const Footprint> footprints, glm::vec3 fallback_co
     // The footprint under each vertex also frames its brush marks (compose).
     mesh->footprint_of.resize(mesh->positions.size());
     for (size_t v = 0; v < mesh->positions.size(); ++v) {
-      const size_t under = footprint_under(footprints, glm::vec2(mesh->positions[v]), params.shape);
+      const size_t under = footprint_under(footprints, glm::vec2(mesh->positions[v]), shape);
       mesh->colors[v] = footprints[under].color;
       mesh->footprint_of[v] = uint8_t(std::min<size_t>(under, 255));
     }
@@ -144,7 +144,7 @@ void paint_vertices(std::span<const Footprint> footprints, glm::vec3 fallback_co
 }  // namespace
 
 InflateResult inflate(const SpineMesh& spine, std::span<const Footprint> footprints, glm::vec3 fallback_color,
-                      const InflateParams& params) {
+                      const InflateParams& params, FootprintShape shape) {
   InflateResult result;
   StrokeMesh& mesh = result.mesh;
   const size_t nv = spine.vertices.size();
@@ -182,7 +182,7 @@ InflateResult inflate(const SpineMesh& spine, std::span<const Footprint> footpri
   for (const glm::vec3& p : mesh.positions)
     result.report.height_max = std::max(result.report.height_max, p.z);
 
-  paint_vertices(footprints, fallback_color, params, &mesh);
+  paint_vertices(footprints, fallback_color, shape, &mesh);
   if (params.normals) mesh.normals = fast_vertex_normals(mesh.positions, mesh.triangles);
   return result;
 }

@@ -9,7 +9,7 @@
 
 namespace relievo {
 
-StrokeSet make_strokes(const Canvas& canvas, const StrokeParams& params) {
+StrokeSet make_strokes(const Canvas& canvas, const StrokeParams& params, uint64_t seed) {
   if (canvas.object_id.width != canvas.width || canvas.object_id.height != canvas.height ||
       canvas.detail.width != canvas.width || canvas.detail.height != canvas.height)
     throw InputError("canvas", "the object_id and detail layers must be " + std::to_string(canvas.width) + "x" +
@@ -17,17 +17,15 @@ StrokeSet make_strokes(const Canvas& canvas, const StrokeParams& params) {
   Image<uint8_t> mask(canvas.width, canvas.height, 0);
   for (size_t i = 0; i < mask.pixels.size(); ++i) mask.pixels[i] = canvas.object_id.pixels[i] != kBackground;
 
-  SamplerParams sampler = params.sampler;
-  sampler.seed = params.seed;
   StrokeSet set;
-  SampleResult samples = sample_poisson(canvas.detail, mask, sampler);
+  SampleResult samples = sample_poisson(canvas.detail, mask, params.sampler, seed);
   set.seeds = std::move(samples.seeds);
   ShapeResult shaped = shape_strokes(canvas, set.seeds, params.shape);
   set.strokes = std::move(shaped.strokes);
   // One key per stroke from its own stream, so a stroke's randomness does not depend on the others.
   for (size_t i = 0; i < set.strokes.size(); ++i) {
     Stroke& s = set.strokes[i];
-    s.key = Rng(params.seed, 0x7374726fu + i).next();
+    s.key = Rng(seed, 0x7374726fu + i).next();
     if ((s.key & 1u) && s.path_points >= 2) std::reverse(s.path.begin(), s.path.begin() + s.path_points);
   }
   MergeResult merged = merge_strokes(set.strokes, params.merge);

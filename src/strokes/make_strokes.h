@@ -16,12 +16,11 @@
 namespace relievo {
 
 struct StrokeParams {
-  SamplerParams sampler;  ///< its seed is replaced by `seed`
+  SamplerParams sampler;
   ShapeParams shape;
   MergeParams merge;
   StrokeColorParams colors;  ///< per-stroke colour jitter and its drift along a group
   int depth_layers = 6;      ///< depth bins of the painter's order (see assign_depth_layers); 1 = weight only
-  uint64_t seed = 1;      ///< the one random stream of the stage
 };
 
 struct StrokeReport {
@@ -48,8 +47,10 @@ struct StrokeSet {
 /// params.sampler.background_radius > 0) with radius from canvas.detail, shapes a stroke per seed and
 /// merges the strokes into groups. Each stroke gets a random key from the seed (which also picks the end
 /// its curved centre line starts from); colours are then jittered along the groups (jitter_stroke_colors)
-/// and the groups binned into depth layers (assign_depth_layers). Same canvas and params → same output.
+/// and the groups binned into depth layers (assign_depth_layers). Same canvas, params and seed → same
+/// output.
+/// @param seed  the stage's one random stream (the sampler's, the stroke keys, the colour jitter)
 /// @throws InputError when a canvas layer is missing or mis-sized, or any params are out of range.
-StrokeSet make_strokes(const Canvas& canvas, const StrokeParams& params = {});
+StrokeSet make_strokes(const Canvas& canvas, const StrokeParams& params = {}, uint64_t seed = 1);
 
 }  // namespace relievo

@@ -33,11 +33,10 @@ Painting paint_spot(Style style, int size) {
   resolve_lengths(&params);
   Painting p;
   const CanvasResult canvas = render_canvas(spot.mesh, params.canvas);
-  p.strokes = make_strokes(canvas.canvas, params.strokes);
+  p.strokes = make_strokes(canvas.canvas, params.strokes, params.seed);
   p.shapes = group_shape_stats(p.strokes.strokes, p.strokes.groups, size);
-  ReliefParams relief = params.relief;
-  relief.style = style;
-  const MeshingResult meshed = build_stroke_meshes(p.strokes.strokes, p.strokes.groups, size, size, relief);
+  const MeshingResult meshed =
+      build_stroke_meshes(p.strokes.strokes, p.strokes.groups, size, size, params.relief, style);
   const Relief composed = compose(meshed.meshes, {size, size}, params.compose);
   const ReliefMaps maps = bake(composed, params.bake);
   Image<float> height(maps.height.width, maps.height.height);
