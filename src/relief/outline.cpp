@@ -64,7 +64,8 @@ Mask rasterize(std::span<const Footprint> footprints, const OutlineParams& param
       }
       continue;
     }
-    visit(footprint_bounds(f, params.shape), reach, [&](glm::vec2 p) { return footprint_distance(f, p, params.shape); });
+    visit(footprint_bounds(f, params.shape), reach,
+          [&](glm::vec2 p) { return footprint_distance(f, p, params.shape); });
   }
   mask.inside = Image<float>(nx, ny);
   if (r <= 0.0f) {

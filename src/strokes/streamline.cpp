@@ -34,7 +34,8 @@ glm::vec2 aligned(const AxisField& field, glm::vec2 p, glm::vec2 heading) {
 }
 
 // Takes up to `budget` midpoint steps of length h; returns the steps taken.
-int advance(Side* side, int budget, float h, const Limits& limits, const AxisField& field, const StepTest& stays) {
+int advance(Side* side, int budget, float h, const Limits& limits, const AxisField& field,
+            const StepTest& stays) {
   int taken = 0;
   while (taken < budget && !side->ended) {
     const glm::vec2 a = aligned(field, side->position, side->heading);
@@ -68,8 +69,9 @@ Streamline trace_streamline(glm::vec2 seed, glm::vec2 axis, float length, const 
   const float h = std::max(0.0f, length) / float(params.steps);
   const float to_radians = std::numbers::pi_v<float> / 180.0f;
   // A bend of 180° is no limit (a little below −1, so rounding never ends a side on it).
-  const Limits limits{std::cos(params.max_turn_degrees * to_radians),
-                      params.max_bend_degrees >= 180.0f ? -1.5f : std::cos(params.max_bend_degrees * to_radians)};
+  const Limits limits{
+      std::cos(params.max_turn_degrees * to_radians),
+      params.max_bend_degrees >= 180.0f ? -1.5f : std::cos(params.max_bend_degrees * to_radians)};
   Side forward, backward;
   forward.position = backward.position = seed;
   forward.heading = forward.start = u;

@@ -146,8 +146,9 @@ TEST(Compose, LiftRadiusRestsAStrokeOnTheMeanOfTheGroovesBeneath) {
   // point does; and the mean of a dome (concave) over a disc lies below its centre value.
   const glm::vec2 c(0.5f, 0.5f);
   const float h1 = 0.01f;
-  const std::vector<StrokeMesh> meshes = {test::make_dome(c, 0.05f, 0.004f, glm::vec3(0, 0, 1), 8, 32, 1.0f, 1),
-                                          test::make_dome(c, 0.3f, h1, glm::vec3(1, 0, 0), 16, 64, 5.0f, 0)};
+  const std::vector<StrokeMesh> meshes = {
+      test::make_dome(c, 0.05f, 0.004f, glm::vec3(0, 0, 1), 8, 32, 1.0f, 1),
+      test::make_dome(c, 0.3f, h1, glm::vec3(1, 0, 0), 16, 64, 5.0f, 0)};
   ComposeParams disc;
   disc.lift_radius = 0.02f;  // 6 px at 300
   const Relief point = compose(meshes, {300, 300}), wide = compose(meshes, {300, 300}, disc);

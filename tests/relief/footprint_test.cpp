@@ -13,7 +13,8 @@ namespace {
 
 // A footprint with a bent centre line of `points` points (an arc of `bend` radians, `arc` px long) or a
 // straight one (points = 0), of half-width `half_width`.
-Footprint bent_footprint(glm::vec2 start, float heading, float arc, float bend, float half_width, int points) {
+Footprint bent_footprint(glm::vec2 start, float heading, float arc, float bend, float half_width,
+                         int points) {
   Footprint f;
   f.half_width = half_width;
   f.half_length = 0.5f * arc + half_width;
@@ -41,8 +42,9 @@ TEST(Footprint, UnderIsTheBruteForceArgminAndBoundsHold) {
     const int n = 1 + int(rng.below(12));
     for (int i = 0; i < n; ++i)
       group.push_back(bent_footprint({rng.uniform(0.0f, 60.0f), rng.uniform(0.0f, 60.0f)},
-                                     rng.uniform(0.0f, 6.3f), rng.uniform(0.0f, 40.0f), rng.uniform(-1.0f, 1.0f),
-                                     rng.uniform(1.0f, 8.0f), rng.below(2) ? int(kStrokePathPoints) : 0));
+                                     rng.uniform(0.0f, 6.3f), rng.uniform(0.0f, 40.0f),
+                                     rng.uniform(-1.0f, 1.0f), rng.uniform(1.0f, 8.0f),
+                                     rng.below(2) ? int(kStrokePathPoints) : 0));
     for (FootprintShape shape : {FootprintShape::capsule, FootprintShape::ellipse})
       for (int k = 0; k < 200; ++k) {
         const glm::vec2 p(rng.uniform(-10.0f, 70.0f), rng.uniform(-10.0f, 70.0f));
@@ -81,11 +83,9 @@ TEST(Footprint, ARoundDabsFrameRunsAlongItsAxis) {
   f.half_length = f.half_width = 5.0f;
   f.path_points = 3;
   f.path[0] = f.path[1] = f.path[2] = f.center;
-  for (const Footprint& dab : {f, [&] {
-         Footprint straight = f;
-         straight.path_points = 0;
-         return straight;
-       }()}) {
+  Footprint straight = f;
+  straight.path_points = 0;
+  for (const Footprint& dab : {f, straight}) {
     const FootprintFrame frame = footprint_frame(dab, {13.0f, 12.0f});
     EXPECT_NEAR(frame.across, 2.0f, 1e-5f);
     EXPECT_NEAR(frame.along, 3.0f, 1e-5f);
