@@ -26,5 +26,6 @@ void add_canvas_command(CLI::App& app);
 void add_paint_command(CLI::App& app);
 void add_strokes_command(CLI::App& app);
 void add_meshes_command(CLI::App& app);
+void add_lineart_command(CLI::App& app);
 
 }  // namespace relievo

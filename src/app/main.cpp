@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   relievo::add_canvas_command(app);
   relievo::add_strokes_command(app);
   relievo::add_meshes_command(app);
+  relievo::add_lineart_command(app);
   relievo::add_generate_command(app);
   relievo::add_styles_command(app);
   app.set_version_flag("--version", std::string(RELIEVO_VERSION));

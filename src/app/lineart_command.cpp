@@ -1,0 +1,168 @@
+// relievo lineart MODEL -o DIR [--size N] [--yaw D --pitch D] [--light X,Y,Z [--directional]] [--seed N]
+//   [--spacing F] [--c-min C] [--c-max C] [--no-cross-hatches] [--curvature-smooth N] [--filter-sigma F]
+//   [--key-ribs N] [--silhouette-width F] [--crease-angle D] [--coherence-angle D] [--min-region F]
+//   [--segments FILE] [--width-mm W] [--quiet]
+// Line-art hatching (Rössl & Kobbelt): writes lineart.svg, lineart.png, segments.json, segments.png and
+// report.json, all or nothing.
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/commands.h"
+#include "app/shared_options.h"
+#include "app/stroke_options.h"
+#include "core/error.h"
+#include "core/file_io.h"
+#include "core/png.h"
+#include "core/progress.h"
+#include "core/report.h"
+#include "lineart/lineart.h"
+#include "pipeline/pipeline.h"
+#include "pipeline/staged_folder.h"
+#include "vector/polygon_raster.h"
+#include "vector/svg_writer.h"
+
+namespace relievo {
+
+namespace {
+
+struct LineartOptions {
+  std::string model;
+  std::string output;
+  std::string segments;
+  CameraOptions camera;
+  std::vector<float> light;
+  bool directional = false;
+  bool no_cross_hatches = false;
+  uint64_t seed = 1;
+  float width_mm = 200.0f;
+  LineartParams params;
+  CommonOptions common;
+};
+
+nlohmann::json parameters_json(const LineartOptions& o, const CanvasParams& canvas) {
+  const LineartParams& p = o.params;
+  return {{"size", canvas.width},
+          {"yaw_degrees", canvas.framing.yaw_degrees},
+          {"pitch_degrees", canvas.framing.pitch_degrees},
+          {"light", o.light.empty() ? nlohmann::json("default") : nlohmann::json(o.light)},
+          {"directional_light", o.directional},
+          {"seed", o.seed},
+          {"spacing", p.spacing},
+          {"edge_length", p.edge_length},
+          {"c_min", p.c_min},
+          {"c_max", p.c_max},
+          {"cross_hatches", p.cross_hatches},
+          {"curvature_smooth", p.curvature_smooth},
+          {"filter_sigma", p.filter_sigma},
+          {"key_rib_every", p.key_rib_every},
+          {"silhouette_width", p.silhouette_width},
+          {"crease_degrees", p.crease_degrees},
+          {"coherence_degrees", p.coherence_degrees},
+          {"min_region", p.min_region},
+          {"segments", o.segments.empty() ? nlohmann::json("automatic") : nlohmann::json(o.segments)},
+          {"width_mm", o.width_mm}};
+}
+
+void run_lineart(const LineartOptions& options) {
+  const Verbosity verbosity{options.common.quiet};
+  Progress progress("lineart", progress_wanted(options.common.quiet));
+  StageTimer timer([&progress](const std::string& stage) { progress.stage(stage); });
+  PipelineParams pipeline;
+  pipeline.seed = options.seed;
+  CanvasParams& canvas = pipeline.canvas;
+  options.camera.apply(canvas);
+  canvas.directional_light = options.directional;
+  if (!options.light.empty()) canvas.light_position = glm::vec3(options.light[0], options.light[1], options.light[2]);
+  if (options.directional && canvas.light_position && glm::length(*canvas.light_position) == 0.0f)
+    throw UsageError("--light: a directional light needs a non-zero direction");
+  LineartParams params = options.params;
+  params.cross_hatches = !options.no_cross_hatches;
+  if (params.c_max < params.c_min) throw UsageError("--c-max must not be below --c-min");
+  if (!options.segments.empty()) params.segments_file = options.segments;
+  validate(params);
+
+  const LoadedMesh loaded = load_command_model(options.model, verbosity, timer);
+  const PipelineResult run = run_command_pipeline(options.model, loaded.mesh, pipeline, Stage::canvas, timer);
+  const LineartResult art = render_lineart(loaded.mesh, run.canvas, params, options.seed, timer);
+
+  timer.begin("raster");
+  const Image<uint8_t> picture = grey8(rasterize_drawing(art.drawing));
+  timer.begin("svg");
+  const std::string svg = svg_document(art.drawing, SvgParams{options.width_mm});
+  timer.begin("write");
+  StagedFolder folder(options.output);
+  write_file_atomic(folder.path() / "lineart.svg", svg);
+  write_png(folder.path() / "lineart.png", picture);
+  write_json(folder.path() / "segments.json", segments_json(art.segmentation, art.drawing.width, art.drawing.height));
+  write_png(folder.path() / "segments.png", segments_image(art.segmentation));
+  timer.end();
+  nlohmann::json report = {{"model", options.model},
+                           {"load", load_report_json(loaded.report)},
+                           {"parameters", parameters_json(options, canvas)},
+                           {"counts", lineart_counts_json(art.counts)},
+                           {"svg_bytes", svg.size()},
+                           {"peak_memory_mib", peak_memory_mib()}};
+  report["timings_ms"] = timer.json();
+  write_json(folder.path() / "report.json", report);
+  folder.publish();
+  progress.finish();
+  announce(options.common, "wrote " + options.output + "/{lineart.svg,lineart.png,segments.json,segments.png,report.json} (" +
+                               std::to_string(art.counts.regions) + " regions, " +
+                               std::to_string(art.counts.hatches + art.counts.cross_hatches + art.counts.silhouettes) +
+                               " strokes)");
+}
+
+void add_hatching_options(CLI::App& cmd, LineartOptions& o) {
+  LineartParams& p = o.params;
+  cmd.add_option("--spacing", p.spacing, "Rib distance = stroke width, canvas widths (default 0.005)")
+      ->check(finite_range(0.001, 0.1));
+  cmd.add_option("--c-min", p.c_min, "Darkest hatch grey; cross hatches below it (default 0.2)")
+      ->check(finite_range(0, 1));
+  cmd.add_option("--c-max", p.c_max, "Lightest hatch grey (default 0.9)")->check(finite_range(0, 1));
+  cmd.add_flag("--no-cross-hatches", o.no_cross_hatches, "Leave out the cross hatches");
+  cmd.add_option("--curvature-smooth", p.curvature_smooth,
+                 "Umbrella smoothing steps on a copy of the mesh before the curvature fit (default 0)")
+      ->check(CLI::Range(0, 1000));
+  cmd.add_option("--filter-sigma", p.filter_sigma,
+                 "Gaussian filter of the direction fields, canvas widths (default 0.004)")
+      ->check(finite_range(0, 0.1));
+  cmd.add_option("--key-ribs", p.key_rib_every, "Automatic key-ribs every N ribs (default 8)")
+      ->check(CLI::Range(1, 1000));
+  cmd.add_option("--silhouette-width", p.silhouette_width,
+                 "Mean silhouette stroke width, canvas widths (0 = none; default 0.0025)")
+      ->check(finite_range(0, 0.05));
+  cmd.add_option("--crease-angle", p.crease_degrees, "Normal angle that cuts regions, degrees (default 50)")
+      ->check(finite_range(0, 180));
+  cmd.add_option("--coherence-angle", p.coherence_degrees,
+                 "Direction turn between neighbours that cuts regions, degrees (default 30)")
+      ->check(finite_range(0, 90));
+  cmd.add_option("--min-region", p.min_region,
+                 "Regions smaller than (F x canvas width)^2 pixels join a neighbour (default 0.02)")
+      ->check(finite_range(0, 1));
+}
+
+}  // namespace
+
+void add_lineart_command(CLI::App& app) {
+  auto options = std::make_shared<LineartOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "lineart", "Line-art hatching along the principal curvature directions (SVG, PNG, segments, report.json)");
+  cmd->add_option("MODEL", options->model, "Mesh file (OBJ, PLY, OFF, STL, glTF, GLB)")->required();
+  add_output_option(*cmd, options->output, true);
+  add_camera_options(*cmd, options->camera);
+  add_light_option(*cmd, "--light", options->light,
+                   "View-space light position x,y,z (camera units; default: a key light above-left)", -1e6, 1e6);
+  cmd->add_flag("--directional", options->directional, "Treat --light as a direction toward the light");
+  cmd->add_option("--seed", options->seed, "Seed of the silhouettes' waves (a non-negative integer)");
+  add_hatching_options(*cmd, *options);
+  cmd->add_option("--segments", options->segments, "An edited segments.json to draw instead of the automatic one");
+  cmd->add_option("--width-mm", options->width_mm, "Printed width of lineart.svg, mm (default 200)")
+      ->check(finite_range(1, 10000));
+  add_common_options(cmd, &options->common);
+  cmd->callback([options] { run_lineart(*options); });
+}
+
+}  // namespace relievo

@@ -1,0 +1,168 @@
+#include "lineart/lineart.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+#include "core/parallel.h"
+#include "lineart/direction_field.h"
+#include "lineart/silhouette_lines.h"
+
+namespace relievo {
+
+namespace {
+
+void check(float value, float lo, float hi, const char* name) {
+  if (!(value >= lo && value <= hi))
+    throw InputError(std::string("lineart.") + name + " must lie in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "]");
+}
+
+// Filter weight: the curvature anisotropy (|κ1| − |κ2|) / (|κ1| + |κ2|), floored so that umbilic
+// patches still take a smooth average of their neighbourhood.
+Image<float> anisotropy(const EnhancedFrameBuffer& fb) {
+  Image<float> weight(fb.width, fb.height, 0.0f);
+  for (size_t i = 0; i < weight.pixels.size(); ++i) {
+    const float k1 = fb.max_curvature.pixels[i], k2 = fb.min_curvature.pixels[i];
+    weight.pixels[i] = std::max((k1 - k2) / (k1 + k2 + 1e-12f), 0.05f);
+  }
+  return weight;
+}
+
+struct Fields {
+  Image<glm::vec2> max_direction, min_direction;
+  Image<float> coherence, shade;
+};
+
+Fields filtered_fields(const EnhancedFrameBuffer& fb, const LineartParams& params) {
+  const float sigma = params.filter_sigma * float(fb.width);
+  const Image<float> weight = anisotropy(fb);
+  Fields f;
+  f.max_direction = filter_directions(fb.max_direction, weight, fb.object_id, sigma, &f.coherence);
+  f.min_direction = filter_directions(fb.min_direction, weight, fb.object_id, sigma);
+  f.shade = gaussian_blur(fb.shade, 1.0f);
+  return f;
+}
+
+FishboneParams fishbone_params(const LineartParams& params, int width) {
+  FishboneParams p;
+  p.spacing = params.spacing * float(width);
+  p.edge_length = params.edge_length * p.spacing;
+  p.key_rib_every = params.key_rib_every;
+  p.max_steps = 4 * width;
+  return p;
+}
+
+}  // namespace
+
+void validate(const LineartParams& p) {
+  check(p.spacing, 0.001f, 0.1f, "spacing");
+  check(p.edge_length, 0.1f, 2.0f, "edge_length");
+  check(p.c_min, 0.0f, 1.0f, "c_min");
+  check(p.c_max, p.c_min, 1.0f, "c_max");
+  check(float(p.curvature_smooth), 0.0f, 1000.0f, "curvature_smooth");
+  check(p.filter_sigma, 0.0f, 0.1f, "filter_sigma");
+  check(float(p.key_rib_every), 1.0f, 1000.0f, "key_rib_every");
+  check(p.silhouette_width, 0.0f, 0.05f, "silhouette_width");
+  check(p.crease_degrees, 0.0f, 180.0f, "crease_degrees");
+  check(p.coherence_degrees, 0.0f, 90.0f, "coherence_degrees");
+  check(p.min_region, 0.0f, 1.0f, "min_region");
+}
+
+LineartResult render_lineart(const Mesh& model, const CanvasResult& canvas, const LineartParams& params,
+                             uint64_t seed, StageTimer& timer) {
+  validate(params);
+  const int width = canvas.canvas.width;
+  timer.begin("curvature");
+  const PrincipalCurvatures curvatures = smoothed_curvatures(model, params.curvature_smooth);
+  timer.begin("frame_buffer");
+  const EnhancedFrameBuffer fb = enhanced_frame_buffer(model, canvas.canvas, canvas.camera, curvatures);
+  timer.begin("filter");
+  const Fields fields = filtered_fields(fb, params);
+
+  LineartResult result;
+  result.counts.fallback_vertices = curvatures.fallback_vertices;
+  timer.begin("silhouettes");
+  SilhouetteStrokeParams silhouette;
+  silhouette.width = params.silhouette_width * float(width);
+  if (silhouette.width > 0.0f) result.silhouettes = silhouette_strokes(zero_contours(contour_field(fb)), silhouette, seed);
+
+  timer.begin("segments");
+  if (params.segments_file) {
+    result.segmentation = read_segments(*params.segments_file, fb);
+  } else {
+    SegmentParams segment;
+    segment.crease_degrees = params.crease_degrees;
+    segment.coherence_degrees = params.coherence_degrees;
+    const float side = params.min_region * float(width);
+    segment.min_area = size_t(std::max(1.0f, side * side));
+    result.segmentation = segment_image(fb, fields.max_direction, fields.coherence, segment);
+  }
+
+  timer.begin("fishbones");
+  const FishboneParams fish = fishbone_params(params, width);
+  const size_t regions = result.segmentation.regions.size();
+  result.fishbones.resize(regions);
+  parallel_for(regions, 0, [&](size_t r) {
+    Region& region = result.segmentation.regions[r];
+    const TraceDomain domain{&result.segmentation.labels, int32_t(r)};
+    result.fishbones[r] = build_fishbone(fields.max_direction, fields.min_direction, domain, region.backbone_seed,
+                                         region.key_rib_seeds, fish);
+    if (region.key_rib_seeds.empty())
+      for (int k : result.fishbones[r].key_samples) region.key_rib_seeds.push_back(result.fishbones[r].backbone[size_t(k)]);
+  });
+
+  timer.begin("tone");
+  ToneParams tone;
+  tone.width = fish.spacing;
+  tone.c_min = params.c_min;
+  tone.c_max = params.c_max;
+  tone.cross_hatches = params.cross_hatches && params.c_min > 0.0f;
+  tone.cross_every = std::max(1, int(std::lround(1.0f / params.edge_length)));
+  result.strokes.resize(regions);
+  parallel_for(regions, 0, [&](size_t r) {
+    result.strokes[r] = tone_map(result.fishbones[r], fields.shade, tone, bit_reversed_order(result.fishbones[r].ribs.size()));
+  });
+
+  result.drawing.width = width;
+  result.drawing.height = canvas.canvas.height;
+  for (size_t r = 0; r < regions; ++r)
+    result.drawing.groups.push_back(hatch_group(result.strokes[r], "region-" + std::to_string(r) + "-hatches"));
+  for (size_t r = 0; r < regions; ++r)
+    result.drawing.groups.push_back(black_group(result.strokes[r].cross, "region-" + std::to_string(r) + "-cross-hatches"));
+  result.drawing.groups.push_back(black_group(result.silhouettes, "silhouettes"));
+  timer.end();
+
+  LineartCounts& counts = result.counts;
+  counts.regions = regions;
+  for (size_t r = 0; r < regions; ++r) {
+    counts.ribs += result.fishbones[r].ribs.size();
+    counts.key_ribs += result.fishbones[r].key_samples.size();
+    counts.hatches += result.strokes[r].cores.size();
+    counts.cross_hatches += result.strokes[r].cross.size();
+    counts.hatch_length += ink_length(result.strokes[r].cores);
+    counts.cross_length += ink_length(result.strokes[r].cross);
+  }
+  counts.silhouettes = result.silhouettes.size();
+  counts.silhouette_length = ink_length(result.silhouettes);
+  return result;
+}
+
+nlohmann::json lineart_counts_json(const LineartCounts& c) {
+  return {{"regions", c.regions},
+          {"ribs", c.ribs},
+          {"key_ribs", c.key_ribs},
+          {"hatches", c.hatches},
+          {"cross_hatches", c.cross_hatches},
+          {"silhouettes", c.silhouettes},
+          {"strokes", c.hatches + c.cross_hatches + c.silhouettes},
+          {"ink_length_px",
+           {{"hatches", c.hatch_length},
+            {"cross_hatches", c.cross_length},
+            {"silhouettes", c.silhouette_length},
+            {"total", c.hatch_length + c.cross_length + c.silhouette_length}}},
+          {"curvature_fallback_vertices", c.fallback_vertices}};
+}
+
+}  // namespace relievo

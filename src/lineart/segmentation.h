@@ -1,0 +1,63 @@
+// Segmentation (§5): the image split into regions of coherent principal directions, each to be drawn by
+// one fishbone of quasi-parallel hatches. The automatic initial partition cuts the covered pixels along
+// silhouettes and depth discontinuities (the canvas's silhouette pixels), creases (neighbouring normals
+// apart by more than an angle) and direction-coherence boundaries (neighbouring filtered maximum
+// directions apart by more than an angle); pieces smaller than a minimum area are absorbed by their
+// neighbours. The partition is written as segments.json (boundary polygon, backbone seed and key-rib
+// seeds per region) for an artist to edit and read back.
+#pragma once
+
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/image.h"
+#include "core/png.h"
+#include "lineart/frame_buffer.h"
+
+namespace relievo {
+
+struct Region {
+  std::vector<glm::vec2> boundary;        ///< outer boundary polygon, pixels
+  glm::vec2 backbone_seed{0.0f};          ///< where the backbone starts
+  std::vector<glm::vec2> key_rib_seeds;   ///< points whose nearest backbone samples get key-ribs
+  size_t area = 0;                        ///< pixels
+};
+
+struct Segmentation {
+  Image<int32_t> labels;        ///< region index per pixel, −1 where no region is
+  std::vector<Region> regions;
+};
+
+struct SegmentParams {
+  float crease_degrees = 50.0f;     ///< normals of 4-neighbours further apart than this cut regions
+  float coherence_degrees = 30.0f;  ///< filtered maximum directions further apart than this cut regions
+  float min_coherence = 0.5f;       ///< pixels whose direction coherence is below this (umbilic, noisy)
+                                    ///< do not cut by direction
+  size_t min_area = 400;            ///< pieces below this many pixels join a neighbour
+  float simplify = 0.75f;           ///< boundary polygon tolerance, pixels
+};
+
+/// The automatic partition. @param max_field   the filtered maximum-direction field
+/// @param coherence  its coherence (filter_directions)
+Segmentation segment_image(const EnhancedFrameBuffer& frame, const Image<glm::vec2>& max_field,
+                           const Image<float>& coherence, const SegmentParams& params = {});
+
+/// {"width", "height", "regions": [{"id", "area", "boundary": [[x, y], …], "backbone_seed": [x, y],
+///  "key_rib_seeds": [[x, y], …]}]}.
+nlohmann::json segments_json(const Segmentation& segmentation, int width, int height);
+
+/// Reads an edited segments.json: each region's polygon is filled (even-odd, at pixel centres, covered
+/// pixels only; later regions over earlier ones) into the labels.
+/// @throws InputError naming the file for malformed JSON, a wrong size, a polygon with fewer than three
+///         finite points, or a seed outside its region.
+Segmentation read_segments(const std::filesystem::path& path, const EnhancedFrameBuffer& frame);
+
+/// A picture of the partition: each region in its own light colour, boundaries dark, backbone seeds
+/// as red and key-rib seeds as blue dots, background white.
+Image<Rgb8> segments_image(const Segmentation& segmentation);
+
+}  // namespace relievo

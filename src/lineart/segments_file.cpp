@@ -1,0 +1,143 @@
+// read_segments and segments_image (segmentation.h).
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+#include "core/file_io.h"
+#include "lineart/segmentation.h"
+
+namespace relievo {
+
+namespace {
+
+glm::vec2 read_point(const nlohmann::json& value, const std::string& what) {
+  if (!value.is_array() || value.size() != 2 || !value[0].is_number() || !value[1].is_number())
+    throw InputError(what + " is not a point [x, y]");
+  const glm::vec2 p(value[0].get<float>(), value[1].get<float>());
+  if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw InputError(what + " is not finite");
+  return p;
+}
+
+Region read_region(const nlohmann::json& value, size_t index) {
+  const std::string name = "region " + std::to_string(index);
+  if (!value.is_object()) throw InputError(name + " is not an object");
+  Region region;
+  const nlohmann::json& boundary = value.contains("boundary") ? value["boundary"] : nlohmann::json();
+  if (!boundary.is_array() || boundary.size() < 3) throw InputError(name + " needs a boundary of at least 3 points");
+  for (size_t i = 0; i < boundary.size(); ++i)
+    region.boundary.push_back(read_point(boundary[i], name + " boundary point " + std::to_string(i)));
+  if (!value.contains("backbone_seed")) throw InputError(name + " has no backbone_seed");
+  region.backbone_seed = read_point(value["backbone_seed"], name + "'s backbone_seed");
+  if (value.contains("key_rib_seeds")) {
+    const nlohmann::json& keys = value["key_rib_seeds"];
+    if (!keys.is_array()) throw InputError(name + "'s key_rib_seeds is not a list");
+    for (size_t i = 0; i < keys.size(); ++i)
+      region.key_rib_seeds.push_back(read_point(keys[i], name + " key-rib seed " + std::to_string(i)));
+  }
+  return region;
+}
+
+// Even-odd fill of a polygon at pixel centres into labels (covered pixels only).
+void fill_region(const std::vector<glm::vec2>& polygon, int32_t id, const EnhancedFrameBuffer& frame,
+                 Image<int32_t>* labels) {
+  std::vector<float> xs;
+  for (int y = 0; y < labels->height; ++y) {
+    const float yc = float(y) + 0.5f;
+    xs.clear();
+    for (size_t i = 0; i < polygon.size(); ++i) {
+      const glm::vec2 a = polygon[i], b = polygon[(i + 1) % polygon.size()];
+      if ((a.y <= yc) != (b.y <= yc)) xs.push_back(a.x + (yc - a.y) * (b.x - a.x) / (b.y - a.y));
+    }
+    std::sort(xs.begin(), xs.end());
+    for (size_t k = 0; k + 1 < xs.size(); k += 2) {
+      const int from = std::max(0, int(std::ceil(xs[k] - 0.5f)));
+      const int to = std::min(labels->width - 1, int(std::ceil(xs[k + 1] - 0.5f)) - 1);
+      for (int x = from; x <= to; ++x)
+        if (frame.covered(x, y)) (*labels)(x, y) = id;
+    }
+  }
+}
+
+bool inside(const Image<int32_t>& labels, glm::vec2 p, int32_t id) {
+  const int x = int(std::floor(p.x)), y = int(std::floor(p.y));
+  return labels.contains(x, y) && labels(x, y) == id;
+}
+
+std::string point_text(glm::vec2 p) {
+  return "(" + std::to_string(int(std::lround(p.x))) + ", " + std::to_string(int(std::lround(p.y))) + ")";
+}
+
+}  // namespace
+
+Segmentation read_segments(const std::filesystem::path& path, const EnhancedFrameBuffer& frame) {
+  const std::string where = path.string();
+  nlohmann::json doc;
+  try {
+    const std::vector<uint8_t> bytes = read_file(path);
+    doc = nlohmann::json::parse(bytes.begin(), bytes.end());
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(where, std::string("not valid JSON: ") + e.what());
+  }
+  Segmentation result;
+  try {
+    if (!doc.is_object() || !doc.contains("regions") || !doc["regions"].is_array())
+      throw InputError("expected an object with a \"regions\" list");
+    if (!doc.contains("width") || !doc.contains("height") || !doc["width"].is_number_integer() ||
+        !doc["height"].is_number_integer() || doc["width"].get<int64_t>() != frame.width ||
+        doc["height"].get<int64_t>() != frame.height)
+      throw InputError("width and height must be the canvas size " + std::to_string(frame.width) + "x" +
+                       std::to_string(frame.height));
+    for (size_t i = 0; i < doc["regions"].size(); ++i) result.regions.push_back(read_region(doc["regions"][i], i));
+  } catch (const InputError& e) {
+    throw InputError(where, e.what());
+  }
+  result.labels.reset(frame.width, frame.height, -1);
+  for (size_t i = 0; i < result.regions.size(); ++i) fill_region(result.regions[i].boundary, int32_t(i), frame, &result.labels);
+  for (size_t i = 0; i < result.regions.size(); ++i) {
+    Region& region = result.regions[i];
+    const std::string name = "region " + std::to_string(i);
+    if (!inside(result.labels, region.backbone_seed, int32_t(i)))
+      throw InputError(where, name + "'s backbone seed " + point_text(region.backbone_seed) + " lies outside its region");
+    for (glm::vec2 p : region.key_rib_seeds)
+      if (!inside(result.labels, p, int32_t(i)))
+        throw InputError(where, name + "'s key-rib seed " + point_text(p) + " lies outside its region");
+  }
+  for (int32_t l : result.labels.pixels)
+    if (l >= 0) ++result.regions[size_t(l)].area;
+  return result;
+}
+
+Image<Rgb8> segments_image(const Segmentation& segmentation) {
+  const Image<int32_t>& labels = segmentation.labels;
+  Image<Rgb8> image(labels.width, labels.height, Rgb8(255));
+  for (int y = 0; y < labels.height; ++y)
+    for (int x = 0; x < labels.width; ++x) {
+      const int32_t l = labels(x, y);
+      if (l < 0) continue;
+      // Light colours spread round the hue circle by the golden angle.
+      const float hue = 6.2831853f * std::fmod(float(l) * 0.618034f, 1.0f);
+      const glm::vec3 rgb(0.5f + 0.5f * std::cos(hue), 0.5f + 0.5f * std::cos(hue - 2.0944f),
+                          0.5f + 0.5f * std::cos(hue - 4.1888f));
+      bool edge = false;
+      for (int k = 0; k < 4 && !edge; ++k) {
+        const int u = x + (k == 0) - (k == 1), v = y + (k == 2) - (k == 3);
+        edge = !labels.contains(u, v) || labels(u, v) != l;
+      }
+      image(x, y) = edge ? Rgb8(60) : Rgb8(glm::vec3(150.0f) + rgb * 100.0f);
+    }
+  auto dot = [&](glm::vec2 p, int radius, Rgb8 colour) {
+    for (int dy = -radius; dy <= radius; ++dy)
+      for (int dx = -radius; dx <= radius; ++dx) {
+        const int x = int(p.x) + dx, y = int(p.y) + dy;
+        if (image.contains(x, y)) image(x, y) = colour;
+      }
+  };
+  for (const Region& region : segmentation.regions) {
+    for (glm::vec2 p : region.key_rib_seeds) dot(p, 2, Rgb8(30, 60, 220));
+    dot(region.backbone_seed, 3, Rgb8(220, 30, 30));
+  }
+  return image;
+}
+
+}  // namespace relievo
