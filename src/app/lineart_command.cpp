@@ -124,10 +124,10 @@ void add_hatching_options(CLI::App& cmd, LineartOptions& o) {
   cmd.add_option("--c-max", p.c_max, "Lightest hatch grey (default 0.9)")->check(finite_range(0, 1));
   cmd.add_flag("--no-cross-hatches", o.no_cross_hatches, "Leave out the cross hatches");
   cmd.add_option("--curvature-smooth", p.curvature_smooth,
-                 "Umbrella smoothing steps on a copy of the mesh before the curvature fit (default 0)")
+                 "Umbrella smoothing steps on a copy of the mesh before the curvature fit (default 3)")
       ->check(CLI::Range(0, 1000));
   cmd.add_option("--filter-sigma", p.filter_sigma,
-                 "Gaussian filter of the direction fields, canvas widths (default 0.004)")
+                 "Gaussian filter of the direction fields, canvas widths (default 0.015)")
       ->check(finite_range(0, 0.1));
   cmd.add_option("--key-ribs", p.key_rib_every, "Automatic key-ribs every N ribs (default 8)")
       ->check(CLI::Range(1, 1000));

@@ -45,6 +45,14 @@ Fields filtered_fields(const EnhancedFrameBuffer& fb, const LineartParams& param
   return f;
 }
 
+constexpr int kRefinementRounds = 4;
+constexpr float kBoundaryTolerance = 0.75f;  // pixels
+
+size_t min_region_area(const LineartParams& params, int width) {
+  const float side = params.min_region * float(width);
+  return size_t(std::max(1.0f, side * side));
+}
+
 FishboneParams fishbone_params(const LineartParams& params, int width) {
   FishboneParams p;
   p.spacing = params.spacing * float(width);
@@ -52,6 +60,38 @@ FishboneParams fishbone_params(const LineartParams& params, int width) {
   p.key_rib_every = params.key_rib_every;
   p.max_steps = 4 * width;
   return p;
+}
+
+// The pixels of each region within `radius` of one of its own ribs.
+Image<uint8_t> reached_pixels(const std::vector<Fishbone>& fishbones, const Image<int32_t>& labels, float radius) {
+  Image<uint8_t> reached(labels.width, labels.height, 0);
+  const int r = int(std::ceil(radius));
+  for (size_t id = 0; id < fishbones.size(); ++id)
+    for (const Rib& rib : fishbones[id].ribs)
+      for (glm::vec2 p : rib.polyline()) {
+        const int cx = int(std::floor(p.x)), cy = int(std::floor(p.y));
+        for (int y = cy - r; y <= cy + r; ++y)
+          for (int x = cx - r; x <= cx + r; ++x)
+            if (labels.contains(x, y) && labels(x, y) == int32_t(id) &&
+                glm::length(glm::vec2(float(x) + 0.5f, float(y) + 0.5f) - p) <= radius)
+              reached(x, y) = 1;
+      }
+  return reached;
+}
+
+// Fishbones for regions [first, end) of the segmentation; automatic key-rib seeds are recorded.
+void build_fishbones(const Fields& fields, const FishboneParams& fish, size_t first, LineartResult* result) {
+  const size_t regions = result->segmentation.regions.size();
+  result->fishbones.resize(regions);
+  parallel_for(regions - first, 0, [&](size_t i) {
+    const size_t r = first + i;
+    Region& region = result->segmentation.regions[r];
+    const TraceDomain domain{&result->segmentation.labels, int32_t(r)};
+    result->fishbones[r] = build_fishbone(fields.max_direction, fields.min_direction, domain, region.backbone_seed,
+                                          region.key_rib_seeds, fish);
+    if (region.key_rib_seeds.empty())
+      for (int k : result->fishbones[r].key_samples) region.key_rib_seeds.push_back(result->fishbones[r].backbone[size_t(k)]);
+  });
 }
 
 }  // namespace
@@ -95,23 +135,23 @@ LineartResult render_lineart(const Mesh& model, const CanvasResult& canvas, cons
     SegmentParams segment;
     segment.crease_degrees = params.crease_degrees;
     segment.coherence_degrees = params.coherence_degrees;
-    const float side = params.min_region * float(width);
-    segment.min_area = size_t(std::max(1.0f, side * side));
+    segment.min_area = min_region_area(params, width);
+    segment.simplify = kBoundaryTolerance;
     result.segmentation = segment_image(fb, fields.max_direction, fields.coherence, segment);
   }
 
   timer.begin("fishbones");
   const FishboneParams fish = fishbone_params(params, width);
+  build_fishbones(fields, fish, 0, &result);
+  // The automatic partition is refined where a fishbone leaves part of its region bare: those parts
+  // become regions of their own, with fishbones of their own (a few rounds).
+  for (int round = 0; round < kRefinementRounds && !params.segments_file; ++round) {
+    const size_t first = result.segmentation.regions.size();
+    const Image<uint8_t> reached = reached_pixels(result.fishbones, result.segmentation.labels, 1.5f * fish.spacing);
+    if (split_unreached(reached, min_region_area(params, width), kBoundaryTolerance, &result.segmentation) == 0) break;
+    build_fishbones(fields, fish, first, &result);
+  }
   const size_t regions = result.segmentation.regions.size();
-  result.fishbones.resize(regions);
-  parallel_for(regions, 0, [&](size_t r) {
-    Region& region = result.segmentation.regions[r];
-    const TraceDomain domain{&result.segmentation.labels, int32_t(r)};
-    result.fishbones[r] = build_fishbone(fields.max_direction, fields.min_direction, domain, region.backbone_seed,
-                                         region.key_rib_seeds, fish);
-    if (region.key_rib_seeds.empty())
-      for (int k : result.fishbones[r].key_samples) region.key_rib_seeds.push_back(result.fishbones[r].backbone[size_t(k)]);
-  });
 
   timer.begin("tone");
   ToneParams tone;

@@ -31,8 +31,8 @@ struct LineartParams {
   float c_min = 0.2f;               ///< see ToneParams
   float c_max = 0.9f;               ///< see ToneParams
   bool cross_hatches = true;        ///< cross hatches where the shade is below c_min
-  int curvature_smooth = 0;         ///< umbrella steps on a copy of the mesh before the curvature fit
-  float filter_sigma = 0.004f;      ///< Gaussian filter of the direction fields (standard deviation)
+  int curvature_smooth = 3;         ///< umbrella steps on a copy of the mesh before the curvature fit
+  float filter_sigma = 0.015f;      ///< Gaussian filter of the direction fields (standard deviation)
   int key_rib_every = 8;            ///< automatic key-ribs every this many ribs
   float silhouette_width = 0.0025f; ///< mean silhouette stroke width
   float crease_degrees = 50.0f;     ///< see SegmentParams

@@ -208,6 +208,55 @@ Segmentation segment_image(const EnhancedFrameBuffer& frame, const Image<glm::ve
   return result;
 }
 
+size_t split_unreached(const Image<uint8_t>& reached, size_t min_area, float simplify, Segmentation* segmentation) {
+  Image<int32_t>& labels = segmentation->labels;
+  const int w = labels.width;
+  Image<int32_t> piece(w, labels.height, -1);
+  std::vector<int> stack, members;
+  const size_t before = segmentation->regions.size();
+  for (int start = 0; start < int(labels.pixels.size()); ++start) {
+    if (labels.pixels[size_t(start)] < 0 || reached.pixels[size_t(start)] || piece.pixels[size_t(start)] >= 0) continue;
+    const int32_t owner = labels.pixels[size_t(start)];
+    members.clear();
+    piece.pixels[size_t(start)] = 0;
+    stack.push_back(start);
+    while (!stack.empty()) {
+      const int p = stack.back();
+      stack.pop_back();
+      members.push_back(p);
+      for (int k = 0; k < 4; ++k) {
+        const int u = p % w + kDx[k], v = p / w + kDy[k];
+        if (!labels.contains(u, v)) continue;
+        const size_t q = labels.index(u, v);
+        if (labels.pixels[q] != owner || reached.pixels[q] || piece.pixels[q] >= 0) continue;
+        piece.pixels[q] = 0;
+        stack.push_back(int(q));
+      }
+    }
+    // A region its fishbone missed altogether keeps its place (and its seed, for the caller to judge).
+    if (members.size() < min_area || members.size() >= segmentation->regions[size_t(owner)].area) continue;
+    const int32_t id = int32_t(segmentation->regions.size());
+    segmentation->regions.emplace_back();
+    for (int p : members) labels.pixels[size_t(p)] = id;
+  }
+  const Image<float> inside = distance_inside(labels);
+  std::vector<float> deepest(segmentation->regions.size(), -1.0f);
+  for (Region& region : segmentation->regions) region.area = 0;
+  for (int y = 0; y < labels.height; ++y)
+    for (int x = 0; x < w; ++x) {
+      const int32_t l = labels(x, y);
+      if (l < 0) continue;
+      ++segmentation->regions[size_t(l)].area;
+      if (size_t(l) >= before && inside(x, y) > deepest[size_t(l)]) {
+        deepest[size_t(l)] = inside(x, y);
+        segmentation->regions[size_t(l)].backbone_seed = {float(x) + 0.5f, float(y) + 0.5f};
+      }
+    }
+  for (size_t r = 0; r < segmentation->regions.size(); ++r)
+    segmentation->regions[r].boundary = region_boundary(labels, int32_t(r), simplify);
+  return segmentation->regions.size() - before;
+}
+
 nlohmann::json segments_json(const Segmentation& segmentation, int width, int height) {
   auto point = [](glm::vec2 p) {
     return nlohmann::json::array({std::round(p.x * 100.0f) / 100.0f, std::round(p.y * 100.0f) / 100.0f});

@@ -46,6 +46,12 @@ struct SegmentParams {
 Segmentation segment_image(const EnhancedFrameBuffer& frame, const Image<glm::vec2>& max_field,
                            const Image<float>& coherence, const SegmentParams& params = {});
 
+/// Splits off the pixels of regions that `reached` leaves at 0 (e.g. those no hatch of the region's
+/// fishbone comes near) as new regions, appended: each 4-connected piece of at least min_area pixels,
+/// with its backbone seed at its deepest pixel. Areas and boundary polygons of every region are then
+/// recomputed. Returns the number of regions added.
+size_t split_unreached(const Image<uint8_t>& reached, size_t min_area, float simplify, Segmentation* segmentation);
+
 /// {"width", "height", "regions": [{"id", "area", "boundary": [[x, y], …], "backbone_seed": [x, y],
 ///  "key_rib_seeds": [[x, y], …]}]}.
 nlohmann::json segments_json(const Segmentation& segmentation, int width, int height);
