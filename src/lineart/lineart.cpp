@@ -89,8 +89,11 @@ void build_fishbones(const Fields& fields, const FishboneParams& fish, size_t fi
     const TraceDomain domain{&result->segmentation.labels, int32_t(r)};
     result->fishbones[r] = build_fishbone(fields.max_direction, fields.min_direction, domain, region.backbone_seed,
                                           region.key_rib_seeds, fish);
+    // The automatic key-ribs, for segments.json; the backbone's ends always get one and are left out.
+    const Fishbone& fish_r = result->fishbones[r];
     if (region.key_rib_seeds.empty())
-      for (int k : result->fishbones[r].key_samples) region.key_rib_seeds.push_back(result->fishbones[r].backbone[size_t(k)]);
+      for (int k : fish_r.key_samples)
+        if (k > 0 && k + 1 < int(fish_r.backbone.size())) region.key_rib_seeds.push_back(fish_r.backbone[size_t(k)]);
   });
 }
 
@@ -152,6 +155,7 @@ LineartResult render_lineart(const Mesh& model, const CanvasResult& canvas, cons
     build_fishbones(fields, fish, first, &result);
   }
   const size_t regions = result.segmentation.regions.size();
+  if (!params.segments_file) keep_seeds_inside(fb, &result.segmentation);
 
   timer.begin("tone");
   ToneParams tone;

@@ -62,6 +62,14 @@ nlohmann::json segments_json(const Segmentation& segmentation, int width, int he
 ///         finite points, or a seed outside its region.
 Segmentation read_segments(const std::filesystem::path& path, const EnhancedFrameBuffer& frame);
 
+/// The labels read_segments gives the regions' polygons (even-odd at pixel centres, covered pixels
+/// only, later regions over earlier ones).
+Image<int32_t> polygon_labels(const std::vector<Region>& regions, const EnhancedFrameBuffer& frame);
+
+/// Drops the key-rib seeds that the regions' polygons, as read back, would place outside their region
+/// (near a boundary the simplified polygon may cut a few pixels off).
+void keep_seeds_inside(const EnhancedFrameBuffer& frame, Segmentation* segmentation);
+
 /// A picture of the partition: each region in its own light colour, boundaries dark, backbone seeds
 /// as red and key-rib seeds as blue dots, background white.
 Image<Rgb8> segments_image(const Segmentation& segmentation);

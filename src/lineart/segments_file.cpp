@@ -70,6 +70,18 @@ std::string point_text(glm::vec2 p) {
 
 }  // namespace
 
+Image<int32_t> polygon_labels(const std::vector<Region>& regions, const EnhancedFrameBuffer& frame) {
+  Image<int32_t> labels(frame.width, frame.height, -1);
+  for (size_t i = 0; i < regions.size(); ++i) fill_region(regions[i].boundary, int32_t(i), frame, &labels);
+  return labels;
+}
+
+void keep_seeds_inside(const EnhancedFrameBuffer& frame, Segmentation* segmentation) {
+  const Image<int32_t> labels = polygon_labels(segmentation->regions, frame);
+  for (size_t i = 0; i < segmentation->regions.size(); ++i)
+    std::erase_if(segmentation->regions[i].key_rib_seeds, [&](glm::vec2 p) { return !inside(labels, p, int32_t(i)); });
+}
+
 Segmentation read_segments(const std::filesystem::path& path, const EnhancedFrameBuffer& frame) {
   const std::string where = path.string();
   nlohmann::json doc;
@@ -92,8 +104,7 @@ Segmentation read_segments(const std::filesystem::path& path, const EnhancedFram
   } catch (const InputError& e) {
     throw InputError(where, e.what());
   }
-  result.labels.reset(frame.width, frame.height, -1);
-  for (size_t i = 0; i < result.regions.size(); ++i) fill_region(result.regions[i].boundary, int32_t(i), frame, &result.labels);
+  result.labels = polygon_labels(result.regions, frame);
   for (size_t i = 0; i < result.regions.size(); ++i) {
     Region& region = result.regions[i];
     const std::string name = "region " + std::to_string(i);

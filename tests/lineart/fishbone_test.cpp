@@ -8,6 +8,7 @@
 #include <set>
 
 #include "canvas/render_canvas.h"
+#include "core/png.h"
 #include "helpers.h"
 #include "lineart/direction_field.h"
 #include "lineart/fishbone.h"
@@ -52,22 +53,41 @@ LineartResult draw(const Mesh& mesh, int size, const LineartParams& params, Canv
   return result;
 }
 
+// The exact direction of maximum curvature of the cylinder (around its axis) at pixel p, projected:
+// the surface point from the canvas depth, its circumferential tangent, the projection's derivative.
+glm::vec2 true_max_direction(const CanvasResult& canvas, glm::vec2 p) {
+  const Camera& camera = canvas.camera;
+  const float depth = canvas.canvas.depth(int(p.x), int(p.y));
+  const float tan_half = std::tan(glm::radians(camera.fov_y_degrees) / 2.0f);
+  const glm::vec2 ndc(2.0f * p.x / float(camera.width) - 1.0f, 1.0f - 2.0f * p.y / float(camera.height));
+  const glm::vec4 view_point(ndc.x * depth * tan_half * camera.aspect(), ndc.y * depth * tan_half, -depth, 1.0f);
+  const glm::vec3 q = glm::vec3(glm::inverse(camera.view()) * view_point);
+  const glm::vec3 tangent = glm::normalize(glm::vec3(q.z, 0.0f, -q.x));
+  const glm::mat4 vp = camera.view_projection();
+  const glm::vec4 c = vp * glm::vec4(q, 1.0f), dc = vp * glm::vec4(tangent, 0.0f);
+  const glm::vec2 dndc = (glm::vec2(dc) * c.w - glm::vec2(c) * dc.w) / (c.w * c.w);
+  return glm::normalize(glm::vec2(dndc.x * float(camera.width), -dndc.y * float(camera.height)));
+}
+
 TEST(LineartFishbone, RibsFollowTheMaximumCurvatureOnACylinder) {
-  const LineartResult art = draw(make_cylinder(), 256, LineartParams{});
+  CanvasResult canvas;
+  const LineartResult art = draw(make_cylinder(), 256, LineartParams{}, &canvas);
   size_t segments = 0, aligned = 0;
   const float tolerance = std::cos(5.0f * kPi / 180.0f);
   for (const Fishbone& fish : art.fishbones)
     for (const Rib& rib : fish.ribs) {
       const std::vector<glm::vec2> line = rib.polyline();
       for (size_t i = 1; i < line.size(); ++i) {
-        const glm::vec2 d = glm::normalize(line[i] - line[i - 1]);
+        const glm::vec2 mid = 0.5f * (line[i] + line[i - 1]);
+        if (!canvas.canvas.covered(int(mid.x), int(mid.y))) continue;
         ++segments;
-        // Around the circumference: horizontal in a side view of the upright cylinder.
-        if (std::abs(d.x) >= tolerance) ++aligned;
+        if (std::abs(glm::dot(glm::normalize(line[i] - line[i - 1]), true_max_direction(canvas, mid))) >= tolerance)
+          ++aligned;
       }
     }
   ASSERT_GT(segments, 1000u);
   EXPECT_GE(double(aligned), 0.95 * double(segments)) << aligned << " of " << segments;
+  write_png(test::output_dir("lineart_cylinder") / "lineart.png", grey8(rasterize_drawing(art.drawing)));
 }
 
 // A smoothly turning field: directions at angle 0.004·x radians.
@@ -113,11 +133,12 @@ TEST(LineartToneMap, BitReversedOrderIsThePapersLevels) {
   for (size_t j = 0; j < 7; ++j) EXPECT_EQ(order[j] % 2, 0u);
 }
 
-// Which line is visible in black at height y of a column, after every line's white band and black core
-// were painted at that column in `order` (−1: paper or a white band).
-std::vector<int> survivors_at(const HatchStrokes& strokes, const std::vector<size_t>& order, size_t vertex) {
+// The heights at a column (rib vertex `vertex`) of the lines that stay visible in black after every
+// line's white band and black core were painted there in drawing order: a line survives where at
+// least half a pixel of its core is left.
+std::vector<float> survivors_at(const HatchStrokes& strokes, size_t vertex) {
   const int samples = 4000;
-  std::vector<int> owner(size_t(samples), -1);
+  std::vector<int> owner(size_t(samples), -1);  // drawing position of the core seen there, -1 for white
   float lo = 1e9f, hi = -1e9f;
   for (const StrokePath& s : strokes.bands) lo = std::min(lo, s.points[vertex].y), hi = std::max(hi, s.points[vertex].y);
   lo -= 10.0f, hi += 10.0f;
@@ -126,21 +147,31 @@ std::vector<int> survivors_at(const HatchStrokes& strokes, const std::vector<siz
     const float band = strokes.bands[i].widths[vertex] / 2.0f, core = strokes.cores[i].widths[vertex] / 2.0f;
     for (int k = 0; k < samples; ++k) {
       const float v = lo + (hi - lo) * float(k) / float(samples);
-      if (std::abs(v - y) <= core) owner[size_t(k)] = int(order[i]);
+      if (std::abs(v - y) <= core) owner[size_t(k)] = int(i);
       else if (std::abs(v - y) <= band) owner[size_t(k)] = -1;
     }
   }
-  std::vector<int> lines;
+  std::vector<int> visible(strokes.bands.size(), 0);
   for (int o : owner)
-    if (o >= 0 && (lines.empty() || lines.back() != o)) lines.push_back(o);
-  std::sort(lines.begin(), lines.end());
-  lines.erase(std::unique(lines.begin(), lines.end()), lines.end());
-  return lines;
+    if (o >= 0) ++visible[size_t(o)];
+  std::vector<float> heights;
+  const float per_pixel = float(samples) / (hi - lo);
+  for (size_t i = 0; i < visible.size(); ++i)
+    if (float(visible[i]) >= 0.5f * per_pixel) heights.push_back(strokes.bands[i].points[vertex].y);
+  return heights;
 }
 
-double gap_variance(const std::vector<int>& lines) {
+// Variance of the distances (pixels) between neighbouring survivors, the fan's outermost lines counting
+// as ends: a band of suppressed lines is one large gap.
+double gap_variance(std::vector<float> heights, const HatchStrokes& strokes, size_t vertex) {
+  float lo = 1e9f, hi = -1e9f;
+  for (const StrokePath& s : strokes.bands) lo = std::min(lo, s.points[vertex].y), hi = std::max(hi, s.points[vertex].y);
+  heights.push_back(lo);
+  heights.push_back(hi);
+  std::sort(heights.begin(), heights.end());
+  heights.erase(std::unique(heights.begin(), heights.end()), heights.end());
   std::vector<double> gaps;
-  for (size_t i = 1; i < lines.size(); ++i) gaps.push_back(double(lines[i] - lines[i - 1]));
+  for (size_t i = 1; i < heights.size(); ++i) gaps.push_back(double(heights[i] - heights[i - 1]));
   double mean = 0.0, var = 0.0;
   for (double g : gaps) mean += g / double(gaps.size());
   for (double g : gaps) var += (g - mean) * (g - mean) / double(gaps.size());
@@ -148,12 +179,13 @@ double gap_variance(const std::vector<int>& lines) {
 }
 
 TEST(LineartToneMap, BitReversedOrderSpreadsTheSurvivorsOfConvergingLines) {
-  // 64 straight ribs 6 px apart at x = 0, converging to 1.5 px apart at x = 300, under mid grey.
+  // 64 straight ribs 6 px apart at x = 0, converging unevenly: at x = 300 from 0.8 px apart (line 0) to
+  // 5.8 px apart (line 63), under mid grey.
   Fishbone fan;
   const int lines = 64;
   for (int l = 0; l < lines; ++l) {
     Rib rib;
-    const float y0 = 6.0f * float(l), y1 = 1.5f * float(l);
+    const float y0 = 6.0f * float(l), y1 = 0.8f * float(l) + 0.04f * float(l * l);
     rib.origin = {0.0f, y0};
     for (int k = 1; k <= 150; ++k) rib.forward.push_back({2.0f * float(k), y0 + (y1 - y0) * float(k) / 150.0f});
     fan.ribs.push_back(rib);
@@ -165,13 +197,15 @@ TEST(LineartToneMap, BitReversedOrderSpreadsTheSurvivorsOfConvergingLines) {
   params.cross_hatches = false;
   std::vector<size_t> sequential(lines);
   for (int i = 0; i < lines; ++i) sequential[size_t(i)] = size_t(i);
-  const std::vector<size_t> reversed = bit_reversed_order(lines);
-  const std::vector<int> top_down = survivors_at(tone_map(fan, grey, params, sequential), sequential, 140);
-  const std::vector<int> spread = survivors_at(tone_map(fan, grey, params, reversed), reversed, 140);
-  ASSERT_GT(top_down.size(), 4u);
-  ASSERT_GT(spread.size(), 4u);
-  EXPECT_LT(gap_variance(spread), 0.25 * gap_variance(top_down))
-      << gap_variance(spread) << " vs " << gap_variance(top_down);
+  const HatchStrokes top_down = tone_map(fan, grey, params, sequential);
+  const HatchStrokes spread = tone_map(fan, grey, params, bit_reversed_order(lines));
+  const std::vector<float> top_down_survivors = survivors_at(top_down, 149), spread_survivors = survivors_at(spread, 149);
+  ASSERT_GT(top_down_survivors.size(), 4u);
+  ASSERT_GT(spread_survivors.size(), 4u);
+  const double v_spread = gap_variance(spread_survivors, spread, 149);
+  const double v_top_down = gap_variance(top_down_survivors, top_down, 149);
+  EXPECT_LT(v_spread, 0.25 * v_top_down)
+      << v_spread << " vs " << v_top_down;
 }
 
 TEST(LineartToneMap, CrossHatchesOnlyWhereTheShadeIsBelowCMin) {

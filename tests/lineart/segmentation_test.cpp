@@ -22,9 +22,24 @@ struct Scene {
   Segmentation segmentation;
 };
 
+// The cube with a vertex per face corner and flat normals: its edges are creases.
+Mesh flat_cube() {
+  const Mesh shared = test::make_cube(1.0f);
+  Mesh cube;
+  for (const glm::uvec3& t : shared.triangles) {
+    const glm::vec3 a = shared.positions[t.x], b = shared.positions[t.y], c = shared.positions[t.z];
+    const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
+    const unsigned base = unsigned(cube.positions.size());
+    for (glm::vec3 p : {a, b, c}) cube.positions.push_back(p), cube.normals.push_back(n);
+    cube.triangles.push_back({base, base + 1, base + 2});
+  }
+  cube.colors.assign(cube.positions.size(), glm::vec4(1.0f));
+  return cube;
+}
+
 Scene cube_scene() {
   Scene s;
-  const Mesh cube = test::make_cube(1.0f);
+  const Mesh cube = flat_cube();
   CanvasParams params;
   params.width = 160;
   s.canvas = render_canvas(cube, params);
