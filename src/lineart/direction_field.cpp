@@ -10,40 +10,54 @@ namespace relievo {
 
 namespace {
 
-std::vector<float> gaussian_kernel(float sigma) {
-  const int radius = std::max(1, int(std::ceil(3.0f * sigma)));
-  std::vector<float> kernel(size_t(2 * radius + 1));
-  for (int i = -radius; i <= radius; ++i) kernel[size_t(i + radius)] = std::exp(-0.5f * float(i * i) / (sigma * sigma));
-  return kernel;
+// Radius of each of three box filters whose succession approximates a Gaussian of standard deviation
+// sigma (the variance of a box of width 2r + 1 is ((2r + 1)² − 1) / 12).
+int box_radius(float sigma) {
+  const float width = std::sqrt(12.0f * sigma * sigma / 3.0f + 1.0f);
+  return std::max(1, int(std::lround((width - 1.0f) / 2.0f)));
 }
 
-// One separable pass over interleaved channels (`channels` floats per pixel), horizontal or vertical;
-// outside the image counts as zero (the normalised convolution divides by the blurred weight anyway).
-void blur_pass(std::vector<float>& data, int w, int h, int channels, const std::vector<float>& kernel,
-               bool horizontal) {
-  const int radius = int(kernel.size() / 2);
-  std::vector<float> line, out;
-  const int length = horizontal ? w : h, lines = horizontal ? h : w;
-  line.resize(size_t(length * channels));
-  out.resize(line.size());
-  for (int l = 0; l < lines; ++l) {
-    for (int i = 0; i < length; ++i) {
-      const size_t pixel = horizontal ? size_t(l) * size_t(w) + size_t(i) : size_t(i) * size_t(w) + size_t(l);
-      for (int c = 0; c < channels; ++c) line[size_t(i * channels + c)] = data[pixel * size_t(channels) + size_t(c)];
-    }
-    for (int i = 0; i < length; ++i)
+// Three box passes along every row (horizontal) or column over interleaved channels (`channels` floats
+// per pixel), by running sums; outside the image counts as zero (callers normalise by a blurred weight).
+// Columns are summed a whole row at a time, so memory is read in order.
+void blur_pass(std::vector<float>& data, int w, int h, int channels, float sigma, bool horizontal) {
+  const int radius = box_radius(sigma);
+  const float scale = 1.0f / float(2 * radius + 1);
+  if (horizontal) {
+    std::vector<float> line(static_cast<size_t>(w)), out(static_cast<size_t>(w));
+    for (int l = 0; l < h; ++l)
       for (int c = 0; c < channels; ++c) {
-        float sum = 0.0f;
-        for (int k = -radius; k <= radius; ++k) {
-          const int j = i + k;
-          if (j >= 0 && j < length) sum += kernel[size_t(k + radius)] * line[size_t(j * channels + c)];
+        float* base = data.data() + size_t(l) * size_t(w) * size_t(channels) + size_t(c);
+        for (int i = 0; i < w; ++i) line[size_t(i)] = base[size_t(i) * size_t(channels)];
+        for (int pass = 0; pass < 3; ++pass) {
+          float sum = 0.0f;
+          for (int i = 0; i <= std::min(radius, w - 1); ++i) sum += line[size_t(i)];
+          for (int i = 0; i < w; ++i) {
+            out[size_t(i)] = sum * scale;
+            if (i + radius + 1 < w) sum += line[size_t(i + radius + 1)];
+            if (i - radius >= 0) sum -= line[size_t(i - radius)];
+          }
+          line.swap(out);
         }
-        out[size_t(i * channels + c)] = sum;
+        for (int i = 0; i < w; ++i) base[size_t(i) * size_t(channels)] = line[size_t(i)];
       }
-    for (int i = 0; i < length; ++i) {
-      const size_t pixel = horizontal ? size_t(l) * size_t(w) + size_t(i) : size_t(i) * size_t(w) + size_t(l);
-      for (int c = 0; c < channels; ++c) data[pixel * size_t(channels) + size_t(c)] = out[size_t(i * channels + c)];
+    return;
+  }
+  const size_t row = size_t(w) * size_t(channels);
+  std::vector<float> out(data.size()), sum(row);
+  for (int pass = 0; pass < 3; ++pass) {
+    std::fill(sum.begin(), sum.end(), 0.0f);
+    for (int y = 0; y <= std::min(radius, h - 1); ++y)
+      for (size_t k = 0; k < row; ++k) sum[k] += data[size_t(y) * row + k];
+    for (int y = 0; y < h; ++y) {
+      float* o = out.data() + size_t(y) * row;
+      for (size_t k = 0; k < row; ++k) o[k] = sum[k] * scale;
+      if (y + radius + 1 < h)
+        for (size_t k = 0; k < row; ++k) sum[k] += data[size_t(y + radius + 1) * row + k];
+      if (y - radius >= 0)
+        for (size_t k = 0; k < row; ++k) sum[k] -= data[size_t(y - radius) * row + k];
     }
+    data.swap(out);
   }
 }
 
@@ -65,9 +79,8 @@ Image<glm::vec2> filter_directions(const Image<glm::vec2>& directions, const Ima
     data[3 * i + 2] = wt;
   }
   if (sigma > 0.0f) {
-    const std::vector<float> kernel = gaussian_kernel(sigma);
-    blur_pass(data, w, h, 3, kernel, true);
-    blur_pass(data, w, h, 3, kernel, false);
+    blur_pass(data, w, h, 3, sigma, true);
+    blur_pass(data, w, h, 3, sigma, false);
   }
   for (size_t i = 0; i < directions.pixels.size(); ++i) {
     if (mask.pixels[i] == kBackground) continue;
@@ -102,15 +115,14 @@ glm::vec2 direction_at(const Image<glm::vec2>& field, glm::vec2 p, glm::vec2 pre
 Image<float> gaussian_blur(const Image<float>& image, float sigma) {
   Image<float> result = image;
   if (!(sigma > 0.0f) || image.empty()) return result;
-  const std::vector<float> kernel = gaussian_kernel(sigma);
   // Normalised at the borders: the image and a ones image are blurred alike and divided.
   std::vector<float> data(image.pixels.size() * 2);
   for (size_t i = 0; i < image.pixels.size(); ++i) {
     data[2 * i] = image.pixels[i];
     data[2 * i + 1] = 1.0f;
   }
-  blur_pass(data, image.width, image.height, 2, kernel, true);
-  blur_pass(data, image.width, image.height, 2, kernel, false);
+  blur_pass(data, image.width, image.height, 2, sigma, true);
+  blur_pass(data, image.width, image.height, 2, sigma, false);
   for (size_t i = 0; i < image.pixels.size(); ++i) result.pixels[i] = data[2 * i] / data[2 * i + 1];
   return result;
 }

@@ -8,7 +8,7 @@
 
 namespace relievo {
 
-/// Gaussian filter of a sign-free unit direction field: the doubled-angle vectors, weighted by `weight`
+/// Gaussian filter (three box passes per axis) of a sign-free unit direction field: the doubled-angle vectors, weighted by `weight`
 /// (e.g. the curvature anisotropy), are blurred with standard deviation `sigma` pixels over the pixels
 /// `mask` covers (not kBackground; normalised convolution: background pixels give nothing), and
 /// the result halved back into unit directions. Pixels outside the mask, or where nothing with weight
@@ -22,7 +22,7 @@ Image<glm::vec2> filter_directions(const Image<glm::vec2>& directions, const Ima
 /// with `previous` (dot >= 0).
 glm::vec2 direction_at(const Image<glm::vec2>& field, glm::vec2 p, glm::vec2 previous);
 
-/// Separable Gaussian blur of a scalar image (renormalised at the borders), standard deviation sigma pixels.
+/// Separable Gaussian blur (three box passes per axis) of a scalar image (renormalised at the borders), standard deviation sigma pixels.
 Image<float> gaussian_blur(const Image<float>& image, float sigma);
 
 }  // namespace relievo
