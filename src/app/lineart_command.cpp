@@ -75,7 +75,8 @@ void run_lineart(const LineartOptions& options) {
   CanvasParams& canvas = pipeline.canvas;
   options.camera.apply(canvas);
   canvas.directional_light = options.directional;
-  if (!options.light.empty()) canvas.light_position = glm::vec3(options.light[0], options.light[1], options.light[2]);
+  if (!options.light.empty())
+    canvas.light_position = glm::vec3(options.light[0], options.light[1], options.light[2]);
   if (options.directional && canvas.light_position && glm::length(*canvas.light_position) == 0.0f)
     throw UsageError("--light: a directional light needs a non-zero direction");
   LineartParams params = options.params;
@@ -96,7 +97,8 @@ void run_lineart(const LineartOptions& options) {
   StagedFolder folder(options.output);
   write_file_atomic(folder.path() / "lineart.svg", svg);
   write_png(folder.path() / "lineart.png", picture);
-  write_json(folder.path() / "segments.json", segments_json(art.segmentation, art.drawing.width, art.drawing.height));
+  write_json(folder.path() / "segments.json",
+             segments_json(art.segmentation, art.drawing.width, art.drawing.height));
   write_png(folder.path() / "segments.png", segments_image(art.segmentation));
   timer.end();
   nlohmann::json report = {{"model", options.model},
@@ -109,10 +111,11 @@ void run_lineart(const LineartOptions& options) {
   write_json(folder.path() / "report.json", report);
   folder.publish();
   progress.finish();
-  announce(options.common, "wrote " + options.output + "/{lineart.svg,lineart.png,segments.json,segments.png,report.json} (" +
-                               std::to_string(art.counts.regions) + " regions, " +
-                               std::to_string(art.counts.hatches + art.counts.cross_hatches + art.counts.silhouettes) +
-                               " strokes)");
+  announce(options.common,
+           "wrote " + options.output + "/{lineart.svg,lineart.png,segments.json,segments.png,report.json} (" +
+               std::to_string(art.counts.regions) + " regions, " +
+               std::to_string(art.counts.hatches + art.counts.cross_hatches + art.counts.silhouettes) +
+               " strokes)");
 }
 
 void add_hatching_options(CLI::App& cmd, LineartOptions& o) {
@@ -149,16 +152,19 @@ void add_hatching_options(CLI::App& cmd, LineartOptions& o) {
 void add_lineart_command(CLI::App& app) {
   auto options = std::make_shared<LineartOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "lineart", "Line-art hatching along the principal curvature directions (SVG, PNG, segments, report.json)");
+      "lineart",
+      "Line-art hatching along the principal curvature directions (SVG, PNG, segments, report.json)");
   cmd->add_option("MODEL", options->model, "Mesh file (OBJ, PLY, OFF, STL, glTF, GLB)")->required();
   add_output_option(*cmd, options->output, true);
   add_camera_options(*cmd, options->camera);
   add_light_option(*cmd, "--light", options->light,
-                   "View-space light position x,y,z (camera units; default: a key light above-left)", -1e6, 1e6);
+                   "View-space light position x,y,z (camera units; default: a key light above-left)", -1e6,
+                   1e6);
   cmd->add_flag("--directional", options->directional, "Treat --light as a direction toward the light");
   cmd->add_option("--seed", options->seed, "Seed of the silhouettes' waves (a non-negative integer)");
   add_hatching_options(*cmd, *options);
-  cmd->add_option("--segments", options->segments, "An edited segments.json to draw instead of the automatic one");
+  cmd->add_option("--segments", options->segments,
+                  "An edited segments.json to draw instead of the automatic one");
   cmd->add_option("--width-mm", options->width_mm, "Printed width of lineart.svg, mm (default 200)")
       ->check(finite_range(1, 10000));
   add_common_options(cmd, &options->common);

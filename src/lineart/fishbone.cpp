@@ -108,8 +108,10 @@ RibShape rib_shape(const Rib& rib) {
       previous = edge;
     }
   };
-  if (!rib.forward.empty()) shape.first_edge = rib.forward[0] - rib.origin;
-  else if (!rib.backward.empty()) shape.first_edge = rib.origin - rib.backward[0];
+  if (!rib.forward.empty())
+    shape.first_edge = rib.forward[0] - rib.origin;
+  else if (!rib.backward.empty())
+    shape.first_edge = rib.origin - rib.backward[0];
   if (!rib.forward.empty()) side(rib.forward, shape.first_edge, shape.forward);
   if (!rib.backward.empty()) side(rib.backward, -shape.first_edge, shape.backward);
   return shape;
@@ -157,9 +159,10 @@ Rib build_rib(const RibShape& shape, glm::vec2 p0, float h, const TraceDomain& d
   return rib;
 }
 
-std::vector<glm::vec2> trace_backbone(const Image<glm::vec2>& min_field, const TraceDomain& domain, glm::vec2 seed,
-                                      const FishboneParams& params) {
-  const std::vector<glm::vec2> line = trace_streamline(min_field, domain, seed, params.backbone_step, params.max_steps);
+std::vector<glm::vec2> trace_backbone(const Image<glm::vec2>& min_field, const TraceDomain& domain,
+                                      glm::vec2 seed, const FishboneParams& params) {
+  const std::vector<glm::vec2> line =
+      trace_streamline(min_field, domain, seed, params.backbone_step, params.max_steps);
   return resample_polyline(line, params.spacing);
 }
 
@@ -214,8 +217,8 @@ Fishbone build_fishbone(const Image<glm::vec2>& max_field, const Image<glm::vec2
     const int a = fish.key_samples[j], b = fish.key_samples[j + 1];
     for (int l = a + 1; l < b; ++l) {
       const float t = float(l - a) / float(b - a);
-      fish.ribs[size_t(l)] = build_rib(blend_ribs(key_shapes[j], key_shapes[j + 1], t), fish.backbone[size_t(l)], h,
-                                       domain, extend);
+      fish.ribs[size_t(l)] = build_rib(blend_ribs(key_shapes[j], key_shapes[j + 1], t),
+                                       fish.backbone[size_t(l)], h, domain, extend);
     }
   }
   return fish;

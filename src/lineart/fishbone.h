@@ -5,9 +5,8 @@
 // of its backbone sample, so the ribs form a matrix (row = rib, column = vertex index k).
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <vector>
 
 #include "core/image.h"
@@ -17,9 +16,9 @@ namespace relievo {
 /// A rib in the edge/angle representation: the first edge E0 (length h, pointing to the positive side)
 /// and the turning angles between successive edges on each side. The negative side starts with −E0.
 struct RibShape {
-  glm::vec2 first_edge{0.0f};  ///< E0
-  std::vector<float> forward;  ///< α1, α2, … (radians, counter-clockwise in pixel space) on the + side
-  std::vector<float> backward; ///< α−1, α−2, … on the − side
+  glm::vec2 first_edge{0.0f};   ///< E0
+  std::vector<float> forward;   ///< α1, α2, … (radians, counter-clockwise in pixel space) on the + side
+  std::vector<float> backward;  ///< α−1, α−2, … on the − side
 };
 
 /// A rib's vertices p_k: origin p0 (on the backbone), then k = 1, 2, … and k = −1, −2, ….
@@ -71,11 +70,11 @@ RibShape blend_ribs(const RibShape& a, const RibShape& b, float t);
 Rib build_rib(const RibShape& shape, glm::vec2 p0, float h, const TraceDomain& domain, int extend);
 
 struct FishboneParams {
-  float spacing = 5.0f;       ///< backbone sample distance = rib distance, pixels
-  float edge_length = 2.5f;   ///< rib edge length h, pixels
-  float backbone_step = 1.0f; ///< Euler step along the backbone, pixels
-  int key_rib_every = 8;      ///< automatic key-ribs: every this many backbone samples (and at both ends)
-  int max_steps = 4096;       ///< per streamline side
+  float spacing = 5.0f;        ///< backbone sample distance = rib distance, pixels
+  float edge_length = 2.5f;    ///< rib edge length h, pixels
+  float backbone_step = 1.0f;  ///< Euler step along the backbone, pixels
+  int key_rib_every = 8;       ///< automatic key-ribs: every this many backbone samples (and at both ends)
+  int max_steps = 4096;        ///< per streamline side
 };
 
 struct Fishbone {
@@ -85,8 +84,8 @@ struct Fishbone {
 };
 
 /// The backbone samples from a seed (traced along `min_field`).
-std::vector<glm::vec2> trace_backbone(const Image<glm::vec2>& min_field, const TraceDomain& domain, glm::vec2 seed,
-                                      const FishboneParams& params);
+std::vector<glm::vec2> trace_backbone(const Image<glm::vec2>& min_field, const TraceDomain& domain,
+                                      glm::vec2 seed, const FishboneParams& params);
 
 /// The fishbone of one region: backbone from `seed`, key-ribs at the backbone samples nearest to
 /// `key_seeds` (automatic ones every key_rib_every samples when empty; both ends always), blended ribs

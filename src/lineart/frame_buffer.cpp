@@ -15,7 +15,8 @@ namespace relievo {
 namespace {
 
 // Direction in pixel space of model direction d at model point p (the projection's derivative).
-glm::vec2 project_direction(const glm::mat4& view_projection, glm::vec3 p, glm::vec3 d, int width, int height) {
+glm::vec2 project_direction(const glm::mat4& view_projection, glm::vec3 p, glm::vec3 d, int width,
+                            int height) {
   const glm::vec4 c = view_projection * glm::vec4(p, 1.0f), dc = view_projection * glm::vec4(d, 0.0f);
   const glm::vec2 dndc = (glm::vec2(dc) * c.w - glm::vec2(c) * dc.w) / (c.w * c.w);
   const glm::vec2 pixel(dndc.x * 0.5f * float(width), -dndc.y * 0.5f * float(height));
@@ -59,17 +60,20 @@ PrincipalCurvatures smoothed_curvatures(const Mesh& model, int iterations) {
   smooth.triangles = model.triangles;
   const VertexAdjacency adjacency = vertex_adjacency(model.positions, model.triangles);
   std::vector<glm::vec3> group_position(adjacency.group_count()), next(adjacency.group_count());
-  for (size_t g = 0; g < adjacency.group_count(); ++g) group_position[g] = model.positions[adjacency.representative[g]];
+  for (size_t g = 0; g < adjacency.group_count(); ++g)
+    group_position[g] = model.positions[adjacency.representative[g]];
   for (int it = 0; it < iterations; ++it) {
     for (uint32_t g = 0; g < adjacency.group_count(); ++g) {
       glm::vec3 sum(0.0f);
       for (const uint32_t* n = adjacency.begin(g); n != adjacency.end(g); ++n) sum += group_position[*n];
       const size_t degree = adjacency.degree(g);
-      next[g] = degree ? group_position[g] + 0.5f * (sum / float(degree) - group_position[g]) : group_position[g];
+      next[g] =
+          degree ? group_position[g] + 0.5f * (sum / float(degree) - group_position[g]) : group_position[g];
     }
     group_position.swap(next);
   }
-  for (size_t v = 0; v < smooth.positions.size(); ++v) smooth.positions[v] = group_position[adjacency.group[v]];
+  for (size_t v = 0; v < smooth.positions.size(); ++v)
+    smooth.positions[v] = group_position[adjacency.group[v]];
   smooth.normals = vertex_normals(smooth.positions, smooth.triangles);
   return principal_curvatures(smooth);
 }
@@ -108,10 +112,10 @@ EnhancedFrameBuffer enhanced_frame_buffer(const Mesh& model, const Canvas& canva
       const float nl = glm::length(nq);
       const glm::vec3 to_eye = glm::normalize(camera.eye - q);
       fb.facing(f.x, f.y) = nl > 0.0f ? glm::dot(nq / nl, to_eye) : 0.0f;
-      fb.max_direction(f.x, f.y) =
-          project_direction(view_projection, q, b.x * dmax[0] + b.y * dmax[1] + b.z * dmax[2], fb.width, fb.height);
-      fb.min_direction(f.x, f.y) =
-          project_direction(view_projection, q, b.x * dmin[0] + b.y * dmin[1] + b.z * dmin[2], fb.width, fb.height);
+      fb.max_direction(f.x, f.y) = project_direction(
+          view_projection, q, b.x * dmax[0] + b.y * dmax[1] + b.z * dmax[2], fb.width, fb.height);
+      fb.min_direction(f.x, f.y) = project_direction(
+          view_projection, q, b.x * dmin[0] + b.y * dmin[1] + b.z * dmin[2], fb.width, fb.height);
       fb.max_curvature(f.x, f.y) = glm::dot(b, k1);
       fb.min_curvature(f.x, f.y) = glm::dot(b, k2);
     });

@@ -5,7 +5,6 @@
 #pragma once
 
 #include <glm/glm.hpp>
-
 #include <vector>
 
 #include "canvas/camera.h"
@@ -18,16 +17,16 @@ namespace relievo {
 
 struct EnhancedFrameBuffer {
   int width = 0, height = 0;
-  Image<float> shade;                  ///< grey tone of the canvas light in [0, 1] (0 = black)
-  Image<glm::vec3> normal;             ///< unit view-space normal (zero on background)
-  Image<float> depth;                  ///< view depth, +inf on background
-  Image<int32_t> object_id;            ///< kBackground where nothing is drawn
-  Image<uint8_t> silhouette;           ///< the canvas's silhouette pixels (coverage, objects, depth jumps)
-  Image<float> facing;                 ///< n·v of the interpolated normal and the eye ray (−1 on background)
-  Image<glm::vec2> max_direction;      ///< unit projected direction of maximum curvature (sign-free)
-  Image<glm::vec2> min_direction;      ///< unit projected direction of minimum curvature (sign-free)
-  Image<float> max_curvature;          ///< |κ1|, 1 / model units
-  Image<float> min_curvature;          ///< |κ2|, 1 / model units
+  Image<float> shade;              ///< grey tone of the canvas light in [0, 1] (0 = black)
+  Image<glm::vec3> normal;         ///< unit view-space normal (zero on background)
+  Image<float> depth;              ///< view depth, +inf on background
+  Image<int32_t> object_id;        ///< kBackground where nothing is drawn
+  Image<uint8_t> silhouette;       ///< the canvas's silhouette pixels (coverage, objects, depth jumps)
+  Image<float> facing;             ///< n·v of the interpolated normal and the eye ray (−1 on background)
+  Image<glm::vec2> max_direction;  ///< unit projected direction of maximum curvature (sign-free)
+  Image<glm::vec2> min_direction;  ///< unit projected direction of minimum curvature (sign-free)
+  Image<float> max_curvature;      ///< |κ1|, 1 / model units
+  Image<float> min_curvature;      ///< |κ2|, 1 / model units
 
   bool covered(int x, int y) const { return object_id(x, y) != kBackground; }
 };

@@ -63,7 +63,8 @@ FishboneParams fishbone_params(const LineartParams& params, int width) {
 }
 
 // The pixels of each region within `radius` of one of its own ribs.
-Image<uint8_t> reached_pixels(const std::vector<Fishbone>& fishbones, const Image<int32_t>& labels, float radius) {
+Image<uint8_t> reached_pixels(const std::vector<Fishbone>& fishbones, const Image<int32_t>& labels,
+                              float radius) {
   Image<uint8_t> reached(labels.width, labels.height, 0);
   const int r = int(std::ceil(radius));
   for (size_t id = 0; id < fishbones.size(); ++id)
@@ -87,13 +88,14 @@ void build_fishbones(const Fields& fields, const FishboneParams& fish, size_t fi
     const size_t r = first + i;
     Region& region = result->segmentation.regions[r];
     const TraceDomain domain{&result->segmentation.labels, int32_t(r)};
-    result->fishbones[r] = build_fishbone(fields.max_direction, fields.min_direction, domain, region.backbone_seed,
-                                          region.key_rib_seeds, fish);
+    result->fishbones[r] = build_fishbone(fields.max_direction, fields.min_direction, domain,
+                                          region.backbone_seed, region.key_rib_seeds, fish);
     // The automatic key-ribs, for segments.json; the backbone's ends always get one and are left out.
     const Fishbone& fish_r = result->fishbones[r];
     if (region.key_rib_seeds.empty())
       for (int k : fish_r.key_samples)
-        if (k > 0 && k + 1 < int(fish_r.backbone.size())) region.key_rib_seeds.push_back(fish_r.backbone[size_t(k)]);
+        if (k > 0 && k + 1 < int(fish_r.backbone.size()))
+          region.key_rib_seeds.push_back(fish_r.backbone[size_t(k)]);
   });
 }
 
@@ -129,7 +131,8 @@ LineartResult render_lineart(const Mesh& model, const CanvasResult& canvas, cons
   timer.begin("silhouettes");
   SilhouetteStrokeParams silhouette;
   silhouette.width = params.silhouette_width * float(width);
-  if (silhouette.width > 0.0f) result.silhouettes = silhouette_strokes(zero_contours(contour_field(fb)), silhouette, seed);
+  if (silhouette.width > 0.0f)
+    result.silhouettes = silhouette_strokes(zero_contours(contour_field(fb)), silhouette, seed);
 
   timer.begin("segments");
   if (params.segments_file) {
@@ -150,8 +153,11 @@ LineartResult render_lineart(const Mesh& model, const CanvasResult& canvas, cons
   // become regions of their own, with fishbones of their own (a few rounds).
   for (int round = 0; round < kRefinementRounds && !params.segments_file; ++round) {
     const size_t first = result.segmentation.regions.size();
-    const Image<uint8_t> reached = reached_pixels(result.fishbones, result.segmentation.labels, 1.5f * fish.spacing);
-    if (split_unreached(reached, min_region_area(params, width), kBoundaryTolerance, &result.segmentation) == 0) break;
+    const Image<uint8_t> reached =
+        reached_pixels(result.fishbones, result.segmentation.labels, 1.5f * fish.spacing);
+    if (split_unreached(reached, min_region_area(params, width), kBoundaryTolerance, &result.segmentation) ==
+        0)
+      break;
     build_fishbones(fields, fish, first, &result);
   }
   const size_t regions = result.segmentation.regions.size();
@@ -166,15 +172,18 @@ LineartResult render_lineart(const Mesh& model, const CanvasResult& canvas, cons
   tone.cross_every = std::max(1, int(std::lround(1.0f / params.edge_length)));
   result.strokes.resize(regions);
   parallel_for(regions, 0, [&](size_t r) {
-    result.strokes[r] = tone_map(result.fishbones[r], fields.shade, tone, bit_reversed_order(result.fishbones[r].ribs.size()));
+    result.strokes[r] = tone_map(result.fishbones[r], fields.shade, tone,
+                                 bit_reversed_order(result.fishbones[r].ribs.size()));
   });
 
   result.drawing.width = width;
   result.drawing.height = canvas.canvas.height;
   for (size_t r = 0; r < regions; ++r)
-    result.drawing.groups.push_back(hatch_group(result.strokes[r], "region-" + std::to_string(r) + "-hatches"));
+    result.drawing.groups.push_back(
+        hatch_group(result.strokes[r], "region-" + std::to_string(r) + "-hatches"));
   for (size_t r = 0; r < regions; ++r)
-    result.drawing.groups.push_back(black_group(result.strokes[r].cross, "region-" + std::to_string(r) + "-cross-hatches"));
+    result.drawing.groups.push_back(
+        black_group(result.strokes[r].cross, "region-" + std::to_string(r) + "-cross-hatches"));
   result.drawing.groups.push_back(black_group(result.silhouettes, "silhouettes"));
   timer.end();
 

@@ -26,18 +26,18 @@ namespace relievo {
 /// Sizes are fractions of the canvas width (so two resolutions give the same picture), as in the other
 /// families; angles in degrees.
 struct LineartParams {
-  float spacing = 0.005f;           ///< distance of neighbouring ribs = stroke width w
-  float edge_length = 0.5f;         ///< rib edge length h, in units of the spacing
-  float c_min = 0.2f;               ///< see ToneParams
-  float c_max = 0.9f;               ///< see ToneParams
-  bool cross_hatches = true;        ///< cross hatches where the shade is below c_min
-  int curvature_smooth = 3;         ///< umbrella steps on a copy of the mesh before the curvature fit
-  float filter_sigma = 0.015f;      ///< Gaussian filter of the direction fields (standard deviation)
-  int key_rib_every = 8;            ///< automatic key-ribs every this many ribs
-  float silhouette_width = 0.0025f; ///< mean silhouette stroke width
-  float crease_degrees = 50.0f;     ///< see SegmentParams
-  float coherence_degrees = 30.0f;  ///< see SegmentParams
-  float min_region = 0.02f;         ///< regions smaller than (min_region · width)² pixels are absorbed
+  float spacing = 0.005f;            ///< distance of neighbouring ribs = stroke width w
+  float edge_length = 0.5f;          ///< rib edge length h, in units of the spacing
+  float c_min = 0.2f;                ///< see ToneParams
+  float c_max = 0.9f;                ///< see ToneParams
+  bool cross_hatches = true;         ///< cross hatches where the shade is below c_min
+  int curvature_smooth = 3;          ///< umbrella steps on a copy of the mesh before the curvature fit
+  float filter_sigma = 0.015f;       ///< Gaussian filter of the direction fields (standard deviation)
+  int key_rib_every = 8;             ///< automatic key-ribs every this many ribs
+  float silhouette_width = 0.0025f;  ///< mean silhouette stroke width
+  float crease_degrees = 50.0f;      ///< see SegmentParams
+  float coherence_degrees = 30.0f;   ///< see SegmentParams
+  float min_region = 0.02f;          ///< regions smaller than (min_region · width)² pixels are absorbed
   std::optional<std::filesystem::path> segments_file;  ///< an edited segments.json to use instead
 };
 
@@ -48,10 +48,10 @@ struct LineartCounts {
 };
 
 struct LineartResult {
-  Drawing drawing;               ///< groups region-N-hatches, region-N-cross-hatches, silhouettes
-  Segmentation segmentation;     ///< the regions used (their key_rib_seeds filled from the fishbones)
-  std::vector<Fishbone> fishbones;  ///< one per region
-  std::vector<HatchStrokes> strokes; ///< one per region
+  Drawing drawing;                    ///< groups region-N-hatches, region-N-cross-hatches, silhouettes
+  Segmentation segmentation;          ///< the regions used (their key_rib_seeds filled from the fishbones)
+  std::vector<Fishbone> fishbones;    ///< one per region
+  std::vector<HatchStrokes> strokes;  ///< one per region
   std::vector<StrokePath> silhouettes;
   LineartCounts counts;
 };

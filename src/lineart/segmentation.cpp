@@ -37,7 +37,8 @@ Image<uint8_t> cut_pixels(const EnhancedFrameBuffer& frame, const Image<glm::vec
         const int u = x + kDx[k], v = y + kDy[k];
         if (!frame.depth.contains(u, v) || !frame.covered(u, v)) continue;
         const bool creased = glm::dot(frame.normal(x, y), frame.normal(u, v)) < crease;
-        const bool coherent = coherence(x, y) >= params.min_coherence && coherence(u, v) >= params.min_coherence;
+        const bool coherent =
+            coherence(x, y) >= params.min_coherence && coherence(u, v) >= params.min_coherence;
         const bool turned = coherent && std::abs(glm::dot(max_field(x, y), max_field(u, v))) < turn;
         if (creased || turned || frame.object_id(x, y) != frame.object_id(u, v)) cut(x, y) = cut(u, v) = 1;
       }
@@ -46,7 +47,8 @@ Image<uint8_t> cut_pixels(const EnhancedFrameBuffer& frame, const Image<glm::vec
 }
 
 // 4-connected components of the covered, uncut pixels: component per pixel (−1 elsewhere) and sizes.
-Image<int32_t> components(const EnhancedFrameBuffer& frame, const Image<uint8_t>& cut, std::vector<size_t>* sizes) {
+Image<int32_t> components(const EnhancedFrameBuffer& frame, const Image<uint8_t>& cut,
+                          std::vector<size_t>* sizes) {
   Image<int32_t> label(frame.width, frame.height, -1);
   std::vector<int> stack;
   for (int start = 0; start < int(label.pixels.size()); ++start) {
@@ -81,9 +83,11 @@ Image<int32_t> absorb_small(const EnhancedFrameBuffer& frame, const Image<int32_
                             const std::vector<size_t>& sizes, size_t min_area) {
   std::vector<int> order(sizes.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return sizes[size_t(a)] > sizes[size_t(b)]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return sizes[size_t(a)] > sizes[size_t(b)]; });
   std::vector<int32_t> renamed(sizes.size(), -1);
-  for (size_t i = 0; i < order.size() && sizes[size_t(order[i])] >= min_area; ++i) renamed[size_t(order[i])] = int32_t(i);
+  for (size_t i = 0; i < order.size() && sizes[size_t(order[i])] >= min_area; ++i)
+    renamed[size_t(order[i])] = int32_t(i);
   Image<int32_t> label(frame.width, frame.height, -1);
   std::deque<int> queue;
   for (size_t i = 0; i < label.pixels.size(); ++i) {
@@ -127,16 +131,19 @@ Image<float> distance_inside(const Image<int32_t>& label) {
   };
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      relax(x, y, -1, 0, 1.0f), relax(x, y, 0, -1, 1.0f), relax(x, y, -1, -1, 1.4142f), relax(x, y, 1, -1, 1.4142f);
+      relax(x, y, -1, 0, 1.0f), relax(x, y, 0, -1, 1.0f), relax(x, y, -1, -1, 1.4142f),
+          relax(x, y, 1, -1, 1.4142f);
     }
   for (int y = h - 1; y >= 0; --y)
     for (int x = w - 1; x >= 0; --x) {
-      relax(x, y, 1, 0, 1.0f), relax(x, y, 0, 1, 1.0f), relax(x, y, 1, 1, 1.4142f), relax(x, y, -1, 1, 1.4142f);
+      relax(x, y, 1, 0, 1.0f), relax(x, y, 0, 1, 1.0f), relax(x, y, 1, 1, 1.4142f),
+          relax(x, y, -1, 1, 1.4142f);
     }
   return d;
 }
 
-void douglas_peucker(const std::vector<glm::vec2>& p, size_t a, size_t b, float tolerance, std::vector<bool>& keep) {
+void douglas_peucker(const std::vector<glm::vec2>& p, size_t a, size_t b, float tolerance,
+                     std::vector<bool>& keep) {
   if (b <= a + 1) return;
   const glm::vec2 ab = p[b] - p[a];
   const float length = glm::length(ab);
@@ -158,7 +165,8 @@ std::vector<glm::vec2> region_boundary(const Image<int32_t>& label, int32_t r, f
   int x0 = label.width, y0 = label.height, x1 = -1, y1 = -1;
   for (int y = 0; y < label.height; ++y)
     for (int x = 0; x < label.width; ++x)
-      if (label(x, y) == r) x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+      if (label(x, y) == r)
+        x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
   if (x1 < 0) return {};
   // The indicator over the bounding box with a one-pixel frame of outside, shifted back afterwards.
   Image<float> field(x1 - x0 + 3, y1 - y0 + 3, -1.0f);
@@ -204,18 +212,21 @@ Segmentation segment_image(const EnhancedFrameBuffer& frame, const Image<glm::ve
         region.backbone_seed = {float(x) + 0.5f, float(y) + 0.5f};
       }
     }
-  for (int32_t r = 0; r < count; ++r) result.regions[size_t(r)].boundary = region_boundary(result.labels, r, params.simplify);
+  for (int32_t r = 0; r < count; ++r)
+    result.regions[size_t(r)].boundary = region_boundary(result.labels, r, params.simplify);
   return result;
 }
 
-size_t split_unreached(const Image<uint8_t>& reached, size_t min_area, float simplify, Segmentation* segmentation) {
+size_t split_unreached(const Image<uint8_t>& reached, size_t min_area, float simplify,
+                       Segmentation* segmentation) {
   Image<int32_t>& labels = segmentation->labels;
   const int w = labels.width;
   Image<int32_t> piece(w, labels.height, -1);
   std::vector<int> stack, members;
   const size_t before = segmentation->regions.size();
   for (int start = 0; start < int(labels.pixels.size()); ++start) {
-    if (labels.pixels[size_t(start)] < 0 || reached.pixels[size_t(start)] || piece.pixels[size_t(start)] >= 0) continue;
+    if (labels.pixels[size_t(start)] < 0 || reached.pixels[size_t(start)] || piece.pixels[size_t(start)] >= 0)
+      continue;
     const int32_t owner = labels.pixels[size_t(start)];
     members.clear();
     piece.pixels[size_t(start)] = 0;
@@ -267,7 +278,10 @@ nlohmann::json segments_json(const Segmentation& segmentation, int width, int he
     nlohmann::json boundary = nlohmann::json::array(), keys = nlohmann::json::array();
     for (glm::vec2 p : r.boundary) boundary.push_back(point(p));
     for (glm::vec2 p : r.key_rib_seeds) keys.push_back(point(p));
-    regions.push_back({{"id", i}, {"area", r.area}, {"boundary", boundary}, {"backbone_seed", point(r.backbone_seed)},
+    regions.push_back({{"id", i},
+                       {"area", r.area},
+                       {"boundary", boundary},
+                       {"backbone_seed", point(r.backbone_seed)},
                        {"key_rib_seeds", keys}});
   }
   return {{"width", width}, {"height", height}, {"regions", regions}};

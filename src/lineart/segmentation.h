@@ -7,10 +7,9 @@
 // seeds per region) for an artist to edit and read back.
 #pragma once
 
+#include <filesystem>
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
-
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -21,14 +20,14 @@
 namespace relievo {
 
 struct Region {
-  std::vector<glm::vec2> boundary;        ///< outer boundary polygon, pixels
-  glm::vec2 backbone_seed{0.0f};          ///< where the backbone starts
-  std::vector<glm::vec2> key_rib_seeds;   ///< points whose nearest backbone samples get key-ribs
-  size_t area = 0;                        ///< pixels
+  std::vector<glm::vec2> boundary;       ///< outer boundary polygon, pixels
+  glm::vec2 backbone_seed{0.0f};         ///< where the backbone starts
+  std::vector<glm::vec2> key_rib_seeds;  ///< points whose nearest backbone samples get key-ribs
+  size_t area = 0;                       ///< pixels
 };
 
 struct Segmentation {
-  Image<int32_t> labels;        ///< region index per pixel, −1 where no region is
+  Image<int32_t> labels;  ///< region index per pixel, −1 where no region is
   std::vector<Region> regions;
 };
 
@@ -50,7 +49,8 @@ Segmentation segment_image(const EnhancedFrameBuffer& frame, const Image<glm::ve
 /// fishbone comes near) as new regions, appended: each 4-connected piece of at least min_area pixels,
 /// with its backbone seed at its deepest pixel. Areas and boundary polygons of every region are then
 /// recomputed. Returns the number of regions added.
-size_t split_unreached(const Image<uint8_t>& reached, size_t min_area, float simplify, Segmentation* segmentation);
+size_t split_unreached(const Image<uint8_t>& reached, size_t min_area, float simplify,
+                       Segmentation* segmentation);
 
 /// {"width", "height", "regions": [{"id", "area", "boundary": [[x, y], …], "backbone_seed": [x, y],
 ///  "key_rib_seeds": [[x, y], …]}]}.

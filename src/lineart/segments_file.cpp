@@ -24,7 +24,8 @@ Region read_region(const nlohmann::json& value, size_t index) {
   if (!value.is_object()) throw InputError(name + " is not an object");
   Region region;
   const nlohmann::json& boundary = value.contains("boundary") ? value["boundary"] : nlohmann::json();
-  if (!boundary.is_array() || boundary.size() < 3) throw InputError(name + " needs a boundary of at least 3 points");
+  if (!boundary.is_array() || boundary.size() < 3)
+    throw InputError(name + " needs a boundary of at least 3 points");
   for (size_t i = 0; i < boundary.size(); ++i)
     region.boundary.push_back(read_point(boundary[i], name + " boundary point " + std::to_string(i)));
   if (!value.contains("backbone_seed")) throw InputError(name + " has no backbone_seed");
@@ -79,7 +80,8 @@ Image<int32_t> polygon_labels(const std::vector<Region>& regions, const Enhanced
 void keep_seeds_inside(const EnhancedFrameBuffer& frame, Segmentation* segmentation) {
   const Image<int32_t> labels = polygon_labels(segmentation->regions, frame);
   for (size_t i = 0; i < segmentation->regions.size(); ++i)
-    std::erase_if(segmentation->regions[i].key_rib_seeds, [&](glm::vec2 p) { return !inside(labels, p, int32_t(i)); });
+    std::erase_if(segmentation->regions[i].key_rib_seeds,
+                  [&](glm::vec2 p) { return !inside(labels, p, int32_t(i)); });
 }
 
 Segmentation read_segments(const std::filesystem::path& path, const EnhancedFrameBuffer& frame) {
@@ -100,7 +102,8 @@ Segmentation read_segments(const std::filesystem::path& path, const EnhancedFram
         doc["height"].get<int64_t>() != frame.height)
       throw InputError("width and height must be the canvas size " + std::to_string(frame.width) + "x" +
                        std::to_string(frame.height));
-    for (size_t i = 0; i < doc["regions"].size(); ++i) result.regions.push_back(read_region(doc["regions"][i], i));
+    for (size_t i = 0; i < doc["regions"].size(); ++i)
+      result.regions.push_back(read_region(doc["regions"][i], i));
   } catch (const InputError& e) {
     throw InputError(where, e.what());
   }
@@ -109,7 +112,8 @@ Segmentation read_segments(const std::filesystem::path& path, const EnhancedFram
     Region& region = result.regions[i];
     const std::string name = "region " + std::to_string(i);
     if (!inside(result.labels, region.backbone_seed, int32_t(i)))
-      throw InputError(where, name + "'s backbone seed " + point_text(region.backbone_seed) + " lies outside its region");
+      throw InputError(
+          where, name + "'s backbone seed " + point_text(region.backbone_seed) + " lies outside its region");
     for (glm::vec2 p : region.key_rib_seeds)
       if (!inside(result.labels, p, int32_t(i)))
         throw InputError(where, name + "'s key-rib seed " + point_text(p) + " lies outside its region");

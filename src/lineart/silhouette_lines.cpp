@@ -34,7 +34,8 @@ void cell_segments(const Image<float>& f, int i, int j, std::vector<Segment>& ou
   const int64_t w = f.width;
   const int64_t side_id[4] = {4 * (int64_t(j) * w + i) + 0, 4 * (int64_t(j) * w + i + 1) + 3,
                               4 * (int64_t(j + 1) * w + i) + 0, 4 * (int64_t(j) * w + i) + 3};
-  const glm::vec2 c[4] = {{i + 0.5f, j + 0.5f}, {i + 1.5f, j + 0.5f}, {i + 1.5f, j + 1.5f}, {i + 0.5f, j + 1.5f}};
+  const glm::vec2 c[4] = {
+      {i + 0.5f, j + 0.5f}, {i + 1.5f, j + 0.5f}, {i + 1.5f, j + 1.5f}, {i + 0.5f, j + 1.5f}};
   // Sides whose corners differ in sign, in order around the cell.
   int sides[4], count = 0;
   for (int s = 0; s < 4; ++s)
@@ -160,17 +161,20 @@ std::vector<StrokePath> silhouette_strokes(const std::vector<std::vector<glm::ve
   for (const std::vector<glm::vec2>& contour : contours) {
     if (contour.size() < 2) continue;
     const bool closed = contour.size() > 3 && glm::length(contour.front() - contour.back()) < 1e-3f;
-    std::vector<glm::vec2> line = resample(smooth_polyline(contour, params.smoothing, closed), params.spacing);
+    std::vector<glm::vec2> line =
+        resample(smooth_polyline(contour, params.smoothing, closed), params.spacing);
     const float length = float(line.size() - 1) * params.spacing;
     if (length < params.min_length || line.size() < 3) continue;
     const float width_phase = rng.uniform(0.0f, two_pi), wave_phase = rng.uniform(0.0f, two_pi);
     StrokePath stroke;
     for (size_t i = 0; i < line.size(); ++i) {
       const float s = float(i) * params.spacing;
-      const glm::vec2 tangent = glm::normalize(line[std::min(i + 1, line.size() - 1)] - line[i > 0 ? i - 1 : 0]);
+      const glm::vec2 tangent =
+          glm::normalize(line[std::min(i + 1, line.size() - 1)] - line[i > 0 ? i - 1 : 0]);
       const glm::vec2 normal(-tangent.y, tangent.x);
       const float wave = params.waviness * std::sin(two_pi * s / (2.0f * params.wave_length) + wave_phase);
-      float width = params.width * (1.0f + params.wave_amplitude * std::sin(two_pi * s / params.wave_length + width_phase));
+      float width = params.width *
+                    (1.0f + params.wave_amplitude * std::sin(two_pi * s / params.wave_length + width_phase));
       if (!closed) width *= std::min(1.0f, std::min(s, length - s) / (2.0f * params.width) + 0.3f);
       stroke.points.push_back(line[i] + normal * wave);
       stroke.widths.push_back(width);

@@ -2,9 +2,8 @@
 // squares over the pixel centres, chained into polylines and smoothed into thick, slightly waved strokes.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <vector>
 
 #include "lineart/frame_buffer.h"
@@ -22,13 +21,13 @@ Image<float> contour_field(const EnhancedFrameBuffer& frame);
 std::vector<std::vector<glm::vec2>> zero_contours(const Image<float>& field);
 
 struct SilhouetteStrokeParams {
-  float width = 2.5f;          ///< mean stroke width, pixels
-  float wave_amplitude = 0.3f; ///< relative width variation along the stroke
-  float wave_length = 40.0f;   ///< pixels per period of the width variation (and half the waviness')
-  float waviness = 0.35f;      ///< sideways displacement amplitude of the waved line, pixels
-  int smoothing = 4;           ///< Laplacian smoothing passes (λ = 0.5) over the contour polygon
-  float min_length = 6.0f;     ///< contours shorter than this (pixels) are dropped
-  float spacing = 1.5f;        ///< resampling distance along the smoothed contour, pixels
+  float width = 2.5f;           ///< mean stroke width, pixels
+  float wave_amplitude = 0.3f;  ///< relative width variation along the stroke
+  float wave_length = 40.0f;    ///< pixels per period of the width variation (and half the waviness')
+  float waviness = 0.35f;       ///< sideways displacement amplitude of the waved line, pixels
+  int smoothing = 4;            ///< Laplacian smoothing passes (λ = 0.5) over the contour polygon
+  float min_length = 6.0f;      ///< contours shorter than this (pixels) are dropped
+  float spacing = 1.5f;         ///< resampling distance along the smoothed contour, pixels
 };
 
 /// The silhouette strokes: contours smoothed, resampled, displaced sideways by a slow wave and given a

@@ -75,8 +75,10 @@ HatchStrokes tone_map(const Fishbone& fish, const Image<float>& shade, const Ton
   }
   if (params.cross_hatches && !fish.ribs.empty()) {
     int reach = 0;
-    for (const Rib& rib : fish.ribs) reach = std::max({reach, int(rib.forward.size()), int(rib.backward.size())});
-    const float spacing = fish.backbone.size() > 1 ? glm::length(fish.backbone[1] - fish.backbone[0]) : params.width;
+    for (const Rib& rib : fish.ribs)
+      reach = std::max({reach, int(rib.forward.size()), int(rib.backward.size())});
+    const float spacing =
+        fish.backbone.size() > 1 ? glm::length(fish.backbone[1] - fish.backbone[0]) : params.width;
     const int every = std::max(params.cross_every, 1);
     for (int k = -(reach / every) * every; k <= reach; k += every)
       cross_column(fish, k, shade, params, 3.0f * spacing, &strokes.cross);

@@ -70,7 +70,8 @@ void fill_polygon(const std::vector<glm::vec2>& polygon, float ink, Image<float>
       for (const Edge* e : active)
         if (e->a.y <= ys && ys < e->b.y)
           crossings.push_back({e->a.x + (ys - e->a.y) * (e->b.x - e->a.x) / (e->b.y - e->a.y), e->winding});
-      std::sort(crossings.begin(), crossings.end(), [](const Crossing& c, const Crossing& d) { return c.x < d.x; });
+      std::sort(crossings.begin(), crossings.end(),
+                [](const Crossing& c, const Crossing& d) { return c.x < d.x; });
       int winding = 0;
       for (size_t k = 0; k + 1 < crossings.size(); ++k) {
         winding += crossings[k].winding;

@@ -1,5 +1,7 @@
 // Fishbones and tone mapping: ribs along the maximum curvature, the blend of key-ribs, the bit-reversed
 // drawing order, the tone of a lit sphere and where cross hatches go.
+#include "lineart/fishbone.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,7 +13,6 @@
 #include "core/png.h"
 #include "helpers.h"
 #include "lineart/direction_field.h"
-#include "lineart/fishbone.h"
 #include "lineart/lineart.h"
 #include "lineart/tone_map.h"
 #include "vector/polygon_raster.h"
@@ -41,7 +42,8 @@ Mesh make_cylinder(int segments = 96, int rings = 48) {
   return m;
 }
 
-LineartResult draw(const Mesh& mesh, int size, const LineartParams& params, CanvasResult* canvas_out = nullptr) {
+LineartResult draw(const Mesh& mesh, int size, const LineartParams& params,
+                   CanvasResult* canvas_out = nullptr) {
   CanvasParams canvas;
   canvas.width = size;
   canvas.framing.yaw_degrees = 0.0f;
@@ -60,7 +62,8 @@ glm::vec2 true_max_direction(const CanvasResult& canvas, glm::vec2 p) {
   const float depth = canvas.canvas.depth(int(p.x), int(p.y));
   const float tan_half = std::tan(glm::radians(camera.fov_y_degrees) / 2.0f);
   const glm::vec2 ndc(2.0f * p.x / float(camera.width) - 1.0f, 1.0f - 2.0f * p.y / float(camera.height));
-  const glm::vec4 view_point(ndc.x * depth * tan_half * camera.aspect(), ndc.y * depth * tan_half, -depth, 1.0f);
+  const glm::vec4 view_point(ndc.x * depth * tan_half * camera.aspect(), ndc.y * depth * tan_half, -depth,
+                             1.0f);
   const glm::vec3 q = glm::vec3(glm::inverse(camera.view()) * view_point);
   const glm::vec3 tangent = glm::normalize(glm::vec3(q.z, 0.0f, -q.x));
   const glm::mat4 vp = camera.view_projection();
@@ -81,7 +84,8 @@ TEST(LineartFishbone, RibsFollowTheMaximumCurvatureOnACylinder) {
         const glm::vec2 mid = 0.5f * (line[i] + line[i - 1]);
         if (!canvas.canvas.covered(int(mid.x), int(mid.y))) continue;
         ++segments;
-        if (std::abs(glm::dot(glm::normalize(line[i] - line[i - 1]), true_max_direction(canvas, mid))) >= tolerance)
+        if (std::abs(glm::dot(glm::normalize(line[i] - line[i - 1]), true_max_direction(canvas, mid))) >=
+            tolerance)
           ++aligned;
       }
     }
@@ -114,13 +118,15 @@ TEST(LineartFishbone, BlendedRibsEqualTheKeyRibsAtBothEnds) {
     const Rib blended = build_rib(blend_ribs(sa, sb, t), key->origin, 2.0f, domain, 0);
     ASSERT_EQ(blended.forward.size(), key->forward.size());
     ASSERT_EQ(blended.backward.size(), key->backward.size());
-    for (size_t i = 0; i < key->forward.size(); ++i) EXPECT_LT(glm::length(blended.forward[i] - key->forward[i]), 1e-3f);
+    for (size_t i = 0; i < key->forward.size(); ++i)
+      EXPECT_LT(glm::length(blended.forward[i] - key->forward[i]), 1e-3f);
     for (size_t i = 0; i < key->backward.size(); ++i)
       EXPECT_LT(glm::length(blended.backward[i] - key->backward[i]), 1e-3f);
   }
   // Half way, the first edge points half way between the two key-ribs' first edges.
   const RibShape mid = blend_ribs(sa, sb, 0.5f);
-  const float angle_a = std::atan2(sa.first_edge.y, sa.first_edge.x), angle_b = std::atan2(sb.first_edge.y, sb.first_edge.x);
+  const float angle_a = std::atan2(sa.first_edge.y, sa.first_edge.x),
+              angle_b = std::atan2(sb.first_edge.y, sb.first_edge.x);
   EXPECT_NEAR(std::atan2(mid.first_edge.y, mid.first_edge.x), 0.5f * (angle_a + angle_b), 1e-4f);
 }
 
@@ -140,15 +146,18 @@ std::vector<float> survivors_at(const HatchStrokes& strokes, size_t vertex) {
   const int samples = 4000;
   std::vector<int> owner(size_t(samples), -1);  // drawing position of the core seen there, -1 for white
   float lo = 1e9f, hi = -1e9f;
-  for (const StrokePath& s : strokes.bands) lo = std::min(lo, s.points[vertex].y), hi = std::max(hi, s.points[vertex].y);
+  for (const StrokePath& s : strokes.bands)
+    lo = std::min(lo, s.points[vertex].y), hi = std::max(hi, s.points[vertex].y);
   lo -= 10.0f, hi += 10.0f;
   for (size_t i = 0; i < strokes.bands.size(); ++i) {
     const float y = strokes.bands[i].points[vertex].y;
     const float band = strokes.bands[i].widths[vertex] / 2.0f, core = strokes.cores[i].widths[vertex] / 2.0f;
     for (int k = 0; k < samples; ++k) {
       const float v = lo + (hi - lo) * float(k) / float(samples);
-      if (std::abs(v - y) <= core) owner[size_t(k)] = int(i);
-      else if (std::abs(v - y) <= band) owner[size_t(k)] = -1;
+      if (std::abs(v - y) <= core)
+        owner[size_t(k)] = int(i);
+      else if (std::abs(v - y) <= band)
+        owner[size_t(k)] = -1;
     }
   }
   std::vector<int> visible(strokes.bands.size(), 0);
@@ -165,7 +174,8 @@ std::vector<float> survivors_at(const HatchStrokes& strokes, size_t vertex) {
 // as ends: a band of suppressed lines is one large gap.
 double gap_variance(std::vector<float> heights, const HatchStrokes& strokes, size_t vertex) {
   float lo = 1e9f, hi = -1e9f;
-  for (const StrokePath& s : strokes.bands) lo = std::min(lo, s.points[vertex].y), hi = std::max(hi, s.points[vertex].y);
+  for (const StrokePath& s : strokes.bands)
+    lo = std::min(lo, s.points[vertex].y), hi = std::max(hi, s.points[vertex].y);
   heights.push_back(lo);
   heights.push_back(hi);
   std::sort(heights.begin(), heights.end());
@@ -187,7 +197,8 @@ TEST(LineartToneMap, BitReversedOrderSpreadsTheSurvivorsOfConvergingLines) {
     Rib rib;
     const float y0 = 6.0f * float(l), y1 = 0.8f * float(l) + 0.04f * float(l * l);
     rib.origin = {0.0f, y0};
-    for (int k = 1; k <= 150; ++k) rib.forward.push_back({2.0f * float(k), y0 + (y1 - y0) * float(k) / 150.0f});
+    for (int k = 1; k <= 150; ++k)
+      rib.forward.push_back({2.0f * float(k), y0 + (y1 - y0) * float(k) / 150.0f});
     fan.ribs.push_back(rib);
     fan.backbone.push_back(rib.origin);
   }
@@ -199,13 +210,13 @@ TEST(LineartToneMap, BitReversedOrderSpreadsTheSurvivorsOfConvergingLines) {
   for (int i = 0; i < lines; ++i) sequential[size_t(i)] = size_t(i);
   const HatchStrokes top_down = tone_map(fan, grey, params, sequential);
   const HatchStrokes spread = tone_map(fan, grey, params, bit_reversed_order(lines));
-  const std::vector<float> top_down_survivors = survivors_at(top_down, 149), spread_survivors = survivors_at(spread, 149);
+  const std::vector<float> top_down_survivors = survivors_at(top_down, 149),
+                           spread_survivors = survivors_at(spread, 149);
   ASSERT_GT(top_down_survivors.size(), 4u);
   ASSERT_GT(spread_survivors.size(), 4u);
   const double v_spread = gap_variance(spread_survivors, spread, 149);
   const double v_top_down = gap_variance(top_down_survivors, top_down, 149);
-  EXPECT_LT(v_spread, 0.25 * v_top_down)
-      << v_spread << " vs " << v_top_down;
+  EXPECT_LT(v_spread, 0.25 * v_top_down) << v_spread << " vs " << v_top_down;
 }
 
 TEST(LineartToneMap, CrossHatchesOnlyWhereTheShadeIsBelowCMin) {
@@ -253,7 +264,8 @@ TEST(LineartToneMap, ALitSphereDrawnAndBlurredMatchesTheClampedTone) {
   double error = 0.0;
   size_t count = 0;
   for (size_t i = 0; i < target.pixels.size(); ++i)
-    if (canvas.canvas.object_id.pixels[i] != kBackground && canvas.canvas.silhouette_distance.pixels[i] > 3.0f * spacing) {
+    if (canvas.canvas.object_id.pixels[i] != kBackground &&
+        canvas.canvas.silhouette_distance.pixels[i] > 3.0f * spacing) {
       error += std::abs(double(drawn.pixels[i]) - double(target.pixels[i]));
       ++count;
     }

@@ -31,7 +31,8 @@ test::ProgramRun lineart(const fs::path& out, const std::vector<std::string>& ex
 
 double mean_difference(const Image<Rgba8>& a, const Image<Rgba8>& b) {
   double sum = 0.0;
-  for (size_t i = 0; i < a.pixels.size(); ++i) sum += std::abs(double(a.pixels[i].r) - double(b.pixels[i].r)) / 255.0;
+  for (size_t i = 0; i < a.pixels.size(); ++i)
+    sum += std::abs(double(a.pixels[i].r) - double(b.pixels[i].r)) / 255.0;
   return sum / double(a.pixels.size());
 }
 
@@ -47,9 +48,11 @@ TEST(LineartCommand, WritesItsProductsAndTheSvgRendersLikeThePng) {
   EXPECT_GT(report["counts"]["ink_length_px"]["total"].get<double>(), 1000.0);
   EXPECT_TRUE(report["timings_ms"].contains("fishbones"));
 
-  if (std::system("command -v rsvg-convert > /dev/null 2>&1") != 0) GTEST_SKIP() << "rsvg-convert is not installed";
+  if (std::system("command -v rsvg-convert > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "rsvg-convert is not installed";
   const fs::path rendered = dir.parent_path() / "rsvg.png";
-  const std::string command = "rsvg-convert -w 256 -h 256 -b white -o " + test::shell_quoted(rendered.string()) + " " +
+  const std::string command = "rsvg-convert -w 256 -h 256 -b white -o " +
+                              test::shell_quoted(rendered.string()) + " " +
                               test::shell_quoted((dir / "lineart.svg").string());
   ASSERT_EQ(std::system(command.c_str()), 0);
   const Image<Rgba8> ours = read_png_rgba(dir / "lineart.png"), theirs = read_png_rgba(rendered);
@@ -61,7 +64,8 @@ TEST(LineartCommand, WritesItsProductsAndTheSvgRendersLikeThePng) {
 TEST(LineartCommand, AnUneditedSegmentsFileGivesTheSameRegions) {
   const fs::path base = test::output_dir("lineart_command_segments");
   ASSERT_EQ(lineart(base / "first").code, 0);
-  const test::ProgramRun again = lineart(base / "second", {"--segments", (base / "first" / "segments.json").string()});
+  const test::ProgramRun again =
+      lineart(base / "second", {"--segments", (base / "first" / "segments.json").string()});
   ASSERT_EQ(again.code, 0) << again.err;
   const auto regions = [](const fs::path& report) {
     const std::vector<uint8_t> bytes = read_file(report);
@@ -94,8 +98,11 @@ TEST(LineartCommand, BadSegmentsExitTwoAndWriteNothing) {
 
 TEST(LineartCommand, OptionsOutsideTheirRangesAreUsageErrors) {
   const fs::path base = test::output_dir("lineart_command_usage");
-  for (const std::vector<std::string>& bad : std::vector<std::vector<std::string>>{
-           {"--spacing", "0.5"}, {"--c-min", "nan"}, {"--width-mm", "0"}, {"--c-min", "0.8", "--c-max", "0.5"}}) {
+  for (const std::vector<std::string>& bad :
+       std::vector<std::vector<std::string>>{{"--spacing", "0.5"},
+                                             {"--c-min", "nan"},
+                                             {"--width-mm", "0"},
+                                             {"--c-min", "0.8", "--c-max", "0.5"}}) {
     const test::ProgramRun run = lineart(base / "out", bad);
     EXPECT_EQ(run.code, 1) << bad[0] << ": " << run.err;
     EXPECT_FALSE(fs::exists(base / "out"));

@@ -1,5 +1,7 @@
 // Segmentation: the automatic partition, segments.json written and read back, refused edits; the SVG
 // writer and the polygon rasterizer.
+#include "lineart/segmentation.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -9,7 +11,6 @@
 #include "core/report.h"
 #include "helpers.h"
 #include "lineart/direction_field.h"
-#include "lineart/segmentation.h"
 #include "vector/polygon_raster.h"
 #include "vector/svg_writer.h"
 
@@ -45,8 +46,8 @@ Scene cube_scene() {
   s.canvas = render_canvas(cube, params);
   s.frame = enhanced_frame_buffer(cube, s.canvas.canvas, s.canvas.camera, principal_curvatures(cube));
   Image<float> coherence;
-  const Image<glm::vec2> field =
-      filter_directions(s.frame.max_direction, Image<float>(160, 160, 1.0f), s.frame.object_id, 2.0f, &coherence);
+  const Image<glm::vec2> field = filter_directions(s.frame.max_direction, Image<float>(160, 160, 1.0f),
+                                                   s.frame.object_id, 2.0f, &coherence);
   SegmentParams segment;
   segment.min_area = 50;
   s.segmentation = segment_image(s.frame, field, coherence, segment);
@@ -109,7 +110,8 @@ TEST(LineartVector, RasterizedPolygonsCoverTheirArea) {
 }
 
 TEST(LineartVector, SvgHasThePhysicalSizeAndOneGroupPerLayer) {
-  Drawing drawing{100, 50, {{"region-0-hatches", {{{{1, 1}, {9, 1}, {9, 3}}, Ink::black}}}, {"silhouettes", {}}}};
+  Drawing drawing{
+      100, 50, {{"region-0-hatches", {{{{1, 1}, {9, 1}, {9, 3}}, Ink::black}}}, {"silhouettes", {}}}};
   const std::string svg = svg_document(drawing, {150.0f});
   EXPECT_NE(svg.find("width=\"150.000mm\" height=\"75.000mm\" viewBox=\"0 0 100 50\""), std::string::npos);
   EXPECT_NE(svg.find("<g id=\"region-0-hatches\""), std::string::npos);

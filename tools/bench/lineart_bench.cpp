@@ -18,7 +18,8 @@ namespace {
 
 const std::optional<Mesh>& bunny() {
   static const std::optional<Mesh> mesh = []() -> std::optional<Mesh> {
-    const std::filesystem::path path = std::filesystem::path(RELIEVO_SHARED_MODELS_DIR) / "stanford-bunny.obj";
+    const std::filesystem::path path =
+        std::filesystem::path(RELIEVO_SHARED_MODELS_DIR) / "stanford-bunny.obj";
     if (!std::filesystem::exists(path)) return std::nullopt;
     return load_mesh(path).mesh;
   }();
