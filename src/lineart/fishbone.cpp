@@ -24,12 +24,15 @@ float turn(glm::vec2 a, glm::vec2 b) {
 
 // One side of a streamline: Euler steps from `start`, first along `direction`.
 std::vector<glm::vec2> trace_side(const Image<glm::vec2>& field, const TraceDomain& domain, glm::vec2 start,
-                                  glm::vec2 direction, float step, int max_steps, bool stop_at_start) {
+                                  glm::vec2 direction, float step, int max_steps, float max_turn_degrees,
+                                  bool stop_at_start) {
   std::vector<glm::vec2> points;
   glm::vec2 p = start, d = direction;
+  const glm::vec2 first = direction;
+  const float turn_cosine = max_turn_degrees >= 180.0f ? -2.0f : std::cos(max_turn_degrees * kPi / 180.0f);
   for (int i = 0; i < max_steps; ++i) {
     const glm::vec2 next = direction_at(field, p, d);
-    if (next == glm::vec2(0.0f) || glm::dot(next, d) < kMaxTurnCosine) break;
+    if (next == glm::vec2(0.0f) || glm::dot(next, d) < kMaxTurnCosine || glm::dot(next, first) < turn_cosine) break;
     const glm::vec2 q = p + next * step;
     if (!domain.inside(q)) break;
     if (stop_at_start && i > 4 && glm::length(q - start) < step) break;
@@ -61,11 +64,11 @@ bool TraceDomain::inside(glm::vec2 p) const {
 }
 
 std::vector<glm::vec2> trace_streamline(const Image<glm::vec2>& field, const TraceDomain& domain,
-                                        glm::vec2 start, float step, int max_steps) {
+                                        glm::vec2 start, float step, int max_steps, float max_turn_degrees) {
   const glm::vec2 d = direction_at(field, start, glm::vec2(0.0f));
   if (d == glm::vec2(0.0f) || !domain.inside(start)) return {start};
-  const std::vector<glm::vec2> ahead = trace_side(field, domain, start, d, step, max_steps, true);
-  const std::vector<glm::vec2> behind = trace_side(field, domain, start, -d, step, max_steps, true);
+  const std::vector<glm::vec2> ahead = trace_side(field, domain, start, d, step, max_steps, max_turn_degrees, true);
+  const std::vector<glm::vec2> behind = trace_side(field, domain, start, -d, step, max_steps, max_turn_degrees, true);
   std::vector<glm::vec2> line(behind.rbegin(), behind.rend());
   line.push_back(start);
   line.insert(line.end(), ahead.begin(), ahead.end());
@@ -87,14 +90,14 @@ std::vector<glm::vec2> resample_polyline(const std::vector<glm::vec2>& line, flo
 }
 
 Rib trace_rib(const Image<glm::vec2>& field, const TraceDomain& domain, glm::vec2 p0, glm::vec2 positive,
-              float h, int max_steps) {
+              float h, int max_steps, float max_turn_degrees) {
   Rib rib;
   rib.origin = p0;
   rib.key = true;
   glm::vec2 d = direction_at(field, p0, positive);
   if (d == glm::vec2(0.0f)) return rib;
-  rib.forward = trace_side(field, domain, p0, d, h, max_steps, false);
-  rib.backward = trace_side(field, domain, p0, -d, h, max_steps, false);
+  rib.forward = trace_side(field, domain, p0, d, h, max_steps, max_turn_degrees, false);
+  rib.backward = trace_side(field, domain, p0, -d, h, max_steps, max_turn_degrees, false);
   return rib;
 }
 
@@ -162,7 +165,7 @@ Rib build_rib(const RibShape& shape, glm::vec2 p0, float h, const TraceDomain& d
 std::vector<glm::vec2> trace_backbone(const Image<glm::vec2>& min_field, const TraceDomain& domain,
                                       glm::vec2 seed, const FishboneParams& params) {
   const std::vector<glm::vec2> line =
-      trace_streamline(min_field, domain, seed, params.backbone_step, params.max_steps);
+      trace_streamline(min_field, domain, seed, params.backbone_step, params.max_steps, params.backbone_turn_degrees);
   return resample_polyline(line, params.spacing);
 }
 
@@ -207,7 +210,7 @@ Fishbone build_fishbone(const Image<glm::vec2>& max_field, const Image<glm::vec2
   fish.ribs.resize(fish.backbone.size());
   for (int k : fish.key_samples) {
     Rib rib = trace_rib(max_field, domain, fish.backbone[size_t(k)], left_normal(fish.backbone, size_t(k)), h,
-                        params.max_steps);
+                        params.max_steps, params.rib_turn_degrees);
     key_shapes.push_back(rib_shape(rib));
     fish.ribs[size_t(k)] = std::move(rib);
   }

@@ -43,9 +43,12 @@ struct TraceDomain {
 
 /// Forward Euler along a sign-free field from `start`, in both directions, with `step` pixels per step,
 /// until the domain ends, the field vanishes, the line turns more than 60° in one step or returns to
-/// within a step of its start, or `max_steps` are made on a side. The result runs from one end to the other.
+/// within a step of its start, or `max_steps` are made on a side, or the line has turned more than
+/// `max_turn_degrees` away from its first direction (180 or more: no limit). The result runs from one
+/// end to the other.
 std::vector<glm::vec2> trace_streamline(const Image<glm::vec2>& field, const TraceDomain& domain,
-                                        glm::vec2 start, float step, int max_steps);
+                                        glm::vec2 start, float step, int max_steps,
+                                        float max_turn_degrees = 180.0f);
 
 /// The polyline resampled at constant arc length `spacing`, from its first point.
 std::vector<glm::vec2> resample_polyline(const std::vector<glm::vec2>& line, float spacing);
@@ -53,7 +56,7 @@ std::vector<glm::vec2> resample_polyline(const std::vector<glm::vec2>& line, flo
 /// Traces a key-rib from p0 along `field` (maximum curvature) with edge length h on both sides, the
 /// positive side leaving along `positive` (its sign only matters).
 Rib trace_rib(const Image<glm::vec2>& field, const TraceDomain& domain, glm::vec2 p0, glm::vec2 positive,
-              float h, int max_steps);
+              float h, int max_steps, float max_turn_degrees = 180.0f);
 
 /// The edge/angle representation of a rib (edge length h).
 RibShape rib_shape(const Rib& rib);
@@ -74,7 +77,10 @@ struct FishboneParams {
   float edge_length = 2.5f;    ///< rib edge length h, pixels
   float backbone_step = 1.0f;  ///< Euler step along the backbone, pixels
   int key_rib_every = 8;       ///< automatic key-ribs: every this many backbone samples (and at both ends)
-  int max_steps = 4096;        ///< per streamline side
+  int max_steps = 4096;
+  float backbone_turn_degrees = 75.0f;  ///< a backbone ends where it has turned this far from its seed's
+                                        ///< direction (a spiralling backbone fans its ribs out)
+  float rib_turn_degrees = 110.0f;      ///< the same for key-ribs, from their first edge        ///< per streamline side
 };
 
 struct Fishbone {
