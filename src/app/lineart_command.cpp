@@ -122,7 +122,7 @@ void add_hatching_options(CLI::App& cmd, LineartOptions& o) {
   LineartParams& p = o.params;
   cmd.add_option("--spacing", p.spacing, "Rib distance = stroke width, canvas widths (default 0.005)")
       ->check(finite_range(0.001, 0.1));
-  cmd.add_option("--c-min", p.c_min, "Darkest hatch grey; cross hatches below it (default 0.2)")
+  cmd.add_option("--c-min", p.c_min, "Darkest hatch grey; cross hatches below it (default 0.3)")
       ->check(finite_range(0, 1));
   cmd.add_option("--c-max", p.c_max, "Lightest hatch grey (default 0.9)")->check(finite_range(0, 1));
   cmd.add_flag("--no-cross-hatches", o.no_cross_hatches, "Leave out the cross hatches");

@@ -28,7 +28,7 @@ namespace relievo {
 struct LineartParams {
   float spacing = 0.005f;            ///< distance of neighbouring ribs = stroke width w
   float edge_length = 0.5f;          ///< rib edge length h, in units of the spacing
-  float c_min = 0.2f;                ///< see ToneParams
+  float c_min = 0.3f;                ///< see ToneParams
   float c_max = 0.9f;                ///< see ToneParams
   bool cross_hatches = true;         ///< cross hatches where the shade is below c_min
   int curvature_smooth = 3;          ///< umbrella steps on a copy of the mesh before the curvature fit

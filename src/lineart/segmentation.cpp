@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <numbers>
 #include <numeric>
 #include <string>
@@ -161,12 +162,26 @@ void douglas_peucker(const std::vector<glm::vec2>& p, size_t a, size_t b, float 
 }
 
 // The outer boundary of region r: the longest zero contour of its indicator, simplified.
-std::vector<glm::vec2> region_boundary(const Image<int32_t>& label, int32_t r, float tolerance) {
-  int x0 = label.width, y0 = label.height, x1 = -1, y1 = -1;
+struct Box {
+  int x0 = std::numeric_limits<int>::max(), y0 = std::numeric_limits<int>::max(), x1 = -1, y1 = -1;
+};
+
+// The pixel bounding box of every label, in one pass.
+std::vector<Box> label_boxes(const Image<int32_t>& label, size_t count) {
+  std::vector<Box> boxes(count);
   for (int y = 0; y < label.height; ++y)
-    for (int x = 0; x < label.width; ++x)
-      if (label(x, y) == r)
-        x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+    for (int x = 0; x < label.width; ++x) {
+      const int32_t l = label(x, y);
+      if (l < 0) continue;
+      Box& b = boxes[size_t(l)];
+      b.x0 = std::min(b.x0, x), b.y0 = std::min(b.y0, y), b.x1 = std::max(b.x1, x), b.y1 = std::max(b.y1, y);
+    }
+  return boxes;
+}
+
+// The outer boundary of region r (inside `box`): the longest zero contour of its indicator, simplified.
+std::vector<glm::vec2> region_boundary(const Image<int32_t>& label, int32_t r, const Box& box, float tolerance) {
+  const int x0 = box.x0, y0 = box.y0, x1 = box.x1, y1 = box.y1;
   if (x1 < 0) return {};
   // The indicator over the bounding box with a one-pixel frame of outside, shifted back afterwards.
   Image<float> field(x1 - x0 + 3, y1 - y0 + 3, -1.0f);
@@ -212,8 +227,9 @@ Segmentation segment_image(const EnhancedFrameBuffer& frame, const Image<glm::ve
         region.backbone_seed = {float(x) + 0.5f, float(y) + 0.5f};
       }
     }
+  const std::vector<Box> boxes = label_boxes(result.labels, size_t(count));
   for (int32_t r = 0; r < count; ++r)
-    result.regions[size_t(r)].boundary = region_boundary(result.labels, r, params.simplify);
+    result.regions[size_t(r)].boundary = region_boundary(result.labels, r, boxes[size_t(r)], params.simplify);
   return result;
 }
 
@@ -263,8 +279,9 @@ size_t split_unreached(const Image<uint8_t>& reached, size_t min_area, float sim
         segmentation->regions[size_t(l)].backbone_seed = {float(x) + 0.5f, float(y) + 0.5f};
       }
     }
+  const std::vector<Box> boxes = label_boxes(labels, segmentation->regions.size());
   for (size_t r = 0; r < segmentation->regions.size(); ++r)
-    segmentation->regions[r].boundary = region_boundary(labels, int32_t(r), simplify);
+    segmentation->regions[r].boundary = region_boundary(labels, int32_t(r), boxes[r], simplify);
   return segmentation->regions.size() - before;
 }
 
