@@ -1,9 +1,9 @@
 // relievo lineart MODEL -o DIR [--size N] [--yaw D --pitch D] [--light X,Y,Z [--directional]] [--seed N]
 //   [--spacing F] [--c-min C] [--c-max C] [--no-cross-hatches] [--curvature-smooth N] [--filter-sigma F]
 //   [--key-ribs N] [--silhouette-width F] [--crease-angle D] [--coherence-angle D] [--min-region F]
-//   [--segments FILE] [--width-mm W] [--quiet]
-// Line-art hatching (Rössl & Kobbelt): writes lineart.svg, lineart.png, segments.json, segments.png and
-// report.json, all or nothing.
+//   [--segments FILE] [--width-mm W] [--plotter PEN_MM] [--quiet]
+// Line-art hatching (Rössl & Kobbelt): writes lineart.svg, lineart.png, segments.json, segments.png,
+// report.json and with --plotter plotter.svg, all or nothing.
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -21,6 +21,7 @@
 #include "lineart/lineart.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/staged_folder.h"
+#include "vector/plotter.h"
 #include "vector/polygon_raster.h"
 #include "vector/svg_writer.h"
 
@@ -38,6 +39,7 @@ struct LineartOptions {
   bool no_cross_hatches = false;
   uint64_t seed = 1;
   float width_mm = 200.0f;
+  float pen_mm = 0.0f;  ///< --plotter: pen width, mm (0 = no plotter output)
   LineartParams params;
   CommonOptions common;
 };
@@ -64,6 +66,18 @@ nlohmann::json parameters_json(const LineartOptions& o, const CanvasParams& canv
           {"min_region", p.min_region},
           {"segments", o.segments.empty() ? nlohmann::json("automatic") : nlohmann::json(o.segments)},
           {"width_mm", o.width_mm}};
+}
+
+// The plotter plan of a drawing: visible black only, as pen passes, in pen order.
+PenPlan plotter_plan(const LineartResult& art, float pen_px) {
+  std::vector<PaintedStroke> painted;
+  for (const HatchStrokes& region : art.strokes)
+    for (size_t i = 0; i < region.cores.size(); ++i)
+      painted.push_back({region.cores[i], region.bands[i].widths.empty() ? 0.0f : region.bands[i].widths[0]});
+  for (const HatchStrokes& region : art.strokes)
+    for (const StrokePath& s : region.cross) painted.push_back({s, 0.0f});
+  for (const StrokePath& s : art.silhouettes) painted.push_back({s, 0.0f});
+  return plan_pen_order(pen_passes(visible_black(painted), pen_px));
 }
 
 void run_lineart(const LineartOptions& options) {
@@ -93,20 +107,37 @@ void run_lineart(const LineartOptions& options) {
   const Image<uint8_t> picture = grey8(rasterize_drawing(art.drawing));
   timer.begin("svg");
   const std::string svg = svg_document(art.drawing, SvgParams{options.width_mm});
+  PenPlan plan;
+  std::string plotter;
+  const float mm_per_px = options.width_mm / float(art.drawing.width);
+  if (options.pen_mm > 0.0f) {
+    timer.begin("plotter");
+    plan = plotter_plan(art, options.pen_mm / mm_per_px);
+    plotter = plotter_svg(plan, art.drawing.width, art.drawing.height, options.width_mm,
+                          options.pen_mm / mm_per_px);
+  }
   timer.begin("write");
   StagedFolder folder(options.output);
+  if (!plotter.empty()) write_file_atomic(folder.path() / "plotter.svg", plotter);
   write_file_atomic(folder.path() / "lineart.svg", svg);
   write_png(folder.path() / "lineart.png", picture);
   write_json(folder.path() / "segments.json",
              segments_json(art.segmentation, art.drawing.width, art.drawing.height));
   write_png(folder.path() / "segments.png", segments_image(art.segmentation));
   timer.end();
-  nlohmann::json report = {{"model", options.model},
-                           {"load", load_report_json(loaded.report)},
-                           {"parameters", parameters_json(options, canvas)},
-                           {"counts", lineart_counts_json(art.counts)},
-                           {"svg_bytes", svg.size()},
-                           {"peak_memory_mib", peak_memory_mib()}};
+  nlohmann::json report = {
+      {"model", options.model},
+      {"load", load_report_json(loaded.report)},
+      {"parameters", parameters_json(options, canvas)},
+      {"counts", lineart_counts_json(art.counts)},
+      {"svg_bytes", svg.size()},
+      {"plotter", options.pen_mm > 0.0f ? nlohmann::json{{"pen_mm", options.pen_mm},
+                                                         {"paths", plan.paths.size()},
+                                                         {"pen_down_mm", plan.pen_down * mm_per_px},
+                                                         {"pen_up_mm_before", plan.pen_up_before * mm_per_px},
+                                                         {"pen_up_mm_after", plan.pen_up_after * mm_per_px}}
+                                        : nlohmann::json(nullptr)},
+      {"peak_memory_mib", peak_memory_mib()}};
   report["timings_ms"] = timer.json();
   write_json(folder.path() / "report.json", report);
   folder.publish();
@@ -167,6 +198,11 @@ void add_lineart_command(CLI::App& app) {
                   "An edited segments.json to draw instead of the automatic one");
   cmd->add_option("--width-mm", options->width_mm, "Printed width of lineart.svg, mm (default 200)")
       ->check(finite_range(1, 10000));
+  cmd->add_option(
+         "--plotter", options->pen_mm,
+         "Also write plotter.svg for a pen this wide (mm): visible black only, as parallel pen passes, "
+         "ordered for little pen-up travel")
+      ->check(finite_range(0.05, 5));
   add_common_options(cmd, &options->common);
   cmd->callback([options] { run_lineart(*options); });
 }

@@ -61,6 +61,23 @@ TEST(LineartCommand, WritesItsProductsAndTheSvgRendersLikeThePng) {
   EXPECT_LT(mean_difference(ours, theirs), 0.01);
 }
 
+TEST(LineartCommand, PlotterOutputIsPenPathsInAShorterOrder) {
+  const fs::path dir = test::output_dir("lineart_command_plotter") / "out";
+  const test::ProgramRun run = lineart(dir, {"--plotter", "0.3"});
+  ASSERT_EQ(run.code, 0) << run.err;
+  ASSERT_TRUE(fs::is_regular_file(dir / "plotter.svg"));
+  const std::vector<uint8_t> bytes = read_file(dir / "report.json");
+  const nlohmann::json plotter = nlohmann::json::parse(bytes.begin(), bytes.end())["plotter"];
+  EXPECT_GT(plotter["paths"].get<int>(), 20);
+  EXPECT_LT(plotter["pen_up_mm_after"].get<double>(), plotter["pen_up_mm_before"].get<double>());
+  if (std::system("command -v rsvg-convert > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "rsvg-convert is not installed";
+  const std::string command = "rsvg-convert -w 256 -h 256 -b white -o " +
+                              test::shell_quoted((dir.parent_path() / "plotter.png").string()) + " " +
+                              test::shell_quoted((dir / "plotter.svg").string());
+  EXPECT_EQ(std::system(command.c_str()), 0);
+}
+
 TEST(LineartCommand, AnUneditedSegmentsFileGivesTheSameRegions) {
   const fs::path base = test::output_dir("lineart_command_segments");
   ASSERT_EQ(lineart(base / "first").code, 0);
