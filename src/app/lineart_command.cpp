@@ -1,6 +1,7 @@
 // relievo lineart MODEL -o DIR [--size N] [--yaw D --pitch D] [--light X,Y,Z [--directional]] [--seed N]
 //   [--spacing F] [--c-min C] [--c-max C] [--no-cross-hatches] [--curvature-smooth N] [--filter-sigma F]
 //   [--key-ribs N] [--silhouette-width F] [--crease-angle D] [--coherence-angle D] [--min-region F]
+//   [--min-coherence C]
 //   [--segments FILE] [--width-mm W] [--plotter PEN_MM] [--quiet]
 // Line-art hatching (Rössl & Kobbelt): writes lineart.svg, lineart.png, segments.json, segments.png,
 // report.json and with --plotter plotter.svg, all or nothing.
@@ -64,6 +65,7 @@ nlohmann::json parameters_json(const LineartOptions& o, const CanvasParams& canv
           {"crease_degrees", p.crease_degrees},
           {"coherence_degrees", p.coherence_degrees},
           {"min_region", p.min_region},
+          {"min_coherence", p.min_coherence},
           {"segments", o.segments.empty() ? nlohmann::json("automatic") : nlohmann::json(o.segments)},
           {"width_mm", o.width_mm}};
 }
@@ -173,6 +175,10 @@ void add_hatching_options(CLI::App& cmd, LineartOptions& o) {
   cmd.add_option("--coherence-angle", p.coherence_degrees,
                  "Direction turn between neighbours that cuts regions, degrees (default 30)")
       ->check(finite_range(0, 90));
+  cmd.add_option("--min-coherence", p.min_coherence,
+                 "Backbones and ribs stay where the filtered directions agree at least this well, in [0, 1] "
+                 "(default 0: anywhere)")
+      ->check(finite_range(0, 1));
   cmd.add_option("--min-region", p.min_region,
                  "Regions smaller than (F x canvas width)^2 pixels join a neighbour (default 0.02)")
       ->check(finite_range(0, 1));

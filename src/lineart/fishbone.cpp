@@ -32,7 +32,8 @@ std::vector<glm::vec2> trace_side(const Image<glm::vec2>& field, const TraceDoma
   const float turn_cosine = max_turn_degrees >= 180.0f ? -2.0f : std::cos(max_turn_degrees * kPi / 180.0f);
   for (int i = 0; i < max_steps; ++i) {
     const glm::vec2 next = direction_at(field, p, d);
-    if (next == glm::vec2(0.0f) || glm::dot(next, d) < kMaxTurnCosine || glm::dot(next, first) < turn_cosine) break;
+    if (next == glm::vec2(0.0f) || glm::dot(next, d) < kMaxTurnCosine || glm::dot(next, first) < turn_cosine)
+      break;
     const glm::vec2 q = p + next * step;
     if (!domain.inside(q)) break;
     if (stop_at_start && i > 4 && glm::length(q - start) < step) break;
@@ -60,15 +61,18 @@ std::vector<glm::vec2> Rib::polyline() const {
 
 bool TraceDomain::inside(glm::vec2 p) const {
   const int x = int(std::floor(p.x)), y = int(std::floor(p.y));
-  return labels->contains(x, y) && (*labels)(x, y) == label;
+  return labels->contains(x, y) && (*labels)(x, y) == label &&
+         (!coherence || (*coherence)(x, y) >= min_coherence);
 }
 
 std::vector<glm::vec2> trace_streamline(const Image<glm::vec2>& field, const TraceDomain& domain,
                                         glm::vec2 start, float step, int max_steps, float max_turn_degrees) {
   const glm::vec2 d = direction_at(field, start, glm::vec2(0.0f));
   if (d == glm::vec2(0.0f) || !domain.inside(start)) return {start};
-  const std::vector<glm::vec2> ahead = trace_side(field, domain, start, d, step, max_steps, max_turn_degrees, true);
-  const std::vector<glm::vec2> behind = trace_side(field, domain, start, -d, step, max_steps, max_turn_degrees, true);
+  const std::vector<glm::vec2> ahead =
+      trace_side(field, domain, start, d, step, max_steps, max_turn_degrees, true);
+  const std::vector<glm::vec2> behind =
+      trace_side(field, domain, start, -d, step, max_steps, max_turn_degrees, true);
   std::vector<glm::vec2> line(behind.rbegin(), behind.rend());
   line.push_back(start);
   line.insert(line.end(), ahead.begin(), ahead.end());
@@ -164,8 +168,8 @@ Rib build_rib(const RibShape& shape, glm::vec2 p0, float h, const TraceDomain& d
 
 std::vector<glm::vec2> trace_backbone(const Image<glm::vec2>& min_field, const TraceDomain& domain,
                                       glm::vec2 seed, const FishboneParams& params) {
-  const std::vector<glm::vec2> line =
-      trace_streamline(min_field, domain, seed, params.backbone_step, params.max_steps, params.backbone_turn_degrees);
+  const std::vector<glm::vec2> line = trace_streamline(min_field, domain, seed, params.backbone_step,
+                                                       params.max_steps, params.backbone_turn_degrees);
   return resample_polyline(line, params.spacing);
 }
 
@@ -203,7 +207,8 @@ Fishbone build_fishbone(const Image<glm::vec2>& max_field, const Image<glm::vec2
                         const FishboneParams& params) {
   Fishbone fish;
   fish.backbone = trace_backbone(min_field, domain, seed, params);
-  if (fish.backbone.size() < 2) return Fishbone{};
+  // A backbone of a few samples fans its ribs out from one point: no fishbone.
+  if (fish.backbone.size() < size_t(std::max(params.min_backbone_samples, 2))) return Fishbone{};
   fish.key_samples = key_indices(fish.backbone, key_seeds, params.key_rib_every);
   const float h = params.edge_length;
   std::vector<RibShape> key_shapes;

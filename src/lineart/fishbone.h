@@ -34,10 +34,13 @@ struct Rib {
   std::vector<glm::vec2> polyline() const;
 };
 
-/// Where a streamline may go: pixels whose label equals `label`.
+/// Where a streamline may go: pixels whose label equals `label` (and, with a coherence image, whose
+/// direction coherence is at least min_coherence: streamlines stay out of the field's singularities).
 struct TraceDomain {
   const Image<int32_t>* labels = nullptr;
   int32_t label = 0;
+  const Image<float>* coherence = nullptr;
+  float min_coherence = 0.0f;
   bool inside(glm::vec2 p) const;
 };
 
@@ -80,7 +83,9 @@ struct FishboneParams {
   int max_steps = 4096;
   float backbone_turn_degrees = 75.0f;  ///< a backbone ends where it has turned this far from its seed's
                                         ///< direction (a spiralling backbone fans its ribs out)
-  float rib_turn_degrees = 110.0f;      ///< the same for key-ribs, from their first edge        ///< per streamline side
+  int min_backbone_samples = 5;         ///< shorter backbones give no fishbone
+  float rib_turn_degrees =
+      110.0f;  ///< the same for key-ribs, from their first edge        ///< per streamline side
 };
 
 struct Fishbone {
@@ -95,7 +100,7 @@ std::vector<glm::vec2> trace_backbone(const Image<glm::vec2>& min_field, const T
 
 /// The fishbone of one region: backbone from `seed`, key-ribs at the backbone samples nearest to
 /// `key_seeds` (automatic ones every key_rib_every samples when empty; both ends always), blended ribs
-/// in between. Empty when the backbone has fewer than two samples.
+/// in between. Empty when the backbone has fewer than min_backbone_samples samples.
 Fishbone build_fishbone(const Image<glm::vec2>& max_field, const Image<glm::vec2>& min_field,
                         const TraceDomain& domain, glm::vec2 seed, const std::vector<glm::vec2>& key_seeds,
                         const FishboneParams& params);

@@ -81,13 +81,14 @@ Image<uint8_t> reached_pixels(const std::vector<Fishbone>& fishbones, const Imag
 }
 
 // Fishbones for regions [first, end) of the segmentation; automatic key-rib seeds are recorded.
-void build_fishbones(const Fields& fields, const FishboneParams& fish, size_t first, LineartResult* result) {
+void build_fishbones(const Fields& fields, const FishboneParams& fish, float min_coherence, size_t first,
+                     LineartResult* result) {
   const size_t regions = result->segmentation.regions.size();
   result->fishbones.resize(regions);
   parallel_for(regions - first, 0, [&](size_t i) {
     const size_t r = first + i;
     Region& region = result->segmentation.regions[r];
-    const TraceDomain domain{&result->segmentation.labels, int32_t(r)};
+    const TraceDomain domain{&result->segmentation.labels, int32_t(r), &fields.coherence, min_coherence};
     result->fishbones[r] = build_fishbone(fields.max_direction, fields.min_direction, domain,
                                           region.backbone_seed, region.key_rib_seeds, fish);
     // The automatic key-ribs, for segments.json; the backbone's ends always get one and are left out.
@@ -113,6 +114,7 @@ void validate(const LineartParams& p) {
   check(p.crease_degrees, 0.0f, 180.0f, "crease_degrees");
   check(p.coherence_degrees, 0.0f, 90.0f, "coherence_degrees");
   check(p.min_region, 0.0f, 1.0f, "min_region");
+  check(p.min_coherence, 0.0f, 1.0f, "min_coherence");
 }
 
 LineartResult render_lineart(const Mesh& model, const CanvasResult& canvas, const LineartParams& params,
@@ -142,23 +144,24 @@ LineartResult render_lineart(const Mesh& model, const CanvasResult& canvas, cons
     segment.crease_degrees = params.crease_degrees;
     segment.coherence_degrees = params.coherence_degrees;
     segment.min_area = min_region_area(params, width);
+    segment.seed_coherence = params.min_coherence;
     segment.simplify = kBoundaryTolerance;
     result.segmentation = segment_image(fb, fields.max_direction, fields.coherence, segment);
   }
 
   timer.begin("fishbones");
   const FishboneParams fish = fishbone_params(params, width);
-  build_fishbones(fields, fish, 0, &result);
+  build_fishbones(fields, fish, params.min_coherence, 0, &result);
   // The automatic partition is refined where a fishbone leaves part of its region bare: those parts
   // become regions of their own, with fishbones of their own (a few rounds).
   for (int round = 0; round < kRefinementRounds && !params.segments_file; ++round) {
     const size_t first = result.segmentation.regions.size();
     const Image<uint8_t> reached =
         reached_pixels(result.fishbones, result.segmentation.labels, 1.5f * fish.spacing);
-    if (split_unreached(reached, min_region_area(params, width), kBoundaryTolerance, &result.segmentation) ==
-        0)
+    if (split_unreached(reached, fields.coherence, params.min_coherence, min_region_area(params, width),
+                        kBoundaryTolerance, &result.segmentation) == 0)
       break;
-    build_fishbones(fields, fish, first, &result);
+    build_fishbones(fields, fish, params.min_coherence, first, &result);
   }
   const size_t regions = result.segmentation.regions.size();
   if (!params.segments_file) keep_seeds_inside(fb, &result.segmentation);

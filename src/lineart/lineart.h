@@ -38,6 +38,8 @@ struct LineartParams {
   float crease_degrees = 50.0f;      ///< see SegmentParams
   float coherence_degrees = 30.0f;   ///< see SegmentParams
   float min_region = 0.02f;          ///< regions smaller than (min_region · width)² pixels are absorbed
+  float min_coherence = 0.0f;        ///< backbones and ribs stay where the filtered maximum directions
+                                     ///< agree at least this well (filter_directions' coherence)
   std::optional<std::filesystem::path> segments_file;  ///< an edited segments.json to use instead
 };
 

@@ -180,7 +180,8 @@ std::vector<Box> label_boxes(const Image<int32_t>& label, size_t count) {
 }
 
 // The outer boundary of region r (inside `box`): the longest zero contour of its indicator, simplified.
-std::vector<glm::vec2> region_boundary(const Image<int32_t>& label, int32_t r, const Box& box, float tolerance) {
+std::vector<glm::vec2> region_boundary(const Image<int32_t>& label, int32_t r, const Box& box,
+                                       float tolerance) {
   const int x0 = box.x0, y0 = box.y0, x1 = box.x1, y1 = box.y1;
   if (x1 < 0) return {};
   // The indicator over the bounding box with a one-pixel frame of outside, shifted back afterwards.
@@ -203,6 +204,11 @@ std::vector<glm::vec2> region_boundary(const Image<int32_t>& label, int32_t r, c
   return simplified;
 }
 
+// How good a backbone seed a pixel makes: deep inside its region, where the directions agree.
+float seed_depth(float inside, float coherence, float min_coherence) {
+  return coherence >= min_coherence ? inside : 0.01f * inside;
+}
+
 }  // namespace
 
 Segmentation segment_image(const EnhancedFrameBuffer& frame, const Image<glm::vec2>& max_field,
@@ -222,8 +228,9 @@ Segmentation segment_image(const EnhancedFrameBuffer& frame, const Image<glm::ve
       if (l < 0) continue;
       Region& region = result.regions[size_t(l)];
       ++region.area;
-      if (inside(x, y) > deepest[size_t(l)]) {
-        deepest[size_t(l)] = inside(x, y);
+      const float depth = seed_depth(inside(x, y), coherence(x, y), params.seed_coherence);
+      if (depth > deepest[size_t(l)]) {
+        deepest[size_t(l)] = depth;
         region.backbone_seed = {float(x) + 0.5f, float(y) + 0.5f};
       }
     }
@@ -233,8 +240,8 @@ Segmentation segment_image(const EnhancedFrameBuffer& frame, const Image<glm::ve
   return result;
 }
 
-size_t split_unreached(const Image<uint8_t>& reached, size_t min_area, float simplify,
-                       Segmentation* segmentation) {
+size_t split_unreached(const Image<uint8_t>& reached, const Image<float>& coherence, float seed_coherence,
+                       size_t min_area, float simplify, Segmentation* segmentation) {
   Image<int32_t>& labels = segmentation->labels;
   const int w = labels.width;
   Image<int32_t> piece(w, labels.height, -1);
@@ -274,8 +281,9 @@ size_t split_unreached(const Image<uint8_t>& reached, size_t min_area, float sim
       const int32_t l = labels(x, y);
       if (l < 0) continue;
       ++segmentation->regions[size_t(l)].area;
-      if (size_t(l) >= before && inside(x, y) > deepest[size_t(l)]) {
-        deepest[size_t(l)] = inside(x, y);
+      const float depth = seed_depth(inside(x, y), coherence(x, y), seed_coherence);
+      if (size_t(l) >= before && depth > deepest[size_t(l)]) {
+        deepest[size_t(l)] = depth;
         segmentation->regions[size_t(l)].backbone_seed = {float(x) + 0.5f, float(y) + 0.5f};
       }
     }

@@ -36,6 +36,7 @@ struct SegmentParams {
   float coherence_degrees = 30.0f;  ///< filtered maximum directions further apart than this cut regions
   float min_coherence = 0.5f;       ///< pixels whose direction coherence is below this (umbilic, noisy)
                                     ///< do not cut by direction
+  float seed_coherence = 0.0f;      ///< backbone seeds go to the deepest pixel of at least this coherence
   size_t min_area = 400;            ///< pieces below this many pixels join a neighbour
   float simplify = 0.75f;           ///< boundary polygon tolerance, pixels
 };
@@ -47,10 +48,11 @@ Segmentation segment_image(const EnhancedFrameBuffer& frame, const Image<glm::ve
 
 /// Splits off the pixels of regions that `reached` leaves at 0 (e.g. those no hatch of the region's
 /// fishbone comes near) as new regions, appended: each 4-connected piece of at least min_area pixels,
-/// with its backbone seed at its deepest pixel. Areas and boundary polygons of every region are then
-/// recomputed. Returns the number of regions added.
-size_t split_unreached(const Image<uint8_t>& reached, size_t min_area, float simplify,
-                       Segmentation* segmentation);
+/// with its backbone seed at its deepest pixel of at least `seed_coherence` (any deepest pixel where it
+/// has none). Areas and boundary polygons of every region are then recomputed. Returns the number of
+/// regions added.
+size_t split_unreached(const Image<uint8_t>& reached, const Image<float>& coherence, float seed_coherence,
+                       size_t min_area, float simplify, Segmentation* segmentation);
 
 /// {"width", "height", "regions": [{"id", "area", "boundary": [[x, y], …], "backbone_seed": [x, y],
 ///  "key_rib_seeds": [[x, y], …]}]}.
