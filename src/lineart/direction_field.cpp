@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "canvas/canvas.h"
+#include "core/parallel.h"
 
 namespace relievo {
 
@@ -24,10 +25,10 @@ void blur_pass(std::vector<float>& data, int w, int h, int channels, float sigma
   const int radius = box_radius(sigma);
   const float scale = 1.0f / float(2 * radius + 1);
   if (horizontal) {
-    std::vector<float> line(static_cast<size_t>(w)), out(static_cast<size_t>(w));
-    for (int l = 0; l < h; ++l)
+    parallel_for(size_t(h), 0, [&](size_t l) {
+      std::vector<float> line(static_cast<size_t>(w)), out(static_cast<size_t>(w));
       for (int c = 0; c < channels; ++c) {
-        float* base = data.data() + size_t(l) * size_t(w) * size_t(channels) + size_t(c);
+        float* base = data.data() + l * size_t(w) * size_t(channels) + size_t(c);
         for (int i = 0; i < w; ++i) line[size_t(i)] = base[size_t(i) * size_t(channels)];
         for (int pass = 0; pass < 3; ++pass) {
           float sum = 0.0f;
@@ -41,22 +42,27 @@ void blur_pass(std::vector<float>& data, int w, int h, int channels, float sigma
         }
         for (int i = 0; i < w; ++i) base[size_t(i) * size_t(channels)] = line[size_t(i)];
       }
+    });
     return;
   }
-  const size_t row = size_t(w) * size_t(channels);
-  std::vector<float> out(data.size()), sum(row);
+  // Columns in blocks of a few hundred floats, each block summed down the image a row at a time.
+  const size_t row = size_t(w) * size_t(channels), block = 512;
+  std::vector<float> out(data.size());
   for (int pass = 0; pass < 3; ++pass) {
-    std::fill(sum.begin(), sum.end(), 0.0f);
-    for (int y = 0; y <= std::min(radius, h - 1); ++y)
-      for (size_t k = 0; k < row; ++k) sum[k] += data[size_t(y) * row + k];
-    for (int y = 0; y < h; ++y) {
-      float* o = out.data() + size_t(y) * row;
-      for (size_t k = 0; k < row; ++k) o[k] = sum[k] * scale;
-      if (y + radius + 1 < h)
-        for (size_t k = 0; k < row; ++k) sum[k] += data[size_t(y + radius + 1) * row + k];
-      if (y - radius >= 0)
-        for (size_t k = 0; k < row; ++k) sum[k] -= data[size_t(y - radius) * row + k];
-    }
+    parallel_for((row + block - 1) / block, 0, [&](size_t b) {
+      const size_t k0 = b * block, k1 = std::min(row, k0 + block);
+      std::vector<float> sum(k1 - k0, 0.0f);
+      for (int y = 0; y <= std::min(radius, h - 1); ++y)
+        for (size_t k = k0; k < k1; ++k) sum[k - k0] += data[size_t(y) * row + k];
+      for (int y = 0; y < h; ++y) {
+        float* o = out.data() + size_t(y) * row;
+        for (size_t k = k0; k < k1; ++k) o[k] = sum[k - k0] * scale;
+        if (y + radius + 1 < h)
+          for (size_t k = k0; k < k1; ++k) sum[k - k0] += data[size_t(y + radius + 1) * row + k];
+        if (y - radius >= 0)
+          for (size_t k = k0; k < k1; ++k) sum[k - k0] -= data[size_t(y - radius) * row + k];
+      }
+    });
     data.swap(out);
   }
 }
