@@ -24,7 +24,7 @@ if(RELIEVO_BUILD_VIEWER)
   add_subdirectory(view)
 endif()
 
-# Every product of generate (all styles, --solid, --maps), canvas, strokes and meshes on the bundled models,
+# Every product of generate (all styles, --solid, --maps), canvas, strokes, meshes and lineart on the bundled models,
 # hashed: the same input and seed must give the same bytes as recorded in golden/products.sha256.
 # Re-record after an intended change of the pictures: tests/golden/products.sh RELIEVO . OUT > tests/golden/products.sha256
 if(TARGET relievo)
