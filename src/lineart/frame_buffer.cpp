@@ -14,10 +14,10 @@ namespace relievo {
 
 namespace {
 
-// Direction in pixel space of model direction d at model point p (the projection's derivative).
-glm::vec2 project_direction(const glm::mat4& view_projection, glm::vec3 p, glm::vec3 d, int width,
-                            int height) {
-  const glm::vec4 c = view_projection * glm::vec4(p, 1.0f), dc = view_projection * glm::vec4(d, 0.0f);
+// Direction in pixel space of a model direction d at a model point p (the projection's derivative),
+// given c = VP·(p, 1) and dc = VP·(d, 0): both are linear in the barycentric weights, so a fragment
+// interpolates them from its corners instead of transforming its own point and direction.
+glm::vec2 project_direction(glm::vec4 c, glm::vec4 dc, int width, int height) {
   const glm::vec2 dndc = (glm::vec2(dc) * c.w - glm::vec2(c) * dc.w) / (c.w * c.w);
   const glm::vec2 pixel(dndc.x * 0.5f * float(width), -dndc.y * 0.5f * float(height));
   const float length = glm::length(pixel);
@@ -101,6 +101,11 @@ EnhancedFrameBuffer enhanced_frame_buffer(const Mesh& model, const Canvas& canva
                                            view_projection * glm::vec4(p[2], 1.0f)};
     const std::array<glm::vec3, 3> dmax = aligned(curvatures.max_direction, t);
     const std::array<glm::vec3, 3> dmin = aligned(curvatures.min_direction, t);
+    std::array<glm::vec4, 3> clip_max, clip_min;
+    for (int k = 0; k < 3; ++k) {
+      clip_max[size_t(k)] = view_projection * glm::vec4(dmax[size_t(k)], 0.0f);
+      clip_min[size_t(k)] = view_projection * glm::vec4(dmin[size_t(k)], 0.0f);
+    }
     const glm::vec3 k1(std::abs(curvatures.max_curvature[t.x]), std::abs(curvatures.max_curvature[t.y]),
                        std::abs(curvatures.max_curvature[t.z]));
     const glm::vec3 k2(std::abs(curvatures.min_curvature[t.x]), std::abs(curvatures.min_curvature[t.y]),
@@ -112,10 +117,11 @@ EnhancedFrameBuffer enhanced_frame_buffer(const Mesh& model, const Canvas& canva
       const float nl = glm::length(nq);
       const glm::vec3 to_eye = glm::normalize(camera.eye - q);
       fb.facing(f.x, f.y) = nl > 0.0f ? glm::dot(nq / nl, to_eye) : 0.0f;
+      const glm::vec4 c = b.x * clip[0] + b.y * clip[1] + b.z * clip[2];
       fb.max_direction(f.x, f.y) = project_direction(
-          view_projection, q, b.x * dmax[0] + b.y * dmax[1] + b.z * dmax[2], fb.width, fb.height);
+          c, b.x * clip_max[0] + b.y * clip_max[1] + b.z * clip_max[2], fb.width, fb.height);
       fb.min_direction(f.x, f.y) = project_direction(
-          view_projection, q, b.x * dmin[0] + b.y * dmin[1] + b.z * dmin[2], fb.width, fb.height);
+          c, b.x * clip_min[0] + b.y * clip_min[1] + b.z * clip_min[2], fb.width, fb.height);
       fb.max_curvature(f.x, f.y) = glm::dot(b, k1);
       fb.min_curvature(f.x, f.y) = glm::dot(b, k2);
     });
