@@ -63,11 +63,11 @@ FishboneParams fishbone_params(const LineartParams& params, int width) {
 }
 
 // The pixels of each region within `radius` of one of its own ribs.
-Image<uint8_t> reached_pixels(const std::vector<Fishbone>& fishbones, const Image<int32_t>& labels,
-                              float radius) {
-  Image<uint8_t> reached(labels.width, labels.height, 0);
+// Marks the pixels of each region from `first` on that lie within `radius` of one of its own ribs.
+void mark_reached(const std::vector<Fishbone>& fishbones, size_t first, const Image<int32_t>& labels,
+                  float radius, Image<uint8_t>* reached) {
   const int r = int(std::ceil(radius));
-  for (size_t id = 0; id < fishbones.size(); ++id)
+  for (size_t id = first; id < fishbones.size(); ++id)
     for (const Rib& rib : fishbones[id].ribs)
       for (glm::vec2 p : rib.polyline()) {
         const int cx = int(std::floor(p.x)), cy = int(std::floor(p.y));
@@ -75,9 +75,8 @@ Image<uint8_t> reached_pixels(const std::vector<Fishbone>& fishbones, const Imag
           for (int x = cx - r; x <= cx + r; ++x)
             if (labels.contains(x, y) && labels(x, y) == int32_t(id) &&
                 glm::length(glm::vec2(float(x) + 0.5f, float(y) + 0.5f) - p) <= radius)
-              reached(x, y) = 1;
+              (*reached)(x, y) = 1;
       }
-  return reached;
 }
 
 // Fishbones for regions [first, end) of the segmentation; automatic key-rib seeds are recorded.
@@ -154,15 +153,19 @@ LineartResult render_lineart(const Mesh& model, const CanvasResult& canvas, cons
   build_fishbones(fields, fish, params.min_coherence, 0, &result);
   // The automatic partition is refined where a fishbone leaves part of its region bare: those parts
   // become regions of their own, with fishbones of their own (a few rounds).
+  // Pixels reached stay reached: a split only moves unreached pixels into new regions.
+  Image<uint8_t> reached(width, canvas.canvas.height, 0);
+  size_t marked = 0;
   for (int round = 0; round < kRefinementRounds && !params.segments_file; ++round) {
     const size_t first = result.segmentation.regions.size();
-    const Image<uint8_t> reached =
-        reached_pixels(result.fishbones, result.segmentation.labels, 1.5f * fish.spacing);
+    mark_reached(result.fishbones, marked, result.segmentation.labels, 1.5f * fish.spacing, &reached);
+    marked = first;
     if (split_unreached(reached, fields.coherence, params.min_coherence, min_region_area(params, width),
-                        kBoundaryTolerance, &result.segmentation) == 0)
+                        &result.segmentation) == 0)
       break;
     build_fishbones(fields, fish, params.min_coherence, first, &result);
   }
+  if (!params.segments_file) trace_boundaries(kBoundaryTolerance, &result.segmentation);
   const size_t regions = result.segmentation.regions.size();
   if (!params.segments_file) keep_seeds_inside(fb, &result.segmentation);
 

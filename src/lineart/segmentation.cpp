@@ -241,7 +241,7 @@ Segmentation segment_image(const EnhancedFrameBuffer& frame, const Image<glm::ve
 }
 
 size_t split_unreached(const Image<uint8_t>& reached, const Image<float>& coherence, float seed_coherence,
-                       size_t min_area, float simplify, Segmentation* segmentation) {
+                       size_t min_area, Segmentation* segmentation) {
   Image<int32_t>& labels = segmentation->labels;
   const int w = labels.width;
   Image<int32_t> piece(w, labels.height, -1);
@@ -287,10 +287,13 @@ size_t split_unreached(const Image<uint8_t>& reached, const Image<float>& cohere
         segmentation->regions[size_t(l)].backbone_seed = {float(x) + 0.5f, float(y) + 0.5f};
       }
     }
-  const std::vector<Box> boxes = label_boxes(labels, segmentation->regions.size());
-  for (size_t r = 0; r < segmentation->regions.size(); ++r)
-    segmentation->regions[r].boundary = region_boundary(labels, int32_t(r), boxes[r], simplify);
   return segmentation->regions.size() - before;
+}
+
+void trace_boundaries(float simplify, Segmentation* segmentation) {
+  const std::vector<Box> boxes = label_boxes(segmentation->labels, segmentation->regions.size());
+  for (size_t r = 0; r < segmentation->regions.size(); ++r)
+    segmentation->regions[r].boundary = region_boundary(segmentation->labels, int32_t(r), boxes[r], simplify);
 }
 
 nlohmann::json segments_json(const Segmentation& segmentation, int width, int height) {

@@ -49,10 +49,13 @@ Segmentation segment_image(const EnhancedFrameBuffer& frame, const Image<glm::ve
 /// Splits off the pixels of regions that `reached` leaves at 0 (e.g. those no hatch of the region's
 /// fishbone comes near) as new regions, appended: each 4-connected piece of at least min_area pixels,
 /// with its backbone seed at its deepest pixel of at least `seed_coherence` (any deepest pixel where it
-/// has none). Areas and boundary polygons of every region are then recomputed. Returns the number of
-/// regions added.
+/// has none). Areas are recomputed, boundary polygons are not (trace_boundaries). Returns the number
+/// of regions added.
 size_t split_unreached(const Image<uint8_t>& reached, const Image<float>& coherence, float seed_coherence,
-                       size_t min_area, float simplify, Segmentation* segmentation);
+                       size_t min_area, Segmentation* segmentation);
+
+/// Recomputes every region's boundary polygon from the labels (Douglas–Peucker tolerance `simplify`).
+void trace_boundaries(float simplify, Segmentation* segmentation);
 
 /// {"width", "height", "regions": [{"id", "area", "boundary": [[x, y], …], "backbone_seed": [x, y],
 ///  "key_rib_seeds": [[x, y], …]}]}.
