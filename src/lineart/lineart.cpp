@@ -158,7 +158,7 @@ LineartResult render_lineart(const Mesh& model, const CanvasResult& canvas, cons
   size_t marked = 0;
   for (int round = 0; round < kRefinementRounds && !params.segments_file; ++round) {
     const size_t first = result.segmentation.regions.size();
-    mark_reached(result.fishbones, marked, result.segmentation.labels, 1.5f * fish.spacing, &reached);
+    mark_reached(result.fishbones, marked, result.segmentation.labels, 1.0f * fish.spacing, &reached);
     marked = first;
     if (split_unreached(reached, fields.coherence, params.min_coherence, min_region_area(params, width),
                         &result.segmentation) == 0)
