@@ -1,6 +1,7 @@
 // relievo generate MODEL [-o DIR] [--style NAME] [--size N] [--seed N] [--config FILE] [--yaw D --pitch D]
 //   [--light x,y,z] [--albedo auto|texture|vertex|base] [--base-color r,g,b] [--turntable N] [--split-groups]
-//   [--maps] [--form none|depth] [--form-depth F] [--form-compression A] [--solid [--width-mm W]] [--quiet]
+//   [--maps] [--form none|depth] [--form-depth F] [--form-compression A] [--solid [--width-mm W]]
+//   [--palette CHART] [--mood POLE:AMOUNT]... [--palette-blend B] [--quiet]
 // The main job: the whole pipeline into one folder (see export/generate.h for the files and report.json).
 // Parameters come from the style's built-in preset, then the --config file, then the flags given. Every
 // flag is range-checked as it is parsed (exit 1); the config's fields when it is read (exit 2).
@@ -13,6 +14,8 @@
 #include "core/error.h"
 #include "core/report.h"
 #include "export/generate.h"
+#include "palette/apply_palette.h"
+#include "palette/builtin_charts.h"
 #include "relief/style.h"
 
 namespace relievo {
@@ -27,22 +30,39 @@ struct GenerateCommandOptions {
   FormOptions form;
   uint64_t seed = 0;
   std::vector<float> light;
-  std::string albedo;
-  std::vector<float> base_color;
+  AlbedoOptions albedo;
   int turntable = 0;
   bool split_groups = false, maps = false, solid = false;
   float width_mm = 0.0f;
+  std::string palette;
+  std::vector<std::string> moods;
+  float palette_blend = 0.0f;
   CommonOptions common;
 };
 
 struct Flags {
-  CLI::Option *style, *seed, *config, *light, *albedo, *base_color, *turntable, *width_mm;
+  CLI::Option *style, *seed, *config, *light, *turntable, *width_mm, *palette, *mood, *palette_blend;
 };
 
-std::vector<std::string> albedo_names() {
-  std::vector<std::string> names;
-  for (const auto& [name, value] : albedo_choices()) names.push_back(name);
-  return names;
+// --palette, --mood and --palette-blend over the config's "palette"; --mood names axes, and those it does
+// not name keep the config's amounts.
+void apply_palette_options(const GenerateCommandOptions& o, const Flags& f, PaletteParams* palette) {
+  if (f.palette->count() && o.palette != palette->chart) {
+    palette->chart = o.palette;
+    palette->colors = {};
+  }
+  if (f.mood->count()) {
+    const Mood given = parse_moods(o.moods);
+    for (const std::string& value : o.moods) {
+      const std::string pole = value.substr(0, value.find(':'));
+      if (pole == "energetic" || pole == "depressed") palette->mood.energetic = given.energetic;
+      if (pole == "warm" || pole == "cool") palette->mood.warm = given.warm;
+      if (pole == "soft" || pole == "hard") palette->mood.soft = given.soft;
+    }
+  }
+  if (f.palette_blend->count()) palette->blend = o.palette_blend;
+  // Read the chart now: a missing or malformed one exits 2 before the model is loaded.
+  resolve_palette(palette);
 }
 
 GenerateParams resolve_params(const GenerateCommandOptions& o, const Flags& f) {
@@ -60,14 +80,13 @@ GenerateParams resolve_params(const GenerateCommandOptions& o, const Flags& f) {
   o.form.apply(params.form);
   if (f.seed->count()) params.seed = o.seed;
   if (f.light->count()) params.light_offset = {o.light[0], o.light[1], o.light[2]};
-  for (const auto& [name, value] : albedo_choices())
-    if (f.albedo->count() && name == o.albedo) params.canvas.albedo_source = value;
-  if (f.base_color->count()) params.canvas.base_color = {o.base_color[0], o.base_color[1], o.base_color[2]};
+  o.albedo.apply(params.canvas);
   if (f.turntable->count()) params.turntable = o.turntable;
   if (o.split_groups) params.relief_glb.split_groups = true;
   if (o.maps) params.maps = true;
   if (o.solid) params.solid = true;
   if (f.width_mm->count()) params.solid_params.width_mm = o.width_mm;
+  apply_palette_options(o, f, &params.palette);
   return params;
 }
 
@@ -75,19 +94,28 @@ void add_look_options(CLI::App* cmd, GenerateCommandOptions& o, Flags& f) {
   f.light = add_light_option(*cmd, "--light", o.light,
                              "Preview light x,y,z from the canvas centre, in canvas widths (z above it)",
                              -100, 100);
-  f.albedo = cmd->add_option("--albedo", o.albedo,
-                             "Colours of the painting: auto (default: the base-colour texture, else the "
-                             "material's colour, else --base-color), texture (the texture, else "
-                             "--base-color), vertex (the vertex colours) or base (--base-color only)")
-                 ->check(CLI::IsMember(albedo_names()));
-  f.base_color = cmd->add_option("--base-color", o.base_color,
-                                 "Linear RGB colour r,g,b in [0, 1] where no material gives one")
-                     ->expected(3)
-                     ->delimiter(',')
-                     ->check(finite_range(0, 1));
+  add_albedo_options(*cmd, o.albedo, "the painting");
   f.turntable = cmd->add_option("--turntable", o.turntable,
                                 "Also write N previews preview_000.png... with the light circling")
                     ->check(finite_range(0, 3600));
+}
+
+void add_palette_options(CLI::App* cmd, GenerateCommandOptions& o, Flags& f) {
+  f.palette = cmd->add_option("--palette", o.palette,
+                              "Colour chart the stroke colours are mapped onto (nearest by CIEDE2000): a "
+                              "built-in keyword (`relievo palette --list`) or a chart JSON file");
+  f.mood = cmd->add_option(
+                  "--mood", o.moods,
+                  "Shift the chart (or, without one, the colours) toward a mood, POLE:AMOUNT with POLE "
+                  "energetic|depressed|warm|cool|soft|hard and AMOUNT in [-1, 1]; repeatable, once per axis")
+               ->expected(1)
+               ->allow_extra_args(false)
+               ->take_all();
+  f.palette_blend =
+      cmd->add_option("--palette-blend", o.palette_blend,
+                      "Share of the sampled colour kept in each stroke, [0, 1] (default 0: chart "
+                      "colours only)")
+          ->check(finite_range(kPaletteBlendRange[0], kPaletteBlendRange[1]));
 }
 
 void add_export_options(CLI::App* cmd, GenerateCommandOptions& o, Flags& f) {
@@ -119,6 +147,7 @@ void add_generate_command(CLI::App& app) {
                                   "ranges: `relievo styles --ranges`)");
   add_look_options(cmd, *options, *flags);
   add_export_options(cmd, *options, *flags);
+  add_palette_options(cmd, *options, *flags);
   add_common_options(cmd, &options->common);
 
   cmd->callback([options, flags] {
