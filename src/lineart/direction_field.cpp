@@ -5,11 +5,22 @@
 #include <vector>
 
 #include "canvas/canvas.h"
+#include "core/memory.h"
 #include "core/parallel.h"
 
 namespace relievo {
 
 namespace {
+
+// A zeroed buffer of n floats advised as huge pages before it is first written: canvas-sized scratch
+// would otherwise pay a page fault every 4 KiB.
+std::vector<float> scratch(size_t n) {
+  std::vector<float> buffer;
+  buffer.reserve(n);
+  advise_huge_pages(buffer.data(), n * sizeof(float));
+  buffer.assign(n, 0.0f);
+  return buffer;
+}
 
 // Radius of each of three box filters whose succession approximates a Gaussian of standard deviation
 // sigma (the variance of a box of width 2r + 1 is ((2r + 1)² − 1) / 12).
@@ -47,7 +58,7 @@ void blur_pass(std::vector<float>& data, int w, int h, int channels, float sigma
   }
   // Columns in blocks of a few hundred floats, each block summed down the image a row at a time.
   const size_t row = size_t(w) * size_t(channels), block = 512;
-  std::vector<float> out(data.size());
+  std::vector<float> out = scratch(data.size());
   for (int pass = 0; pass < 3; ++pass) {
     parallel_for((row + block - 1) / block, 0, [&](size_t b) {
       const size_t k0 = b * block, k1 = std::min(row, k0 + block);
@@ -75,7 +86,7 @@ Image<glm::vec2> filter_directions(const Image<glm::vec2>& directions, const Ima
   Image<glm::vec2> result(w, h, glm::vec2(0.0f));
   if (coherence) coherence->reset(w, h, 0.0f);
   // Normalised convolution: background pixels carry zero weight, so nothing leaks in from outside.
-  std::vector<float> data(size_t(w) * size_t(h) * 3, 0.0f);
+  std::vector<float> data = scratch(size_t(w) * size_t(h) * 3);
   for (size_t i = 0; i < directions.pixels.size(); ++i) {
     if (mask.pixels[i] == kBackground) continue;
     const glm::vec2 d = directions.pixels[i];
@@ -122,7 +133,7 @@ Image<float> gaussian_blur(const Image<float>& image, float sigma) {
   Image<float> result = image;
   if (!(sigma > 0.0f) || image.empty()) return result;
   // Normalised at the borders: the image and a ones image are blurred alike and divided.
-  std::vector<float> data(image.pixels.size() * 2);
+  std::vector<float> data = scratch(image.pixels.size() * 2);
   for (size_t i = 0; i < image.pixels.size(); ++i) {
     data[2 * i] = image.pixels[i];
     data[2 * i + 1] = 1.0f;

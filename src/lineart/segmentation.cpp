@@ -273,20 +273,30 @@ size_t split_unreached(const Image<uint8_t>& reached, const Image<float>& cohere
     segmentation->regions.emplace_back();
     for (int p : members) labels.pixels[size_t(p)] = id;
   }
-  const Image<float> inside = distance_inside(labels);
-  std::vector<float> deepest(segmentation->regions.size(), -1.0f);
   for (Region& region : segmentation->regions) region.area = 0;
-  for (int y = 0; y < labels.height; ++y)
-    for (int x = 0; x < w; ++x) {
-      const int32_t l = labels(x, y);
-      if (l < 0) continue;
-      ++segmentation->regions[size_t(l)].area;
-      const float depth = seed_depth(inside(x, y), coherence(x, y), seed_coherence);
-      if (size_t(l) >= before && depth > deepest[size_t(l)]) {
-        deepest[size_t(l)] = depth;
-        segmentation->regions[size_t(l)].backbone_seed = {float(x) + 0.5f, float(y) + 0.5f};
+  for (int32_t l : labels.pixels)
+    if (l >= 0) ++segmentation->regions[size_t(l)].area;
+  // Seeds of the new regions, each from the distances inside its own bounding box (the box's frame
+  // counts as outside, which only matters where the region touches it).
+  const std::vector<Box> boxes = label_boxes(labels, segmentation->regions.size());
+  for (size_t r = before; r < segmentation->regions.size(); ++r) {
+    const Box& b = boxes[r];
+    Image<int32_t> local(b.x1 - b.x0 + 3, b.y1 - b.y0 + 3, -1);
+    for (int y = b.y0; y <= b.y1; ++y)
+      for (int x = b.x0; x <= b.x1; ++x)
+        if (labels(x, y) == int32_t(r)) local(x - b.x0 + 1, y - b.y0 + 1) = 0;
+    const Image<float> inside = distance_inside(local);
+    float deepest = -1.0f;
+    for (int y = b.y0; y <= b.y1; ++y)
+      for (int x = b.x0; x <= b.x1; ++x) {
+        if (local(x - b.x0 + 1, y - b.y0 + 1) != 0) continue;
+        const float depth = seed_depth(inside(x - b.x0 + 1, y - b.y0 + 1), coherence(x, y), seed_coherence);
+        if (depth > deepest) {
+          deepest = depth;
+          segmentation->regions[r].backbone_seed = {float(x) + 0.5f, float(y) + 0.5f};
+        }
       }
-    }
+  }
   return segmentation->regions.size() - before;
 }
 
