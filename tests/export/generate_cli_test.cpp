@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -250,16 +251,20 @@ TEST(StylesCli, PrintsTheFourPresetsAsJson) {
   const nlohmann::json ranges = nlohmann::json::parse(printed.out);
   EXPECT_EQ(ranges["strokes"]["r_min"], nlohmann::json::array({0.5, 512.0}));
   size_t checked = 0;
-  for (const auto& [style, preset] : presets.items())
-    for (const auto& [section, fields] : ranges.items())
-      for (const auto& [key, range] : fields.items()) {
-        const nlohmann::json& value = preset.at(section).at(key);
+  // Ranges are [lo, hi] pairs, nested as the preset's objects are (e.g. palette.mood.warm).
+  const std::function<void(const nlohmann::json&, const nlohmann::json&, const std::string&)> check =
+      [&](const nlohmann::json& value, const nlohmann::json& range, const std::string& where) {
+        if (range.is_object()) {
+          for (const auto& [key, inner] : range.items()) check(value.at(key), inner, where + "." + key);
+          return;
+        }
         for (const nlohmann::json& v : value.is_array() ? value : nlohmann::json::array({value})) {
-          EXPECT_GE(v.get<double>(), range[0].get<double>()) << style << " " << section << "." << key;
-          EXPECT_LE(v.get<double>(), range[1].get<double>()) << style << " " << section << "." << key;
+          EXPECT_GE(v.get<double>(), range[0].get<double>()) << where;
+          EXPECT_LE(v.get<double>(), range[1].get<double>()) << where;
           ++checked;
         }
-      }
+      };
+  for (const auto& [style, preset] : presets.items()) check(preset, ranges, style);
   EXPECT_GT(checked, 4u * 60u);
   // A printed preset is a valid config.
   write_file_atomic(dir / "clay.json", run.out);

@@ -112,7 +112,7 @@ TEST(LoadHostile, EveryCraftedFileIsRefusedWithOnePrintableLine) {
 const char* const kValidSeeds[] = {
     "obj/cube-colours.obj",          "ply/tetra-ascii.ply",  "ply/tetra-binary.ply",
     "off/tetra.off",                 "stl/tri.stl",          "gltf/triangle-two-nodes.gltf",
-    "glb/triangle-two-nodes.glb",    "glb/tetra-painted.glb",
+    "glb/triangle-two-nodes.glb",    "glb/tetra-painted.glb", "obj/slow-many-concave-faces.obj",
 };
 
 TEST(LoadHostile, EveryValidSeedLoads) {
@@ -128,8 +128,10 @@ TEST(LoadHostile, EveryCorpusFileHasAnExpectation) {
   for (const auto& entry : fs::recursive_directory_iterator(corpus(""))) {
     if (!entry.is_regular_file() || entry.path().extension() == ".py") continue;
     const std::string name = fs::relative(entry.path(), corpus("")).generic_string();
-    // paint/, config/ and relief/ seed the other fuzz targets; this test covers the model readers.
-    if (name.starts_with("paint/") || name.starts_with("config/") || name.starts_with("relief/")) continue;
+    // paint/, config/, relief/ and chart/ seed the other fuzz targets; this test covers the model readers.
+    if (name.starts_with("paint/") || name.starts_with("config/") || name.starts_with("relief/") ||
+        name.starts_with("chart/"))
+      continue;
     const bool valid = name == "gltf/node_chain_100k.gltf" || name == "ply/two_face_elements_one_object.ply" ||
                        name == "gltf/image_uri_dotdot.gltf" ||
                        std::any_of(std::begin(kValidSeeds), std::end(kValidSeeds),
