@@ -17,14 +17,14 @@ function(relievo_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(stage core mesh canvas form strokes palette relief compose render pipeline export batch app)
+foreach(stage core mesh canvas form strokes palette relief compose render pipeline lineart export batch app)
   add_subdirectory(${stage})
 endforeach()
 if(RELIEVO_BUILD_VIEWER)
   add_subdirectory(view)
 endif()
 
-# Every product of generate (all styles, --solid, --maps), canvas, strokes and meshes on the bundled models,
+# Every product of generate (all styles, --solid, --maps), canvas, strokes, meshes and lineart on the bundled models,
 # hashed: the same input and seed must give the same bytes as recorded in golden/products.sha256.
 # Re-record after an intended change of the pictures: tests/golden/products.sh RELIEVO . OUT > tests/golden/products.sha256
 if(TARGET relievo)

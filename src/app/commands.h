@@ -28,5 +28,6 @@ void add_strokes_command(CLI::App& app);
 void add_meshes_command(CLI::App& app);
 void add_batch_command(CLI::App& app);
 void add_palette_command(CLI::App& app);
+void add_lineart_command(CLI::App& app);
 
 }  // namespace relievo

@@ -255,14 +255,14 @@ TEST(StylesCli, PrintsThePresetsAsJson) {
   const nlohmann::json ranges = nlohmann::json::parse(printed.out);
   EXPECT_EQ(ranges["strokes"]["r_min"], nlohmann::json::array({0.0001, 0.5}));
   size_t checked = 0;
-  // Ranges nest like the presets (relief.marks is an object of its own).
+  // Ranges are [lo, hi] pairs, nested as the preset's objects are (e.g. palette.mood.warm).
   const std::function<void(const nlohmann::json&, const nlohmann::json&, const std::string&)> check =
-      [&](const nlohmann::json& preset, const nlohmann::json& range, const std::string& where) {
+      [&](const nlohmann::json& value, const nlohmann::json& range, const std::string& where) {
         if (range.is_object()) {
-          for (const auto& [key, inner] : range.items()) check(preset.at(key), inner, where + "." + key);
+          for (const auto& [key, inner] : range.items()) check(value.at(key), inner, where + "." + key);
           return;
         }
-        for (const nlohmann::json& v : preset.is_array() ? preset : nlohmann::json::array({preset})) {
+        for (const nlohmann::json& v : value.is_array() ? value : nlohmann::json::array({value})) {
           EXPECT_GE(v.get<double>(), range[0].get<double>()) << where;
           EXPECT_LE(v.get<double>(), range[1].get<double>()) << where;
           ++checked;
