@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <string>
+#include <vector>
 
 #include "core/error.h"
 #include "core/report.h"
@@ -53,6 +55,60 @@ Image<float> bristle_texture(Rng rng) {
   return t;
 }
 
+// A stroke's centre line in frame coordinates: for a pixel, its arc length along the line (measured from
+// the line's middle, continued along the end tangents past the ends) and its signed distance across it.
+// A straight stroke is the one-segment line through its position along its direction.
+class CentreLine {
+ public:
+  CentreLine(const Stroke& s, glm::vec2 u, float length, float across) {
+    if (s.path_points >= 2) {
+      points_.assign(s.path.begin(), s.path.begin() + s.path_points);
+    } else {
+      const float half = 0.5f * std::max(0.0f, length - across);
+      points_ = {s.position - u * half, s.position + u * half};
+    }
+    arc_.assign(points_.size(), 0.0f);
+    for (size_t i = 1; i < points_.size(); ++i) arc_[i] = arc_[i - 1] + glm::distance(points_[i - 1], points_[i]);
+    lo_ = hi_ = points_.front();
+    for (const glm::vec2 p : points_) lo_ = glm::min(lo_, p), hi_ = glm::max(hi_, p);
+    const float reach = 0.5f * std::max(length - arc_.back(), 0.0f) + 0.5f * across + 1.0f;
+    lo_ -= glm::vec2(reach), hi_ += glm::vec2(reach);
+  }
+
+  glm::vec2 lo() const { return lo_; }
+  glm::vec2 hi() const { return hi_; }
+
+  // (arc length from the middle, signed distance to the left) of point p.
+  glm::vec2 frame(glm::vec2 p) const {
+    float best = std::numeric_limits<float>::max();
+    glm::vec2 result(0.0f);
+    const size_t last = points_.size() - 2;
+    for (size_t i = 0; i + 1 < points_.size(); ++i) {
+      const glm::vec2 a = points_[i], d = points_[i + 1] - a;
+      const float len = glm::length(d);
+      if (!(len > 0.0f)) continue;
+      const glm::vec2 t = d / len;
+      float along = glm::dot(p - a, t);
+      // Only the end segments continue past their ends, along their tangent.
+      if (i > 0) along = std::max(along, 0.0f);
+      if (i < last) along = std::min(along, len);
+      const glm::vec2 q = a + t * along;
+      const float dist = glm::distance(p, q);
+      if (dist < best) {
+        best = dist;
+        const glm::vec2 n(-t.y, t.x);
+        result = {arc_[i] + along - 0.5f * arc_.back(), glm::dot(p - q, n)};
+      }
+    }
+    return result;
+  }
+
+ private:
+  std::vector<glm::vec2> points_;
+  std::vector<float> arc_;
+  glm::vec2 lo_{0.0f}, hi_{0.0f};
+};
+
 }  // namespace
 
 PlanarRender render_planar(const std::vector<Stroke>& strokes, int width, int height, const PlanarParams& params,
@@ -79,20 +135,19 @@ PlanarRender render_planar(const std::vector<Stroke>& strokes, int width, int he
     const float length = s.length_px(), across = std::max(s.width_px(), params.min_width_px);
     const float dl = glm::length(s.direction);
     if (!(length > 0.0f) || !(dl > 0.0f) || !std::isfinite(length + across + s.position.x + s.position.y)) continue;
-    const glm::vec2 u = s.direction / dl, v(-u.y, u.x);
+    const glm::vec2 u = s.direction / dl;
     // Per-stroke texture and tint from the stroke's own stream, so the result ignores the drawing order.
     Rng rng = root.split(0x100000000ull + index);
     const Image<float>& texture = textures[rng.below(kVariants)];
     const glm::vec3 color = glm::clamp(s.color * (1.0f + rng.uniform(-params.jitter, params.jitter)), 0.0f, 1.0f);
-    const float ex = 0.5f * (length * std::abs(u.x) + across * std::abs(v.x));
-    const float ey = 0.5f * (length * std::abs(u.y) + across * std::abs(v.y));
-    const int x0 = std::max(0, int(std::floor(s.position.x - ex))), x1 = std::min(width - 1, int(std::ceil(s.position.x + ex)));
-    const int y0 = std::max(0, int(std::floor(s.position.y - ey))), y1 = std::min(height - 1, int(std::ceil(s.position.y + ey)));
+    const CentreLine line(s, u, length, across);
+    const int x0 = std::max(0, int(std::floor(line.lo().x))), x1 = std::min(width - 1, int(std::ceil(line.hi().x)));
+    const int y0 = std::max(0, int(std::floor(line.lo().y))), y1 = std::min(height - 1, int(std::ceil(line.hi().y)));
     bool drawn = false;
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
-        const glm::vec2 d = glm::vec2(float(x) + 0.5f, float(y) + 0.5f) - s.position;
-        const float a = glm::dot(d, u) / length + 0.5f, b = glm::dot(d, v) / across + 0.5f;
+        const glm::vec2 f = line.frame(glm::vec2(float(x) + 0.5f, float(y) + 0.5f));
+        const float a = f.x / length + 0.5f, b = f.y / across + 0.5f;
         if (a < 0.0f || a > 1.0f || b < 0.0f || b > 1.0f) continue;
         const float alpha =
             params.opacity * sample_bilinear(texture, {a * float(kTextureLength), b * float(kTextureWidth)});
