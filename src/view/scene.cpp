@@ -76,6 +76,7 @@ Scene load_folder(const fs::path& folder) {
       config_style(*parameters, source, &style);
       scene.parameters = style_preset(style);
       apply_params_json(*parameters, source, &scene.parameters);
+      resolve_lengths(&scene.parameters);  // the stage sizes at the job's canvas width, as generate has them
       scene.has_parameters = true;
       scene.style = std::string(style_name(style));
       scene.canvas_color = scene.parameters.compose.canvas_color;

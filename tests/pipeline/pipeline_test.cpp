@@ -151,8 +151,8 @@ TEST(StyleFamilies, EveryStyleHasOneFamilyAndTheNamesComeFromTheTable) {
   }
   EXPECT_EQ(presets, registered_styles().size());
   for (Style style : kAllStyles) EXPECT_EQ(style_family(style).name, "painting");
-  EXPECT_EQ(style_names(), (std::vector<std::string>{"oil", "clay", "bronze", "stone"}));
-  EXPECT_EQ(style_list(), "oil, clay, bronze, stone");
+  EXPECT_EQ(style_names(), (std::vector<std::string>{"oil", "clay", "bronze", "stone", "knife"}));
+  EXPECT_EQ(style_list(), "oil, clay, bronze, stone, knife");
 }
 
 }  // namespace
