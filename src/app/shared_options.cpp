@@ -105,6 +105,7 @@ void FormOptions::apply(FormParams& form) const {
       if (name == mode) form.mode = value;
   if (depth_option && depth_option->count()) form.depth = depth;
   if (compression_option && compression_option->count()) form.compression = compression;
+  if (balance_option && balance_option->count()) form.balance = balance;
 }
 
 void add_form_options(CLI::App& command, FormOptions& form) {
@@ -119,7 +120,7 @@ void add_form_options(CLI::App& command, FormOptions& form) {
   form.depth_option = group
                           ->add_option("--form-depth", form.depth,
                                        "Height of the form's highest point, canvas widths (clay 0.12, "
-                                       "bronze 0.10, stone 0.08)")
+                                       "bronze 0.11, stone 0.10)")
                           ->check(finite_range(kFormDepthRange[0], kFormDepthRange[1]));
   form.compression_option =
       group
@@ -127,6 +128,12 @@ void add_form_options(CLI::App& command, FormOptions& form) {
                        "Gradient compression alpha of the form: larger flattens steep parts more, 0 = none "
                        "(default 1)")
           ->check(finite_range(kFormCompressionRange[0], kFormCompressionRange[1]));
+  form.balance_option =
+      group
+          ->add_option("--form-balance", form.balance,
+                       "Share of the strokes' low-frequency thickness the base evens out, so thick and thin "
+                       "paint both follow the form: 0 = off, 1 = all (default 1)")
+          ->check(finite_range(0.0, 1.0));
 }
 
 void AlbedoOptions::apply(CanvasParams& canvas) const {

@@ -43,20 +43,23 @@ CLI::Option* add_light_option(CLI::App& command, const std::string& name, std::v
                               const std::string& help, double lo, double hi, size_t min_values = 3);
 
 /// The form-base options: --form none|depth, --form-depth F (relief units: canvas widths, kFormDepthRange),
-/// --form-compression A (α, kFormCompressionRange). Those not given keep the style preset's values.
+/// --form-compression A (α, kFormCompressionRange), --form-balance B ([0, 1]). Those not given keep the
+/// style preset's values.
 struct FormOptions {
   std::string mode;
   float depth = 0.0f;
   float compression = 0.0f;
+  float balance = 0.0f;
   CLI::Option* mode_option = nullptr;
   CLI::Option* depth_option = nullptr;
   CLI::Option* compression_option = nullptr;
+  CLI::Option* balance_option = nullptr;
 
   /// Writes the options given on the command line into `form`.
   void apply(FormParams& form) const;
 };
 
-/// Adds --form, --form-depth and --form-compression (in an option group "Form").
+/// Adds --form, --form-depth, --form-compression and --form-balance (in an option group "Form").
 void add_form_options(CLI::App& command, FormOptions& form);
 
 /// The appearance options: --albedo auto|texture|vertex|base (where the canvas colours come from) and

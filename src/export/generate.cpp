@@ -174,6 +174,11 @@ json form_json(const PipelineResult& run, const GenerateParams& params) {
           {"iterations", r.iterations},
           {"residual", r.residual},
           {"converged", r.converged},
+          {"balance",
+           {{"amount", params.form.balance},
+            {"mean_thickness", run.form_balance.mean_thickness},
+            {"min_thickness", run.form_balance.min_thickness},
+            {"max_thickness", run.form_balance.max_thickness}}},
           {"agreement", run.agreement.gradient_cosine},
           {"rank_correlation", run.agreement.spearman}};
 }

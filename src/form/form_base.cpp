@@ -30,6 +30,10 @@ void check_params(const FormParams& params) {
           "solver tolerance must be finite and > 0, got " + std::to_string(params.tolerance));
   require(params.max_iterations >= 1,
           "solver iterations must be >= 1, got " + std::to_string(params.max_iterations));
+  require(params.balance >= 0.0f && params.balance <= 1.0f,
+          "balance must lie in [0, 1], got " + std::to_string(params.balance));
+  require(std::isfinite(params.balance_radius) && params.balance_radius > 0.0f,
+          "balance radius must be finite and > 0, got " + std::to_string(params.balance_radius));
 }
 
 // Sizes agree and every covered pixel has a usable depth; returns the number of covered pixels.
@@ -117,9 +121,9 @@ FormParams form_defaults(std::string_view style) {
   if (style == "clay") {
     params.depth = 0.12f;
   } else if (style == "bronze") {
-    params.depth = 0.10f;
+    params.depth = 0.11f;
   } else if (style == "stone") {
-    params.depth = 0.08f;
+    params.depth = 0.10f;
   } else if (style == "oil") {
     params.mode = FormMode::none;
   } else {

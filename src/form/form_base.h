@@ -50,6 +50,9 @@ struct FormParams {
                                   ///< the heights then typically lie within ~10⁻⁴ · depth of a fully
                                   ///< converged solve
   int max_iterations = 60;        ///< solver stop: conjugate-gradient iterations, >= 1
+  float balance = 1.0f;           ///< once the strokes are made, the share of their low-frequency thickness
+                                  ///< departure the base takes out (form_balance.h), [0, 1]; 0 = off
+  float balance_radius = 0.02f;   ///< σ of that thickness average, fraction of the canvas width, > 0
 };
 
 /// Diagnostics of one form computation.
@@ -103,7 +106,7 @@ class FormBuilder {
   PoissonSolver solver_;
 };
 
-/// The default form of a style (named as relief/style.h spells it): clay 0.12, bronze 0.10, stone 0.08
+/// The default form of a style (named as relief/style.h spells it): clay 0.12, bronze 0.11, stone 0.10
 /// (depth in relief units), oil: mode none. Other fields keep FormParams' defaults.
 /// @throws UsageError for an unknown name.
 FormParams form_defaults(std::string_view style);

@@ -4,6 +4,7 @@
 #include <string>
 #include <utility>
 
+#include "form/form_balance.h"
 #include "render/material.h"
 #include "strokes/poisson_sampler.h"
 
@@ -44,6 +45,18 @@ Agreement relief_agreement(const ReliefMaps& maps, const FormLayers& layers, flo
   return form_agreement(height, layers.depth, layers.object_id, params);
 }
 
+// Evens out the strokes' low-frequency thickness on the form base (form_balance.h), keeping its depth.
+FormBalanceReport balance_on_form(const std::vector<StrokeMesh>& meshes, const Image<int32_t>& object_id,
+                                  const FormParams& form, Image<float>* base) {
+  Image<uint8_t> covered(object_id.width, object_id.height);
+  for (size_t k = 0; k < covered.pixels.size(); ++k) covered.pixels[k] = object_id.pixels[k] >= 0;
+  FormBalanceParams params;
+  params.amount = form.balance;
+  params.radius = form.balance_radius;
+  params.depth = form.depth;
+  return balance_form(meshes, covered, params, base);
+}
+
 }  // namespace
 
 void run_painting(const PipelineInput& input, const PipelineOptions& options, StageTimer& timer,
@@ -69,6 +82,11 @@ void run_painting(const PipelineInput& input, const PipelineOptions& options, St
   begin(Stage::meshes, timer);
   result->meshing = build_stroke_meshes(result->strokes.strokes, result->strokes.groups, result->width,
                                         result->height, params.relief, params.style);
+  if (on_form && params.form.balance > 0.0f) {
+    timer.begin("form_balance");
+    result->form_balance = balance_on_form(result->meshing.meshes, layers.object_id, params.form,
+                                           &result->form.height);
+  }
   if (!finish_stage(Stage::meshes, options, timer, result)) return;
 
   begin(Stage::albedo, timer);

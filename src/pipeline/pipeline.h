@@ -21,6 +21,7 @@
 #include "compose/bake.h"
 #include "compose/compose.h"
 #include "form/form_agreement.h"
+#include "form/form_balance.h"
 #include "form/form_base.h"
 #include "mesh/mesh.h"
 #include "pipeline/pipeline_params.h"
@@ -75,7 +76,9 @@ struct PipelineResult {
                                ///< moves the meshes into relief.meshes
   Relief relief;               ///< composed meshes and height field
   ReliefMaps maps;             ///< baked maps
-  FormResult form;             ///< the form base (canvas-sized; empty height with form mode none)
+  FormResult form;             ///< the form base (canvas-sized; empty height with form mode none),
+                               ///< balanced under the strokes once they are meshed (form_balance.h)
+  FormBalanceReport form_balance;  ///< what balancing found (zeros when it did not run)
   /// With a form: the baked heights compared with the canvas nearness (form_agreement; timed as
   /// "agreement" after the bake): how well the finished relief follows the model's shape.
   Agreement agreement;

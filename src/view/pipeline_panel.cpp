@@ -51,6 +51,7 @@ void draw_pipeline_controls(GenerateParams& s) {
   s.form.mode = on_form ? FormMode::depth : FormMode::none;
   slider("Form depth (canvas widths)", &s.form.depth, 0.0f, 0.5f, "%.3f");
   slider("Form compression", &s.form.compression, 0.0f, 20.0f, "%.2f");
+  slider("Form balance", &s.form.balance, 0.0f, 1.0f, "%.2f");
 
   section("Relief");
   slider("Height ratio (0 = style)", &s.relief.inflate.height_ratio, 0.0f, 2.0f, "%.3f");

@@ -247,8 +247,8 @@ TEST(StylesCli, PrintsThePresetsAsJson) {
   EXPECT_FLOAT_EQ(clay["form"]["depth"].get<float>(), 0.12f);
   EXPECT_EQ(presets["oil"]["form"]["mode"], "none");
   EXPECT_EQ(presets["knife"]["form"]["mode"], "none");
-  EXPECT_FLOAT_EQ(presets["bronze"]["form"]["depth"].get<float>(), 0.10f);
-  EXPECT_FLOAT_EQ(presets["stone"]["form"]["depth"].get<float>(), 0.08f);
+  EXPECT_FLOAT_EQ(presets["bronze"]["form"]["depth"].get<float>(), 0.11f);
+  EXPECT_FLOAT_EQ(presets["stone"]["form"]["depth"].get<float>(), 0.10f);
   // Every preset value lies in its documented range.
   const test::ProgramRun printed = relievo("styles --ranges");
   ASSERT_EQ(printed.code, 0);

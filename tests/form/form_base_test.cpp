@@ -230,8 +230,8 @@ TEST(FormBase, RejectsBadInput) {
 
 TEST(FormDefaults, GiveEachStyleItsDepth) {
   EXPECT_EQ(form_defaults("clay").depth, 0.12f);
-  EXPECT_EQ(form_defaults("bronze").depth, 0.10f);
-  EXPECT_EQ(form_defaults("stone").depth, 0.08f);
+  EXPECT_EQ(form_defaults("bronze").depth, 0.11f);
+  EXPECT_EQ(form_defaults("stone").depth, 0.10f);
   for (const char* relief : {"clay", "bronze", "stone"})
     EXPECT_EQ(form_defaults(relief).mode, FormMode::depth);
   EXPECT_EQ(form_defaults("oil").mode, FormMode::none);
