@@ -2,9 +2,11 @@
 //   [--spacing F] [--c-min C] [--c-max C] [--no-cross-hatches] [--curvature-smooth N] [--filter-sigma F]
 //   [--key-ribs N] [--silhouette-width F] [--crease-angle D] [--coherence-angle D] [--min-region F]
 //   [--min-coherence C]
-//   [--segments FILE] [--width-mm W] [--plotter PEN_MM] [--quiet]
+//   [--segments FILE] [--width-mm W] [--plotter PEN_MM]
+//   [--relief [--ridge-height F] [--material clay|bronze|stone] [--solid]] [--quiet]
 // Line-art hatching (Rössl & Kobbelt): writes lineart.svg, lineart.png, segments.json, segments.png,
-// report.json and with --plotter plotter.svg, all or nothing.
+// report.json, with --plotter plotter.svg, and with --relief the engraving of the visible ink
+// (height.png, normal.png, preview.png, relief.glb and with --solid relief_solid.glb), all or nothing.
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -19,7 +21,9 @@
 #include "core/png.h"
 #include "core/progress.h"
 #include "core/report.h"
+#include "export/engraving.h"
 #include "lineart/lineart.h"
+#include "lineart/ridges.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/staged_folder.h"
 #include "vector/plotter.h"
@@ -41,6 +45,10 @@ struct LineartOptions {
   uint64_t seed = 1;
   float width_mm = 200.0f;
   float pen_mm = 0.0f;  ///< --plotter: pen width, mm (0 = no plotter output)
+  bool relief = false;  ///< --relief: the engraving of the visible ink
+  bool solid = false;   ///< --solid: its print solid too
+  float ridge_height = RidgeParams{}.ridge_height;
+  std::string material = "bronze";
   LineartParams params;
   CommonOptions common;
 };
@@ -67,25 +75,46 @@ nlohmann::json parameters_json(const LineartOptions& o, const CanvasParams& canv
           {"min_region", p.min_region},
           {"min_coherence", p.min_coherence},
           {"segments", o.segments.empty() ? nlohmann::json("automatic") : nlohmann::json(o.segments)},
-          {"width_mm", o.width_mm}};
+          {"width_mm", o.width_mm},
+          {"relief", o.relief},
+          {"ridge_height", o.ridge_height},
+          {"material", o.material},
+          {"solid", o.solid}};
 }
 
 // The plotter plan of a drawing: visible black only, as pen passes, in pen order.
-PenPlan plotter_plan(const LineartResult& art, float pen_px) {
-  std::vector<PaintedStroke> painted;
-  for (const HatchStrokes& region : art.strokes)
-    for (size_t i = 0; i < region.cores.size(); ++i)
-      painted.push_back({region.cores[i], region.bands[i].widths.empty() ? 0.0f : region.bands[i].widths[0]});
-  for (const HatchStrokes& region : art.strokes)
-    for (const StrokePath& s : region.cross) painted.push_back({s, 0.0f});
-  for (const StrokePath& s : art.silhouettes) painted.push_back({s, 0.0f});
-  return plan_pen_order(pen_passes(visible_black(painted), pen_px));
+PenPlan plotter_plan(const std::vector<StrokePath>& visible, float pen_px) {
+  return plan_pen_order(pen_passes(visible, pen_px));
 }
 
-void run_lineart(const LineartOptions& options) {
-  const Verbosity verbosity{options.common.quiet};
-  Progress progress("lineart", progress_wanted(options.common.quiet));
-  StageTimer timer([&progress](const std::string& stage) { progress.stage(stage); });
+// The engraving's parameters (the material's name is checked by its option).
+EngravingParams engraving_params(const LineartOptions& o) {
+  EngravingParams params;
+  params.material = material_preset(parse_style(o.material));
+  params.solid = o.solid;
+  params.solid_params.width_mm = o.width_mm;
+  return params;
+}
+
+// report.json's "relief": the ridges made and the engraving's files.
+nlohmann::json relief_json(const RidgeReport& ridges, const EngravingFiles& files) {
+  nlohmann::json report = files.report;
+  report["pieces"] = ridges.pieces;
+  report["ridges"] = ridges.ridges;
+  report["skipped"] = ridges.skipped;
+  report["holes"] = ridges.holes;
+  report["vertices"] = ridges.vertices;
+  report["triangles"] = ridges.triangles;
+  report["height_ratio"] = ridges.height_ratio;
+  report["ridge_height_max"] = ridges.height_max;
+  report["meshing_ms"] = {{"outline", ridges.ms.outline}, {"triangulate", ridges.ms.triangulate},
+                          {"spine", ridges.ms.spine},     {"inflate", ridges.ms.inflate},
+                          {"smooth", ridges.ms.smooth},   {"wall", ridges.ms.wall}};
+  report["files"] = files.names;
+  return report;
+}
+
+PipelineParams pipeline_params(const LineartOptions& options) {
   PipelineParams pipeline;
   pipeline.seed = options.seed;
   CanvasParams& canvas = pipeline.canvas;
@@ -95,42 +124,81 @@ void run_lineart(const LineartOptions& options) {
     canvas.light_position = glm::vec3(options.light[0], options.light[1], options.light[2]);
   if (options.directional && canvas.light_position && glm::length(*canvas.light_position) == 0.0f)
     throw UsageError("--light: a directional light needs a non-zero direction");
+  return pipeline;
+}
+
+LineartParams lineart_params(const LineartOptions& options) {
   LineartParams params = options.params;
   params.cross_hatches = !options.no_cross_hatches;
   if (params.c_max < params.c_min) throw UsageError("--c-max must not be below --c-min");
   if (!options.segments.empty()) params.segments_file = options.segments;
   validate(params);
+  return params;
+}
+
+// The files the command wrote, for its closing line.
+std::string written_names(const LineartOptions& options, const EngravingFiles& engraving) {
+  std::string names = "lineart.svg,lineart.png,segments.json,segments.png";
+  if (options.pen_mm > 0.0f) names += ",plotter.svg";
+  for (const std::string& name : engraving.names) names += "," + name;
+  return names + ",report.json";
+}
+
+void run_lineart(const LineartOptions& options) {
+  const Verbosity verbosity{options.common.quiet};
+  Progress progress("lineart", progress_wanted(options.common.quiet));
+  StageTimer timer([&progress](const std::string& stage) { progress.stage(stage); });
+  const PipelineParams pipeline = pipeline_params(options);
+  const LineartParams params = lineart_params(options);
+  const EngravingParams engraving = options.relief ? engraving_params(options) : EngravingParams{};
+  RidgeParams ridge_params;
+  ridge_params.ridge_height = options.ridge_height;
+  ridge_params.spacing = params.spacing;
+  ridge_params.color = engraving.material.tint;
+  validate(ridge_params);
 
   const LoadedMesh loaded = load_command_model(options.model, verbosity, timer);
   const PipelineResult run = run_command_pipeline(options.model, loaded.mesh, pipeline, Stage::canvas, timer);
   const LineartResult art = render_lineart(loaded.mesh, run.canvas, params, options.seed, timer);
+  const int width = art.drawing.width, height = art.drawing.height;
 
   timer.begin("raster");
   const Image<uint8_t> picture = grey8(rasterize_drawing(art.drawing));
   timer.begin("svg");
   const std::string svg = svg_document(art.drawing, SvgParams{options.width_mm});
+  std::vector<StrokePath> visible;
+  if (options.pen_mm > 0.0f || options.relief) {
+    timer.begin("visible_black");
+    visible = visible_black(painted_strokes(art));
+  }
   PenPlan plan;
   std::string plotter;
-  const float mm_per_px = options.width_mm / float(art.drawing.width);
+  const float mm_per_px = options.width_mm / float(width);
   if (options.pen_mm > 0.0f) {
     timer.begin("plotter");
-    plan = plotter_plan(art, options.pen_mm / mm_per_px);
-    plotter = plotter_svg(plan, art.drawing.width, art.drawing.height, options.width_mm,
-                          options.pen_mm / mm_per_px);
+    plan = plotter_plan(visible, options.pen_mm / mm_per_px);
+    plotter = plotter_svg(plan, width, height, options.width_mm, options.pen_mm / mm_per_px);
+  }
+  Ridges ridges;
+  if (options.relief) {
+    timer.begin("ridges");
+    ridges = engrave_ridges(visible, width, height, ridge_params);
   }
   timer.begin("write");
   StagedFolder folder(options.output);
   if (!plotter.empty()) write_file_atomic(folder.path() / "plotter.svg", plotter);
   write_file_atomic(folder.path() / "lineart.svg", svg);
   write_png(folder.path() / "lineart.png", picture);
-  write_json(folder.path() / "segments.json",
-             segments_json(art.segmentation, art.drawing.width, art.drawing.height));
+  write_json(folder.path() / "segments.json", segments_json(art.segmentation, width, height));
   write_png(folder.path() / "segments.png", segments_image(art.segmentation));
+  EngravingFiles engraved;
+  if (options.relief)
+    engraved = write_engraving(folder.path(), std::move(ridges.meshes), {width, height}, engraving, timer);
   timer.end();
   nlohmann::json report = {
       {"model", options.model},
       {"load", load_report_json(loaded.report)},
-      {"parameters", parameters_json(options, canvas)},
+      {"parameters", parameters_json(options, pipeline.canvas)},
       {"counts", lineart_counts_json(art.counts)},
       {"svg_bytes", svg.size()},
       {"plotter", options.pen_mm > 0.0f ? nlohmann::json{{"pen_mm", options.pen_mm},
@@ -139,16 +207,38 @@ void run_lineart(const LineartOptions& options) {
                                                          {"pen_up_mm_before", plan.pen_up_before * mm_per_px},
                                                          {"pen_up_mm_after", plan.pen_up_after * mm_per_px}}
                                         : nlohmann::json(nullptr)},
+      {"relief", options.relief ? relief_json(ridges.report, engraved) : nlohmann::json(nullptr)},
       {"peak_memory_mib", peak_memory_mib()}};
   report["timings_ms"] = timer.json();
   write_json(folder.path() / "report.json", report);
   folder.publish();
   progress.finish();
   announce(options.common,
-           "wrote " + options.output + "/{lineart.svg,lineart.png,segments.json,segments.png,report.json} (" +
+           "wrote " + options.output + "/{" + written_names(options, engraved) + "} (" +
                std::to_string(art.counts.regions) + " regions, " +
                std::to_string(art.counts.hatches + art.counts.cross_hatches + art.counts.silhouettes) +
-               " strokes)");
+               " strokes" + (options.relief ? ", " + std::to_string(ridges.report.ridges) + " ridges" : "") +
+               ")");
+}
+
+void add_relief_options(CLI::App& cmd, LineartOptions& o) {
+  CLI::Option* relief = cmd.add_flag(
+      "--relief", o.relief,
+      "Also write the engraving: the visible ink raised into ridges on a plate (height.png, normal.png, "
+      "preview.png, relief.glb)");
+  cmd.add_option("--ridge-height", o.ridge_height,
+                 "Crest height of a ridge one hatch spacing wide, canvas widths; narrower ridges rise in "
+                 "proportion (default 0.004)")
+      ->check(finite_range(0.0001, 0.05))
+      ->needs(relief);
+  cmd.add_option("--material", o.material,
+                 "Material of the engraving: clay, bronze or stone (default bronze)")
+      ->check(CLI::IsMember({"clay", "bronze", "stone"}))
+      ->needs(relief);
+  cmd.add_flag("--solid", o.solid,
+               "Also write relief_solid.glb: the engraving as a watertight print solid, "
+               "--width-mm wide")
+      ->needs(relief);
 }
 
 void add_hatching_options(CLI::App& cmd, LineartOptions& o) {
@@ -200,9 +290,11 @@ void add_lineart_command(CLI::App& app) {
   cmd->add_flag("--directional", options->directional, "Treat --light as a direction toward the light");
   cmd->add_option("--seed", options->seed, "Seed of the silhouettes' waves (a non-negative integer)");
   add_hatching_options(*cmd, *options);
+  add_relief_options(*cmd, *options);
   cmd->add_option("--segments", options->segments,
                   "An edited segments.json to draw instead of the automatic one");
-  cmd->add_option("--width-mm", options->width_mm, "Printed width of lineart.svg, mm (default 200)")
+  cmd->add_option("--width-mm", options->width_mm,
+                  "Printed width of lineart.svg (and of the relief solid), mm (default 200)")
       ->check(finite_range(1, 10000));
   cmd->add_option(
          "--plotter", options->pen_mm,

@@ -208,6 +208,17 @@ LineartResult render_lineart(const Mesh& model, const CanvasResult& canvas, cons
   return result;
 }
 
+std::vector<PaintedStroke> painted_strokes(const LineartResult& art) {
+  std::vector<PaintedStroke> painted;
+  for (const HatchStrokes& region : art.strokes)
+    for (size_t i = 0; i < region.cores.size(); ++i)
+      painted.push_back({region.cores[i], region.bands[i].widths.empty() ? 0.0f : region.bands[i].widths[0]});
+  for (const HatchStrokes& region : art.strokes)
+    for (const StrokePath& s : region.cross) painted.push_back({s, 0.0f});
+  for (const StrokePath& s : art.silhouettes) painted.push_back({s, 0.0f});
+  return painted;
+}
+
 nlohmann::json lineart_counts_json(const LineartCounts& c) {
   return {{"regions", c.regions},
           {"ribs", c.ribs},

@@ -20,6 +20,7 @@
 #include "mesh/mesh.h"
 #include "pipeline/stage_timer.h"
 #include "vector/drawing.h"
+#include "vector/plotter.h"
 
 namespace relievo {
 
@@ -65,6 +66,11 @@ void validate(const LineartParams& params);
 /// @throws InputError for bad parameters or a bad segments file.
 LineartResult render_lineart(const Mesh& model, const CanvasResult& canvas, const LineartParams& params,
                              uint64_t seed, StageTimer& timer);
+
+/// The drawing's strokes as painted, for vector/plotter.h's visible_black: every region's ribs (each
+/// black core with the white band painted just before it), then every region's cross hatches, then the
+/// silhouettes — the order the drawing's groups paint them in.
+std::vector<PaintedStroke> painted_strokes(const LineartResult& art);
 
 /// report.json's "counts" object of a result.
 nlohmann::json lineart_counts_json(const LineartCounts& counts);

@@ -33,14 +33,6 @@ struct GroupOutput {
   size_t outline_repairs = 0;
 };
 
-void add_times(MeshingTimes* to, const MeshingTimes& from) {
-  to->outline += from.outline;
-  to->triangulate += from.triangulate;
-  to->spine += from.spine;
-  to->inflate += from.inflate;
-  to->smooth += from.smooth;
-}
-
 }  // namespace
 
 bool mesh_polygon(const Polygon& polygon, std::span<const Footprint> relief_footprints,
@@ -64,7 +56,7 @@ bool mesh_polygon(const Polygon& polygon, std::span<const Footprint> relief_foot
   local.triangulate = clock.lap_ms();
   if (!flat.ok()) {
     *skip_reason = kSkipTriangulation;
-    if (times) add_times(times, local);
+    if (times) times->add_stages(local);
     return false;
   }
   const SpineMesh spine_mesh = spine(flat.mesh, params.spine);
@@ -93,7 +85,7 @@ bool mesh_polygon(const Polygon& polygon, std::span<const Footprint> relief_foot
     mesh.positions[v] = v < polygon.points.size() ? glm::vec3(polygon.points[v], 0.0f)
                                                   : mesh.positions[v] + glm::vec3(origin, 0.0f);
   local.smooth = clock.lap_ms();
-  if (times) add_times(times, local);
+  if (times) times->add_stages(local);
   if (counts) {
     counts->spine_vertices += inflated.report.spine_vertices;
     counts->fan_retreats += spine_mesh.report.fan_retreats;
@@ -163,7 +155,7 @@ MeshingResult build_stroke_meshes(const std::vector<Stroke>& strokes, const std:
   for (GroupOutput& o : outputs) {
     if (!o.meshes.empty()) ++report.meshed;
     for (const auto& [reason, count] : o.skipped) report.skipped[reason] += count;
-    add_times(&report.ms, o.times);
+    report.ms.add_stages(o.times);
     report.spine_vertices += o.counts.spine_vertices;
     report.fan_retreats += o.counts.fan_retreats;
     report.swaps += o.counts.swaps;

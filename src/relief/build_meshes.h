@@ -32,6 +32,14 @@ struct ReliefParams {
 struct MeshingTimes {
   double outline = 0.0, triangulate = 0.0, spine = 0.0, inflate = 0.0, smooth = 0.0;
   double wall = 0.0;  ///< wall time of the whole call
+  /// Adds another's stage timings (not its wall time).
+  void add_stages(const MeshingTimes& other) {
+    outline += other.outline;
+    triangulate += other.triangulate;
+    spine += other.spine;
+    inflate += other.inflate;
+    smooth += other.smooth;
+  }
 };
 
 struct MeshingReport {

@@ -127,7 +127,6 @@ bool gather_footprints(std::span<const Stroke> strokes, const Group& group, cons
     else
       ++out->report.invalid_strokes;
   }
-  out->report.footprints = out->footprints.size();
   return true;
 }
 
@@ -208,13 +207,14 @@ bool piece_polygon(const Piece& piece, float edge, const OutlineParams& params, 
 
 }  // namespace
 
-Outline outline_group(std::span<const Stroke> strokes, const Group& group, int canvas_width,
-                      int canvas_height, const OutlineParams& params) {
+Outline outline_footprints(std::vector<Footprint> footprints, int canvas_width, int canvas_height,
+                           const OutlineParams& params) {
   if (canvas_width <= 0 || canvas_height <= 0)
     throw InputError("canvas", "size " + std::to_string(canvas_width) + "x" + std::to_string(canvas_height) +
                                    " is not positive");
   Outline out;
-  if (!gather_footprints(strokes, group, params, &out)) return out;
+  out.footprints = std::move(footprints);
+  out.report.footprints = out.footprints.size();
   if (out.footprints.empty()) {
     out.skip_reason = kSkipEmptyGroup;
     return out;
@@ -254,6 +254,18 @@ Outline outline_group(std::span<const Stroke> strokes, const Group& group, int c
     out.polygons.push_back(std::move(polygon));
   }
   if (out.polygons.empty()) out.skip_reason = kSkipNotSimple;
+  return out;
+}
+
+Outline outline_group(std::span<const Stroke> strokes, const Group& group, int canvas_width,
+                      int canvas_height, const OutlineParams& params) {
+  if (canvas_width <= 0 || canvas_height <= 0)
+    throw InputError("canvas", "size " + std::to_string(canvas_width) + "x" + std::to_string(canvas_height) +
+                                   " is not positive");
+  Outline gathered;
+  if (!gather_footprints(strokes, group, params, &gathered)) return gathered;
+  Outline out = outline_footprints(std::move(gathered.footprints), canvas_width, canvas_height, params);
+  out.report.invalid_strokes = gathered.report.invalid_strokes;
   return out;
 }
 

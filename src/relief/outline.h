@@ -68,6 +68,13 @@ inline glm::vec2 relief_to_pixel(glm::vec2 r, int canvas_width, int canvas_heigh
   return {r.x * float(canvas_width), float(canvas_height) - r.y * float(canvas_width)};
 }
 
+/// Outlines the union of `footprints` (pixels) as outline_group does for a group's strokes: the closing,
+/// the trace, the simplification and resampling, the repairs. Lines of ink enter here (one capsule per
+/// centreline segment). Empty footprints give kSkipEmptyGroup; the footprints come back in the result.
+/// @throws InputError when the canvas size is not positive.
+Outline outline_footprints(std::vector<Footprint> footprints, int canvas_width, int canvas_height,
+                           const OutlineParams& params = {});
+
 /// Outlines one group. Never throws for degenerate groups: they come back with a skip_reason.
 /// @param strokes  the whole stroke list (group.strokes index into it), pixels
 /// @param canvas_width, canvas_height  canvas size in pixels (> 0)

@@ -1,7 +1,7 @@
 # Runs every GLB Relievo writes through the Khronos glTF-Validator (tools/gltf/validate.js): the export
 # samples, and — when the relievo tool is built — `relievo generate` on the bundled default model with
-# every export option. Fails on any error or warning, and when node or the validator package is missing
-# (tools/setup installs both).
+# every export option and the engraving of `relievo lineart --relief --solid`. Fails on any error or
+# warning, and when node or the validator package is missing (tools/setup installs both).
 #   -DSAMPLES=<write_gltf_samples> -DRELIEVO=<relievo or empty> -DMODEL=<model file> -DNODE=<node>
 #   -DVALIDATE=<tools/gltf/validate.js> -DOUT=<scratch folder>
 if(NOT NODE)
@@ -28,6 +28,13 @@ if(RELIEVO)
       message(FATAL_ERROR "relievo generate --style ${style} failed (${rc})")
     endif()
   endforeach()
+  # The engraved relief of the line art and its print solid.
+  execute_process(COMMAND "${RELIEVO}" lineart "${MODEL}" -o "${OUT}/lineart" --size 256 --relief --solid
+                          --width-mm 120 --quiet
+                  RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "relievo lineart --relief --solid failed (${rc})")
+  endif()
 endif()
 
 file(GLOB_RECURSE files "${OUT}/*.glb")

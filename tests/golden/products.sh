@@ -22,6 +22,7 @@ run canvas "$src/models/spot-textured/spot_painted.obj" -o "$out/canvas-textured
 run strokes "$spot" -o "$out/strokes" --seed 3
 run meshes "$spot" -o "$out/meshes" --style clay
 run lineart "$teapot" -o "$out/lineart" --size 256 --plotter 0.3
+run lineart "$teapot" -o "$out/lineart-relief" --size 256 --relief --solid
 hashes=$(cd "$out" && find . -type f ! -name report.json | LC_ALL=C sort | xargs sha256sum)
 if [ "${4:-}" = --check ]; then
   diff <(sort -k2 "$5") <(echo "$hashes" | sort -k2) && echo "all $(echo "$hashes" | wc -l) products match"

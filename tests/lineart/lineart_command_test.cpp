@@ -1,7 +1,10 @@
-// `relievo lineart`: its products, the SVG against the PNG through a real SVG renderer, and that bad
-// input exits 2 with one line and writes nothing.
+// `relievo lineart`: its products, the SVG against the PNG through a real SVG renderer, the engraved
+// relief (relief.glb read by tinygltf, the print solid closed as OpenMesh sees it), and that bad input
+// exits 2 (bad options 1) with one line and writes nothing.
 #include <gtest/gtest.h>
 
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -12,6 +15,7 @@
 #include "core/file_io.h"
 #include "core/png.h"
 #include "core/report.h"
+#include "export/gltf_reader.h"
 #include "helpers.h"
 #include "mesh/save.h"
 #include "run_program.h"
@@ -91,6 +95,90 @@ TEST(LineartCommand, AnUneditedSegmentsFileGivesTheSameRegions) {
   EXPECT_EQ(regions(base / "second" / "report.json"), regions(base / "first" / "report.json"));
 }
 
+nlohmann::json read_report(const fs::path& path) {
+  const std::vector<uint8_t> bytes = read_file(path);
+  return nlohmann::json::parse(bytes.begin(), bytes.end());
+}
+
+// The triangles of a GLB's only primitive of node `node`, as positions and index triples.
+struct GlbTriangles {
+  std::vector<glm::vec3> positions;
+  std::vector<uint32_t> indices;
+};
+GlbTriangles node_triangles(const tinygltf::Model& model, const std::string& node) {
+  const int mesh = test::mesh_of_node(model, node);
+  EXPECT_GE(mesh, 0) << node;
+  if (mesh < 0) return {};
+  const tinygltf::Primitive& primitive = model.meshes.at(size_t(mesh)).primitives.at(0);
+  return {test::read_accessor<glm::vec3>(model, primitive.attributes.at("POSITION")),
+          test::read_indices(model, primitive)};
+}
+
+// Closed as OpenMesh sees it: every face accepted (no complex edge or vertex), no boundary half-edge,
+// no vertex left alone.
+bool closed_in_openmesh(const GlbTriangles& solid) {
+  OpenMesh::TriMesh_ArrayKernelT<> mesh;
+  std::vector<OpenMesh::VertexHandle> vertices;
+  for (const glm::vec3& p : solid.positions) vertices.push_back(mesh.add_vertex({p.x, p.y, p.z}));
+  for (size_t i = 0; i + 2 < solid.indices.size(); i += 3)
+    if (!mesh.add_face(vertices[solid.indices[i]], vertices[solid.indices[i + 1]],
+                       vertices[solid.indices[i + 2]])
+             .is_valid())
+      return false;
+  for (const auto& h : mesh.halfedges())
+    if (h.is_boundary()) return false;
+  for (const auto& v : mesh.vertices())
+    if (v.valence() == 0) return false;
+  return mesh.n_faces() > 0;
+}
+
+TEST(LineartCommand, ReliefEngravesTheVisibleInkAndItsSolidIsClosed) {
+  const fs::path base = test::output_dir("lineart_command_relief");
+  ASSERT_EQ(lineart(base / "plain", {"--width-mm", "120"}).code, 0);
+  const test::ProgramRun run = lineart(base / "relief", {"--relief", "--solid", "--width-mm", "120"});
+  ASSERT_EQ(run.code, 0) << run.err;
+  const fs::path dir = base / "relief";
+  // The drawing itself is the same with or without the relief.
+  for (const char* name : {"lineart.svg", "lineart.png", "segments.json", "segments.png"})
+    EXPECT_EQ(read_file(dir / name), read_file(base / "plain" / name)) << name;
+
+  const nlohmann::json relief = read_report(dir / "report.json")["relief"];
+  ASSERT_TRUE(relief.is_object());
+  EXPECT_GT(relief["ridges"].get<int>(), 50);
+  EXPECT_GE(relief["pieces"].get<int>(), relief["ridges"].get<int>() / 2);
+  const tinygltf::Model glb = test::read_glb(dir / "relief.glb");
+  const GlbTriangles strokes = node_triangles(glb, "strokes");
+  EXPECT_EQ(strokes.indices.size(), 3 * relief["triangles"].get<size_t>());
+  EXPECT_GE(test::mesh_of_node(glb, "canvas"), 0);  // the plate
+  float top = 0.0f;
+  for (const glm::vec3& p : strokes.positions) top = std::max(top, p.z);
+  EXPECT_GT(top, 0.0f);
+  EXPECT_NEAR(top, relief["ridge_height_max"].get<float>(), 1e-6f);
+
+  // The ridges stand where the drawing is dark: the mean ink under raised texels against elsewhere.
+  const Image<uint16_t> height = read_png16(dir / "height.png");
+  const Image<Rgba8> drawing = read_png_rgba(dir / "lineart.png");
+  ASSERT_EQ(height.width, drawing.width);
+  double ink_raised = 0.0, ink_flat = 0.0;
+  size_t raised = 0;
+  for (size_t i = 0; i < height.pixels.size(); ++i) {
+    const double ink = 1.0 - double(drawing.pixels[i].r) / 255.0;
+    (height.pixels[i] > 0 ? ink_raised : ink_flat) += ink;
+    raised += height.pixels[i] > 0;
+  }
+  ASSERT_GT(raised, 0u);
+  EXPECT_GT(ink_raised / double(raised), 0.3);
+  EXPECT_LT(ink_flat / double(height.pixels.size() - raised), 0.05);
+
+  const GlbTriangles solid = node_triangles(test::read_glb(dir / "relief_solid.glb"), "relief_solid");
+  EXPECT_TRUE(closed_in_openmesh(solid));
+  float width = 0.0f;
+  for (const glm::vec3& p : solid.positions) width = std::max(width, p.x);
+  EXPECT_NEAR(width, 0.120f, 1e-5f);  // --width-mm, in metres
+  EXPECT_TRUE(relief["solid"]["closed"].get<bool>());
+  EXPECT_GT(relief["solid"]["volume_mm3"].get<double>(), 0.0);
+}
+
 void expect_refused(const test::ProgramRun& run, const fs::path& out) {
   EXPECT_EQ(run.code, 2) << run.err;
   EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
@@ -123,6 +211,24 @@ TEST(LineartCommand, OptionsOutsideTheirRangesAreUsageErrors) {
     const test::ProgramRun run = lineart(base / "out", bad);
     EXPECT_EQ(run.code, 1) << bad[0] << ": " << run.err;
     EXPECT_FALSE(fs::exists(base / "out"));
+  }
+}
+
+TEST(LineartCommand, ReliefOptionsWithoutReliefOrOutOfRangeAreUsageErrors) {
+  const fs::path base = test::output_dir("lineart_command_relief_usage");
+  for (const std::vector<std::string>& bad :
+       std::vector<std::vector<std::string>>{{"--solid"},
+                                             {"--ridge-height", "0.004"},
+                                             {"--material", "clay"},
+                                             {"--relief", "--ridge-height", "0.5"},
+                                             {"--relief", "--ridge-height", "nan"},
+                                             {"--relief", "--material", "oil"}}) {
+    const test::ProgramRun run = lineart(base / "out", bad);
+    EXPECT_EQ(run.code, 1) << bad[0] << ": " << run.err;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+    EXPECT_FALSE(fs::exists(base / "out"));
+    for (const fs::directory_entry& e : fs::directory_iterator(base))
+      EXPECT_EQ(e.path().filename().string().find(".out.tmp"), std::string::npos) << e.path();
   }
 }
 
