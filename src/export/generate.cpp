@@ -172,6 +172,7 @@ json form_json(const PipelineResult& run, const GenerateParams& params) {
           {"step_edges", r.step_edges},
           {"clamped_pixels", r.clamped_pixels},
           {"iterations", r.iterations},
+          {"solve_factor", r.solve_factor},
           {"residual", r.residual},
           {"converged", r.converged},
           {"balance",

@@ -440,6 +440,7 @@ void visit(V& v, GenerateParams& p) {
     v.field("unsharp_radius", p.form.unsharp_radius, in(1e-4, 0.5));
     v.field("tolerance", p.form.tolerance, in(1e-8, 1));
     v.field("max_iterations", p.form.max_iterations, in(1, 10000));
+    v.field("max_solve_width", p.form.max_solve_width, in(16, 8192));
     v.field("balance", p.form.balance, in(0, 1));
     v.field("balance_radius", p.form.balance_radius, in(1e-3, 0.5));
   });

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/error.h"
@@ -30,6 +31,8 @@ void check_params(const FormParams& params) {
           "solver tolerance must be finite and > 0, got " + std::to_string(params.tolerance));
   require(params.max_iterations >= 1,
           "solver iterations must be >= 1, got " + std::to_string(params.max_iterations));
+  require(params.max_solve_width >= 16,
+          "solve width must be >= 16, got " + std::to_string(params.max_solve_width));
   require(params.balance >= 0.0f && params.balance <= 1.0f,
           "balance must lie in [0, 1], got " + std::to_string(params.balance));
   require(std::isfinite(params.balance_radius) && params.balance_radius > 0.0f,
@@ -55,6 +58,49 @@ size_t check_inputs(const Image<float>& depth, const Image<int32_t>& object_id) 
   return covered;
 }
 
+// The depth and object ids reduced by f×f blocks: a block is covered when any of its pixels is, and takes
+// the object id of its nearest pixel and the mean depth of its pixels of that id that are no step away
+// from the nearest (one surface), so occlusion steps stay steps.
+void reduce_blocks(const Image<float>& depth, const Image<int32_t>& object_id, int f, float step_threshold,
+                   Image<float>* small_depth, Image<int32_t>* small_id) {
+  const int w = (depth.width + f - 1) / f, h = (depth.height + f - 1) / f;
+  small_depth->reset(w, h, 0.0f);
+  small_id->reset(w, h, -1);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      const int x1 = std::min(depth.width, (i + 1) * f), y1 = std::min(depth.height, (j + 1) * f);
+      float nearest = std::numeric_limits<float>::max();
+      int32_t id = -1;
+      for (int y = j * f; y < y1; ++y)
+        for (int x = i * f; x < x1; ++x)
+          if (object_id(x, y) >= 0 && depth(x, y) < nearest) {
+            nearest = depth(x, y);
+            id = object_id(x, y);
+          }
+      if (id < 0) continue;
+      double sum = 0.0;
+      int count = 0;
+      for (int y = j * f; y < y1; ++y)
+        for (int x = i * f; x < x1; ++x)
+          if (object_id(x, y) == id && !is_depth_step(nearest, depth(x, y), step_threshold)) {
+            sum += depth(x, y);
+            ++count;
+          }
+      (*small_depth)(i, j) = float(sum / count);
+      (*small_id)(i, j) = id;
+    }
+}
+
+// The solve grid's height interpolated back onto the canvas's covered pixels (0 elsewhere).
+void expand_blocks(const Image<float>& small, const Image<int32_t>& object_id, int f, Image<float>* height) {
+  height->reset(object_id.width, object_id.height, 0.0f);
+  const float to_small = 1.0f / float(f);
+  for (int y = 0; y < height->height; ++y)
+    for (int x = 0; x < height->width; ++x)
+      if (object_id(x, y) >= 0)
+        (*height)(x, y) = sample_bilinear(small, {(float(x) + 0.5f) * to_small, (float(y) + 0.5f) * to_small});
+}
+
 }  // namespace
 
 void FormBuilder::build(const Image<float>& depth, const Image<int32_t>& object_id, const FormParams& params,
@@ -73,9 +119,15 @@ void FormBuilder::build(const Image<float>& depth, const Image<int32_t>& object_
   }
 
   Stopwatch clock;
-  depth_gradients(depth, object_id, params.step_threshold, &field_);
+  int f = 1;
+  while ((depth.width + f - 1) / f > params.max_solve_width) f *= 2;
+  report.solve_factor = f;
+  if (f > 1) reduce_blocks(depth, object_id, f, params.step_threshold, &small_depth_, &small_id_);
+  const Image<float>& solve_depth = f > 1 ? small_depth_ : depth;
+  const Image<int32_t>& solve_id = f > 1 ? small_id_ : object_id;
+  depth_gradients(solve_depth, solve_id, params.step_threshold, &field_);
   compress_gradients(params.compression, &field_);
-  unsharp_gradients(params.unsharp_amount, params.unsharp_radius * float(depth.width), &field_);
+  unsharp_gradients(params.unsharp_amount, params.unsharp_radius * float(solve_depth.width), &field_);
   report.step_edges = field_.step_edges;
   report.gradient_ms = clock.lap_ms();
 
@@ -83,8 +135,10 @@ void FormBuilder::build(const Image<float>& depth, const Image<int32_t>& object_
   solver.tolerance = params.tolerance;
   solver.max_iterations = params.max_iterations;
   PoissonReport solved;
-  coverage_mask(object_id, &covered_);
-  solver_.integrate(field_.x, field_.y, covered_, solver, &result.height, &solved);
+  coverage_mask(solve_id, &covered_);
+  Image<float>& solved_height = f > 1 ? small_height_ : result.height;
+  solver_.integrate(field_.x, field_.y, covered_, solver, &solved_height, &solved);
+  if (f > 1) expand_blocks(small_height_, object_id, f, &result.height);
   report.iterations = solved.iterations;
   report.residual = solved.residual;
   report.converged = solved.converged;
@@ -101,7 +155,7 @@ void FormBuilder::build(const Image<float>& depth, const Image<int32_t>& object_
     h = 0.0f;
   }
   // The field was integrated in relative slope units over pixel steps: W of them make one relative unit.
-  report.raw_max = raw_max / float(depth.width);
+  report.raw_max = raw_max / float(solve_depth.width);
   if (raw_max > 0.0f) {
     const float scale = params.depth / raw_max;
     for (float& h : result.height.pixels) h *= scale;

@@ -14,6 +14,10 @@
 //      pixels (poisson_solver.h: DCT initial guess, multigrid-preconditioned conjugate gradients).
 //   5. Negative heights (a surface farther than its own rim, e.g. the floor of a bowl) are clamped to 0,
 //      and the field is scaled so that its maximum is `depth`.
+// A canvas wider than max_solve_width is first reduced by f×f blocks (each block covered when any of its
+// pixels is; its object id and depth those of its nearest pixel's surface: the mean depth of the block's
+// pixels of that id within the step threshold of the nearest), steps 1–5 run on the reduced grid, and the
+// height is interpolated back bilinearly onto the canvas's covered pixels.
 #pragma once
 
 #include <cstddef>
@@ -50,6 +54,11 @@ struct FormParams {
                                   ///< the heights then typically lie within ~10⁻⁴ · depth of a fully
                                   ///< converged solve
   int max_iterations = 60;        ///< solver stop: conjugate-gradient iterations, >= 1
+  int max_solve_width = 512;      ///< the widest grid the base is solved on: a wider canvas is reduced by
+                                  ///< f×f blocks (f the smallest power of two that brings it within this
+                                  ///< width), solved there and interpolated back bilinearly — the form is
+                                  ///< smooth by construction, so this costs no visible detail and keeps the
+                                  ///< form the same at every canvas size. >= 16
   float balance = 1.0f;           ///< once the strokes are made, the share of their low-frequency thickness
                                   ///< departure the base takes out (form_balance.h), [0, 1]; 0 = off
   float balance_radius = 0.02f;   ///< σ of that thickness average, fraction of the canvas width, > 0
@@ -67,6 +76,7 @@ struct FormReport {
   float raw_max = 0.0f;       ///< maximum of the integrated height before scaling, in relative depth units
                               ///< (fraction of the mean view depth)
   float max_height = 0.0f;    ///< maximum of the result, relief units (= depth unless the form is flat)
+  int solve_factor = 1;       ///< canvas pixels per solve-grid pixel side (see max_solve_width)
   double gradient_ms = 0.0;   ///< gradients, compression and unsharp masking
   double dct_ms = 0.0;        ///< DCT initial guess
   double solve_ms = 0.0;      ///< preconditioned conjugate gradients
@@ -103,6 +113,8 @@ class FormBuilder {
  private:
   GradientField field_;
   Image<uint8_t> covered_;
+  Image<float> small_depth_, small_height_;  // the reduced grid when the canvas is wider than the solve
+  Image<int32_t> small_id_;
   PoissonSolver solver_;
 };
 

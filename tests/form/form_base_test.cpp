@@ -256,3 +256,51 @@ TEST(FormBase, RenderedSphereAgreesWithItsCanvas) {
 
 }  // namespace
 }  // namespace relievo
+
+namespace relievo {
+namespace {
+
+TEST(FormBase, ReducedSolveGridKeepsTheFormOfTheFullOne) {
+  const Hemisphere hemisphere(512);
+  FormParams full, reduced;
+  full.compression = reduced.compression = 0.0f;
+  reduced.max_solve_width = 256;  // 2×2 blocks
+  const FormResult a = form_base(hemisphere.scene.depth, hemisphere.scene.object_id, full);
+  const FormResult b = form_base(hemisphere.scene.depth, hemisphere.scene.object_id, reduced);
+  EXPECT_EQ(a.report.solve_factor, 1);
+  EXPECT_EQ(b.report.solve_factor, 2);
+  EXPECT_FLOAT_EQ(max_of(b.height), reduced.depth);
+  EXPECT_TRUE(monotone_towards_centre(b.height, 256, 1e-6f * reduced.depth));
+  float error = 0.0f;
+  for (int j = 0; j < 512; ++j)
+    for (int i = 0; i < 512; ++i) {
+      if (hemisphere.scene.object_id(i, j) < 0) {
+        EXPECT_EQ(b.height(i, j), 0.0f);
+        continue;
+      }
+      if (test::pixel_distance(i, j, hemisphere.centre, hemisphere.centre) > hemisphere.radius - 8.0f) continue;
+      error = std::max(error, std::abs(a.height(i, j) - b.height(i, j)));
+    }
+  EXPECT_LT(error, 0.02f * full.depth);
+  RecordProperty("max_difference_over_depth", std::to_string(error / full.depth));
+
+  // A box in front of a wall still meets it without a cliff, and its top stays flat.
+  const test::DepthScene scene = box_in_front_of_wall(1, 3.7f);
+  reduced.max_solve_width = 64;
+  const FormResult box = form_base(scene.depth, scene.object_id, reduced);
+  const Image<float>& h = box.height;
+  const float cliff = (4.0f - 3.7f) * h(80, 128) / (50.0f / 256.0f);
+  float across_edge = 0.0f, top_min = std::numeric_limits<float>::infinity(), top_max = 0.0f;
+  for (int j = 84; j < 172; ++j) {
+    across_edge = std::max({across_edge, std::abs(h(150, j) - h(149, j)), std::abs(h(219, j) - h(220, j))});
+    for (int i = 154; i < 216; ++i) {
+      top_min = std::min(top_min, h(i, j));
+      top_max = std::max(top_max, h(i, j));
+    }
+  }
+  EXPECT_LT(across_edge, 0.02f * cliff);
+  EXPECT_LT(top_max - top_min, 0.01f * reduced.depth);
+}
+
+}  // namespace
+}  // namespace relievo
