@@ -12,6 +12,8 @@
 #include "core/report.h"
 #include "export/gltf_reader.h"
 #include "helpers.h"
+#include "mesh/load.h"
+#include "pipeline/pipeline.h"
 
 namespace relievo {
 namespace {
@@ -187,6 +189,33 @@ TEST(Generate, ClayStandsOnAFormBaseThatFollowsTheModel) {
   EXPECT_EQ(oil.report["form"]["mode"], "none");
   EXPECT_EQ(oil.report["height"]["form"]["max"].get<float>(), 0.0f);
   EXPECT_EQ(oil.report["relief_glb"]["form_triangles"].get<size_t>(), 0u);
+}
+
+// The finished reliefs (strokes on) of three models rise where the model comes nearer: the gradient
+// agreement of form_agreement.h at 1024², each model in its default view (Spot three-quarters from the
+// front), for every relief style.
+TEST(Generate, ReliefsOfThreeModelsFollowTheirDepth) {
+  std::vector<std::pair<fs::path, float>> models = {
+      {fs::path(RELIEVO_SOURCE_DIR) / "models" / "spot-textured" / "spot_painted.obj", 150.0f}};
+  const fs::path shared = test::shared_models_dir();
+  if (!shared.empty())
+    for (const char* name : {"stanford-bunny.obj", "suzanne.obj"}) models.push_back({shared / name, 0.0f});
+  for (const auto& [path, yaw] : models) {
+    const Mesh mesh = load_mesh(path).mesh;
+    for (const Style style : {Style::clay, Style::bronze, Style::stone}) {
+      GenerateParams params = style_preset(style);
+      params.canvas.width = 1024;
+      params.canvas.framing.yaw_degrees = yaw;
+      resolve_lengths(&params);
+      const PipelineResult run = run_pipeline(mesh, params);
+      SCOPED_TRACE(path.filename().string() + " " + std::string(style_name(style)));
+      EXPECT_GE(run.agreement.gradient_cosine, 0.6);
+      EXPECT_GT(run.agreement.spearman, 0.2);
+      RecordProperty(path.stem().string() + "_" + std::string(style_name(style)),
+                     std::to_string(run.agreement.gradient_cosine));
+    }
+  }
+  if (shared.empty()) GTEST_SKIP() << "shared models folder absent: only Spot was measured";
 }
 
 TEST(Generate, CurvatureDirectionsFollowThePrincipalDirections) {
