@@ -9,6 +9,7 @@
 // (height.png, normal.png, preview.png, relief.glb and with --solid relief_solid.glb), all or nothing.
 #include <cstdint>
 #include <filesystem>
+#include <future>
 #include <memory>
 #include <string>
 #include <vector>
@@ -158,8 +159,18 @@ void run_lineart(const LineartOptions& options) {
   validate(ridge_params);
 
   const LoadedMesh loaded = load_command_model(options.model, verbosity, timer);
+  // The curvatures need the mesh only: they are computed beside the canvas render.
+  double curvature_ms = 0.0;
+  std::future<PrincipalCurvatures> curvature = std::async(std::launch::async, [&] {
+    const Stopwatch clock;
+    PrincipalCurvatures result = smoothed_curvatures(loaded.mesh, params.curvature_smooth);
+    curvature_ms = clock.elapsed_ms();
+    return result;
+  });
   const PipelineResult run = run_command_pipeline(options.model, loaded.mesh, pipeline, Stage::canvas, timer);
-  const LineartResult art = render_lineart(loaded.mesh, run.canvas, params, options.seed, timer);
+  timer.begin("curvature_wait");
+  const PrincipalCurvatures curvatures = curvature.get();
+  const LineartResult art = render_lineart(loaded.mesh, run.canvas, params, options.seed, timer, &curvatures);
   const int width = art.drawing.width, height = art.drawing.height;
 
   timer.begin("raster");
@@ -210,6 +221,7 @@ void run_lineart(const LineartOptions& options) {
       {"relief", options.relief ? relief_json(ridges.report, engraved) : nlohmann::json(nullptr)},
       {"peak_memory_mib", peak_memory_mib()}};
   report["timings_ms"] = timer.json();
+  report["timings_ms"]["curvature"] = curvature_ms;  // beside the canvas, not part of the total
   write_json(folder.path() / "report.json", report);
   folder.publish();
   progress.finish();

@@ -20,6 +20,19 @@ struct Image {
 
   Image() = default;
   Image(int w, int h, const T& fill = T{}) { reset(w, h, fill); }
+  /// Copies get their storage advised as huge pages too (a canvas-sized copy would otherwise pay a page
+  /// fault every 4 KiB as it is written).
+  Image(const Image& other) : width(other.width), height(other.height) { copy_pixels(other.pixels); }
+  Image& operator=(const Image& other) {
+    if (this != &other) {
+      width = other.width;
+      height = other.height;
+      copy_pixels(other.pixels);
+    }
+    return *this;
+  }
+  Image(Image&&) noexcept = default;
+  Image& operator=(Image&&) noexcept = default;
 
   /// Makes this a w × h image of `fill`, keeping the storage when it is large enough (new storage is
   /// advised as huge pages before it is first written).
@@ -36,6 +49,18 @@ struct Image {
   }
 
   bool empty() const { return pixels.empty(); }
+
+ private:
+  void copy_pixels(const std::vector<T>& source) {
+    if (pixels.capacity() < source.size()) {
+      pixels = std::vector<T>();
+      pixels.reserve(source.size());
+      advise_huge_pages(pixels.data(), source.size() * sizeof(T));
+    }
+    pixels.assign(source.begin(), source.end());
+  }
+
+ public:
   bool contains(int x, int y) const { return x >= 0 && y >= 0 && x < width && y < height; }
   size_t index(int x, int y) const { return size_t(y) * size_t(width) + size_t(x); }
 

@@ -99,15 +99,20 @@ Image<glm::vec2> filter_directions(const Image<glm::vec2>& directions, const Ima
     blur_pass(data, w, h, 3, sigma, true);
     blur_pass(data, w, h, 3, sigma, false);
   }
-  for (size_t i = 0; i < directions.pixels.size(); ++i) {
-    if (mask.pixels[i] == kBackground) continue;
-    const glm::vec2 t(data[3 * i], data[3 * i + 1]);
-    const float length = glm::length(t);
-    if (!(length > 1e-12f) || !(data[3 * i + 2] > 1e-12f)) continue;
-    const float angle = 0.5f * std::atan2(t.y, t.x);
-    result.pixels[i] = {std::cos(angle), std::sin(angle)};
-    if (coherence) coherence->pixels[i] = std::min(length / data[3 * i + 2], 1.0f);
-  }
+  // Back from the doubled angle: the unit t = (cos 2θ, sin 2θ) gives cos θ = √((1 + cos 2θ) / 2) ≥ 0 and
+  // sin θ = ±√((1 − cos 2θ) / 2) with the sign of sin 2θ (θ ∈ (−90°, 90°], as ½ atan2 gives).
+  parallel_for(size_t(h), 0, [&](size_t row) {
+    for (size_t i = row * size_t(w); i < (row + 1) * size_t(w); ++i) {
+      if (mask.pixels[i] == kBackground) continue;
+      const glm::vec2 t(data[3 * i], data[3 * i + 1]);
+      const float length = glm::length(t);
+      if (!(length > 1e-12f) || !(data[3 * i + 2] > 1e-12f)) continue;
+      const float c = std::clamp(t.x / length, -1.0f, 1.0f);
+      const float sine = std::sqrt(0.5f * (1.0f - c));
+      result.pixels[i] = {std::sqrt(0.5f * (1.0f + c)), t.y < 0.0f ? -sine : sine};
+      if (coherence) coherence->pixels[i] = std::min(length / data[3 * i + 2], 1.0f);
+    }
+  });
   return result;
 }
 

@@ -1,5 +1,6 @@
 #include "lineart/frame_buffer.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -7,12 +8,15 @@
 
 #include "canvas/raster.h"
 #include "core/error.h"
+#include "core/parallel.h"
 #include "mesh/normals.h"
 #include "mesh/vertex_adjacency.h"
 
 namespace relievo {
 
 namespace {
+
+constexpr int kBandRows = 16;  // rows per work item of the attribute pass
 
 // Direction in pixel space of a model direction d at a model point p (the projection's derivative),
 // given c = VP·(p, 1) and dc = VP·(d, 0): both are linear in the barycentric weights, so a fragment
@@ -22,14 +26,6 @@ glm::vec2 project_direction(glm::vec4 c, glm::vec4 dc, int width, int height) {
   const glm::vec2 pixel(dndc.x * 0.5f * float(width), -dndc.y * 0.5f * float(height));
   const float length = glm::length(pixel);
   return length > 1e-12f && std::isfinite(length) ? pixel / length : glm::vec2(0.0f);
-}
-
-// The three corner directions made sign-consistent with the first (the fields are sign-free).
-std::array<glm::vec3, 3> aligned(const std::vector<glm::vec3>& field, const glm::uvec3& t) {
-  std::array<glm::vec3, 3> d = {field[t.x], field[t.y], field[t.z]};
-  for (int k = 1; k < 3; ++k)
-    if (glm::dot(d[k], d[0]) < 0.0f) d[k] = -d[k];
-  return d;
 }
 
 void reset_layers(const Canvas& canvas, EnhancedFrameBuffer* fb) {
@@ -92,40 +88,60 @@ EnhancedFrameBuffer enhanced_frame_buffer(const Mesh& model, const Canvas& canva
   const std::vector<glm::vec3> normals =
       model.normals.size() == n ? model.normals : vertex_normals(model.positions, model.triangles);
   const glm::mat4 view_projection = camera.view_projection();
-  Image<float> depth(fb.width, fb.height, std::numeric_limits<float>::infinity());
-  const RasterOptions options{CullMode::back, DepthTest::less, true};
-  for (const glm::uvec3& t : model.triangles) {
-    const std::array<glm::vec3, 3> p = {model.positions[t.x], model.positions[t.y], model.positions[t.z]};
-    const std::array<glm::vec4, 3> clip = {view_projection * glm::vec4(p[0], 1.0f),
-                                           view_projection * glm::vec4(p[1], 1.0f),
-                                           view_projection * glm::vec4(p[2], 1.0f)};
-    const std::array<glm::vec3, 3> dmax = aligned(curvatures.max_direction, t);
-    const std::array<glm::vec3, 3> dmin = aligned(curvatures.min_direction, t);
-    std::array<glm::vec4, 3> clip_max, clip_min;
-    for (int k = 0; k < 3; ++k) {
-      clip_max[size_t(k)] = view_projection * glm::vec4(dmax[size_t(k)], 0.0f);
-      clip_min[size_t(k)] = view_projection * glm::vec4(dmin[size_t(k)], 0.0f);
+  // Clip-space positions and principal directions per vertex (a direction flipped to agree with a
+  // triangle's first corner is the negated image, exactly).
+  std::vector<glm::vec4> clip(n), clip_max(n), clip_min(n);
+  for (size_t v = 0; v < n; ++v) {
+    clip[v] = view_projection * glm::vec4(model.positions[v], 1.0f);
+    clip_max[v] = view_projection * glm::vec4(curvatures.max_direction[v], 0.0f);
+    clip_min[v] = view_projection * glm::vec4(curvatures.min_direction[v], 0.0f);
+  }
+  // Visibility: the nearest triangle and its weights at every pixel centre.
+  Image<int32_t> face(fb.width, fb.height, -1);
+  Image<glm::vec3> weights(fb.width, fb.height);
+  {
+    Image<float> depth(fb.width, fb.height, std::numeric_limits<float>::infinity());
+    const RasterOptions options{CullMode::back, DepthTest::less, true};
+    for (size_t f = 0; f < model.triangles.size(); ++f) {
+      const glm::uvec3 t = model.triangles[f];
+      rasterize_triangle({clip[t.x], clip[t.y], clip[t.z]}, depth, options, [&](const Fragment& fragment) {
+        face(fragment.x, fragment.y) = int32_t(f);
+        weights(fragment.x, fragment.y) = fragment.barycentric;
+      });
     }
+  }
+  // The layers from the visible triangle, row bands in parallel.
+  const auto resolve = [&](int x, int y) {
+    const glm::uvec3 t = model.triangles[size_t(face(x, y))];
+    const glm::vec3 b = weights(x, y);
+    const glm::vec3 q = b.x * model.positions[t.x] + b.y * model.positions[t.y] + b.z * model.positions[t.z];
+    const glm::vec3 nq = b.x * normals[t.x] + b.y * normals[t.y] + b.z * normals[t.z];
+    const float nl = glm::length(nq);
+    const glm::vec3 to_eye = glm::normalize(camera.eye - q);
+    fb.facing(x, y) = nl > 0.0f ? glm::dot(nq / nl, to_eye) : 0.0f;
+    const glm::vec4 c = b.x * clip[t.x] + b.y * clip[t.y] + b.z * clip[t.z];
+    const auto projected = [&](const std::vector<glm::vec3>& field, const std::vector<glm::vec4>& image) {
+      // The fields are sign-free: the corners are made to agree with the first.
+      const glm::vec3& first = field[t.x];
+      const glm::vec4 i1 = glm::dot(field[t.y], first) < 0.0f ? -image[t.y] : image[t.y];
+      const glm::vec4 i2 = glm::dot(field[t.z], first) < 0.0f ? -image[t.z] : image[t.z];
+      return project_direction(c, b.x * image[t.x] + b.y * i1 + b.z * i2, fb.width, fb.height);
+    };
+    fb.max_direction(x, y) = projected(curvatures.max_direction, clip_max);
+    fb.min_direction(x, y) = projected(curvatures.min_direction, clip_min);
     const glm::vec3 k1(std::abs(curvatures.max_curvature[t.x]), std::abs(curvatures.max_curvature[t.y]),
                        std::abs(curvatures.max_curvature[t.z]));
     const glm::vec3 k2(std::abs(curvatures.min_curvature[t.x]), std::abs(curvatures.min_curvature[t.y]),
                        std::abs(curvatures.min_curvature[t.z]));
-    rasterize_triangle(clip, depth, options, [&](const Fragment& f) {
-      const glm::vec3 b = f.barycentric;
-      const glm::vec3 q = b.x * p[0] + b.y * p[1] + b.z * p[2];
-      const glm::vec3 nq = b.x * normals[t.x] + b.y * normals[t.y] + b.z * normals[t.z];
-      const float nl = glm::length(nq);
-      const glm::vec3 to_eye = glm::normalize(camera.eye - q);
-      fb.facing(f.x, f.y) = nl > 0.0f ? glm::dot(nq / nl, to_eye) : 0.0f;
-      const glm::vec4 c = b.x * clip[0] + b.y * clip[1] + b.z * clip[2];
-      fb.max_direction(f.x, f.y) = project_direction(
-          c, b.x * clip_max[0] + b.y * clip_max[1] + b.z * clip_max[2], fb.width, fb.height);
-      fb.min_direction(f.x, f.y) = project_direction(
-          c, b.x * clip_min[0] + b.y * clip_min[1] + b.z * clip_min[2], fb.width, fb.height);
-      fb.max_curvature(f.x, f.y) = glm::dot(b, k1);
-      fb.min_curvature(f.x, f.y) = glm::dot(b, k2);
-    });
-  }
+    fb.max_curvature(x, y) = glm::dot(b, k1);
+    fb.min_curvature(x, y) = glm::dot(b, k2);
+  };
+  parallel_for(size_t((fb.height + kBandRows - 1) / kBandRows), 0, [&](size_t band) {
+    const int y_end = std::min(fb.height, int(band + 1) * kBandRows);
+    for (int y = int(band) * kBandRows; y < y_end; ++y)
+      for (int x = 0; x < fb.width; ++x)
+        if (face(x, y) >= 0) resolve(x, y);
+  });
   // Pixels the canvas covers but this pass missed (none for the same camera and culling) keep facing 0.
   for (size_t i = 0; i < fb.facing.pixels.size(); ++i)
     if (fb.object_id.pixels[i] != kBackground && fb.facing.pixels[i] == -1.0f) fb.facing.pixels[i] = 0.0f;

@@ -117,11 +117,15 @@ void validate(const LineartParams& p) {
 }
 
 LineartResult render_lineart(const Mesh& model, const CanvasResult& canvas, const LineartParams& params,
-                             uint64_t seed, StageTimer& timer) {
+                             uint64_t seed, StageTimer& timer, const PrincipalCurvatures* given) {
   validate(params);
   const int width = canvas.canvas.width;
-  timer.begin("curvature");
-  const PrincipalCurvatures curvatures = smoothed_curvatures(model, params.curvature_smooth);
+  PrincipalCurvatures own;
+  if (!given) {
+    timer.begin("curvature");
+    own = smoothed_curvatures(model, params.curvature_smooth);
+  }
+  const PrincipalCurvatures& curvatures = given ? *given : own;
   timer.begin("frame_buffer");
   const EnhancedFrameBuffer fb = enhanced_frame_buffer(model, canvas.canvas, canvas.camera, curvatures);
   timer.begin("filter");

@@ -63,9 +63,11 @@ struct LineartResult {
 void validate(const LineartParams& params);
 
 /// Runs the family over `canvas` (rendered from `model`), timing its stages in `timer`.
+/// @param curvatures  the model's smoothed_curvatures(model, params.curvature_smooth) when the caller has
+///                    them already (e.g. computed beside the canvas render); null = computed here
 /// @throws InputError for bad parameters or a bad segments file.
 LineartResult render_lineart(const Mesh& model, const CanvasResult& canvas, const LineartParams& params,
-                             uint64_t seed, StageTimer& timer);
+                             uint64_t seed, StageTimer& timer, const PrincipalCurvatures* curvatures = nullptr);
 
 /// The drawing's strokes as painted, for vector/plotter.h's visible_black: every region's ribs (each
 /// black core with the white band painted just before it), then every region's cross hatches, then the
