@@ -13,10 +13,12 @@
 #include "export/generate_params.h"
 #include "form/dct_poisson.h"
 #include "form/form_agreement.h"
+#include "form/form_balance.h"
 #include "form/form_base.h"
 #include "form/form_shapes.h"
 #include "form/gradient_field.h"
 #include "mesh/load.h"
+#include "pipeline/pipeline.h"
 
 namespace relievo {
 namespace {
@@ -130,6 +132,35 @@ void BM_FormAgreementSpot1024(benchmark::State& state) {
   state.counters["spearman"] = agreement.spearman;
 }
 BENCHMARK(BM_FormAgreementSpot1024)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+
+// Balancing Spot's clay form under its ~1500 stroke meshes (~0.9 M triangles), as the pipeline does
+// after the meshes stage; every repetition starts from the unbalanced base.
+void BM_FormBalanceSpot1024(benchmark::State& state) {
+  static std::unique_ptr<PipelineResult> run;
+  if (!run) {
+    GenerateParams params = style_preset(Style::clay);
+    params.form.balance = 0.0f;  // the base as solved
+    const LoadedMesh model =
+        load_mesh(std::filesystem::path(RELIEVO_SOURCE_DIR) / "models" / "spot-textured" / "spot_painted.obj");
+    run = std::make_unique<PipelineResult>(
+        run_pipeline(model.mesh, params, {.until = Stage::meshes, .keep_canvas = true}));
+  }
+  Image<uint8_t> covered(run->width, run->height);
+  for (size_t k = 0; k < covered.pixels.size(); ++k) covered.pixels[k] = run->canvas.canvas.object_id.pixels[k] >= 0;
+  FormBalanceParams params;
+  params.depth = form_defaults("clay").depth;
+  Image<float> base;
+  FormBalanceReport report;
+  for (auto _ : state) {
+    state.PauseTiming();
+    base = run->form.height;
+    state.ResumeTiming();
+    report = balance_form(run->meshing.meshes, covered, params, &base);
+    benchmark::DoNotOptimize(base.pixels.data());
+  }
+  state.counters["mean_thickness"] = report.mean_thickness;
+}
+BENCHMARK(BM_FormBalanceSpot1024)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
 }  // namespace
 }  // namespace relievo
