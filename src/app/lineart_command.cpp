@@ -4,8 +4,8 @@
 //   [--min-coherence C]
 //   [--segments FILE] [--width-mm W] [--plotter PEN_MM]
 //   [--relief [--ridge-height F] [--material clay|bronze|stone] [--solid]] [--quiet]
-// Line-art hatching (Rössl & Kobbelt): writes lineart.svg, lineart.png, segments.json, segments.png,
-// report.json, with --plotter plotter.svg, and with --relief the engraving of the visible ink
+// Line-art hatching (Rössl & Kobbelt): writes lineart.svg, lineart.png, lic.png, segments.json,
+// segments.png, report.json, with --plotter plotter.svg, and with --relief the engraving of the visible ink
 // (height.png, normal.png, preview.png, relief.glb and with --solid relief_solid.glb), all or nothing.
 #include <cstdint>
 #include <filesystem>
@@ -131,14 +131,14 @@ LineartParams lineart_params(const LineartOptions& options) {
   LineartParams params = options.params;
   params.cross_hatches = !options.no_cross_hatches;
   if (params.c_max < params.c_min) throw UsageError("--c-max must not be below --c-min");
-  if (!options.segments.empty()) params.segments_file = options.segments;
+  if (!options.segments.empty()) params.segments = read_segments_file(options.segments);
   validate(params);
   return params;
 }
 
 // The files the command wrote, for its closing line.
 std::string written_names(const LineartOptions& options, const EngravingFiles& engraving) {
-  std::string names = "lineart.svg,lineart.png,segments.json,segments.png";
+  std::string names = "lineart.svg,lineart.png,lic.png,segments.json,segments.png";
   if (options.pen_mm > 0.0f) names += ",plotter.svg";
   for (const std::string& name : engraving.names) names += "," + name;
   return names + ",report.json";
@@ -189,6 +189,7 @@ void run_lineart(const LineartOptions& options) {
   if (!plotter.empty()) write_file_atomic(folder.path() / "plotter.svg", plotter);
   write_file_atomic(folder.path() / "lineart.svg", svg);
   write_png(folder.path() / "lineart.png", picture);
+  write_png(folder.path() / "lic.png", grey8(art.lic));
   write_json(folder.path() / "segments.json", segments_json(art.segmentation, width, height));
   write_png(folder.path() / "segments.png", segments_image(art.segmentation));
   EngravingFiles engraved;

@@ -114,6 +114,7 @@ void validate(const LineartParams& p) {
   check(p.coherence_degrees, 0.0f, 90.0f, "coherence_degrees");
   check(p.min_region, 0.0f, 1.0f, "min_region");
   check(p.min_coherence, 0.0f, 1.0f, "min_coherence");
+  check(p.lic_length, 0.0f, 1.0f, "lic_length");
 }
 
 LineartResult render_lineart(const Mesh& model, const CanvasResult& canvas, const LineartParams& params,
@@ -135,9 +136,14 @@ LineartResult render_lineart(const Mesh& model, const CanvasResult& canvas, cons
   if (silhouette.width > 0.0f)
     result.silhouettes = silhouette_strokes(zero_contours(contour_field(fb)), silhouette, seed);
 
+  timer.begin("lic");
+  LicParams lic;
+  lic.length = std::clamp(params.lic_length * float(width), 1.0f, 256.0f);
+  result.lic = line_integral_convolution(fields.max_direction, fb.object_id, seed, lic);
+
   timer.begin("segments");
-  if (params.segments_file) {
-    result.segmentation = read_segments(*params.segments_file, fb);
+  if (params.segments) {
+    result.segmentation = edited_segmentation(*params.segments, fb);
   } else {
     SegmentParams segment;
     segment.crease_degrees = params.crease_degrees;
@@ -156,7 +162,7 @@ LineartResult render_lineart(const Mesh& model, const CanvasResult& canvas, cons
   // Pixels reached stay reached: a split only moves unreached pixels into new regions.
   Image<uint8_t> reached(width, canvas.canvas.height, 0);
   size_t marked = 0;
-  for (int round = 0; round < kRefinementRounds && !params.segments_file; ++round) {
+  for (int round = 0; round < kRefinementRounds && !params.segments; ++round) {
     const size_t first = result.segmentation.regions.size();
     mark_reached(result.fishbones, marked, result.segmentation.labels, 1.0f * fish.spacing, &reached);
     marked = first;
@@ -165,9 +171,9 @@ LineartResult render_lineart(const Mesh& model, const CanvasResult& canvas, cons
       break;
     build_fishbones(fields, fish, params.min_coherence, first, &result);
   }
-  if (!params.segments_file) trace_boundaries(kBoundaryTolerance, &result.segmentation);
+  if (!params.segments) trace_boundaries(kBoundaryTolerance, &result.segmentation);
   const size_t regions = result.segmentation.regions.size();
-  if (!params.segments_file) keep_seeds_inside(fb, &result.segmentation);
+  if (!params.segments) keep_seeds_inside(fb, &result.segmentation);
 
   timer.begin("tone");
   ToneParams tone;

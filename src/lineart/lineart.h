@@ -1,8 +1,9 @@
 // render_lineart: the line-art hatching family (Rössl & Kobbelt, papers/line-art-rendering-3d-models.txt)
 // over a rendered canvas: principal curvatures per vertex (optionally of a smoothed copy), the enhanced
 // frame buffer, Gaussian-filtered direction fields, silhouettes from the zero contour of n·v, the
-// segmentation into regions (automatic, or read from an edited segments.json), one fishbone per region,
-// tone-mapped hatches in bit-reversed order, cross hatches in the dark, all as a vector Drawing.
+// segmentation into regions (automatic, or an edited segments.json), one fishbone per region,
+// tone-mapped hatches in bit-reversed order, cross hatches in the dark, all as a vector Drawing; and the
+// LIC image of the maximum-curvature field that the segmentation is edited over.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +16,7 @@
 #include "canvas/render_canvas.h"
 #include "lineart/fishbone.h"
 #include "lineart/frame_buffer.h"
+#include "lineart/lic.h"
 #include "lineart/segmentation.h"
 #include "lineart/tone_map.h"
 #include "mesh/mesh.h"
@@ -27,21 +29,23 @@ namespace relievo {
 /// Sizes are fractions of the canvas width (so two resolutions give the same picture), as in the other
 /// families; angles in degrees.
 struct LineartParams {
-  float spacing = 0.005f;            ///< distance of neighbouring ribs = stroke width w
-  float edge_length = 0.5f;          ///< rib edge length h, in units of the spacing
-  float c_min = 0.3f;                ///< see ToneParams
-  float c_max = 0.9f;                ///< see ToneParams
-  bool cross_hatches = true;         ///< cross hatches where the shade is below c_min
-  int curvature_smooth = 3;          ///< umbrella steps on a copy of the mesh before the curvature fit
-  float filter_sigma = 0.015f;       ///< Gaussian filter of the direction fields (standard deviation)
-  int key_rib_every = 8;             ///< automatic key-ribs every this many ribs
-  float silhouette_width = 0.0025f;  ///< mean silhouette stroke width
-  float crease_degrees = 50.0f;      ///< see SegmentParams
-  float coherence_degrees = 30.0f;   ///< see SegmentParams
-  float min_region = 0.02f;          ///< regions smaller than (min_region · width)² pixels are absorbed
-  float min_coherence = 0.0f;        ///< backbones and ribs stay where the filtered maximum directions
-                                     ///< agree at least this well (filter_directions' coherence)
-  std::optional<std::filesystem::path> segments_file;  ///< an edited segments.json to use instead
+  float spacing = 0.005f;                ///< distance of neighbouring ribs = stroke width w
+  float edge_length = 0.5f;              ///< rib edge length h, in units of the spacing
+  float c_min = 0.3f;                    ///< see ToneParams
+  float c_max = 0.9f;                    ///< see ToneParams
+  bool cross_hatches = true;             ///< cross hatches where the shade is below c_min
+  int curvature_smooth = 3;              ///< umbrella steps on a copy of the mesh before the curvature fit
+  float filter_sigma = 0.015f;           ///< Gaussian filter of the direction fields (standard deviation)
+  int key_rib_every = 8;                 ///< automatic key-ribs every this many ribs
+  float silhouette_width = 0.0025f;      ///< mean silhouette stroke width
+  float crease_degrees = 50.0f;          ///< see SegmentParams
+  float coherence_degrees = 30.0f;       ///< see SegmentParams
+  float min_region = 0.02f;              ///< regions smaller than (min_region · width)² pixels are absorbed
+  float min_coherence = 0.0f;            ///< backbones and ribs stay where the filtered maximum directions
+                                         ///< agree at least this well (filter_directions' coherence)
+  float lic_length = 0.02f;              ///< the LIC image's streamline length each way (1 to 256 pixels)
+  std::optional<SegmentsFile> segments;  ///< an edited partition (segments.json) to draw instead of the
+                                         ///< automatic one
 };
 
 struct LineartCounts {
@@ -56,6 +60,7 @@ struct LineartResult {
   std::vector<Fishbone> fishbones;    ///< one per region
   std::vector<HatchStrokes> strokes;  ///< one per region
   std::vector<StrokePath> silhouettes;
+  Image<float> lic;  ///< LIC of the filtered maximum-curvature field (lic.h): grey, white off the model
   LineartCounts counts;
 };
 
@@ -63,7 +68,8 @@ struct LineartResult {
 void validate(const LineartParams& params);
 
 /// Runs the family over `canvas` (rendered from `model`), timing its stages in `timer`.
-/// @throws InputError for bad parameters or a bad segments file.
+/// @throws InputError for bad parameters or edited segments that do not fit the canvas
+///         (edited_segmentation).
 LineartResult render_lineart(const Mesh& model, const CanvasResult& canvas, const LineartParams& params,
                              uint64_t seed, StageTimer& timer);
 

@@ -166,13 +166,13 @@ struct Box {
   int x0 = std::numeric_limits<int>::max(), y0 = std::numeric_limits<int>::max(), x1 = -1, y1 = -1;
 };
 
-// The pixel bounding box of every label, in one pass.
+// The pixel bounding box of every label below `count`, in one pass.
 std::vector<Box> label_boxes(const Image<int32_t>& label, size_t count) {
   std::vector<Box> boxes(count);
   for (int y = 0; y < label.height; ++y)
     for (int x = 0; x < label.width; ++x) {
       const int32_t l = label(x, y);
-      if (l < 0) continue;
+      if (l < 0 || size_t(l) >= count) continue;
       Box& b = boxes[size_t(l)];
       b.x0 = std::min(b.x0, x), b.y0 = std::min(b.y0, y), b.x1 = std::max(b.x1, x), b.y1 = std::max(b.y1, y);
     }
@@ -209,7 +209,43 @@ float seed_depth(float inside, float coherence, float min_coherence) {
   return coherence >= min_coherence ? inside : 0.01f * inside;
 }
 
+// The centre of region r's best seed pixel (seed_depth; the distances come from inside the region's
+// bounding box, whose frame counts as outside, which only matters where the region touches it).
+glm::vec2 deepest_in_box(const Image<int32_t>& labels, int32_t r, const Box& b, const Image<float>* coherence,
+                         float seed_coherence) {
+  glm::vec2 best(-1.0f);
+  if (b.x1 < 0) return best;
+  Image<int32_t> local(b.x1 - b.x0 + 3, b.y1 - b.y0 + 3, -1);
+  for (int y = b.y0; y <= b.y1; ++y)
+    for (int x = b.x0; x <= b.x1; ++x)
+      if (labels(x, y) == r) local(x - b.x0 + 1, y - b.y0 + 1) = 0;
+  const Image<float> inside = distance_inside(local);
+  float deepest = -1.0f;
+  for (int y = b.y0; y <= b.y1; ++y)
+    for (int x = b.x0; x <= b.x1; ++x) {
+      if (local(x - b.x0 + 1, y - b.y0 + 1) != 0) continue;
+      const float d = inside(x - b.x0 + 1, y - b.y0 + 1);
+      const float depth = coherence ? seed_depth(d, (*coherence)(x, y), seed_coherence) : d;
+      if (depth > deepest) {
+        deepest = depth;
+        best = {float(x) + 0.5f, float(y) + 0.5f};
+      }
+    }
+  return best;
+}
+
 }  // namespace
+
+void count_areas(Segmentation* segmentation) {
+  for (Region& region : segmentation->regions) region.area = 0;
+  for (int32_t l : segmentation->labels.pixels)
+    if (l >= 0 && size_t(l) < segmentation->regions.size()) ++segmentation->regions[size_t(l)].area;
+}
+
+glm::vec2 deepest_pixel(const Image<int32_t>& labels, int32_t region) {
+  return deepest_in_box(labels, region, label_boxes(labels, size_t(region) + 1)[size_t(region)], nullptr,
+                        0.0f);
+}
 
 Segmentation segment_image(const EnhancedFrameBuffer& frame, const Image<glm::vec2>& max_field,
                            const Image<float>& coherence, const SegmentParams& params) {
@@ -273,30 +309,11 @@ size_t split_unreached(const Image<uint8_t>& reached, const Image<float>& cohere
     segmentation->regions.emplace_back();
     for (int p : members) labels.pixels[size_t(p)] = id;
   }
-  for (Region& region : segmentation->regions) region.area = 0;
-  for (int32_t l : labels.pixels)
-    if (l >= 0) ++segmentation->regions[size_t(l)].area;
-  // Seeds of the new regions, each from the distances inside its own bounding box (the box's frame
-  // counts as outside, which only matters where the region touches it).
+  count_areas(segmentation);
   const std::vector<Box> boxes = label_boxes(labels, segmentation->regions.size());
-  for (size_t r = before; r < segmentation->regions.size(); ++r) {
-    const Box& b = boxes[r];
-    Image<int32_t> local(b.x1 - b.x0 + 3, b.y1 - b.y0 + 3, -1);
-    for (int y = b.y0; y <= b.y1; ++y)
-      for (int x = b.x0; x <= b.x1; ++x)
-        if (labels(x, y) == int32_t(r)) local(x - b.x0 + 1, y - b.y0 + 1) = 0;
-    const Image<float> inside = distance_inside(local);
-    float deepest = -1.0f;
-    for (int y = b.y0; y <= b.y1; ++y)
-      for (int x = b.x0; x <= b.x1; ++x) {
-        if (local(x - b.x0 + 1, y - b.y0 + 1) != 0) continue;
-        const float depth = seed_depth(inside(x - b.x0 + 1, y - b.y0 + 1), coherence(x, y), seed_coherence);
-        if (depth > deepest) {
-          deepest = depth;
-          segmentation->regions[r].backbone_seed = {float(x) + 0.5f, float(y) + 0.5f};
-        }
-      }
-  }
+  for (size_t r = before; r < segmentation->regions.size(); ++r)
+    segmentation->regions[r].backbone_seed =
+        deepest_in_box(labels, int32_t(r), boxes[r], &coherence, seed_coherence);
   return segmentation->regions.size() - before;
 }
 

@@ -54,6 +54,13 @@ Segmentation segment_image(const EnhancedFrameBuffer& frame, const Image<glm::ve
 size_t split_unreached(const Image<uint8_t>& reached, const Image<float>& coherence, float seed_coherence,
                        size_t min_area, Segmentation* segmentation);
 
+/// Recounts every region's area from the labels.
+void count_areas(Segmentation* segmentation);
+
+/// The centre of the pixel of label `region` farthest (chamfer distance) from every pixel of another
+/// label, the image border counting as another; (−1, −1) when no pixel has that label.
+glm::vec2 deepest_pixel(const Image<int32_t>& labels, int32_t region);
+
 /// Recomputes every region's boundary polygon from the labels (Douglas–Peucker tolerance `simplify`).
 void trace_boundaries(float simplify, Segmentation* segmentation);
 
@@ -61,15 +68,34 @@ void trace_boundaries(float simplify, Segmentation* segmentation);
 ///  "key_rib_seeds": [[x, y], …]}]}.
 nlohmann::json segments_json(const Segmentation& segmentation, int width, int height);
 
-/// Reads an edited segments.json: each region's polygon is filled (even-odd, at pixel centres, covered
-/// pixels only; later regions over earlier ones) into the labels.
-/// @throws InputError naming the file for malformed JSON, a wrong size, a polygon with fewer than three
-///         finite points, or a seed outside its region.
+/// An edited partition as segments.json holds it, before it meets a frame buffer.
+struct SegmentsFile {
+  int width = 0, height = 0;    ///< the canvas size the polygons were drawn on, pixels
+  std::vector<Region> regions;  ///< polygons and seeds (areas are not read)
+  std::string source;           ///< where it came from (a path), for messages
+};
+
+/// Parses segments_json's layout (unknown members are ignored).
+/// @throws InputError naming `source` for a document that is not an object with integer width and height
+///         and a regions list, a polygon with fewer than three finite points, a missing or malformed seed.
+SegmentsFile parse_segments(const nlohmann::json& doc, const std::string& source);
+
+/// Reads and parses a segments file. @throws InputError naming the file for malformed JSON or layout,
+///         IoError when it cannot be read.
+SegmentsFile read_segments_file(const std::filesystem::path& path);
+
+/// The partition of an edited file over a frame: each region's polygon is filled (polygon_labels) into
+/// the labels, areas counted.
+/// @throws InputError naming the file's source for a size other than the frame's or a seed outside its
+///         region.
+Segmentation edited_segmentation(const SegmentsFile& file, const EnhancedFrameBuffer& frame);
+
+/// edited_segmentation(read_segments_file(path), frame).
 Segmentation read_segments(const std::filesystem::path& path, const EnhancedFrameBuffer& frame);
 
-/// The labels read_segments gives the regions' polygons (even-odd at pixel centres, covered pixels
-/// only, later regions over earlier ones).
-Image<int32_t> polygon_labels(const std::vector<Region>& regions, const EnhancedFrameBuffer& frame);
+/// The labels of the regions' polygons: each filled even-odd at pixel centres over the pixels
+/// `object_id` covers (not kBackground), later regions over earlier ones; −1 elsewhere.
+Image<int32_t> polygon_labels(const std::vector<Region>& regions, const Image<int32_t>& object_id);
 
 /// Drops the key-rib seeds that the regions' polygons, as read back, would place outside their region
 /// (near a boundary the simplified polygon may cut a few pixels off).

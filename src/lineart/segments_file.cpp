@@ -1,4 +1,5 @@
-// read_segments and segments_image (segmentation.h).
+// Reading segments.json back (parse_segments, edited_segmentation, polygon_labels) and segments_image
+// (segmentation.h).
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -40,7 +41,7 @@ Region read_region(const nlohmann::json& value, size_t index) {
 }
 
 // Even-odd fill of a polygon at pixel centres into labels (covered pixels only).
-void fill_region(const std::vector<glm::vec2>& polygon, int32_t id, const EnhancedFrameBuffer& frame,
+void fill_region(const std::vector<glm::vec2>& polygon, int32_t id, const Image<int32_t>& object_id,
                  Image<int32_t>* labels) {
   std::vector<float> xs;
   for (int y = 0; y < labels->height; ++y) {
@@ -55,7 +56,7 @@ void fill_region(const std::vector<glm::vec2>& polygon, int32_t id, const Enhanc
       const int from = std::max(0, int(std::ceil(xs[k] - 0.5f)));
       const int to = std::min(labels->width - 1, int(std::ceil(xs[k + 1] - 0.5f)) - 1);
       for (int x = from; x <= to; ++x)
-        if (frame.covered(x, y)) (*labels)(x, y) = id;
+        if (object_id(x, y) != kBackground) (*labels)(x, y) = id;
     }
   }
 }
@@ -71,56 +72,73 @@ std::string point_text(glm::vec2 p) {
 
 }  // namespace
 
-Image<int32_t> polygon_labels(const std::vector<Region>& regions, const EnhancedFrameBuffer& frame) {
-  Image<int32_t> labels(frame.width, frame.height, -1);
-  for (size_t i = 0; i < regions.size(); ++i) fill_region(regions[i].boundary, int32_t(i), frame, &labels);
+Image<int32_t> polygon_labels(const std::vector<Region>& regions, const Image<int32_t>& object_id) {
+  Image<int32_t> labels(object_id.width, object_id.height, -1);
+  for (size_t i = 0; i < regions.size(); ++i)
+    fill_region(regions[i].boundary, int32_t(i), object_id, &labels);
   return labels;
 }
 
 void keep_seeds_inside(const EnhancedFrameBuffer& frame, Segmentation* segmentation) {
-  const Image<int32_t> labels = polygon_labels(segmentation->regions, frame);
+  const Image<int32_t> labels = polygon_labels(segmentation->regions, frame.object_id);
   for (size_t i = 0; i < segmentation->regions.size(); ++i)
     std::erase_if(segmentation->regions[i].key_rib_seeds,
                   [&](glm::vec2 p) { return !inside(labels, p, int32_t(i)); });
 }
 
-Segmentation read_segments(const std::filesystem::path& path, const EnhancedFrameBuffer& frame) {
-  const std::string where = path.string();
+SegmentsFile parse_segments(const nlohmann::json& doc, const std::string& source) {
+  SegmentsFile file;
+  file.source = source;
+  try {
+    if (!doc.is_object() || !doc.contains("regions") || !doc["regions"].is_array())
+      throw InputError("expected an object with a \"regions\" list");
+    if (!doc.contains("width") || !doc.contains("height") || !doc["width"].is_number_integer() ||
+        !doc["height"].is_number_integer())
+      throw InputError("needs the canvas size as integers \"width\" and \"height\"");
+    file.width = int(std::clamp<int64_t>(doc["width"].get<int64_t>(), -1, 1 << 20));
+    file.height = int(std::clamp<int64_t>(doc["height"].get<int64_t>(), -1, 1 << 20));
+    for (size_t i = 0; i < doc["regions"].size(); ++i)
+      file.regions.push_back(read_region(doc["regions"][i], i));
+  } catch (const InputError& e) {
+    throw InputError(source, e.what());
+  }
+  return file;
+}
+
+SegmentsFile read_segments_file(const std::filesystem::path& path) {
   nlohmann::json doc;
   try {
     const std::vector<uint8_t> bytes = read_file(path);
     doc = nlohmann::json::parse(bytes.begin(), bytes.end());
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(where, std::string("not valid JSON: ") + e.what());
+    throw InputError(path.string(), std::string("not valid JSON: ") + e.what());
   }
+  return parse_segments(doc, path.string());
+}
+
+Segmentation edited_segmentation(const SegmentsFile& file, const EnhancedFrameBuffer& frame) {
+  if (file.width != frame.width || file.height != frame.height)
+    throw InputError(file.source, "width and height must be the canvas size " + std::to_string(frame.width) +
+                                      "x" + std::to_string(frame.height));
   Segmentation result;
-  try {
-    if (!doc.is_object() || !doc.contains("regions") || !doc["regions"].is_array())
-      throw InputError("expected an object with a \"regions\" list");
-    if (!doc.contains("width") || !doc.contains("height") || !doc["width"].is_number_integer() ||
-        !doc["height"].is_number_integer() || doc["width"].get<int64_t>() != frame.width ||
-        doc["height"].get<int64_t>() != frame.height)
-      throw InputError("width and height must be the canvas size " + std::to_string(frame.width) + "x" +
-                       std::to_string(frame.height));
-    for (size_t i = 0; i < doc["regions"].size(); ++i)
-      result.regions.push_back(read_region(doc["regions"][i], i));
-  } catch (const InputError& e) {
-    throw InputError(where, e.what());
-  }
-  result.labels = polygon_labels(result.regions, frame);
+  result.regions = file.regions;
+  result.labels = polygon_labels(result.regions, frame.object_id);
   for (size_t i = 0; i < result.regions.size(); ++i) {
     Region& region = result.regions[i];
     const std::string name = "region " + std::to_string(i);
     if (!inside(result.labels, region.backbone_seed, int32_t(i)))
-      throw InputError(
-          where, name + "'s backbone seed " + point_text(region.backbone_seed) + " lies outside its region");
+      throw InputError(file.source, name + "'s backbone seed " + point_text(region.backbone_seed) +
+                                        " lies outside its region");
     for (glm::vec2 p : region.key_rib_seeds)
       if (!inside(result.labels, p, int32_t(i)))
-        throw InputError(where, name + "'s key-rib seed " + point_text(p) + " lies outside its region");
+        throw InputError(file.source, name + "'s key-rib seed " + point_text(p) + " lies outside its region");
   }
-  for (int32_t l : result.labels.pixels)
-    if (l >= 0) ++result.regions[size_t(l)].area;
+  count_areas(&result);
   return result;
+}
+
+Segmentation read_segments(const std::filesystem::path& path, const EnhancedFrameBuffer& frame) {
+  return edited_segmentation(read_segments_file(path), frame);
 }
 
 Image<Rgb8> segments_image(const Segmentation& segmentation) {

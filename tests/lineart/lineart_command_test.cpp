@@ -44,8 +44,14 @@ TEST(LineartCommand, WritesItsProductsAndTheSvgRendersLikeThePng) {
   const fs::path dir = test::output_dir("lineart_command") / "out";
   const test::ProgramRun run = lineart(dir);
   ASSERT_EQ(run.code, 0) << run.err;
-  for (const char* name : {"lineart.svg", "lineart.png", "segments.json", "segments.png", "report.json"})
+  for (const char* name :
+       {"lineart.svg", "lineart.png", "lic.png", "segments.json", "segments.png", "report.json"})
     EXPECT_TRUE(fs::is_regular_file(dir / name)) << name;
+  // The LIC image is grey where the model is and white around it.
+  const Image<Rgba8> lic = read_png_rgba(dir / "lic.png");
+  EXPECT_EQ(lic.width, 256);
+  EXPECT_EQ(lic.pixels.front(), Rgba8(255, 255, 255, 255));
+  EXPECT_LT(lic(128, 128).r, 255);
   const std::vector<uint8_t> bytes = read_file(dir / "report.json");
   const nlohmann::json report = nlohmann::json::parse(bytes.begin(), bytes.end());
   EXPECT_GT(report["counts"]["hatches"].get<int>(), 20);
@@ -139,7 +145,7 @@ TEST(LineartCommand, ReliefEngravesTheVisibleInkAndItsSolidIsClosed) {
   ASSERT_EQ(run.code, 0) << run.err;
   const fs::path dir = base / "relief";
   // The drawing itself is the same with or without the relief.
-  for (const char* name : {"lineart.svg", "lineart.png", "segments.json", "segments.png"})
+  for (const char* name : {"lineart.svg", "lineart.png", "lic.png", "segments.json", "segments.png"})
     EXPECT_EQ(read_file(dir / name), read_file(base / "plain" / name)) << name;
 
   const nlohmann::json relief = read_report(dir / "report.json")["relief"];
