@@ -35,7 +35,7 @@ CLI::Validator parsed_by(Parse parse, const std::string& description) {
 // The option values that need converting after the parse.
 struct RawOptions {
   std::string input, mode, size, material, shading;
-  std::vector<std::string> paint;
+  std::vector<std::string> paint, mouse;
   std::vector<float> tilt;
   relievo::CameraOptions camera;
 };
@@ -43,10 +43,12 @@ struct RawOptions {
 void add_display_options(CLI::App& app, ViewOptions& options, RawOptions& raw) {
   using namespace relievo::view;
   app.add_option("input", raw.input,
-                 "A model file (OBJ, PLY, OFF, STL, glTF/GLB) or a `relievo generate` output folder")
+                 "A model file (OBJ, PLY, OFF, STL, glTF/GLB), a `relievo generate` or a `relievo lineart` "
+                 "output folder")
       ->required();
   app.add_option("--mode", raw.mode,
-                 "model | relief | mesh | strokes (default: relief for a folder, model for a model)")
+                 "model | relief | mesh | strokes | lineart (default: relief for a generate folder, lineart "
+                 "for a lineart folder, model for a model)")
       ->check(CLI::IsMember(mode_names()));
   relievo::add_light_option(
       app, "--light", options.light,
@@ -64,6 +66,9 @@ void add_display_options(CLI::App& app, ViewOptions& options, RawOptions& raw) {
   app.add_flag("--no-shadows", options.no_shadows, "Relief: self-shadowing off");
   app.add_flag("--silhouette-only", options.silhouette_only, "Model: outline only on the outer silhouette");
   app.add_flag("--constant-width", options.constant_width, "Model: outline width constant with distance");
+  app.add_flag("--lic", options.lic, "Line art: the LIC image of the curvature field under the drawing");
+  app.add_flag("--no-segments", options.no_segments,
+               "Line art: no region boundaries, backbones and seeds over the drawing");
   // The canvas camera of regenerated reliefs and the model view, as `relievo generate --yaw/--pitch`.
   relievo::add_camera_options(app, raw.camera, false);
   app.add_option("--tilt", raw.tilt,
@@ -98,6 +103,13 @@ void add_automation_options(CLI::App& app, ViewOptions& options, RawOptions& raw
       ->check(parsed_by([](const std::string& text) { parse_brush(text, {}); }, "MODE[,RADIUS[,STRENGTH]]"));
   app.add_option("--save", options.save,
                  "Automated runs: save the painted model (.ply or .glb) after the frames");
+  app.add_option("--mouse", raw.mouse,
+                 "Automated runs, line art: a gesture at window pixels before the frames (repeatable, in "
+                 "order): click:X,Y (backbone seed), shift-click:X,Y (key-rib seed), ctrl-click:X,Y (remove "
+                 "a key-rib seed), drag:X,Y;X,Y... (cut a region); the drawing is regenerated after them")
+      ->check(parsed_by([](const std::string& text) { parse_mouse(text); }, "GESTURE"));
+  app.add_option("--save-segments", options.save_segments,
+                 "Automated runs, line art: write the (edited) segments.json here after the frames");
 }
 
 // The parsed values in ViewOptions, and the rules between options.
@@ -110,11 +122,16 @@ void finish(ViewOptions& options, const RawOptions& raw) {
   for (const auto& [name, value] : shading_choices())
     if (name == raw.shading) options.shading = value;
   for (const std::string& point : raw.paint) options.paint.push_back(parse_point(point));
+  for (const std::string& gesture : raw.mouse) options.mouse.push_back(parse_mouse(gesture));
   if (raw.camera.yaw_option->count()) options.yaw = raw.camera.yaw;
   if (raw.camera.pitch_option->count()) options.pitch = raw.camera.pitch;
   if (!raw.tilt.empty()) options.tilt = glm::vec2(raw.tilt[0], raw.tilt[1]);
   if (options.headless && !options.automated())
     throw relievo::UsageError("--headless needs --frames or --screenshot (there is no window to use)");
+  if ((!options.mouse.empty() || !options.save_segments.empty()) && !options.automated())
+    throw relievo::UsageError("--mouse and --save-segments need --frames or --screenshot");
+  if (!options.mouse.empty() && options.mode != ViewMode::lineart)
+    throw relievo::UsageError("--mouse needs --mode lineart");
   if (options.headless && (options.panel || !options.window_screenshot.empty()))
     throw relievo::UsageError("--headless has no window: --panel and --window-screenshot need one");
 }
@@ -124,7 +141,8 @@ ViewOptions parse(int argc, char** argv) {
   RawOptions raw;
   CLI::App app{
       "relievo-view: relief mapping with the light on the mouse, volumetric stroke meshes, inverted-hull "
-      "outline with toon shading, planar strokes, live parameters and vertex painting",
+      "outline with toon shading, planar strokes, line art with its segments edited on the drawing, live "
+      "parameters and vertex painting",
       "relievo-view"};
   app.set_version_flag("--version", std::string(RELIEVO_VERSION));
   add_display_options(app, options, raw);

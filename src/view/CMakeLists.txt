@@ -15,7 +15,7 @@ add_custom_command(
   VERBATIM)
 
 set(view_stage_libraries)
-foreach(stage export pipeline render compose relief palette strokes canvas mesh core)
+foreach(stage export lineart vector pipeline render compose relief palette strokes canvas mesh core)
   if(TARGET relievo_${stage})
     list(APPEND view_stage_libraries relievo_${stage})
   endif()
@@ -27,7 +27,8 @@ relievo_add_library(view
     gpu_mesh.cpp model_renderer.cpp relief_renderer.cpp stroke_mesh_renderer.cpp planar_stroke_renderer.cpp
     brush_texture.cpp height_pyramid.cpp mesh_pick.cpp vertex_brush.cpp vertex_painter.cpp view_options.cpp scene.cpp
     regenerate_worker.cpp pipeline.cpp pipeline_panel.cpp palette_panel.cpp input.cpp gui.cpp panel.cpp session.cpp session_input.cpp
-    session_report.cpp viewer.cpp
+    session_report.cpp viewer.cpp canvas_fit.cpp lineart_scene.cpp lineart_editor.cpp lineart_renderer.cpp lineart_panel.cpp
+    session_lineart.cpp
     ${embedded_shaders_cpp}
   DEPENDS ${view_stage_libraries} OpenGL::GL OpenGL::EGL glfw PkgConfig::IMGUI Threads::Threads glm::glm
           nlohmann_json::nlohmann_json)

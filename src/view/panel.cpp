@@ -20,12 +20,13 @@ void mode_controls(ViewState& state, const PanelInfo& info) {
   } modes[] = {{ViewMode::model, "1 Model", info.has_model},
                {ViewMode::relief, "2 Relief", info.has_relief},
                {ViewMode::mesh, "3 Mesh", info.has_meshes},
-               {ViewMode::strokes, "4 Strokes", info.has_strokes}};
+               {ViewMode::strokes, "4 Strokes", info.has_strokes},
+               {ViewMode::lineart, "5 Line art", info.has_lineart || info.has_model}};
   for (const auto& m : modes) {
     ImGui::BeginDisabled(!m.available);
     if (ImGui::RadioButton(m.label, state.mode == m.mode)) state.mode = m.mode;
     ImGui::EndDisabled();
-    ImGui::SameLine();
+    if (&m - modes != 2) ImGui::SameLine();  // three to a row
   }
   ImGui::NewLine();
   ImGui::Checkbox("Side by side (model | relief)  [S]", &state.side_by_side);
@@ -102,9 +103,32 @@ void brush_controls(ViewState& state, PanelActions& actions) {
   if (ImGui::Button("Save painted model")) actions.save = true;
 }
 
+// Line art: the layers shown, how to edit, and the segments' file.
+void segment_controls(ViewState& state, const PanelInfo& info, PanelActions& actions) {
+  ImGui::Checkbox("LIC image  [I]", &state.show_lic);
+  ImGui::SameLine();
+  ImGui::Checkbox("Boundaries and seeds  [B]", &state.show_segments);
+  ImGui::TextWrapped(
+      "Click: backbone seed of the region there.  Shift+click: add a key-rib seed.  Ctrl+click: remove "
+      "one.  Drag across a region: cut it in two along the stroke.");
+  ImGui::Text("%zu regions%s", info.lineart_regions, info.segments_edited ? " (edited)" : "");
+  ImGui::BeginDisabled(!info.segments_edited);
+  if (ImGui::Button("Undo  [U]")) actions.undo = true;
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!info.has_model);
+  if (ImGui::Button("Automatic segments")) actions.automatic_segments = true;
+  ImGui::EndDisabled();
+  ImGui::InputText("Segments file", &state.segments_path);
+  ImGui::BeginDisabled(!info.has_lineart);
+  if (ImGui::Button("Save segments  [W]")) actions.save_segments = true;
+  ImGui::EndDisabled();
+}
+
 }  // namespace
 
-PanelActions draw_panel(ViewState& state, GenerateParams& pipeline, const PanelInfo& info) {
+PanelActions draw_panel(ViewState& state, GenerateParams& pipeline, LineartSettings& lineart,
+                        const PanelInfo& info) {
   PanelActions actions;
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(360, 0), ImGuiCond_FirstUseEver);
@@ -112,13 +136,23 @@ PanelActions draw_panel(ViewState& state, GenerateParams& pipeline, const PanelI
   ImGui::Text("%.2f ms/frame (%.0f fps)", info.frame_ms, info.frame_ms > 0.0 ? 1000.0 / info.frame_ms : 0.0);
   ImGui::TextWrapped("%s", info.renderer.c_str());
   mode_controls(state, info);
-  if (ImGui::Button("Reset camera  [C]")) actions.reset_camera = true;
-  model_controls(state, info);
-  light_controls(state, actions);
-  relief_controls(state);
-  brush_controls(state, actions);
-  if (ImGui::CollapsingHeader("Pipeline", ImGuiTreeNodeFlags_DefaultOpen)) {
-    draw_pipeline_controls(pipeline);
+  // Each mode's own settings: the line art has none of the model, light, relief or brush ones.
+  const bool line_art = state.mode == ViewMode::lineart && !state.side_by_side;
+  if (line_art) {
+    if (ImGui::CollapsingHeader("Line-art segments", ImGuiTreeNodeFlags_DefaultOpen))
+      segment_controls(state, info, actions);
+  } else {
+    if (ImGui::Button("Reset camera  [C]")) actions.reset_camera = true;
+    model_controls(state, info);
+    light_controls(state, actions);
+    relief_controls(state);
+    brush_controls(state, actions);
+  }
+  if (ImGui::CollapsingHeader(line_art ? "Line art" : "Pipeline", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (line_art)
+      draw_lineart_controls(lineart);
+    else
+      draw_pipeline_controls(pipeline);
     ImGui::BeginDisabled(!info.has_model);
     if (ImGui::Button("Regenerate  [R]")) actions.regenerate = true;
     ImGui::EndDisabled();

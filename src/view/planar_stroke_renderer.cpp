@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <glm/gtc/matrix_transform.hpp>
 #include <numeric>
 #include <vector>
 
 #include "compose/srgb.h"
 #include "view/brush_texture.h"
+#include "view/canvas_fit.h"
 #include "view/shader_program.h"
 #include "view/textures.h"
 
@@ -77,14 +77,8 @@ void PlanarStrokeRenderer::set_strokes(std::span<const Stroke> strokes, glm::ive
 void PlanarStrokeRenderer::draw(float aspect, glm::vec3 canvas_color) {
   if (!ready()) return;
   // Fit the canvas into the viewport, centred: canvas pixels → clip space, y down.
-  const float canvas_aspect = float(canvas_.x) / float(canvas_.y);
-  glm::vec2 scale = aspect > canvas_aspect ? glm::vec2(canvas_aspect / aspect, 1.0f)
-                                           : glm::vec2(1.0f, aspect / canvas_aspect);
-  glm::mat4 canvas_to_clip(1.0f);
-  canvas_to_clip = glm::scale(canvas_to_clip, glm::vec3(scale, 1.0f));
-  canvas_to_clip = glm::translate(canvas_to_clip, glm::vec3(-1.0f, 1.0f, 0.0f));
-  canvas_to_clip =
-      glm::scale(canvas_to_clip, glm::vec3(2.0f / float(canvas_.x), -2.0f / float(canvas_.y), 1.0f));
+  const CanvasFit fit = fit_canvas(canvas_, aspect);
+  const glm::vec2 scale = fit.scale;
 
   // The canvas itself: a scissored clear in its colour.
   GLint viewport[4];
@@ -100,7 +94,7 @@ void PlanarStrokeRenderer::draw(float aspect, glm::vec3 canvas_color) {
 
   ShaderProgram& p = *program_;
   p.use();
-  p.set("u_canvas_to_clip", canvas_to_clip);
+  p.set("u_canvas_to_clip", fit.canvas_to_clip);
   p.set("u_brush", 0);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, brush_.get());

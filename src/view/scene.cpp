@@ -47,11 +47,35 @@ std::optional<glm::vec3> read_vec3(const nlohmann::json* node) {
   return v;
 }
 
+// The model, when the report names one that is still there (relative paths: to the folder, then cwd).
+void load_report_model(const fs::path& folder, const nlohmann::json& report, Scene* scene) {
+  if (const auto* model = find(report, {"model"}); model && model->is_string()) {
+    fs::path path = model->get<std::string>();
+    std::error_code error;
+    if (path.is_relative() && fs::exists(folder / path, error)) path = folder / path;
+    if (fs::is_regular_file(path, error)) {
+      scene->model = load_mesh(path).mesh;
+      scene->model_path = path;
+    }
+  }
+}
+
+Scene load_lineart(const fs::path& folder, const nlohmann::json& report) {
+  Scene scene;
+  load_report_model(folder, report, &scene);
+  scene.lineart = load_lineart_folder(folder, report, scene.has_model() ? &scene.model : nullptr);
+  scene.canvas_size = scene.lineart->size();
+  return scene;
+}
+
 Scene load_folder(const fs::path& folder) {
-  for (const char* name : {"height.png", "normal.png", "albedo.png", "report.json"})
+  if (!fs::exists(folder / "report.json"))
+    throw InputError(folder.string(), "not a generate or lineart output folder (no report.json)");
+  const nlohmann::json report = read_json(folder / "report.json");
+  if (is_lineart_report(report)) return load_lineart(folder, report);
+  for (const char* name : {"height.png", "normal.png", "albedo.png"})
     if (!fs::exists(folder / name))
       throw InputError(folder.string(), std::string("not a generate output folder (no ") + name + ")");
-  const nlohmann::json report = read_json(folder / "report.json");
   const nlohmann::json* scale = find(report, {"maps/height_scale", "bake/height_scale", "height_scale"});
   if (scale == nullptr || !scale->is_number() || !(scale->get<float>() > 0.0f) ||
       !std::isfinite(scale->get<float>()))
@@ -83,16 +107,7 @@ Scene load_folder(const fs::path& folder) {
     } catch (const UsageError& e) {  // a bad style name in the report is bad input, not a bad command line
       throw InputError((folder / "report.json").string(), e.what());
     }
-  // The model, when the report names one that is still there (relative paths: to the folder, then cwd).
-  if (const auto* model = find(report, {"model"}); model && model->is_string()) {
-    fs::path path = model->get<std::string>();
-    std::error_code error;
-    if (path.is_relative() && fs::exists(folder / path, error)) path = folder / path;
-    if (fs::is_regular_file(path, error)) {
-      scene.model = load_mesh(path).mesh;
-      scene.model_path = path;
-    }
-  }
+  load_report_model(folder, report, &scene);
   return scene;
 }
 

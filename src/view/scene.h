@@ -15,6 +15,7 @@
 #include "mesh/mesh.h"
 #include "relief/stroke_mesh.h"
 #include "strokes/stroke.h"
+#include "view/lineart_scene.h"
 #include "view/relief_renderer.h"
 
 namespace relievo::view {
@@ -31,6 +32,7 @@ struct Scene {
   std::string style;                            ///< "oil", "clay", "bronze", "stone", or empty
   GenerateParams parameters;                    ///< the generate run's parameters (report.json), when known
   bool has_parameters = false;
+  std::optional<LineartScene> lineart;  ///< the line drawing and its segments (line-art mode)
 
   bool has_model() const { return !model.positions.empty(); }
   bool has_relief() const { return !relief.height.empty(); }
@@ -41,8 +43,9 @@ struct Scene {
 
 /// Reads INPUT: a generate output folder (height.png, normal.png, albedo.png and report.json, whose
 /// maps.height_scale decodes the 16-bit heights; its "parameters", "style" and "preview.light_position"
-/// set the pipeline, material and light, and the "model" it names is loaded too when it still exists)
-/// or a model file (load_mesh).
+/// set the pipeline, material and light), a lineart output folder (recognised by its report.json, see
+/// load_lineart_folder), or a model file (load_mesh). A folder's report's "model" is loaded too when it
+/// still exists (a relative path: to the folder, then to the working directory).
 /// @throws InputError naming the file and the reason (missing, unreadable, inconsistent sizes).
 Scene load_scene(const std::filesystem::path& input);
 

@@ -49,7 +49,8 @@ Session::Session(const ViewOptions& options, Scene scene)
       model_renderer_(shader_directory_),
       relief_renderer_(shader_directory_),
       mesh_renderer_(shader_directory_),
-      stroke_renderer_(shader_directory_) {
+      stroke_renderer_(shader_directory_),
+      lineart_renderer_(shader_directory_) {
   // Settings first: the generate run's parameters (or the style's interactive preset), options override.
   const Style style = scene.style.empty() ? Style::oil : parse_style(scene.style);
   pipeline_ = scene.has_parameters ? scene.parameters : interactive_settings(style);
@@ -65,11 +66,23 @@ Session::Session(const ViewOptions& options, Scene scene)
   state_.model.look.hull.constant_width = options.constant_width;
   state_.side_by_side = options.side_by_side;
   state_.show_panel = !options.automated() || options.panel;
+  state_.show_lic = options.lic;
+  state_.show_segments = !options.no_segments;
+  // A lineart folder's canvas is the model view's too (a generate folder's parameters have their own).
+  lineart_settings_ = scene.lineart ? scene.lineart->settings : interactive_lineart_settings();
+  if (options.yaw) lineart_settings_.pipeline.canvas.framing.yaw_degrees = *options.yaw;
+  if (options.pitch) lineart_settings_.pipeline.canvas.framing.pitch_degrees = *options.pitch;
+  if (scene.lineart && !scene.has_parameters)
+    pipeline_.canvas.framing = lineart_settings_.pipeline.canvas.framing;
+  if (scene.lineart) lineart_folder_ = scene.lineart->folder;
   adopt(std::move(scene));
   if (!scene_.model_path.empty())
     state_.save_path =
         (scene_.model_path.parent_path() / (scene_.model_path.stem().string() + "_painted.ply")).string();
-  state_.mode = options.mode.value_or(available(ViewMode::relief) ? ViewMode::relief : ViewMode::model);
+  state_.segments_path = default_segments_path();
+  state_.mode = options.mode.value_or(available(ViewMode::relief)    ? ViewMode::relief
+                                      : available(ViewMode::lineart) ? ViewMode::lineart
+                                                                     : ViewMode::model);
 
   const glm::vec2 extent = scene_.extent();
   if (!options.light.empty()) {
@@ -99,6 +112,8 @@ bool Session::available(ViewMode mode) const {
       return mesh_renderer_.ready();
     case ViewMode::strokes:
       return stroke_renderer_.ready();
+    case ViewMode::lineart:
+      return lineart_renderer_.ready();
   }
   return false;
 }
@@ -113,6 +128,7 @@ void Session::apply_material(Style style) {
 void Session::adopt(Scene scene) {
   const bool had[4] = {available(ViewMode::model), available(ViewMode::relief), available(ViewMode::mesh),
                        available(ViewMode::strokes)};
+  if (scene.lineart) adopt_lineart(std::move(*scene.lineart));
   const glm::vec2 extent = scene_.extent();
   if (scene.has_model()) {
     model_renderer_.set_mesh(scene.model);
@@ -226,6 +242,11 @@ void Session::draw_scene() {
         clear_pane(pane.origin, pane.size, state_.relief.background);
         stroke_renderer_.draw(aspect, scene_.canvas_color);
         break;
+      case ViewMode::lineart:
+        clear_pane(pane.origin, pane.size, state_.relief.background);
+        update_lineart_overlay(pane);
+        lineart_renderer_.draw(aspect, state_.show_lic, state_.show_segments);
+        break;
     }
   }
   check_gl("drawing the scene");
@@ -238,11 +259,14 @@ void Session::frame(bool show_gui) {
   if (show_gui) gui_->begin_frame();
   if (input_) handle_input(input_->next(window_.cursor()));
   if (show_gui) {
-    const PanelActions actions = draw_panel(state_, pipeline_, panel_info());
+    const PanelActions actions = draw_panel(state_, pipeline_, lineart_settings_, panel_info());
     if (actions.material_changed) apply_material(state_.material_style);
     if (actions.reset_camera) reset_cameras();
     if (actions.regenerate) request_regenerate();
+    if (actions.automatic_segments) request_lineart(true);
+    if (actions.undo) undo_segment_edit();
     if (actions.save) save_model();
+    if (actions.save_segments) save_segments_from_panel();
   }
   update_model_light();
   draw_scene();
@@ -285,6 +309,7 @@ void Session::run_automated() {
     request_regenerate();
     wait_for_worker();
   }
+  if (!options_.mouse.empty()) run_mouse_script();
   for (const Pane& pane : panes())
     if (!available(pane.mode))
       throw InputError(options_.input.string(), std::string("has nothing to show in ") +
@@ -319,6 +344,7 @@ void Session::run_automated() {
     warm_regenerates_.push_back(regenerate_timing_);
   }
   write_outputs();
+  if (!options_.save_segments.empty()) save_segments(options_.save_segments);
   if (!options_.save.empty()) {
     if (!scene_.has_model()) throw InputError(options_.input.string(), "has no model to save");
     save_mesh(options_.save, scene_.model);

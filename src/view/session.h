@@ -1,6 +1,6 @@
-// Session: one run of relievo-view — the window, the renderers of the four modes, the scene, the view
-// state, the painter and the regenerate worker — and its frame loop. run_viewer (viewer.h) drives it.
-// Internal to the view stage.
+// Session: one run of relievo-view — the window, the renderers of the five modes, the scene, the view
+// state, the painter, the line-art editor and the regenerate worker — and its frame loop. run_viewer
+// (viewer.h) drives it. Internal to the view stage.
 #pragma once
 
 #include <filesystem>
@@ -13,6 +13,9 @@
 #include "core/report.h"
 #include "view/frame_times.h"
 #include "view/input.h"
+#include "view/lineart_editor.h"
+#include "view/lineart_renderer.h"
+#include "view/lineart_scene.h"
 #include "view/model_renderer.h"
 #include "view/panel.h"
 #include "view/pipeline.h"
@@ -75,6 +78,16 @@ class Session {
   void update_model_light();
   void request_regenerate();
   void poll_worker();
+  // Line art (session_lineart.cpp).
+  void adopt_lineart(LineartScene scene);
+  void request_lineart(bool automatic_segments);
+  void lineart_mouse(const FrameInput& in, const Pane& pane);
+  void run_mouse_script();
+  void save_segments(const std::filesystem::path& path);
+  void save_segments_from_panel();
+  void undo_segment_edit();
+  void update_lineart_overlay(const Pane& pane);
+  std::string default_segments_path() const;
   void wait_for_worker();
   void save_model();
   void draw_scene();
@@ -90,6 +103,7 @@ class Session {
   ReliefRenderer relief_renderer_;
   StrokeMeshRenderer mesh_renderer_;
   PlanarStrokeRenderer stroke_renderer_;
+  LineartRenderer lineart_renderer_;
   RenderTarget target_;
 
   Scene scene_;
@@ -100,6 +114,14 @@ class Session {
   VertexPainter painter_;
   glm::vec2 last_dab_{-1e9f};
   bool painted_since_regenerate_ = false;
+
+  LineartEditor lineart_editor_;
+  LineartSettings lineart_settings_;   ///< the panel's, for the next run
+  LineartSettings lineart_made_with_;  ///< what made the segmentation being edited
+  std::vector<std::vector<glm::vec2>> lineart_backbones_;
+  std::filesystem::path lineart_folder_;     ///< the lineart folder opened, if any
+  uint64_t lineart_requested_revision_ = 0;  ///< the editor's revision when the last run was asked for
+  uint64_t lineart_overlay_key_ = ~0ull;     ///< what the uploaded overlay shows (see update_lineart_overlay)
 
   RegenerateWorker worker_;
   Stopwatch since_request_;

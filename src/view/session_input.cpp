@@ -31,6 +31,22 @@ void Session::handle_key(int key) {
       state_.mode = ViewMode::strokes;
       state_.side_by_side = false;
       break;
+    case GLFW_KEY_5:
+      state_.mode = ViewMode::lineart;
+      state_.side_by_side = false;
+      break;
+    case GLFW_KEY_I:
+      state_.show_lic = !state_.show_lic;
+      break;
+    case GLFW_KEY_B:
+      state_.show_segments = !state_.show_segments;
+      break;
+    case GLFW_KEY_U:
+      undo_segment_edit();
+      break;
+    case GLFW_KEY_W:
+      save_segments_from_panel();
+      break;
     case GLFW_KEY_S:
       state_.side_by_side = !state_.side_by_side;
       camera_size_ = glm::ivec2(0);
@@ -67,6 +83,10 @@ void Session::handle_input(const FrameInput& in) {
   if (gui_mouse) return;
   const std::optional<Pane> pane = pane_under(in.cursor);
   if (!pane) return;
+  if (pane->mode == ViewMode::lineart) {
+    lineart_mouse(in, *pane);
+    return;
+  }
   if (state_.light_follows_mouse && !in.left && !in.right) follow_light(in.cursor);  // not while dragging
   const bool painting = state_.painting && pane->mode == ViewMode::model && scene_.has_model();
   if (painting && (in.left || in.left_released)) {
@@ -131,6 +151,10 @@ void Session::paint_from_options() {
 }
 
 void Session::request_regenerate() {
+  if (state_.mode == ViewMode::lineart && !state_.side_by_side) {
+    request_lineart(false);
+    return;
+  }
   if (!scene_.has_model()) {
     message_ = "regenerate needs a model";
     return;

@@ -17,6 +17,10 @@ PanelInfo Session::panel_info() const {
   info.has_relief = relief_renderer_.ready();
   info.has_meshes = mesh_renderer_.ready();
   info.has_strokes = stroke_renderer_.ready();
+  info.has_lineart = lineart_renderer_.ready();
+  info.has_lic = lineart_renderer_.has_lic();
+  info.lineart_regions = lineart_editor_.segmentation().regions.size();
+  info.segments_edited = lineart_editor_.edited();
   info.model_triangles = scene_.model.face_count();
   info.smoothed_positions = model_renderer_.smoothed_positions();
   info.stroke_meshes = scene_.stroke_meshes.size();
@@ -73,6 +77,10 @@ void Session::write_outputs() const {
   j["model_triangles"] = scene_.model.face_count();
   j["stroke_meshes"] = scene_.stroke_meshes.size();
   j["strokes"] = scene_.strokes.size();
+  if (lineart_editor_.ready())
+    j["lineart"] = {{"regions", lineart_editor_.segmentation().regions.size()},
+                    {"edited", lineart_editor_.edited()},
+                    {"message", lineart_editor_.message()}};
   write_json(stats, j);
 }
 

@@ -37,20 +37,24 @@ const char* mode_name(ViewMode mode) {
       return "mesh";
     case ViewMode::strokes:
       return "strokes";
+    case ViewMode::lineart:
+      return "lineart";
   }
   return "?";
 }
 
+constexpr ViewMode kModes[] = {ViewMode::model, ViewMode::relief, ViewMode::mesh, ViewMode::strokes,
+                               ViewMode::lineart};
+
 ViewMode parse_mode(const std::string& text) {
-  for (ViewMode m : {ViewMode::model, ViewMode::relief, ViewMode::mesh, ViewMode::strokes})
+  for (ViewMode m : kModes)
     if (text == mode_name(m)) return m;
-  throw UsageError("--mode '" + text + "' is not one of model, relief, mesh, strokes");
+  throw UsageError("--mode '" + text + "' is not one of model, relief, mesh, strokes, lineart");
 }
 
 std::vector<std::string> mode_names() {
   std::vector<std::string> names;
-  for (ViewMode m : {ViewMode::model, ViewMode::relief, ViewMode::mesh, ViewMode::strokes})
-    names.emplace_back(mode_name(m));
+  for (ViewMode m : kModes) names.emplace_back(mode_name(m));
   return names;
 }
 
@@ -97,6 +101,24 @@ glm::ivec2 parse_size(const std::string& text) {
     return int(v);
   };
   return {number(text.substr(0, x)), number(text.substr(x + 1))};
+}
+
+MouseGesture parse_mouse(const std::string& text) {
+  const size_t colon = text.find(':');
+  const std::string kind = text.substr(0, colon == std::string::npos ? text.size() : colon);
+  MouseGesture gesture;
+  gesture.drag = kind == "drag";
+  gesture.shift = kind == "shift-click";
+  gesture.control = kind == "ctrl-click";
+  if (colon == std::string::npos || (!gesture.drag && kind != "click" && !gesture.shift && !gesture.control))
+    throw UsageError("--mouse '" + text +
+                     "' is not click:X,Y, shift-click:X,Y, ctrl-click:X,Y or drag:X,Y;X,Y...");
+  std::stringstream stream(text.substr(colon + 1));
+  std::string point;
+  while (std::getline(stream, point, ';')) gesture.points.push_back(parse_point(point, "--mouse"));
+  if (gesture.drag ? gesture.points.size() < 2 : gesture.points.size() != 1)
+    throw UsageError("--mouse '" + text + "': a click takes one point X,Y, a drag two or more X,Y;X,Y");
+  return gesture;
 }
 
 }  // namespace relievo::view

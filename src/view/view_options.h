@@ -1,8 +1,9 @@
 // ViewOptions: what relievo-view was asked to do, and the parsers of its option values that CLI11 calls
 // (src/app/view_main.cpp declares the options; every value is checked there before a window opens).
-//   relievo-view INPUT [--mode model|relief|mesh|strokes] [--light x,y[,z]] [--size WxH] [--frames N]
-//                [--screenshot FILE] ...
-// INPUT is a model file (OBJ, PLY, OFF, STL, glTF/GLB) or a `relievo generate` output folder.
+//   relievo-view INPUT [--mode model|relief|mesh|strokes|lineart] [--light x,y[,z]] [--size WxH]
+//                [--frames N] [--screenshot FILE] ...
+// INPUT is a model file (OBJ, PLY, OFF, STL, glTF/GLB), a `relievo generate` or a `relievo lineart` output
+// folder.
 #pragma once
 
 #include <filesystem>
@@ -18,11 +19,11 @@
 
 namespace relievo::view {
 
-/// The four modes, numbered as their keys 1–4.
-enum class ViewMode { model = 1, relief = 2, mesh = 3, strokes = 4 };
+/// The five modes, numbered as their keys 1–5.
+enum class ViewMode { model = 1, relief = 2, mesh = 3, strokes = 4, lineart = 5 };
 
 const char* mode_name(ViewMode mode);
-/// "model", "relief", "mesh" or "strokes". @throws UsageError otherwise.
+/// "model", "relief", "mesh", "strokes" or "lineart". @throws UsageError otherwise.
 ViewMode parse_mode(const std::string& text);
 /// The names of --mode, in key order.
 std::vector<std::string> mode_names();
@@ -34,6 +35,16 @@ BrushSettings parse_brush(const std::string& text, BrushSettings defaults);
 glm::vec2 parse_point(const std::string& text, const std::string& option = "--paint");
 /// "WxH" with 16 <= W, H <= 8192. @throws UsageError otherwise.
 glm::ivec2 parse_size(const std::string& text);
+
+/// A scripted mouse gesture of --mouse, in window pixels (origin top-left).
+struct MouseGesture {
+  bool drag = false;  ///< a drag through `points`, else a click at points[0]
+  bool shift = false, control = false;
+  std::vector<glm::vec2> points;  ///< one for a click, at least two for a drag
+};
+/// "click:X,Y", "shift-click:X,Y", "ctrl-click:X,Y" or "drag:X,Y;X,Y[;X,Y...]".
+/// @throws UsageError otherwise.
+MouseGesture parse_mouse(const std::string& text);
 
 struct ViewOptions {
   std::filesystem::path input;
@@ -58,11 +69,15 @@ struct ViewOptions {
   std::optional<float> yaw, pitch;      ///< the canvas camera, degrees, as `relievo generate --yaw/--pitch`:
                                         ///< regenerated reliefs and the model view (default: the parameters')
   std::optional<glm::vec2> tilt;        ///< relief and mesh views turned by (yaw, pitch) degrees
-  std::vector<glm::vec2> paint;  ///< automated runs: brush dabs at these pixels (origin top-left) before
-                                 ///< the first frame, in model mode (the left pane side by side)
-  std::string brush;             ///< --paint brush: "MODE[,RADIUS[,STRENGTH]]", MODE add | erase | smooth,
-                                 ///< RADIUS a fraction of the bounding radius; empty = the panel's brush
-  std::filesystem::path save;    ///< automated runs: save the (painted) model here after the frames
+  std::vector<glm::vec2> paint;     ///< automated runs: brush dabs at these pixels (origin top-left) before
+                                    ///< the first frame, in model mode (the left pane side by side)
+  std::string brush;                ///< --paint brush: "MODE[,RADIUS[,STRENGTH]]", MODE add | erase | smooth,
+                                    ///< RADIUS a fraction of the bounding radius; empty = the panel's brush
+  std::filesystem::path save;       ///< automated runs: save the (painted) model here after the frames
+  bool lic = false;                 ///< line art: the LIC image under the drawing
+  bool no_segments = false;         ///< line art: no boundaries, backbones and seeds over it
+  std::vector<MouseGesture> mouse;  ///< automated runs: line-art gestures before the first frame
+  std::filesystem::path save_segments;  ///< automated runs: write the edited segments.json here
 
   bool automated() const { return frames > 0 || !screenshot.empty() || !window_screenshot.empty(); }
   int frame_count() const { return frames > 0 ? frames : 1; }

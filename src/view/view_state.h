@@ -31,6 +31,11 @@ struct ViewState {
   bool painting = false;
   BrushSettings brush;
   std::string save_path;  ///< where "Save" writes the painted model (.ply or .glb)
+
+  // Line art (mode 5).
+  bool show_lic = false;      ///< the LIC image under the drawing
+  bool show_segments = true;  ///< region boundaries, backbones and seeds over it
+  std::string segments_path;  ///< where "Save segments" writes segments.json
 };
 
 }  // namespace relievo::view

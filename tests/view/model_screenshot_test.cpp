@@ -151,6 +151,8 @@ TEST(ViewerCommandLine, ErrorsAreOneLineWithTheExitCodesOfRelievo) {
       {test::quoted(dir / "cube.ply") + " --frames 0", 1},
       {test::quoted(dir / "cube.ply") + " --headless --panel", 1},
       {test::quoted(dir / "cube.ply") + " --brush paint --paint 1,1", 1},
+      {test::quoted(dir / "cube.ply") + " --mouse click:1,1", 1},  // gestures are line art's
+      {test::quoted(dir / "cube.ply") + " --mode lineart --mouse tap:1,1", 1},
       {"", 1},
   };
   for (const Case& c : cases) {

@@ -11,6 +11,7 @@
 #include "compose/srgb.h"
 #include "compose/stroke_domes.h"
 #include "core/error.h"
+#include "core/png.h"
 #include "core/report.h"
 #include "helpers.h"
 #include "view/regenerate_worker.h"
@@ -75,6 +76,67 @@ TEST(LoadScene, RejectsIncompleteFolders) {
   write_json(no_scale / "report.json", {{"maps", {{"width", 16}}}});
   EXPECT_THROW(load_scene(no_scale), InputError);
   EXPECT_THROW(load_scene(no_scale / "nothing-here.obj"), InputError);
+}
+
+// A lineart folder of 40 × 30 pixels whose report names a model that is gone: one region, the square
+// [5, 25]², and a drawing with a black dot.
+std::filesystem::path write_lineart_folder(const std::string& name) {
+  const auto dir = test::output_dir(name);
+  Image<uint8_t> drawing(40, 30, 255);
+  drawing(10, 10) = 0;
+  write_png(dir / "lineart.png", drawing);
+  write_json(
+      dir / "segments.json",
+      {{"width", 40},
+       {"height", 30},
+       {"regions", {{{"boundary", {{5, 5}, {25, 5}, {25, 25}, {5, 25}}}, {"backbone_seed", {15, 15}}}}}});
+  write_json(dir / "report.json",
+             {{"model", "gone.obj"},
+              {"parameters", {{"size", 40}, {"spacing", 0.01}, {"c_min", 0.2}, {"seed", 3}}}});
+  return dir;
+}
+
+TEST(LoadScene, ReadsALineartFolder) {
+  const auto dir = write_lineart_folder("scene_lineart");
+  const Scene scene = load_scene(dir);
+  ASSERT_TRUE(scene.lineart);
+  EXPECT_FALSE(scene.has_model()) << "the report's model is gone";
+  EXPECT_FALSE(scene.has_relief());
+  const LineartScene& art = *scene.lineart;
+  EXPECT_EQ(art.size(), glm::ivec2(40, 30));
+  EXPECT_EQ(art.drawing(10, 10), 0.0f);
+  EXPECT_EQ(art.drawing(11, 10), 1.0f);
+  EXPECT_TRUE(art.lic.empty()) << "no lic.png";
+  ASSERT_EQ(art.segmentation.regions.size(), 1u);
+  EXPECT_EQ(art.segmentation.regions[0].area, 400u) << "without the model every pixel counts as covered";
+  EXPECT_EQ(art.settings.pipeline.canvas.width, 40);
+  EXPECT_EQ(art.settings.pipeline.seed, 3u);
+  EXPECT_FLOAT_EQ(art.settings.params.spacing, 0.01f);
+  EXPECT_FLOAT_EQ(art.settings.params.c_min, 0.2f);
+  EXPECT_EQ(art.folder, dir);
+}
+
+TEST(LoadScene, RefusesBrokenLineartFolders) {
+  const auto expect_refused = [](const std::filesystem::path& dir, const std::string& naming) {
+    try {
+      load_scene(dir);
+      ADD_FAILURE() << dir << ": no error";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(naming), std::string::npos) << e.what();
+    }
+  };
+  const auto missing = write_lineart_folder("scene_lineart_missing");
+  std::filesystem::remove(missing / "segments.json");
+  expect_refused(missing, "segments.json");
+  const auto size = write_lineart_folder("scene_lineart_size");
+  write_json(size / "segments.json", {{"width", 41}, {"height", 30}, {"regions", nlohmann::json::array()}});
+  expect_refused(size, "differ in size");
+  const auto range = write_lineart_folder("scene_lineart_range");
+  write_json(range / "report.json", {{"parameters", {{"spacing", 0.5}, {"c_min", 0.3}}}});
+  expect_refused(range, "spacing");
+  const auto type = write_lineart_folder("scene_lineart_type");
+  write_json(type / "report.json", {{"parameters", {{"spacing", "wide"}, {"c_min", 0.3}}}});
+  expect_refused(type, "spacing");
 }
 
 TEST(RegenerateWorker, RunsJobsOffTheCallingThreadAndReportsErrors) {

@@ -53,7 +53,8 @@ TEST(Shaders, EveryStageValidates) {
 
 TEST(Shaders, ProgramsLink) {
   const fs::path dir = test::output_dir("shaders_link");
-  for (const std::string program : {"outline", "model", "relief", "stroke_mesh", "planar_stroke"}) {
+  for (const std::string program :
+       {"outline", "model", "relief", "stroke_mesh", "planar_stroke", "lineart", "overlay"}) {
     const fs::path log = dir / (program + ".log");
     const std::string args =
         "-l " + expanded(program + ".vert", dir).string() + " " + expanded(program + ".frag", dir).string();

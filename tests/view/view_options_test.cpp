@@ -13,7 +13,8 @@ TEST(ViewOptions, ParsesModes) {
   EXPECT_EQ(parse_mode("relief"), ViewMode::relief);
   EXPECT_EQ(parse_mode("mesh"), ViewMode::mesh);
   EXPECT_EQ(parse_mode("strokes"), ViewMode::strokes);
-  for (ViewMode m : {ViewMode::model, ViewMode::relief, ViewMode::mesh, ViewMode::strokes})
+  EXPECT_EQ(parse_mode("lineart"), ViewMode::lineart);
+  for (ViewMode m : {ViewMode::model, ViewMode::relief, ViewMode::mesh, ViewMode::strokes, ViewMode::lineart})
     EXPECT_EQ(parse_mode(mode_name(m)), m);
   EXPECT_THROW(parse_mode("Relief"), UsageError);
   EXPECT_THROW(parse_mode(""), UsageError);
@@ -21,7 +22,7 @@ TEST(ViewOptions, ParsesModes) {
 
 TEST(ViewOptions, ChoiceNamesParseBack) {
   for (const std::string& name : mode_names()) EXPECT_EQ(mode_name(parse_mode(name)), name);
-  EXPECT_EQ(mode_names().size(), 4u);
+  EXPECT_EQ(mode_names().size(), 5u);
   std::vector<ModelShading> shadings;
   for (const auto& [name, shading] : shading_choices()) shadings.push_back(shading);
   EXPECT_EQ(shadings, (std::vector<ModelShading>{ModelShading::toon, ModelShading::lambert,
@@ -47,6 +48,21 @@ TEST(ViewOptions, ParsesBrushes) {
     EXPECT_THROW(parse_brush(bad, defaults), UsageError) << bad;
   EXPECT_EQ(parse_point("12.5,7"), glm::vec2(12.5f, 7.0f));
   EXPECT_THROW(parse_point("12"), UsageError);
+}
+
+TEST(ViewOptions, ParsesMouseGestures) {
+  const MouseGesture click = parse_mouse("click:10,20.5");
+  EXPECT_FALSE(click.drag);
+  EXPECT_FALSE(click.shift);
+  EXPECT_EQ(click.points, std::vector<glm::vec2>{glm::vec2(10.0f, 20.5f)});
+  EXPECT_TRUE(parse_mouse("shift-click:1,2").shift);
+  EXPECT_TRUE(parse_mouse("ctrl-click:1,2").control);
+  const MouseGesture drag = parse_mouse("drag:0,0;5,5;10,0");
+  EXPECT_TRUE(drag.drag);
+  EXPECT_EQ(drag.points.size(), 3u);
+  for (const char* bad :
+       {"", "click", "click:", "click:1", "click:1,2;3,4", "drag:1,2", "tap:1,2", "drag:1,2;x"})
+    EXPECT_THROW(parse_mouse(bad), UsageError) << bad;
 }
 
 TEST(ViewOptions, AutomationDefaults) {
