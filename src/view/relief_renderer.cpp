@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.h"
+#include "core/report.h"
 #include "view/height_pyramid.h"
 #include "view/shader_program.h"
 #include "view/textures.h"
@@ -87,6 +88,9 @@ const ReliefRenderer::ShadowLayer& ReliefRenderer::update_shadows(const ReliefSe
 }
 
 void ReliefRenderer::render_shadows(ShadowLayer* layer, glm::vec4 key) {
+  if (timing_) glFinish();  // time this pass alone
+  const Stopwatch clock;
+  const double cpu_start = process_cpu_ms();
   GLint framebuffer = 0, viewport[4];
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &framebuffer);
   glGetIntegerv(GL_VIEWPORT, viewport);
@@ -118,6 +122,10 @@ void ReliefRenderer::render_shadows(ShadowLayer* layer, glm::vec4 key) {
   glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
   layer->key = key;
   ++layer->passes;
+  if (timing_) {
+    glFinish();
+    layer->times.add(clock.elapsed_ms(), process_cpu_ms() - cpu_start);
+  }
 }
 
 void ReliefRenderer::draw(const OrbitCamera& camera, float aspect, const ReliefSettings& settings) {

@@ -13,6 +13,7 @@
 #include "core/image.h"
 #include "core/png.h"
 #include "render/material.h"
+#include "view/frame_times.h"
 #include "view/gl_objects.h"
 #include "view/orbit_camera.h"
 
@@ -58,6 +59,12 @@ class ReliefRenderer {
   /// Shadow passes run so far, at full and at coarse resolution.
   size_t shadow_passes() const { return fine_.passes; }
   size_t coarse_shadow_passes() const { return coarse_.passes; }
+  /// With timing on, every shadow pass is finished (glFinish) before and after it and timed, wall clock
+  /// and process CPU: for automated runs, which finish every frame anyway. Off by default.
+  void set_timing(bool on) { timing_ = on; }
+  /// The timed shadow passes, at full and at coarse resolution, milliseconds.
+  const FrameTimes& shadow_pass_times() const { return fine_.times; }
+  const FrameTimes& coarse_shadow_pass_times() const { return coarse_.times; }
 
  private:
   /// A visibility texture and its framebuffer.
@@ -67,6 +74,7 @@ class ReliefRenderer {
     glm::ivec2 size{0};
     glm::vec4 key{-1.0f};  ///< light and step bound it holds; w < 0 = stale
     size_t passes = 0;
+    FrameTimes times;  ///< of its passes, when timing is on
   };
   void allocate(ShadowLayer* layer, glm::ivec2 size);
   /// The layer to read this frame, brought up to date.
@@ -85,6 +93,7 @@ class ReliefRenderer {
   glm::ivec2 size_{0};
   glm::vec2 extent_{1.0f};
   float top_ = 0.0f;
+  bool timing_ = false;
 };
 
 /// The orthographic top view that shows the whole canvas of `extent` in a viewport of `aspect` (w / h),

@@ -55,6 +55,11 @@ void Session::write_outputs() const {
   j["moving_light"] = options_.moving_light;
   j["shadow_passes"] = {{"full", relief_renderer_.shadow_passes()},
                         {"coarse", relief_renderer_.coarse_shadow_passes()}};
+  const auto pass_times = [](const FrameTimes& t) {
+    return nlohmann::json{{"median", t.median_ms()}, {"cpu_median", t.median_cpu_ms()}, {"all", t.ms}};
+  };
+  j["shadow_pass_ms"] = {{"full", pass_times(relief_renderer_.shadow_pass_times())},
+                         {"coarse", pass_times(relief_renderer_.coarse_shadow_pass_times())}};
   j["regenerate_ms"] = {{"pipeline", regenerate_timing_.pipeline_ms},
                         {"upload", regenerate_timing_.upload_ms},
                         {"first_frame", regenerate_timing_.first_frame_ms}};
