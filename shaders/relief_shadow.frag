@@ -4,75 +4,33 @@
 // again only when the light, the maps or the settings change. Texel centres are where the CPU preview
 // shades.
 //
-// The march is render/shading.h formula 2 exactly — the same sample points, one per texel crossed, up to
-// u_shadow_max, the same test — but skips runs of samples that provably pass: u_height_max holds, per
-// mip level L, the largest height any bilinear sample inside each 2^L-texel cell can read (level 0 is the
-// 3×3 maximum). The ray rises toward the light, so once a sample is above its cell's maximum, every later
-// sample inside that cell is too, and the march jumps to the first sample past the cell. The result is the
-// brute-force one; open canvas and tall, steep reliefs cost a few lookups instead of hundreds.
+// The march is render/shading.h formula 2b exactly, as render/shadow_march.h runs it for the CPU preview —
+// the same sample points, one per texel crossed, up to u_shadow_max, the same test — with a light of size
+// u_light_size: sample i, s texels from the shaded point, is tested against the occluder height low-passed
+// over light_size · s texels, read from the low-pass levels in u_low_pass (view/height_pyramid.h: level ℓ
+// is mip level ℓ, level 0 the map; one trilinear lookup is bilinear within the two levels around the
+// sample's level and linear between them). A point light (light size 0: formula 2, on the map's own
+// heights) is relief_shadow_point.frag, the same march.
+//
+// Runs of samples that provably pass are skipped: layer ℓ of u_height_max holds, per mip level L, the
+// largest height any sample reading low-pass level ℓ or a coarser one inside each 2^L-texel cell can read
+// (view/height_pyramid.h). A sample's level only grows along the ray and the ray rises toward the light,
+// so once a sample is above its cell's maximum in the layer of its level, every later sample inside that
+// cell is too, and the march jumps to the first sample past the cell. The result is the brute-force one
+// (u_skip = 0 marches every sample, for tests); open canvas and tall, steep reliefs cost a few lookups
+// instead of hundreds. The march itself is relief_shadow.glsl.
 #include "relief_height.glsl"
 
-in vec2 v_uv;  // 0..1 over the map, t = 0 at the image's top row (the framebuffer's bottom)
-out vec4 o_visibility;
+uniform sampler2D u_low_pass;    // the low-pass levels as mip levels, trilinear, clamped to the edge
+uniform vec2 u_low_pass_texels;  // its level-0 size P × Q (≥ the map's), texels
 
-uniform sampler2D u_normal;      // normal.png bytes: n = normalize(rgb * 2 - 1), relief space
-uniform sampler2D u_height_max;  // conservative maxima per mip level (see above), texel-addressed
-uniform int u_max_level;         // its coarsest level
-uniform int u_shadow_max;        // shadow-march steps, upper bound
+const bool kLightOfSize = true;
 
-// Position of relief point xy in texel units (x right, y down, texel (i, j) spans [i, i+1) × [j, j+1)).
-vec2 texel_position(vec2 xy) { return vec2(xy.x, u_extent.y - xy.y) / u_extent * u_texels; }
-
-float light_visibility(vec3 p) {
-  vec3 to_light = u_light - p;
-  if (to_light.z <= 0.0) return 0.0;
-  float exit = min((u_top - p.z) / to_light.z, 1.0);
-  vec3 d = to_light * exit;
-  int steps = clamp(int(ceil(texel_travel(d))), 1, u_shadow_max);
-  float bias = 0.002 * u_top + 1e-6;
-  vec2 start = texel_position(p.xy);
-  vec2 per_step = (texel_position(p.xy + d.xy) - start) / float(steps);  // texel motion per sample
-  ivec2 last = ivec2(u_texels) - 1;
-  int i = 1, level = 1;
-  // Each sample costs at most two passes of this loop (a failed level-1 check, then the sample), plus
-  // the climbs after skips: 4 × 256 covers every case, so the bound never cuts a march short.
-  for (int pass = 0; pass < 4 * kLoopLimit && i <= steps; ++pass) {
-    vec3 q = p + (float(i) / float(steps)) * d;
-    if (level > 0) {
-      vec2 at = start + float(i) * per_step;
-      ivec2 cell = clamp(ivec2(floor(at)), ivec2(0), last) >> level;
-      if (q.z >= texelFetch(u_height_max, cell, level).r) {
-        // The first sample index whose position leaves this cell (taken one early when in doubt: that
-        // sample is then simply tested).
-        vec2 low = vec2(cell << level), high = vec2((cell + 1) << level);
-        // Beyond the map's edge the heights are the edge texels' (clamped): the cell extends outward.
-        if (at.x < 0.0) low.x = -1e30;
-        if (at.y < 0.0) low.y = -1e30;
-        if (at.x >= u_texels.x) high.x = 1e30;
-        if (at.y >= u_texels.y) high.y = 1e30;
-        vec2 bound = mix(low, high, step(0.0, per_step));
-        vec2 safe = vec2(abs(per_step.x) > 1e-9 ? per_step.x : 1e-9, abs(per_step.y) > 1e-9 ? per_step.y : 1e-9);
-        vec2 leave = (bound - start) / safe;
-        float next = floor(min(per_step.x == 0.0 ? 1e9 : leave.x, per_step.y == 0.0 ? 1e9 : leave.y));
-        i = max(i + 1, int(min(next, float(steps) + 1.0)));
-        level = min(level + 1, u_max_level);
-        continue;
-      }
-      --level;
-      continue;
-    }
-    if (q.z < height_at(q.xy) - bias) return 0.0;
-    ++i;
-    level = 1;
-  }
-  return 1.0;
+// The occluder height at map texel position t for a sample at low-pass level `level`: bilinear within
+// the two levels around it, linear between them (trilinear filtering over the levels as mip levels; level
+// 0 is the map's own bilinear height).
+float occluder_height(vec2 xy, vec2 t, float level) {
+  return textureLod(u_low_pass, t / u_low_pass_texels, level).r;
 }
 
-void main() {
-  vec2 uv = v_uv;
-  vec2 xy = vec2(uv.x * u_extent.x, (1.0 - uv.y) * u_extent.y);
-  vec3 p = vec3(xy, texture(u_height, uv).r);
-  vec3 n = normalize(texture(u_normal, uv).xyz * 2.0 - 1.0);
-  // Texels facing away from the light are unlit anyway: skip their march.
-  o_visibility = vec4(dot(n, normalize(u_light - p)) > 0.0 ? light_visibility(p) : 1.0);
-}
+#include "relief_shadow.glsl"

@@ -402,6 +402,7 @@ void visit_looks(V& v, GenerateParams& p) {
     v.field("light", p.light_offset, in(-100, 100));
     v.field("self_shadowing", p.preview.self_shadowing);
     v.field("shadow_max", p.preview.shadow_max, in(1, 4096));
+    v.field("light_size", p.preview.light_size, in(0, 10));
     v.field("turntable", p.turntable, in(0, 3600));
   });
   v.section("outline", [&] {

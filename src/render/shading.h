@@ -33,7 +33,8 @@
 //    ρ = light_size · s_i texels (the penumbra of a light of angular radius atan(light_size) at that
 //    distance): H itself for ρ ≤ 1, else the pyramid of H (each level [1 3 3 1] / 8 per axis of the one
 //    below, halved) at level ℓ + ρ / 2^ℓ − 1 for 2^ℓ ≤ ρ < 2^(ℓ+1), bilinear within and linear between
-//    the two levels around it, up to the coarsest level. light_size = 0 is formula 2; the viewer's shadow pass draws formula 2.
+//    the two levels around it, up to the coarsest level. light_size = 0 is formula 2. The viewer's shadow
+//    pass (shaders/relief_shadow.frag) marches the same, on the same pyramid (low_pass_pyramid).
 //
 // 3. Inverted hull (adaptive-stylization-vertex-attributes.txt §3), pass 1: every vertex moves along its
 //    outline normal (render/outline_normals.h: split normals averaged per position) by

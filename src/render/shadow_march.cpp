@@ -39,6 +39,23 @@ Image<float> half(const Image<float>& image) {
 
 }  // namespace
 
+int low_pass_level_count(int width, int height, float light_size) {
+  const float reach = light_size * std::hypot(float(width), float(height));
+  int count = 1, side = std::min(width, height);
+  while (count < kLowPassMaxLevels && float(1 << (count - 1)) < reach && side >= 2) {
+    side = (side + 1) / 2;
+    ++count;
+  }
+  return count;
+}
+
+std::vector<Image<float>> low_pass_pyramid(const Image<float>& heights, int count) {
+  std::vector<Image<float>> levels{heights};
+  while (int(levels.size()) < count && std::min(levels.back().width, levels.back().height) >= 2)
+    levels.push_back(half(levels.back()));
+  return levels;
+}
+
 ShadowMarcher::ShadowMarcher(const Image<float>& heights, float cell, float aspect, float top,
                              float light_size)
     : width_(heights.width),
@@ -49,18 +66,14 @@ ShadowMarcher::ShadowMarcher(const Image<float>& heights, float cell, float aspe
       light_size_(std::max(light_size, 0.0f)) {
   tiles_x_ = (width_ + kTile - 1) / kTile;
   tiles_y_ = (height_ + kTile - 1) / kTile;
-  // Levels while the penumbra can reach them (light_size times the map's diagonal) and the level has
-  // room to halve.
-  const float reach = light_size_ * std::hypot(float(width_), float(height_));
-  Image<float> level = heights;
-  for (int l = 0; l < kMaxLevels; ++l) {
+  const std::vector<Image<float>> pyramid =
+      low_pass_pyramid(heights, low_pass_level_count(width_, height_, light_size_));
+  for (size_t l = 0; l < pyramid.size(); ++l) {
     Level& added = levels_.emplace_back();
-    added.width = level.width;
-    added.height = level.height;
-    added.inverse_scale = std::ldexp(1.0f, -l);
-    added.padded = pad(level);
-    if (float(1 << l) >= reach || std::min(level.width, level.height) < 2) break;
-    level = half(level);
+    added.width = pyramid[l].width;
+    added.height = pyramid[l].height;
+    added.inverse_scale = std::ldexp(1.0f, -int(l));
+    added.padded = pad(pyramid[l]);
   }
   add_bounds();
 }

@@ -9,9 +9,10 @@
 // from the shaded point is tested against the height low-passed over about light_size · s texels, the
 // penumbra a light of that angular radius throws there. The low-passed heights come from a pyramid of
 // the map (each level the previous one filtered with [1 3 3 1] / 8 and halved), interpolated between
-// the two levels around log2(light_size · s) (itself interpolated linearly between powers of two). Near the point the heights are the map's own, so small
-// strokes still shade their neighbours; far away the shadow follows the relief's smooth shape instead
-// of every stroke on its rim.
+// the two levels around log2(light_size · s) (itself interpolated linearly between powers of two). Near
+// the point the heights are the map's own, so small strokes still shade their neighbours; far away the
+// shadow follows the relief's smooth shape instead of every stroke on its rim. low_pass_level_count and
+// low_pass_pyramid build that pyramid for the viewer's GPU march too (shaders/relief_shadow.frag).
 #pragma once
 
 #include <glm/glm.hpp>
@@ -20,6 +21,24 @@
 #include "core/image.h"
 
 namespace relievo {
+
+/// The most levels a low-pass pyramid has: penumbrae up to 16 texels wide.
+inline constexpr int kLowPassMaxLevels = 5;
+
+/// How many levels of the low-pass pyramid formula 2b reads on a width × height map: levels are added
+/// while the penumbra can reach them (level ℓ + 1 exists when 2^ℓ < light_size · the map's diagonal in
+/// texels) and the last level still has room to halve (both sides ≥ 2), up to kLowPassMaxLevels. 1 for a
+/// point light (light_size 0); light_size = +infinity gives every level the map has room for.
+int low_pass_level_count(int width, int height, float light_size);
+
+/// The low-pass pyramid of formula 2b, as ShadowMarcher reads it. Level 0 is `heights`; level ℓ + 1 is
+/// level ℓ filtered with [1 3 3 1] / 8 per axis (border texels repeated) and halved, ⌈w / 2⌉ × ⌈h / 2⌉,
+/// its texel k centred between texels 2k and 2k + 1 of level ℓ. So texel (k, m) of level ℓ is centred at
+/// map texel position ((k + ½)·2^ℓ, (m + ½)·2^ℓ), and an odd-sized level reaches half a texel past the map.
+/// Formula 2b samples every level bilinearly with border clamping at its own size.
+/// @param heights  not empty
+/// @param count    levels wanted, 1 … (low_pass_level_count); fewer when a level is too small to halve
+std::vector<Image<float>> low_pass_pyramid(const Image<float>& heights, int count);
 
 class ShadowMarcher {
  public:
@@ -66,8 +85,7 @@ class ShadowMarcher {
   float level_height(const Level& level, glm::vec2 t) const;
   void add_bounds();
 
-  static constexpr int kTile = 8;       ///< map texels per tile side
-  static constexpr int kMaxLevels = 5;  ///< penumbrae up to 16 texels wide
+  static constexpr int kTile = 8;  ///< map texels per tile side
   int width_ = 0, height_ = 0;
   float cell_, aspect_, top_, light_size_;
   int tiles_x_ = 0, tiles_y_ = 0;

@@ -80,6 +80,7 @@ void relief_controls(ViewState& state) {
   if (!ImGui::CollapsingHeader("Relief mapping")) return;
   ReliefSettings& r = state.relief;
   ImGui::Checkbox("Self-shadowing", &r.self_shadowing);
+  ImGui::SliderFloat("Light size", &r.light_size, 0.0f, 0.5f, "%.3f");  // 0: a point light
   ImGui::SliderInt("Linear steps min", &r.linear_min, 1, 64);
   ImGui::SliderInt("Linear steps max", &r.linear_max, std::max(r.linear_min, 1), 256);
   ImGui::SliderInt("Binary steps", &r.binary_steps, 0, 16);

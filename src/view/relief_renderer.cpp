@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
+#include <limits>
 
 #include "core/error.h"
 #include "core/report.h"
+#include "render/shadow_march.h"
 #include "view/height_pyramid.h"
 #include "view/shader_program.h"
 #include "view/textures.h"
@@ -15,7 +17,9 @@ namespace relievo::view {
 ReliefRenderer::ReliefRenderer(const std::filesystem::path& shader_directory)
     : program_(std::make_unique<ShaderProgram>("relief.vert", "relief.frag", shader_directory)),
       shadow_program_(
-          std::make_unique<ShaderProgram>("relief_shadow.vert", "relief_shadow.frag", shader_directory)) {
+          std::make_unique<ShaderProgram>("relief_shadow.vert", "relief_shadow.frag", shader_directory)),
+      point_shadow_program_(std::make_unique<ShaderProgram>("relief_shadow.vert", "relief_shadow_point.frag",
+                                                            shader_directory)) {
   glBindVertexArray(vertex_array_.get());
   glBindBuffer(GL_ARRAY_BUFFER, vertices_.get());
   glBufferData(GL_ARRAY_BUFFER, 4 * sizeof(glm::vec3), nullptr, GL_DYNAMIC_DRAW);
@@ -34,16 +38,20 @@ void ReliefRenderer::upload(const ReliefImages& images) {
       images.albedo.height != size.y)
     throw InputError("relief maps", "height, normal and albedo maps differ in size");
   upload_texture(height_, images.height);
-  const std::vector<Image<float>> pyramid = height_pyramid(images.height);
-  upload_texture_levels(height_max_, pyramid);
-  max_level_ = int(pyramid.size()) - 1;
+  // Every low-pass level the map has room for; a light size reads the first few (update_bounds).
+  low_pass_levels_ = low_pass_pyramid(
+      images.height, low_pass_level_count(size.x, size.y, std::numeric_limits<float>::infinity()));
+  const std::vector<Image<float>> texture_levels = low_pass_texture_levels(low_pass_levels_);
+  upload_texture_levels(low_pass_, texture_levels, true);
+  low_pass_texels_ = glm::vec2(texture_levels.front().width, texture_levels.front().height);
+  bound_levels_ = 0;
   upload_texture(normal_, images.normal);
   upload_texture(albedo_, images.albedo);  // decoded in the shader, by the CPU preview's formula
   allocate(&fine_, size);
   int factor = 1;
   while (std::max(size.x, size.y) > 256 * factor) factor *= 2;
   allocate(&coarse_, (size + factor - 1) / factor);
-  last_key_ = glm::vec4(-1.0f);
+  last_key_ = ShadowKey();
   size_ = size;
   extent_ = {1.0f, float(size.y) / float(size.x)};
   top_ = *std::max_element(images.height.pixels.begin(), images.height.pixels.end());
@@ -64,21 +72,56 @@ void ReliefRenderer::allocate(ShadowLayer* layer, glm::ivec2 size) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (status != GL_FRAMEBUFFER_COMPLETE) throw GlError("the relief shadow framebuffer is incomplete");
   layer->size = size;
-  layer->key = glm::vec4(-1.0f);
+  layer->key = ShadowKey();
+}
+
+void ReliefRenderer::update_bounds(float light_size) {
+  const int levels =
+      std::min(low_pass_level_count(size_.x, size_.y, light_size), int(low_pass_levels_.size()));
+  if (levels == bound_levels_) return;
+  const std::vector<std::vector<Image<float>>> layers =
+      height_pyramid(std::vector<Image<float>>(low_pass_levels_.begin(), low_pass_levels_.begin() + levels));
+  upload_texture_layers(height_max_, layers);
+  max_level_ = int(layers.front().size());  // they start at mip level 1
+  bound_levels_ = levels;
 }
 
 void ReliefRenderer::bind_maps(const Texture& shadow) const {
-  const GLuint textures[5] = {height_.get(), normal_.get(), albedo_.get(), shadow.get(), height_max_.get()};
+  const GLuint textures[5] = {height_.get(), normal_.get(), albedo_.get(), shadow.get(), low_pass_.get()};
   for (int i = 0; i < 5; ++i) {
     glActiveTexture(GLenum(GL_TEXTURE0 + i));
     glBindTexture(GL_TEXTURE_2D, textures[i]);
   }
+  glActiveTexture(GL_TEXTURE5);
+  glBindTexture(GL_TEXTURE_2D_ARRAY, height_max_.get());
   glActiveTexture(GL_TEXTURE0);
 }
 
+ReliefRenderer::ShadowKey ReliefRenderer::shadow_key(const ReliefSettings& settings) {
+  const float size = settings.light_size;
+  return {settings.light, std::clamp(settings.shadow_max, 1, 256),
+          std::isfinite(size) ? std::max(size, 0.0f) : 0.0f};
+}
+
+Image<float> ReliefRenderer::shadow_visibility(const ReliefSettings& settings, bool skip) {
+  if (!ready()) throw GlError("no relief maps to shadow");
+  render_shadows(&fine_, shadow_key(settings), skip);
+  if (!skip) fine_.key = ShadowKey();  // drawn only as a reference
+  Image<float> visibility(fine_.size.x, fine_.size.y);
+  GLint framebuffer = 0;
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &framebuffer);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fine_.framebuffer.get());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  // Framebuffer row 0 is the maps' top row (the shadow pass's t = 0).
+  glReadPixels(0, 0, fine_.size.x, fine_.size.y, GL_RED, GL_FLOAT, visibility.pixels.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(framebuffer));
+  check_gl("reading the relief shadows back");
+  return visibility;
+}
+
 const ReliefRenderer::ShadowLayer& ReliefRenderer::update_shadows(const ReliefSettings& settings) {
-  const glm::vec4 key(settings.light, float(std::clamp(settings.shadow_max, 1, 256)));
-  const bool moving = last_key_.w > 0.0f && key != last_key_;
+  const ShadowKey key = shadow_key(settings);
+  const bool moving = last_key_.shadow_max > 0 && key != last_key_;
   last_key_ = key;
   if (key == fine_.key) return fine_;
   // A light that moves gets the coarse grid; one that holds still (or the first frame) the full one.
@@ -87,7 +130,8 @@ const ReliefRenderer::ShadowLayer& ReliefRenderer::update_shadows(const ReliefSe
   return layer;
 }
 
-void ReliefRenderer::render_shadows(ShadowLayer* layer, glm::vec4 key) {
+void ReliefRenderer::render_shadows(ShadowLayer* layer, const ShadowKey& key, bool skip) {
+  update_bounds(key.light_size);
   if (timing_) glFinish();  // time this pass alone
   const Stopwatch clock;
   const double cpu_start = process_cpu_ms();
@@ -96,17 +140,23 @@ void ReliefRenderer::render_shadows(ShadowLayer* layer, glm::vec4 key) {
   glGetIntegerv(GL_VIEWPORT, viewport);
   glBindFramebuffer(GL_FRAMEBUFFER, layer->framebuffer.get());
   glViewport(0, 0, layer->size.x, layer->size.y);
-  ShaderProgram& p = *shadow_program_;
+  // A point light reads the map alone: the program without low-pass lookups (formula 2).
+  ShaderProgram& p = bound_levels_ > 1 ? *shadow_program_ : *point_shadow_program_;
   p.use();
   p.set("u_height", 0);
   p.set("u_normal", 1);
   p.set("u_extent", extent_);
   p.set("u_texels", glm::vec2(size_));
   p.set("u_top", top_ + 1e-6f);
-  p.set("u_light", glm::vec3(key));
-  p.set("u_shadow_max", int(key.w));
-  p.set("u_height_max", 4);
-  p.set("u_max_level", std::max(max_level_, 1));
+  p.set("u_light", key.light);
+  p.set("u_shadow_max", key.shadow_max);
+  p.set("u_low_pass", 4);
+  p.set("u_low_pass_texels", low_pass_texels_);
+  p.set("u_levels", bound_levels_);
+  p.set("u_light_size", key.light_size);
+  p.set("u_height_max", 5);
+  p.set("u_max_level", max_level_);
+  p.set("u_skip", skip ? 1 : 0);
   bind_maps(layer->texture);
   // The layer being written must not also be bound for reading.
   glActiveTexture(GL_TEXTURE3);

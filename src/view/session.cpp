@@ -61,6 +61,7 @@ Session::Session(const ViewOptions& options, Scene scene)
   if (options.material) apply_material(*options.material);
   if (options.shading) state_.model.shading = *options.shading;
   state_.relief.self_shadowing = !options.no_shadows;
+  state_.relief.light_size = pipeline_.preview.light_size;  // the preview's soft light
   relief_renderer_.set_timing(options.automated());
   state_.model.look.silhouette_only = options.silhouette_only;
   state_.model.look.hull.constant_width = options.constant_width;

@@ -18,9 +18,14 @@ struct TextureOptions {
 
 /// R32F.
 void upload_texture(const Texture& texture, const Image<float>& image, TextureOptions options = {});
-/// R32F with explicit mip levels (levels[L] is level L, each half the size of the last, down to 1×1),
-/// nearest filtering: for texelFetch.
-void upload_texture_levels(const Texture& texture, const std::vector<Image<float>>& levels);
+/// R32F with explicit mip levels (levels[L] is level L, each ⌊half⌋ the size of the last (at least 1), as
+/// many as given), clamped to the edge. Nearest filtering (for texelFetch), or with `linear` trilinear:
+/// textureLod at level λ is bilinear within levels ⌊λ⌋ and ⌊λ⌋ + 1 and linear between them.
+void upload_texture_levels(const Texture& texture, const std::vector<Image<float>>& levels,
+                           bool linear = false);
+/// An R32F 2-D array texture with explicit mip levels: layers[k][L] is level L of layer k, every layer with
+/// the same sizes (as upload_texture_levels); nearest filtering, for texelFetch.
+void upload_texture_layers(const Texture& texture, const std::vector<std::vector<Image<float>>>& layers);
 /// RGB32F (normals, linear colours).
 void upload_texture(const Texture& texture, const Image<glm::vec3>& image, TextureOptions options = {});
 /// RGBA8.

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "core/rng.h"
@@ -133,6 +134,50 @@ TEST(ShadowMarcher, OccluderHeightIsTheMapNearAndLowPassedFar) {
     return hi - lo;
   };
   EXPECT_LT(spread(160.0f), 0.25f * spread(0.0f));
+}
+
+TEST(LowPassPyramid, LevelsHalveRoundingUpWhileThePenumbraReachesThem) {
+  EXPECT_EQ(low_pass_level_count(kWidth, kHeight, 0.0f), 1) << "a point light reads the map alone";
+  // The diagonal is 302 texels: light size 0.01 reaches 3.02 texels, so levels 0 … 2 (2^1 < 3.02 ≤ 2^2).
+  EXPECT_EQ(low_pass_level_count(kWidth, kHeight, 0.01f), 3);
+  EXPECT_EQ(low_pass_level_count(kWidth, kHeight, PreviewParams{}.light_size), kLowPassMaxLevels);
+  EXPECT_EQ(low_pass_level_count(kWidth, kHeight, std::numeric_limits<float>::infinity()), kLowPassMaxLevels);
+  EXPECT_EQ(low_pass_level_count(5, 3, 10.0f), 3) << "5 × 3, 3 × 2, 2 × 1: no room to halve a side of 1";
+  const Image<float> h = dome(true);
+  const std::vector<Image<float>> levels = low_pass_pyramid(h, kLowPassMaxLevels);
+  ASSERT_EQ(levels.size(), size_t(kLowPassMaxLevels));
+  EXPECT_EQ(levels[0].pixels, h.pixels);
+  for (size_t l = 1; l < levels.size(); ++l) {
+    EXPECT_EQ(levels[l].width, (levels[l - 1].width + 1) / 2);
+    EXPECT_EQ(levels[l].height, (levels[l - 1].height + 1) / 2);
+  }
+  // The filter keeps the mean (up to the border's repeated texels, zero here) and lowers the peaks.
+  const auto mean = [](const Image<float>& image) {
+    double sum = 0.0;
+    for (float v : image.pixels) sum += v;
+    return sum / double(image.pixels.size());
+  };
+  for (size_t l = 1; l < levels.size(); ++l) {
+    EXPECT_NEAR(mean(levels[l]), mean(levels[0]), 1e-4 * mean(levels[0]) + 1e-7) << l;
+    EXPECT_LE(top_of(levels[l]), top_of(levels[l - 1]));
+  }
+}
+
+TEST(LowPassPyramid, IsWhatTheMarcherReadsAtWholeLevels) {
+  const Image<float> h = dome(true);
+  const float light_size = 0.1f;
+  const ShadowMarcher marcher(h, kCell, kAspect, top_of(h), light_size);
+  const std::vector<Image<float>> levels =
+      low_pass_pyramid(h, low_pass_level_count(kWidth, kHeight, light_size));
+  Rng rng(9, 0);
+  for (int k = 0; k < 2000; ++k) {
+    const glm::vec2 t(rng.uniform(-4.0f, float(kWidth) + 4.0f), rng.uniform(-4.0f, float(kHeight) + 4.0f));
+    for (size_t l = 1; l < levels.size(); ++l) {
+      const float s = float(1 << l) / light_size;  // a penumbra of 2^l texels: level l exactly
+      const float expected = sample_bilinear(levels[l], t / float(1 << l));
+      ASSERT_NEAR(marcher.occluder_height(t, s), expected, 1e-6f) << l << " " << t.x << "," << t.y;
+    }
+  }
 }
 
 }  // namespace

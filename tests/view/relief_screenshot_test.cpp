@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "compose/bake.h"
 #include "compose/srgb.h"
@@ -12,6 +13,7 @@
 #include "helpers.h"
 #include "render/material.h"
 #include "render/preview.h"
+#include "render/shadow_march.h"
 #include "viewer_run.h"
 
 namespace relievo {
@@ -30,10 +32,14 @@ ReliefMaps two_dome_maps() {
   return bake(compose(meshes, {kWidth, kHeight}));
 }
 
-fs::path write_folder(const std::string& name, const ReliefMaps& maps, const std::string& style) {
+/// A generate output folder of `maps`; with `light_size`, its report's parameters set the preview's.
+fs::path write_folder(const std::string& name, const ReliefMaps& maps, const std::string& style,
+                      std::optional<float> light_size = std::nullopt) {
   const fs::path dir = test::output_dir(name);
   write_relief_maps(maps, dir);
-  write_json(dir / "report.json", {{"maps", {{"height_scale", maps.height_scale}}}, {"style", style}});
+  nlohmann::json report = {{"maps", {{"height_scale", maps.height_scale}}}, {"style", style}};
+  if (light_size) report["parameters"] = {{"preview", {{"light_size", *light_size}}}};
+  write_json(dir / "report.json", report);
   return dir;
 }
 
@@ -68,16 +74,19 @@ TEST(ReliefScreenshot, SlopesFacingTheLightAreBrighter) {
   EXPECT_GT(right_lit_east, left_lit_east);
 }
 
-TEST(ReliefScreenshot, MatchesTheCpuPreviewOnLitPixels) {
-  RELIEVO_REQUIRE_XVFB();
-  const ReliefMaps maps = two_dome_maps();
+/// The relief screenshot of `maps` beside render_preview's picture with the same light (of size
+/// `light_size`; none = the viewer's default, the preview's): lit pixels (facing the light and not in the
+/// height field's shadow, by the CPU maths of shading.h) and every pixel differ little, and the shadows
+/// fall on the same pixels.
+void expect_screenshot_matches_preview(const ReliefMaps& maps, std::optional<float> light_size) {
   for (const Style style : {Style::clay, Style::oil, Style::bronze}) {
     const std::string name(style_name(style));
-    const fs::path folder = write_folder("relief_matches_preview_" + name, maps, name);
+    const std::string size = light_size ? "_size_" + std::to_string(*light_size) : "";
+    const fs::path folder = write_folder("relief_matches_preview_" + name + size, maps, name, light_size);
     const glm::vec3 offset(-0.5f, 0.3f, 0.35f);
     PreviewParams params;
     params.light = light_from_offset(offset, maps.aspect);
-    params.light_size = 0.0f;  // the viewer draws formula 2, a point light
+    if (light_size) params.light_size = *light_size;
     const Material material = material_preset(style).shading;
     const Preview preview = render_preview(maps, material, params);
     write_png(folder / "preview.png", preview.image);
@@ -86,27 +95,24 @@ TEST(ReliefScreenshot, MatchesTheCpuPreviewOnLitPixels) {
     ASSERT_EQ(shot.width, preview.image.width);
     ASSERT_EQ(shot.height, preview.image.height);
 
-    // Lit pixels: facing the light and not in the height field's shadow (the CPU maths, shading.h).
     Image<float> heights(maps.height.width, maps.height.height);
     for (int j = 0; j < heights.height; ++j)
       for (int i = 0; i < heights.width; ++i) heights(i, j) = maps.height_at(i, j);
-    const auto height_at = [&](glm::vec2 xy) {
-      return sample_bilinear(heights, glm::vec2(xy.x / maps.cell, (maps.aspect - xy.y) / maps.cell));
-    };
+    const ShadowMarcher marcher(heights, maps.cell, maps.aspect, maps.height_scale, params.light_size);
     double lit_sum = 0.0, all_sum = 0.0;
-    size_t lit = 0, shadowed = 0;
+    size_t lit = 0, shadowed = 0, flips = 0;
     for (int j = 0; j < shot.height; ++j)
       for (int i = 0; i < shot.width; ++i) {
         const Rgba8 a = shot(i, j);
         const Rgb8 b = preview.image(i, j);
         const double diff = (std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b)) / 3.0;
         all_sum += diff;
+        flips += diff > 40.0;
         const glm::vec3 p((float(i) + 0.5f) * maps.cell, maps.aspect - (float(j) + 0.5f) * maps.cell,
                           heights(i, j));
         const glm::vec3 n = glm::normalize(glm::vec3(maps.normal(i, j)) / 255.0f * 2.0f - 1.0f);
         const glm::vec3 l = glm::normalize(params.light - p);
-        if (glm::dot(n, l) <= 0.0f || light_visibility(height_at, p, params.light, maps.height_scale,
-                                                       maps.cell, params.shadow_max) == 0.0f) {
+        if (glm::dot(n, l) <= 0.0f || marcher.visibility_plain(p, params.light, params.shadow_max) == 0.0f) {
           ++shadowed;
           continue;
         }
@@ -115,9 +121,18 @@ TEST(ReliefScreenshot, MatchesTheCpuPreviewOnLitPixels) {
       }
     ASSERT_GT(lit, size_t(shot.width * shot.height / 2));
     EXPECT_GT(shadowed, 50u) << "the tall dome should cast a shadow in this set-up";
-    EXPECT_LT(lit_sum / double(lit), 8.0) << name << ": mean abs difference on lit pixels, of 255";
-    EXPECT_LT(all_sum / double(shot.width * shot.height), 8.0) << name << ": over every pixel";
+    EXPECT_LT(lit_sum / double(lit), 8.0) << name << size << ": mean abs difference on lit pixels, of 255";
+    EXPECT_LT(all_sum / double(shot.width * shot.height), 8.0) << name << size << ": over every pixel";
+    // A shadow cast elsewhere (a light of another size: 100–160 pixels here) shows as pixels far apart.
+    EXPECT_LE(flips, 20u) << name << size << ": pixels differing by more than 40 of 255";
   }
+}
+
+TEST(ReliefScreenshot, MatchesTheCpuPreviewOnLitPixels) {
+  RELIEVO_REQUIRE_XVFB();
+  const ReliefMaps maps = two_dome_maps();
+  expect_screenshot_matches_preview(maps, std::nullopt);  // the preview's soft light, the default
+  expect_screenshot_matches_preview(maps, 0.0f);          // a point light (formula 2)
 }
 
 TEST(ReliefScreenshot, SelfShadowingDarkensTheCanvasBehindTheTallDome) {

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 
 #include "helpers.h"
 #include "view/shader_source.h"
@@ -53,11 +54,18 @@ TEST(Shaders, EveryStageValidates) {
 
 TEST(Shaders, ProgramsLink) {
   const fs::path dir = test::output_dir("shaders_link");
-  for (const std::string program : {"outline", "model", "relief", "stroke_mesh", "planar_stroke"}) {
-    const fs::path log = dir / (program + ".log");
+  const std::pair<std::string, std::string> programs[] = {{"outline", "outline"},
+                                                          {"model", "model"},
+                                                          {"relief", "relief"},
+                                                          {"relief_shadow", "relief_shadow"},
+                                                          {"relief_shadow", "relief_shadow_point"},
+                                                          {"stroke_mesh", "stroke_mesh"},
+                                                          {"planar_stroke", "planar_stroke"}};
+  for (const auto& [vertex, fragment] : programs) {
+    const fs::path log = dir / (fragment + ".log");
     const std::string args =
-        "-l " + expanded(program + ".vert", dir).string() + " " + expanded(program + ".frag", dir).string();
-    EXPECT_EQ(validate(args, log), 0) << program << ":\n" << read(log);
+        "-l " + expanded(vertex + ".vert", dir).string() + " " + expanded(fragment + ".frag", dir).string();
+    EXPECT_EQ(validate(args, log), 0) << fragment << ":\n" << read(log);
   }
 }
 
