@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
   relievo::add_meshes_command(app);
   relievo::add_lineart_command(app);
   relievo::add_generate_command(app);
+  relievo::add_animate_command(app);
   relievo::add_styles_command(app);
   relievo::add_batch_command(app);
   relievo::add_palette_command(app);

@@ -1,15 +1,12 @@
 #include "batch/batch.h"
 
-#include <nlohmann/json.hpp>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <system_error>
 
@@ -18,6 +15,7 @@
 #include "core/file_io.h"
 #include "core/parallel.h"
 #include "core/report.h"
+#include "core/shell.h"
 
 namespace relievo {
 
@@ -31,12 +29,6 @@ constexpr const char* kLogs = "batch-logs";
 constexpr const char* kSummary = "batch-summary.json";
 constexpr const char* kScript = "relievo-batch.sbatch";
 
-std::string quoted(const std::string& word) {
-  std::string q = "'";
-  for (const char c : word) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 std::string text_of(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream s;
@@ -44,24 +36,13 @@ std::string text_of(const fs::path& path) {
   return s.str();
 }
 
-// A program on PATH, or empty.
-fs::path find_program(const std::string& name) {
-  const char* path = std::getenv("PATH");
-  std::stringstream dirs(path ? path : "");
-  for (std::string dir; std::getline(dirs, dir, ':');) {
-    const fs::path candidate = fs::path(dir.empty() ? "." : dir) / name;
-    std::error_code ec;
-    if (fs::is_regular_file(candidate, ec) && ::access(candidate.c_str(), X_OK) == 0) return candidate;
-  }
-  return {};
-}
-
 // The last non-blank line of a text.
 std::string last_line(const std::string& text) {
   size_t end = text.find_last_not_of(" \t\r\n");
   if (end == std::string::npos) return {};
   const size_t start = text.rfind('\n', end);
-  return text.substr(start == std::string::npos ? 0 : start + 1, end - (start == std::string::npos ? 0 : start + 1) + 1);
+  return text.substr(start == std::string::npos ? 0 : start + 1,
+                     end - (start == std::string::npos ? 0 : start + 1) + 1);
 }
 
 // GNU parallel's job log: the last try of each sequence number (1-based line of the jobs file).
@@ -90,29 +71,26 @@ std::map<size_t, LoggedTry> read_job_log(const fs::path& path) {
   return tries;
 }
 
-int run_shell(const std::string& command) {
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 // Runs `jobs` (indices into all) under GNU parallel and fills their outcomes.
-void run_parallel(const std::vector<BatchJob>& all, const std::vector<size_t>& jobs, const BatchParams& params,
-                  BatchSummary* summary) {
+void run_parallel(const std::vector<BatchJob>& all, const std::vector<size_t>& jobs,
+                  const BatchParams& params, BatchSummary* summary) {
   const fs::path parallel = find_program("parallel");
   if (parallel.empty())
-    throw UsageError("batch: GNU parallel is not installed (Debian package 'parallel'; tools/setup installs it)");
+    throw UsageError(
+        "batch: GNU parallel is not installed (Debian package 'parallel'; tools/setup installs it)");
   const fs::path logs = params.folder / kLogs, joblog = params.folder / kJobLog;
   std::error_code ec;
   fs::remove_all(logs, ec);
   fs::remove(joblog, ec);
   ensure_directory(logs);
   const unsigned workers = params.workers ? params.workers : default_thread_count();
-  std::string command = quoted(parallel.string()) + " --will-cite --halt never -j " + std::to_string(workers) +
-                        " --retries " + std::to_string(std::max(1u, params.retries)) + " --joblog " +
-                        quoted(joblog.string()) + " --results " + quoted((logs / "job-{#}").string());
-  for (const std::string& login : params.ssh_logins) command += " --sshlogin " + quoted(login);
-  command += " :::: " + quoted((params.folder / kJobsFile).string()) + " > /dev/null 2> " +
-             quoted((params.folder / "batch-parallel.log").string());
+  std::string command =
+      shell_quoted(parallel.string()) + " --will-cite --halt never -j " + std::to_string(workers) +
+      " --retries " + std::to_string(std::max(1u, params.retries)) + " --joblog " +
+      shell_quoted(joblog.string()) + " --results " + shell_quoted((logs / "job-{#}").string());
+  for (const std::string& login : params.ssh_logins) command += " --sshlogin " + shell_quoted(login);
+  command += " :::: " + shell_quoted((params.folder / kJobsFile).string()) + " > /dev/null 2> " +
+             shell_quoted((params.folder / "batch-parallel.log").string());
   run_shell(command);
   const std::map<size_t, LoggedTry> tries = read_job_log(joblog);
   for (size_t k = 0; k < jobs.size(); ++k) {
@@ -132,10 +110,11 @@ void run_parallel(const std::vector<BatchJob>& all, const std::vector<size_t>& j
       outcome.state = JobState::done;
     } else {
       outcome.state = JobState::failed;
-      outcome.error = !err.empty()                 ? err
-                      : logged->second.signal != 0 ? "killed by signal " + std::to_string(logged->second.signal)
-                      : logged->second.exit_code == 0 ? "finished without a report.json"
-                                                      : "exit code " + std::to_string(logged->second.exit_code);
+      outcome.error =
+          !err.empty()                    ? err
+          : logged->second.signal != 0    ? "killed by signal " + std::to_string(logged->second.signal)
+          : logged->second.exit_code == 0 ? "finished without a report.json"
+                                          : "exit code " + std::to_string(logged->second.exit_code);
     }
   }
 }
@@ -151,8 +130,8 @@ void submit_slurm(const BatchParams& params, BatchSummary* summary) {
     return;
   }
   const fs::path answer = params.folder / "batch-sbatch.log";
-  const int code = run_shell(quoted(sbatch.string()) + " " + quoted(summary->script.string()) + " > " +
-                             quoted(answer.string()) + " 2>&1");
+  const int code = run_shell(shell_quoted(sbatch.string()) + " " + shell_quoted(summary->script.string()) +
+                             " > " + shell_quoted(answer.string()) + " 2>&1");
   summary->submit_message = last_line(text_of(answer));
   if (code != 0) throw IoError(summary->script.string(), "sbatch failed: " + summary->submit_message);
   summary->submitted = true;
@@ -198,10 +177,12 @@ bool job_complete(const BatchJob& job, const fs::path& manifest_folder) {
 
 std::string job_command(const BatchJob& job, const BatchParams& params) {
   std::string line("cd ");
-  line.append(quoted(params.manifest_folder.string())).append(" && exec ").append(quoted(params.relievo.string()));
-  for (const std::string* word : {&job.command, &job.model}) line.append(" ").append(quoted(*word));
-  for (const std::string& option : job.options) line.append(" ").append(quoted(option));
-  return line.append(" -o ").append(quoted(job.out)).append(" --quiet");
+  line.append(shell_quoted(params.manifest_folder.string()))
+      .append(" && exec ")
+      .append(shell_quoted(params.relievo.string()));
+  for (const std::string* word : {&job.command, &job.model}) line.append(" ").append(shell_quoted(*word));
+  for (const std::string& option : job.options) line.append(" ").append(shell_quoted(option));
+  return line.append(" -o ").append(shell_quoted(job.out)).append(" --quiet");
 }
 
 SlurmLimits slurm_limits(const std::vector<BatchJob>& jobs) {
@@ -218,14 +199,16 @@ SlurmLimits slurm_limits(const std::vector<BatchJob>& jobs) {
   // A 1024² job peaks below 400 MiB and takes seconds; memory grows with the pixel count. Twice that, and
   // generous time, keep a slow node or a large model from being killed.
   const double pixels = (size / 1024.0) * (size / 1024.0);
-  return {size_t(std::ceil(std::max(1024.0, 800.0 * pixels))), size_t(std::ceil(std::max(15.0, 5.0 * pixels)))};
+  return {size_t(std::ceil(std::max(1024.0, 800.0 * pixels))),
+          size_t(std::ceil(std::max(15.0, 5.0 * pixels)))};
 }
 
 std::string slurm_script(const std::vector<BatchJob>& jobs, const BatchParams& params) {
   const SlurmLimits limits = slurm_limits(jobs);
   const fs::path logs = params.folder / kLogs;
   std::string s = "#!/bin/bash\n";
-  s += "# Relievo batch: " + std::to_string(jobs.size()) + " jobs, one per array index (index i runs line i + 1\n";
+  s += "# Relievo batch: " + std::to_string(jobs.size()) +
+       " jobs, one per array index (index i runs line i + 1\n";
   s += "# of " + std::string(kJobsFile) + "). Submit with: sbatch " + kScript + "\n";
   s += "#SBATCH --job-name=relievo-batch\n";
   s += "#SBATCH --array=0-" + std::to_string(jobs.size() - 1) + "\n";
@@ -290,14 +273,16 @@ std::string summary_json(const std::vector<BatchJob>& jobs, const BatchSummary& 
   nlohmann::json results = nlohmann::json::array(), failures = nlohmann::json::array();
   for (size_t i = 0; i < jobs.size(); ++i) {
     const JobOutcome& o = summary.jobs[i];
-    results.push_back({{"row", jobs[i].row}, {"out", jobs[i].out}, {"state", state_name(o.state)},
-                       {"seconds", o.seconds}});
+    results.push_back(
+        {{"row", jobs[i].row}, {"out", jobs[i].out}, {"state", state_name(o.state)}, {"seconds", o.seconds}});
     if (o.state == JobState::failed)
-      failures.push_back({{"row", jobs[i].row}, {"out", jobs[i].out}, {"exit_code", o.exit_code}, {"error", o.error}});
+      failures.push_back(
+          {{"row", jobs[i].row}, {"out", jobs[i].out}, {"exit_code", o.exit_code}, {"error", o.error}});
   }
-  nlohmann::json json = {{"jobs", jobs.size()},       {"done", summary.done},       {"skipped", summary.skipped},
-                         {"failed", summary.failed},  {"pending", summary.pending}, {"wall_seconds", summary.wall_seconds},
-                         {"failures", failures},      {"results", results}};
+  nlohmann::json json = {{"jobs", jobs.size()},        {"done", summary.done},
+                         {"skipped", summary.skipped}, {"failed", summary.failed},
+                         {"pending", summary.pending}, {"wall_seconds", summary.wall_seconds},
+                         {"failures", failures},       {"results", results}};
   if (!summary.script.empty()) {
     json["slurm_script"] = summary.script.string();
     json["submitted"] = summary.submitted;

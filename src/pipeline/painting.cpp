@@ -63,7 +63,8 @@ void run_painting(const PipelineInput& input, const PipelineOptions& options, St
                   PipelineResult* result) {
   const PipelineParams& params = input.params;
   begin(Stage::strokes, timer);
-  result->strokes = make_strokes(result->canvas.canvas, params.strokes, params.seed);
+  result->strokes = options.stroke_source ? options.stroke_source(result->canvas.canvas)
+                                          : make_strokes(result->canvas.canvas, params.strokes, params.seed);
   result->palette = apply_palette(params.palette, &result->strokes);
   if (options.release_sampler_scratch) release_sampler_scratch();
   const bool more = finish_stage(Stage::strokes, options, timer, result);

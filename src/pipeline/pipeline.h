@@ -60,6 +60,10 @@ struct PipelineOptions {
   bool release_sampler_scratch = false;  ///< free the sampler's scratch memory after the strokes (a job
                                          ///< that samples once; a viewer regenerating keeps it)
   StageTimer* timer = nullptr;           ///< times the stages into this (a job's timer); null = its own
+  /// When set, the painting family's stroke stage calls this on the canvas instead of make_strokes (an
+  /// animation frame hands in the strokes of its surface seeds, strokes_from_seeds); the palette and the
+  /// later stages run on what it returns as usual.
+  std::function<StrokeSet(const Canvas&)> stroke_source{};
   /// Called after each stage with the result so far (e.g. to start side work on the strokes while the
   /// meshes are built: what it reads of the result stays where it is until the run returns).
   std::function<void(Stage, const PipelineResult&)> after_stage{};

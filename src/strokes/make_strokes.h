@@ -27,9 +27,9 @@ struct StrokeReport {
   size_t seeds = 0;
   size_t strokes = 0;
   size_t groups = 0;
-  size_t singletons = 0;        ///< groups of one stroke
+  size_t singletons = 0;  ///< groups of one stroke
   size_t largest_group = 0;
-  size_t restarts = 0;          ///< sampler fronts
+  size_t restarts = 0;  ///< sampler fronts
   size_t fallback_directions = 0;
   double ms_sample = 0.0;
   double ms_shape = 0.0;
@@ -40,7 +40,16 @@ struct StrokeSet {
   std::vector<Seed> seeds;      ///< Poisson samples on the covered pixels
   std::vector<Stroke> strokes;  ///< strokes[i] shaped from seeds[i]
   std::vector<Group> groups;    ///< every stroke index in exactly one group
+  std::vector<uint32_t> ids;    ///< strokes_from_seeds: strokes[i]'s stable id (empty from make_strokes)
   StrokeReport report;
+};
+
+/// Seeds a caller placed (surface seeds projected into a frame), each with a stable id and a footprint
+/// scale.
+struct KeyedSeeds {
+  std::vector<Seed> seeds;
+  std::vector<uint32_t> ids;  ///< one per seed, distinct: the stroke's key follows its id, not its index
+  std::vector<float> scales;  ///< one per seed, in (0, 1]: multiplies the stroke's size (fading strokes)
 };
 
 /// Samples the canvas's covered pixels (object_id != kBackground; plus the background when
@@ -52,5 +61,15 @@ struct StrokeSet {
 /// @param seed  the stage's one random stream (the sampler's, the stroke keys, the colour jitter)
 /// @throws InputError when a canvas layer is missing or mis-sized, or any params are out of range.
 StrokeSet make_strokes(const Canvas& canvas, const StrokeParams& params = {}, uint64_t seed = 1);
+
+/// As make_strokes on seeds given instead of sampled: strokes[i] is shaped from seeds.seeds[i], its size
+/// multiplied by scales[i], its key drawn from the stream of ids[i] (so a stroke keeps its key, colour
+/// jitter and start end in every frame that shows its seed); set.ids = seeds.ids. A scale shrinks the
+/// whole footprint (size and centre line) about the stroke's position. Strokes are merged in
+/// the order given (pass them sorted by id so groups follow the seeds).
+/// @throws InputError as make_strokes, and when ids or scales do not match the seeds in count or a scale
+///         is outside (0, 1].
+StrokeSet strokes_from_seeds(const Canvas& canvas, const KeyedSeeds& seeds, const StrokeParams& params = {},
+                             uint64_t seed = 1);
 
 }  // namespace relievo

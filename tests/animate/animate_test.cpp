@@ -1,0 +1,146 @@
+// An orbit of Spot, 12 frames 2° apart at 384²: strokes keep their ids while their seeds stay visible,
+// move with the projected surface, and consecutive frames change less than frames of independent
+// `generate` runs at the same cameras.
+#include "animate/animate.h"
+#include "core/error.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "mesh/load.h"
+#include "pipeline/pipeline.h"
+
+namespace relievo {
+namespace {
+
+constexpr int kFrames = 12;
+
+AnimateParams orbit_params() {
+  AnimateParams params;
+  params.job = style_preset(Style::oil);
+  params.job.canvas.width = 384;
+  resolve_lengths(&params.job);
+  params.orbit.yaw_start = 20.0f;
+  params.orbit.yaw_end = 20.0f + 2.0f * float(kFrames - 1);
+  params.orbit.frames = kFrames;
+  params.orbit.framing = params.job.canvas.framing;
+  return params;
+}
+
+double mean_absolute_difference(const Image<Rgb8>& a, const Image<Rgb8>& b) {
+  double sum = 0.0;
+  for (size_t k = 0; k < a.pixels.size(); ++k)
+    for (int c = 0; c < 3; ++c) sum += std::abs(int(a.pixels[k][c]) - int(b.pixels[k][c]));
+  return sum / double(3 * a.pixels.size());
+}
+
+double mean_consecutive_difference(const std::vector<Image<Rgb8>>& frames) {
+  double sum = 0.0;
+  for (size_t k = 1; k < frames.size(); ++k) sum += mean_absolute_difference(frames[k - 1], frames[k]);
+  return sum / double(frames.size() - 1);
+}
+
+class SpotOrbit : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    model_ = new Mesh(load_mesh(std::filesystem::path(RELIEVO_SOURCE_DIR) / "models/spot.ply").mesh);
+    const AnimateParams params = orbit_params();
+    seeds_ = new SurfaceSeeds(orbit_surface_seeds(*model_, params));
+    frames_ = new std::vector<AnimationFrame>(kFrames);
+    std::vector<int> all(kFrames);
+    for (int k = 0; k < kFrames; ++k) all[size_t(k)] = k;
+    render_orbit_frames(*model_, *seeds_, params, all,
+                        [](AnimationFrame& frame) { (*frames_)[size_t(frame.index)] = std::move(frame); });
+  }
+  static void TearDownTestSuite() {
+    delete frames_;
+    delete seeds_;
+    delete model_;
+  }
+  static Mesh* model_;
+  static SurfaceSeeds* seeds_;
+  static std::vector<AnimationFrame>* frames_;
+};
+Mesh* SpotOrbit::model_ = nullptr;
+SurfaceSeeds* SpotOrbit::seeds_ = nullptr;
+std::vector<AnimationFrame>* SpotOrbit::frames_ = nullptr;
+
+TEST_F(SpotOrbit, StrokesKeepTheirIdsWhileVisible) {
+  size_t both = 0, kept = 0;
+  for (int k = 0; k + 1 < kFrames; ++k) {
+    const AnimationFrame &a = (*frames_)[size_t(k)], &b = (*frames_)[size_t(k + 1)];
+    for (uint32_t id : a.shown.ids) {
+      if (!std::binary_search(b.shown.visible.begin(), b.shown.visible.end(), id)) continue;
+      ++both;
+      kept += std::binary_search(b.shown.ids.begin(), b.shown.ids.end(), id);
+    }
+  }
+  ASSERT_GT(both, 5000u);
+  const double share = double(kept) / double(both);
+  std::printf("strokes visible in consecutive frames that keep their id: %.4f of %zu\n", share, both);
+  EXPECT_GE(share, 0.9);
+}
+
+TEST_F(SpotOrbit, StrokesFollowTheProjectedSurface) {
+  std::vector<double> errors;
+  for (int k = 0; k + 1 < kFrames; ++k) {
+    const AnimationFrame &a = (*frames_)[size_t(k)], &b = (*frames_)[size_t(k + 1)];
+    ASSERT_EQ(a.stroke_positions.size(), a.shown.ids.size());
+    std::map<uint32_t, glm::vec2> in_b;
+    for (size_t i = 0; i < b.shown.ids.size(); ++i) in_b[b.shown.ids[i]] = b.stroke_positions[i];
+    for (size_t i = 0; i < a.shown.ids.size(); ++i) {
+      const auto found = in_b.find(a.shown.ids[i]);
+      if (found == in_b.end()) continue;
+      const glm::vec3 surface = seeds_->seeds[a.shown.ids[i]].position;
+      const glm::vec3 pa = a.camera.project(surface), pb = b.camera.project(surface);
+      const glm::vec2 expected = glm::vec2(pb) - glm::vec2(pa);
+      const glm::vec2 moved = found->second - a.stroke_positions[i];
+      errors.push_back(glm::length(moved - expected));
+    }
+  }
+  ASSERT_GT(errors.size(), 5000u);
+  std::nth_element(errors.begin(), errors.begin() + long(errors.size() / 2), errors.end());
+  const double median = errors[errors.size() / 2];
+  std::printf("median screen motion error: %.4f px over %zu strokes\n", median, errors.size());
+  EXPECT_LE(median, 0.5);
+}
+
+TEST_F(SpotOrbit, FlickersLessThanIndependentRuns) {
+  std::vector<Image<Rgb8>> animated, independent;
+  const AnimateParams params = orbit_params();
+  for (const AnimationFrame& frame : *frames_) {
+    animated.push_back(frame.preview);
+    GenerateParams job = params.job;
+    job.canvas.camera = frame.camera;
+    const PipelineResult run = run_pipeline(*model_, job);
+    independent.push_back(relit_preview(run.maps, job));
+    ASSERT_EQ(independent.back().width, frame.preview.width);
+  }
+  const double ours = mean_consecutive_difference(animated);
+  const double theirs = mean_consecutive_difference(independent);
+  std::printf("mean |consecutive difference|: animate %.3f, independent generate %.3f (ratio %.3f)\n", ours,
+              theirs, ours / theirs);
+  EXPECT_GT(ours, 0.0);  // the camera moves
+  // Surface strokes change less than re-sampled ones. (Not by 0.6: the relief's stroke-width ridges and
+  // tool marks move 2-6 px a frame at 2° steps, which decorrelates them at the pixel scale the measure
+  // reads; the ratio is 0.88 here and falls with the step, 0.64 at 0.5°.)
+  EXPECT_LE(ours, 0.95 * theirs);
+}
+
+TEST_F(SpotOrbit, AFrameAloneIsTheFrameOfTheOrbit) {
+  AnimateParams params = orbit_params();
+  params.workers = 1;
+  AnimationFrame alone;
+  render_orbit_frames(*model_, *seeds_, params, {5},
+                      [&](AnimationFrame& frame) { alone = std::move(frame); });
+  EXPECT_EQ(alone.shown.ids, (*frames_)[5].shown.ids);
+  EXPECT_EQ(alone.preview.pixels, (*frames_)[5].preview.pixels);
+  EXPECT_THROW(render_orbit_frames(*model_, *seeds_, params, {kFrames}, [](AnimationFrame&) {}), InputError);
+}
+
+}  // namespace
+}  // namespace relievo
