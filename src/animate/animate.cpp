@@ -1,7 +1,6 @@
 #include "animate/animate.h"
 
 #include <algorithm>
-#include <map>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -62,7 +61,7 @@ void over_workers(size_t count, unsigned workers, Body&& body) {
   const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
   if (workers == 0) workers = hardware;
   workers = unsigned(std::min<size_t>(workers, std::max<size_t>(count, 1)));
-  const unsigned before = parallel_detail::default_threads.load();
+  const unsigned before = parallel_detail::default_threads.load();  // what set_default_thread_count set
   set_default_thread_count(std::max(1u, hardware / workers));
   try {
     parallel_for(count, workers, body);

@@ -50,8 +50,10 @@ SurfaceSeeds orbit_surface_seeds(const Mesh& model, const AnimateParams& params)
 
 /// Renders frames `frames` (indices into the orbit) with the given seeds, `params.workers` at a time,
 /// calling `on_frame` with each finished frame (from a worker thread, one call at a time; it may move
-/// the preview out). Deterministic: the frames do not depend on which others are rendered nor on the
-/// worker count. @throws InputError for an index outside the orbit or bad parameters; errors of the stages.
+/// the preview out). While it runs, the process's default stage thread count (set_default_thread_count)
+/// is the hardware's threads shared among the workers; it is restored after. Deterministic: the frames
+/// do not depend on which others are rendered nor on the worker count. @throws InputError for an index
+/// outside the orbit or bad parameters; errors of the stages.
 void render_orbit_frames(const Mesh& model, const SurfaceSeeds& seeds, const AnimateParams& params,
                          const std::vector<int>& frames,
                          const std::function<void(AnimationFrame&)>& on_frame);

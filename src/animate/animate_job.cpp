@@ -1,5 +1,6 @@
 #include "animate/animate_job.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <numeric>
 #include <optional>

@@ -56,7 +56,8 @@ struct SurfaceSeeds {
 /// Samples the surface. Guarantees: radius = lerp(radius_max, radius_min, detail); every seed q before a
 /// seed p (in the order) lies at least p.spacing / p.radius × min(p.radius, q.radius) from it (Euclidean,
 /// model space), so the seeds of levels 0..l are a variable-radius Poisson set at that level's spacing;
-/// the level scale spacing / radius does not grow along the order. Same mesh, params and seed → same seeds in the same order.
+/// the level scale spacing / radius does not grow along the order. Same mesh, params and seed → same seeds in
+/// the same order.
 /// @throws InputError for a mesh without triangles, out-of-range indices or params.
 SurfaceSeeds sample_surface_seeds(const Mesh& mesh, const SurfaceSeedParams& params = {}, uint64_t seed = 1);
 
