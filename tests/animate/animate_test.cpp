@@ -2,7 +2,6 @@
 // move with the projected surface, and consecutive frames change less than frames of independent
 // `generate` runs at the same cameras.
 #include "animate/animate.h"
-#include "core/error.h"
 
 #include <gtest/gtest.h>
 
@@ -11,6 +10,7 @@
 #include <filesystem>
 #include <map>
 
+#include "core/error.h"
 #include "mesh/load.h"
 #include "pipeline/pipeline.h"
 
@@ -42,6 +42,43 @@ double mean_consecutive_difference(const std::vector<Image<Rgb8>>& frames) {
   double sum = 0.0;
   for (size_t k = 1; k < frames.size(); ++k) sum += mean_absolute_difference(frames[k - 1], frames[k]);
   return sum / double(frames.size() - 1);
+}
+
+// The mean absolute difference between frame b and frame a warped by the surface's motion: each pixel of
+// b the model covers is carried back to the surface through b's canvas depth and projected into a; pixels
+// that land outside a or on surface a hides are left out. What remains is the change a viewer sees on
+// the surface itself, beyond its motion.
+double motion_compensated_difference(const Image<Rgb8>& a, const Camera& camera_a, const Canvas& canvas_a,
+                                     const Image<Rgb8>& b, const Camera& camera_b, const Canvas& canvas_b) {
+  const glm::mat4 to_world = glm::inverse(camera_b.view());
+  const float tan_half = std::tan(0.5f * glm::radians(camera_b.fov_y_degrees));
+  double sum = 0.0;
+  size_t count = 0;
+  for (int y = 0; y < b.height; ++y)
+    for (int x = 0; x < b.width; ++x) {
+      if (!canvas_b.covered(x, y)) continue;
+      const float depth = canvas_b.depth(x, y);
+      const float nx = (float(x) + 0.5f) / float(b.width) * 2.0f - 1.0f;
+      const float ny = 1.0f - (float(y) + 0.5f) / float(b.height) * 2.0f;
+      const glm::vec4 view(nx * tan_half * camera_b.aspect() * depth, ny * tan_half * depth, -depth, 1.0f);
+      const glm::vec3 p = camera_a.project(glm::vec3(to_world * view));
+      const int u = int(p.x), v = int(p.y);
+      if (!(p.x >= 0.0f && p.y >= 0.0f && u < a.width && v < a.height) || !canvas_a.covered(u, v)) continue;
+      if (std::abs(canvas_a.depth(u, v) - p.z) > 0.02f * p.z) continue;
+      // Bilinear in a, so the warp's sub-pixel position counts.
+      const float fx = std::clamp(p.x - 0.5f, 0.0f, float(a.width - 1)),
+                  fy = std::clamp(p.y - 0.5f, 0.0f, float(a.height - 1));
+      const int x0 = int(fx), y0 = int(fy), x1 = std::min(x0 + 1, a.width - 1),
+                y1 = std::min(y0 + 1, a.height - 1);
+      const float tx = fx - float(x0), ty = fy - float(y0);
+      for (int c = 0; c < 3; ++c) {
+        const float top = (1 - tx) * float(a(x0, y0)[c]) + tx * float(a(x1, y0)[c]);
+        const float bottom = (1 - tx) * float(a(x0, y1)[c]) + tx * float(a(x1, y1)[c]);
+        sum += std::abs((1 - ty) * top + ty * bottom - float(b(x, y)[c]));
+      }
+      count += 3;
+    }
+  return count ? sum / double(count) : 0.0;
 }
 
 class SpotOrbit : public ::testing::Test {
@@ -129,6 +166,32 @@ TEST_F(SpotOrbit, FlickersLessThanIndependentRuns) {
   // tool marks move 2-6 px a frame at 2° steps, which decorrelates them at the pixel scale the measure
   // reads; the ratio is 0.88 here and falls with the step, 0.64 at 0.5°.)
   EXPECT_LE(ours, 0.95 * theirs);
+}
+
+TEST_F(SpotOrbit, TheSurfaceChangesLittleBeyondItsMotion) {
+  const AnimateParams params = orbit_params();
+  std::vector<Image<Rgb8>> independent;
+  std::vector<Canvas> canvases;
+  for (const AnimationFrame& frame : *frames_) {
+    GenerateParams job = params.job;
+    job.canvas.camera = frame.camera;
+    const PipelineResult run = run_pipeline(*model_, job, {.keep_canvas = true});
+    independent.push_back(relit_preview(run.maps, job));
+    canvases.push_back(run.canvas.canvas);
+  }
+  double ours = 0.0, theirs = 0.0;
+  for (int k = 0; k + 1 < kFrames; ++k) {
+    const AnimationFrame &a = (*frames_)[size_t(k)], &b = (*frames_)[size_t(k + 1)];
+    ours += motion_compensated_difference(a.preview, a.camera, canvases[size_t(k)], b.preview, b.camera,
+                                          canvases[size_t(k + 1)]);
+    theirs += motion_compensated_difference(independent[size_t(k)], a.camera, canvases[size_t(k)],
+                                            independent[size_t(k + 1)], b.camera, canvases[size_t(k + 1)]);
+  }
+  std::printf("motion-compensated difference: animate %.3f, independent generate %.3f (ratio %.3f)\n",
+              ours / (kFrames - 1), theirs / (kFrames - 1), ours / theirs);
+  // 0.70 measured: strokes are re-shaped from each frame's canvas and re-rasterised, which still moves
+  // their pixel-scale ridges by fractions of a pixel.
+  EXPECT_LE(ours, 0.8 * theirs);
 }
 
 TEST_F(SpotOrbit, AFrameAloneIsTheFrameOfTheOrbit) {
