@@ -43,6 +43,10 @@ struct MeshTexture {
   std::string source;            ///< where it came from: the file path, or "image N" of a glTF for embedded ones
   Image<glm::u8vec4> image;      ///< RGBA8 as stored (RGB sRGB-encoded, alpha linear), row 0 at v = 0
   std::vector<Image<glm::u8vec4>> mips;  ///< levels 1, 2, … (halved each), built by build_mips; may be empty
+  /// Levels 0, 1, … (image, then mips) decoded once to linear RGBA, so that sampling reads texels without
+  /// an sRGB decode; built by build_mips with the mips; may be empty (a sampler then decodes its own).
+  /// 16 bytes a texel: four times the size of image and mips together.
+  std::vector<Image<glm::vec4>> linear_levels{};
 };
 
 /// An indexed triangle mesh with per-vertex normals and linear RGBA vertex colours.

@@ -76,41 +76,24 @@ std::vector<Image<Texel>> mip_chain(const Image<Texel>& base) {
   return levels;
 }
 
-// Texel index folded into [0, n) by the wrap mode. fold() has brought the coordinate within one period
-// already, so the index lies within a texel of it and comparisons replace integer division.
-inline int wrap_index(int i, int n, TextureWrap wrap) {
-  switch (wrap) {
-    case TextureWrap::clamp:
-      return std::clamp(i, 0, n - 1);
-    case TextureWrap::mirror: {
-      int m = i < 0 ? -1 - i : i;  // GL's mirrored repeat: texel -1 mirrors texel 0
-      if (m >= 2 * n) m = std::min(m - 2 * n, 2 * n - 1);
-      return m < n ? m : 2 * n - 1 - m;
-    }
-    case TextureWrap::repeat:
-    default:
-      return i < 0 ? std::min(i + n, n - 1) : (i >= n ? std::max(i - n, 0) : i);
-  }
-}
-
-// Brings a coordinate into one period of its wrap mode, so that texel indices stay small integers
-// whatever the model's coordinates (and NaN reads as 0).
-float fold(float u, TextureWrap wrap) {
-  if (!std::isfinite(u)) return std::isnan(u) ? 0.0f : (u > 0.0f ? 1.0f : 0.0f);
-  switch (wrap) {
-    case TextureWrap::clamp:
-      return std::clamp(u, -1.0f, 2.0f);
-    case TextureWrap::mirror:
-      return u - 2.0f * std::floor(0.5f * u);
-    case TextureWrap::repeat:
-    default:
-      return u - std::floor(u);
-  }
-}
-
 glm::vec4 linear_texel(const Texel& c) {
   const SrgbTables& t = srgb_tables();
   return {t.to_linear[c.r], t.to_linear[c.g], t.to_linear[c.b], float(c.a) * (1.0f / 255.0f)};
+}
+
+Image<glm::vec4> linear_level(const Image<Texel>& level) {
+  Image<glm::vec4> linear(level.width, level.height);
+  std::transform(level.pixels.begin(), level.pixels.end(), linear.pixels.begin(), linear_texel);
+  return linear;
+}
+
+std::vector<Image<glm::vec4>> linear_levels_of(const Image<Texel>& base,
+                                               const std::vector<Image<Texel>>& mips) {
+  std::vector<Image<glm::vec4>> levels;
+  levels.reserve(mips.size() + 1);
+  levels.push_back(linear_level(base));
+  for (const Image<Texel>& level : mips) levels.push_back(linear_level(level));
+  return levels;
 }
 
 }  // namespace
@@ -188,55 +171,17 @@ DecodedTexture read_texture_file(const std::filesystem::path& folder, const std:
 }
 
 void build_mips(MeshTexture* texture) {
-  texture->mips = texture->image.empty() ? std::vector<Image<Texel>>() : mip_chain(texture->image);
+  texture->mips.clear();
+  texture->linear_levels.clear();
+  if (texture->image.empty()) return;
+  texture->mips = mip_chain(texture->image);
+  texture->linear_levels = linear_levels_of(texture->image, texture->mips);
 }
 
-TextureSampler::TextureSampler(const MeshTexture& texture, const MeshMaterial& material)
-    : wrap_s_(material.wrap_s), wrap_t_(material.wrap_t), mag_(material.mag_filter), min_(material.min_filter) {
-  levels_.push_back(&texture.image);
-  if (texture.mips.empty() && !texture.image.empty()) own_mips_ = mip_chain(texture.image);
-  for (const Image<Texel>& level : texture.mips.empty() ? own_mips_ : texture.mips) levels_.push_back(&level);
-  // KHR_texture_transform's T · R · S; rotating by +r maps (1, 0) to (cos r, −sin r) in uv, which is the
-  // extension's "counter-clockwise" with v pointing down (its example: offset (0, 1), rotation π/2 and
-  // scale ½ read the lower-left quadrant).
-  const TextureTransform& t = material.transform;
-  const float c = std::cos(t.rotation), s = std::sin(t.rotation);
-  linear_ = glm::mat2(c, -s, s, c) * glm::mat2(t.scale.x, 0.0f, 0.0f, t.scale.y);
-  offset_ = t.offset;
-}
-
-glm::vec4 TextureSampler::level_sample(int level, glm::vec2 uv, TextureFilter filter) const {
-  const Image<Texel>& image = *levels_[size_t(level)];
-  const int w = image.width, h = image.height;
-  const float u = fold(uv.x, wrap_s_) * float(w), v = fold(uv.y, wrap_t_) * float(h);
-  if (filter == TextureFilter::nearest) {
-    const int x = wrap_index(int(std::floor(u)), w, wrap_s_), y = wrap_index(int(std::floor(v)), h, wrap_t_);
-    return linear_texel(image(x, y));
-  }
-  const float fx = u - 0.5f, fy = v - 0.5f;
-  const float x0f = std::floor(fx), y0f = std::floor(fy);
-  const float tx = fx - x0f, ty = fy - y0f;
-  const int x0 = int(x0f), y0 = int(y0f);
-  const int xa = wrap_index(x0, w, wrap_s_), xb = wrap_index(x0 + 1, w, wrap_s_);
-  const int ya = wrap_index(y0, h, wrap_t_), yb = wrap_index(y0 + 1, h, wrap_t_);
-  const glm::vec4 a = linear_texel(image(xa, ya)), b = linear_texel(image(xb, ya));
-  const glm::vec4 c = linear_texel(image(xa, yb)), d = linear_texel(image(xb, yb));
-  return (a * (1.0f - tx) + b * tx) * (1.0f - ty) + (c * (1.0f - tx) + d * tx) * ty;
-}
-
-glm::vec4 TextureSampler::sample(glm::vec2 uv, glm::vec2 duv_dx, glm::vec2 duv_dy) const {
-  const glm::vec2 size(float(levels_[0]->width), float(levels_[0]->height));
-  const glm::vec2 p = transformed(uv);
-  const glm::vec2 dx = linear_ * duv_dx * size, dy = linear_ * duv_dy * size;
-  const float rho_squared = std::max(glm::dot(dx, dx), glm::dot(dy, dy));
-  // λ = log2 ρ; magnification (λ ≤ 0, or an unknown footprint) reads level 0 with the mag filter.
-  if (!(rho_squared > 1.0f)) return level_sample(0, p, mag_);
-  const float lod = std::min(0.5f * std::log2(rho_squared), float(levels_.size() - 1));
-  const int lower = int(lod);
-  const float blend = lod - float(lower);
-  const glm::vec4 a = level_sample(lower, p, min_);
-  if (blend <= 0.0f || lower + 1 >= int(levels_.size())) return a;
-  return a + (level_sample(lower + 1, p, min_) - a) * blend;
+std::vector<Image<glm::vec4>> linear_chain(const MeshTexture& texture) {
+  if (texture.image.empty()) return {};
+  if (texture.mips.empty()) return linear_levels_of(texture.image, mip_chain(texture.image));
+  return linear_levels_of(texture.image, texture.mips);
 }
 
 }  // namespace relievo

@@ -1,7 +1,7 @@
 # Tests of stage 'mesh'.
 relievo_add_test(relievo_mesh_test
   SOURCES load_test.cpp load_formats_test.cpp load_obj_test.cpp load_hostile_test.cpp triangulate_polygon_test.cpp save_test.cpp normals_test.cpp curvature_test.cpp smooth_colors_test.cpp
-          paint_test.cpp vertex_adjacency_test.cpp manifold_test.cpp texture_test.cpp load_materials_test.cpp
+          paint_test.cpp vertex_adjacency_test.cpp manifold_test.cpp texture_test.cpp texture_sampler_test.cpp load_materials_test.cpp
   DEPENDS relievo_mesh OpenMeshCore)
 
 # Painted GLB files (save_mesh through `relievo paint`) must pass the Khronos glTF-Validator.

@@ -1,10 +1,11 @@
 // Texture benchmarks: the appearance pass of the canvas (materials and texture sampling into the albedo)
-// at 1024² on a textured sphere filling the view, and the sampler alone. Run with
-// --benchmark_repetitions=5 --benchmark_report_aggregates_only=true.
+// at 1024² on a textured sphere filling the view, and the sampler alone, one point at a time and in spans.
+// Run with --benchmark_repetitions=5 --benchmark_report_aggregates_only=true.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <glm/gtc/constants.hpp>
+#include <vector>
 
 #include "canvas/render_canvas.h"
 #include "core/rng.h"
@@ -73,6 +74,28 @@ void BM_TextureSampleTrilinear(benchmark::State& state) {
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(points.size()));
 }
 BENCHMARK(BM_TextureSampleTrilinear)->Unit(benchmark::kMillisecond);
+
+// The same million samples through the span form (four at a time), as the appearance pass calls it.
+void BM_TextureSampleTrilinearSpan(benchmark::State& state) {
+  const MeshTexture& texture = textured_sphere().textures[0];
+  const TextureSampler sampler(texture, MeshMaterial{});
+  Rng rng(1, 2);
+  const size_t n = size_t(1) << 20;
+  std::vector<float> u(n), v(n), du_dx(n, 3.0f / 2048.0f), dv_dx(n, 0.0f), du_dy(n, 0.0f),
+      dv_dy(n, 3.0f / 2048.0f);
+  for (size_t i = 0; i < n; ++i) {
+    u[i] = rng.uniform();
+    v[i] = rng.uniform();
+  }
+  const TexcoordSpan span{n, u.data(), v.data(), du_dx.data(), dv_dx.data(), du_dy.data(), dv_dy.data()};
+  std::vector<glm::vec4> colors(n);
+  for (auto _ : state) {
+    sampler.sample(span, colors.data());
+    benchmark::DoNotOptimize(colors.data());
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(n));
+}
+BENCHMARK(BM_TextureSampleTrilinearSpan)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace relievo
