@@ -199,10 +199,14 @@ void run_lineart(const LineartOptions& options) {
   StagedFolder folder(options.output);
   if (!plotter.empty()) write_file_atomic(folder.path() / "plotter.svg", plotter);
   write_file_atomic(folder.path() / "lineart.svg", svg);
+  // Two of the three pictures are encoded on a second thread while the rest is written.
+  std::future<void> pictures = std::async(std::launch::async, [&] {
+    write_png(folder.path() / "lic.png", grey8(art.lic));
+    write_png(folder.path() / "segments.png", segments_image(art.segmentation));
+  });
   write_png(folder.path() / "lineart.png", picture);
-  write_png(folder.path() / "lic.png", grey8(art.lic));
   write_json(folder.path() / "segments.json", segments_json(art.segmentation, width, height));
-  write_png(folder.path() / "segments.png", segments_image(art.segmentation));
+  pictures.get();
   EngravingFiles engraved;
   if (options.relief)
     engraved = write_engraving(folder.path(), std::move(ridges.meshes), {width, height}, engraving, timer);

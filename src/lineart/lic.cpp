@@ -12,12 +12,11 @@
 
 namespace relievo {
 
-Image<float> line_integral_convolution(const Image<glm::vec2>& field, const Image<int32_t>& mask,
-                                       uint64_t seed, const LicParams& params) {
-  if (field.width != mask.width || field.height != mask.height)
-    throw InputError("line_integral_convolution: the field and the mask differ in size");
-  if (!(params.length >= 1.0f && params.length <= 256.0f))
-    throw InputError("line_integral_convolution: the length must lie in [1, 256] pixels");
+namespace {
+
+// The convolution at the field's own resolution.
+Image<float> convolve(const Image<glm::vec2>& field, const Image<int32_t>& mask, uint64_t seed,
+                      const LicParams& params) {
   // The noise is drawn once, in pixel order, so the picture does not depend on the thread count.
   Image<float> noise(field.width, field.height, 0.0f);
   Rng rng(seed, 0x11c);
@@ -39,6 +38,41 @@ Image<float> line_integral_convolution(const Image<glm::vec2>& field, const Imag
       const float gain = params.spread * std::sqrt(12.0f * float(line.size()));
       lic(x, y) = std::clamp(0.5f + (mean - 0.5f) * gain, 0.0f, 1.0f);
     }
+  });
+  return lic;
+}
+
+// The centre pixel of every f×f block (clamped to the image).
+template <class T>
+Image<T> block_centres(const Image<T>& image, int f) {
+  Image<T> small((image.width + f - 1) / f, (image.height + f - 1) / f);
+  for (int j = 0; j < small.height; ++j)
+    for (int i = 0; i < small.width; ++i) small(i, j) = image.clamped(i * f + f / 2, j * f + f / 2);
+  return small;
+}
+
+}  // namespace
+
+Image<float> line_integral_convolution(const Image<glm::vec2>& field, const Image<int32_t>& mask,
+                                       uint64_t seed, const LicParams& params) {
+  if (field.width != mask.width || field.height != mask.height)
+    throw InputError("line_integral_convolution: the field and the mask differ in size");
+  if (!(params.length >= 1.0f && params.length <= 256.0f))
+    throw InputError("line_integral_convolution: the length must lie in [1, 256] pixels");
+  if (params.max_width < 16) throw InputError("line_integral_convolution: max_width must be at least 16");
+  int f = 1;
+  while ((field.width + f - 1) / f > params.max_width) f *= 2;
+  if (f == 1) return convolve(field, mask, seed, params);
+  LicParams reduced = params;
+  reduced.length = std::max(1.0f, params.length / float(f));
+  const Image<float> small = convolve(block_centres(field, f), block_centres(mask, f), seed, reduced);
+  Image<float> lic(field.width, field.height, 1.0f);
+  const float to_small = 1.0f / float(f);
+  parallel_for(size_t(field.height), 0, [&](size_t row) {
+    const int y = int(row);
+    for (int x = 0; x < field.width; ++x)
+      if (mask(x, y) != kBackground)
+        lic(x, y) = sample_bilinear(small, {(float(x) + 0.5f) * to_small, (float(y) + 0.5f) * to_small});
   });
   return lic;
 }

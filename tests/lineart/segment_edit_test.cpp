@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/error.h"
+
 #include <cmath>
 
 #include "lineart/lic.h"
@@ -117,6 +119,18 @@ TEST(Lic, StreaksAlongTheField) {
   EXPECT_EQ(lic(0, 0), 1.0f) << "white off the mask";
   EXPECT_EQ(line_integral_convolution(field, mask, 7, {.length = 8.0f}).pixels, lic.pixels);
   EXPECT_NE(line_integral_convolution(field, mask, 8, {.length = 8.0f}).pixels, lic.pixels);
+
+  // Convolved on a grid reduced by 2×2 blocks and interpolated back: still streaks along the flow.
+  const Image<float> reduced = line_integral_convolution(field, mask, 7, {.length = 8.0f, .max_width = 48});
+  along = across = 0.0;
+  for (int y = 30; y < 66; ++y)
+    for (int x = 30; x < 66; ++x) {
+      along += std::abs(reduced(x + 1, y) - reduced(x, y));
+      across += std::abs(reduced(x, y + 1) - reduced(x, y));
+    }
+  EXPECT_LT(along, 0.3 * across);
+  EXPECT_EQ(reduced(0, 0), 1.0f);
+  EXPECT_THROW(line_integral_convolution(field, mask, 7, {.max_width = 8}), InputError);
 }
 
 }  // namespace
