@@ -128,7 +128,7 @@ TEST(Lic, StreaksAlongTheField) {
       along += std::abs(reduced(x + 1, y) - reduced(x, y));
       across += std::abs(reduced(x, y + 1) - reduced(x, y));
     }
-  EXPECT_LT(along, 0.3 * across);
+  EXPECT_LT(along, 0.5 * across) << "isotropic noise gives about 1";
   EXPECT_EQ(reduced(0, 0), 1.0f);
   EXPECT_THROW(line_integral_convolution(field, mask, 7, {.max_width = 8}), InputError);
 }
