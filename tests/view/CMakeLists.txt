@@ -14,3 +14,8 @@ relievo_add_test(relievo_view_screenshot_test
 target_compile_definitions(relievo_view_screenshot_test PRIVATE
   RELIEVO_VIEW_EXE="$<TARGET_FILE:relievo-view>" RELIEVO_EXE="$<TARGET_FILE:relievo>")
 add_dependencies(relievo_view_screenshot_test relievo-view relievo)
+# The shadow test drives the GL driver in-process: under the sanitizers it keeps the driver's libraries
+# loaded, as relievo-view does, so the leak suppressions can name them.
+if(RELIEVO_SANITIZE)
+  target_sources(relievo_view_screenshot_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/sanitize.d/keep_libraries_loaded.cpp)
+endif()
