@@ -22,10 +22,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-json vec3_json(glm::vec3 v) {
-  return {v.x, v.y, v.z};
-}
-
 std::string frame_name(int index) {
   char name[32];
   std::snprintf(name, sizeof name, "frame_%04d.png", index);
@@ -134,8 +130,7 @@ AnimateJobResult animate(const AnimateJob& job) {
   json ms = json::object();
 
   progress.stage("load");
-  const LoadedMesh loaded = load_mesh(job.model);
-  if (!loaded.report.had_colors) warn(Verbosity{job.quiet}, missing_colors_warning(job.model));
+  const LoadedMesh loaded = load_mesh_warning(job.model, Verbosity{job.quiet});
   ms["load"] = clock.lap_ms();
   progress.stage("seeds");
   const SurfaceSeeds seeds =

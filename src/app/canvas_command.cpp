@@ -37,10 +37,6 @@ struct CanvasOptions {
   CommonOptions common;
 };
 
-nlohmann::json vec3_json(glm::vec3 v) {
-  return nlohmann::json::array({v.x, v.y, v.z});
-}
-
 std::string albedo_name(AlbedoSource source) {
   for (const auto& [name, value] : albedo_choices())
     if (value == source) return name;

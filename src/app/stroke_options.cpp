@@ -74,9 +74,7 @@ nlohmann::json stroke_options_json(const StrokeOptions& o) {
 
 LoadedMesh load_command_model(const std::string& path, const Verbosity& verbosity, StageTimer& timer) {
   timer.begin("load");
-  LoadedMesh loaded = load_mesh(path);
-  if (!loaded.report.had_colors) warn(verbosity, missing_colors_warning(path));
-  for (const std::string& warning : loaded.report.warnings) warn(verbosity, path + ": " + warning);
+  LoadedMesh loaded = load_mesh_warning(path, verbosity);
   timer.end();
   return loaded;
 }

@@ -1,12 +1,18 @@
 // JSON reports (report.json) and a stopwatch for the per-stage timings they carry.
 #pragma once
 
+#include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <filesystem>
 
 namespace relievo {
+
+/// A vector as the JSON array [x, y, z].
+inline nlohmann::json vec3_json(glm::vec3 v) {
+  return nlohmann::json::array({v.x, v.y, v.z});
+}
 
 /// Writes pretty-printed JSON atomically. Throws IoError.
 void write_json(const std::filesystem::path& path, const nlohmann::json& value);

@@ -33,15 +33,9 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-json vec3_json(glm::vec3 v) {
-  return {v.x, v.y, v.z};
-}
-
 LoadedMesh load_model(const fs::path& path, const Verbosity& verbosity, StageTimer& timer) {
   timer.begin("load");
-  LoadedMesh loaded = load_mesh(path);
-  if (!loaded.report.had_colors) warn(verbosity, missing_colors_warning(path));
-  for (const std::string& warning : loaded.report.warnings) warn(verbosity, path.string() + ": " + warning);
+  LoadedMesh loaded = load_mesh_warning(path, verbosity);
   timer.end();
   return loaded;
 }

@@ -74,4 +74,11 @@ std::string missing_colors_warning(const std::filesystem::path& path) {
   return path.string() + ": no vertex colours; detail is 0.5 everywhere (paint it with `relievo paint`)";
 }
 
+LoadedMesh load_mesh_warning(const std::filesystem::path& path, const Verbosity& verbosity) {
+  LoadedMesh loaded = load_mesh(path);
+  if (!loaded.report.had_colors) warn(verbosity, missing_colors_warning(path));
+  for (const std::string& warning : loaded.report.warnings) warn(verbosity, path.string() + ": " + warning);
+  return loaded;
+}
+
 }  // namespace relievo

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/progress.h"
 #include "mesh/mesh.h"
 
 namespace relievo {
@@ -61,6 +62,11 @@ LoadedMesh load_mesh(const std::filesystem::path& path);
 
 /// The one-line warning a command prints when a model has no vertex colours (report.had_colors false).
 std::string missing_colors_warning(const std::filesystem::path& path);
+
+/// load_mesh, then every warning about the result printed through `verbosity` (core/progress.h): the
+/// missing vertex colours and each of the loader's warnings (e.g. a texture that could not be read), each
+/// naming the file.
+LoadedMesh load_mesh_warning(const std::filesystem::path& path, const Verbosity& verbosity);
 
 /// The report as the "load" object of the commands' report.json: format, vertices, faces, had_colors,
 /// had_normals, polygons_triangulated, polygons_concave, polygons_not_simple, faces_dropped,
