@@ -1,0 +1,41 @@
+// Sketch regions: parts of the picture drawn with their own pencil and stroke parameters (the paper's
+// §4: a portrait's face, hair, eyes, ... each with its own settings). A region is a simple polygon in
+// image pixels; where regions overlap, the one listed last wins; pixels outside every region belong to
+// the default region (the command's own settings). Read from a JSON file (read_regions) or placed by the
+// face template of a portrait (portrait.h).
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/image.h"
+
+namespace relievo {
+
+/// One region's polygon and drawing parameters.
+struct SketchRegion {
+  std::string name;                ///< for reports ("hair", "left-eye", ...); unique within a set
+  std::vector<glm::vec2> polygon;  ///< image pixels, x right, y down; >= 3 points, implicitly closed
+  std::string pencil = "HB";       ///< hardness 9H … H, F, HB, B … 8B
+  float cell_size = 24.0f;         ///< bottom grid cell, pixels, in [15, 36]
+  float density = 1.0f;            ///< multiplier of the strokes per cell, in [0, 10]
+  float k1 = 1.0f;                 ///< weight of the cell's mean intensity in its stroke count, in [0, 100]
+  float k2 = 1.0f;                 ///< weight of the cell's histogram entropy in its stroke count, in [0, 100]
+};
+
+/// Reads a regions file: {"regions": [{"name", "polygon": [[x, y], ...], "pencil", "cell_size",
+/// "density", "k1", "k2"}, ...]} (every field but polygon optional, defaults as above).
+/// @throws InputError (one line naming the file and the fault) for a missing or malformed file, a
+///         polygon with fewer than 3 points or non-finite coordinates, a polygon entirely outside the
+///         width × height image, an unknown pencil or a value out of its range.
+std::vector<SketchRegion> read_regions(const std::filesystem::path& path, int width, int height);
+
+/// The region of every pixel (index into `regions`, the last containing polygon by the even-odd rule at
+/// the pixel centre), -1 where none contains it.
+Image<int32_t> region_labels(const std::vector<SketchRegion>& regions, int width, int height);
+
+}  // namespace relievo
