@@ -12,6 +12,7 @@
 #include <future>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/commands.h"
@@ -172,6 +173,11 @@ void run_lineart(const LineartOptions& options) {
   const PrincipalCurvatures curvatures = curvature.get();
   const LineartResult art = render_lineart(loaded.mesh, run.canvas, params, options.seed, timer, &curvatures);
   const int width = art.drawing.width, height = art.drawing.height;
+  // The LIC and segment pictures are encoded on a second thread while the drawing is rasterised.
+  std::future<std::pair<std::vector<uint8_t>, std::vector<uint8_t>>> side_pictures =
+      std::async(std::launch::async, [&art] {
+        return std::pair{encode_png(grey8(art.lic)), encode_png(segments_image(art.segmentation))};
+      });
 
   timer.begin("raster");
   const Image<uint8_t> picture = grey8(rasterize_drawing(art.drawing));
@@ -199,14 +205,11 @@ void run_lineart(const LineartOptions& options) {
   StagedFolder folder(options.output);
   if (!plotter.empty()) write_file_atomic(folder.path() / "plotter.svg", plotter);
   write_file_atomic(folder.path() / "lineart.svg", svg);
-  // Two of the three pictures are encoded on a second thread while the rest is written.
-  std::future<void> pictures = std::async(std::launch::async, [&] {
-    write_png(folder.path() / "lic.png", grey8(art.lic));
-    write_png(folder.path() / "segments.png", segments_image(art.segmentation));
-  });
   write_png(folder.path() / "lineart.png", picture);
   write_json(folder.path() / "segments.json", segments_json(art.segmentation, width, height));
-  pictures.get();
+  const auto [lic_png, segments_png] = side_pictures.get();
+  write_file_atomic(folder.path() / "lic.png", lic_png);
+  write_file_atomic(folder.path() / "segments.png", segments_png);
   EngravingFiles engraved;
   if (options.relief)
     engraved = write_engraving(folder.path(), std::move(ridges.meshes), {width, height}, engraving, timer);

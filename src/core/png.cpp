@@ -85,6 +85,9 @@ uint8_t to_unorm8(float value) {
 
 Rgb8 to_rgb8(glm::vec3 value) { return {to_unorm8(value.r), to_unorm8(value.g), to_unorm8(value.b)}; }
 
+std::vector<uint8_t> encode_png(const Image<uint8_t>& grey) {
+  return encode_8bit(grey.pixels.data(), grey.width, grey.height, 1);
+}
 std::vector<uint8_t> encode_png(const Image<Rgb8>& rgb) { return encode_8bit(rgb.pixels.data(), rgb.width, rgb.height, 3); }
 std::vector<uint8_t> encode_png(const Image<Rgba8>& rgba) {
   return encode_8bit(rgba.pixels.data(), rgba.width, rgba.height, 4);

@@ -19,7 +19,8 @@ void write_png(const std::filesystem::path& path, const Image<Rgba8>& rgba);
 /// 16-bit greyscale PNG (e.g. height maps); values are written big-endian as PNG requires.
 void write_png16(const std::filesystem::path& path, const Image<uint16_t>& grey);
 
-/// Encodes to PNG bytes in memory (for embedding in glTF).
+/// Encodes to PNG bytes in memory (for embedding in glTF, or to encode while other work runs).
+std::vector<uint8_t> encode_png(const Image<uint8_t>& grey);
 std::vector<uint8_t> encode_png(const Image<Rgb8>& rgb);
 std::vector<uint8_t> encode_png(const Image<Rgba8>& rgba);
 std::vector<uint8_t> encode_png16(const Image<uint16_t>& grey);

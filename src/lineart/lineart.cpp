@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <string>
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "core/report.h"
 #include "lineart/direction_field.h"
 #include "lineart/silhouette_lines.h"
 
@@ -99,6 +101,38 @@ void build_fishbones(const Fields& fields, const FishboneParams& fish, float min
   });
 }
 
+// The silhouette strokes and the LIC image of a result, each timed.
+void silhouettes_and_lic(const EnhancedFrameBuffer& fb, const Fields& fields, const LineartParams& params,
+                         uint64_t seed, LineartResult* result, double* silhouette_ms, double* lic_ms) {
+  const float width = float(fb.width);
+  Stopwatch clock;
+  SilhouetteStrokeParams silhouette;
+  silhouette.width = params.silhouette_width * width;
+  if (silhouette.width > 0.0f)
+    result->silhouettes = silhouette_strokes(zero_contours(contour_field(fb)), silhouette, seed);
+  *silhouette_ms = clock.lap_ms();
+  LicParams lic;
+  lic.length = std::clamp(params.lic_length * width, 1.0f, 256.0f);
+  result->lic = line_integral_convolution(fields.max_direction, fb.object_id, seed, lic);
+  *lic_ms = clock.lap_ms();
+}
+
+// Every region's hatches and cross hatches from its fishbone and the shade, in bit-reversed rib order.
+void tone_map_regions(const Fields& fields, const FishboneParams& fish, const LineartParams& params,
+                      LineartResult* result) {
+  ToneParams tone;
+  tone.width = fish.spacing;
+  tone.c_min = params.c_min;
+  tone.c_max = params.c_max;
+  tone.cross_hatches = params.cross_hatches && params.c_min > 0.0f;
+  tone.cross_every = std::max(1, int(std::lround(1.0f / params.edge_length)));
+  result->strokes.resize(result->fishbones.size());
+  parallel_for(result->fishbones.size(), 0, [&](size_t r) {
+    result->strokes[r] = tone_map(result->fishbones[r], fields.shade, tone,
+                                  bit_reversed_order(result->fishbones[r].ribs.size()));
+  });
+}
+
 }  // namespace
 
 void validate(const LineartParams& p) {
@@ -134,16 +168,12 @@ LineartResult render_lineart(const Mesh& model, const CanvasResult& canvas, cons
 
   LineartResult result;
   result.counts.fallback_vertices = curvatures.fallback_vertices;
-  timer.begin("silhouettes");
-  SilhouetteStrokeParams silhouette;
-  silhouette.width = params.silhouette_width * float(width);
-  if (silhouette.width > 0.0f)
-    result.silhouettes = silhouette_strokes(zero_contours(contour_field(fb)), silhouette, seed);
-
-  timer.begin("lic");
-  LicParams lic;
-  lic.length = std::clamp(params.lic_length * float(width), 1.0f, 256.0f);
-  result.lic = line_integral_convolution(fields.max_direction, fb.object_id, seed, lic);
+  // The silhouettes and the LIC image read only the frame buffer and the fields: they are computed on a
+  // second thread beside the segmentation and the fishbones (the future waits for them on every exit).
+  double silhouette_ms = 0.0, lic_ms = 0.0;
+  std::future<void> side = std::async(std::launch::async, [&] {
+    silhouettes_and_lic(fb, fields, params, seed, &result, &silhouette_ms, &lic_ms);
+  });
 
   timer.begin("segments");
   if (params.segments) {
@@ -180,17 +210,12 @@ LineartResult render_lineart(const Mesh& model, const CanvasResult& canvas, cons
   if (!params.segments) keep_seeds_inside(fb, &result.segmentation);
 
   timer.begin("tone");
-  ToneParams tone;
-  tone.width = fish.spacing;
-  tone.c_min = params.c_min;
-  tone.c_max = params.c_max;
-  tone.cross_hatches = params.cross_hatches && params.c_min > 0.0f;
-  tone.cross_every = std::max(1, int(std::lround(1.0f / params.edge_length)));
-  result.strokes.resize(regions);
-  parallel_for(regions, 0, [&](size_t r) {
-    result.strokes[r] = tone_map(result.fishbones[r], fields.shade, tone,
-                                 bit_reversed_order(result.fishbones[r].ribs.size()));
-  });
+  tone_map_regions(fields, fish, params, &result);
+
+  timer.begin("silhouettes_lic_wait");
+  side.get();
+  timer.add("silhouettes", silhouette_ms);  // beside the segmentation: not part of the total
+  timer.add("lic", lic_ms);
 
   result.drawing.width = width;
   result.drawing.height = canvas.canvas.height;
