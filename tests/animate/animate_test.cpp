@@ -1,6 +1,6 @@
 // An orbit of Spot, 12 frames 2° apart at 384²: strokes keep their ids while their seeds stay visible,
-// move with the projected surface, and consecutive frames change less than frames of independent
-// `generate` runs at the same cameras.
+// move with the projected surface, and consecutive frames change little more than the same paint glued to
+// the surface would, far less than frames of independent `generate` runs at the same cameras.
 #include "animate/animate.h"
 
 #include <gtest/gtest.h>
@@ -44,16 +44,20 @@ double mean_consecutive_difference(const std::vector<Image<Rgb8>>& frames) {
   return sum / double(frames.size() - 1);
 }
 
-// The mean absolute difference between frame b and frame a warped by the surface's motion: each pixel of
-// b the model covers is carried back to the surface through b's canvas depth and projected into a; pixels
-// that land outside a or on surface a hides are left out. What remains is the change a viewer sees on
-// the surface itself, beyond its motion.
-double motion_compensated_difference(const Image<Rgb8>& a, const Camera& camera_a, const Canvas& canvas_a,
-                                     const Image<Rgb8>& b, const Camera& camera_b, const Canvas& canvas_b) {
+// Frame a carried along by the surface's motion into camera b: each pixel of b the model covers is
+// carried back to the surface through b's canvas depth, projected into a and sampled there (bilinear, so
+// the warp's sub-pixel position counts). Pixels that land outside a or on surface a hides are marked
+// invalid and keep b's value. What a viewer would see if frame a's paint were glued to the surface.
+struct Warped {
+  Image<Rgb8> image;
+  Image<uint8_t> valid;  ///< 1 where the pixel came from a
+};
+
+Warped warp_to(const Image<Rgb8>& a, const Camera& camera_a, const Canvas& canvas_a, const Image<Rgb8>& b,
+               const Camera& camera_b, const Canvas& canvas_b) {
+  Warped out{b, Image<uint8_t>(b.width, b.height, 0)};
   const glm::mat4 to_world = glm::inverse(camera_b.view());
   const float tan_half = std::tan(0.5f * glm::radians(camera_b.fov_y_degrees));
-  double sum = 0.0;
-  size_t count = 0;
   for (int y = 0; y < b.height; ++y)
     for (int x = 0; x < b.width; ++x) {
       if (!canvas_b.covered(x, y)) continue;
@@ -65,7 +69,6 @@ double motion_compensated_difference(const Image<Rgb8>& a, const Camera& camera_
       const int u = int(p.x), v = int(p.y);
       if (!(p.x >= 0.0f && p.y >= 0.0f && u < a.width && v < a.height) || !canvas_a.covered(u, v)) continue;
       if (std::abs(canvas_a.depth(u, v) - p.z) > 0.02f * p.z) continue;
-      // Bilinear in a, so the warp's sub-pixel position counts.
       const float fx = std::clamp(p.x - 0.5f, 0.0f, float(a.width - 1)),
                   fy = std::clamp(p.y - 0.5f, 0.0f, float(a.height - 1));
       const int x0 = int(fx), y0 = int(fy), x1 = std::min(x0 + 1, a.width - 1),
@@ -74,10 +77,25 @@ double motion_compensated_difference(const Image<Rgb8>& a, const Camera& camera_
       for (int c = 0; c < 3; ++c) {
         const float top = (1 - tx) * float(a(x0, y0)[c]) + tx * float(a(x1, y0)[c]);
         const float bottom = (1 - tx) * float(a(x0, y1)[c]) + tx * float(a(x1, y1)[c]);
-        sum += std::abs((1 - ty) * top + ty * bottom - float(b(x, y)[c]));
+        out.image(x, y)[c] = uint8_t(std::clamp(std::lround((1 - ty) * top + ty * bottom), 0l, 255l));
       }
-      count += 3;
+      out.valid(x, y) = 1;
     }
+  return out;
+}
+
+// The mean absolute difference between frame b and frame a warped by the surface's motion, over the
+// pixels the warp reaches: the change a viewer sees on the surface itself, beyond its motion.
+double motion_compensated_difference(const Image<Rgb8>& a, const Camera& camera_a, const Canvas& canvas_a,
+                                     const Image<Rgb8>& b, const Camera& camera_b, const Canvas& canvas_b) {
+  const Warped warped = warp_to(a, camera_a, canvas_a, b, camera_b, canvas_b);
+  double sum = 0.0;
+  size_t count = 0;
+  for (size_t k = 0; k < b.pixels.size(); ++k) {
+    if (!warped.valid.pixels[k]) continue;
+    for (int c = 0; c < 3; ++c) sum += std::abs(int(warped.image.pixels[k][c]) - int(b.pixels[k][c]));
+    count += 3;
+  }
   return count ? sum / double(count) : 0.0;
 }
 
@@ -146,26 +164,42 @@ TEST_F(SpotOrbit, StrokesFollowTheProjectedSurface) {
   EXPECT_LE(median, 0.5);
 }
 
-TEST_F(SpotOrbit, FlickersLessThanIndependentRuns) {
+// The consecutive difference of the previews against two references at the same cameras: independent
+// `generate` runs (strokes re-sampled every frame: the flicker to remove) and the floor no animation
+// whose paint stays on the surface can go below, frame k's own preview glued to the surface and carried
+// into frame k+1's camera (only b's newly uncovered pixels differ from a warp). At 2° steps at 384² the
+// oil paint's bristle ridges (about 2 px apart) move 2–6 px a frame, so even the glued paint differs from
+// frame to frame by about 0.8 of the independent runs; the strokes must take most of the rest away.
+TEST_F(SpotOrbit, FlickersLittleMoreThanPaintGluedToTheSurface) {
   std::vector<Image<Rgb8>> animated, independent;
+  std::vector<Canvas> canvases;
   const AnimateParams params = orbit_params();
   for (const AnimationFrame& frame : *frames_) {
     animated.push_back(frame.preview);
     GenerateParams job = params.job;
     job.canvas.camera = frame.camera;
-    const PipelineResult run = run_pipeline(*model_, job);
+    const PipelineResult run = run_pipeline(*model_, job, {.keep_canvas = true});
     independent.push_back(relit_preview(run.maps, job));
+    canvases.push_back(run.canvas.canvas);
     ASSERT_EQ(independent.back().width, frame.preview.width);
   }
+  double glued = 0.0;
+  for (int k = 0; k + 1 < kFrames; ++k) {
+    const AnimationFrame &a = (*frames_)[size_t(k)], &b = (*frames_)[size_t(k + 1)];
+    glued += mean_absolute_difference(
+        a.preview, warp_to(a.preview, a.camera, canvases[size_t(k)], b.preview, b.camera, canvases[size_t(k + 1)])
+                       .image);
+  }
+  glued /= double(kFrames - 1);
   const double ours = mean_consecutive_difference(animated);
   const double theirs = mean_consecutive_difference(independent);
-  std::printf("mean |consecutive difference|: animate %.3f, independent generate %.3f (ratio %.3f)\n", ours,
-              theirs, ours / theirs);
-  EXPECT_GT(ours, 0.0);  // the camera moves
-  // Surface strokes change less than re-sampled ones. (Not by 0.6: the relief's stroke-width ridges and
-  // tool marks move 2-6 px a frame at 2° steps, which decorrelates them at the pixel scale the measure
-  // reads; the ratio is 0.88 here and falls with the step, 0.64 at 0.5°.)
-  EXPECT_LE(ours, 0.95 * theirs);
+  std::printf("mean |consecutive difference|: animate %.3f, independent generate %.3f (ratio %.3f), "
+              "glued to the surface %.3f (ratio %.3f)\n",
+              ours, theirs, ours / theirs, glued, glued / theirs);
+  EXPECT_GT(glued, 0.0);  // the camera moves
+  EXPECT_LT(glued, theirs);
+  // Of the change beyond the surface's motion (independent − glued), the strokes keep at least half away.
+  EXPECT_LE(ours - glued, 0.5 * (theirs - glued));
 }
 
 TEST_F(SpotOrbit, TheSurfaceChangesLittleBeyondItsMotion) {
