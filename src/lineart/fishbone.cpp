@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "lineart/direction_field.h"
+#include "lineart/filler_ribs.h"
 
 namespace relievo {
 
@@ -229,6 +230,10 @@ Fishbone build_fishbone(const Image<glm::vec2>& max_field, const Image<glm::vec2
                                        fish.backbone[size_t(l)], h, domain, extend);
     }
   }
+  FillerParams filler;
+  filler.spacing = params.spacing;
+  filler.depth = params.filler_depth;
+  fish.fillers = filler_ribs(fish.ribs, domain, filler);
   return fish;
 }
 

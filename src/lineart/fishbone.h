@@ -84,14 +84,15 @@ struct FishboneParams {
   float backbone_turn_degrees = 75.0f;  ///< a backbone ends where it has turned this far from its seed's
                                         ///< direction (a spiralling backbone fans its ribs out)
   int min_backbone_samples = 5;         ///< shorter backbones give no fishbone
-  float rib_turn_degrees =
-      110.0f;  ///< the same for key-ribs, from their first edge        ///< per streamline side
+  float rib_turn_degrees = 110.0f;  ///< the same for key-ribs, from their first edge
+  int filler_depth = 3;             ///< levels of filler ribs where neighbouring ribs diverge (0: none)
 };
 
 struct Fishbone {
   std::vector<glm::vec2> backbone;  ///< samples at constant arc length (spacing)
   std::vector<int> key_samples;     ///< indices into backbone of the key-ribs, increasing
   std::vector<Rib> ribs;            ///< one per backbone sample, in backbone order
+  std::vector<Rib> fillers;         ///< filler ribs in the gaps where ribs diverge (filler_ribs.h)
 };
 
 /// The backbone samples from a seed (traced along `min_field`).
@@ -100,7 +101,8 @@ std::vector<glm::vec2> trace_backbone(const Image<glm::vec2>& min_field, const T
 
 /// The fishbone of one region: backbone from `seed`, key-ribs at the backbone samples nearest to
 /// `key_seeds` (automatic ones every key_rib_every samples when empty; both ends always), blended ribs
-/// in between. Empty when the backbone has fewer than min_backbone_samples samples.
+/// in between, and filler ribs where neighbouring ribs diverge. Empty when the backbone has fewer than
+/// min_backbone_samples samples.
 Fishbone build_fishbone(const Image<glm::vec2>& max_field, const Image<glm::vec2>& min_field,
                         const TraceDomain& domain, glm::vec2 seed, const std::vector<glm::vec2>& key_seeds,
                         const FishboneParams& params);

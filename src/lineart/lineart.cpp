@@ -64,21 +64,25 @@ FishboneParams fishbone_params(const LineartParams& params, int width) {
   return p;
 }
 
-// The pixels of each region within `radius` of one of its own ribs.
-// Marks the pixels of each region from `first` on that lie within `radius` of one of its own ribs.
+// Marks the pixels of each region from `first` on that lie within `radius` of one of its own ribs or
+// filler ribs.
 void mark_reached(const std::vector<Fishbone>& fishbones, size_t first, const Image<int32_t>& labels,
                   float radius, Image<uint8_t>* reached) {
   const int r = int(std::ceil(radius));
-  for (size_t id = first; id < fishbones.size(); ++id)
-    for (const Rib& rib : fishbones[id].ribs)
-      for (glm::vec2 p : rib.polyline()) {
-        const int cx = int(std::floor(p.x)), cy = int(std::floor(p.y));
-        for (int y = cy - r; y <= cy + r; ++y)
-          for (int x = cx - r; x <= cx + r; ++x)
-            if (labels.contains(x, y) && labels(x, y) == int32_t(id) &&
-                glm::length(glm::vec2(float(x) + 0.5f, float(y) + 0.5f) - p) <= radius)
-              (*reached)(x, y) = 1;
-      }
+  auto mark = [&](const Rib& rib, int32_t id) {
+    for (glm::vec2 p : rib.polyline()) {
+      const int cx = int(std::floor(p.x)), cy = int(std::floor(p.y));
+      for (int y = cy - r; y <= cy + r; ++y)
+        for (int x = cx - r; x <= cx + r; ++x)
+          if (labels.contains(x, y) && labels(x, y) == id &&
+              glm::length(glm::vec2(float(x) + 0.5f, float(y) + 0.5f) - p) <= radius)
+            (*reached)(x, y) = 1;
+    }
+  };
+  for (size_t id = first; id < fishbones.size(); ++id) {
+    for (const Rib& rib : fishbones[id].ribs) mark(rib, int32_t(id));
+    for (const Rib& rib : fishbones[id].fillers) mark(rib, int32_t(id));
+  }
 }
 
 // Fishbones for regions [first, end) of the segmentation; automatic key-rib seeds are recorded.
@@ -232,6 +236,7 @@ LineartResult render_lineart(const Mesh& model, const CanvasResult& canvas, cons
   counts.regions = regions;
   for (size_t r = 0; r < regions; ++r) {
     counts.ribs += result.fishbones[r].ribs.size();
+    counts.filler_ribs += result.fishbones[r].fillers.size();
     counts.key_ribs += result.fishbones[r].key_samples.size();
     counts.hatches += result.strokes[r].cores.size();
     counts.cross_hatches += result.strokes[r].cross.size();
@@ -257,6 +262,7 @@ std::vector<PaintedStroke> painted_strokes(const LineartResult& art) {
 nlohmann::json lineart_counts_json(const LineartCounts& c) {
   return {{"regions", c.regions},
           {"ribs", c.ribs},
+          {"filler_ribs", c.filler_ribs},
           {"key_ribs", c.key_ribs},
           {"hatches", c.hatches},
           {"cross_hatches", c.cross_hatches},

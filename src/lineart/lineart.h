@@ -50,6 +50,7 @@ struct LineartParams {
 
 struct LineartCounts {
   size_t regions = 0, ribs = 0, key_ribs = 0, hatches = 0, cross_hatches = 0, silhouettes = 0;
+  size_t filler_ribs = 0;  ///< ribs started in the gaps where neighbouring ribs diverge (filler_ribs.h)
   double hatch_length = 0.0, cross_length = 0.0, silhouette_length = 0.0;  ///< ink centreline, pixels
   size_t fallback_vertices = 0;  ///< vertices whose curvature could not be fitted
 };

@@ -59,11 +59,10 @@ void cross_column(const Fishbone& fish, int k, const Image<float>& shade, const 
 HatchStrokes tone_map(const Fishbone& fish, const Image<float>& shade, const ToneParams& params,
                       const std::vector<size_t>& order) {
   HatchStrokes strokes;
-  for (size_t index : order) {
-    const Rib& rib = fish.ribs[index];
+  auto hatch = [&](const Rib& rib) {
     StrokePath band, core;
     band.points = rib.polyline();
-    if (band.points.size() < 2) continue;
+    if (band.points.size() < 2) return;
     band.widths.assign(band.points.size(), params.width);
     core.points = band.points;
     for (glm::vec2 p : core.points) {
@@ -72,7 +71,10 @@ HatchStrokes tone_map(const Fishbone& fish, const Image<float>& shade, const Ton
     }
     strokes.bands.push_back(std::move(band));
     strokes.cores.push_back(std::move(core));
-  }
+  };
+  for (size_t index : order) hatch(fish.ribs[index]);
+  // The fillers after the ribs they lie between, in their own bit-reversed order.
+  for (size_t index : bit_reversed_order(fish.fillers.size())) hatch(fish.fillers[index]);
   if (params.cross_hatches && !fish.ribs.empty()) {
     int reach = 0;
     for (const Rib& rib : fish.ribs)

@@ -41,7 +41,8 @@ struct HatchStrokes {
 };
 
 /// Tone-maps a fishbone against `shade` (grey in [0, 1], sampled bilinearly at every rib vertex).
-/// @param order  drawing order of the ribs (e.g. bit_reversed_order(ribs.size()))
+/// @param order  drawing order of the ribs (e.g. bit_reversed_order(ribs.size())); the filler ribs follow
+///               them, in their own bit-reversed order
 HatchStrokes tone_map(const Fishbone& fishbone, const Image<float>& shade, const ToneParams& params,
                       const std::vector<size_t>& order);
 

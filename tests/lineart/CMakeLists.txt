@@ -1,6 +1,6 @@
 # Tests of stage 'lineart' (and of the shared vector drawing it writes).
 relievo_add_test(relievo_lineart_test
-  SOURCES fishbone_test.cpp segmentation_test.cpp segment_edit_test.cpp plotter_test.cpp ridges_test.cpp
+  SOURCES fishbone_test.cpp filler_ribs_test.cpp segmentation_test.cpp segment_edit_test.cpp plotter_test.cpp ridges_test.cpp
   DEPENDS relievo_lineart relievo_vector relievo_compose relievo_canvas)
 
 # The `relievo lineart` command, run as a program.
