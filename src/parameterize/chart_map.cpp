@@ -16,11 +16,47 @@ namespace {
 
 double chart_area(const ChartGraph& chart) { return std::accumulate(chart.areas.begin(), chart.areas.end(), 0.0); }
 
-ChartMap corner_map(const ChartGraph& chart, const std::vector<glm::dvec2>& uv, ChartMethod method) {
+void move_to_origin(std::span<std::array<glm::dvec2, 3>> corner_uv) {
+  glm::dvec2 low(std::numeric_limits<double>::infinity());
+  for (const auto& uv : corner_uv)
+    for (const glm::dvec2& p : uv) low = glm::min(low, p);
+  for (auto& uv : corner_uv)
+    for (glm::dvec2& p : uv) p -= low;
+}
+
+// Turns the chart's uv so that `up`, projected into each face and carried into uv by the face's linear
+// map, points along +v on (area-weighted) average. Left as is where that average vanishes (a chart
+// facing `up`, or `up` zero).
+void align_chart_uv(const ChartGraph& chart, std::span<std::array<glm::dvec2, 3>> corner_uv, const glm::dvec3& up) {
+  glm::dvec2 sum(0.0);
+  for (size_t f = 0; f < chart.face_count(); ++f) {
+    const glm::uvec3 t = chart.triangles[f];
+    const glm::dvec3 e1 = chart.positions[t.y] - chart.positions[t.x], e2 = chart.positions[t.z] - chart.positions[t.x];
+    // up's tangential part as a e1 + b e2 (normal equations of the face's 2 × 2 Gram matrix).
+    const double g11 = glm::dot(e1, e1), g12 = glm::dot(e1, e2), g22 = glm::dot(e2, e2);
+    const double det = g11 * g22 - g12 * g12;
+    if (!(det > 0.0)) continue;
+    const double r1 = glm::dot(up, e1), r2 = glm::dot(up, e2);
+    const double a = (g22 * r1 - g12 * r2) / det, b = (g11 * r2 - g12 * r1) / det;
+    const auto& q = corner_uv[f];
+    sum += chart.areas[f] * (a * (q[1] - q[0]) + b * (q[2] - q[0]));
+  }
+  const double length = glm::length(sum);
+  if (!(length > 1e-9 * chart_area(chart) * glm::length(up))) return;
+  // The rotation taking sum's direction to +v: (x, y) → (s_y x − s_x y, s_x x + s_y y) / |s|.
+  const glm::dvec2 d = sum / length;
+  for (auto& uv : corner_uv)
+    for (glm::dvec2& p : uv) p = {d.y * p.x - d.x * p.y, d.x * p.x + d.y * p.y};
+  move_to_origin(corner_uv);
+}
+
+ChartMap corner_map(const ChartGraph& chart, const std::vector<glm::dvec2>& uv, ChartMethod method,
+                    const ParameterizeParams& params) {
   ChartMap map{chart.faces, {}, method};
   map.corner_uv.reserve(chart.face_count());
   for (const glm::uvec3& t : chart.triangles) map.corner_uv.push_back({uv[t.x], uv[t.y], uv[t.z]});
   normalize_chart_uv(map.corner_uv, chart_area(chart));
+  align_chart_uv(chart, map.corner_uv, glm::dvec3(params.up));
   return map;
 }
 
@@ -60,23 +96,23 @@ bool acceptable(const ChartGraph& chart, const ChartMap& map, const Parameterize
 
 void map_into(const ChartGraph& chart, const ParameterizeParams& params, uint32_t* splits, std::vector<ChartMap>* out) {
   if (chart.face_count() == 1) {
-    out->push_back(corner_map(chart, planar_projection(chart), ChartMethod::planar));
+    out->push_back(corner_map(chart, planar_projection(chart), ChartMethod::planar, params));
     return;
   }
   if (is_disk(chart)) {
     std::string error;
     const auto uv = lscm_chart(chart.positions, chart.triangles, &error);
     if (uv && finite(*uv)) {
-      ChartMap map = corner_map(chart, *uv, ChartMethod::lscm);
+      ChartMap map = corner_map(chart, *uv, ChartMethod::lscm, params);
       if (acceptable(chart, map, params)) return out->push_back(std::move(map));
     } else {
-      ChartMap map = corner_map(chart, planar_projection(chart), ChartMethod::planar);
+      ChartMap map = corner_map(chart, planar_projection(chart), ChartMethod::planar, params);
       if (acceptable(chart, map, params)) return out->push_back(std::move(map));
     }
   }
   ++*splits;
   const uint32_t budget = uint32_t((chart.face_count() + 1) / 2);
-  const auto parts = grow_charts(chart, params.max_normal_angle, budget);
+  const auto parts = grow_charts(chart, {params.max_normal_angle, budget, std::min(budget, params.min_chart_faces)});
   for (const ChartGraph& part : subgraphs(chart, parts)) map_into(part, params, splits, out);
 }
 
@@ -97,14 +133,9 @@ void normalize_chart_uv(std::span<std::array<glm::dvec2, 3>> corner_uv, double a
   }
   const double mirror = signed_sum < 0.0 ? -1.0 : 1.0;
   const double scale = abs_sum > 0.0 && area_3d > 0.0 ? std::sqrt(area_3d / abs_sum) : 1.0;
-  glm::dvec2 low(std::numeric_limits<double>::infinity());
   for (auto& uv : corner_uv)
-    for (glm::dvec2& p : uv) {
-      p = {mirror * scale * p.x, scale * p.y};
-      low = glm::min(low, p);
-    }
-  for (auto& uv : corner_uv)
-    for (glm::dvec2& p : uv) p -= low;
+    for (glm::dvec2& p : uv) p = {mirror * scale * p.x, scale * p.y};
+  move_to_origin(corner_uv);
 }
 
 std::vector<ChartMap> map_chart(const ChartGraph& chart, const ParameterizeParams& params, uint32_t* splits) {

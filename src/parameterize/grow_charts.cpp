@@ -1,24 +1,48 @@
 #include "parameterize/grow_charts.h"
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <numbers>
 
 #include "mesh/manifold.h"
+#include "mesh/vertex_adjacency.h"
 
 namespace relievo::parameterize_detail {
 
 namespace {
 
-// Growing state shared by the charts of one partition.
+// Growing state of one partition.
 struct Growth {
   const ChartGraph& graph;
-  std::vector<int32_t> face_chart;      // −1 = not taken yet
-  std::vector<int32_t> vertex_stamp;    // the last chart that used the vertex
+  VertexCorners at;                     // the corners at each vertex
+  std::vector<int32_t> face_chart;      // −1 = not taken
+  std::vector<glm::dvec3> normal_sums;  // per chart: Σ area · normal
+  std::vector<uint32_t> sizes;          // per chart: faces
+
+  bool vertex_in(uint32_t v, int32_t c) const {
+    for (uint32_t i = at.start[v]; i < at.start[v + 1]; ++i)
+      if (face_chart[at.corners[i] / 3] == c) return true;
+    return false;
+  }
+  bool in_cone(uint32_t f, int32_t c, double min_cos) const {
+    const double length = glm::length(normal_sums[size_t(c)]);
+    return length > 0.0 && glm::dot(graph.normals[f], normal_sums[size_t(c)]) >= min_cos * length;
+  }
+  void take(uint32_t f, int32_t c) {
+    face_chart[f] = c;
+    normal_sums[size_t(c)] += graph.areas[f] * graph.normals[f];
+    ++sizes[size_t(c)];
+  }
+  int32_t new_chart() {
+    normal_sums.push_back(glm::dvec3(0.0));
+    sizes.push_back(0);
+    return int32_t(sizes.size() - 1);
+  }
 };
 
-// Whether adding face f to chart c keeps it a disk: glued along one edge whose opposite vertex is new,
-// or along two edges (which then meet at a boundary vertex of the chart and become interior there).
+// Whether adding face f to chart c keeps it a disk: glued along one edge whose opposite vertex is new to
+// the chart, or along two edges (which meet at a boundary vertex of the chart, interior afterwards).
 bool keeps_disk(const Growth& g, uint32_t f, int32_t c) {
   int shared = 0, shared_side = -1;
   for (int k = 0; k < 3; ++k) {
@@ -27,48 +51,74 @@ bool keeps_disk(const Growth& g, uint32_t f, int32_t c) {
   }
   if (shared == 2) return true;
   if (shared != 1) return false;  // 0: not adjacent; 3: it would close the chart into a sphere
-  const uint32_t opposite = g.graph.triangles[f][(shared_side + 2) % 3];
-  return g.vertex_stamp[opposite] != c;
+  return !g.vertex_in(g.graph.triangles[f][(shared_side + 2) % 3], c);
 }
 
-void take(Growth* g, uint32_t f, int32_t c, std::vector<uint32_t>* chart, glm::dvec3* normal_sum) {
-  g->face_chart[f] = c;
-  for (int k = 0; k < 3; ++k) g->vertex_stamp[g->graph.triangles[f][k]] = c;
-  chart->push_back(f);
-  *normal_sum += g->graph.areas[f] * g->graph.normals[f];
+void push_free_neighbors(const Growth& g, uint32_t f, std::deque<uint32_t>* queue) {
+  for (const int32_t n : g.graph.neighbors[f])
+    if (n >= 0 && g.face_chart[n] < 0) queue->push_back(uint32_t(n));
 }
 
-std::vector<uint32_t> grow_one(Growth* g, uint32_t seed, int32_t c, double min_cos, uint32_t max_faces) {
-  std::vector<uint32_t> chart;
-  glm::dvec3 normal_sum(0.0);
-  take(g, seed, c, &chart, &normal_sum);
+void grow_one(Growth* g, uint32_t seed, double min_cos, uint32_t max_faces) {
+  const int32_t c = g->new_chart();
+  g->take(seed, c);
   std::deque<uint32_t> queue;
-  const auto push_neighbors = [&](uint32_t f) {
-    for (const int32_t n : g->graph.neighbors[f])
-      if (n >= 0 && g->face_chart[n] < 0) queue.push_back(uint32_t(n));
-  };
-  push_neighbors(seed);
-  while (!queue.empty() && chart.size() < max_faces) {
+  push_free_neighbors(*g, seed, &queue);
+  while (!queue.empty() && g->sizes[size_t(c)] < max_faces) {
+    const uint32_t f = queue.front();
+    queue.pop_front();
+    if (g->face_chart[f] >= 0 || !g->in_cone(f, c, min_cos) || !keeps_disk(*g, f, c)) continue;
+    g->take(f, c);
+    push_free_neighbors(*g, f, &queue);
+  }
+}
+
+// Frees the faces of the charts below min_faces and lets neighbouring charts take them, breadth first
+// from the charts' borders; each face goes to the adjacent chart whose mean normal it is closest to.
+void dissolve_small_charts(Growth* g, const GrowthLimits& limits, double min_cos) {
+  const uint32_t max_faces = limits.max_faces + limits.max_faces / 2;
+  std::vector<bool> small(g->sizes.size());
+  for (size_t c = 0; c < small.size(); ++c) small[c] = g->sizes[c] < limits.min_faces;
+  for (int32_t& c : g->face_chart)
+    if (c >= 0 && small[size_t(c)]) --g->sizes[size_t(c)], c = -1;
+  std::deque<uint32_t> queue;
+  for (uint32_t f = 0; f < g->graph.face_count(); ++f)
+    if (g->face_chart[f] < 0) queue.push_back(f);
+  while (!queue.empty()) {
     const uint32_t f = queue.front();
     queue.pop_front();
     if (g->face_chart[f] >= 0) continue;
-    const double length = glm::length(normal_sum);
-    const bool in_cone = length > 0.0 && glm::dot(g->graph.normals[f], normal_sum) >= min_cos * length;
-    if (!in_cone || !keeps_disk(*g, f, c)) continue;
-    take(g, f, c, &chart, &normal_sum);
-    push_neighbors(f);
+    int32_t best = -1;
+    double best_dot = -2.0;
+    for (const int32_t n : g->graph.neighbors[f]) {
+      const int32_t c = n >= 0 ? g->face_chart[n] : -1;
+      if (c < 0 || g->sizes[size_t(c)] >= max_faces || !g->in_cone(f, c, min_cos) || !keeps_disk(*g, f, c)) continue;
+      const double d = glm::dot(g->graph.normals[f], glm::normalize(g->normal_sums[size_t(c)]));
+      if (d > best_dot || (d == best_dot && c < best)) best = c, best_dot = d;
+    }
+    if (best < 0) continue;
+    g->take(f, best);
+    push_free_neighbors(*g, f, &queue);
   }
-  return chart;
 }
 
 }  // namespace
 
-std::vector<std::vector<uint32_t>> grow_charts(const ChartGraph& graph, double max_normal_angle, uint32_t max_faces) {
-  Growth g{graph, std::vector<int32_t>(graph.face_count(), -1), std::vector<int32_t>(graph.positions.size(), -1)};
-  const double min_cos = std::cos(max_normal_angle * std::numbers::pi / 180.0);
-  std::vector<std::vector<uint32_t>> charts;
+std::vector<std::vector<uint32_t>> grow_charts(const ChartGraph& graph, const GrowthLimits& limits) {
+  Growth g{graph, vertex_corners(graph.positions.size(), graph.triangles), std::vector<int32_t>(graph.face_count(), -1), {}, {}};
+  const double to_radians = std::numbers::pi / 180.0;
+  const double min_cos = std::cos(limits.max_normal_angle * to_radians);
   for (uint32_t seed = 0; seed < graph.face_count(); ++seed)
-    if (g.face_chart[seed] < 0) charts.push_back(grow_one(&g, seed, int32_t(charts.size()), min_cos, max_faces));
+    if (g.face_chart[seed] < 0) grow_one(&g, seed, min_cos, limits.max_faces);
+  if (limits.min_faces > 1) {
+    dissolve_small_charts(&g, limits, std::cos(std::min(90.0, 1.5 * limits.max_normal_angle) * to_radians));
+    for (uint32_t seed = 0; seed < graph.face_count(); ++seed)
+      if (g.face_chart[seed] < 0) grow_one(&g, seed, min_cos, limits.max_faces);
+  }
+  // Charts in the order grown, the dissolved (now empty) ones left out; faces ascending.
+  std::vector<std::vector<uint32_t>> charts(g.sizes.size());
+  for (uint32_t f = 0; f < graph.face_count(); ++f) charts[size_t(g.face_chart[f])].push_back(f);
+  std::erase_if(charts, [](const std::vector<uint32_t>& chart) { return chart.empty(); });
   return charts;
 }
 

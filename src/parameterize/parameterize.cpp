@@ -65,7 +65,7 @@ Parameterization compute_parameterization(const Mesh& mesh, const ParameterizePa
   std::vector<uint32_t> degenerate;
   const ChartGraph graph = mesh_chart_graph(mesh, params.feature_angle, &degenerate);
   const std::vector<ChartGraph> charts =
-      subgraphs(graph, grow_charts(graph, params.max_normal_angle, params.max_chart_faces));
+      subgraphs(graph, grow_charts(graph, {params.max_normal_angle, params.max_chart_faces, params.min_chart_faces}));
   std::vector<std::vector<ChartMap>> maps(charts.size());
   std::vector<uint32_t> splits(charts.size(), 0);
   parallel_for(charts.size(), params.threads, [&](size_t c) { maps[c] = map_chart(charts[c], params, &splits[c]); });

@@ -71,6 +71,9 @@ struct ParameterizeParams {
   /// area-weighted mean normal: the flatter the charts, the lower the distortion and the more seams.
   double max_normal_angle = 60.0;
   uint32_t max_chart_faces = 20000;  ///< face budget of one chart (≥ 1)
+  /// Charts smaller than this are dissolved into their neighbours where the disk rule and a cone half as
+  /// wide again allow (the leftovers of growing, often single faces, would each hatch their own way).
+  uint32_t min_chart_faces = 16;
   /// Edges whose dihedral angle exceeds this (degrees) are seams, so creases bound charts (180 = none).
   double feature_angle = 60.0;
   /// A chart's map is accepted when at most this share of its triangles is flipped; else it is split (or
@@ -83,6 +86,10 @@ struct ParameterizeParams {
   /// Texture coordinates are refused when more than this share of the (3D non-degenerate) triangles has
   /// zero uv area.
   double max_zero_uv_share = 0.05;
+  /// Computed charts are turned in uv so that this model direction (its part along the surface) runs
+  /// along +v on average over the chart: iso-v lines then run across it (horizontal for the default
+  /// +y up) and iso-u lines along it, alike on neighbouring charts. Zero: as the map leaves them.
+  glm::vec3 up{0.0f, 1.0f, 0.0f};
   int texcoord_set = 0;              ///< parameterize: which Mesh::corner_texcoords set to try first
   bool use_texcoords = true;         ///< parameterize: false = always compute
   unsigned threads = 0;              ///< chart solves in parallel (0 = core/parallel.h's default)
