@@ -63,6 +63,23 @@ TEST(ModelParameterization, Teapot) { expect_good_atlas(kModels / "teapot.obj");
 
 TEST(ModelParameterization, Spot) { expect_good_atlas(kModels / "spot.obj"); }
 
+TEST(ModelParameterization, PaintedSpotPlyHasNoTexcoordsAndIsComputed) {
+  const Mesh spot = load_mesh(kModels / "spot.ply").mesh;
+  std::string warning;
+  const Parameterization p = parameterize(spot, {}, &warning);
+  EXPECT_EQ(warning, "model has no TEXCOORD_0; computing a parameterisation");
+  test::expect_complete_disk_charts(spot, p);
+  EXPECT_EQ(p.report.flipped_faces, 0u);
+}
+
+TEST(ModelParameterization, TexturedSpotsUseTheirIslands) {
+  for (const char* name : {"spot.obj", "spot_painted.obj"}) {
+    const Mesh spot = load_mesh(kModels / "spot-textured" / name).mesh;
+    std::string warning;
+    EXPECT_TRUE(parameterize(spot, {}, &warning).report.from_texcoords) << name << ": " << warning;
+  }
+}
+
 TEST(ModelParameterization, SameBytesTwice) {
   const Mesh teapot = load_mesh(kModels / "teapot.obj").mesh;
   const Parameterization a = compute_parameterization(teapot), b = compute_parameterization(teapot);
