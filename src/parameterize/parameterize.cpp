@@ -28,6 +28,8 @@ void check_params(const ParameterizeParams& params) {
     throw InputError("parameterize: max_flipped_share and max_zero_uv_share must lie in [0, 1]");
   if (!in(params.max_area_distortion, 1.0, std::numeric_limits<double>::max()))
     throw InputError("parameterize: max_area_distortion " + std::to_string(params.max_area_distortion) + " is below 1");
+  if (!std::isfinite(params.up.x) || !std::isfinite(params.up.y) || !std::isfinite(params.up.z))
+    throw InputError("parameterize: the up direction must be finite");
 }
 
 // A zero-area triangle's uv: its corners along its longest side, so it keeps its length (no area to match).

@@ -26,7 +26,7 @@ namespace relievo {
 enum class ChartMethod : uint8_t {
   texcoords,  ///< a uv island of the model's texture coordinates
   lscm,       ///< CGAL's least-squares conformal map (free boundary, two pinned boundary vertices)
-  planar,     ///< projection onto the chart's area-weighted mean plane (LSCM failed or folded)
+  planar,     ///< projection onto the chart's area-weighted mean plane (a single face, or a failed solve)
   degenerate  ///< one zero-area triangle (or one that repeats a vertex): its projection, no area to match
 };
 
@@ -47,7 +47,7 @@ struct ParameterizationReport {
   bool from_texcoords = false;          ///< true: the model's texture coordinates; false: computed
   uint32_t lscm_charts = 0;             ///< charts mapped by LSCM
   uint32_t planar_charts = 0;           ///< charts that fell back to a planar projection
-  uint32_t charts_split = 0;            ///< charts cut again because they were no disk or their map folded
+  uint32_t charts_split = 0;            ///< cuts of charts that were no disk, folded or distorted areas too much
   uint32_t faces_left_out = 0;          ///< zero-area triangles, each a one-face `degenerate` chart
   uint32_t flipped_faces = 0;           ///< sum of the charts' flips
   double mean_angle_distortion = 0.0;   ///< degrees, over every corner
@@ -84,7 +84,7 @@ struct ParameterizeParams {
   /// shrink their far ends, which would crowd the hatching there.
   double max_area_distortion = 1.5;
   /// Texture coordinates are refused when more than this share of the (3D non-degenerate) triangles has
-  /// zero uv area.
+  /// zero uv area (a uv height below 1e-4 of the triangle's longest uv side).
   double max_zero_uv_share = 0.05;
   /// Computed charts are turned in uv so that this model direction (its part along the surface) runs
   /// along +v on average over the chart: iso-v lines then run across it (horizontal for the default
@@ -96,9 +96,10 @@ struct ParameterizeParams {
 };
 
 /// The model's own texture coordinates of set `set` as a parameterisation: charts are the uv islands
-/// (corners at the same welded position with bit-identical uv are joined, as are a triangle's corners),
-/// each scaled to its 3D area and moved to start at (0, 0); the report's distortions compare them with
-/// the surface.
+/// (corners of one object at the same welded position with bit-identical uv are joined, as are a
+/// triangle's corners), each scaled to its 3D area, mirrored in u when clockwise and moved to start at
+/// (0, 0), but not turned: their iso-lines are the model's own. The report's distortions compare them
+/// with the surface.
 /// @param set      index into mesh.corner_texcoords (TEXCOORD_<set>)
 /// @param why_not  when not null and the result is empty: one line why, e.g. "model has no TEXCOORD_0",
 ///                 "TEXCOORD_0 has 12 non-finite coordinates", "TEXCOORD_0 is degenerate (37% zero-area
@@ -113,12 +114,14 @@ std::optional<Parameterization> texcoord_parameterization(const Mesh& mesh, int 
 /// while the normal cone and the face budget allow, never across a feature edge and never touching
 /// themselves, each checked (manifold, Euler characteristic 1, one boundary loop) and split when it is no
 /// disk. Each chart is mapped by CGAL's LSCM (in parallel; the result does not depend on the thread
-/// count); a chart whose solve fails, folds or distorts areas beyond max_area_distortion is split, and a
-/// single face is projected.
+/// count). A chart whose solve fails is projected onto its mean plane instead; a map that folds (beyond
+/// max_flipped_share) or distorts areas beyond max_area_distortion is split and its parts mapped again;
+/// a single face is its own projection. Computed charts are then turned by `up`.
 /// Postconditions: every face has a chart and finite uvs; same input and params give the same bytes.
 /// @pre  triangle indices < #V, positions finite
 /// @throws InputError when params are out of range (max_normal_angle outside (0, 90], max_chart_faces 0,
-///         a share outside [0, 1], feature_angle outside [0, 180], max_area_distortion below 1)
+///         a share outside [0, 1], feature_angle outside [0, 180], max_area_distortion below 1 or NaN,
+///         a non-finite `up`)
 Parameterization compute_parameterization(const Mesh& mesh, const ParameterizeParams& params = {});
 
 /// The one entry point: texcoord_parameterization(mesh, params.texcoord_set) when usable (and

@@ -59,11 +59,12 @@ uint32_t find(std::vector<uint32_t>& parent, uint32_t x) {
   return x;
 }
 
-// Island of every face: a face's corners are joined, and corners at one welded position with the same uv.
+// Island of every face: a face's corners are joined, and corners of one object at one welded position
+// with the same uv.
 std::vector<uint32_t> uv_islands(const Mesh& mesh, const CornerUv& uv, uint32_t* count) {
   const std::vector<uint32_t> group = vertex_adjacency(mesh.positions, mesh.triangles).group;
   struct Key {
-    uint32_t group, u, v, corner;
+    uint32_t object, group, u, v, corner;
   };
   const auto bits = [](float x) {
     uint32_t b;
@@ -74,14 +75,15 @@ std::vector<uint32_t> uv_islands(const Mesh& mesh, const CornerUv& uv, uint32_t*
   std::vector<Key> keys;
   keys.reserve(3 * uv.size());
   for (uint32_t f = 0; f < uv.size(); ++f)
-    for (uint32_t k = 0; k < 3; ++k) keys.push_back({group[mesh.triangles[f][k]], bits(uv[f][k].x), bits(uv[f][k].y), 3 * f + k});
+    for (uint32_t k = 0; k < 3; ++k) keys.push_back({mesh.object_of(f), group[mesh.triangles[f][k]], bits(uv[f][k].x), bits(uv[f][k].y), 3 * f + k});
   std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
-    return std::tie(a.group, a.u, a.v, a.corner) < std::tie(b.group, b.u, b.v, b.corner);
+    return std::tie(a.object, a.group, a.u, a.v, a.corner) < std::tie(b.object, b.group, b.u, b.v, b.corner);
   });
   std::vector<uint32_t> parent(uv.size());
   std::iota(parent.begin(), parent.end(), 0u);
   for (size_t i = 1; i < keys.size(); ++i)
-    if (keys[i].group == keys[i - 1].group && keys[i].u == keys[i - 1].u && keys[i].v == keys[i - 1].v) {
+    if (std::tie(keys[i].object, keys[i].group, keys[i].u, keys[i].v) ==
+        std::tie(keys[i - 1].object, keys[i - 1].group, keys[i - 1].u, keys[i - 1].v)) {
       const uint32_t a = find(parent, keys[i].corner / 3), b = find(parent, keys[i - 1].corner / 3);
       if (a != b) parent[std::max(a, b)] = std::min(a, b);
     }

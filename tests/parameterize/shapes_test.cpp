@@ -206,6 +206,9 @@ TEST(ComputeParameterization, RefusesParamsOutOfRange) {
   params = {};
   params.max_area_distortion = 0.5;
   EXPECT_THROW(parameterize(plane, params), InputError);
+  params = {};
+  params.up.y = INFINITY;
+  EXPECT_THROW(parameterize(plane, params), InputError);
 }
 
 }  // namespace
