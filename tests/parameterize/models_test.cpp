@@ -59,6 +59,17 @@ TEST(ModelParameterization, Suzanne) {
   expect_good_atlas(path);
 }
 
+TEST(ModelParameterization, BoxFacesAreItsCharts) {
+  // The glTF sample box: its 90° creases are feature edges, so its six sides are six flat charts.
+  const auto path = shared("BoxVertexColors.gltf");
+  SKIP_WITHOUT(path);
+  const Mesh box = load_mesh(path).mesh;
+  const Parameterization p = parameterize(box);
+  test::expect_complete_disk_charts(box, p);
+  EXPECT_EQ(p.chart_count, 6u);
+  EXPECT_LT(p.report.max_angle_distortion, 1e-3);
+}
+
 TEST(ModelParameterization, Teapot) { expect_good_atlas(kModels / "teapot.obj"); }
 
 TEST(ModelParameterization, Spot) { expect_good_atlas(kModels / "spot.obj"); }
