@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "canvas/appearance.h"
+#include "canvas/normal_map.h"
 #include "canvas/contour_field.h"
 #include "canvas/distance_transform.h"
 #include "canvas/raster.h"
@@ -147,6 +148,11 @@ bool uses_materials(const Mesh& mesh, const CanvasParams& params) {
          has_appearance(mesh);
 }
 
+// True when the rasterizer records each pixel's face: for the appearance pass or the normal maps.
+bool records_faces(const Mesh& mesh, const CanvasParams& params) {
+  return uses_materials(mesh, params) || has_normal_maps(mesh);
+}
+
 }  // namespace
 
 CanvasResult render_canvas(const Mesh& mesh, const CanvasParams& params) {
@@ -192,9 +198,10 @@ void CanvasRenderer::draw_triangles(const Mesh& mesh, const CanvasParams& params
   const bool use_vertex_color = params.albedo_source == AlbedoSource::vertex;
   const glm::vec3 base_color = glm::clamp(params.base_color, 0.0f, 1.0f);
   const bool principal = params.principal_directions != nullptr;
-  // Meshes with materials also record each pixel's face, for the appearance pass.
-  if (uses_materials(mesh, params)) face_id_.reset(w, h, -1);
-  int32_t* out_face = uses_materials(mesh, params) ? face_id_.pixels.data() : nullptr;
+  // Meshes with materials also record each pixel's face, for the appearance pass and the normal maps.
+  const bool faces = records_faces(mesh, params);
+  if (faces) face_id_.reset(w, h, -1);
+  int32_t* out_face = faces ? face_id_.pixels.data() : nullptr;
   int32_t* out_object = canvas->object_id.pixels.data();
   glm::vec3 *out_normal = canvas->normal.pixels.data(), *out_albedo = canvas->albedo.pixels.data();
   float* out_detail = canvas->detail.pixels.data();
@@ -274,6 +281,11 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
     appearance.factors = params.albedo_source == AlbedoSource::automatic;
     resolve_appearance(mesh, clip_, face_id_, appearance, &canvas.albedo);
     report.appearance_ms = appearance_clock.lap_ms();
+  }
+  if (has_normal_maps(mesh)) {
+    Stopwatch normal_clock;
+    apply_normal_maps(mesh, view, clip_, face_id_, &canvas.normal);
+    report.appearance_ms += normal_clock.lap_ms();
   }
   report.covered_pixels = resolve_pixels(camera, camera_projection, params, &canvas);
   if (report.covered_pixels == 0)

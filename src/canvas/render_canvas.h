@@ -57,7 +57,8 @@ struct CanvasReport {
   size_t triangles_culled = 0;   ///< back faces skipped
   size_t triangles_clipped = 0;  ///< triangles entirely outside the view volume or degenerate on screen
   double raster_ms = 0.0;        ///< transform, visibility pass, attribute resolve and silhouettes
-  double appearance_ms = 0.0;    ///< of raster_ms: materials and texture sampling into the albedo
+  double appearance_ms = 0.0;    ///< of raster_ms: materials and texture sampling into the albedo, and the
+                                 ///< normal maps bending the normals
   double distance_ms = 0.0;      ///< distance transform, gradient and tangent
 };
 
@@ -101,7 +102,7 @@ class CanvasRenderer {
 
   std::vector<glm::vec4> clip_;
   std::vector<Vertex> vertices_;
-  Image<int32_t> face_id_;  ///< per-pixel face index, for the appearance pass of meshes with materials
+  Image<int32_t> face_id_;  ///< per-pixel face index, for the appearance pass and the normal maps
   ScreenTileOrder order_;
 };
 

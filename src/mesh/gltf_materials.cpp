@@ -6,6 +6,9 @@
 #include <tiny_gltf.h>
 
 #include <algorithm>
+#include <cmath>
+#include <map>
+#include <utility>
 #include <sstream>
 #include <system_error>
 
@@ -51,27 +54,41 @@ bool number_array(const tinygltf::Value& object, const char* key, double out[2])
   return std::isfinite(out[0]) && std::isfinite(out[1]);
 }
 
-// The KHR_texture_transform of a textureInfo, if any; its texCoord override goes to *texcoord.
-void read_transform(const tinygltf::TextureInfo& info, MeshMaterial* material) {
+// The KHR_texture_transform of a textureInfo (or normalTextureInfo), if any; its texCoord override goes
+// to *texcoord.
+template <class Info>
+void read_transform(const Info& info, TextureTransform* transform, int* texcoord) {
   const auto it = info.extensions.find("KHR_texture_transform");
   if (it == info.extensions.end() || !it->second.IsObject()) return;
   const tinygltf::Value& t = it->second;
   double pair[2];
-  if (number_array(t, "offset", pair)) material->transform.offset = {float(pair[0]), float(pair[1])};
-  if (number_array(t, "scale", pair)) material->transform.scale = {float(pair[0]), float(pair[1])};
+  if (number_array(t, "offset", pair)) transform->offset = {float(pair[0]), float(pair[1])};
+  if (number_array(t, "scale", pair)) transform->scale = {float(pair[0]), float(pair[1])};
   if (t.Has("rotation") && t.Get("rotation").IsNumber()) {
     const double r = t.Get("rotation").GetNumberAsDouble();
-    if (std::isfinite(r)) material->transform.rotation = float(r);
+    if (std::isfinite(r)) transform->rotation = float(r);
   }
-  if (t.Has("texCoord") && t.Get("texCoord").IsInt()) material->texcoord = std::max(0, t.Get("texCoord").GetNumberAsInt());
+  if (t.Has("texCoord") && t.Get("texCoord").IsInt()) *texcoord = std::max(0, t.Get("texCoord").GetNumberAsInt());
 }
 
-// The texture-coordinate set a material's base colour reads.
-int texcoord_of(const tinygltf::Material& m) {
-  MeshMaterial material;
-  material.texcoord = std::max(0, m.pbrMetallicRoughness.baseColorTexture.texCoord);
-  read_transform(m.pbrMetallicRoughness.baseColorTexture, &material);
-  return material.texcoord;
+// The texture-coordinate set a textureInfo reads.
+template <class Info>
+int texcoord_of(const Info& info) {
+  TextureTransform transform;
+  int texcoord = std::max(0, info.texCoord);
+  read_transform(info, &transform, &texcoord);
+  return texcoord;
+}
+
+// The wrap modes and filters of a texture's sampler (the defaults without one).
+void read_sampler(const tinygltf::Model& model, const tinygltf::Texture& texture, TextureWrap* wrap_s,
+                  TextureWrap* wrap_t, TextureFilter* mag, TextureFilter* min) {
+  if (texture.sampler < 0 || size_t(texture.sampler) >= model.samplers.size()) return;
+  const tinygltf::Sampler& sampler = model.samplers[size_t(texture.sampler)];
+  *wrap_s = wrap_mode(sampler.wrapS);
+  *wrap_t = wrap_mode(sampler.wrapT);
+  if (mag) *mag = filter_mode(sampler.magFilter);
+  if (min) *min = filter_mode(sampler.minFilter);
 }
 
 glm::vec4 base_color_factor(const std::vector<double>& factor) {
@@ -132,53 +149,70 @@ std::vector<uint8_t> GltfImages::image_bytes(const tinygltf::Model& model, int i
   return {};
 }
 
+int GltfImages::texture_of_image(const tinygltf::Model& model, int source, bool color, PolygonSoup* soup,
+                                 std::map<std::pair<int, bool>, int>* decoded_images) const {
+  const auto known = decoded_images->find({source, color});
+  if (known != decoded_images->end()) return known->second;
+  std::string problem;
+  const std::vector<uint8_t> bytes = image_bytes(model, source, &problem);
+  DecodedTexture decoded;
+  if (problem.empty()) decoded = decode_texture(bytes.data(), bytes.size());
+  if (problem.empty() && !decoded.ok()) problem = decoded.problem;
+  const tinygltf::Image& image = model.images[size_t(source)];
+  const std::string name = image.uri.empty() || image.uri.rfind("data:", 0) == 0
+                               ? "image " + std::to_string(source) + (image.name.empty() ? "" : " '" + image.name + "'")
+                               : image.uri;
+  int index = -1;
+  if (!problem.empty()) {
+    soup->warnings.push_back(name + ": " + problem + "; materials using it keep their colour factor");
+  } else {
+    index = int(soup->textures.size());
+    MeshTexture texture{name, std::move(decoded.image), {}};
+    texture.color = color;
+    soup->textures.push_back(std::move(texture));
+  }
+  (*decoded_images)[{source, color}] = index;
+  return index;
+}
+
+int GltfImages::texture_of(const tinygltf::Model& model, int index, bool color, const std::string& label,
+                           PolygonSoup* soup, std::map<std::pair<int, bool>, int>* decoded_images) const {
+  if (index < 0) return -1;
+  if (size_t(index) >= model.textures.size()) {
+    soup->warnings.push_back(label + " refers to missing texture " + std::to_string(index));
+    return -1;
+  }
+  const int source = model.textures[size_t(index)].source;
+  if (source < 0 || size_t(source) >= model.images.size()) {
+    soup->warnings.push_back(label + (color ? ": its base-colour texture has no image; using its colour factor"
+                                            : ": its normal texture has no image; left out"));
+    return -1;
+  }
+  return texture_of_image(model, source, color, soup, decoded_images);
+}
+
 void GltfImages::read_materials(const tinygltf::Model& model, PolygonSoup* soup) const {
-  std::vector<int> texture_of_image(model.images.size(), -2);  // -2: not tried yet, -1: failed
+  std::map<std::pair<int, bool>, int> decoded_images;  // (image, colour) → texture index, -1 = failed
   for (const tinygltf::Material& m : model.materials) {
     MeshMaterial material;
     material.name = m.name;
     material.base_color = base_color_factor(m.pbrMetallicRoughness.baseColorFactor);
     const tinygltf::TextureInfo& info = m.pbrMetallicRoughness.baseColorTexture;
-    material.texcoord = texcoord_of(m);
-    read_transform(info, &material);
+    material.texcoord = std::max(0, info.texCoord);
+    read_transform(info, &material.transform, &material.texcoord);
     const std::string label = "material '" + m.name + "'";
-    if (info.index >= 0 && size_t(info.index) < model.textures.size()) {
-      const tinygltf::Texture& texture = model.textures[size_t(info.index)];
-      if (texture.sampler >= 0 && size_t(texture.sampler) < model.samplers.size()) {
-        const tinygltf::Sampler& sampler = model.samplers[size_t(texture.sampler)];
-        material.wrap_s = wrap_mode(sampler.wrapS);
-        material.wrap_t = wrap_mode(sampler.wrapT);
-        material.mag_filter = filter_mode(sampler.magFilter);
-        material.min_filter = filter_mode(sampler.minFilter);
-      }
-      const int source = texture.source;
-      if (source < 0 || size_t(source) >= model.images.size()) {
-        soup->warnings.push_back(label + ": its base-colour texture has no image; using its colour factor");
-      } else {
-        if (texture_of_image[size_t(source)] == -2) {
-          std::string problem;
-          const std::vector<uint8_t> bytes = image_bytes(model, source, &problem);
-          DecodedTexture decoded;
-          if (problem.empty()) decoded = decode_texture(bytes.data(), bytes.size());
-          if (problem.empty() && !decoded.ok()) problem = decoded.problem;
-          const tinygltf::Image& image = model.images[size_t(source)];
-          const std::string name = image.uri.empty() || image.uri.rfind("data:", 0) == 0
-                                       ? "image " + std::to_string(source) +
-                                             (image.name.empty() ? "" : " '" + image.name + "'")
-                                       : image.uri;
-          if (!problem.empty()) {
-            soup->warnings.push_back(name + ": " + problem + "; materials using it keep their colour factor");
-            texture_of_image[size_t(source)] = -1;
-          } else {
-            texture_of_image[size_t(source)] = int(soup->textures.size());
-            soup->textures.push_back(MeshTexture{name, std::move(decoded.image), {}});
-          }
-        }
-        material.texture = texture_of_image[size_t(source)];
-      }
-    } else if (info.index >= 0) {
-      soup->warnings.push_back(label + " refers to missing texture " + std::to_string(info.index));
-    }
+    if (info.index >= 0 && size_t(info.index) < model.textures.size())
+      read_sampler(model, model.textures[size_t(info.index)], &material.wrap_s, &material.wrap_t,
+                   &material.mag_filter, &material.min_filter);
+    material.texture = texture_of(model, info.index, true, label, soup, &decoded_images);
+    const tinygltf::NormalTextureInfo& normal = m.normalTexture;
+    NormalMap& map = material.normal_map;
+    map.texcoord = std::max(0, normal.texCoord);
+    read_transform(normal, &map.transform, &map.texcoord);
+    if (std::isfinite(normal.scale)) map.scale = float(normal.scale);
+    if (normal.index >= 0 && size_t(normal.index) < model.textures.size())
+      read_sampler(model, model.textures[size_t(normal.index)], &map.wrap_s, &map.wrap_t, nullptr, nullptr);
+    map.texture = texture_of(model, normal.index, false, label, soup, &decoded_images);
     soup->materials.push_back(std::move(material));
   }
 }
@@ -199,8 +233,11 @@ std::string GltfImages::without_image_warnings(const std::string& warnings) {
 
 int gltf_texcoord_sets(const tinygltf::Model& model) {
   int sets = 0;
-  for (const tinygltf::Material& m : model.materials)
-    if (m.pbrMetallicRoughness.baseColorTexture.index >= 0) sets = std::max(sets, texcoord_of(m) + 1);
+  for (const tinygltf::Material& m : model.materials) {
+    if (m.pbrMetallicRoughness.baseColorTexture.index >= 0)
+      sets = std::max(sets, texcoord_of(m.pbrMetallicRoughness.baseColorTexture) + 1);
+    if (m.normalTexture.index >= 0) sets = std::max(sets, texcoord_of(m.normalTexture) + 1);
+  }
   return std::min(sets, 8);  // more sets than any exporter writes would only waste memory
 }
 

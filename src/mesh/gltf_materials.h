@@ -7,7 +7,9 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mesh/polygon_soup.h"
@@ -31,7 +33,8 @@ class GltfImages {
   /// Installs the image capture on the loader (instead of tinygltf's decoder).
   void attach(tinygltf::TinyGLTF* loader);
 
-  /// Reads the materials and decodes the images they use into soup->materials and soup->textures. An
+  /// Reads the materials (base colour and normal map) and decodes the images they use into
+  /// soup->materials and soup->textures (normal maps as data textures). An
   /// image that is missing, refused, unreadable, undecodable or too large becomes one warning in
   /// soup->warnings and its materials keep their factor.
   void read_materials(const tinygltf::Model& model, PolygonSoup* soup) const;
@@ -42,6 +45,12 @@ class GltfImages {
 
  private:
   static bool capture(void* self, int index, const unsigned char* bytes, int size);
+  // The soup's texture of glTF texture `index` (colour, or data for a normal map), decoded once per image
+  // and kind; -1 with a warning starting with `label` when it has no usable image, -1 for index -1.
+  int texture_of(const tinygltf::Model& model, int index, bool color, const std::string& label, PolygonSoup* soup,
+                 std::map<std::pair<int, bool>, int>* decoded_images) const;
+  int texture_of_image(const tinygltf::Model& model, int source, bool color, PolygonSoup* soup,
+                       std::map<std::pair<int, bool>, int>* decoded_images) const;
   std::vector<uint8_t> image_bytes(const tinygltf::Model& model, int index, std::string* problem) const;
 
   std::filesystem::path folder_;

@@ -26,6 +26,16 @@ struct TextureTransform {
   glm::vec2 scale{1.0f};   ///< applied first
 };
 
+/// A tangent-space normal map (glTF normalTexture): RGB = (n + 1) / 2 with +x along increasing u, +y
+/// toward decreasing v (up in the image) and +z along the surface normal; x and y scaled by `scale`.
+struct NormalMap {
+  int texture = -1;          ///< index into Mesh::textures (a data texture: MeshTexture::color false), -1 = none
+  int texcoord = 0;          ///< which texture-coordinate set it reads
+  float scale = 1.0f;        ///< glTF normalTexture.scale
+  TextureTransform transform;
+  TextureWrap wrap_s = TextureWrap::repeat, wrap_t = TextureWrap::repeat;
+};
+
 /// A surface material, reduced to the base colour: what the model looks like (its appearance).
 struct MeshMaterial {
   std::string name;
@@ -36,17 +46,21 @@ struct MeshMaterial {
   TextureWrap wrap_s = TextureWrap::repeat, wrap_t = TextureWrap::repeat;
   TextureFilter mag_filter = TextureFilter::linear;  ///< magnification
   TextureFilter min_filter = TextureFilter::linear;  ///< within a mip level when minifying
+  NormalMap normal_map{};                            ///< tangent-space normals on the surface (texture -1: none)
 };
 
 /// A decoded base-colour image.
 struct MeshTexture {
   std::string source;            ///< where it came from: the file path, or "image N" of a glTF for embedded ones
-  Image<glm::u8vec4> image;      ///< RGBA8 as stored (RGB sRGB-encoded, alpha linear), row 0 at v = 0
+  Image<glm::u8vec4> image;      ///< RGBA8 as stored (colour: RGB sRGB-encoded, alpha linear), row 0 at v = 0
   std::vector<Image<glm::u8vec4>> mips;  ///< levels 1, 2, … (halved each), built by build_mips; may be empty
   /// Levels 0, 1, … (image, then mips) decoded once to linear RGBA, so that sampling reads texels without
   /// an sRGB decode; built by build_mips with the mips; may be empty (a sampler then decodes its own).
   /// 16 bytes a texel: four times the size of image and mips together.
   std::vector<Image<glm::vec4>> linear_levels{};
+  /// True for colour (RGB sRGB-encoded, decoded and averaged in linear light); false for data such as a
+  /// normal map (every channel linear: value / 255).
+  bool color = true;
 };
 
 /// An indexed triangle mesh with per-vertex normals and linear RGBA vertex colours.

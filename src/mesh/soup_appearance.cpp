@@ -57,8 +57,11 @@ void SoupAppearance::finish(PolygonSoup* soup, Mesh* mesh) {
   mesh->face_materials = std::move(face_materials_);
   mesh->materials = std::move(soup->materials);
   mesh->textures = std::move(soup->textures);
-  for (MeshMaterial& material : mesh->materials)
-    if (material.texture >= int(mesh->textures.size()) || material.texture < -1) material.texture = -1;
+  const int textures = int(mesh->textures.size());
+  for (MeshMaterial& material : mesh->materials) {
+    if (material.texture >= textures || material.texture < -1) material.texture = -1;
+    if (material.normal_map.texture >= textures || material.normal_map.texture < -1) material.normal_map.texture = -1;
+  }
   for (int32_t& m : mesh->face_materials)
     if (m < -1 || m >= int32_t(mesh->materials.size())) m = -1;
   if (!mesh->materials.empty() && mesh->face_materials.empty() && !mesh->triangles.empty())

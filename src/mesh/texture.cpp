@@ -38,9 +38,21 @@ std::string size_text(int w, int h) {
   return std::to_string(w) + "x" + std::to_string(h);
 }
 
+// The linear value of a texel: colour RGB through the sRGB curve, data and alpha as value / 255.
+glm::vec4 linear_texel(const Texel& c, bool color) {
+  const SrgbTables& t = srgb_tables();
+  constexpr float k = 1.0f / 255.0f;
+  if (!color) return {float(c.r) * k, float(c.g) * k, float(c.b) * k, float(c.a) * k};
+  return {t.to_linear[c.r], t.to_linear[c.g], t.to_linear[c.b], float(c.a) * k};
+}
+
+uint8_t unorm8(float value) {
+  return uint8_t(std::lround(std::clamp(value, 0.0f, 1.0f) * 255.0f));
+}
+
 // One level of the chain: each texel averages the 2×2 box above it in linear light; an odd side's last
 // texel takes in the extra row or column so that every texel of the level above counts.
-Image<Texel> halve(const Image<Texel>& src) {
+Image<Texel> halve(const Image<Texel>& src, bool color) {
   const SrgbTables& t = srgb_tables();
   const int w = std::max(1, src.width / 2), h = std::max(1, src.height / 2);
   Image<Texel> dst(w, h);
@@ -54,45 +66,40 @@ Image<Texel> halve(const Image<Texel>& src) {
       int count = 0;
       for (int sy = y0; sy <= y1; ++sy)
         for (int sx = x0; sx <= x1; ++sx) {
-          const Texel& c = src(sx, sy);
-          sum += glm::vec4(t.to_linear[c.r], t.to_linear[c.g], t.to_linear[c.b], float(c.a) / 255.0f);
+          sum += linear_texel(src(sx, sy), color);
           ++count;
         }
       sum /= float(count);
-      dst(x, y) = Texel(t.encode(sum.r), t.encode(sum.g), t.encode(sum.b),
-                        uint8_t(std::lround(std::clamp(sum.a, 0.0f, 1.0f) * 255.0f)));
+      dst(x, y) = color ? Texel(t.encode(sum.r), t.encode(sum.g), t.encode(sum.b), unorm8(sum.a))
+                        : Texel(unorm8(sum.r), unorm8(sum.g), unorm8(sum.b), unorm8(sum.a));
     }
   }
   return dst;
 }
 
-std::vector<Image<Texel>> mip_chain(const Image<Texel>& base) {
+std::vector<Image<Texel>> mip_chain(const Image<Texel>& base, bool color) {
   std::vector<Image<Texel>> levels;
   const Image<Texel>* above = &base;
   while (above->width > 1 || above->height > 1) {
-    levels.push_back(halve(*above));
+    levels.push_back(halve(*above, color));
     above = &levels.back();
   }
   return levels;
 }
 
-glm::vec4 linear_texel(const Texel& c) {
-  const SrgbTables& t = srgb_tables();
-  return {t.to_linear[c.r], t.to_linear[c.g], t.to_linear[c.b], float(c.a) * (1.0f / 255.0f)};
-}
-
-Image<glm::vec4> linear_level(const Image<Texel>& level) {
+Image<glm::vec4> linear_level(const Image<Texel>& level, bool color) {
   Image<glm::vec4> linear(level.width, level.height);
-  std::transform(level.pixels.begin(), level.pixels.end(), linear.pixels.begin(), linear_texel);
+  std::transform(level.pixels.begin(), level.pixels.end(), linear.pixels.begin(),
+                 [color](const Texel& c) { return linear_texel(c, color); });
   return linear;
 }
 
-std::vector<Image<glm::vec4>> linear_levels_of(const Image<Texel>& base,
-                                               const std::vector<Image<Texel>>& mips) {
+std::vector<Image<glm::vec4>> linear_levels_of(const Image<Texel>& base, const std::vector<Image<Texel>>& mips,
+                                               bool color) {
   std::vector<Image<glm::vec4>> levels;
   levels.reserve(mips.size() + 1);
-  levels.push_back(linear_level(base));
-  for (const Image<Texel>& level : mips) levels.push_back(linear_level(level));
+  levels.push_back(linear_level(base, color));
+  for (const Image<Texel>& level : mips) levels.push_back(linear_level(level, color));
   return levels;
 }
 
@@ -174,14 +181,15 @@ void build_mips(MeshTexture* texture) {
   texture->mips.clear();
   texture->linear_levels.clear();
   if (texture->image.empty()) return;
-  texture->mips = mip_chain(texture->image);
-  texture->linear_levels = linear_levels_of(texture->image, texture->mips);
+  texture->mips = mip_chain(texture->image, texture->color);
+  texture->linear_levels = linear_levels_of(texture->image, texture->mips, texture->color);
 }
 
 std::vector<Image<glm::vec4>> linear_chain(const MeshTexture& texture) {
   if (texture.image.empty()) return {};
-  if (texture.mips.empty()) return linear_levels_of(texture.image, mip_chain(texture.image));
-  return linear_levels_of(texture.image, texture.mips);
+  if (texture.mips.empty())
+    return linear_levels_of(texture.image, mip_chain(texture.image, texture.color), texture.color);
+  return linear_levels_of(texture.image, texture.mips, texture.color);
 }
 
 }  // namespace relievo

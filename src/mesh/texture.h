@@ -43,10 +43,11 @@ DecodedTexture read_texture_file(const std::filesystem::path& folder, const std:
 /// Fills texture->mips with levels 1, 2, … down to 1×1: each texel the mean, in linear light, of the
 /// 2×2 texels above it (an odd side's last row or column joins its neighbour's box), re-encoded to sRGB;
 /// and texture->linear_levels with the image and those mips decoded to linear light, which is what the
-/// sampler reads.
+/// sampler reads. A data texture (color false, e.g. a normal map) is averaged and decoded as value / 255.
 void build_mips(MeshTexture* texture);
 
-/// Levels 0, 1, … of `texture` decoded to linear RGBA (RGB through srgb8_to_linear, alpha / 255): its
+/// Levels 0, 1, … of `texture` decoded to linear RGBA (colour RGB through srgb8_to_linear, data RGB and
+/// alpha / 255): its
 /// image, then its mips, or a chain built here when it has none. Empty for an empty image.
 std::vector<Image<glm::vec4>> linear_chain(const MeshTexture& texture);
 
