@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "lineart/segmentation.h"
+#include "vector/polygon_raster.h"
 
 namespace relievo {
 
@@ -43,22 +44,9 @@ Region read_region(const nlohmann::json& value, size_t index) {
 // Even-odd fill of a polygon at pixel centres into labels (covered pixels only).
 void fill_region(const std::vector<glm::vec2>& polygon, int32_t id, const Image<int32_t>& object_id,
                  Image<int32_t>* labels) {
-  std::vector<float> xs;
-  for (int y = 0; y < labels->height; ++y) {
-    const float yc = float(y) + 0.5f;
-    xs.clear();
-    for (size_t i = 0; i < polygon.size(); ++i) {
-      const glm::vec2 a = polygon[i], b = polygon[(i + 1) % polygon.size()];
-      if ((a.y <= yc) != (b.y <= yc)) xs.push_back(a.x + (yc - a.y) * (b.x - a.x) / (b.y - a.y));
-    }
-    std::sort(xs.begin(), xs.end());
-    for (size_t k = 0; k + 1 < xs.size(); k += 2) {
-      const int from = std::max(0, int(std::ceil(xs[k] - 0.5f)));
-      const int to = std::min(labels->width - 1, int(std::ceil(xs[k + 1] - 0.5f)) - 1);
-      for (int x = from; x <= to; ++x)
-        if (object_id(x, y) != kBackground) (*labels)(x, y) = id;
-    }
-  }
+  for (const PixelSpan& span : even_odd_spans(polygon, labels->width, labels->height))
+    for (int x = span.x_begin; x < span.x_end; ++x)
+      if (object_id(x, span.y) != kBackground) (*labels)(x, span.y) = id;
 }
 
 bool inside(const Image<int32_t>& labels, glm::vec2 p, int32_t id) {

@@ -86,6 +86,37 @@ void fill_polygon(const std::vector<glm::vec2>& polygon, float ink, Image<float>
   }
 }
 
+std::vector<PixelSpan> even_odd_spans(const std::vector<glm::vec2>& polygon, int width, int height) {
+  std::vector<PixelSpan> spans;
+  if (polygon.size() < 3 || width <= 0 || height <= 0) return spans;
+  float lo = INFINITY, hi = -INFINITY;
+  for (const glm::vec2 p : polygon) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return spans;
+    lo = std::min(lo, p.y);
+    hi = std::max(hi, p.y);
+  }
+  // Rows whose centres can meet the polygon: lo <= y + 0.5 < hi (clamped as floats: coordinates may be
+  // far outside the grid).
+  const float rows = float(height - 1);
+  const int y0 = int(std::clamp(std::floor(lo), 0.0f, rows)), y1 = int(std::clamp(std::ceil(hi), 0.0f, rows));
+  std::vector<float> xs;
+  for (int y = y0; y <= y1; ++y) {
+    const float yc = float(y) + 0.5f;
+    xs.clear();
+    for (size_t i = 0; i < polygon.size(); ++i) {
+      const glm::vec2 a = polygon[i], b = polygon[(i + 1) % polygon.size()];
+      if ((a.y <= yc) != (b.y <= yc)) xs.push_back(a.x + (yc - a.y) * (b.x - a.x) / (b.y - a.y));
+    }
+    std::sort(xs.begin(), xs.end());
+    for (size_t k = 0; k + 1 < xs.size(); k += 2) {
+      const int from = int(std::clamp(std::ceil(xs[k] - 0.5f), 0.0f, float(width)));
+      const int to = int(std::clamp(std::ceil(xs[k + 1] - 0.5f), 0.0f, float(width)));
+      if (from < to) spans.push_back({y, from, to});
+    }
+  }
+  return spans;
+}
+
 Image<float> rasterize_drawing(const Drawing& drawing) {
   Image<float> image(drawing.width, drawing.height, 1.0f);
   for (const DrawingGroup& group : drawing.groups)
