@@ -18,7 +18,7 @@ struct RegionStyle {
   float cell_size, density, k1, k2, reach;
 };
 constexpr RegionStyle kRest{"5B", 30.0f, 1.0f, 1.0f, 1.0f, 0.0f};
-constexpr RegionStyle kHair{"5B", 36.0f, 1.2f, 1.0f, 1.5f, 10.0f};
+constexpr RegionStyle kHair{"5B", 36.0f, 1.2f, 1.0f, 1.5f, 13.0f};
 constexpr RegionStyle kVisor{"HB", 24.0f, 1.0f, 1.0f, 1.0f, 4.0f};
 constexpr RegionStyle kEyebrow{"5B", 15.0f, 1.5f, 1.0f, 2.0f, 1.5f};
 constexpr RegionStyle kEye{"HB", 15.0f, 2.0f, 1.0f, 3.0f, 1.5f};
@@ -200,7 +200,7 @@ std::vector<SketchRegion> portrait_regions(const Image<float>& luminance, const 
   const float u =
       glm::distance(params.points.nose_tip, params.points.eyebrow_centre) / params.face.brow_to_nose;
   SnakeParams snake = params.snake;
-  snake.sigmas = {std::max(1.0f, 2.0f * u), std::max(1.0f, u), std::max(1.0f, 0.5f * u)};
+  snake.sigmas = {std::max(1.0f, 4.0f * u), std::max(1.0f, 2.0f * u), std::max(1.0f, u), std::max(1.0f, 0.5f * u)};
   snake.spacing = std::max(2.0f, 0.75f * u);
   for (SketchRegion& region : regions) {
     const float reach = style_of(region.name).reach;

@@ -77,8 +77,9 @@ struct PortraitParams {
   bool refine = true;          ///< move each border onto the picture's edges with the snake
   bool rest = true;            ///< include the ninth region, the rest (the whole picture, listed first);
                                ///< false leaves the pixels outside the face and hair to the default region
-  int points_per_region = 64;  ///< template polygon points per region before the snake resamples (≥ 8)
-  /// The snake's α, β, γ, κ and iterations; portrait_regions sets sigmas {2u, u, u/2} (at least 1 px),
+  int points_per_region = 64;  ///< points of each template ellipse, egg and crescent (below 8: 8; the nose's
+                               ///< keystone has its own 11) before the snake resamples
+  /// The snake's α, β, γ, κ and iterations; portrait_regions sets sigmas {4u, 2u, u, u/2} (at least 1 px),
   /// spacing max(2, 0.75 u) px and each region's own max_displacement (the table below) itself.
   SnakeParams snake;
 };
@@ -90,7 +91,7 @@ struct PortraitParams {
 /// finer cells, large areas with larger ones):
 ///   region     pencil cell  density k1 k2   snake reach (u)
 ///   rest       5B     30    1       1  1    (not refined)
-///   hair       5B     36    1.2     1  1.5  10
+///   hair       5B     36    1.2     1  1.5  13
 ///   visor      HB     24    1       1  1    4
 ///   eyebrows   5B     15    1.5     1  2    1.5
 ///   eyes       HB     15    2       1  3    1.5

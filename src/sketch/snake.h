@@ -6,15 +6,19 @@
 //   E = Σ_i  α |d_i − d⁰_i|² + β |c_i − c⁰_i|²  −  P(v_i),
 //   d_i = v_{i+1} − v_i (elasticity), c_i = v_{i+1} − 2 v_i + v_{i−1} (rigidity),
 //   P = |∇(G_σ ∗ L)| / m, the gradient magnitude of the Gaussian-smoothed luminance, m the largest |∇P|
-//   near the contour (so the image force ∇P has length ≤ 1 there and κ reads in px per iteration).
+//   within reach of the contour (its bounding box grown by max_displacement and 6σ), so the image force
+//   ∇P has length ≤ 1 there and κ reads in px per iteration. For σ ≥ 4 px the smoothing runs on a grid
+//   of ⌊σ/2⌋-px block means with σ scaled alike, so a wide σ on a large picture stays cheap.
 // d⁰, c⁰ are the starting contour's (rest_shape) or zero (KWT's original energy, whose elasticity shrinks
 // a closed contour even where the image has no edge). The internal term is A(v − v⁰) with A the cyclic
 // pentadiagonal matrix (β, −α − 4β, 2α + 6β, −α − 4β, β); each iteration solves the semi-implicit step
 //   (A + γ I) v^{t+1} = γ v^t + κ ∇P(v^t) + A v⁰
-// (A + γ I is symmetric positive definite: factored once per stage by Cholesky, then two triangular
-// solves per iteration and coordinate). The luminance is smoothed at each σ of `sigmas` in turn, coarse
-// to fine (KWT's scale-space continuation: a wide σ draws the contour in from afar, a narrow one settles
-// it on the edge); the contour is resampled between stages.
+// (A + γ I is symmetric positive definite: factored once per stage by Cholesky, keeping its envelope —
+// two sub-diagonals and the two last rows the cyclic corners fill — so the factor and the two triangular
+// solves per iteration and coordinate take O(n)). The luminance is smoothed at each σ of `sigmas` in turn,
+// coarse to fine (KWT's scale-space continuation: a wide σ draws the contour in from afar, a narrow one
+// settles it on the edge); between stages the points are re-spaced evenly where the image force has
+// bunched them (steps unequal by more than 1.5 : 1).
 #pragma once
 
 #include <glm/glm.hpp>

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <numbers>
 
 #include "core/error.h"
@@ -53,6 +54,8 @@ TEST(Snake, SettlesOnADiskEdgeFromOutsideAndInside) {
     ASSERT_GT(mean_edge_distance(initial), 8.0);
     const std::vector<glm::vec2> settled = refine_contour(image, initial);
     EXPECT_LT(mean_edge_distance(settled), 1.5) << "from radius " << start;
+    std::cout << "from radius " << start << ": mean distance to the edge " << mean_edge_distance(initial)
+              << " -> " << mean_edge_distance(settled) << " px\n";
     double worst = 0.0;
     for (const glm::vec2 p : settled)
       worst = std::max(worst, double(std::abs(glm::distance(p, kCentre) - kRadius)));
@@ -80,6 +83,16 @@ TEST(Snake, KeepsItsPlaceOnAFlatImage) {
   for (size_t i = 0; i < settled.size(); ++i)
     worst = std::max(worst, double(glm::distance(settled[i], resampled[i])));
   EXPECT_LT(worst, 0.05);
+
+  // So do the smallest contours, whose pentadiagonal bands wrap onto each other.
+  for (const int n : {4, 5, 6}) {
+    SnakeParams few = params;
+    few.min_points = few.max_points = n;
+    const std::vector<glm::vec2> start = resample_closed(initial, 0.0f, n, n);
+    const std::vector<glm::vec2> kept = refine_contour(flat, initial, few);
+    ASSERT_EQ(kept.size(), size_t(n));
+    for (int i = 0; i < n; ++i) EXPECT_LT(glm::distance(kept[size_t(i)], start[size_t(i)]), 0.05f) << n;
+  }
 
   // KWT's original internal energy has no rest shape: its elasticity shrinks the closed contour.
   SnakeParams original = params;
