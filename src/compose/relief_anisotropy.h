@@ -27,7 +27,4 @@ struct ReliefAnisotropy {
 ReliefAnisotropy relief_anisotropy(const Image<float>& height, const Image<glm::vec2>& direction,
                                    const Image<uint8_t>& painted, float sigma_px = 1.5f);
 
-/// A separable Gaussian blur of the field (σ in pixels, edges clamped).
-Image<float> gaussian_blur(const Image<float>& field, float sigma_px);
-
 }  // namespace relievo

@@ -134,7 +134,7 @@ glm::vec2 direction_at(const Image<glm::vec2>& field, glm::vec2 p, glm::vec2 pre
   return length > 1e-6f ? sum / length : glm::vec2(0.0f);
 }
 
-Image<float> gaussian_blur(const Image<float>& image, float sigma) {
+Image<float> box_gaussian_blur(const Image<float>& image, float sigma) {
   Image<float> result = image;
   if (!(sigma > 0.0f) || image.empty()) return result;
   // Normalised at the borders: the image and a ones image are blurred alike and divided.

@@ -23,8 +23,8 @@ Image<glm::vec2> filter_directions(const Image<glm::vec2>& directions, const Ima
 /// with `previous` (dot >= 0).
 glm::vec2 direction_at(const Image<glm::vec2>& field, glm::vec2 p, glm::vec2 previous);
 
-/// Separable Gaussian blur (three box passes per axis) of a scalar image (renormalised at the borders),
-/// standard deviation sigma pixels.
-Image<float> gaussian_blur(const Image<float>& image, float sigma);
+/// A Gaussian blur approximated by three box passes per axis, of a scalar image (renormalised at the
+/// borders), standard deviation sigma pixels; core/blur.h has the exact kernel.
+Image<float> box_gaussian_blur(const Image<float>& image, float sigma);
 
 }  // namespace relievo

@@ -41,7 +41,7 @@ Fields filtered_fields(const EnhancedFrameBuffer& fb, const LineartParams& param
   Fields f;
   f.max_direction = filter_directions(fb.max_direction, weight, fb.object_id, sigma, &f.coherence);
   f.min_direction = filter_directions(fb.min_direction, weight, fb.object_id, sigma);
-  f.shade = gaussian_blur(fb.shade, 1.0f);
+  f.shade = box_gaussian_blur(fb.shade, 1.0f);
   return f;
 }
 

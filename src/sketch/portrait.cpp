@@ -200,7 +200,8 @@ std::vector<SketchRegion> portrait_regions(const Image<float>& luminance, const 
   const float u =
       glm::distance(params.points.nose_tip, params.points.eyebrow_centre) / params.face.brow_to_nose;
   SnakeParams snake = params.snake;
-  snake.sigmas = {std::max(1.0f, 4.0f * u), std::max(1.0f, 2.0f * u), std::max(1.0f, u), std::max(1.0f, 0.5f * u)};
+  snake.sigmas = {std::max(1.0f, 4.0f * u), std::max(1.0f, 2.0f * u), std::max(1.0f, u),
+                  std::max(1.0f, 0.5f * u)};
   snake.spacing = std::max(2.0f, 0.75f * u);
   for (SketchRegion& region : regions) {
     const float reach = style_of(region.name).reach;

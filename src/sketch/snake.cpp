@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "compose/relief_anisotropy.h"
+#include "core/blur.h"
 #include "core/error.h"
 #include "relief/polygon.h"
 

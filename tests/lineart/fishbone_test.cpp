@@ -255,12 +255,12 @@ TEST(LineartToneMap, ALitSphereDrawnAndBlurredMatchesTheClampedTone) {
   CanvasResult canvas;
   const LineartResult art = draw(test::make_sphere(1.0f, 64, 128), 320, params, &canvas);
   const float spacing = params.spacing * 320.0f;
-  const Image<float> drawn = gaussian_blur(rasterize_drawing(art.drawing), spacing);
+  const Image<float> drawn = box_gaussian_blur(rasterize_drawing(art.drawing), spacing);
   Image<float> target(320, 320, 1.0f);
   for (size_t i = 0; i < target.pixels.size(); ++i)
     if (canvas.canvas.object_id.pixels[i] != kBackground)
       target.pixels[i] = std::clamp(canvas.canvas.shade.pixels[i].x, params.c_min, params.c_max);
-  target = gaussian_blur(target, spacing);
+  target = box_gaussian_blur(target, spacing);
   double error = 0.0;
   size_t count = 0;
   for (size_t i = 0; i < target.pixels.size(); ++i)
