@@ -88,8 +88,8 @@ std::optional<int> pencil_grade(const std::string& pencil) {
   return std::nullopt;
 }
 
-std::vector<SketchRegion> read_regions(const std::filesystem::path& path, int width, int height) {
-  const nlohmann::json doc = read_json(path);  // InputError naming the file: missing or malformed
+std::vector<SketchRegion> parse_regions(const nlohmann::json& doc, const std::string& source, int width,
+                                        int height) {
   std::vector<SketchRegion> regions;
   try {
     if (!doc.is_object() || !doc.contains("regions") || !doc["regions"].is_array())
@@ -101,9 +101,14 @@ std::vector<SketchRegion> read_regions(const std::filesystem::path& path, int wi
         throw InputError("region " + std::to_string(i) + " repeats the name \"" + regions.back().name + "\"");
     }
   } catch (const InputError& e) {
-    throw InputError(path.string(), e.what());
+    throw InputError(source, e.what());
   }
   return regions;
+}
+
+std::vector<SketchRegion> read_regions(const std::filesystem::path& path, int width, int height) {
+  // read_json: InputError naming the file when it is missing, unreadable or not JSON.
+  return parse_regions(read_json(path), path.string(), width, height);
 }
 
 Image<int32_t> region_labels(const std::vector<SketchRegion>& regions, int width, int height) {

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <glm/glm.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,6 +45,12 @@ std::optional<int> pencil_grade(const std::string& pencil);
 ///         a field of the wrong type, or two regions of the same name. Regions without a name are
 ///         called "region-N" (N their index), which must not clash either.
 std::vector<SketchRegion> read_regions(const std::filesystem::path& path, int width, int height);
+
+/// The regions of a parsed regions document, checked as read_regions does; messages start with
+/// "<source>: ".
+/// @throws InputError for any fault of the document.
+std::vector<SketchRegion> parse_regions(const nlohmann::json& doc, const std::string& source, int width,
+                                        int height);
 
 /// The region of every pixel (index into `regions`, the last containing polygon by the even-odd rule at
 /// the pixel centre), -1 where none contains it.

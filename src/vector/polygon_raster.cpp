@@ -105,7 +105,9 @@ std::vector<PixelSpan> even_odd_spans(const std::vector<glm::vec2>& polygon, int
     xs.clear();
     for (size_t i = 0; i < polygon.size(); ++i) {
       const glm::vec2 a = polygon[i], b = polygon[(i + 1) % polygon.size()];
-      if ((a.y <= yc) != (b.y <= yc)) xs.push_back(a.x + (yc - a.y) * (b.x - a.x) / (b.y - a.y));
+      if ((a.y <= yc) == (b.y <= yc)) continue;
+      const float x = a.x + (yc - a.y) * (b.x - a.x) / (b.y - a.y);
+      xs.push_back(std::isnan(x) ? a.x : x);  // NaN only where float overflows (|coordinates| ~ 1e19+)
     }
     std::sort(xs.begin(), xs.end());
     for (size_t k = 0; k + 1 < xs.size(); k += 2) {

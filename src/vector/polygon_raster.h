@@ -26,6 +26,7 @@ struct PixelSpan {
 /// closed, any orientation, may intersect itself) by the even-odd rule, as disjoint runs ordered by row,
 /// then by x. A centre exactly on a left edge is inside, on a right edge outside. Parts outside the grid
 /// are clipped; a polygon of fewer than 3 points, or one with a non-finite coordinate, covers nothing.
+/// Float arithmetic: coordinates beyond about ±1e18 px give some run, not an exact one.
 std::vector<PixelSpan> even_odd_spans(const std::vector<glm::vec2>& polygon, int width, int height);
 
 /// The drawing on white paper: drawing.width × drawing.height grey values in [0, 1] (0 = black ink).
