@@ -102,13 +102,10 @@ void reset_layers(int w, int h, bool principal, Canvas* canvas) {
 size_t resolve_pixels(const Camera& camera, const glm::mat4& camera_projection, const CanvasParams& params,
                       Canvas* canvas) {
   const int w = camera.width, h = camera.height;
-  const float distance = glm::length(camera.eye - camera.target);
-  const glm::vec3 default_light = distance * glm::vec3(-0.5f, 0.7f, 0.2f);
-  const glm::vec3 light = params.light_position.value_or(default_light);
-  const glm::vec3 light_direction =
-      glm::normalize(params.light_position ? light : default_light - glm::vec3(0.0f, 0.0f, -distance));
+  const CanvasLight resolved_light = canvas_light(camera, params.light_position, params.directional_light);
+  const glm::vec3 light = resolved_light.vector, light_direction = resolved_light.vector;
   const float ambient = params.ambient, diffuse = params.diffuse;
-  const bool directional = params.directional_light;
+  const bool directional = resolved_light.directional;
   const float near = camera.near_plane, far = camera.far_plane;
   const float depth_scale = 2.0f * far * near, depth_offset = far + near, depth_slope = far - near;
   const float infinity = std::numeric_limits<float>::infinity();
@@ -148,6 +145,13 @@ bool uses_materials(const Mesh& mesh, const CanvasParams& params) {
 }
 
 }  // namespace
+
+CanvasLight canvas_light(const Camera& camera, const std::optional<glm::vec3>& light_position, bool directional) {
+  const float distance = glm::length(camera.eye - camera.target);
+  const glm::vec3 default_light = distance * glm::vec3(-0.5f, 0.7f, 0.2f);
+  if (!directional) return {light_position.value_or(default_light), false};
+  return {glm::normalize(light_position ? *light_position : default_light - glm::vec3(0.0f, 0.0f, -distance)), true};
+}
 
 CanvasResult render_canvas(const Mesh& mesh, const CanvasParams& params) {
   CanvasResult result;

@@ -14,6 +14,9 @@ foreach(source ${bench_sources})
   add_executable(relievo_bench_${stage} ${source})
   target_include_directories(relievo_bench_${stage} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(relievo_bench_${stage} PRIVATE ${stage_libraries} benchmark::benchmark relievo_warnings)
+  if(TARGET relievo_${stage})  # a library of its own beside its folder's (relievo_penink_lines)
+    target_link_libraries(relievo_bench_${stage} PRIVATE relievo_${stage})
+  endif()
   target_compile_definitions(relievo_bench_${stage} PRIVATE
     RELIEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     RELIEVO_SHARED_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/models"
