@@ -67,21 +67,51 @@ Image<uint8_t> back_facing(const Canvas& canvas, const Camera& camera, const Mes
   return result;
 }
 
-// The pixels beside any planar-map edge, grown by one pixel: creases there run along an outline already.
-Image<uint8_t> near_edges(const PlanarEdges& edges, int w, int h) {
-  Image<uint8_t> mark(w, h, 0), grown(w, h, 0);
-  for (int y = 1; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      if (edges.horizontal(x, y)) mark(x, y - 1) = mark(x, y) = 1;
-  for (int y = 0; y < h; ++y)
-    for (int x = 1; x < w; ++x)
-      if (edges.vertical(x, y)) mark(x - 1, y) = mark(x, y) = 1;
+constexpr uint8_t kCreaseType = uint8_t(EdgeType::crease);
+
+// `mark` grown by `radius` pixels (a square).
+Image<uint8_t> grown(const Image<uint8_t>& mark, int radius) {
+  const int w = mark.width, h = mark.height;
+  Image<uint8_t> result(w, h, 0);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
       if (mark(x, y))
-        for (int v = std::max(y - 1, 0); v <= std::min(y + 1, h - 1); ++v)
-          for (int u = std::max(x - 1, 0); u <= std::min(x + 1, w - 1); ++u) grown(u, v) = 1;
-  return grown;
+        for (int v = std::max(y - radius, 0); v <= std::min(y + radius, h - 1); ++v)
+          for (int u = std::max(x - radius, 0); u <= std::min(x + radius, w - 1); ++u) result(u, v) = 1;
+  return result;
+}
+
+// The pixels within a pixel of an o1–o3 edge: mesh creases there run along an outline already.
+Image<uint8_t> near_outlines(const PlanarEdges& edges, int w, int h) {
+  Image<uint8_t> mark(w, h, 0);
+  for (int y = 1; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (edges.horizontal(x, y) && edges.horizontal(x, y) != kCreaseType) mark(x, y - 1) = mark(x, y) = 1;
+  for (int y = 0; y < h; ++y)
+    for (int x = 1; x < w; ++x)
+      if (edges.vertical(x, y) && edges.vertical(x, y) != kCreaseType) mark(x - 1, y) = mark(x, y) = 1;
+  return grown(mark, 1);
+}
+
+// The pixel-boundary creases away from the projected mesh creases (which draw those exactly): where
+// parts of the mesh meet or cross, and creases the mesh shades but does not share an edge along.
+PlanarEdges shading_creases(const PlanarEdges& edges, const std::vector<CreaseTrace>& traces, int w, int h) {
+  Image<uint8_t> mark(w, h, 0);
+  for (const CreaseTrace& t : traces)
+    for (const glm::vec2& p : t.points)
+      if (mark.contains(int(std::floor(p.x)), int(std::floor(p.y)))) mark(int(std::floor(p.x)), int(std::floor(p.y))) = 1;
+  const Image<uint8_t> traced = grown(mark, 2);
+  PlanarEdges result;
+  result.horizontal.reset(w, h + 1, 0);
+  result.vertical.reset(w + 1, h, 0);
+  for (int y = 1; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (edges.horizontal(x, y) == kCreaseType && !traced(x, y - 1) && !traced(x, y))
+        result.horizontal(x, y) = kCreaseType;
+  for (int y = 0; y < h; ++y)
+    for (int x = 1; x < w; ++x)
+      if (edges.vertical(x, y) == kCreaseType && !traced(x - 1, y) && !traced(x, y)) result.vertical(x, y) = kCreaseType;
+  return result;
 }
 
 // The raw outline of a pixel chain: the midpoints of its unit edges (open chains keep their end corners),
@@ -171,8 +201,10 @@ std::vector<OutlinePath> extract_outlines(const Canvas& canvas, const Camera& ca
     if (task == 1 && creases_on) lines = crease_lines(mesh, params.crease_degrees);
     if (task == 2) dark = darkness_image(canvas, tone);
   });
-  const PlanarEdges edges = classify_edges(canvas.object_id, canvas.depth, params.two_sided_canvas ? &back : nullptr,
-                                           {params.depth_jump, params.slope_allowance});
+  const float crease_cosine = creases_on ? std::cos(params.crease_degrees * 3.14159265f / 180.0f) : -2.0f;
+  const PlanarEdges edges =
+      classify_edges({canvas.object_id, canvas.depth, canvas.normal, params.two_sided_canvas ? &back : nullptr},
+                     {params.depth_jump, params.slope_allowance, crease_cosine});
   // One work item per type; each fills its own list, joined in type order.
   std::vector<OutlinePath> per_type[kEdgeTypes];
   parallel_for(kEdgeTypes, 0, [&](size_t k) {
@@ -184,10 +216,12 @@ std::vector<OutlinePath> extract_outlines(const Canvas& canvas, const Camera& ca
         append(&per_type[k], type, chain_polyline(chain, canvas, dark), style);
       return;
     }
-    const Image<uint8_t> blocked = near_edges(edges, w, h);
-    for (const CreaseTrace& trace :
-         visible_creases(lines, canvas, camera, params.crease_depth_tolerance, 0.5f, &blocked))
-      append(&per_type[k], type, crease_polyline(trace, dark), style);
+    const Image<uint8_t> blocked = near_outlines(edges, w, h);
+    const std::vector<CreaseTrace> traces =
+        visible_creases(lines, canvas, camera, params.crease_depth_tolerance, 0.5f, &blocked);
+    for (const CreaseTrace& trace : traces) append(&per_type[k], type, crease_polyline(trace, dark), style);
+    for (const PixelChain& chain : link_edges(shading_creases(edges, traces, w, h), kCreaseType))
+      append(&per_type[k], type, chain_polyline(chain, canvas, dark), style);
   });
   std::vector<OutlinePath> result;
   for (auto& list : per_type)

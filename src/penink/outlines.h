@@ -8,7 +8,10 @@
 //   o3 depth            one object and orientation, a depth discontinuity (a fold of the object in front
 //                       of another part of itself);
 //   o4 crease           a C¹ discontinuity: a mesh edge whose dihedral angle exceeds crease_degrees,
-//                       projected and kept where a depth test against the canvas finds it visible.
+//                       projected and kept where a depth test against the canvas finds it visible; and
+//                       pixel boundaries across which the canvas normals turn by more than that angle,
+//                       away from those edges (where parts of one mesh meet or cross without sharing
+//                       an edge: the teapot's spout and handle on its body).
 // Edges are linked into paths per type (as many adjacent edges as possible, broken at junctions), the
 // pixel stair-steps replaced by the edge midpoints and smoothed, the paths simplified, and every point
 // given a width from the tone of the surface (outlines fade in highlights) and the contrast of the two
@@ -59,7 +62,7 @@ struct OutlineParams {
   bool two_sided_canvas = false;  ///< the canvas was rendered with cull_back_faces = false: the back faces it
                                   ///< shows are regions of their own (o2 against the front faces); off, every
                                   ///< visible pixel faces the eye and no pass over the back faces runs
-  float depth_jump = 0.02f;  ///< relative view-depth jump between 4-neighbours of one object that is an edge,
+  float depth_jump = 0.01f;  ///< relative view-depth jump between 4-neighbours of one object that is an edge,
                              ///< on top of what the surface's slope explains
   float slope_allowance = 2.5f;  ///< how many times the smaller one-sided depth step beside a pair its jump may
                                  ///< reach before it counts (steep, continuous surfaces are no edge)
@@ -78,7 +81,7 @@ struct OutlinePath {
 /// The outline strokes of the canvas. Deterministic: the same input gives the same paths whatever the
 /// thread count (the independent passes run in parallel). Paths come per type (o1, o2, o3, o4), in a
 /// fixed scan order.
-/// @param canvas  the G-buffer (object_id, depth, shade are read; normal is not needed)
+/// @param canvas  the G-buffer (object_id, depth, normal, shade are read)
 /// @param camera  the camera it was rendered with (CanvasResult::camera)
 /// @param mesh    the mesh it was rendered from (creases, and the back faces with two_sided_canvas)
 /// @param tone    optional canvas-sized darkness in [0, 1] (0 white) for the width rules; default 1 - shade

@@ -9,12 +9,13 @@ namespace relievo {
 
 namespace {
 
-constexpr uint8_t kBetweenObjects = 1, kOrientation = 2, kDepth = 3;
+constexpr uint8_t kBetweenObjects = 1, kOrientation = 2, kDepth = 3, kCrease = 4;
 constexpr int kRowBands = 16;  // work items of the classification (any split gives the same edges)
 
 struct PixelLayers {
   const Image<int32_t>& object;
   const Image<float>& depth;
+  const Image<glm::vec3>& normal;
   const Image<uint8_t>* back;
   int w, h;
 
@@ -48,18 +49,18 @@ uint8_t classify(const PixelLayers& p, const PlanarEdgeParams& params, int x, in
     slope = std::max(before, after);  // the one there is, or none (both negative → 0 below)
   slope = std::max(slope, 0.0f);
   const float jump = std::abs(da - db);
-  return jump > params.depth_jump * std::min(da, db) + params.slope_allowance * slope ? kDepth : 0;
+  if (jump > params.depth_jump * std::min(da, db) + params.slope_allowance * slope) return kDepth;
+  return glm::dot(p.normal(x, y), p.normal(u, v)) < params.crease_cosine ? kCrease : 0;
 }
 
 }  // namespace
 
-PlanarEdges classify_edges(const Image<int32_t>& object_id, const Image<float>& depth,
-                           const Image<uint8_t>* back_facing, const PlanarEdgeParams& params) {
-  const int w = object_id.width, h = object_id.height;
+PlanarEdges classify_edges(const PlanarLayers& planar, const PlanarEdgeParams& params) {
+  const int w = planar.object_id.width, h = planar.object_id.height;
   PlanarEdges edges;
   edges.horizontal.reset(w, h + 1, 0);
   edges.vertical.reset(w + 1, h, 0);
-  const PixelLayers layers{object_id, depth, back_facing, w, h};
+  const PixelLayers layers{planar.object_id, planar.depth, planar.normal, planar.back_facing, w, h};
   const int bands = std::max(1, std::min(kRowBands, h));
   parallel_for(size_t(bands), 0, [&](size_t band) {
     const int y0 = int(band) * h / bands, y1 = int(band + 1) * h / bands;
@@ -74,49 +75,91 @@ PlanarEdges classify_edges(const Image<int32_t>& object_id, const Image<float>& 
 
 namespace {
 
-// Walks the edges of one type through corners where exactly two of them meet.
+// Walks the edges of one type through corners where exactly two of them meet. The edges of one type are
+// few against the canvas's pixels: they are listed once, sorted, and their visits kept beside the list.
 class ChainWalker {
  public:
   ChainWalker(const PlanarEdges& edges, uint8_t type)
-      : edges_(edges),
-        type_(type),
-        w_(edges.horizontal.width),
-        h_(edges.vertical.height),
-        visited_h_(w_, h_ + 1, 0),
-        visited_v_(w_ + 1, h_, 0) {}
-
-  // Edge `dir` at corner c (0 right, 1 down, 2 left, 3 up): whether it exists with this type and is unvisited.
-  bool open(glm::ivec2 c, int dir) const {
-    switch (dir) {
-      case 0: return c.x < w_ && edges_.horizontal(c.x, c.y) == type_ && !visited_h_(c.x, c.y);
-      case 1: return c.y < h_ && edges_.vertical(c.x, c.y) == type_ && !visited_v_(c.x, c.y);
-      case 2: return c.x > 0 && edges_.horizontal(c.x - 1, c.y) == type_ && !visited_h_(c.x - 1, c.y);
-      default: return c.y > 0 && edges_.vertical(c.x, c.y - 1) == type_ && !visited_v_(c.x, c.y - 1);
+      : edges_(edges), type_(type), w_(edges.horizontal.width), h_(edges.vertical.height) {
+    for (int y = 0; y <= h_; ++y) {
+      const uint8_t* row = &edges.horizontal.pixels[edges.horizontal.index(0, y)];
+      for (int x = 0; x < w_; ++x)
+        if (row[x] == type) keys_.push_back(key(true, x, y));
+      if (y == h_) break;
+      const uint8_t* column_row = &edges.vertical.pixels[edges.vertical.index(0, y)];
+      for (int x = 0; x <= w_; ++x)
+        if (column_row[x] == type) keys_.push_back(key(false, x, y));
     }
+    std::sort(keys_.begin(), keys_.end());
+    visited_.assign(keys_.size(), 0);
+  }
+
+  std::vector<PixelChain> chains() {
+    std::vector<PixelChain> result;
+    // Corners of the edges in scan order; open chains start where the degree is not 2.
+    std::vector<uint64_t> corners;
+    corners.reserve(2 * keys_.size());
+    for (uint64_t k : keys_) {
+      const glm::ivec2 c = corner_of(k);
+      corners.push_back(corner_key(c));
+      corners.push_back(corner_key(is_horizontal(k) ? c + glm::ivec2(1, 0) : c + glm::ivec2(0, 1)));
+    }
+    std::sort(corners.begin(), corners.end());
+    corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+    for (uint64_t ck : corners) {
+      const glm::ivec2 c(int(ck % uint64_t(w_ + 1)), int(ck / uint64_t(w_ + 1)));
+      if (degree(c) == 2) continue;
+      for (int d = 0; d < 4; ++d)
+        if (open(c, d)) result.push_back(walk(c, d));
+    }
+    // What is left are loops through corners of degree 2; every loop has a horizontal edge.
+    for (size_t i = 0; i < keys_.size(); ++i)
+      if (!visited_[i] && is_horizontal(keys_[i])) result.push_back(walk(corner_of(keys_[i]), 0));
+    return result;
+  }
+
+ private:
+  // Edge keys sort in scan order of their first corner, horizontal before vertical.
+  uint64_t key(bool horizontal, int x, int y) const {
+    return (uint64_t(y) * uint64_t(w_ + 1) + uint64_t(x)) * 2 + (horizontal ? 0 : 1);
+  }
+  static bool is_horizontal(uint64_t k) { return (k & 1) == 0; }
+  glm::ivec2 corner_of(uint64_t k) const {
+    const uint64_t c = k / 2;
+    return {int(c % uint64_t(w_ + 1)), int(c / uint64_t(w_ + 1))};
+  }
+  uint64_t corner_key(glm::ivec2 c) const { return uint64_t(c.y) * uint64_t(w_ + 1) + uint64_t(c.x); }
+  char& visited(uint64_t k) { return visited_[size_t(std::lower_bound(keys_.begin(), keys_.end(), k) - keys_.begin())]; }
+
+  // Edge `dir` at corner c (0 right, 1 down, 2 left, 3 up): its key, or none when it has another type.
+  bool edge_at(glm::ivec2 c, int dir, uint64_t* k) const {
+    switch (dir) {
+      case 0: *k = key(true, c.x, c.y); return c.x < w_ && edges_.horizontal(c.x, c.y) == type_;
+      case 1: *k = key(false, c.x, c.y); return c.y < h_ && edges_.vertical(c.x, c.y) == type_;
+      case 2: *k = key(true, c.x - 1, c.y); return c.x > 0 && edges_.horizontal(c.x - 1, c.y) == type_;
+      default: *k = key(false, c.x, c.y - 1); return c.y > 0 && edges_.vertical(c.x, c.y - 1) == type_;
+    }
+  }
+  bool open(glm::ivec2 c, int dir) {
+    uint64_t k = 0;
+    return edge_at(c, dir, &k) && !visited(k);
   }
   int degree(glm::ivec2 c) const {
     int n = 0;
-    if (c.x < w_ && edges_.horizontal(c.x, c.y) == type_) ++n;
-    if (c.y < h_ && edges_.vertical(c.x, c.y) == type_) ++n;
-    if (c.x > 0 && edges_.horizontal(c.x - 1, c.y) == type_) ++n;
-    if (c.y > 0 && edges_.vertical(c.x, c.y - 1) == type_) ++n;
+    uint64_t k = 0;
+    for (int d = 0; d < 4; ++d) n += edge_at(c, d, &k);
     return n;
   }
-  // Marks edge `dir` at c visited and returns the corner at its other end.
-  glm::ivec2 take(glm::ivec2 c, int dir) {
-    switch (dir) {
-      case 0: visited_h_(c.x, c.y) = 1; return {c.x + 1, c.y};
-      case 1: visited_v_(c.x, c.y) = 1; return {c.x, c.y + 1};
-      case 2: visited_h_(c.x - 1, c.y) = 1; return {c.x - 1, c.y};
-      default: visited_v_(c.x, c.y - 1) = 1; return {c.x, c.y - 1};
-    }
-  }
   PixelChain walk(glm::ivec2 start, int dir) {
+    static constexpr glm::ivec2 kStep[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
     PixelChain chain;
     chain.corners.push_back(start);
     glm::ivec2 c = start;
     for (;;) {
-      c = take(c, dir);
+      uint64_t k = 0;
+      edge_at(c, dir, &k);
+      visited(k) = 1;
+      c += kStep[dir];
       chain.corners.push_back(c);
       if (c == start) {
         chain.closed = degree(c) == 2;
@@ -130,28 +173,12 @@ class ChainWalker {
     }
     return chain;
   }
-  std::vector<PixelChain> chains() {
-    std::vector<PixelChain> result;
-    for (int y = 0; y <= h_; ++y)
-      for (int x = 0; x <= w_; ++x) {
-        const glm::ivec2 c(x, y);
-        const int n = degree(c);
-        if (n == 0 || n == 2) continue;
-        for (int d = 0; d < 4; ++d)
-          if (open(c, d)) result.push_back(walk(c, d));
-      }
-    // What is left are loops through corners of degree 2; every loop has a horizontal edge.
-    for (int y = 0; y <= h_; ++y)
-      for (int x = 0; x < w_; ++x)
-        if (open({x, y}, 0)) result.push_back(walk({x, y}, 0));
-    return result;
-  }
 
- private:
   const PlanarEdges& edges_;
   uint8_t type_;
   int w_, h_;
-  Image<uint8_t> visited_h_, visited_v_;
+  std::vector<uint64_t> keys_;
+  std::vector<char> visited_;
 };
 
 }  // namespace

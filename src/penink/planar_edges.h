@@ -19,17 +19,25 @@ struct PlanarEdges {
 };
 
 struct PlanarEdgeParams {
-  float depth_jump = 0.02f;       ///< see OutlineParams::depth_jump
+  float depth_jump = 0.01f;       ///< see OutlineParams::depth_jump
   float slope_allowance = 2.5f;   ///< see OutlineParams::slope_allowance
+  float crease_cosine = -2.0f;    ///< neighbours of one region whose normals' dot product is below this meet
+                                  ///< at a crease (o4); below -1: none
+};
+
+/// The G-buffer layers the edges are read from (all W×H).
+struct PlanarLayers {
+  const Image<int32_t>& object_id;       ///< kBackground (< 0) where nothing is drawn
+  const Image<float>& depth;             ///< view depth
+  const Image<glm::vec3>& normal;        ///< unit normals
+  const Image<uint8_t>* back_facing;     ///< 1 where the pixel shows a back face; nullptr: all front faces
 };
 
 /// Types every pixel boundary: o1 between objects, o2 between covered and background or front and back
-/// faces, o3 a depth jump within one object and orientation.
-/// @param object_id    W×H, kBackground (< 0) where nothing is drawn
-/// @param depth        W×H view depth
-/// @param back_facing  W×H, 1 where the pixel shows a back face; nullptr: every pixel shows a front face
-PlanarEdges classify_edges(const Image<int32_t>& object_id, const Image<float>& depth,
-                           const Image<uint8_t>* back_facing, const PlanarEdgeParams& params);
+/// faces, o3 a depth jump within one object and orientation, o4 a crease of the shaded surface (normals
+/// apart by more than the crease angle without a depth jump: where parts of one mesh meet or cross
+/// without a shared crease edge).
+PlanarEdges classify_edges(const PlanarLayers& layers, const PlanarEdgeParams& params);
 
 /// A chain of pixel corners joined by unit edges of one type.
 struct PixelChain {
