@@ -11,6 +11,7 @@
 #include "helpers.h"
 #include "mesh/load.h"
 #include "penink/scenes.h"
+#include "penink/shadow_map.h"
 #include "vector/polygon_raster.h"
 
 namespace relievo {
@@ -331,7 +332,15 @@ void draw_model(const std::string& file, float yaw, float pitch, const std::stri
       ASSERT_GE(o.path.widths[i], OutlineParams{}.min_width);
     }
   EXPECT_FALSE(of_type(outlines, EdgeType::orientation).empty());
-  Drawing drawing{canvas.camera.width, canvas.camera.height, {outline_group(outlines)}};
+  // The second clipping pass of the paper: diagonal hatches kept only where the light does not reach.
+  std::vector<StrokePath> hatches;
+  const float side = float(canvas.camera.width);
+  for (float c = -side; c < side; c += 5.0f) hatches.push_back({{{c, 0.0f}, {c + side, side}}, {0.8f, 0.8f}});
+  const ShadowResult shadow = shadow_mask(canvas.canvas, canvas.camera, mesh);
+  DrawingGroup shadow_group{"shadow", {}};
+  for (const StrokePath& h : clip_to_mask(hatches, shadow.mask, true))
+    shadow_group.polygons.push_back({stroke_outline(h), Ink::black});
+  Drawing drawing{canvas.camera.width, canvas.camera.height, {shadow_group, outline_group(outlines)}};
   write_png(test::output_dir("penink_outlines_" + png.substr(0, png.find('.'))) / png, grey8(rasterize_drawing(drawing)));
   write_typed_png(outlines, canvas.canvas, png.substr(0, png.find('.')) + "_types");
   if (file == "fandisk.obj") {
