@@ -146,11 +146,13 @@ bool uses_materials(const Mesh& mesh, const CanvasParams& params) {
 
 }  // namespace
 
-CanvasLight canvas_light(const Camera& camera, const std::optional<glm::vec3>& light_position, bool directional) {
+CanvasLight canvas_light(const Camera& camera, const std::optional<glm::vec3>& light_position,
+                         bool directional) {
   const float distance = glm::length(camera.eye - camera.target);
   const glm::vec3 default_light = distance * glm::vec3(-0.5f, 0.7f, 0.2f);
   if (!directional) return {light_position.value_or(default_light), false};
-  return {glm::normalize(light_position ? *light_position : default_light - glm::vec3(0.0f, 0.0f, -distance)), true};
+  const glm::vec3 toward = light_position ? *light_position : default_light - glm::vec3(0.0f, 0.0f, -distance);
+  return {glm::normalize(toward), true};
 }
 
 CanvasResult render_canvas(const Mesh& mesh, const CanvasParams& params) {

@@ -51,15 +51,16 @@ struct CanvasParams {
 
 /// The canvas light in view space, resolved from CanvasParams::light_position and directional_light.
 struct CanvasLight {
-  glm::vec3 vector{0.0f};    ///< point light: view-space position (camera units); directional: unit view-space
-                             ///< direction toward the light
+  glm::vec3 vector{0.0f};    ///< point light: view-space position (camera units); directional: unit
+                             ///< view-space direction toward the light
   bool directional = false;
 };
 
 /// The light the canvas shade uses: the given position or direction, or by default a point light at
 /// d * (-0.5, 0.7, 0.2) in view space (d the camera-to-target distance); a directional default points
 /// toward that light from the target. Shadow casting reads the same light.
-CanvasLight canvas_light(const Camera& camera, const std::optional<glm::vec3>& light_position, bool directional);
+CanvasLight canvas_light(const Camera& camera, const std::optional<glm::vec3>& light_position,
+                         bool directional);
 
 /// Diagnostics of one render.
 struct CanvasReport {

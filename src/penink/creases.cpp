@@ -18,12 +18,14 @@ struct CreaseEdge {
 };
 
 // Every crease edge once, sorted by its groups.
-std::vector<CreaseEdge> crease_edges(const Mesh& mesh, const VertexAdjacency& adjacency, float crease_degrees) {
+std::vector<CreaseEdge> crease_edges(const Mesh& mesh, const VertexAdjacency& adjacency,
+                                     float crease_degrees) {
   const size_t faces = mesh.triangles.size();
   std::vector<glm::vec3> normal(faces);
   for (size_t f = 0; f < faces; ++f) {
     const glm::uvec3 t = mesh.triangles[f];
-    const glm::vec3 n = glm::cross(mesh.positions[t.y] - mesh.positions[t.x], mesh.positions[t.z] - mesh.positions[t.x]);
+    const glm::vec3 n =
+        glm::cross(mesh.positions[t.y] - mesh.positions[t.x], mesh.positions[t.z] - mesh.positions[t.x]);
     const float length = glm::length(n);
     normal[f] = length > 0.0f && std::isfinite(length) ? n / length : glm::vec3(0.0f);
   }
@@ -50,9 +52,11 @@ std::vector<CreaseEdge> crease_edges(const Mesh& mesh, const VertexAdjacency& ad
   for (size_t i = 0; i < sides.size();) {
     size_t j = i + 1;
     while (j < sides.size() && sides[j].key == sides[i].key) ++j;
-    const bool crease = j - i > 2 || (j - i == 2 && glm::dot(normal[sides[i].face], normal[sides[i + 1].face]) < cosine);
+    const bool crease =
+        j - i > 2 || (j - i == 2 && glm::dot(normal[sides[i].face], normal[sides[i + 1].face]) < cosine);
     if (crease)
-      creases.push_back({uint32_t(sides[i].key >> 32), uint32_t(sides[i].key), mesh.object_of(sides[i].face)});
+      creases.push_back(
+          {uint32_t(sides[i].key >> 32), uint32_t(sides[i].key), mesh.object_of(sides[i].face)});
     i = j;
   }
   return creases;
@@ -70,7 +74,8 @@ std::vector<CreaseLine> crease_lines(const Mesh& mesh, float crease_degrees) {
   for (const CreaseEdge& e : edges) ++start[e.a + 1], ++start[e.b + 1];
   for (size_t g = 0; g < groups; ++g) start[g + 1] += start[g];
   std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-  for (uint32_t i = 0; i < edges.size(); ++i) incident[fill[edges[i].a]++] = i, incident[fill[edges[i].b]++] = i;
+  for (uint32_t i = 0; i < edges.size(); ++i)
+    incident[fill[edges[i].a]++] = i, incident[fill[edges[i].b]++] = i;
   std::vector<char> used(edges.size(), 0);
   const auto degree = [&](uint32_t g) { return start[g + 1] - start[g]; };
   const auto walk = [&](uint32_t g, uint32_t edge) {
@@ -115,8 +120,9 @@ bool visible_at(const Canvas& canvas, glm::vec2 pixel, float depth, uint32_t obj
   return nearest <= depth * (1.0f + tolerance) && farthest >= depth * (1.0f - tolerance);
 }
 
-std::vector<CreaseTrace> trace_line(const CreaseLine& line, const Canvas& canvas, const glm::mat4& view_projection,
-                                    float tolerance, float spacing, const Image<uint8_t>* blocked) {
+std::vector<CreaseTrace> trace_line(const CreaseLine& line, const Canvas& canvas,
+                                    const glm::mat4& view_projection, float tolerance, float spacing,
+                                    const Image<uint8_t>* blocked) {
   const float w = float(canvas.width), h = float(canvas.height);
   // Pixel position and view depth (clip w) of a model point; depth <= 0 behind the camera.
   const auto project = [&](glm::vec3 p) {

@@ -2,9 +2,8 @@
 // polylines over vertices welded by position, projected into the canvas and kept where they are visible.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <vector>
 
 #include "canvas/camera.h"

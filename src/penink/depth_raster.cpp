@@ -19,15 +19,15 @@ constexpr int kBands = 4;
 glm::mat4 band_transform(int height, int first_row, int rows) {
   glm::mat4 band(1.0f);
   const float scale = float(height) / float(rows);
-  band[1][1] = scale;                                              // y' gets scale * y
+  band[1][1] = scale;                                               // y' gets scale * y
   band[3][1] = float(rows - height + 2 * first_row) / float(rows);  // ... + offset * w
   return band;
 }
 
 }  // namespace
 
-Image<float> render_view_depth(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection, int width,
-                               int height, CullMode cull) {
+Image<float> render_view_depth(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection,
+                               int width, int height, CullMode cull) {
   const float infinity = std::numeric_limits<float>::infinity();
   Image<float> result(width, height, infinity);
   const size_t n = mesh.positions.size();
@@ -48,7 +48,8 @@ Image<float> render_view_depth(const Mesh& mesh, const glm::mat4& view, const gl
     RasterOptions options;
     options.cull = cull;
     for (const glm::uvec3& t : mesh.triangles) {
-      const std::array<glm::vec4, 3> triangle = {to_band * clip[t.x], to_band * clip[t.y], to_band * clip[t.z]};
+      const std::array<glm::vec4, 3> triangle = {to_band * clip[t.x], to_band * clip[t.y],
+                                                 to_band * clip[t.z]};
       const float d0 = view_depth[t.x], d1 = view_depth[t.y], d2 = view_depth[t.z];
       rasterize_triangle(triangle, window_depth, options, [&](const Fragment& f) {
         const glm::vec3 b = f.barycentric;

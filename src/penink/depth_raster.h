@@ -18,7 +18,7 @@ namespace relievo {
 /// is the same with any number of threads.
 /// @param cull  faces discarded by their facing (CullMode::front keeps only the back faces)
 /// @pre the mesh's indices are valid; width, height > 0
-Image<float> render_view_depth(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection, int width,
-                               int height, CullMode cull);
+Image<float> render_view_depth(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection,
+                               int width, int height, CullMode cull);
 
 }  // namespace relievo

@@ -48,7 +48,8 @@ std::vector<Sample> smooth(const std::vector<Sample>& in, bool closed, float sig
   const int radius = int(std::ceil(3.0f * sigma_samples));
   if (radius < 1 || n < 3) return in;
   std::vector<float> kernel(size_t(radius) + 1);
-  for (int k = 0; k <= radius; ++k) kernel[size_t(k)] = std::exp(-0.5f * float(k * k) / (sigma_samples * sigma_samples));
+  for (int k = 0; k <= radius; ++k)
+    kernel[size_t(k)] = std::exp(-0.5f * float(k * k) / (sigma_samples * sigma_samples));
   const auto at = [&](int i) -> Sample {
     if (closed) return in[size_t(((i % n) + n) % n)];
     if (i < 0) {
@@ -92,7 +93,8 @@ void simplify(const StrokePath& s, size_t first, size_t last, float tolerance, s
   size_t worst_index = first;
   for (size_t i = first + 1; i < last; ++i) {
     const glm::vec3 p(s.points[i], s.widths[i]);
-    const float t = length_squared > 0.0f ? std::clamp(glm::dot(p - a, d) / length_squared, 0.0f, 1.0f) : 0.0f;
+    const float t =
+        length_squared > 0.0f ? std::clamp(glm::dot(p - a, d) / length_squared, 0.0f, 1.0f) : 0.0f;
     const float distance = glm::length(p - (a + t * d));
     if (distance > worst) worst = distance, worst_index = i;
   }
@@ -126,8 +128,10 @@ float path_length(const StrokePath& s) {
 }  // namespace
 
 float outline_width(float tone, float contrast, const OutlineStyle& style) {
-  const float toned = 1.0f - style.tone_weight * (1.0f - std::min(1.0f, std::max(tone, 0.0f) / style.tone_full));
-  const float contrasted = 1.0f - style.contrast_weight * std::min(1.0f, std::max(contrast, 0.0f) / style.contrast_full);
+  const float toned =
+      1.0f - style.tone_weight * (1.0f - std::min(1.0f, std::max(tone, 0.0f) / style.tone_full));
+  const float contrasted =
+      1.0f - style.contrast_weight * std::min(1.0f, std::max(contrast, 0.0f) / style.contrast_full);
   return style.width * toned * contrasted;
 }
 

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <glm/glm.hpp>
-
 #include <vector>
 
 #include "vector/drawing.h"
@@ -21,16 +20,16 @@ struct OutlinePolyline {
 
 /// How an outline becomes strokes (OutlineParams resolved to pixels for one type).
 struct OutlineStyle {
-  float width = 2.5f;          ///< full width, pixels
-  float tone_weight = 0.7f;    ///< see OutlineParams
+  float width = 2.5f;        ///< full width, pixels
+  float tone_weight = 0.7f;  ///< see OutlineParams
   float tone_full = 0.35f;
   float contrast_weight = 0.4f;
   float contrast_full = 0.5f;
-  float spacing = 0.5f;        ///< resampling distance before smoothing, pixels
-  float smoothing = 1.5f;      ///< Gaussian σ, pixels (0: none)
-  float simplify = 0.15f;      ///< Douglas–Peucker tolerance on (x, y, width), pixels
-  float min_length = 4.0f;     ///< pieces shorter than this are dropped, pixels
-  float min_width = 0.3f;      ///< pieces are split where the width falls below this, pixels
+  float spacing = 0.5f;     ///< resampling distance before smoothing, pixels
+  float smoothing = 1.5f;   ///< Gaussian σ, pixels (0: none)
+  float simplify = 0.15f;   ///< Douglas–Peucker tolerance on (x, y, width), pixels
+  float min_length = 4.0f;  ///< pieces shorter than this are dropped, pixels
+  float min_width = 0.3f;   ///< pieces are split where the width falls below this, pixels
 };
 
 /// The width of an outline point of darkness `tone` and contrast `contrast`.

@@ -17,16 +17,17 @@ namespace {
 
 void check_range(float value, float lo, float hi, const char* name) {
   if (!(value >= lo && value <= hi))
-    throw InputError(std::string("outline parameter ") + name + " = " + std::to_string(value) + " lies outside [" +
-                     std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    throw InputError(std::string("outline parameter ") + name + " = " + std::to_string(value) +
+                     " lies outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
 }
 
 void validate(const Canvas& canvas, const Camera& camera, const OutlineParams& p, const Image<float>* tone) {
-  if (canvas.width != camera.width || canvas.height != camera.height || canvas.object_id.width != canvas.width ||
-      canvas.depth.width != canvas.width || canvas.shade.width != canvas.width)
-    throw InputError("outlines: the canvas (" + std::to_string(canvas.width) + "x" + std::to_string(canvas.height) +
-                     ") does not match its camera (" + std::to_string(camera.width) + "x" +
-                     std::to_string(camera.height) + ") or its layers");
+  if (canvas.width != camera.width || canvas.height != camera.height ||
+      canvas.object_id.width != canvas.width || canvas.depth.width != canvas.width ||
+      canvas.shade.width != canvas.width)
+    throw InputError("outlines: the canvas (" + std::to_string(canvas.width) + "x" +
+                     std::to_string(canvas.height) + ") does not match its camera (" +
+                     std::to_string(camera.width) + "x" + std::to_string(camera.height) + ") or its layers");
   if (tone && (tone->width != canvas.width || tone->height != canvas.height))
     throw InputError("outlines: the tone image is " + std::to_string(tone->width) + "x" +
                      std::to_string(tone->height) + ", the canvas " + std::to_string(canvas.width) + "x" +
@@ -51,19 +52,23 @@ Image<float> darkness_image(const Canvas& canvas, const Image<float>* tone) {
   if (tone) return *tone;
   Image<float> dark(canvas.width, canvas.height, 0.0f);
   for (size_t i = 0; i < dark.pixels.size(); ++i)
-    if (canvas.object_id.pixels[i] != kBackground) dark.pixels[i] = std::clamp(1.0f - canvas.shade.pixels[i].x, 0.0f, 1.0f);
+    if (canvas.object_id.pixels[i] != kBackground)
+      dark.pixels[i] = std::clamp(1.0f - canvas.shade.pixels[i].x, 0.0f, 1.0f);
   return dark;
 }
 
-// 1 where the canvas shows a back face of the mesh: the nearest back face lies at the canvas depth.
+// 1 where the two-sided canvas shows a back face of the mesh: the nearest back face lies in front of the
+// nearest front face (as the canvas's own depth test decided; comparing with the canvas depth instead
+// would take the back faces meeting a silhouette edge for the front face they touch there).
 Image<uint8_t> back_facing(const Canvas& canvas, const Camera& camera, const Mesh& mesh) {
-  const Image<float> back = render_view_depth(mesh, camera.view(), camera.projection(), canvas.width,
-                                              canvas.height, CullMode::front);
+  const glm::mat4 view = camera.view(), projection = camera.projection();
+  const Image<float> back =
+      render_view_depth(mesh, view, projection, canvas.width, canvas.height, CullMode::front);
+  const Image<float> front =
+      render_view_depth(mesh, view, projection, canvas.width, canvas.height, CullMode::back);
   Image<uint8_t> result(canvas.width, canvas.height, 0);
-  for (size_t i = 0; i < result.pixels.size(); ++i) {
-    const float d = canvas.depth.pixels[i];
-    result.pixels[i] = canvas.object_id.pixels[i] != kBackground && std::abs(back.pixels[i] - d) <= 1e-3f * d;
-  }
+  for (size_t i = 0; i < result.pixels.size(); ++i)
+    result.pixels[i] = canvas.object_id.pixels[i] != kBackground && back.pixels[i] < front.pixels[i];
   return result;
 }
 
@@ -99,7 +104,8 @@ PlanarEdges shading_creases(const PlanarEdges& edges, const std::vector<CreaseTr
   Image<uint8_t> mark(w, h, 0);
   for (const CreaseTrace& t : traces)
     for (const glm::vec2& p : t.points)
-      if (mark.contains(int(std::floor(p.x)), int(std::floor(p.y)))) mark(int(std::floor(p.x)), int(std::floor(p.y))) = 1;
+      if (mark.contains(int(std::floor(p.x)), int(std::floor(p.y))))
+        mark(int(std::floor(p.x)), int(std::floor(p.y))) = 1;
   const Image<uint8_t> traced = grown(mark, 2);
   PlanarEdges result;
   result.horizontal.reset(w, h + 1, 0);
@@ -110,7 +116,8 @@ PlanarEdges shading_creases(const PlanarEdges& edges, const std::vector<CreaseTr
         result.horizontal(x, y) = kCreaseType;
   for (int y = 0; y < h; ++y)
     for (int x = 1; x < w; ++x)
-      if (edges.vertical(x, y) == kCreaseType && !traced(x - 1, y) && !traced(x, y)) result.vertical(x, y) = kCreaseType;
+      if (edges.vertical(x, y) == kCreaseType && !traced(x - 1, y) && !traced(x, y))
+        result.vertical(x, y) = kCreaseType;
   return result;
 }
 
@@ -181,7 +188,8 @@ OutlineStyle style_of(const OutlineParams& p, EdgeType type, int canvas_width) {
   return style;
 }
 
-void append(std::vector<OutlinePath>* out, EdgeType type, const OutlinePolyline& line, const OutlineStyle& style) {
+void append(std::vector<OutlinePath>* out, EdgeType type, const OutlinePolyline& line,
+            const OutlineStyle& style) {
   for (StrokePath& s : outline_strokes(line, style)) out->push_back({type, std::move(s)});
 }
 
@@ -202,9 +210,9 @@ std::vector<OutlinePath> extract_outlines(const Canvas& canvas, const Camera& ca
     if (task == 2) dark = darkness_image(canvas, tone);
   });
   const float crease_cosine = creases_on ? std::cos(params.crease_degrees * 3.14159265f / 180.0f) : -2.0f;
-  const PlanarEdges edges =
-      classify_edges({canvas.object_id, canvas.depth, canvas.normal, params.two_sided_canvas ? &back : nullptr},
-                     {params.depth_jump, params.slope_allowance, crease_cosine});
+  const PlanarEdges edges = classify_edges(
+      {canvas.object_id, canvas.depth, canvas.normal, params.two_sided_canvas ? &back : nullptr},
+      {params.depth_jump, params.slope_allowance, crease_cosine});
   // One work item per type; each fills its own list, joined in type order.
   std::vector<OutlinePath> per_type[kEdgeTypes];
   parallel_for(kEdgeTypes, 0, [&](size_t k) {

@@ -20,6 +20,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "canvas/camera.h"
@@ -56,20 +57,22 @@ struct OutlineParams {
   /// How far a strong contrast between the two adjoining regions thins an outline, in [0, 1]: width ×
   /// (1 - contrast_weight·min(1, c / contrast_full)), c = |t_a - t_b| (the background counts as white).
   float contrast_weight = 0.4f;
-  float contrast_full = 0.5f;   ///< tone difference (in (0, 1]) at which the contrast thinning is complete
-  float crease_degrees = 40.0f;  ///< dihedral angle (between the face normals) above which an edge is a crease
-  float crease_depth_tolerance = 0.01f;  ///< relative view depth by which a crease may miss the canvas surface
+  float contrast_full = 0.5f;  ///< tone difference (in (0, 1]) at which the contrast thinning is complete
+  /// Dihedral angle (between the face normals, degrees) above which an edge is a crease.
+  float crease_degrees = 40.0f;
+  /// Relative view depth by which a crease may miss the canvas surface and still count as visible.
+  float crease_depth_tolerance = 0.01f;
   bool two_sided_canvas = false;  ///< the canvas was rendered with cull_back_faces = false: the back faces it
                                   ///< shows are regions of their own (o2 against the front faces); off, every
                                   ///< visible pixel faces the eye and no pass over the back faces runs
   float depth_jump = 0.01f;  ///< relative view-depth jump between 4-neighbours of one object that is an edge,
                              ///< on top of what the surface's slope explains
-  float slope_allowance = 2.5f;  ///< how many times the smaller one-sided depth step beside a pair its jump may
-                                 ///< reach before it counts (steep, continuous surfaces are no edge)
-  float smoothing = 1.5f;  ///< Gaussian σ along the path, pixels, over the pixel-boundary midpoints
-  float simplify = 0.15f;  ///< Douglas–Peucker tolerance, pixels (position and width)
-  float min_length = 4.0f;  ///< paths shorter than this (pixels) are dropped
-  float min_width = 0.3f;   ///< paths are split where their width falls below this (pixels)
+  float slope_allowance = 2.5f;  ///< how many times the smaller one-sided depth step beside a pair its jump
+                                 ///< may reach before it counts (steep, continuous surfaces are no edge)
+  float smoothing = 1.5f;        ///< Gaussian σ along the path, pixels, over the pixel-boundary midpoints
+  float simplify = 0.15f;        ///< Douglas–Peucker tolerance, pixels (position and width)
+  float min_length = 4.0f;       ///< paths shorter than this (pixels) are dropped
+  float min_width = 0.3f;        ///< paths are split where their width falls below this (pixels)
 };
 
 /// One outline stroke: its type and its centreline with a width per point (pixels, canvas space).
@@ -89,7 +92,8 @@ struct OutlinePath {
 ///         is out of range (weights outside [0, 1], non-positive tone_full/contrast_full, negative widths,
 ///         crease_degrees outside [0, 180])
 std::vector<OutlinePath> extract_outlines(const Canvas& canvas, const Camera& camera, const Mesh& mesh,
-                                          const OutlineParams& params = {}, const Image<float>* tone = nullptr);
+                                          const OutlineParams& params = {},
+                                          const Image<float>* tone = nullptr);
 
 /// The ink polygons of outline strokes as one drawing group (stroke_outline of each path, black).
 DrawingGroup outline_group(const std::vector<OutlinePath>& outlines, const std::string& id = "outline");

@@ -129,15 +129,25 @@ class ChainWalker {
     return {int(c % uint64_t(w_ + 1)), int(c / uint64_t(w_ + 1))};
   }
   uint64_t corner_key(glm::ivec2 c) const { return uint64_t(c.y) * uint64_t(w_ + 1) + uint64_t(c.x); }
-  char& visited(uint64_t k) { return visited_[size_t(std::lower_bound(keys_.begin(), keys_.end(), k) - keys_.begin())]; }
+  char& visited(uint64_t k) {
+    return visited_[size_t(std::lower_bound(keys_.begin(), keys_.end(), k) - keys_.begin())];
+  }
 
   // Edge `dir` at corner c (0 right, 1 down, 2 left, 3 up): its key, or none when it has another type.
   bool edge_at(glm::ivec2 c, int dir, uint64_t* k) const {
     switch (dir) {
-      case 0: *k = key(true, c.x, c.y); return c.x < w_ && edges_.horizontal(c.x, c.y) == type_;
-      case 1: *k = key(false, c.x, c.y); return c.y < h_ && edges_.vertical(c.x, c.y) == type_;
-      case 2: *k = key(true, c.x - 1, c.y); return c.x > 0 && edges_.horizontal(c.x - 1, c.y) == type_;
-      default: *k = key(false, c.x, c.y - 1); return c.y > 0 && edges_.vertical(c.x, c.y - 1) == type_;
+      case 0:
+        *k = key(true, c.x, c.y);
+        return c.x < w_ && edges_.horizontal(c.x, c.y) == type_;
+      case 1:
+        *k = key(false, c.x, c.y);
+        return c.y < h_ && edges_.vertical(c.x, c.y) == type_;
+      case 2:
+        *k = key(true, c.x - 1, c.y);
+        return c.x > 0 && edges_.horizontal(c.x - 1, c.y) == type_;
+      default:
+        *k = key(false, c.x, c.y - 1);
+        return c.y > 0 && edges_.vertical(c.x, c.y - 1) == type_;
     }
   }
   bool open(glm::ivec2 c, int dir) {

@@ -2,9 +2,8 @@
 // of outlines.h), and their linking into chains of pixel corners.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <vector>
 
 #include "core/image.h"
@@ -14,23 +13,25 @@ namespace relievo {
 /// The typed pixel boundaries of a W×H canvas (0 = no edge, else an EdgeType value). Corner (x, y) is the
 /// top-left corner of pixel (x, y); edges on the canvas border are never set (the picture ends there).
 struct PlanarEdges {
-  Image<uint8_t> horizontal;  ///< W × (H + 1): corner (x, y) to (x + 1, y), between pixels (x, y - 1) and (x, y)
-  Image<uint8_t> vertical;    ///< (W + 1) × H: corner (x, y) to (x, y + 1), between pixels (x - 1, y) and (x, y)
+  Image<uint8_t>
+      horizontal;  ///< W × (H + 1): corner (x, y) to (x + 1, y), between pixels (x, y - 1) and (x, y)
+  Image<uint8_t>
+      vertical;  ///< (W + 1) × H: corner (x, y) to (x, y + 1), between pixels (x - 1, y) and (x, y)
 };
 
 struct PlanarEdgeParams {
-  float depth_jump = 0.01f;       ///< see OutlineParams::depth_jump
-  float slope_allowance = 2.5f;   ///< see OutlineParams::slope_allowance
-  float crease_cosine = -2.0f;    ///< neighbours of one region whose normals' dot product is below this meet
-                                  ///< at a crease (o4); below -1: none
+  float depth_jump = 0.01f;      ///< see OutlineParams::depth_jump
+  float slope_allowance = 2.5f;  ///< see OutlineParams::slope_allowance
+  float crease_cosine = -2.0f;   ///< neighbours of one region whose normals' dot product is below this meet
+                                 ///< at a crease (o4); below -1: none
 };
 
 /// The G-buffer layers the edges are read from (all W×H).
 struct PlanarLayers {
-  const Image<int32_t>& object_id;       ///< kBackground (< 0) where nothing is drawn
-  const Image<float>& depth;             ///< view depth
-  const Image<glm::vec3>& normal;        ///< unit normals
-  const Image<uint8_t>* back_facing;     ///< 1 where the pixel shows a back face; nullptr: all front faces
+  const Image<int32_t>& object_id;    ///< kBackground (< 0) where nothing is drawn
+  const Image<float>& depth;          ///< view depth
+  const Image<glm::vec3>& normal;     ///< unit normals
+  const Image<uint8_t>* back_facing;  ///< 1 where the pixel shows a back face; nullptr: all front faces
 };
 
 /// Types every pixel boundary: o1 between objects, o2 between covered and background or front and back

@@ -1,9 +1,8 @@
 #include "penink/shadow_map.h"
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 #include <string>
 
 #include "canvas/render_canvas.h"
@@ -21,8 +20,8 @@ constexpr int kRowBands = 16;
 struct LightView {
   glm::mat4 view{1.0f}, projection{1.0f};
   bool directional = false;
-  glm::vec3 position{0.0f};   // model space (point light)
-  glm::vec3 direction{0.0f};  // model space, toward the light (directional)
+  glm::vec3 position{0.0f};      // model space (point light)
+  glm::vec3 direction{0.0f};     // model space, toward the light (directional)
   float texel_per_depth = 0.0f;  // perspective: texel world size per unit of light depth
   float texel = 0.0f;            // orthographic: texel world size
   bool inside = false;
@@ -78,7 +77,8 @@ void validate(const Canvas& canvas, const Camera& camera, const Mesh& mesh, cons
   if (mesh.positions.empty() || mesh.triangles.empty()) throw InputError("shadow mask: the mesh is empty");
   if (p.resolution != 0 && (p.resolution < 16 || p.resolution > 8192))
     throw InputError("shadow mask: resolution " + std::to_string(p.resolution) + " lies outside [16, 8192]");
-  if (!(p.constant_bias >= 0.0f && p.constant_bias <= 1000.0f && p.slope_bias >= 0.0f && p.slope_bias <= 1000.0f))
+  if (!(p.constant_bias >= 0.0f && p.constant_bias <= 1000.0f && p.slope_bias >= 0.0f &&
+        p.slope_bias <= 1000.0f))
     throw InputError("shadow mask: the biases must lie in [0, 1000] texels");
   if (p.directional_light && p.light_position && !(glm::length(*p.light_position) > 0.0f))
     throw InputError("shadow mask: a directional light needs a non-zero direction");
@@ -86,10 +86,11 @@ void validate(const Canvas& canvas, const Camera& camera, const Mesh& mesh, cons
 
 }  // namespace
 
-ShadowResult shadow_mask(const Canvas& canvas, const Camera& camera, const Mesh& mesh, const ShadowParams& params) {
+ShadowResult shadow_mask(const Canvas& canvas, const Camera& camera, const Mesh& mesh,
+                         const ShadowParams& params) {
   validate(canvas, camera, mesh, params);
   const int w = canvas.width, h = canvas.height;
-  const int size = params.resolution ? params.resolution : std::min(4096, 2 * std::max(w, h));
+  const int size = params.resolution ? params.resolution : std::min(4096, std::max(w, h));
   const LightView light = light_view(camera, mesh, params, size);
   const Image<float> map = render_view_depth(mesh, light.view, light.projection, size, size, CullMode::none);
 
@@ -116,7 +117,8 @@ ShadowResult shadow_mask(const Canvas& canvas, const Camera& camera, const Mesh&
         bool shadowed = params.attached && cosine <= 0.0f;
         const glm::vec4 c = light_clip * glm::vec4(p, 1.0f);
         if (!shadowed && c.w > 0.0f) {
-          const float u = (c.x / c.w * 0.5f + 0.5f) * float(size), v = (0.5f - c.y / c.w * 0.5f) * float(size);
+          const float u = (c.x / c.w * 0.5f + 0.5f) * float(size),
+                      v = (0.5f - c.y / c.w * 0.5f) * float(size);
           const float z = -(light.view * glm::vec4(p, 1.0f)).z;
           const float c_abs = std::max(std::abs(cosine), 0.1f);
           const float tangent = std::sqrt(std::max(0.0f, 1.0f - c_abs * c_abs)) / c_abs;
@@ -200,7 +202,8 @@ std::vector<StrokePath> clip_to_mask(const std::vector<StrokePath>& strokes, con
     if (!keep_inside) return strokes;
     return {};
   }
-  parallel_for(strokes.size(), 0, [&](size_t i) { per_stroke[i] = clip_stroke(strokes[i], mask, keep_inside); });
+  parallel_for(strokes.size(), 0,
+               [&](size_t i) { per_stroke[i] = clip_stroke(strokes[i], mask, keep_inside); });
   std::vector<StrokePath> result;
   for (auto& list : per_stroke)
     for (StrokePath& p : list) result.push_back(std::move(p));

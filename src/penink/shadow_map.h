@@ -4,10 +4,9 @@
 // pixel's surface point is tested against it, and strokes are cut where the resulting mask changes.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstddef>
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <optional>
 #include <vector>
 
@@ -25,11 +24,11 @@ struct ShadowParams {
   /// unset: the canvas's default key light. Pass the canvas's own values to shadow what it shades.
   std::optional<glm::vec3> light_position;
   bool directional_light = false;
-  int resolution = 0;          ///< side of the square depth map, pixels; 0: twice the canvas's larger side,
+  int resolution = 0;          ///< side of the square depth map, pixels; 0: the canvas's larger side,
                                ///< at most 4096; else in [16, 8192]
   float constant_bias = 1.5f;  ///< depth bias, in map texels (their world size at the point)
-  float slope_bias = 1.0f;     ///< further bias per unit tan θ (θ between the normal and the light, tan ≤ 10)
-  bool attached = true;        ///< surfaces turned away from the light (N·L ≤ 0) count as shadowed too
+  float slope_bias = 1.0f;  ///< further bias per unit tan θ (θ between the normal and the light, tan ≤ 10)
+  bool attached = true;     ///< surfaces turned away from the light (N·L ≤ 0) count as shadowed too
 };
 
 /// What shadow_mask found.

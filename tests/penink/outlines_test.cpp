@@ -51,7 +51,8 @@ std::vector<const OutlinePath*> of_type(const std::vector<OutlinePath>& outlines
 float total_length(const std::vector<const OutlinePath*>& paths) {
   float total = 0.0f;
   for (const OutlinePath* o : paths)
-    for (size_t i = 1; i < o->path.points.size(); ++i) total += glm::length(o->path.points[i] - o->path.points[i - 1]);
+    for (size_t i = 1; i < o->path.points.size(); ++i)
+      total += glm::length(o->path.points[i] - o->path.points[i - 1]);
   return total;
 }
 
@@ -62,7 +63,8 @@ float worst_distance(const std::vector<const OutlinePath*>& paths, const std::ve
     for (size_t i = 0; i < o->path.points.size(); ++i) {
       worst = std::max(worst, test::nearest_distance(o->path.points[i], reference));
       if (i > 0)
-        worst = std::max(worst, test::nearest_distance(0.5f * (o->path.points[i] + o->path.points[i - 1]), reference));
+        worst = std::max(
+            worst, test::nearest_distance(0.5f * (o->path.points[i] + o->path.points[i - 1]), reference));
     }
   return worst;
 }
@@ -73,14 +75,16 @@ float distance_to_paths(glm::vec2 p, const std::vector<const OutlinePath*>& path
   for (const OutlinePath* o : paths)
     for (size_t i = 1; i < o->path.points.size(); ++i) {
       const glm::vec2 a = o->path.points[i - 1], d = o->path.points[i] - a;
-      const float t = glm::dot(d, d) > 0.0f ? std::clamp(glm::dot(p - a, d) / glm::dot(d, d), 0.0f, 1.0f) : 0.0f;
+      const float t =
+          glm::dot(d, d) > 0.0f ? std::clamp(glm::dot(p - a, d) / glm::dot(d, d), 0.0f, 1.0f) : 0.0f;
       best = std::min(best, glm::length(p - (a + t * d)));
     }
   return best;
 }
 
 // The share of reference points within `radius` of some path.
-float covered_share(const std::vector<glm::vec2>& reference, const std::vector<const OutlinePath*>& paths, float radius) {
+float covered_share(const std::vector<glm::vec2>& reference, const std::vector<const OutlinePath*>& paths,
+                    float radius) {
   size_t near = 0;
   for (const glm::vec2& p : reference) near += distance_to_paths(p, paths) <= radius;
   return reference.empty() ? 0.0f : float(near) / float(reference.size());
@@ -123,18 +127,22 @@ std::vector<Segment3> inner_box_edges(glm::vec3 lo, glm::vec3 hi, glm::vec3 eye)
     for (const Segment3& c : contour)
       on_contour |= glm::length(0.5f * (c.a + c.b) - 0.5f * (s.a + s.b)) < 1e-5f;
     // Both faces at the edge face the eye when the edge's outward direction does.
-    if (!on_contour && glm::dot(0.5f * (s.a + s.b) - centre, eye - 0.5f * (s.a + s.b)) > 0.0f) inner.push_back(s);
+    if (!on_contour && glm::dot(0.5f * (s.a + s.b) - centre, eye - 0.5f * (s.a + s.b)) > 0.0f)
+      inner.push_back(s);
   }
   return inner;
 }
 
 // The outlines over the canvas shade, a colour per type (o1 red, o2 black, o3 blue, o4 green), to look at.
-void write_typed_png(const std::vector<OutlinePath>& outlines, const Canvas& canvas, const std::string& name) {
-  const glm::vec3 colours[kEdgeTypes] = {{0.9f, 0.1f, 0.1f}, {0.0f, 0.0f, 0.0f}, {0.1f, 0.2f, 0.9f}, {0.0f, 0.6f, 0.1f}};
+void write_typed_png(const std::vector<OutlinePath>& outlines, const Canvas& canvas,
+                     const std::string& name) {
+  const glm::vec3 colours[kEdgeTypes] = {
+      {0.9f, 0.1f, 0.1f}, {0.0f, 0.0f, 0.0f}, {0.1f, 0.2f, 0.9f}, {0.0f, 0.6f, 0.1f}};
   Image<Rgb8> picture(canvas.width, canvas.height);
   for (size_t i = 0; i < picture.pixels.size(); ++i)
     picture.pixels[i] = to_rgb8(glm::vec3(canvas.covered(int(i % canvas.width), int(i / canvas.width))
-                                              ? 0.55f + 0.45f * canvas.shade.pixels[i].x : 1.0f));
+                                              ? 0.55f + 0.45f * canvas.shade.pixels[i].x
+                                              : 1.0f));
   for (int k = 0; k < kEdgeTypes; ++k) {
     std::vector<OutlinePath> typed;
     for (const OutlinePath& o : outlines)
@@ -173,7 +181,8 @@ TEST(Outlines, TwoObjectsGiveEachEdgeTypeWhereExpected) {
   const std::vector<glm::vec2> box_contour =
       test::projected_samples(test::contour_edges(s.box, s.eye), s.camera);
   std::vector<glm::vec2> both = box_contour;
-  const std::vector<glm::vec2> sphere_contour = test::projected_samples(test::contour_edges(s.sphere, s.eye), s.camera);
+  const std::vector<glm::vec2> sphere_contour =
+      test::projected_samples(test::contour_edges(s.sphere, s.eye), s.camera);
   both.insert(both.end(), sphere_contour.begin(), sphere_contour.end());
 
   // o1: the box's outline where it lies over the sphere.
@@ -211,9 +220,9 @@ TEST(Outlines, SelfOcclusionOfOneObjectIsADepthEdge) {
   EXPECT_LT(worst_distance(o3, contour), 1.0f);
   // Torus on both sides: no background within 2 px of any o3 point.
   for (const glm::vec2& p : interior_samples(o3, 4.0f))
-      for (int dy = -2; dy <= 2; ++dy)
-        for (int dx = -2; dx <= 2; ++dx)
-          ASSERT_TRUE(covered(canvas.canvas, int(p.x) + dx, int(p.y) + dy)) << p.x << "," << p.y;
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx)
+        ASSERT_TRUE(covered(canvas.canvas, int(p.x) + dx, int(p.y) + dy)) << p.x << "," << p.y;
   EXPECT_TRUE(of_type(outlines, EdgeType::between_objects).empty());
   EXPECT_TRUE(of_type(outlines, EdgeType::crease).empty());  // 7.5° and 3.75° facets are no creases
 }
@@ -237,7 +246,8 @@ TEST(Outlines, BackFacesSeenInsideAnOpenBoxAreOrientationEdges) {
     if (clear) inside.push_back(o);
   }
   ASSERT_FALSE(inside.empty());
-  const std::vector<Segment3> rims = {{{lo.x, hi.y, hi.z}, {hi.x, hi.y, hi.z}}, {{hi.x, hi.y, lo.z}, {hi.x, hi.y, hi.z}},
+  const std::vector<Segment3> rims = {{{lo.x, hi.y, hi.z}, {hi.x, hi.y, hi.z}},
+                                      {{hi.x, hi.y, lo.z}, {hi.x, hi.y, hi.z}},
                                       {{lo.x, hi.y, lo.z}, {lo.x, hi.y, hi.z}}};
   const std::vector<glm::vec2> rim = test::projected_samples(rims, camera);
   EXPECT_LT(worst_distance(inside, rim), 1.0f);
@@ -341,15 +351,20 @@ void draw_model(const std::string& file, float yaw, float pitch, const std::stri
   for (const StrokePath& h : clip_to_mask(hatches, shadow.mask, true))
     shadow_group.polygons.push_back({stroke_outline(h), Ink::black});
   Drawing drawing{canvas.camera.width, canvas.camera.height, {shadow_group, outline_group(outlines)}};
-  write_png(test::output_dir("penink_outlines_" + png.substr(0, png.find('.'))) / png, grey8(rasterize_drawing(drawing)));
+  write_png(test::output_dir("penink_outlines_" + png.substr(0, png.find('.'))) / png,
+            grey8(rasterize_drawing(drawing)));
   write_typed_png(outlines, canvas.canvas, png.substr(0, png.find('.')) + "_types");
   if (file == "fandisk.obj") {
     EXPECT_GT(total_length(of_type(outlines, EdgeType::crease)), 400.0f);
   }
 }
 
-TEST(Outlines, FandiskCreases) { draw_model("fandisk.obj", 40.0f, 25.0f, "fandisk.png"); }
-TEST(Outlines, Teapot) { draw_model("teapot.obj", 30.0f, 20.0f, "teapot.png"); }
+TEST(Outlines, FandiskCreases) {
+  draw_model("fandisk.obj", 40.0f, 25.0f, "fandisk.png");
+}
+TEST(Outlines, Teapot) {
+  draw_model("teapot.obj", 30.0f, 20.0f, "teapot.png");
+}
 
 }  // namespace
 }  // namespace relievo

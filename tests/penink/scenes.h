@@ -2,11 +2,10 @@
 // objects, and the distances from outline points to projected 3-D segments.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <glm/glm.hpp>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -26,12 +25,14 @@ inline Mesh make_flat_box(glm::vec3 lo, glm::vec3 hi, bool open_top = false) {
   Mesh m;
   const glm::vec3 c[8] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {lo.x, hi.y, lo.z}, {hi.x, hi.y, lo.z},
                           {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {lo.x, hi.y, hi.z}, {hi.x, hi.y, hi.z}};
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (int f = 0; f < 6; ++f) {
     if (open_top && f == 3) continue;
     const unsigned base = unsigned(m.positions.size());
     for (int k = 0; k < 4; ++k) m.positions.push_back(c[quads[f][k]]);
-    const glm::vec3 n = glm::normalize(glm::cross(c[quads[f][1]] - c[quads[f][0]], c[quads[f][2]] - c[quads[f][0]]));
+    const glm::vec3 n =
+        glm::normalize(glm::cross(c[quads[f][1]] - c[quads[f][0]], c[quads[f][2]] - c[quads[f][0]]));
     for (int k = 0; k < 4; ++k) m.normals.push_back(n);
     m.triangles.push_back({base, base + 1, base + 2});
     m.triangles.push_back({base, base + 2, base + 3});
@@ -65,7 +66,8 @@ inline Mesh make_torus(float R, float r, int major = 96, int minor = 48) {
 /// Appends `part` to `scene` as object `object`.
 inline void add_object(Mesh* scene, const Mesh& part, uint32_t object) {
   const unsigned base = unsigned(scene->positions.size());
-  if (scene->face_objects.size() < scene->triangles.size()) scene->face_objects.resize(scene->triangles.size(), 0);
+  if (scene->face_objects.size() < scene->triangles.size())
+    scene->face_objects.resize(scene->triangles.size(), 0);
   scene->positions.insert(scene->positions.end(), part.positions.begin(), part.positions.end());
   scene->normals.insert(scene->normals.end(), part.normals.begin(), part.normals.end());
   scene->colors.insert(scene->colors.end(), part.colors.begin(), part.colors.end());
@@ -82,7 +84,8 @@ inline std::vector<Segment3> contour_edges(const Mesh& m, glm::vec3 eye) {
   std::vector<unsigned> group(m.positions.size());
   for (size_t i = 0; i < m.positions.size(); ++i)
     group[i] = weld.emplace(std::array<float, 3>{m.positions[i].x, m.positions[i].y, m.positions[i].z},
-                            unsigned(weld.size())).first->second;
+                            unsigned(weld.size()))
+                   .first->second;
   std::map<std::pair<unsigned, unsigned>, std::vector<size_t>> faces;
   for (size_t f = 0; f < m.triangles.size(); ++f)
     for (int k = 0; k < 3; ++k) {
@@ -117,7 +120,8 @@ inline std::vector<glm::vec2> projected_samples(const std::vector<Segment3>& seg
   for (const Segment3& s : segments) {
     const glm::vec3 a = camera.project(s.a), b = camera.project(s.b);
     const int n = std::max(1, int(std::ceil(glm::length(glm::vec2(b - a)) / step)));
-    for (int k = 0; k <= n; ++k) points.push_back(glm::vec2(camera.project(glm::mix(s.a, s.b, float(k) / float(n)))));
+    for (int k = 0; k <= n; ++k)
+      points.push_back(glm::vec2(camera.project(glm::mix(s.a, s.b, float(k) / float(n)))));
   }
   return points;
 }

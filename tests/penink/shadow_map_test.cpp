@@ -18,7 +18,7 @@ namespace {
 struct BoxOnGround {
   glm::vec3 lo{-0.5f, 0.0f, -0.5f}, hi{0.5f, 1.0f, 0.5f};
   glm::vec3 to_light = glm::normalize(glm::vec3(-1.0f, 1.1f, 0.35f));  // model space
-  float ground = 3.0f;                                                // half side of the ground square
+  float ground = 3.0f;                                                 // half side of the ground square
   Mesh scene;
   Camera camera;
   BoxOnGround() {
@@ -61,7 +61,8 @@ struct BoxOnGround {
     float t = hit_box(camera.eye, d, &n);
     const float t_ground = d.y < 0.0f ? -camera.eye.y / d.y : std::numeric_limits<float>::infinity();
     const glm::vec3 g = camera.eye + t_ground * d;
-    if (t_ground < t && std::abs(g.x) <= ground && std::abs(g.z) <= ground) t = t_ground, n = {0.0f, 1.0f, 0.0f};
+    if (t_ground < t && std::abs(g.x) <= ground && std::abs(g.z) <= ground)
+      t = t_ground, n = {0.0f, 1.0f, 0.0f};
     if (!std::isfinite(t)) return -1;
     if (glm::dot(n, to_light) <= 0.0f) return 1;
     const glm::vec3 p = camera.eye + t * d + 1e-4f * n;
@@ -100,21 +101,26 @@ TEST(ShadowMask, BoxOnGroundMatchesRayCastShadow) {
     }
   write_png(test::output_dir("penink_shadow") / "mask.png", picture);
   ASSERT_GT(cast, 2000u);  // a real cast shadow on the ground, not only the box's dark sides
-  EXPECT_GE(double(both) / double(either), 0.9);
-  EXPECT_EQ(shadow.shadowed_pixels, size_t(std::count(shadow.mask.pixels.begin(), shadow.mask.pixels.end(), 1)));
+  const double iou = double(both) / double(either);
+  RecordProperty("iou", std::to_string(iou));
+  EXPECT_GE(iou, 0.9);
+  EXPECT_EQ(shadow.shadowed_pixels,
+            size_t(std::count(shadow.mask.pixels.begin(), shadow.mask.pixels.end(), 1)));
 }
 
 TEST(ShadowMask, PointLightAndDefaultsWork) {
   const BoxOnGround s;
   const CanvasResult canvas = s.render();
   ShadowParams params;
-  params.light_position = s.view_light() * 20.0f;  // far away along the same direction: nearly the same shadow
+  params.light_position =
+      s.view_light() * 20.0f;  // far away along the same direction: nearly the same shadow
   const ShadowResult point = shadow_mask(canvas.canvas, canvas.camera, s.scene, params);
   params.light_position = s.view_light();
   params.directional_light = true;
   const ShadowResult directional = shadow_mask(canvas.canvas, canvas.camera, s.scene, params);
   size_t same = 0;
-  for (size_t i = 0; i < point.mask.pixels.size(); ++i) same += point.mask.pixels[i] == directional.mask.pixels[i];
+  for (size_t i = 0; i < point.mask.pixels.size(); ++i)
+    same += point.mask.pixels[i] == directional.mask.pixels[i];
   EXPECT_GT(double(same) / double(point.mask.pixels.size()), 0.97);
   EXPECT_GT(shadow_mask(canvas.canvas, canvas.camera, s.scene).shadowed_pixels, 0u);  // the default key light
   params.resolution = 5;
@@ -154,7 +160,8 @@ TEST(ClipToMask, KeepsHatchesOnlyInTheShadow) {
   for (const StrokePath& h : hatches)
     for (float t = 0.0f; t < 1.0f; t += 1.0f / 1131.0f) {
       const glm::vec2 q = glm::mix(h.points[0], h.points[1], t);
-      if (mask.contains(int(q.x), int(q.y)) && mask(int(q.x), int(q.y))) shadow_length += 400.0 * std::sqrt(2.0) / 1131.0;
+      if (mask.contains(int(q.x), int(q.y)) && mask(int(q.x), int(q.y)))
+        shadow_length += 400.0 * std::sqrt(2.0) / 1131.0;
     }
   EXPECT_NEAR(in_length, shadow_length, 0.03 * shadow_length);
   double out_length = 0.0, total = 0.0;
