@@ -39,6 +39,7 @@ void validate(const Canvas& canvas, const Camera& camera, const OutlineParams& p
   check_range(p.contrast_full, 1e-3f, 1.0f, "contrast_full");
   check_range(p.crease_degrees, 0.0f, 180.0f, "crease_degrees");
   check_range(p.crease_depth_tolerance, 0.0f, 1.0f, "crease_depth_tolerance");
+  check_range(p.crease_min_length, 0.0f, 1.0f, "crease_min_length");
   check_range(p.depth_jump, 0.0f, 100.0f, "depth_jump");
   check_range(p.slope_allowance, 0.0f, 1000.0f, "slope_allowance");
   check_range(p.smoothing, 0.0f, 100.0f, "smoothing");
@@ -183,7 +184,9 @@ OutlineStyle style_of(const OutlineParams& p, EdgeType type, int canvas_width) {
   // Creases are exact projections: they need only a touch of the smoothing that removes pixel stairs.
   style.smoothing = type == EdgeType::crease ? 0.5f * p.smoothing : p.smoothing;
   style.simplify = p.simplify;
-  style.min_length = p.min_length;
+  style.min_length = type == EdgeType::crease
+                         ? std::max(p.min_length, p.crease_min_length * float(canvas_width))
+                         : p.min_length;
   style.min_width = p.min_width;
   return style;
 }

@@ -62,6 +62,9 @@ struct OutlineParams {
   float crease_degrees = 40.0f;
   /// Relative view depth by which a crease may miss the canvas surface and still count as visible.
   float crease_depth_tolerance = 0.01f;
+  /// Crease pieces shorter than this (fraction of the canvas width) are dropped: the specks a scanned
+  /// mesh's noise leaves, not the lines of its form.
+  float crease_min_length = 0.01f;
   bool two_sided_canvas = false;  ///< the canvas was rendered with cull_back_faces = false: the back faces it
                                   ///< shows are regions of their own (o2 against the front faces); off, every
                                   ///< visible pixel faces the eye and no pass over the back faces runs

@@ -365,6 +365,9 @@ TEST(Outlines, FandiskCreases) {
 TEST(Outlines, Teapot) {
   draw_model("teapot.obj", 30.0f, 20.0f, "teapot.png");
 }
+TEST(Outlines, Bunny) {
+  draw_model("stanford-bunny.obj", 20.0f, 10.0f, "bunny.png");
+}
 
 }  // namespace
 }  // namespace relievo
