@@ -29,6 +29,7 @@ void add_meshes_command(CLI::App& app);
 void add_batch_command(CLI::App& app);
 void add_palette_command(CLI::App& app);
 void add_lineart_command(CLI::App& app);
+void add_penink_command(CLI::App& app);
 void add_animate_command(CLI::App& app);
 
 }  // namespace relievo

@@ -66,37 +66,65 @@ void add_camera_options(CLI::App& command, CameraOptions& camera, bool with_size
                             ->capture_default_str();
 }
 
-CLI::Option* add_light_option(CLI::App& command, const std::string& name, std::vector<float>& light,
-                              const std::string& help, double lo, double hi, size_t min_values) {
-  // One token "x,y[,z]": a list option would take a following positional argument as its next value.
+namespace {
+
+std::vector<std::string> split_commas(const std::string& text) {
+  std::vector<std::string> items;
+  size_t start = 0;
+  for (size_t comma; (comma = text.find(',', start)) != std::string::npos; start = comma + 1)
+    items.push_back(text.substr(start, comma - start));
+  items.push_back(text.substr(start));
+  return items;
+}
+
+// Accepts one token "x,y[,z]" of min_values to 3 finite numbers in [lo, hi].
+CLI::Validator light_validator(double lo, double hi, size_t min_values) {
   const CLI::Validator number = finite_range(lo, hi);
   const std::string counts = min_values == 3 ? "x,y,z" : "x,y or x,y,z";
-  const auto split = [](const std::string& text) {
-    std::vector<std::string> items;
-    size_t start = 0;
-    for (size_t comma; (comma = text.find(',', start)) != std::string::npos; start = comma + 1)
-      items.push_back(text.substr(start, comma - start));
-    items.push_back(text.substr(start));
-    return items;
-  };
-  const CLI::Validator check(
-      [number, counts, split, min_values](std::string& input) -> std::string {
-        const std::vector<std::string> items = split(input);
+  return CLI::Validator(
+      [number, counts, min_values](std::string& input) -> std::string {
+        const std::vector<std::string> items = split_commas(input);
         if (items.size() < min_values || items.size() > 3) return "'" + input + "' is not " + counts;
         for (std::string item : items)
           if (const std::string why = number(item); !why.empty()) return why;
         return {};
       },
       counts + " " + number.get_description());
+}
+
+}  // namespace
+
+CLI::Option* add_light_option(CLI::App& command, const std::string& name, std::vector<float>& light,
+                              const std::string& help, double lo, double hi, size_t min_values) {
+  // One token "x,y[,z]": a list option would take a following positional argument as its next value.
   return command
       .add_option_function<std::string>(
           name,
-          [&light, split](const std::string& text) {
+          [&light](const std::string& text) {
             light.clear();
-            for (const std::string& item : split(text)) light.push_back(std::stof(item));
+            for (const std::string& item : split_commas(text)) light.push_back(std::stof(item));
           },
           help)
-      ->check(check);
+      ->check(light_validator(lo, hi, min_values));
+}
+
+CLI::Option* add_lights_option(CLI::App& command, const std::string& name,
+                               std::vector<std::vector<float>>& lights, const std::string& help, double lo,
+                               double hi) {
+  return command
+      .add_option_function<std::vector<std::string>>(
+          name,
+          [&lights](const std::vector<std::string>& texts) {
+            lights.clear();
+            for (const std::string& text : texts) {
+              std::vector<float>& light = lights.emplace_back();
+              for (const std::string& item : split_commas(text)) light.push_back(std::stof(item));
+            }
+          },
+          help)
+      ->check(light_validator(lo, hi, 3))
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
 void FormOptions::apply(FormParams& form) const {

@@ -42,6 +42,12 @@ void add_camera_options(CLI::App& command, CameraOptions& camera, bool with_size
 CLI::Option* add_light_option(CLI::App& command, const std::string& name, std::vector<float>& light,
                               const std::string& help, double lo, double hi, size_t min_values = 3);
 
+/// Adds a repeatable light option `name`: each occurrence one token x,y,z of finite numbers in [lo, hi],
+/// collected in order into `lights`.
+CLI::Option* add_lights_option(CLI::App& command, const std::string& name,
+                               std::vector<std::vector<float>>& lights, const std::string& help, double lo,
+                               double hi);
+
 /// The form-base options: --form none|depth, --form-depth F (relief units: canvas widths, kFormDepthRange),
 /// --form-compression A (α, kFormCompressionRange), --form-balance B ([0, 1]). Those not given keep the
 /// style preset's values.

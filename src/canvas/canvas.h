@@ -30,6 +30,10 @@ struct Canvas {
   Image<glm::vec2> tangent;              ///< unit contour tangent: the gradient turned 90° (zero where undefined)
   Image<glm::vec2> principal_direction;  ///< optional: projected principal curvature direction (unit, canvas space;
                                          ///< sign-free); empty unless directions were given to the render
+  Image<int32_t> face;                   ///< optional (CanvasParams::surface_layers): the visible triangle's index,
+                                         ///< -1 on background; empty otherwise
+  Image<glm::vec3> barycentric;          ///< optional, with `face`: perspective-correct weights of that
+                                         ///< triangle's corners at the pixel centre (sum 1); empty otherwise
 
   bool covered(int x, int y) const { return object_id(x, y) != kBackground; }
 };

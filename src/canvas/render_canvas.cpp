@@ -79,7 +79,7 @@ glm::vec2 project_direction(const glm::mat4& view_projection, glm::vec3 p, glm::
 }
 
 // Sizes and clears the layers a render writes (depth holds window depth until resolve_pixels).
-void reset_layers(int w, int h, bool principal, Canvas* canvas) {
+void reset_layers(int w, int h, bool principal, bool surface, Canvas* canvas) {
   canvas->width = w;
   canvas->height = h;
   canvas->depth.reset(w, h, std::numeric_limits<float>::infinity());
@@ -93,6 +93,13 @@ void reset_layers(int w, int h, bool principal, Canvas* canvas) {
     canvas->principal_direction.reset(w, h);
   else
     canvas->principal_direction = Image<glm::vec2>();
+  if (surface) {
+    canvas->face.reset(w, h, -1);
+    canvas->barycentric.reset(w, h);
+  } else {
+    canvas->face = Image<int32_t>();
+    canvas->barycentric = Image<glm::vec3>();
+  }
 }
 
 // Finishes the visible pixels in order: window depth → view depth (ndc z = (f + n) / (f - n) -
@@ -199,6 +206,8 @@ void CanvasRenderer::draw_triangles(const Mesh& mesh, const CanvasParams& params
   glm::vec3 *out_normal = canvas->normal.pixels.data(), *out_albedo = canvas->albedo.pixels.data();
   float* out_detail = canvas->detail.pixels.data();
   glm::vec2* out_principal = principal ? canvas->principal_direction.pixels.data() : nullptr;
+  int32_t* out_surface_face = params.surface_layers ? canvas->face.pixels.data() : nullptr;
+  glm::vec3* out_barycentric = params.surface_layers ? canvas->barycentric.pixels.data() : nullptr;
   const std::vector<glm::uvec3>& sorted = order_.sorted_triangles();
   for (size_t k = 0; k < order.size(); ++k) {
     const uint32_t f = order[k];
@@ -238,6 +247,10 @@ void CanvasRenderer::draw_triangles(const Mesh& mesh, const CanvasParams& params
           out_normal[i] = normal;
           out_albedo[i] = use_vertex_color ? color : base_color;
           if (out_face) out_face[i] = int32_t(f);
+          if (out_surface_face) {
+            out_surface_face[i] = int32_t(f);
+            out_barycentric[i] = b;
+          }
           out_detail[i] = color.r;
           if (out_principal)
             out_principal[i] = project_direction(
@@ -266,7 +279,7 @@ void CanvasRenderer::render(const Mesh& mesh, const CanvasParams& params, Canvas
 
   const glm::mat4 view = camera.view(), camera_projection = camera.projection();
   transform_vertices(mesh, view, camera_projection);
-  reset_layers(w, h, params.principal_directions != nullptr, &canvas);
+  reset_layers(w, h, params.principal_directions != nullptr, params.surface_layers, &canvas);
   draw_triangles(mesh, params, camera_projection * view, &canvas, &report);
   if (uses_materials(mesh, params)) {
     Stopwatch appearance_clock;

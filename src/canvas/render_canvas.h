@@ -44,6 +44,8 @@ struct CanvasParams {
   bool cull_back_faces = true;             ///< skip back faces (off: two-sided, normals flipped toward the eye)
   const std::vector<glm::vec3>* principal_directions = nullptr;  ///< optional #V model-space directions
                                            ///< (sign-free), projected into Canvas::principal_direction
+  bool surface_layers = false;             ///< also fill Canvas::face and Canvas::barycentric (where on the
+                                           ///< surface each pixel lies: uv, 3D position, surface Jacobian)
   float depth_discontinuity = 0.05f;       ///< relative depth jump between neighbours that is a silhouette
   AlbedoSource albedo_source = AlbedoSource::automatic;  ///< see AlbedoSource
   glm::vec3 base_color{0.86f, 0.80f, 0.70f};  ///< linear RGB albedo where no material gives one (see AlbedoSource)
