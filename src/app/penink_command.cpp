@@ -75,6 +75,7 @@ PipelineParams pipeline_params(const PeninkOptions& o) {
   pipeline.seed = o.seed;
   CanvasParams& canvas = pipeline.canvas;
   o.camera.apply(canvas);
+  canvas.base_color = glm::vec3(1.0f);  // white paper where no material colours the surface: highlights stay white
   o.albedo.apply(canvas);
   canvas.surface_layers = true;
   canvas.directional_light = o.directional;
@@ -257,7 +258,7 @@ void add_penink_command(CLI::App& app) {
   cmd->add_option("--env-weight", options->env_weight, "Share of the light the environment gives (default 0.5)")
       ->check(finite_range(0, 1));
   cmd->add_option("--tone", options->tone, "lit (from the lights and the texture) or constant:T (default lit)");
-  add_albedo_options(*cmd, options->albedo, "the tone");
+  add_albedo_options(*cmd, options->albedo, "the tone (default base colour: white)");
   cmd->add_option("--seed", options->seed, "Seed of the strokes' variation (a non-negative integer)");
   add_style_options(*cmd, *options);
   cmd->add_option("--width-mm", options->width_mm, "Printed width of penink.svg, mm (default 200)")

@@ -186,5 +186,25 @@ TEST(PeninkHatching, IndicationRemovesTextureWhereRedIsZeroAndKeepsOutlines) {
   EXPECT_EQ(art.report.layers.at("outline").strokes, 1u);
 }
 
+TEST(PeninkHatching, ShadowStrokesStayInsideTheShadowMask) {
+  const Mesh sphere = test::make_uv_sphere();
+  const CanvasResult canvas = test::penink_canvas(sphere, 256);
+  const SurfaceDomain domain = penink_domain(sphere, nullptr);
+  Image<uint8_t> mask(256, 256, 0);
+  for (int y = 0; y < 256; ++y)
+    for (int x = 0; x < 110; ++x) mask(x, y) = 1;
+  PeninkPlugins plugins;
+  plugins.shadow = &mask;
+  const PeninkResult art = render_penink(sphere, canvas, domain, PeninkParams{}, plugins, 2);
+  EXPECT_GT(art.report.layers.at("shadow").strokes, 10u);
+  for (const DrawingGroup& group : art.drawing.groups) {
+    if (group.id.find("shadow") == std::string::npos) continue;
+    for (const InkPolygon& polygon : group.polygons)
+      for (glm::vec2 p : polygon.points) EXPECT_LT(p.x, 110.0f + 3.0f);
+  }
+  const PeninkResult plain = render_penink(sphere, canvas, domain, PeninkParams{}, {}, 2);
+  EXPECT_EQ(plain.report.layers.at("shadow").strokes, 0u);
+}
+
 }  // namespace
 }  // namespace relievo
