@@ -104,6 +104,13 @@ TEST(PeninkCommand, TheSameSeedGivesTheSameBytes) {
   EXPECT_EQ(read_file(base / "a" / "penink.svg"), read_file(base / "b" / "penink.svg"));
   EXPECT_EQ(read_file(base / "a" / "penink.png"), read_file(base / "b" / "penink.png"));
   EXPECT_NE(read_file(base / "a" / "penink.svg"), read_file(base / "c" / "penink.svg"));
+  // One worker thread gives the same bytes as the default count.
+  const test::ProgramRun one = test::run_program(
+      "/usr/bin/env", {"RELIEVO_THREADS=1", RELIEVO_BINARY, "penink", sphere_obj().string(), "-o",
+                       (base / "d").string(), "--size", "256", "--quiet", "--seed", "4", "--light", "-2,3,1",
+                       "--light", "3,0,2"});
+  ASSERT_EQ(one.code, 0) << one.err;
+  EXPECT_EQ(read_file(base / "a" / "penink.svg"), read_file(base / "d" / "penink.svg"));
 }
 
 TEST(PeninkCommand, PlotterOutputIsPenPathsInAShorterOrder) {
