@@ -72,14 +72,15 @@ std::vector<InkSample> path_samples(const PassContext& pc, const HatchLine& line
   const float board = 0.8f + 0.4f * board_rng.uniform();
   std::vector<InkSample> samples;
   for (const PathVertex& v : path.vertices) {
+    // Traced vertices passed the visibility tests, so they lie on the canvas.
     const int x = std::clamp(int(v.pixel.x), 0, s.canvas.width - 1), y = std::clamp(int(v.pixel.y), 0, s.canvas.height - 1);
     const float rho = stretching_factor(image_jacobian(s.projection, v.position, s.frames[v.face]), normal);
     const float ratio = line.rho_bar > 0.0f ? rho / line.rho_bar : 1.0f;
-    float tone = pass_tone(pc.pass, params, s.tone(x, y));
+    float tone = pass_tone(pc.pass, params, v.tone);
     if (pc.pass.grain) tone = std::max(0.0f, board * tone - (rho > 0.0f ? gap / (rho * board_width) : 0.0f));
     float thickness = 0.0f;
     if (line.level < 0)
-      thickness = s.tone(x, y) > 0.02f ? gap : 0.0f;
+      thickness = v.tone > 0.02f ? gap : 0.0f;
     else
       thickness = hatch_thickness(line.level, tone, pc.tone_max, ratio, params.layout.spreading, pc.pass.thickness_max);
     if (pc.pass.indicated && std::clamp(s.canvas.detail(x, y) / params.indication_full, 0.0f, 1.0f) <= threshold)

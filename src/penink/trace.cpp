@@ -165,6 +165,11 @@ PathVertex LineTracer::vertex_at(uint32_t face, glm::vec2 uv, glm::vec3 position
   v.position = position;
   v.depth = -(view_ * glm::vec4(position, 1.0f)).z;
   v.face = face;
+  // Float clamps first: a pixel far off the canvas must not overflow the integer conversion.
+  const bool finite = std::isfinite(v.pixel.x) && std::isfinite(v.pixel.y);
+  const float x = finite ? std::clamp(v.pixel.x, 0.0f, float(tone_.width - 1)) : 0.0f;
+  const float y = finite ? std::clamp(v.pixel.y, 0.0f, float(tone_.height - 1)) : 0.0f;
+  v.tone = tone_(int(x), int(y));
   return v;
 }
 
@@ -185,8 +190,7 @@ void LineTracer::add_segment(const PathVertex& a, const PathVertex& b, int depth
   PathVertex mid;
   if (depth < 12 && length > params_.min_step) {
     mid = vertex_at(b.face, 0.5f * (a.uv + b.uv), 0.5f * (a.position + b.position));
-    const auto tone = [&](glm::vec2 p) { return tone_.clamped(int(std::floor(p.x)), int(std::floor(p.y))); };
-    split = split || std::abs(tone(mid.pixel) - 0.5f * (tone(a.pixel) + tone(b.pixel))) > params_.tone_change;
+    split = split || std::abs(mid.tone - 0.5f * (a.tone + b.tone)) > params_.tone_change;
   } else {
     split = false;
   }

@@ -28,6 +28,7 @@ struct PathVertex {
   glm::vec2 uv{0.0f};        ///< parameter-domain position
   glm::vec3 position{0.0f};  ///< model-space surface point
   float depth = 0.0f;        ///< view depth, camera units
+  float tone = 0.0f;         ///< target tone at the vertex (the tone image at its pixel)
   uint32_t face = 0;         ///< the triangle it lies on
 };
 
