@@ -6,6 +6,7 @@
 //   [--plotter PEN_MM] [--quiet]
 // Pen-and-ink rendering of a parameterised surface (Winkenbach & Salesin 1996): writes penink.svg,
 // penink.png, report.json and with --plotter plotter.svg, all or nothing.
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -108,11 +109,11 @@ PeninkParams penink_params(const PeninkOptions& o, int width) {
   p.ink.thickness_min = std::min(p.thickness_max, o.min_thickness * px);
   p.ink.thickness_jitter = o.jitter;
   p.ink.waviness = o.waviness * px;
-  p.ink.dash_period = 4.0f * p.thickness_max;
-  p.ink.wave_length = 32.0f * p.thickness_max;
+  p.ink.dash_period = std::max(1.0f, 4.0f * p.thickness_max);
+  p.ink.wave_length = std::max(8.0f, 32.0f * p.thickness_max);
   p.layout.spreading = o.spreading;
   p.layout.constant = o.hatching == "constant";
-  p.stipple.diameter = 1.2f * p.thickness_max;
+  p.stipple.diameter = std::max(0.1f, 1.2f * p.thickness_max);
   p.stipple.offset = 0.6f * p.thickness_max;
   p.crosshatch_from = o.crosshatch_from;
   p.planks = o.planks;
