@@ -61,6 +61,7 @@ std::vector<StrokePath> ink_strokes(const std::vector<InkSample>& samples, const
     piece = StrokePath{};
   };
   float phase = rng.uniform();
+  bool dashing = false;  // the open piece is a dash
   for (size_t i = 0; i < s.size(); ++i) {
     if (i > 0) phase += glm::length(s[i].pixel - s[i - 1].pixel) / style.dash_period;
     const float t = s[i].thickness;
@@ -70,9 +71,16 @@ std::vector<StrokePath> ink_strokes(const std::vector<InkSample>& samples, const
     else if (t > 0.0f && phase - std::floor(phase) < t / style.thickness_min)
       width = style.thickness_min;
     if (width <= 0.0f) {
+      // A dash runs on to the sample where its phase ends, so that it is as long as its share of the period.
+      if (dashing && !piece.points.empty()) {
+        piece.points.push_back(s[i].pixel);
+        piece.widths.push_back(style.thickness_min);
+      }
       close();
+      dashing = false;
       continue;
     }
+    dashing = t < style.thickness_min;
     // A piece changes between solid and dashed at the threshold; keep the join continuous.
     piece.points.push_back(s[i].pixel);
     piece.widths.push_back(width);
