@@ -54,7 +54,6 @@ std::vector<HatchLine> plank_gaps(const StretchTable& table, uint32_t chart, int
 struct PassContext {
   const Scene& scene;
   const HatchPass& pass;
-  size_t index;
   float tone_max;
   std::vector<StretchTable> tables;
 };
@@ -66,10 +65,14 @@ std::vector<InkSample> path_samples(const PassContext& pc, const HatchLine& line
   const PeninkParams& params = s.params;
   const StretchTable& table = pc.tables[line.chart];
   const glm::vec2 normal = pc.pass.normals[line.chart];
+  // Planks: each board a little lighter or darker, the gap strokes' share of the tone left to the grain.
   const float board_width = (table.s_max() - table.s_min) / float(std::max(1, params.planks));
   const float gap = params.plank_gap * params.thickness_max;
-  Rng board_rng(s.seed, 0x9000000ull + uint64_t(std::floor((line.offset - table.s_min) / board_width)));
-  const float board = 0.8f + 0.4f * board_rng.uniform();
+  float board = 1.0f;
+  if (pc.pass.grain) {
+    Rng board_rng(s.seed, 0x9000000ull + uint64_t(std::max(0.0f, (line.offset - table.s_min) / board_width)));
+    board = 0.8f + 0.4f * board_rng.uniform();
+  }
   std::vector<InkSample> samples;
   for (const PathVertex& v : path.vertices) {
     // Traced vertices passed the visibility tests, so they lie on the canvas.
@@ -93,7 +96,7 @@ std::vector<InkSample> path_samples(const PassContext& pc, const HatchLine& line
 
 // Lays out, traces and samples the strokes of one pass.
 std::vector<TracedStroke> trace_pass(const Scene& s, const HatchPass& pass, size_t index, PeninkReport* report) {
-  PassContext pc{s, pass, index, pass_tone_max(s, pass), {}};
+  PassContext pc{s, pass, pass_tone_max(s, pass), {}};
   report->tone_max.push_back(pc.tone_max);
   if (!(pc.tone_max > 1e-3f)) {
     report->spacing.push_back(0.0f);
