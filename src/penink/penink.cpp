@@ -182,7 +182,7 @@ void ink_stroke(const TracedStroke& traced, const HatchPass& pass, const PeninkP
   InkStyle style = params.ink;
   if (pass.grain && traced.line.level >= 0) style.waviness *= 2.5f;
   std::vector<StrokePath> strokes = ink_strokes(traced.samples, style, rng);
-  if (pass.grain && traced.line.level >= 0) strokes = broken_strokes(strokes, 12.0f, 60.0f, 2.0f, 9.0f, rng);
+  if (pass.grain && traced.line.level >= 0) strokes = broken_strokes(strokes, 25.0f, 120.0f, 3.0f, 12.0f, rng);
   if (pass.grain && traced.line.level < 0) strokes = broken_strokes(strokes, 60.0f, 240.0f, 1.0f, 4.0f, rng);
   add_strokes(strokes, layer, traced.object, layers, result);
 }
