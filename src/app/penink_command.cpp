@@ -21,7 +21,9 @@
 #include "core/png.h"
 #include "core/progress.h"
 #include "core/report.h"
+#include "penink/outlines.h"
 #include "penink/penink.h"
+#include "penink/shadow_map.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/staged_folder.h"
 #include "vector/plotter.h"
@@ -34,6 +36,7 @@ namespace {
 
 struct PeninkOptions {
   std::string model, output, env, tone = "lit", directions = "u", texture = "hatch", indication, hatching = "controlled";
+  std::string domain = "auto", outlines = "on", shadows = "on";
   CameraOptions camera;
   AlbedoOptions albedo;
   std::vector<std::vector<float>> lights;
@@ -144,6 +147,29 @@ nlohmann::json parameters_json(const PeninkOptions& o, const PeninkParams& p, co
           {"crosshatch_from", o.crosshatch_from}, {"planks", o.planks}, {"seed", o.seed}, {"width_mm", o.width_mm}};
 }
 
+// The plug-ins of the drawing: the outlines by edge type (o1–o4) grouped per object, and the shadow mask
+// of the first light (the canvas's), into *shadow.
+PeninkPlugins outline_and_shadow(const PeninkOptions& o, const Mesh& mesh, const CanvasResult& canvas,
+                                 const CanvasParams& params, StageTimer& timer, ShadowResult* shadow) {
+  PeninkPlugins plugins;
+  if (o.outlines == "on") {
+    timer.begin("outlines");
+    OutlineParams outline;
+    outline.two_sided_canvas = !params.cull_back_faces;
+    plugins.outlines = outlines_by_object(extract_outlines(canvas.canvas, canvas.camera, mesh, outline),
+                                          canvas.canvas, mesh.object_count());
+  }
+  if (o.shadows == "on") {
+    timer.begin("shadows");
+    ShadowParams light;
+    light.light_position = params.light_position;
+    light.directional_light = params.directional_light;
+    *shadow = shadow_mask(canvas.canvas, canvas.camera, mesh, light);
+    plugins.shadow = &shadow->mask;
+  }
+  return plugins;
+}
+
 void run_penink(const PeninkOptions& options) {
   const Verbosity verbosity{options.common.quiet};
   Progress progress("penink", progress_wanted(options.common.quiet));
@@ -154,16 +180,11 @@ void run_penink(const PeninkOptions& options) {
   const LoadedMesh loaded = load_command_model(options.model, verbosity, timer);
   timer.begin("domain");
   std::string warning;
-  SurfaceDomain domain;
-  try {
-    domain = penink_domain(loaded.mesh, &warning);
-  } catch (const InputError& e) {
-    throw InputError(options.model, e.what());
-  }
-  if (!warning.empty()) warn(verbosity, warning);
+  const SurfaceDomain domain = penink_domain(loaded.mesh, &warning, options.domain == "auto");
+  if (!warning.empty()) warn(verbosity, options.model + ": " + warning);
   const PipelineResult run = run_command_pipeline(options.model, loaded.mesh, pipeline, Stage::canvas, timer);
-  // The outline paths (planar-map edges o1–o4) and the shadow mask plug in here (PeninkPlugins).
-  const PeninkPlugins plugins;
+  ShadowResult shadow;
+  const PeninkPlugins plugins = outline_and_shadow(options, loaded.mesh, run.canvas, pipeline.canvas, timer, &shadow);
   const PeninkResult art = render_penink(loaded.mesh, run.canvas, domain, params, plugins, options.seed, &timer);
   const int width = art.drawing.width, height = art.drawing.height;
   const float mm_per_px = options.width_mm / float(width);
@@ -189,7 +210,10 @@ void run_penink(const PeninkOptions& options) {
   nlohmann::json report = {
       {"model", options.model},
       {"load", load_report_json(loaded.report)},
-      {"domain", {{"charts", domain.chart_count}, {"source", "TEXCOORD_0"}, {"warning", warning}}},
+      {"domain", {{"charts", domain.chart_count},
+                  {"source", domain.from_texcoords ? "TEXCOORD_0" : "computed"},
+                  {"warning", warning}}},
+      {"shadowed_pixels", shadow.shadowed_pixels},
       {"parameters", parameters_json(options, params, pipeline.canvas)},
       {"counts", layers_json(art.report, mm_per_px)},
       {"svg_bytes", svg.size()},
@@ -212,6 +236,14 @@ void run_penink(const PeninkOptions& options) {
 }
 
 void add_style_options(CLI::App& cmd, PeninkOptions& o) {
+  cmd.add_option("--domain", o.domain,
+                 "auto: the model's TEXCOORD_0 where usable, else computed charts (LSCM); computed: always "
+                 "the computed charts (default auto)")
+      ->check(CLI::IsMember({"auto", "computed"}));
+  cmd.add_option("--outlines", o.outlines, "Outlines along the edges of the visible surfaces (default on)")
+      ->check(CLI::IsMember({"on", "off"}));
+  cmd.add_option("--shadows", o.shadows, "Shadow hatching where the first light does not reach (default on)")
+      ->check(CLI::IsMember({"on", "off"}));
   cmd.add_option("--directions", o.directions, "Stroke directions in the parameter domain (default u)")
       ->check(CLI::IsMember({"u", "v", "uv", "principal"}));
   cmd.add_option("--texture", o.texture, "Stroke texture (default hatch)")

@@ -20,13 +20,15 @@ struct SurfaceDomain {
   std::vector<std::array<glm::vec2, 3>> corner_uv;
   std::vector<uint32_t> face_chart;  ///< #F chart index in [0, chart_count)
   uint32_t chart_count = 0;
+  bool from_texcoords = false;  ///< the model's TEXCOORD_0 (true) or a computed parameterisation
 };
 
-/// The domain of a mesh: its first texture-coordinate set (Mesh::corner_texcoords[0]) with one chart per
-/// object, each scaled to its 3D area. Faces whose uv triangle is degenerate keep their uvs (no line
-/// crosses them); `warning` (when not null) receives a line when some are.
-/// @throws InputError when the mesh has no texture coordinates, they are mis-sized or not finite, or a
-///         chart's uv area is zero.
-SurfaceDomain penink_domain(const Mesh& mesh, std::string* warning);
+/// The domain of a mesh (parameterize/parameterize.h): its first texture-coordinate set, cut into its uv
+/// islands, where it has a usable one — the paper's iso-parametric lines exactly — else (or with
+/// use_texcoords false) a computed parameterisation: disk charts mapped by LSCM. Either way each chart is
+/// scaled to its 3D area. `warning` (when not null) receives one line when the texture coordinates are
+/// missing or unusable and the domain was computed.
+/// @throws InputError as compute_parameterization.
+SurfaceDomain penink_domain(const Mesh& mesh, std::string* warning, bool use_texcoords = true);
 
 }  // namespace relievo

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/error.h"
@@ -247,6 +248,27 @@ DrawingGroup outline_group(const std::vector<OutlinePath>& outlines, const std::
     if (polygon.size() >= 3) group.polygons.push_back({std::move(polygon), Ink::black});
   }
   return group;
+}
+
+std::vector<std::vector<StrokePath>> outlines_by_object(const std::vector<OutlinePath>& outlines,
+                                                        const Canvas& canvas, uint32_t objects) {
+  std::vector<std::vector<StrokePath>> grouped(std::max(objects, 1u));
+  for (const OutlinePath& outline : outlines) {
+    const std::vector<glm::vec2>& points = outline.path.points;
+    if (points.empty()) continue;
+    const glm::vec2 middle = points[points.size() / 2];
+    const int cx = int(std::floor(middle.x)), cy = int(std::floor(middle.y));
+    int32_t object = 0;
+    float nearest = std::numeric_limits<float>::infinity();
+    for (int y = cy - 1; y <= cy + 1; ++y)
+      for (int x = cx - 1; x <= cx + 1; ++x)
+        if (canvas.object_id.contains(x, y) && canvas.covered(x, y) && canvas.depth(x, y) < nearest) {
+          nearest = canvas.depth(x, y);
+          object = canvas.object_id(x, y);
+        }
+    grouped[std::min(size_t(std::max(object, 0)), grouped.size() - 1)].push_back(outline.path);
+  }
+  return grouped;
 }
 
 }  // namespace relievo

@@ -101,4 +101,10 @@ std::vector<OutlinePath> extract_outlines(const Canvas& canvas, const Camera& ca
 /// The ink polygons of outline strokes as one drawing group (stroke_outline of each path, black).
 DrawingGroup outline_group(const std::vector<OutlinePath>& outlines, const std::string& id = "outline");
 
+/// The outline strokes grouped by the object they outline (index = object id, `objects` entries): each
+/// path goes to the nearest surface (smallest canvas depth) among the 3 × 3 pixels around its middle
+/// point; a path with no covered pixel there goes to object 0.
+std::vector<std::vector<StrokePath>> outlines_by_object(const std::vector<OutlinePath>& outlines,
+                                                        const Canvas& canvas, uint32_t objects);
+
 }  // namespace relievo

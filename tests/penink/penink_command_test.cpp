@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -145,10 +146,40 @@ TEST(PeninkCommand, MalformedOptionsExitOneAndWriteNothing) {
 
 TEST(PeninkCommand, BadInputExitsTwoAndWritesNothing) {
   const fs::path base = test::output_dir("penink_command_input");
-  const std::string teapot = std::string(RELIEVO_SOURCE_DIR) + "/models/teapot.obj";  // no texture coordinates
-  expect_refused(base / "a", 2, penink(base / "a", {}, teapot));
   expect_refused(base / "b", 2, penink(base / "b", {}, (base / "missing.obj").string()));
   expect_refused(base / "c", 2, penink(base / "c", {"--env", (base / "missing.png").string()}));
+}
+
+// A model without texture coordinates (the teapot), or with degenerate ones (every vt the same point),
+// is drawn on a computed parameterisation, with one warning line saying why.
+TEST(PeninkCommand, ModelsWithoutUsableTexcoordsGetAComputedDomain) {
+  const fs::path base = test::output_dir("penink_command_domain");
+  const std::string teapot = std::string(RELIEVO_SOURCE_DIR) + "/models/teapot.obj";
+  fs::remove_all(base / "teapot");
+  const test::ProgramRun plain = test::run_program(
+      RELIEVO_BINARY, {"penink", teapot, "-o", (base / "teapot").string(), "--size", "256"});
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  EXPECT_NE(plain.err.find("no TEXCOORD_0; computing a parameterisation"), std::string::npos) << plain.err;
+  const nlohmann::json report = read_json(base / "teapot" / "report.json");
+  EXPECT_EQ(report["domain"]["source"], "computed");
+  EXPECT_GT(report["domain"]["charts"].get<int>(), 1);
+  EXPECT_GT(report["counts"]["ink_length_mm"].get<double>(), 100.0);
+
+  const fs::path flat = base / "flat.obj";
+  {
+    std::ofstream out(flat);
+    out << "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0.5 0.5\nf 1/1 2/1 3/1\nf 1/1 3/1 4/1\n";
+  }
+  fs::remove_all(base / "flat");
+  const test::ProgramRun degenerate = test::run_program(
+      RELIEVO_BINARY, {"penink", flat.string(), "-o", (base / "flat").string(), "--size", "128"});
+  ASSERT_EQ(degenerate.code, 0) << degenerate.err;
+  EXPECT_NE(degenerate.err.find("TEXCOORD_0 is degenerate"), std::string::npos) << degenerate.err;
+  EXPECT_EQ(read_json(base / "flat" / "report.json")["domain"]["source"], "computed");
+  // --domain computed ignores usable texture coordinates.
+  fs::remove_all(base / "sphere");
+  ASSERT_EQ(penink(base / "sphere", {"--domain", "computed"}).code, 0);
+  EXPECT_EQ(read_json(base / "sphere" / "report.json")["domain"]["source"], "computed");
 }
 
 }  // namespace

@@ -73,9 +73,16 @@ TEST(PeninkStretching, DomainChartsAreScaledToTheirSurfaceArea) {
   }
   EXPECT_NEAR(uv_area, area, 1e-3 * area);
   EXPECT_EQ(domain.chart_count, 1u);
+  EXPECT_TRUE(domain.from_texcoords);
+  // Without texture coordinates the domain is computed, with a warning saying so.
   Mesh bare = sphere;
   bare.corner_texcoords.clear();
-  EXPECT_THROW(penink_domain(bare, nullptr), InputError);
+  std::string warning;
+  const SurfaceDomain computed = penink_domain(bare, &warning);
+  EXPECT_FALSE(computed.from_texcoords);
+  EXPECT_NE(warning.find("computing a parameterisation"), std::string::npos) << warning;
+  EXPECT_GT(computed.chart_count, 1u);  // a closed sphere is no disk
+  ASSERT_EQ(computed.corner_uv.size(), bare.triangles.size());
 }
 
 }  // namespace
