@@ -64,7 +64,7 @@ function(relievo_add_library stage)
   target_link_libraries(relievo_${stage} PUBLIC ${ARG_DEPENDS} PRIVATE relievo_warnings)
 endfunction()
 
-set(RELIEVO_STAGES core mesh canvas form strokes palette relief compose render pipeline vector lineart export animate batch app)
+set(RELIEVO_STAGES core mesh canvas form strokes palette relief compose render pipeline vector lineart sketch export animate batch app)
 if(RELIEVO_BUILD_VIEWER)
   find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
   find_package(glfw3 3.3 REQUIRED)

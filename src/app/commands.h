@@ -30,5 +30,6 @@ void add_batch_command(CLI::App& app);
 void add_palette_command(CLI::App& app);
 void add_lineart_command(CLI::App& app);
 void add_animate_command(CLI::App& app);
+void add_sketch_command(CLI::App& app);
 
 }  // namespace relievo

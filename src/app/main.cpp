@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
   relievo::add_strokes_command(app);
   relievo::add_meshes_command(app);
   relievo::add_lineart_command(app);
+  relievo::add_sketch_command(app);
   relievo::add_generate_command(app);
   relievo::add_animate_command(app);
   relievo::add_styles_command(app);

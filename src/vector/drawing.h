@@ -29,6 +29,7 @@ struct InkPolygon {
 struct DrawingGroup {
   std::string id;  ///< unique in the drawing; letters, digits, '-' and '_'
   std::vector<InkPolygon> polygons;
+  float opacity = 1.0f;  ///< fill opacity of the group in SVG (fill-opacity below 1), (0, 1]
 };
 
 /// The whole picture: white paper of width × height pixels and its groups, painted in order.

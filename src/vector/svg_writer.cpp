@@ -1,5 +1,6 @@
 #include "vector/svg_writer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -69,7 +70,13 @@ std::string svg_document(const Drawing& drawing, const SvgParams& params) {
          "\" height=\"" + format_mm(height_mm) + "\" viewBox=\"0 0 " + w + " " + h + "\">\n";
   out += "<rect width=\"" + w + "\" height=\"" + h + "\" fill=\"#fff\"/>\n";
   for (const DrawingGroup& group : drawing.groups) {
-    out += "<g id=\"" + group.id + "\" fill=\"#000\" stroke=\"none\">\n";
+    out += "<g id=\"" + group.id + "\" fill=\"#000\" stroke=\"none\"";
+    if (group.opacity < 1.0f) {
+      char opacity[16];
+      std::snprintf(opacity, sizeof opacity, "%.3f", double(std::max(group.opacity, 0.0f)));
+      out += std::string(" fill-opacity=\"") + opacity + "\"";
+    }
+    out += ">\n";
     for (const InkPolygon& polygon : group.polygons)
       if (polygon.points.size() >= 3) append_polygon(out, polygon);
     out += "</g>\n";
