@@ -17,7 +17,7 @@ function(relievo_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(stage core mesh canvas form strokes palette relief compose render pipeline lineart export animate batch app)
+foreach(stage core mesh canvas form strokes palette relief compose render pipeline lineart sketch export animate batch app)
   add_subdirectory(${stage})
 endforeach()
 if(RELIEVO_BUILD_VIEWER)

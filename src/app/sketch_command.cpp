@@ -223,11 +223,11 @@ void add_drawing_options(CLI::App& cmd, SketchOptions& o) {
   cmd.add_option("--sigma", p.lines.sigma, "L/L noise Gaussian σ, pixels (default 1)")->check(finite_range(0.3, 16));
   cmd.add_option("--threshold", p.lines.threshold, "Least L/L response kept, luminance per pixel (default 0.02)")
       ->check(finite_range(0, 1));
-  cmd.add_option("--length", o.length, "Stroke length range MIN,MAX in bottom-cell widths, in (0, 4] (default 0.7,1.5)")
+  cmd.add_option("--length", o.length, "Stroke length range MIN,MAX in bottom-cell widths, in (0, 4] (default 0.5,1.1)")
       ->delimiter(',')
       ->expected(2)
       ->check(finite_range(0.05, 4));
-  cmd.add_option("--tip", p.pencil.tip, "Radius of the pencil tip's contact polygon, pixels (default 1.1)")
+  cmd.add_option("--tip", p.pencil.tip, "Radius of the pencil tip's contact polygon, pixels (default 0.9)")
       ->check(finite_range(0.3, 16));
   cmd.add_option("--grain", p.paper.grain, "Paper grain spacing, pixels (default 1.6)")->check(finite_range(0.5, 16));
   cmd.add_option("--roughness", p.paper.roughness, "Paper roughness (default 0.6)")->check(finite_range(0, 1));

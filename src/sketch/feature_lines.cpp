@@ -37,8 +37,10 @@ struct Response {
 
 // The derivative of the smoothed image along unit normal n at pixel q (clamped to the image).
 struct Derivatives {
+  const Image<float>& smooth;
   const Image<float>& gx;
   const Image<float>& gy;
+  float value(glm::ivec2 q) const { return smooth.clamped(q.x, q.y); }
   float along(glm::ivec2 q, glm::vec2 n) const {
     const size_t i = gx.index(std::clamp(q.x, 0, gx.width - 1), std::clamp(q.y, 0, gx.height - 1));
     return gx.pixels[i] * n.x + gy.pixels[i] * n.y;
@@ -48,8 +50,17 @@ struct Derivatives {
 // The tangent's direction for a normal n pointing from dark to light: dark on the left on screen.
 int edge_direction(glm::vec2 n) { return quantize_direction({n.y, -n.x}); }
 
+// The normal orientation (index into kNormals) nearest the gradient at p, sign-free.
+size_t gradient_orientation(const Derivatives& d, glm::ivec2 p) {
+  const size_t i = d.gx.index(p.x, p.y);
+  float angle = std::atan2(d.gy.pixels[i], d.gx.pixels[i]);  // y down: kNormals[1] = (1, 1) is +45°
+  if (angle < 0.0f) angle += glm::pi<float>();
+  return size_t(std::lround(angle / (glm::pi<float>() / 4.0f))) % kNormals.size();
+}
+
 Response respond(const Derivatives& d, glm::ivec2 p, const FeatureLineParams& params) {
   Response best;
+  const size_t across = gradient_orientation(d, p);
   for (size_t o = 0; o < kNormals.size(); ++o) {
     const glm::ivec2 step = kNormals[o];
     const glm::vec2 n = glm::normalize(glm::vec2(step));
@@ -66,18 +77,20 @@ Response respond(const Derivatives& d, glm::ivec2 p, const FeatureLineParams& pa
       rise_after = std::max(rise_after, after);
       fall_after = std::max(fall_after, -after);
     }
-    // Edge: a monotone step within the cross-section (AND over every sample's sign).
+    // Edge: across the gradient, a monotone step within the cross-section (AND over every sample's sign).
     const float slope = std::abs(centre);
     const bool monotone = centre > 0.0f ? lowest >= -params.tolerance * slope : highest <= params.tolerance * slope;
-    if (monotone && slope > best.edge) {
+    if (o == across && monotone && slope > best.edge) {
       best.edge = slope;
       best.edge_normal = uint8_t(o);
       best.edge_direction = uint8_t(edge_direction(centre > 0.0f ? n : -n));
     }
-    // Line: rising on one side AND falling on the other, the centre near the profile's extreme.
-    const float light = std::min(rise_before, fall_after), dark = std::min(fall_before, rise_after);
+    // Line: rising on one side AND falling on the other, the centre the profile's extreme.
+    const float here = d.value(p), before = d.value(p - step), after = d.value(p + step);
+    const float light = here >= before && here >= after ? std::min(rise_before, fall_after) : 0.0f;
+    const float dark = here <= before && here <= after ? std::min(fall_before, rise_after) : 0.0f;
     const float line = std::max(light, dark);
-    if (line > best.line && slope <= line) {
+    if (line > best.line) {
       best.line = line;
       best.line_normal = uint8_t(o);
       const int along = quantize_direction({n.y, -n.x});  // 3, 2, 1 or 8 for the four normals
@@ -128,9 +141,10 @@ FeatureLines feature_lines(const Image<float>& luminance, const FeatureLineParam
       gy(x, y) = 0.5f * (smooth.clamped(x, y + 1) - smooth.clamped(x, y - 1));
     }
   });
-  const Derivatives derivatives{gx, gy};
+  const Derivatives derivatives{smooth, gx, gy};
   std::vector<Response> responses(size_t(w) * size_t(h));
-  Image<float> edge(w, h), line(w, h);
+  Image<float> edge(w, h), line(w, h), slope(w, h);
+  for (size_t i = 0; i < slope.pixels.size(); ++i) slope.pixels[i] = std::hypot(gx.pixels[i], gy.pixels[i]);
   parallel_for(size_t(h), 0, [&](size_t row) {
     for (int x = 0; x < w; ++x) {
       const size_t i = size_t(row) * size_t(w) + size_t(x);
@@ -145,7 +159,9 @@ FeatureLines feature_lines(const Image<float>& luminance, const FeatureLineParam
       const glm::ivec2 p(x, int(row));
       const size_t i = luminance.index(x, p.y);
       const Response& r = responses[i];
-      const bool has_edge = edge.pixels[i] > params.threshold && is_peak(edge, p, kNormals[r.edge_normal]);
+      // An edge lies where the slope peaks across it (the flank of a ridge peaks too, but fails the
+      // operator's monotone cross-section, so nothing beside it takes its place).
+      const bool has_edge = edge.pixels[i] > params.threshold && is_peak(slope, p, kNormals[r.edge_normal]);
       const bool has_line = line.pixels[i] > params.threshold && is_peak(line, p, kNormals[r.line_normal]);
       if (has_line && (!has_edge || line.pixels[i] >= edge.pixels[i])) {
         result.direction.pixels[i] = r.line_direction;

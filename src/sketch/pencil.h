@@ -55,8 +55,12 @@ struct StrokeInk {
 };
 
 /// Drawing parameters shared by every stroke.
+/// The optional `follow` image of deposit_strokes holds per pixel the graphite share the tone there
+/// wants; each stamp's density is the stroke's times follow(stamp) / follow(stroke's middle), clamped
+/// to [0, 1.5], so a stroke lightens where it leaves its tone (crossing into a highlight) and edges stay
+/// crisp.
 struct PencilParams {
-  float tip = 1.1f;          ///< radius of the tip's contact polygon, pixels, in [0.3, 16]
+  float tip = 0.9f;          ///< radius of the tip's contact polygon, pixels, in [0.3, 16]
   float spacing = 0.5f;      ///< distance between tip stamps along a stroke, in tip radii, (0, 4]
   float taper_start = 0.15f; ///< share of a stroke over which the pressure rises, [0, 1]
   float taper_end = 0.35f;   ///< share over which it decays at the end, [0, 1]
@@ -68,7 +72,7 @@ struct PencilParams {
 /// @throws InputError when strokes and inks differ in number or a parameter lies outside its range.
 Image<float> deposit_strokes(const std::vector<std::vector<glm::vec2>>& strokes, const std::vector<StrokeInk>& inks,
                              const Image<float>& paper, const PencilParams& params, uint64_t seed,
-                             size_t* points = nullptr);
+                             const Image<float>* follow = nullptr, size_t* points = nullptr);
 
 /// Wipes graphite with a finger or a stump at each contact point, in order: inside the square of half
 /// side `radius` the density moves toward its 5 × 5 low-pass by `amount` times the bilinear tent

@@ -41,6 +41,7 @@ float smoothstep(float a, float b, float x) {
 
 struct Canvas {
   const Image<float>& paper;
+  const Image<float>* follow;
   std::vector<std::atomic<uint32_t>>& sum;
 };
 
@@ -58,6 +59,10 @@ size_t draw_stroke(const std::vector<glm::vec2>& line, const StrokeInk& ink, con
   const int stamps = std::max(1, int(std::ceil(length / (params.spacing * size))));
   const int w = canvas.paper.width, h = canvas.paper.height;
   size_t points = 0, piece = 0;
+  const auto follow_at = [&](glm::vec2 p) {
+    return canvas.follow->clamped(int(std::floor(p.x)), int(std::floor(p.y)));
+  };
+  const float middle = canvas.follow ? std::max(follow_at(0.5f * (line.front() + line.back())), 1e-3f) : 1.0f;
   for (int s = 0; s <= stamps; ++s) {
     const float t = float(s) / float(stamps), at = t * length;
     while (piece + 2 < line.size() && along[piece + 1] < at) ++piece;
@@ -69,7 +74,8 @@ size_t draw_stroke(const std::vector<glm::vec2>& line, const StrokeInk& ink, con
     const float pressure = ink.pressure * std::clamp(0.15f + 0.85f * ramp, 0.0f, 1.0f);
     const float contact = 1.0f - pencil.reach * pressure;  // paper above this height is touched
     // Fractional density by conditional probability: ⌊D⌋ points surely, one more with p = D − ⌊D⌋.
-    const int n = int(ink.density) + int(rng.uniform() < ink.density - std::floor(ink.density));
+    const float density = ink.density * (canvas.follow ? std::clamp(follow_at(centre) / middle, 0.0f, 1.5f) : 1.0f);
+    const int n = int(density) + int(rng.uniform() < density - std::floor(density));
     for (int k = 0; k < n; ++k) {
       float rho = 0.0f;
       const glm::vec2 p = centre + tip.point(rng, &rho);
@@ -88,7 +94,8 @@ size_t draw_stroke(const std::vector<glm::vec2>& line, const StrokeInk& ink, con
 }  // namespace
 
 Image<float> deposit_strokes(const std::vector<std::vector<glm::vec2>>& strokes, const std::vector<StrokeInk>& inks,
-                             const Image<float>& paper, const PencilParams& params, uint64_t seed, size_t* points) {
+                             const Image<float>& paper, const PencilParams& params, uint64_t seed,
+                             const Image<float>* follow, size_t* points) {
   if (strokes.size() != inks.size()) throw InputError("deposit: strokes and inks differ in number");
   if (!(params.tip >= 0.3f && params.tip <= 16.0f) || !(params.spacing > 0.0f && params.spacing <= 4.0f) ||
       !(params.taper_start >= 0.0f && params.taper_start <= 1.0f) ||
@@ -96,7 +103,9 @@ Image<float> deposit_strokes(const std::vector<std::vector<glm::vec2>>& strokes,
     throw InputError("deposit: a pencil parameter lies outside its range");
   std::vector<std::atomic<uint32_t>> sum(paper.pixels.size());
   for (auto& s : sum) s.store(0, std::memory_order_relaxed);
-  const Canvas canvas{paper, sum};
+  if (follow && (follow->width != paper.width || follow->height != paper.height))
+    throw InputError("deposit: the tone guide differs in size from the paper");
+  const Canvas canvas{paper, follow, sum};
   const Rng base(seed, 0xd3b051);
   std::atomic<size_t> placed{0};
   constexpr size_t kBatch = 64;

@@ -113,7 +113,10 @@ SketchResult render_sketch(const SketchInput& input, const SketchParams& params,
   begin(timer, "pencil");
   std::vector<std::vector<glm::vec2>> lines(out.strokes.size());
   for (size_t k = 0; k < lines.size(); ++k) lines[k] = out.strokes[k].points;
-  Image<float> graphite = deposit_strokes(lines, out.inks, paper, params.pencil, seed, &out.counts.graphite_points);
+  Image<float> follow(out.levels.width, out.levels.height);
+  for (size_t i = 0; i < follow.pixels.size(); ++i) follow.pixels[i] = level_density(out.levels.pixels[i]);
+  Image<float> graphite =
+      deposit_strokes(lines, out.inks, paper, params.pencil, seed, &follow, &out.counts.graphite_points);
   if (params.wipe > 0.0f) {
     begin(timer, "wipe");
     const std::vector<glm::vec2> contacts = wipe_contacts(out, params.wipe_radius, seed);

@@ -1,0 +1,137 @@
+// `relievo sketch`: its products from a photograph and from a model, the SVG through a real renderer,
+// the same bytes for the same seed at any thread count, and bad input or options refused with nothing
+// written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/file_io.h"
+#include "core/png.h"
+#include "helpers.h"
+#include "run_program.h"
+
+namespace relievo {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kCoffee = std::string(RELIEVO_SOURCE_DIR) + "/models/photos/coffee.jpg";
+const std::string kSpot = std::string(RELIEVO_SOURCE_DIR) + "/models/spot-textured/spot_painted.obj";
+
+test::ProgramRun sketch(const std::string& input, const fs::path& out, const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> args = {"sketch", input, "-o", out.string(), "--quiet"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return test::run_program(RELIEVO_BINARY, args);
+}
+
+nlohmann::json report_of(const fs::path& dir) {
+  const std::vector<uint8_t> bytes = read_file(dir / "report.json");
+  return nlohmann::json::parse(bytes.begin(), bytes.end());
+}
+
+TEST(SketchCommand, DrawsAPhotographWithItsProducts) {
+  const fs::path dir = test::output_dir("sketch_command") / "photo";
+  const test::ProgramRun run = sketch(kCoffee, dir, {"--svg", "--size", "300"});
+  ASSERT_EQ(run.code, 0) << run.err;
+  const Image<Rgba8> picture = read_png_rgba(dir / "sketch.png");
+  EXPECT_EQ(picture.width, 300);
+  EXPECT_EQ(picture.height, 200);  // the photograph's 3:2
+  EXPECT_EQ(read_png_rgba(dir / "direction.png").width, 300);
+  const nlohmann::json report = report_of(dir);
+  EXPECT_GT(report["counts"]["strokes"].get<int>(), 500);
+  EXPECT_GT(report["counts"]["representatives"].get<int>(), 100);
+  EXPECT_EQ(report["parameters"]["pencil"], "HB");
+  EXPECT_TRUE(report["timings_ms"].contains("feature_lines"));
+  // strokes.svg renders with a real SVG renderer.
+  const fs::path png = dir / "svg.png";
+  const test::ProgramRun svg = test::run_program_line(
+      "rsvg-convert", "-w 300 -h 200 -b white -o " + test::shell_quoted(png.string()) + " " +
+                          test::shell_quoted((dir / "strokes.svg").string()));
+  ASSERT_EQ(svg.code, 0) << svg.err;
+  const Image<Rgba8> rendered = read_png_rgba(png);
+  size_t dark = 0;
+  for (const Rgba8& p : rendered.pixels) dark += p.r < 200;
+  EXPECT_GT(dark, rendered.pixels.size() / 10);
+}
+
+TEST(SketchCommand, TheSameSeedGivesTheSameBytesAtAnyThreadCount) {
+  const fs::path base = test::output_dir("sketch_command") / "seed";
+  const auto run_with = [&](const std::string& name, const std::string& threads, const std::string& seed) {
+    const fs::path dir = base / name;
+    const test::ProgramRun run = test::run_program_line(
+        "env", "RELIEVO_THREADS=" + threads + " " + test::shell_quoted(RELIEVO_BINARY) + " sketch " +
+                   test::shell_quoted(kCoffee) + " -o " + test::shell_quoted(dir.string()) +
+                   " --size 240 --svg --quiet --seed " + seed);
+    EXPECT_EQ(run.code, 0) << run.err;
+    return dir;
+  };
+  const fs::path one = run_with("one", "1", "5"), two = run_with("two", "2", "5"), other = run_with("other", "2", "6");
+  for (const char* name : {"sketch.png", "direction.png", "strokes.svg"})
+    EXPECT_EQ(read_file(one / name), read_file(two / name)) << name;
+  EXPECT_NE(read_file(one / "sketch.png"), read_file(other / "sketch.png"));
+}
+
+TEST(SketchCommand, DrawsAModelThroughItsCanvas) {
+  const fs::path dir = test::output_dir("sketch_command") / "model";
+  const test::ProgramRun run = sketch(kSpot, dir, {"--size", "256", "--yaw", "150"});
+  ASSERT_EQ(run.code, 0) << run.err;
+  const Image<Rgba8> picture = read_png_rgba(dir / "sketch.png");
+  ASSERT_EQ(picture.width, 256);
+  EXPECT_GT(picture(0, 0).r, 230);  // paper in the corners, off the model
+  EXPECT_GT(picture(255, 255).r, 230);
+  size_t dark = 0;
+  for (const Rgba8& p : picture.pixels) dark += p.r < 128;
+  EXPECT_GT(dark, 500u);
+  const nlohmann::json report = report_of(dir);
+  EXPECT_EQ(report["source"]["kind"], "model");
+  // The detail layer (the red paint) selects harder pencils than the default HB in places.
+  size_t harder = 0;
+  for (auto& [name, count] : report["counts"]["strokes_per_pencil"].items())
+    if (name.find('H') != std::string::npos && name != "HB") harder += count.get<size_t>();
+  EXPECT_GT(harder, 0u);
+}
+
+void expect_refused(const std::string& input, const std::vector<std::string>& extra, int code) {
+  const fs::path dir = test::output_dir("sketch_command") / "refused" / "out";
+  fs::remove_all(dir);
+  fs::create_directories(dir.parent_path());
+  const test::ProgramRun run = sketch(input, dir, extra);
+  EXPECT_EQ(run.code, code) << input << " " << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  EXPECT_FALSE(fs::exists(dir)) << input;
+  for (const auto& entry : fs::directory_iterator(dir.parent_path()))
+    EXPECT_EQ(entry.path().filename().string().find(".out.tmp"), std::string::npos) << entry.path();
+}
+
+TEST(SketchCommand, BadPicturesExitTwoAndWriteNothing) {
+  const fs::path dir = test::output_dir("sketch_command") / "bad";
+  fs::create_directories(dir);
+  expect_refused((dir / "missing.png").string(), {}, 2);
+  const std::vector<uint8_t> jpeg = read_file(kCoffee);  // truncated inside its header
+  std::ofstream(dir / "truncated.jpg", std::ios::binary).write(reinterpret_cast<const char*>(jpeg.data()), 300);
+  expect_refused((dir / "truncated.jpg").string(), {}, 2);
+  write_png(dir / "one.png", Image<uint8_t>(1, 1, 128));
+  std::vector<uint8_t> png = read_file(dir / "one.png");
+  for (int i = 16; i < 24; ++i) png[size_t(i)] = 0;  // IHDR width and height 0
+  std::ofstream(dir / "empty.png", std::ios::binary).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+  expect_refused((dir / "empty.png").string(), {}, 2);
+  std::ofstream(dir / "zero.png");  // zero bytes
+  expect_refused((dir / "zero.png").string(), {}, 2);
+}
+
+TEST(SketchCommand, OptionsOutOfRangeAreUsageErrors) {
+  expect_refused(kCoffee, {"--cell", "40"}, 1);
+  expect_refused(kCoffee, {"--contrast", "0.3,-0.3"}, 1);
+  expect_refused(kCoffee, {"--contrast", "0.5,0"}, 1);
+  expect_refused(kCoffee, {"--pencil", "10B"}, 1);
+  expect_refused(kCoffee, {"--epsilon", "nan"}, 1);
+  expect_refused(kCoffee, {"--size", "8"}, 1);
+  expect_refused(kCoffee, {"--yaw", "30"}, 1);
+  expect_refused(kCoffee, {"--length", "1.5,0.5"}, 1);
+}
+
+}  // namespace
+}  // namespace relievo
