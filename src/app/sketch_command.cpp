@@ -80,6 +80,20 @@ LoadedInput load_picture(const SketchOptions& o, StageTimer& timer) {
   return loaded;
 }
 
+// The grey a model's silhouette pixels get: a thin dark line the feature lines follow, as a draughtsman
+// draws the outline of a light form on light paper.
+constexpr float kOutline = 0.3f;
+
+// The mask grown by one pixel (3 × 3 maximum): an outline wide enough for the pencil's stamps to stay on.
+Image<uint8_t> widened(const Image<uint8_t>& mask) {
+  Image<uint8_t> out(mask.width, mask.height);
+  for (int y = 0; y < mask.height; ++y)
+    for (int x = 0; x < mask.width; ++x)
+      for (int j = -1; j <= 1 && !out(x, y); ++j)
+        for (int i = -1; i <= 1 && !out(x, y); ++i) out(x, y) = mask.clamped(x + i, y + j);
+  return out;
+}
+
 LoadedInput load_model(const SketchOptions& o, StageTimer& timer) {
   const Verbosity verbosity{o.common.quiet};
   PipelineParams pipeline;
@@ -92,10 +106,13 @@ LoadedInput load_model(const SketchOptions& o, StageTimer& timer) {
   SketchInput& input = loaded.sketch;
   input.luminance = Image<float>(canvas.width, canvas.height, 1.0f);  // white paper off the model
   input.detail = Image<float>(canvas.width, canvas.height, 0.0f);
+  const Image<uint8_t> outline = widened(canvas.silhouette);
   for (size_t i = 0; i < input.luminance.pixels.size(); ++i) {
+    if (outline.pixels[i]) input.luminance.pixels[i] = kOutline;
     if (canvas.object_id.pixels[i] == kBackground) continue;
     const glm::vec3 c = canvas.target.pixels[i];
-    input.luminance.pixels[i] = srgb_encode(0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b);
+    const float luma = srgb_encode(0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b);
+    input.luminance.pixels[i] = outline.pixels[i] ? std::min(luma, kOutline) : luma;
     input.detail.pixels[i] = std::clamp(canvas.detail.pixels[i], 0.0f, 1.0f);
   }
   loaded.report = {{"kind", "model"},
@@ -223,13 +240,13 @@ void add_drawing_options(CLI::App& cmd, SketchOptions& o) {
   cmd.add_option("--sigma", p.lines.sigma, "L/L noise Gaussian σ, pixels (default 1)")->check(finite_range(0.3, 16));
   cmd.add_option("--threshold", p.lines.threshold, "Least L/L response kept, luminance per pixel (default 0.02)")
       ->check(finite_range(0, 1));
-  cmd.add_option("--length", o.length, "Stroke length range MIN,MAX in bottom-cell widths, in (0, 4] (default 0.5,1.1)")
+  cmd.add_option("--length", o.length, "Stroke length range MIN,MAX in bottom-cell widths, in (0, 4] (default 0.4,0.9)")
       ->delimiter(',')
       ->expected(2)
       ->check(finite_range(0.05, 4));
   cmd.add_option("--tip", p.pencil.tip, "Radius of the pencil tip's contact polygon, pixels (default 0.9)")
       ->check(finite_range(0.3, 16));
-  cmd.add_option("--grain", p.paper.grain, "Paper grain spacing, pixels (default 1.6)")->check(finite_range(0.5, 16));
+  cmd.add_option("--grain", p.paper.grain, "Paper grain spacing, pixels (default 1.2)")->check(finite_range(0.5, 16));
   cmd.add_option("--roughness", p.paper.roughness, "Paper roughness (default 0.6)")->check(finite_range(0, 1));
   cmd.add_option("--light", p.light.light, "Artificial light intensity I_light (default 0.48)")->check(finite_range(0, 1));
   cmd.add_option("--shape", p.light.shape, "Shape w of the light's curve over the stroke angle (default 1.8)")

@@ -38,8 +38,8 @@ Pencil pencil_of(int grade) {
   p.clay = 0.53f - 0.48f * t;
   // Graphite marks, clay only binds it (and polishes the paper): the mark grows with the graphite and
   // falls with the clay.
-  p.deposit = 0.42f * p.graphite * (1.0f - 0.8f * p.clay);
-  p.reach = 0.35f + 0.55f * t;  // wax and graphite soften the lead, which then fills the valleys
+  p.deposit = 0.26f * p.graphite * (1.0f - 0.8f * p.clay);
+  p.reach = 0.3f + 0.5f * t;  // wax and graphite soften the lead, which then fills the valleys
   p.tip = 0.8f + 0.45f * t;
   return p;
 }
@@ -74,7 +74,7 @@ Image<float> paper_height(int width, int height, const PaperParams& params, uint
     throw InputError("paper: size or parameters out of range");
   Image<float> paper(width, height);
   const uint64_t key = mix(seed ^ 0x9a9e5ull);
-  constexpr std::array<float, 3> kAmplitude = {0.55f, 0.3f, 0.15f};
+  constexpr std::array<float, 3> kAmplitude = {0.6f, 0.3f, 0.1f};
   parallel_for(size_t(height), 0, [&](size_t row) {
     for (int x = 0; x < width; ++x) {
       float h = 0.0f, spacing = params.grain;

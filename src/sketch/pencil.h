@@ -40,7 +40,7 @@ Pencil pencil_of(int grade);
 /// The paper: a procedural height field (value noise in three octaves, fibres slightly stretched
 /// along x).
 struct PaperParams {
-  float grain = 1.6f;      ///< spacing of the finest octave, pixels, in [0.5, 16]
+  float grain = 1.2f;      ///< spacing of the finest octave, pixels, in [0.5, 16]
   float roughness = 0.6f;  ///< contrast of the height field, [0, 1] (0: flat paper that takes graphite evenly)
 };
 

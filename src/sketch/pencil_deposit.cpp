@@ -82,7 +82,7 @@ size_t draw_stroke(const std::vector<glm::vec2>& line, const StrokeInk& ink, con
       const int x = int(std::floor(p.x)), y = int(std::floor(p.y));
       if (x < 0 || y < 0 || x >= w || y >= h) continue;
       const size_t i = size_t(y) * size_t(w) + size_t(x);
-      const float caught = 0.08f + 0.92f * smoothstep(contact - 0.3f, contact + 0.15f, canvas.paper.pixels[i]);
+      const float caught = 0.2f + 0.8f * smoothstep(contact - 0.25f, contact + 0.2f, canvas.paper.pixels[i]);
       const float amount = pencil.deposit * pressure * (1.0f - 0.6f * rho * rho) * caught;
       canvas.sum[i].fetch_add(uint32_t(std::lround(amount * kFixed)), std::memory_order_relaxed);
       ++points;

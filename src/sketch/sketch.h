@@ -33,7 +33,7 @@ struct SketchParams {
   PencilParams pencil;         ///< tip, stamp spacing, tapers
   PaperParams paper;           ///< grain, roughness
   LightParams light;           ///< I_light, w, β
-  float density_max = 14.0f;   ///< graphite points per stamp at tone level 0, [0, 64]; level s gets the share
+  float density_max = 16.0f;   ///< graphite points per stamp at tone level 0, [0, 64]; level s gets the share
                                ///< −ln t_s / −ln t_0 of it (t_s its grey on [0.06, 1]), times N_ref / N of
                                ///< its cell (clamped to [0.5, 2]: more strokes, each lighter)
   float wipe = 0.35f;          ///< wiping amount in smooth dark parts, [0, 1] (0: none)

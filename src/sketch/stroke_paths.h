@@ -20,10 +20,10 @@ namespace relievo {
 
 /// Parameters of the stroke generation common to every region.
 struct StrokePathParams {
-  float length_min = 0.5f;       ///< representative length λ, least, in bottom-cell widths, (0, 4]
-  float length_max = 1.1f;       ///< and most (λ uniform in between), >= length_min, <= 4
+  float length_min = 0.4f;       ///< representative length λ, least, in bottom-cell widths, (0, 4]
+  float length_max = 0.9f;       ///< and most (λ uniform in between), >= length_min, <= 4
   float spread = 0.6f;           ///< σ of the placement around a representative, in top-cell widths, (0, 4]
-  float strokes_per_cell = 20.0f;  ///< interpolated strokes of a bottom cell at k1·g + k2·h = 1, [0, 1000]
+  float strokes_per_cell = 28.0f;  ///< interpolated strokes of a bottom cell at k1·g + k2·h = 1, [0, 1000]
   float hatch_degrees = 60.0f;   ///< direction of strokes in cells with no feature nearby (screen angle)
   int bends = 4;                 ///< straight pieces of a stroke following the blended field, [1, 16]
   float detail_density = 1.0f;   ///< extra strokes where the detail layer is 1 (N × (1 + this · detail))
