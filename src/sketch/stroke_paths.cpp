@@ -100,11 +100,12 @@ BottomCell bottom_cell(const Context& c, int column, int row, StrokePathCounts* 
     const glm::vec2 a = corner + top * glm::vec2(k % 3, k / 3);
     int m = 0;
     glm::vec2 sum = code_sum(c, glm::ivec2(glm::floor(a)), glm::ivec2(glm::floor(a + top)), &m);
-    if (m == 0) {  // widen to the eight neighbouring top cells
+    const int least = c.params.min_segments;
+    if (m < least) {  // widen to the eight neighbouring top cells
       sum = code_sum(c, glm::ivec2(glm::floor(a - top)), glm::ivec2(glm::floor(a + 2.0f * top)), &m);
-      counts->widened_cells += m > 0;
+      counts->widened_cells += m >= least;
     }
-    if (m == 0 || glm::length(sum) < 1e-3f) {
+    if (m < least || glm::length(sum) < 1e-3f) {
       ++counts->blank_cells;
       continue;
     }
@@ -200,7 +201,9 @@ void cell_strokes(const Context& c, const std::vector<BottomCell>& cells, size_t
   // Fractional counts by conditional probability: ⌊N⌋ strokes surely, one more with p = N − ⌊N⌋.
   const float fraction = wanted - std::floor(wanted);
   const int n = std::min(int(wanted) + int(rng.uniform() < fraction), 4000);
-  const glm::vec2 lo = c.grid.corner(column, row), hi = lo + c.grid.cell;
+  // Strokes may be centred up to half a top cell beyond the cell, so the grid leaves no seams.
+  const float margin = c.grid.cell / 6.0f;
+  const glm::vec2 lo = c.grid.corner(column, row) - margin, hi = c.grid.corner(column, row) + c.grid.cell + margin;
   const float hatch = glm::radians(c.params.hatch_degrees);
   const glm::vec2 hatch_direction(std::cos(hatch), -std::sin(hatch));
   for (int k = 0; k < n; ++k) {
@@ -236,7 +239,7 @@ void check(const StrokeField& field, const std::vector<SketchRegion>& regions, c
     throw InputError("stroke paths: a cell size lies outside [15, 36] px");
   if (!(p.length_min > 0.0f && p.length_min <= p.length_max && p.length_max <= 4.0f) ||
       !(p.spread > 0.0f && p.spread <= 4.0f) || !(p.strokes_per_cell >= 0.0f && p.strokes_per_cell <= 1000.0f) ||
-      p.bends < 1 || p.bends > 16 || !std::isfinite(p.hatch_degrees) || !(p.detail_density >= 0.0f))
+      p.bends < 1 || p.bends > 16 || p.min_segments < 1 || p.min_segments > 81 || !std::isfinite(p.hatch_degrees) || !(p.detail_density >= 0.0f))
     throw InputError("stroke paths: a parameter lies outside its range");
 }
 

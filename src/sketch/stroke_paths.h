@@ -1,7 +1,7 @@
 // Stroke paths of the pencil sketch (Wang et al., §3.3): over each region a uniform two-layer grid —
 // bottom cells of the region's cell size (15–36 px), top cells their 3 × 3 subdivision. Every top cell
 // gets a representative vector from the four-bit codes of the feature segments in it,
-// D = l · (Σ (q1 − q2), Σ (q3 − q4)), l a seeded random length factor; a top cell without segments
+// D = l · (Σ (q1 − q2), Σ (q3 − q4)), l a seeded random length factor; a top cell with fewer than min_segments
 // widens to its eight neighbours, or stays blank. Every bottom cell then gets N ∝ k1·g + k2·h
 // interpolated strokes (g its mean darkness, h the entropy of its differential histogram), placed with
 // a Gaussian around its representative vectors and following their inverse-distance blend.
@@ -26,6 +26,7 @@ struct StrokePathParams {
   float strokes_per_cell = 28.0f;  ///< interpolated strokes of a bottom cell at k1·g + k2·h = 1, [0, 1000]
   float hatch_degrees = 60.0f;   ///< direction of strokes in cells with no feature nearby (screen angle)
   int bends = 4;                 ///< straight pieces of a stroke following the blended field, [1, 16]
+  int min_segments = 3;          ///< fewer segments than this in a top cell count as none (noise), [1, 81]
   float detail_density = 1.0f;   ///< extra strokes where the detail layer is 1 (N × (1 + this · detail))
 };
 
