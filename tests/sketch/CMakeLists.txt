@@ -1,7 +1,7 @@
 # Tests of stage 'sketch': tone preprocessing, L/L feature lines, pencil and paper, the whole sketch of a
 # bundled photograph.
 relievo_add_test(relievo_sketch_test
-  SOURCES tone_test.cpp feature_lines_test.cpp pencil_test.cpp sketch_photo_test.cpp
+  SOURCES tone_test.cpp feature_lines_test.cpp pencil_test.cpp sketch_photo_test.cpp sketch_regions_test.cpp
   DEPENDS relievo_sketch relievo_mesh relievo_core)
 
 # The `relievo sketch` command, run as a program.

@@ -69,13 +69,23 @@ TEST(Paper, IsSeededRoughAndCatchesGraphiteOnItsRidges) {
   const Image<float> c = paper_height(128, 128, params, 2);
   EXPECT_EQ(a.pixels, b.pixels);
   EXPECT_NE(a.pixels, c.pixels);
-  // A light stroke on the rough paper: the ridges (upper half of heights) take most of the graphite.
+  // A light stroke on the rough paper: inside its band, ridges (heights above 0.6) take on average at
+  // least 1.6 times the graphite of valleys (below 0.4).
   Image<float> paper = paper_height(400, 40, params, 4);
   const FlatPaper s;
   const Image<float> g = deposit_strokes(s.line, {StrokeInk{10, 6.0f, 0.4f}}, paper, s.pencil, 9);
   double ridges = 0.0, valleys = 0.0;
-  for (size_t i = 0; i < g.pixels.size(); ++i) (paper.pixels[i] > 0.5f ? ridges : valleys) += g.pixels[i];
-  EXPECT_GT(ridges, 2.0 * valleys);
+  size_t ridge_pixels = 0, valley_pixels = 0;
+  for (int y = 19; y <= 20; ++y)
+    for (int x = 40; x < 360; ++x) {
+      const float h = paper(x, y);
+      if (h > 0.6f) ridges += g(x, y), ++ridge_pixels;
+      if (h < 0.4f) valleys += g(x, y), ++valley_pixels;
+    }
+  ASSERT_GT(ridge_pixels, 20u);
+  ASSERT_GT(valley_pixels, 20u);
+  std::printf("ridges %.4f valleys %.4f per pixel\n", ridges / double(ridge_pixels), valleys / double(valley_pixels));
+  EXPECT_GT(ridges / double(ridge_pixels), 1.6 * valleys / double(valley_pixels));
 }
 
 TEST(Wiping, SmoothsTheGraphiteAroundTheContactAndKeepsItsSum) {
