@@ -58,13 +58,25 @@ size_t gradient_orientation(const Derivatives& d, glm::ivec2 p) {
   return size_t(std::lround(angle / (glm::pi<float>() / 4.0f))) % kNormals.size();
 }
 
-Response respond(const Derivatives& d, glm::ivec2 p, const FeatureLineParams& params) {
+// The unit normals of kNormals and the steps that cover ±ε along each.
+struct Orientations {
+  std::array<glm::vec2, 4> unit{};
+  std::array<int, 4> reach{};
+  explicit Orientations(float separation) {
+    for (size_t o = 0; o < kNormals.size(); ++o) {
+      unit[o] = glm::normalize(glm::vec2(kNormals[o]));
+      reach[o] = std::max(1, int(std::lround(separation / glm::length(glm::vec2(kNormals[o])))));
+    }
+  }
+};
+
+Response respond(const Derivatives& d, glm::ivec2 p, const FeatureLineParams& params, const Orientations& orient) {
   Response best;
   const size_t across = gradient_orientation(d, p);
   for (size_t o = 0; o < kNormals.size(); ++o) {
     const glm::ivec2 step = kNormals[o];
-    const glm::vec2 n = glm::normalize(glm::vec2(step));
-    const int reach = std::max(1, int(std::lround(params.separation / glm::length(glm::vec2(step)))));
+    const glm::vec2 n = orient.unit[o];
+    const int reach = orient.reach[o];
     const float centre = d.along(p, n);
     float lowest = centre, highest = centre;  // of the derivative within ±ε
     float rise_before = 0.0f, fall_before = 0.0f, rise_after = 0.0f, fall_after = 0.0f;
@@ -143,12 +155,13 @@ FeatureLines feature_lines(const Image<float>& luminance, const FeatureLineParam
   });
   const Derivatives derivatives{smooth, gx, gy};
   std::vector<Response> responses(size_t(w) * size_t(h));
+  const Orientations orientations(params.separation);
   Image<float> edge(w, h), line(w, h), slope(w, h);
   for (size_t i = 0; i < slope.pixels.size(); ++i) slope.pixels[i] = std::hypot(gx.pixels[i], gy.pixels[i]);
   parallel_for(size_t(h), 0, [&](size_t row) {
     for (int x = 0; x < w; ++x) {
       const size_t i = size_t(row) * size_t(w) + size_t(x);
-      responses[i] = respond(derivatives, {x, int(row)}, params);
+      responses[i] = respond(derivatives, {x, int(row)}, params, orientations);
       edge.pixels[i] = params.edges ? responses[i].edge : 0.0f;
       line.pixels[i] = params.lines ? responses[i].line : 0.0f;
     }

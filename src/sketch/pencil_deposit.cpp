@@ -17,20 +17,41 @@ namespace {
 constexpr float kFixed = 65536.0f;  // graphite sums in 1/65536 units: exact, order-free
 constexpr int kCorners = 6;
 
-// The tip's contact polygon: a slightly irregular hexagon (its corners' radii), turned by `turn`.
+// The tip's contact polygon: a slightly irregular hexagon (its corners' radii), turned by `turn`,
+// held as six half-planes n·q <= d for sampling by rejection (no trigonometry per point).
 struct Tip {
-  std::array<float, kCorners> radius{};
-  float turn = 0.0f;
-  // A point uniform in the polygon (star-shaped about its centre) and its share of the radius there.
+  std::array<glm::vec2, kCorners> normal{};
+  std::array<float, kCorners> offset{};
+  float reach = 0.0f;  // the largest corner radius: the sampling square's half side
+  float mean = 1.0f;   // the mean corner radius
+
+  Tip(float size, Rng& rng) {
+    std::array<glm::vec2, kCorners> corner{};
+    const float turn = rng.uniform(0.0f, 2.0f * glm::pi<float>());
+    float sum = 0.0f;
+    for (int k = 0; k < kCorners; ++k) {
+      const float r = size * rng.uniform(0.85f, 1.15f), a = turn + 2.0f * glm::pi<float>() * float(k) / kCorners;
+      corner[size_t(k)] = r * glm::vec2(std::cos(a), std::sin(a));
+      reach = std::max(reach, r);
+      sum += r;
+    }
+    mean = sum / kCorners;
+    for (size_t k = 0; k < kCorners; ++k) {  // counter-clockwise corners: outward normals turn right
+      const glm::vec2 e = corner[(k + 1) % kCorners] - corner[k];
+      normal[k] = glm::normalize(glm::vec2(e.y, -e.x));
+      offset[k] = glm::dot(normal[k], corner[k]);
+    }
+  }
+  // A point uniform in the polygon, and its distance from the centre relative to the mean radius.
   glm::vec2 point(Rng& rng, float* rho) const {
-    const float sector = 2.0f * glm::pi<float>() / kCorners;
-    const float phi = rng.uniform(0.0f, 2.0f * glm::pi<float>());
-    const int k = int(phi / sector) % kCorners;
-    const float u = phi / sector - float(int(phi / sector));
-    const float edge = radius[size_t(k)] * (1.0f - u) + radius[size_t((k + 1) % kCorners)] * u;
-    *rho = std::sqrt(rng.uniform());
-    const float r = edge * *rho;
-    return {r * std::cos(phi + turn), r * std::sin(phi + turn)};
+    for (;;) {
+      const glm::vec2 q = reach * glm::vec2(rng.uniform(-1.0f, 1.0f), rng.uniform(-1.0f, 1.0f));
+      bool inside = true;
+      for (size_t k = 0; k < kCorners && inside; ++k) inside = glm::dot(normal[k], q) <= offset[k];
+      if (!inside) continue;
+      *rho = std::min(glm::length(q) / mean, 1.0f);
+      return q;
+    }
   }
 };
 
@@ -49,10 +70,8 @@ struct Canvas {
 size_t draw_stroke(const std::vector<glm::vec2>& line, const StrokeInk& ink, const PencilParams& params, Rng rng,
                    const Canvas& canvas) {
   const Pencil pencil = pencil_of(ink.grade);
-  Tip tip;
   const float size = params.tip * pencil.tip;
-  for (float& r : tip.radius) r = size * rng.uniform(0.85f, 1.15f);
-  tip.turn = rng.uniform(0.0f, 2.0f * glm::pi<float>());
+  const Tip tip(size, rng);
   std::vector<float> along(line.size(), 0.0f);
   for (size_t i = 1; i < line.size(); ++i) along[i] = along[i - 1] + glm::length(line[i] - line[i - 1]);
   const float length = along.back();
