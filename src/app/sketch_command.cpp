@@ -140,18 +140,28 @@ SketchParams sketch_params(const SketchOptions& o) {
 }
 
 nlohmann::json parameters_json(const SketchOptions& o, const SketchParams& p, int width, int height) {
-  return {{"size", {width, height}},  {"seed", o.seed},
-          {"pencil", p.defaults.pencil}, {"cell", p.defaults.cell_size},
-          {"density", p.defaults.density}, {"k1", p.defaults.k1},
-          {"k2", p.defaults.k2},          {"contrast", {p.contrast.w1, p.contrast.w2}},
-          {"sharpen", p.sharpen},         {"epsilon", p.lines.separation},
-          {"sigma", p.lines.sigma},       {"threshold", p.lines.threshold},
+  return {{"size", {width, height}},
+          {"seed", o.seed},
+          {"pencil", p.defaults.pencil},
+          {"cell", p.defaults.cell_size},
+          {"density", p.defaults.density},
+          {"k1", p.defaults.k1},
+          {"k2", p.defaults.k2},
+          {"contrast", {p.contrast.w1, p.contrast.w2}},
+          {"sharpen", p.sharpen},
+          {"epsilon", p.lines.separation},
+          {"sigma", p.lines.sigma},
+          {"threshold", p.lines.threshold},
           {"length", {p.strokes.length_min, p.strokes.length_max}},
           {"strokes_per_cell", p.strokes.strokes_per_cell},
-          {"tip", p.pencil.tip},          {"grain", p.paper.grain},
-          {"roughness", p.paper.roughness}, {"light", p.light.light},
-          {"shape", p.light.shape},       {"blend", p.light.blend},
-          {"wipe", p.wipe},               {"density_max", p.density_max},
+          {"tip", p.pencil.tip},
+          {"grain", p.paper.grain},
+          {"roughness", p.paper.roughness},
+          {"light", p.light.light},
+          {"shape", p.light.shape},
+          {"blend", p.light.blend},
+          {"wipe", p.wipe},
+          {"density_max", p.density_max},
           {"tone_levels", kToneLevels}};
 }
 
@@ -179,7 +189,8 @@ void run_sketch(const SketchOptions& options) {
   Progress progress("sketch", progress_wanted(options.common.quiet));
   StageTimer timer([&progress](const std::string& stage) { progress.stage(stage); });
   const SketchParams params = sketch_params(options);
-  const LoadedInput loaded = is_picture(options.input) ? load_picture(options, timer) : load_model(options, timer);
+  const LoadedInput loaded =
+      is_picture(options.input) ? load_picture(options, timer) : load_model(options, timer);
   const SketchResult sketch = render_sketch(loaded.sketch, params, options.seed, &timer);
   const int width = sketch.picture.width, height = sketch.picture.height;
   std::string svg;
@@ -218,12 +229,15 @@ void add_region_options(CLI::App& cmd, SketchOptions& o) {
   SketchRegion& r = o.params.defaults;
   cmd.add_option("--pencil", r.pencil, "Pencil: 9H (hardest) … H, F, HB, B … 8B (softest) (default HB)")
       ->check(CLI::IsMember(pencil_names()));
-  cmd.add_option("--cell", r.cell_size, "Bottom grid cell, pixels; top cells are its 3 x 3 subdivision (default 24)")
+  cmd.add_option("--cell", r.cell_size,
+                 "Bottom grid cell, pixels; top cells are its 3 x 3 subdivision (default 24)")
       ->check(finite_range(15, 36));
-  cmd.add_option("--density", r.density, "Multiplier of the strokes per cell (default 1)")->check(finite_range(0, 10));
+  cmd.add_option("--density", r.density, "Multiplier of the strokes per cell (default 1)")
+      ->check(finite_range(0, 10));
   cmd.add_option("--k1", r.k1, "Weight of a cell's mean darkness in its stroke count (default 1)")
       ->check(finite_range(0, 100));
-  cmd.add_option("--k2", r.k2, "Weight of a cell's differential-histogram entropy in its stroke count (default 1)")
+  cmd.add_option("--k2", r.k2,
+                 "Weight of a cell's differential-histogram entropy in its stroke count (default 1)")
       ->check(finite_range(0, 100));
 }
 
@@ -235,20 +249,28 @@ void add_drawing_options(CLI::App& cmd, SketchOptions& o) {
       ->delimiter(',')
       ->expected(2)
       ->check(finite_range(-1.0 / 3.0, 1.0 / 3.0));
-  cmd.add_option("--sharpen", p.sharpen, "High-band sharpening amount (default 0.6)")->check(finite_range(0, 4));
-  cmd.add_option("--epsilon", p.lines.separation, "L/L separation ε, pixels (default 3)")->check(finite_range(1, 32));
-  cmd.add_option("--sigma", p.lines.sigma, "L/L noise Gaussian σ, pixels (default 1)")->check(finite_range(0.3, 16));
-  cmd.add_option("--threshold", p.lines.threshold, "Least L/L response kept, luminance per pixel (default 0.02)")
+  cmd.add_option("--sharpen", p.sharpen, "High-band sharpening amount (default 0.6)")
+      ->check(finite_range(0, 4));
+  cmd.add_option("--epsilon", p.lines.separation, "L/L separation ε, pixels (default 3)")
+      ->check(finite_range(1, 32));
+  cmd.add_option("--sigma", p.lines.sigma, "L/L noise Gaussian σ, pixels (default 1)")
+      ->check(finite_range(0.3, 16));
+  cmd.add_option("--threshold", p.lines.threshold,
+                 "Least L/L response kept, luminance per pixel (default 0.02)")
       ->check(finite_range(0, 1));
-  cmd.add_option("--length", o.length, "Stroke length range MIN,MAX in bottom-cell widths, in (0, 4] (default 0.4,0.9)")
+  cmd.add_option("--length", o.length,
+                 "Stroke length range MIN,MAX in bottom-cell widths, in (0, 4] (default 0.4,0.9)")
       ->delimiter(',')
       ->expected(2)
       ->check(finite_range(0.05, 4));
   cmd.add_option("--tip", p.pencil.tip, "Radius of the pencil tip's contact polygon, pixels (default 0.9)")
       ->check(finite_range(0.3, 16));
-  cmd.add_option("--grain", p.paper.grain, "Paper grain spacing, pixels (default 1.2)")->check(finite_range(0.5, 16));
-  cmd.add_option("--roughness", p.paper.roughness, "Paper roughness (default 0.6)")->check(finite_range(0, 1));
-  cmd.add_option("--light", p.light.light, "Artificial light intensity I_light (default 0.48)")->check(finite_range(0, 1));
+  cmd.add_option("--grain", p.paper.grain, "Paper grain spacing, pixels (default 1.2)")
+      ->check(finite_range(0.5, 16));
+  cmd.add_option("--roughness", p.paper.roughness, "Paper roughness (default 0.6)")
+      ->check(finite_range(0, 1));
+  cmd.add_option("--light", p.light.light, "Artificial light intensity I_light (default 0.48)")
+      ->check(finite_range(0, 1));
   cmd.add_option("--shape", p.light.shape, "Shape w of the light's curve over the stroke angle (default 1.8)")
       ->check(finite_range(0, 10));
   cmd.add_option("--blend", p.light.blend, "Share β of the source intensity against the light (default 0.85)")
@@ -262,8 +284,10 @@ void add_drawing_options(CLI::App& cmd, SketchOptions& o) {
 void add_sketch_command(CLI::App& app) {
   auto options = std::make_shared<SketchOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "sketch", "Pencil sketch of a photograph (PNG, JPEG) or a model (sketch.png, direction.png, report.json)");
-  cmd->add_option("INPUT", options->input, "Picture (.png, .jpg, .jpeg) or mesh file (OBJ, PLY, OFF, STL, glTF, GLB)")
+      "sketch",
+      "Pencil sketch of a photograph (PNG, JPEG) or a model (sketch.png, direction.png, report.json)");
+  cmd->add_option("INPUT", options->input,
+                  "Picture (.png, .jpg, .jpeg) or mesh file (OBJ, PLY, OFF, STL, glTF, GLB)")
       ->required();
   add_output_option(*cmd, options->output, true);
   add_camera_options(*cmd, options->camera);
@@ -273,7 +297,8 @@ void add_sketch_command(CLI::App& app) {
   cmd->add_option("--seed", options->seed, "Seed of every random choice (a non-negative integer)");
   add_region_options(*cmd, *options);
   add_drawing_options(*cmd, *options);
-  cmd->add_flag("--svg", options->svg, "Also write strokes.svg: the stroke paths, grouped by pencil and tone level");
+  cmd->add_flag("--svg", options->svg,
+                "Also write strokes.svg: the stroke paths, grouped by pencil and tone level");
   cmd->add_option("--width-mm", options->width_mm, "Printed width of strokes.svg, mm (default 200)")
       ->check(finite_range(1, 10000));
   add_common_options(cmd, &options->common);

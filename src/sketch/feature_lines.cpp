@@ -13,8 +13,8 @@ namespace relievo {
 
 namespace {
 
-constexpr std::array<glm::ivec2, 8> kSteps = {
-    glm::ivec2{1, 0}, {1, -1}, {0, -1}, {-1, -1}, {-1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+constexpr std::array<glm::ivec2, 8> kSteps = {glm::ivec2{1, 0}, {1, -1}, {0, -1}, {-1, -1},
+                                              {-1, 0},          {-1, 1}, {0, 1},  {1, 1}};
 
 // The four normal orientations tried: 0°, 45°, 90°, 135° (x right, y down), as pixel steps.
 constexpr std::array<glm::ivec2, 4> kNormals = {glm::ivec2{1, 0}, {1, 1}, {0, 1}, {-1, 1}};
@@ -48,7 +48,9 @@ struct Derivatives {
 };
 
 // The tangent's direction for a normal n pointing from dark to light: dark on the left on screen.
-int edge_direction(glm::vec2 n) { return quantize_direction({n.y, -n.x}); }
+int edge_direction(glm::vec2 n) {
+  return quantize_direction({n.y, -n.x});
+}
 
 // The normal orientation (index into kNormals) nearest the gradient at p, sign-free.
 size_t gradient_orientation(const Derivatives& d, glm::ivec2 p) {
@@ -70,7 +72,8 @@ struct Orientations {
   }
 };
 
-Response respond(const Derivatives& d, glm::ivec2 p, const FeatureLineParams& params, const Orientations& orient) {
+Response respond(const Derivatives& d, glm::ivec2 p, const FeatureLineParams& params,
+                 const Orientations& orient) {
   Response best;
   const size_t across = gradient_orientation(d, p);
   for (size_t o = 0; o < kNormals.size(); ++o) {
@@ -91,7 +94,8 @@ Response respond(const Derivatives& d, glm::ivec2 p, const FeatureLineParams& pa
     }
     // Edge: across the gradient, a monotone step within the cross-section (AND over every sample's sign).
     const float slope = std::abs(centre);
-    const bool monotone = centre > 0.0f ? lowest >= -params.tolerance * slope : highest <= params.tolerance * slope;
+    const bool monotone =
+        centre > 0.0f ? lowest >= -params.tolerance * slope : highest <= params.tolerance * slope;
     if (o == across && monotone && slope > best.edge) {
       best.edge = slope;
       best.edge_normal = uint8_t(o);
@@ -126,11 +130,13 @@ bool is_peak(const Image<float>& strength, glm::ivec2 p, glm::ivec2 step) {
 
 }  // namespace
 
-glm::ivec2 direction_step(int direction) { return kSteps[size_t(std::clamp(direction, 1, 8) - 1)]; }
+glm::ivec2 direction_step(int direction) {
+  return kSteps[size_t(std::clamp(direction, 1, 8) - 1)];
+}
 
 uint8_t direction_code(int direction) {
   const glm::ivec2 s = direction_step(direction);
-  const uint8_t q1 = s.x > 0, q2 = s.x < 0, q3 = s.y > 0, q4 = s.y < 0;
+  const uint8_t q1 = s.x > 0, q2 = s.x<0, q3 = s.y> 0, q4 = s.y < 0;
   return uint8_t(q1 << 3 | q2 << 2 | q3 << 1 | q4);
 }
 

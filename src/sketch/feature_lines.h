@@ -13,9 +13,8 @@
 // or √2).
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstdint>
+#include <glm/glm.hpp>
 
 #include "core/image.h"
 
@@ -23,12 +22,12 @@ namespace relievo {
 
 /// Parameters of the L/L operators.
 struct FeatureLineParams {
-  float separation = 3.0f;   ///< ε: half width of the cross-section, pixels, in [1, 32]
-  float sigma = 1.0f;        ///< σ of the Gaussian that sets the noise sensitivity, pixels, in [0.3, 16]
-  float threshold = 0.02f;   ///< least response kept: luminance change per pixel, in [0, 1]
-  float tolerance = 0.2f;    ///< an edge's profile may turn against it by this share of its slope, [0, 1]
-  bool edges = true;         ///< detect edges
-  bool lines = true;         ///< detect lines
+  float separation = 3.0f;  ///< ε: half width of the cross-section, pixels, in [1, 32]
+  float sigma = 1.0f;       ///< σ of the Gaussian that sets the noise sensitivity, pixels, in [0.3, 16]
+  float threshold = 0.02f;  ///< least response kept: luminance change per pixel, in [0, 1]
+  float tolerance = 0.2f;   ///< an edge's profile may turn against it by this share of its slope, [0, 1]
+  bool edges = true;        ///< detect edges
+  bool lines = true;        ///< detect lines
 };
 
 /// What a feature pixel is.

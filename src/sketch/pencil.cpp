@@ -54,7 +54,8 @@ uint64_t mix(uint64_t z) {
 
 // A value in [0, 1) per lattice point of an octave.
 float lattice(uint64_t seed, int octave, int x, int y) {
-  const uint64_t key = mix(seed ^ mix(uint64_t(octave) << 48 ^ uint64_t(uint32_t(x)) << 24 ^ uint64_t(uint32_t(y))));
+  const uint64_t key =
+      mix(seed ^ mix(uint64_t(octave) << 48 ^ uint64_t(uint32_t(x)) << 24 ^ uint64_t(uint32_t(y))));
   return float(key >> 40) * (1.0f / 16777216.0f);
 }
 
@@ -117,7 +118,8 @@ void wipe(Image<float>* graphite, const std::vector<glm::vec2>& contacts, float 
     for (int dy = -r; dy <= r; ++dy)
       for (int dx = -r; dx <= r; ++dx) {
         if (!g.contains(cx + dx, cy + dy)) continue;
-        const float weight = amount * (1.0f - std::abs(float(dx)) / float(r + 1)) * (1.0f - std::abs(float(dy)) / float(r + 1));
+        const float weight = amount * (1.0f - std::abs(float(dx)) / float(r + 1)) *
+                             (1.0f - std::abs(float(dy)) / float(r + 1));
         float& v = g(cx + dx, cy + dy);
         v += weight * (low[size_t(dy + r) * size_t(2 * r + 1) + size_t(dx + r)] - v);
       }

@@ -7,9 +7,8 @@
 // with an artificial light by the stroke's angle.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
 
@@ -40,8 +39,9 @@ Pencil pencil_of(int grade);
 /// The paper: a procedural height field (value noise in three octaves, fibres slightly stretched
 /// along x).
 struct PaperParams {
-  float grain = 1.2f;      ///< spacing of the finest octave, pixels, in [0.5, 16]
-  float roughness = 0.6f;  ///< contrast of the height field, [0, 1] (0: flat paper that takes graphite evenly)
+  float grain = 1.2f;  ///< spacing of the finest octave, pixels, in [0.5, 16]
+  float roughness =
+      0.6f;  ///< contrast of the height field, [0, 1] (0: flat paper that takes graphite evenly)
 };
 
 /// Paper heights in [0, 1] (1 = ridge), the same for a seed at any thread count.
@@ -60,19 +60,20 @@ struct StrokeInk {
 /// to [0, 1.5], so a stroke lightens where it leaves its tone (crossing into a highlight) and edges stay
 /// crisp.
 struct PencilParams {
-  float tip = 0.9f;          ///< radius of the tip's contact polygon, pixels, in [0.3, 16]
-  float spacing = 0.5f;      ///< distance between tip stamps along a stroke, in tip radii, (0, 4]
-  float taper_start = 0.15f; ///< share of a stroke over which the pressure rises, [0, 1]
-  float taper_end = 0.35f;   ///< share over which it decays at the end, [0, 1]
+  float tip = 0.9f;           ///< radius of the tip's contact polygon, pixels, in [0.3, 16]
+  float spacing = 0.5f;       ///< distance between tip stamps along a stroke, in tip radii, (0, 4]
+  float taper_start = 0.15f;  ///< share of a stroke over which the pressure rises, [0, 1]
+  float taper_end = 0.35f;    ///< share over which it decays at the end, [0, 1]
 };
 
 /// The graphite density every stroke leaves on the paper, overlaid strokes adding up. Stroke k uses the
 /// random stream k of `seed`; sums are exact (fixed point, 1/65536), so the result does not depend on
 /// the order or the threads. `paper` gives the heights (its size is the picture's).
 /// @throws InputError when strokes and inks differ in number or a parameter lies outside its range.
-Image<float> deposit_strokes(const std::vector<std::vector<glm::vec2>>& strokes, const std::vector<StrokeInk>& inks,
-                             const Image<float>& paper, const PencilParams& params, uint64_t seed,
-                             const Image<float>* follow = nullptr, size_t* points = nullptr);
+Image<float> deposit_strokes(const std::vector<std::vector<glm::vec2>>& strokes,
+                             const std::vector<StrokeInk>& inks, const Image<float>& paper,
+                             const PencilParams& params, uint64_t seed, const Image<float>* follow = nullptr,
+                             size_t* points = nullptr);
 
 /// Wipes graphite with a finger or a stump at each contact point, in order: inside the square of half
 /// side `radius` the density moves toward its 5 × 5 low-pass by `amount` times the bilinear tent

@@ -30,7 +30,8 @@ struct Tip {
     const float turn = rng.uniform(0.0f, 2.0f * glm::pi<float>());
     float sum = 0.0f;
     for (int k = 0; k < kCorners; ++k) {
-      const float r = size * rng.uniform(0.85f, 1.15f), a = turn + 2.0f * glm::pi<float>() * float(k) / kCorners;
+      const float r = size * rng.uniform(0.85f, 1.15f),
+                  a = turn + 2.0f * glm::pi<float>() * float(k) / kCorners;
       corner[size_t(k)] = r * glm::vec2(std::cos(a), std::sin(a));
       reach = std::max(reach, r);
       sum += r;
@@ -67,8 +68,8 @@ struct Canvas {
 };
 
 // One stroke's stamps; returns the graphite points placed.
-size_t draw_stroke(const std::vector<glm::vec2>& line, const StrokeInk& ink, const PencilParams& params, Rng rng,
-                   const Canvas& canvas) {
+size_t draw_stroke(const std::vector<glm::vec2>& line, const StrokeInk& ink, const PencilParams& params,
+                   Rng rng, const Canvas& canvas) {
   const Pencil pencil = pencil_of(ink.grade);
   const float size = params.tip * pencil.tip;
   const Tip tip(size, rng);
@@ -86,14 +87,16 @@ size_t draw_stroke(const std::vector<glm::vec2>& line, const StrokeInk& ink, con
     const float t = float(s) / float(stamps), at = t * length;
     while (piece + 2 < line.size() && along[piece + 1] < at) ++piece;
     const float span = std::max(along[piece + 1] - along[piece], 1e-6f);
-    const glm::vec2 centre = glm::mix(line[piece], line[piece + 1], std::clamp((at - along[piece]) / span, 0.0f, 1.0f));
+    const glm::vec2 centre =
+        glm::mix(line[piece], line[piece + 1], std::clamp((at - along[piece]) / span, 0.0f, 1.0f));
     // Pressure rises over the start and decays over the end (the paper's decay strokes).
     const float ramp = std::min(params.taper_start > 0.0f ? t / params.taper_start : 1.0f,
                                 params.taper_end > 0.0f ? (1.0f - t) / params.taper_end : 1.0f);
     const float pressure = ink.pressure * std::clamp(0.15f + 0.85f * ramp, 0.0f, 1.0f);
     const float contact = 1.0f - pencil.reach * pressure;  // paper above this height is touched
     // Fractional density by conditional probability: ⌊D⌋ points surely, one more with p = D − ⌊D⌋.
-    const float density = ink.density * (canvas.follow ? std::clamp(follow_at(centre) / middle, 0.0f, 1.5f) : 1.0f);
+    const float density =
+        ink.density * (canvas.follow ? std::clamp(follow_at(centre) / middle, 0.0f, 1.5f) : 1.0f);
     const int n = int(density) + int(rng.uniform() < density - std::floor(density));
     for (int k = 0; k < n; ++k) {
       float rho = 0.0f;
@@ -112,9 +115,10 @@ size_t draw_stroke(const std::vector<glm::vec2>& line, const StrokeInk& ink, con
 
 }  // namespace
 
-Image<float> deposit_strokes(const std::vector<std::vector<glm::vec2>>& strokes, const std::vector<StrokeInk>& inks,
-                             const Image<float>& paper, const PencilParams& params, uint64_t seed,
-                             const Image<float>* follow, size_t* points) {
+Image<float> deposit_strokes(const std::vector<std::vector<glm::vec2>>& strokes,
+                             const std::vector<StrokeInk>& inks, const Image<float>& paper,
+                             const PencilParams& params, uint64_t seed, const Image<float>* follow,
+                             size_t* points) {
   if (strokes.size() != inks.size()) throw InputError("deposit: strokes and inks differ in number");
   if (!(params.tip >= 0.3f && params.tip <= 16.0f) || !(params.spacing > 0.0f && params.spacing <= 4.0f) ||
       !(params.taper_start >= 0.0f && params.taper_start <= 1.0f) ||
@@ -136,7 +140,8 @@ Image<float> deposit_strokes(const std::vector<std::vector<glm::vec2>>& strokes,
     placed.fetch_add(local, std::memory_order_relaxed);
   });
   Image<float> graphite(paper.width, paper.height);
-  for (size_t i = 0; i < sum.size(); ++i) graphite.pixels[i] = float(sum[i].load(std::memory_order_relaxed)) / kFixed;
+  for (size_t i = 0; i < sum.size(); ++i)
+    graphite.pixels[i] = float(sum[i].load(std::memory_order_relaxed)) / kFixed;
   if (points) *points = placed.load();
   return graphite;
 }

@@ -20,8 +20,9 @@ void check(const SketchInput& input, const SketchParams& p) {
     throw InputError("the region labels differ in size from the picture");
   const auto in = [](float v, float lo, float hi) { return v >= lo && v <= hi; };
   if (!in(p.sharpen, 0.0f, 4.0f) || !in(p.sharpen_sigma, 0.5f, 16.0f) || !in(p.density_max, 0.0f, 64.0f) ||
-      !in(p.wipe, 0.0f, 1.0f) || !in(p.wipe_radius, 1.0f, 64.0f) || p.detail_grades < 0 || p.detail_grades > 18 ||
-      !in(p.light.light, 0.0f, 1.0f) || !in(p.light.shape, 0.0f, 10.0f) || !in(p.light.blend, 0.0f, 1.0f))
+      !in(p.wipe, 0.0f, 1.0f) || !in(p.wipe_radius, 1.0f, 64.0f) || p.detail_grades < 0 ||
+      p.detail_grades > 18 || !in(p.light.light, 0.0f, 1.0f) || !in(p.light.shape, 0.0f, 10.0f) ||
+      !in(p.light.blend, 0.0f, 1.0f))
     throw InputError("a sketch parameter lies outside its range");
   for (const SketchRegion& r : input.regions) pencil_grade(r.pencil);
   pencil_grade(p.defaults.pencil);
@@ -44,7 +45,8 @@ void assign_inks(const SketchInput& input, const SketchParams& p, SketchResult* 
   parallel_for(n, 0, [&](size_t k) {
     const SketchStroke& s = out->strokes[k];
     const glm::vec2 centre = 0.5f * (s.points.front() + s.points.back());
-    const int x = std::clamp(int(centre.x), 0, levels.width - 1), y = std::clamp(int(centre.y), 0, levels.height - 1);
+    const int x = std::clamp(int(centre.x), 0, levels.width - 1),
+              y = std::clamp(int(centre.y), 0, levels.height - 1);
     const glm::vec2 along = s.points.back() - s.points.front();
     const float alpha = std::atan2(std::abs(along.x), std::abs(along.y));  // from the y axis
     const float intensity = stroke_intensity(level_tone(levels(x, y)), alpha, p.light);
@@ -75,7 +77,8 @@ std::vector<glm::vec2> wipe_contacts(const SketchResult& s, float radius, uint64
   const Image<uint8_t>& dir = s.lines.direction;
   for (int y = r; y < dir.height - r; y += step)
     for (int x = r; x < dir.width - r; x += step) {
-      const glm::vec2 c(float(x) + rng.uniform(-0.5f, 0.5f) * float(r), float(y) + rng.uniform(-0.5f, 0.5f) * float(r));
+      const glm::vec2 c(float(x) + rng.uniform(-0.5f, 0.5f) * float(r),
+                        float(y) + rng.uniform(-0.5f, 0.5f) * float(r));
       const int cx = int(c.x), cy = int(c.y);
       if (s.levels.clamped(cx, cy) >= 7) continue;
       bool smooth = true;
@@ -92,11 +95,13 @@ void begin(StageTimer* timer, const char* stage) {
 
 }  // namespace
 
-SketchResult render_sketch(const SketchInput& input, const SketchParams& params, uint64_t seed, StageTimer* timer) {
+SketchResult render_sketch(const SketchInput& input, const SketchParams& params, uint64_t seed,
+                           StageTimer* timer) {
   check(input, params);
   SketchResult out;
   begin(timer, "tone");
-  out.tone = apply_contrast(sharpen_high_band(input.luminance, params.sharpen, params.sharpen_sigma), params.contrast);
+  out.tone = apply_contrast(sharpen_high_band(input.luminance, params.sharpen, params.sharpen_sigma),
+                            params.contrast);
   out.levels = quantize_tone(out.tone);
   begin(timer, "feature_lines");
   out.lines = feature_lines(out.tone, params.lines);
@@ -154,7 +159,8 @@ Drawing sketch_drawing(const SketchResult& sketch, const SketchParams& params) {
       group_of[key] = int(drawing.groups.size());
       DrawingGroup group;
       group.id = "pencil-" + pencil_name(ink.grade) + "-level-" + std::to_string(sketch.stroke_levels[k]);
-      group.opacity = std::clamp(0.08f + 0.5f * ink.density / std::max(params.density_max, 1e-6f), 0.05f, 1.0f);
+      group.opacity =
+          std::clamp(0.08f + 0.5f * ink.density / std::max(params.density_max, 1e-6f), 0.05f, 1.0f);
       drawing.groups.push_back(std::move(group));
     }
     const float width = 2.0f * params.pencil.tip * pencil_of(ink.grade).tip;
@@ -164,7 +170,8 @@ Drawing sketch_drawing(const SketchResult& sketch, const SketchParams& params) {
       path.widths.push_back(width * (0.4f + 0.6f * std::min({1.0f, 3.0f * t, 2.0f * (1.0f - t) + 0.2f})));
     }
     std::vector<glm::vec2> outline = stroke_outline(path);
-    if (outline.size() >= 3) drawing.groups[size_t(group_of[key])].polygons.push_back({std::move(outline), Ink::black});
+    if (outline.size() >= 3)
+      drawing.groups[size_t(group_of[key])].polygons.push_back({std::move(outline), Ink::black});
   }
   return drawing;
 }

@@ -33,20 +33,21 @@ struct SketchParams {
   PencilParams pencil;         ///< tip, stamp spacing, tapers
   PaperParams paper;           ///< grain, roughness
   LightParams light;           ///< I_light, w, β
-  float density_max = 16.0f;   ///< graphite points per stamp at tone level 0, [0, 64]; level s gets the share
-                               ///< −ln t_s / −ln t_0 of it (t_s its grey on [0.06, 1]), times N_ref / N of
-                               ///< its cell (clamped to [0.5, 2]: more strokes, each lighter)
-  float wipe = 0.35f;          ///< wiping amount in smooth dark parts, [0, 1] (0: none)
-  float wipe_radius = 5.0f;    ///< half side of the wiping square, pixels, [1, 64]
-  int detail_grades = 4;       ///< pencil grades harder where the detail layer is 1, [0, 18]
-  SketchRegion defaults;       ///< the default region's pencil, cell size, density, k1, k2
+  /// Graphite points per stamp at tone level 0, [0, 64]. Level s gets the share −ln t_s / −ln t_0 of it
+  /// (t_s its grey mapped onto [0.06, 1]), times N_ref / N of its cell clamped to [0.5, 2] (a cell drawn
+  /// with more strokes than the reference count draws each lighter).
+  float density_max = 16.0f;
+  float wipe = 0.35f;        ///< wiping amount in smooth dark parts, [0, 1] (0: none)
+  float wipe_radius = 5.0f;  ///< half side of the wiping square, pixels, [1, 64]
+  int detail_grades = 4;     ///< pencil grades harder where the detail layer is 1, [0, 18]
+  SketchRegion defaults;     ///< the default region's pencil, cell size, density, k1, k2
 };
 
 /// What a sketch is drawn from.
 struct SketchInput {
-  Image<float> luminance;            ///< [0, 1], the picture's size
-  Image<float> detail;               ///< empty, or [0, 1] per pixel: finer (harder) pencils, more strokes
-  Image<int32_t> labels;             ///< empty (every pixel default), or an index into regions / -1
+  Image<float> luminance;  ///< [0, 1], the picture's size
+  Image<float> detail;     ///< empty, or [0, 1] per pixel: finer (harder) pencils, more strokes
+  Image<int32_t> labels;   ///< empty (every pixel default), or an index into regions / -1
   std::vector<SketchRegion> regions;
 };
 
@@ -61,12 +62,12 @@ struct SketchCounts {
 
 /// A sketch and what it was drawn with.
 struct SketchResult {
-  Image<float> picture;  ///< [0, 1], 1 = white paper
-  Image<float> tone;     ///< the preprocessed luminance (sharpened, contrast curve)
-  Image<uint8_t> levels; ///< its tone levels 0 … 9
+  Image<float> picture;   ///< [0, 1], 1 = white paper
+  Image<float> tone;      ///< the preprocessed luminance (sharpened, contrast curve)
+  Image<uint8_t> levels;  ///< its tone levels 0 … 9
   FeatureLines lines;
   std::vector<SketchStroke> strokes;
-  std::vector<StrokeInk> inks;  ///< one per stroke
+  std::vector<StrokeInk> inks;         ///< one per stroke
   std::vector<uint8_t> stroke_levels;  ///< one per stroke: the tone level of its intensity I (§3.4)
   SketchCounts counts;
 };

@@ -137,7 +137,8 @@ std::pair<glm::vec2, float> blend(glm::vec2 p, const std::vector<Representative>
   glm::vec2 sum(0.0f);
   float total = 0.0f, length = 0.0f;
   for (size_t i = 0; i < reps.size(); ++i) {
-    const glm::vec2 v = glm::dot(reps[i].vector, reps[nearest].vector) < 0.0f ? -reps[i].vector : reps[i].vector;
+    const glm::vec2 v =
+        glm::dot(reps[i].vector, reps[nearest].vector) < 0.0f ? -reps[i].vector : reps[i].vector;
     sum += weights[i] * v;
     length += weights[i] * glm::length(v);
     total += weights[i];
@@ -203,7 +204,8 @@ void cell_strokes(const Context& c, const std::vector<BottomCell>& cells, size_t
   const int n = std::min(int(wanted) + int(rng.uniform() < fraction), 4000);
   // Strokes may be centred up to half a top cell beyond the cell, so the grid leaves no seams.
   const float margin = c.grid.cell / 6.0f;
-  const glm::vec2 lo = c.grid.corner(column, row) - margin, hi = c.grid.corner(column, row) + c.grid.cell + margin;
+  const glm::vec2 lo = c.grid.corner(column, row) - margin,
+                  hi = c.grid.corner(column, row) + c.grid.cell + margin;
   const float hatch = glm::radians(c.params.hatch_degrees);
   const glm::vec2 hatch_direction(std::cos(hatch), -std::sin(hatch));
   for (int k = 0; k < n; ++k) {
@@ -238,8 +240,10 @@ void check(const StrokeField& field, const std::vector<SketchRegion>& regions, c
   if (!cell_ok(fallback) || !std::all_of(regions.begin(), regions.end(), cell_ok))
     throw InputError("stroke paths: a cell size lies outside [15, 36] px");
   if (!(p.length_min > 0.0f && p.length_min <= p.length_max && p.length_max <= 4.0f) ||
-      !(p.spread > 0.0f && p.spread <= 4.0f) || !(p.strokes_per_cell >= 0.0f && p.strokes_per_cell <= 1000.0f) ||
-      p.bends < 1 || p.bends > 16 || p.min_segments < 1 || p.min_segments > 81 || !std::isfinite(p.hatch_degrees) || !(p.detail_density >= 0.0f))
+      !(p.spread > 0.0f && p.spread <= 4.0f) ||
+      !(p.strokes_per_cell >= 0.0f && p.strokes_per_cell <= 1000.0f) || p.bends < 1 || p.bends > 16 ||
+      p.min_segments < 1 || p.min_segments > 81 || !std::isfinite(p.hatch_degrees) ||
+      !(p.detail_density >= 0.0f))
     throw InputError("stroke paths: a parameter lies outside its range");
 }
 
@@ -250,7 +254,8 @@ std::vector<std::pair<glm::ivec2, glm::ivec2>> region_boxes(const StrokeField& f
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const int32_t label = field.labels ? (*field.labels)(x, y) : -1;
-      if (label < -1 || label >= int32_t(regions)) throw InputError("stroke paths: a region label is out of range");
+      if (label < -1 || label >= int32_t(regions))
+        throw InputError("stroke paths: a region label is out of range");
       auto& box = boxes[size_t(label + 1)];
       box.first = glm::min(box.first, glm::ivec2(x, y));
       box.second = glm::max(box.second, glm::ivec2(x + 1, y + 1));

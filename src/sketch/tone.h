@@ -49,7 +49,9 @@ inline int tone_level(float value) {
 }
 
 /// The grey a tone level stands for: level / 9 (0 black, 1 white).
-inline float level_tone(int level) { return float(level) / float(kToneLevels - 1); }
+inline float level_tone(int level) {
+  return float(level) / float(kToneLevels - 1);
+}
 
 /// Every pixel's tone level (values 0 … 9).
 Image<uint8_t> quantize_tone(const Image<float>& image);

@@ -1,12 +1,12 @@
 // L/L feature lines: a step responds as an edge and not a line, a thin ridge as a line and not an edge,
 // and each of the eight directions of Fig. 4 comes out of a feature at that orientation.
+#include "sketch/feature_lines.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
 #include <glm/gtc/constants.hpp>
-
-#include "sketch/feature_lines.h"
 
 namespace relievo {
 namespace {

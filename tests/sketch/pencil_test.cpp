@@ -1,16 +1,19 @@
 // Pencil and paper: fractional graphite density has the expected mean, overlaid strokes add their
 // densities, pencils run from 9H to 8B, and the paper is seeded.
+#include "sketch/pencil.h"
+
 #include <gtest/gtest.h>
 
 #include <numeric>
 
 #include "core/error.h"
-#include "sketch/pencil.h"
 
 namespace relievo {
 namespace {
 
-double total(const Image<float>& image) { return std::accumulate(image.pixels.begin(), image.pixels.end(), 0.0); }
+double total(const Image<float>& image) {
+  return std::accumulate(image.pixels.begin(), image.pixels.end(), 0.0);
+}
 
 // A flat paper (every point catches the same graphite) and a long horizontal stroke at constant pressure.
 struct FlatPaper {
@@ -84,7 +87,8 @@ TEST(Paper, IsSeededRoughAndCatchesGraphiteOnItsRidges) {
     }
   ASSERT_GT(ridge_pixels, 20u);
   ASSERT_GT(valley_pixels, 20u);
-  std::printf("ridges %.4f valleys %.4f per pixel\n", ridges / double(ridge_pixels), valleys / double(valley_pixels));
+  std::printf("ridges %.4f valleys %.4f per pixel\n", ridges / double(ridge_pixels),
+              valleys / double(valley_pixels));
   EXPECT_GT(ridges / double(ridge_pixels), 1.6 * valleys / double(valley_pixels));
 }
 
@@ -94,8 +98,8 @@ TEST(Wiping, SmoothsTheGraphiteAroundTheContactAndKeepsItsSum) {
     for (int x = 0; x < 40; ++x) g(x, y) = (x + y) % 2 ? 1.0f : 0.0f;  // a checkerboard of graphite
   const double before = total(g);
   wipe(&g, {{20.0f, 20.0f}}, 6.0f, 1.0f);
-  EXPECT_NEAR(g(20, 20), 0.5f, 0.05f);                 // the contact point is blended
-  EXPECT_EQ(g(2, 2), 0.0f);                             // far away nothing moves
+  EXPECT_NEAR(g(20, 20), 0.5f, 0.05f);  // the contact point is blended
+  EXPECT_EQ(g(2, 2), 0.0f);             // far away nothing moves
   EXPECT_NEAR(total(g), before, 0.05 * before);
 }
 

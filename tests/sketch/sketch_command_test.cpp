@@ -21,7 +21,8 @@ namespace fs = std::filesystem;
 const std::string kCoffee = std::string(RELIEVO_SOURCE_DIR) + "/models/photos/coffee.jpg";
 const std::string kSpot = std::string(RELIEVO_SOURCE_DIR) + "/models/spot-textured/spot_painted.obj";
 
-test::ProgramRun sketch(const std::string& input, const fs::path& out, const std::vector<std::string>& extra = {}) {
+test::ProgramRun sketch(const std::string& input, const fs::path& out,
+                        const std::vector<std::string>& extra = {}) {
   std::vector<std::string> args = {"sketch", input, "-o", out.string(), "--quiet"};
   args.insert(args.end(), extra.begin(), extra.end());
   return test::run_program(RELIEVO_BINARY, args);
@@ -47,9 +48,9 @@ TEST(SketchCommand, DrawsAPhotographWithItsProducts) {
   EXPECT_TRUE(report["timings_ms"].contains("feature_lines"));
   // strokes.svg renders with a real SVG renderer.
   const fs::path png = dir / "svg.png";
-  const test::ProgramRun svg = test::run_program_line(
-      "rsvg-convert", "-w 300 -h 200 -b white -o " + test::shell_quoted(png.string()) + " " +
-                          test::shell_quoted((dir / "strokes.svg").string()));
+  const test::ProgramRun svg =
+      test::run_program_line("rsvg-convert", "-w 300 -h 200 -b white -o " + test::shell_quoted(png.string()) +
+                                                 " " + test::shell_quoted((dir / "strokes.svg").string()));
   ASSERT_EQ(svg.code, 0) << svg.err;
   const Image<Rgba8> rendered = read_png_rgba(png);
   size_t dark = 0;
@@ -68,7 +69,8 @@ TEST(SketchCommand, TheSameSeedGivesTheSameBytesAtAnyThreadCount) {
     EXPECT_EQ(run.code, 0) << run.err;
     return dir;
   };
-  const fs::path one = run_with("one", "1", "5"), two = run_with("two", "2", "5"), other = run_with("other", "2", "6");
+  const fs::path one = run_with("one", "1", "5"), two = run_with("two", "2", "5"),
+                 other = run_with("other", "2", "6");
   for (const char* name : {"sketch.png", "direction.png", "strokes.svg"})
     EXPECT_EQ(read_file(one / name), read_file(two / name)) << name;
   EXPECT_NE(read_file(one / "sketch.png"), read_file(other / "sketch.png"));
@@ -111,12 +113,14 @@ TEST(SketchCommand, BadPicturesExitTwoAndWriteNothing) {
   fs::create_directories(dir);
   expect_refused((dir / "missing.png").string(), {}, 2);
   const std::vector<uint8_t> jpeg = read_file(kCoffee);  // truncated inside its header
-  std::ofstream(dir / "truncated.jpg", std::ios::binary).write(reinterpret_cast<const char*>(jpeg.data()), 300);
+  std::ofstream(dir / "truncated.jpg", std::ios::binary)
+      .write(reinterpret_cast<const char*>(jpeg.data()), 300);
   expect_refused((dir / "truncated.jpg").string(), {}, 2);
   write_png(dir / "one.png", Image<uint8_t>(1, 1, 128));
   std::vector<uint8_t> png = read_file(dir / "one.png");
   for (int i = 16; i < 24; ++i) png[size_t(i)] = 0;  // IHDR width and height 0
-  std::ofstream(dir / "empty.png", std::ios::binary).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+  std::ofstream(dir / "empty.png", std::ios::binary)
+      .write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
   expect_refused((dir / "empty.png").string(), {}, 2);
   std::ofstream(dir / "zero.png");  // zero bytes
   expect_refused((dir / "zero.png").string(), {}, 2);

@@ -78,7 +78,8 @@ double edge_alignment(const Image<float>& source, const Image<float>& sketch) {
       gradient(x, y) = glm::vec2(s(x + 1, y) - s(x - 1, y), s(x, y + 1) - s(x, y - 1));
       magnitude(x, y) = glm::length(gradient(x, y));
     }
-  const Image<float> txx = gaussian_blur(xx, 3.0f), txy = gaussian_blur(xy, 3.0f), tyy = gaussian_blur(yy, 3.0f);
+  const Image<float> txx = gaussian_blur(xx, 3.0f), txy = gaussian_blur(xy, 3.0f),
+                     tyy = gaussian_blur(yy, 3.0f);
   std::vector<float> sorted = magnitude.pixels;
   std::sort(sorted.begin(), sorted.end());
   const float strong = sorted[size_t(0.96 * double(sorted.size()))];
@@ -105,7 +106,8 @@ TEST(SketchPhoto, ToneFollowsTheSourceAndMarksRunAlongItsEdges) {
     ASSERT_EQ(sketch.picture.width, source.width);
     const double rho = tone_correlation(source, sketch.picture);
     const double along = edge_alignment(source, sketch.picture);
-    std::printf("%s: Spearman %.3f, marks along edges %.3f, strokes %zu\n", name, rho, along, sketch.counts.strokes);
+    std::printf("%s: Spearman %.3f, marks along edges %.3f, strokes %zu\n", name, rho, along,
+                sketch.counts.strokes);
     EXPECT_GE(rho, 0.8) << name;
     EXPECT_GE(along, 0.65) << name;
     EXPECT_GT(sketch.counts.edge_pixels, 1000u);

@@ -1,11 +1,12 @@
 // Tone preprocessing: the contrast curve is a monotone cubic B-spline through (0, 0) and (1, 1), and
 // quantisation gives ten levels.
+#include "sketch/tone.h"
+
 #include <gtest/gtest.h>
 
 #include <set>
 
 #include "core/error.h"
-#include "sketch/tone.h"
 
 namespace relievo {
 namespace {

@@ -15,7 +15,8 @@ namespace {
 
 const Image<float>& coffee() {
   static const Image<float> image = [] {
-    const std::vector<uint8_t> bytes = read_file(std::string(RELIEVO_SOURCE_DIR) + "/models/photos/coffee.jpg");
+    const std::vector<uint8_t> bytes =
+        read_file(std::string(RELIEVO_SOURCE_DIR) + "/models/photos/coffee.jpg");
     return luminance_of(decode_texture(bytes.data(), bytes.size()).image);
   }();
   return image;
