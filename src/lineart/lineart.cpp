@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <string>
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "core/report.h"
 #include "lineart/direction_field.h"
 #include "lineart/silhouette_lines.h"
 
@@ -41,7 +43,7 @@ Fields filtered_fields(const EnhancedFrameBuffer& fb, const LineartParams& param
   Fields f;
   f.max_direction = filter_directions(fb.max_direction, weight, fb.object_id, sigma, &f.coherence);
   f.min_direction = filter_directions(fb.min_direction, weight, fb.object_id, sigma);
-  f.shade = gaussian_blur(fb.shade, 1.0f);
+  f.shade = box_gaussian_blur(fb.shade, 1.0f);
   return f;
 }
 
@@ -62,21 +64,25 @@ FishboneParams fishbone_params(const LineartParams& params, int width) {
   return p;
 }
 
-// The pixels of each region within `radius` of one of its own ribs.
-// Marks the pixels of each region from `first` on that lie within `radius` of one of its own ribs.
+// Marks the pixels of each region from `first` on that lie within `radius` of one of its own ribs or
+// filler ribs.
 void mark_reached(const std::vector<Fishbone>& fishbones, size_t first, const Image<int32_t>& labels,
                   float radius, Image<uint8_t>* reached) {
   const int r = int(std::ceil(radius));
-  for (size_t id = first; id < fishbones.size(); ++id)
-    for (const Rib& rib : fishbones[id].ribs)
-      for (glm::vec2 p : rib.polyline()) {
-        const int cx = int(std::floor(p.x)), cy = int(std::floor(p.y));
-        for (int y = cy - r; y <= cy + r; ++y)
-          for (int x = cx - r; x <= cx + r; ++x)
-            if (labels.contains(x, y) && labels(x, y) == int32_t(id) &&
-                glm::length(glm::vec2(float(x) + 0.5f, float(y) + 0.5f) - p) <= radius)
-              (*reached)(x, y) = 1;
-      }
+  auto mark = [&](const Rib& rib, int32_t id) {
+    for (glm::vec2 p : rib.polyline()) {
+      const int cx = int(std::floor(p.x)), cy = int(std::floor(p.y));
+      for (int y = cy - r; y <= cy + r; ++y)
+        for (int x = cx - r; x <= cx + r; ++x)
+          if (labels.contains(x, y) && labels(x, y) == id &&
+              glm::length(glm::vec2(float(x) + 0.5f, float(y) + 0.5f) - p) <= radius)
+            (*reached)(x, y) = 1;
+    }
+  };
+  for (size_t id = first; id < fishbones.size(); ++id) {
+    for (const Rib& rib : fishbones[id].ribs) mark(rib, int32_t(id));
+    for (const Rib& rib : fishbones[id].fillers) mark(rib, int32_t(id));
+  }
 }
 
 // Fishbones for regions [first, end) of the segmentation; automatic key-rib seeds are recorded.
@@ -96,6 +102,38 @@ void build_fishbones(const Fields& fields, const FishboneParams& fish, float min
       for (int k : fish_r.key_samples)
         if (k > 0 && k + 1 < int(fish_r.backbone.size()))
           region.key_rib_seeds.push_back(fish_r.backbone[size_t(k)]);
+  });
+}
+
+// The silhouette strokes and the LIC image of a result, each timed.
+void silhouettes_and_lic(const EnhancedFrameBuffer& fb, const Fields& fields, const LineartParams& params,
+                         uint64_t seed, LineartResult* result, double* silhouette_ms, double* lic_ms) {
+  const float width = float(fb.width);
+  Stopwatch clock;
+  SilhouetteStrokeParams silhouette;
+  silhouette.width = params.silhouette_width * width;
+  if (silhouette.width > 0.0f)
+    result->silhouettes = silhouette_strokes(zero_contours(contour_field(fb)), silhouette, seed);
+  *silhouette_ms = clock.lap_ms();
+  LicParams lic;
+  lic.length = std::clamp(params.lic_length * width, 1.0f, 256.0f);
+  result->lic = line_integral_convolution(fields.max_direction, fb.object_id, seed, lic);
+  *lic_ms = clock.lap_ms();
+}
+
+// Every region's hatches and cross hatches from its fishbone and the shade, in bit-reversed rib order.
+void tone_map_regions(const Fields& fields, const FishboneParams& fish, const LineartParams& params,
+                      LineartResult* result) {
+  ToneParams tone;
+  tone.width = fish.spacing;
+  tone.c_min = params.c_min;
+  tone.c_max = params.c_max;
+  tone.cross_hatches = params.cross_hatches && params.c_min > 0.0f;
+  tone.cross_every = std::max(1, int(std::lround(1.0f / params.edge_length)));
+  result->strokes.resize(result->fishbones.size());
+  parallel_for(result->fishbones.size(), 0, [&](size_t r) {
+    result->strokes[r] = tone_map(result->fishbones[r], fields.shade, tone,
+                                  bit_reversed_order(result->fishbones[r].ribs.size()));
   });
 }
 
@@ -134,16 +172,12 @@ LineartResult render_lineart(const Mesh& model, const CanvasResult& canvas, cons
 
   LineartResult result;
   result.counts.fallback_vertices = curvatures.fallback_vertices;
-  timer.begin("silhouettes");
-  SilhouetteStrokeParams silhouette;
-  silhouette.width = params.silhouette_width * float(width);
-  if (silhouette.width > 0.0f)
-    result.silhouettes = silhouette_strokes(zero_contours(contour_field(fb)), silhouette, seed);
-
-  timer.begin("lic");
-  LicParams lic;
-  lic.length = std::clamp(params.lic_length * float(width), 1.0f, 256.0f);
-  result.lic = line_integral_convolution(fields.max_direction, fb.object_id, seed, lic);
+  // The silhouettes and the LIC image read only the frame buffer and the fields: they are computed on a
+  // second thread beside the segmentation and the fishbones (the future waits for them on every exit).
+  double silhouette_ms = 0.0, lic_ms = 0.0;
+  std::future<void> side = std::async(std::launch::async, [&] {
+    silhouettes_and_lic(fb, fields, params, seed, &result, &silhouette_ms, &lic_ms);
+  });
 
   timer.begin("segments");
   if (params.segments) {
@@ -180,17 +214,12 @@ LineartResult render_lineart(const Mesh& model, const CanvasResult& canvas, cons
   if (!params.segments) keep_seeds_inside(fb, &result.segmentation);
 
   timer.begin("tone");
-  ToneParams tone;
-  tone.width = fish.spacing;
-  tone.c_min = params.c_min;
-  tone.c_max = params.c_max;
-  tone.cross_hatches = params.cross_hatches && params.c_min > 0.0f;
-  tone.cross_every = std::max(1, int(std::lround(1.0f / params.edge_length)));
-  result.strokes.resize(regions);
-  parallel_for(regions, 0, [&](size_t r) {
-    result.strokes[r] = tone_map(result.fishbones[r], fields.shade, tone,
-                                 bit_reversed_order(result.fishbones[r].ribs.size()));
-  });
+  tone_map_regions(fields, fish, params, &result);
+
+  timer.begin("silhouettes_lic_wait");
+  side.get();
+  timer.add("silhouettes", silhouette_ms);  // beside the segmentation: not part of the total
+  timer.add("lic", lic_ms);
 
   result.drawing.width = width;
   result.drawing.height = canvas.canvas.height;
@@ -207,6 +236,7 @@ LineartResult render_lineart(const Mesh& model, const CanvasResult& canvas, cons
   counts.regions = regions;
   for (size_t r = 0; r < regions; ++r) {
     counts.ribs += result.fishbones[r].ribs.size();
+    counts.filler_ribs += result.fishbones[r].fillers.size();
     counts.key_ribs += result.fishbones[r].key_samples.size();
     counts.hatches += result.strokes[r].cores.size();
     counts.cross_hatches += result.strokes[r].cross.size();
@@ -232,6 +262,7 @@ std::vector<PaintedStroke> painted_strokes(const LineartResult& art) {
 nlohmann::json lineart_counts_json(const LineartCounts& c) {
   return {{"regions", c.regions},
           {"ribs", c.ribs},
+          {"filler_ribs", c.filler_ribs},
           {"key_ribs", c.key_ribs},
           {"hatches", c.hatches},
           {"cross_hatches", c.cross_hatches},

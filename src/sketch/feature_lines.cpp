@@ -5,9 +5,9 @@
 #include <cmath>
 #include <glm/gtc/constants.hpp>
 
+#include "core/blur.h"
 #include "core/error.h"
 #include "core/parallel.h"
-#include "lineart/direction_field.h"
 
 namespace relievo {
 

@@ -10,16 +10,6 @@
 
 namespace relievo {
 
-int pencil_grade(const std::string& name) {
-  if (name == "F") return 9;
-  if (name == "HB") return 10;
-  if (name == "H") return 8;
-  if (name == "B") return 11;
-  if (name.size() == 2 && name[0] >= '2' && name[0] <= '9' && name[1] == 'H') return 9 - (name[0] - '0');
-  if (name.size() == 2 && name[0] >= '2' && name[0] <= '8' && name[1] == 'B') return 10 + (name[0] - '0');
-  throw InputError("unknown pencil '" + name + "' (9H … H, F, HB, B … 8B)");
-}
-
 std::string pencil_name(int grade) {
   grade = std::clamp(grade, 0, kPencilGrades - 1);
   if (grade < 8) return std::to_string(9 - grade) + "H";

@@ -29,9 +29,7 @@ struct Pencil {
   float tip = 1.0f;        ///< tip size relative to the sketch's tip radius (hard leads keep a finer point)
 };
 
-/// The grade of a pencil name ("9H" … "H", "F", "HB", "B" … "8B"). @throws InputError for another name.
-int pencil_grade(const std::string& name);
-/// The name of grade 0 … 18.
+/// The name of grade 0 … 18 (the inverse of regions.h's pencil_grade).
 std::string pencil_name(int grade);
 /// The pencil of a grade (clamped to [0, 18]): the mixture interpolated between 9H and 8B.
 Pencil pencil_of(int grade);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "core/error.h"
 #include "core/parallel.h"
@@ -10,6 +11,13 @@
 namespace relievo {
 
 namespace {
+
+// The grade of a pencil name. @throws InputError for a name that is none.
+int grade_of(const std::string& pencil) {
+  const std::optional<int> grade = pencil_grade(pencil);
+  if (!grade) throw InputError("unknown pencil '" + pencil + "' (9H … H, F, HB, B … 8B)");
+  return *grade;
+}
 
 void check(const SketchInput& input, const SketchParams& p) {
   const Image<float>& l = input.luminance;
@@ -24,8 +32,8 @@ void check(const SketchInput& input, const SketchParams& p) {
       p.detail_grades > 18 || !in(p.light.light, 0.0f, 1.0f) || !in(p.light.shape, 0.0f, 10.0f) ||
       !in(p.light.blend, 0.0f, 1.0f))
     throw InputError("a sketch parameter lies outside its range");
-  for (const SketchRegion& r : input.regions) pencil_grade(r.pencil);
-  pencil_grade(p.defaults.pencil);
+  for (const SketchRegion& r : input.regions) grade_of(r.pencil);
+  grade_of(p.defaults.pencil);
 }
 
 // The graphite density of a tone level, as a share of the darkest's: the optical density −ln t of the
@@ -57,7 +65,7 @@ void assign_inks(const SketchInput& input, const SketchParams& p, SketchResult* 
     // A cell drawn with more strokes than the reference count spreads its level's graphite over them.
     const float spread = std::clamp(p.strokes.strokes_per_cell / std::max(s.cell_count, 1.0f), 0.5f, 2.0f);
     StrokeInk& ink = out->inks[k];
-    ink.grade = std::max(0, pencil_grade(region.pencil) - int(std::lround(float(p.detail_grades) * detail)));
+    ink.grade = std::max(0, grade_of(region.pencil) - int(std::lround(float(p.detail_grades) * detail)));
     ink.density = p.density_max * level_density(level) * spread;
     ink.pressure = 0.45f + 0.55f * darkness;
     out->stroke_levels[k] = uint8_t(level);

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/blur.h"
 #include "core/error.h"
 #include "core/parallel.h"
-#include "lineart/direction_field.h"
 
 namespace relievo {
 

@@ -1,6 +1,7 @@
 // Pencil and paper: fractional graphite density has the expected mean, overlaid strokes add their
 // densities, pencils run from 9H to 8B, and the paper is seeded.
 #include "sketch/pencil.h"
+#include "sketch/regions.h"
 
 #include <gtest/gtest.h>
 
@@ -49,12 +50,12 @@ TEST(Pencil, OverlaidStrokesAddTheirDensities) {
 }
 
 TEST(Pencil, SofterLeadsHoldMoreGraphiteAndNamesRoundTrip) {
-  for (int g = 0; g < kPencilGrades; ++g) EXPECT_EQ(pencil_grade(pencil_name(g)), g);
+  for (int g = 0; g < kPencilGrades; ++g) EXPECT_EQ(pencil_grade(pencil_name(g)).value_or(-1), g);  // regions.h
   EXPECT_EQ(pencil_name(0), "9H");
   EXPECT_EQ(pencil_name(10), "HB");
   EXPECT_EQ(pencil_name(18), "8B");
-  EXPECT_THROW(pencil_grade("10B"), InputError);
-  EXPECT_THROW(pencil_grade("HH"), InputError);
+  EXPECT_FALSE(pencil_grade("10B"));
+  EXPECT_FALSE(pencil_grade("HH"));
   for (int g = 1; g < kPencilGrades; ++g) {
     EXPECT_GT(pencil_of(g).graphite, pencil_of(g - 1).graphite);
     EXPECT_LT(pencil_of(g).clay, pencil_of(g - 1).clay);

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "core/blur.h"
 #include "core/file_io.h"
-#include "lineart/direction_field.h"
 #include "mesh/texture.h"
 #include "sketch/sketch.h"
 

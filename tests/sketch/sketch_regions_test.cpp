@@ -35,11 +35,11 @@ TEST(SketchRegions, EachRegionDrawsWithItsOwnPencilAndCells) {
   for (size_t k = 0; k < sketch.strokes.size(); ++k) {
     const SketchStroke& s = sketch.strokes[k];
     if (s.region == 0) {
-      EXPECT_EQ(sketch.inks[k].grade, pencil_grade("6B"));
+      EXPECT_EQ(sketch.inks[k].grade, *pencil_grade("6B"));
       ++left;
     } else {
       EXPECT_EQ(s.region, -1);
-      EXPECT_EQ(sketch.inks[k].grade, pencil_grade("2H"));
+      EXPECT_EQ(sketch.inks[k].grade, *pencil_grade("2H"));
       ++right;
     }
   }
