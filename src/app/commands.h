@@ -31,5 +31,6 @@ void add_palette_command(CLI::App& app);
 void add_lineart_command(CLI::App& app);
 void add_penink_command(CLI::App& app);
 void add_animate_command(CLI::App& app);
+void add_sketch_command(CLI::App& app);
 
 }  // namespace relievo
