@@ -25,6 +25,8 @@
 #include "mesh/texture.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/staged_folder.h"
+#include "sketch/portrait.h"
+#include "sketch/regions.h"
 #include "sketch/sketch.h"
 #include "vector/polygon_raster.h"
 #include "vector/svg_writer.h"
@@ -40,6 +42,8 @@ struct SketchOptions {
   uint64_t seed = 1;
   std::vector<float> contrast;
   std::vector<float> length;
+  std::string regions;   ///< --regions FILE
+  std::string portrait;  ///< --portrait NX,NY,EX,EY
   bool svg = false;
   float width_mm = 200.0f;
   SketchParams params;
@@ -57,6 +61,7 @@ bool is_picture(const std::string& path) {
 struct LoadedInput {
   SketchInput sketch;
   nlohmann::json report;
+  int source_width = 0, source_height = 0;  ///< the pixels regions are given in: the picture's, the canvas's
 };
 
 LoadedInput load_picture(const SketchOptions& o, StageTimer& timer) {
@@ -77,6 +82,8 @@ LoadedInput load_picture(const SketchOptions& o, StageTimer& timer) {
   }
   loaded.sketch.luminance = std::move(luminance);
   loaded.report = {{"kind", "picture"}, {"width", width}, {"height", height}};
+  loaded.source_width = width;
+  loaded.source_height = height;
   return loaded;
 }
 
@@ -119,7 +126,32 @@ LoadedInput load_model(const SketchOptions& o, StageTimer& timer) {
                    {"load", load_report_json(mesh.report)},
                    {"yaw_degrees", pipeline.canvas.framing.yaw_degrees},
                    {"pitch_degrees", pipeline.canvas.framing.pitch_degrees}};
+  loaded.source_width = canvas.width;
+  loaded.source_height = canvas.height;
   return loaded;
+}
+
+// The regions of --portrait (the face template on the picture, refined by the snake) and then --regions
+// (listed last, so they win where they overlap), given in the source's pixels and scaled to the sketch's
+// size, with their label image.
+void attach_regions(const SketchOptions& o, const LoadedInput& loaded, SketchInput* input, StageTimer& timer) {
+  if (o.portrait.empty() && o.regions.empty()) return;
+  timer.begin("regions");
+  const int w = input->luminance.width, h = input->luminance.height;
+  const float scale = float(w) / float(loaded.source_width);
+  if (!o.portrait.empty()) {
+    PortraitParams portrait;
+    portrait.points = parse_portrait_points(o.portrait, loaded.source_width, loaded.source_height);
+    portrait.points.nose_tip *= scale;
+    portrait.points.eyebrow_centre *= scale;
+    for (SketchRegion& region : portrait_regions(input->luminance, portrait)) input->regions.push_back(std::move(region));
+  }
+  if (!o.regions.empty())
+    for (SketchRegion& region : read_regions(o.regions, loaded.source_width, loaded.source_height)) {
+      for (glm::vec2& p : region.polygon) p *= scale;
+      input->regions.push_back(std::move(region));
+    }
+  input->labels = region_labels(input->regions, w, h);
 }
 
 SketchParams sketch_params(const SketchOptions& o) {
@@ -189,8 +221,8 @@ void run_sketch(const SketchOptions& options) {
   Progress progress("sketch", progress_wanted(options.common.quiet));
   StageTimer timer([&progress](const std::string& stage) { progress.stage(stage); });
   const SketchParams params = sketch_params(options);
-  const LoadedInput loaded =
-      is_picture(options.input) ? load_picture(options, timer) : load_model(options, timer);
+  LoadedInput loaded = is_picture(options.input) ? load_picture(options, timer) : load_model(options, timer);
+  attach_regions(options, loaded, &loaded.sketch, timer);
   const SketchResult sketch = render_sketch(loaded.sketch, params, options.seed, &timer);
   const int width = sketch.picture.width, height = sketch.picture.height;
   std::string svg;
@@ -208,6 +240,7 @@ void run_sketch(const SketchOptions& options) {
                            {"source", loaded.report},
                            {"parameters", parameters_json(options, params, width, height)},
                            {"counts", counts_json(sketch.counts)},
+                           {"regions", region_names(loaded.sketch.regions)},
                            {"peak_memory_mib", peak_memory_mib()}};
   if (options.svg) report["svg_bytes"] = svg.size();
   report["timings_ms"] = timer.json();
@@ -217,6 +250,12 @@ void run_sketch(const SketchOptions& options) {
   announce(options.common, "wrote " + options.output + "/{sketch.png,direction.png," +
                                (options.svg ? "strokes.svg," : "") + "report.json} (" +
                                std::to_string(sketch.counts.strokes) + " strokes)");
+}
+
+std::vector<std::string> region_names(const std::vector<SketchRegion>& regions) {
+  std::vector<std::string> names;
+  for (const SketchRegion& region : regions) names.push_back(region.name + " (" + region.pencil + ")");
+  return names;
 }
 
 std::vector<std::string> pencil_names() {
@@ -297,6 +336,12 @@ void add_sketch_command(CLI::App& app) {
   cmd->add_option("--seed", options->seed, "Seed of every random choice (a non-negative integer)");
   add_region_options(*cmd, *options);
   add_drawing_options(*cmd, *options);
+  cmd->add_option("--regions", options->regions,
+                  "Regions JSON: polygons (input pixels) with their own pencil, cell, density, k1, k2 "
+                  "(src/sketch/regions.h)");
+  cmd->add_option("--portrait", options->portrait,
+                  "NX,NY,EX,EY: nose tip and eyebrow centre (input pixels) of a face; places the face "
+                  "template's nine regions, refined onto the picture's edges by a snake");
   cmd->add_flag("--svg", options->svg,
                 "Also write strokes.svg: the stroke paths, grouped by pencil and tone level");
   cmd->add_option("--width-mm", options->width_mm, "Printed width of strokes.svg, mm (default 200)")

@@ -3,6 +3,7 @@
 // written.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -135,6 +136,48 @@ TEST(SketchCommand, OptionsOutOfRangeAreUsageErrors) {
   expect_refused(kCoffee, {"--size", "8"}, 1);
   expect_refused(kCoffee, {"--yaw", "30"}, 1);
   expect_refused(kCoffee, {"--length", "1.5,0.5"}, 1);
+}
+
+const std::string kAstronaut = std::string(RELIEVO_SOURCE_DIR) + "/models/photos/astronaut.jpg";
+
+// The darkness (1 − grey) of a sketch averaged over a box of pixels.
+double mean_darkness(const Image<Rgba8>& picture, int x0, int y0, int x1, int y1) {
+  double sum = 0.0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) sum += 1.0 - picture(x, y).r / 255.0;
+  return sum / double((x1 - x0) * (y1 - y0));
+}
+
+// The portrait template places its regions (reported with their pencils), and a regions file drawing the
+// left half with a hard pencil and few strokes lightens it against the same sketch without regions.
+TEST(SketchCommand, PortraitAndRegionsFilesSetTheirOwnPencils) {
+  const fs::path base = test::output_dir("sketch_command") / "regions";
+  fs::remove_all(base);
+  const test::ProgramRun portrait = sketch(kAstronaut, base / "portrait", {"--portrait", "224,127,225,91", "--size", "256"});
+  ASSERT_EQ(portrait.code, 0) << portrait.err;
+  const nlohmann::json names = report_of(base / "portrait")["regions"];
+  ASSERT_EQ(names.size(), 9u);
+  bool hair = false;
+  for (const auto& name : names) hair |= name.get<std::string>().rfind("hair", 0) == 0;
+  EXPECT_TRUE(hair) << names;
+
+  fs::create_directories(base);
+  std::ofstream(base / "left.json")
+      << R"({"regions": [{"name": "left", "polygon": [[0, 0], [300, 0], [300, 400], [0, 400]], "pencil": "6H", "density": 0.2}]})";
+  ASSERT_EQ(sketch(kCoffee, base / "plain", {"--size", "300"}).code, 0);
+  const test::ProgramRun regions = sketch(kCoffee, base / "left", {"--size", "300", "--regions", (base / "left.json").string()});
+  ASSERT_EQ(regions.code, 0) << regions.err;
+  const Image<Rgba8> plain = read_png_rgba(base / "plain" / "sketch.png");
+  const Image<Rgba8> left = read_png_rgba(base / "left" / "sketch.png");
+  // The region covers x < 300 of the 600-pixel photograph: x < 150 of the 300-pixel sketch.
+  EXPECT_LT(mean_darkness(left, 0, 0, 140, 200), 0.8 * mean_darkness(plain, 0, 0, 140, 200));
+  EXPECT_NEAR(mean_darkness(left, 160, 0, 300, 200), mean_darkness(plain, 160, 0, 300, 200), 0.02);
+  // A region outside the picture, a malformed file and a portrait off the picture are refused.
+  std::ofstream(base / "outside.json") << R"({"regions": [{"polygon": [[700, 0], [800, 0], [800, 50]]}]})";
+  std::ofstream(base / "malformed.json") << R"({"regions": [{"polygon": )";
+  expect_refused(kCoffee, {"--regions", (base / "outside.json").string()}, 2);
+  expect_refused(kCoffee, {"--regions", (base / "malformed.json").string()}, 2);
+  expect_refused(kAstronaut, {"--portrait", "900,127,225,91"}, 1);
 }
 
 }  // namespace
