@@ -154,7 +154,7 @@ PeninkPlugins outline_and_shadow(const PeninkOptions& o, const Mesh& mesh, const
   PeninkPlugins plugins;
   if (o.outlines == "on") {
     timer.begin("outlines");
-    OutlineParams outline;
+    InkOutlineParams outline;
     outline.two_sided_canvas = !params.cull_back_faces;
     plugins.outlines = outlines_by_object(extract_outlines(canvas.canvas, canvas.camera, mesh, outline),
                                           canvas.canvas, mesh.object_count());

@@ -18,10 +18,10 @@ struct OutlinePolyline {
   bool closed = false;
 };
 
-/// How an outline becomes strokes (OutlineParams resolved to pixels for one type).
+/// How an outline becomes strokes (InkOutlineParams resolved to pixels for one type).
 struct OutlineStyle {
   float width = 2.5f;        ///< full width, pixels
-  float tone_weight = 0.7f;  ///< see OutlineParams
+  float tone_weight = 0.7f;  ///< see InkOutlineParams
   float tone_full = 0.35f;
   float contrast_weight = 0.4f;
   float contrast_full = 0.5f;

@@ -22,7 +22,7 @@ void check_range(float value, float lo, float hi, const char* name) {
                      " lies outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
 }
 
-void validate(const Canvas& canvas, const Camera& camera, const OutlineParams& p, const Image<float>* tone) {
+void validate(const Canvas& canvas, const Camera& camera, const InkOutlineParams& p, const Image<float>* tone) {
   if (canvas.width != camera.width || canvas.height != camera.height ||
       canvas.object_id.width != canvas.width || canvas.depth.width != canvas.width ||
       canvas.shade.width != canvas.width)
@@ -33,7 +33,7 @@ void validate(const Canvas& canvas, const Camera& camera, const OutlineParams& p
     throw InputError("outlines: the tone image is " + std::to_string(tone->width) + "x" +
                      std::to_string(tone->height) + ", the canvas " + std::to_string(canvas.width) + "x" +
                      std::to_string(canvas.height));
-  for (const OutlineTypeParams& t : p.types) check_range(t.width, 0.0f, 0.1f, "width");
+  for (const InkOutlineTypeParams& t : p.types) check_range(t.width, 0.0f, 0.1f, "width");
   check_range(p.tone_weight, 0.0f, 1.0f, "tone_weight");
   check_range(p.contrast_weight, 0.0f, 1.0f, "contrast_weight");
   check_range(p.tone_full, 1e-3f, 1.0f, "tone_full");
@@ -175,7 +175,7 @@ OutlinePolyline crease_polyline(const CreaseTrace& trace, const Image<float>& da
   return line;
 }
 
-OutlineStyle style_of(const OutlineParams& p, EdgeType type, int canvas_width) {
+OutlineStyle style_of(const InkOutlineParams& p, EdgeType type, int canvas_width) {
   OutlineStyle style;
   style.width = p.types[int(type) - 1].width * float(canvas_width);
   style.tone_weight = p.tone_weight;
@@ -200,7 +200,7 @@ void append(std::vector<OutlinePath>* out, EdgeType type, const OutlinePolyline&
 }  // namespace
 
 std::vector<OutlinePath> extract_outlines(const Canvas& canvas, const Camera& camera, const Mesh& mesh,
-                                          const OutlineParams& params, const Image<float>* tone) {
+                                          const InkOutlineParams& params, const Image<float>* tone) {
   validate(canvas, camera, params, tone);
   const int w = canvas.width, h = canvas.height;
   const bool creases_on = params.types[int(EdgeType::crease) - 1].enabled;

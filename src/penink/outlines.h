@@ -41,14 +41,14 @@ enum class EdgeType : uint8_t {
 inline constexpr int kEdgeTypes = 4;
 
 /// Settings of one outline type.
-struct OutlineTypeParams {
+struct InkOutlineTypeParams {
   bool enabled = true;
   float width = 0.003f;  ///< full stroke width, fraction of the canvas width (0.003 = 3.1 px at 1024)
 };
 
-struct OutlineParams {
+struct InkOutlineParams {
   /// Per type, indexed by int(EdgeType) - 1: o1, o2, o3, o4.
-  OutlineTypeParams types[kEdgeTypes] = {{true, 0.003f}, {true, 0.003f}, {true, 0.0025f}, {true, 0.002f}};
+  InkOutlineTypeParams types[kEdgeTypes] = {{true, 0.003f}, {true, 0.003f}, {true, 0.0025f}, {true, 0.002f}};
   /// How far the surface tone thins an outline, in [0, 1]: width × (1 - tone_weight·(1 - min(1, t /
   /// tone_full))), t the darkness of the surface beside the edge (the nearer side). 1: an outline beside
   /// a white highlight vanishes.
@@ -95,7 +95,7 @@ struct OutlinePath {
 ///         is out of range (weights outside [0, 1], non-positive tone_full/contrast_full, negative widths,
 ///         crease_degrees outside [0, 180])
 std::vector<OutlinePath> extract_outlines(const Canvas& canvas, const Camera& camera, const Mesh& mesh,
-                                          const OutlineParams& params = {},
+                                          const InkOutlineParams& params = {},
                                           const Image<float>* tone = nullptr);
 
 /// The ink polygons of outline strokes as one drawing group (stroke_outline of each path, black).

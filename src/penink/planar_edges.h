@@ -20,8 +20,8 @@ struct PlanarEdges {
 };
 
 struct PlanarEdgeParams {
-  float depth_jump = 0.01f;      ///< see OutlineParams::depth_jump
-  float slope_allowance = 2.5f;  ///< see OutlineParams::slope_allowance
+  float depth_jump = 0.01f;      ///< see InkOutlineParams::depth_jump
+  float slope_allowance = 2.5f;  ///< see InkOutlineParams::slope_allowance
   float crease_cosine = -2.0f;   ///< neighbours of one region whose normals' dot product is below this meet
                                  ///< at a crease (o4); below -1: none
 };

@@ -232,7 +232,7 @@ TEST(Outlines, BackFacesSeenInsideAnOpenBoxAreOrientationEdges) {
   const Mesh box = test::make_flat_box(lo, hi, true);
   const Camera camera = look_from(eye, glm::vec3(0.0f), 512);
   const CanvasResult canvas = render(box, camera, true);
-  OutlineParams params;
+  InkOutlineParams params;
   params.two_sided_canvas = true;
   const std::vector<OutlinePath> outlines = extract_outlines(canvas.canvas, canvas.camera, box, params);
   write_typed_png(outlines, canvas.canvas, "open_box");
@@ -266,7 +266,7 @@ TEST(Outlines, OutlinesThinInHighlights) {
   canvas_params.light_position = glm::vec3(-1.0f, 0.0f, 0.0f);  // from the left, grazing the outline there
   canvas_params.directional_light = true;
   const CanvasResult canvas = render_canvas(sphere, canvas_params);
-  OutlineParams params;
+  InkOutlineParams params;
   params.tone_weight = 1.0f;
   const std::vector<OutlinePath> outlines = extract_outlines(canvas.canvas, canvas.camera, sphere, params);
   write_typed_png(outlines, canvas.canvas, "highlights");
@@ -314,7 +314,7 @@ TEST(Outlines, SameOutlinesWithOneThreadOrTwo) {
 TEST(Outlines, RefusesBadInput) {
   const BoxAndSphere s;
   const CanvasResult canvas = render(s.scene, s.camera);
-  OutlineParams params;
+  InkOutlineParams params;
   params.tone_weight = 1.5f;
   EXPECT_THROW(extract_outlines(canvas.canvas, canvas.camera, s.scene, params), InputError);
   Camera other = canvas.camera;
@@ -339,7 +339,7 @@ void draw_model(const std::string& file, float yaw, float pitch, const std::stri
   for (const OutlinePath& o : outlines)
     for (size_t i = 0; i < o.path.points.size(); ++i) {
       ASSERT_TRUE(std::isfinite(o.path.points[i].x) && std::isfinite(o.path.points[i].y));
-      ASSERT_GE(o.path.widths[i], OutlineParams{}.min_width);
+      ASSERT_GE(o.path.widths[i], InkOutlineParams{}.min_width);
     }
   EXPECT_FALSE(of_type(outlines, EdgeType::orientation).empty());
   // The second clipping pass of the paper: diagonal hatches kept only where the light does not reach.
