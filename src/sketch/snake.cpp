@@ -179,7 +179,7 @@ void settle(const Image<float>& luminance, float sigma, const SnakeParams& p,
     solve(factor, bx);
     solve(factor, by);
     for (int i = 0; i < n; ++i) {
-      glm::vec2 q(float(bx[size_t(i)]), float(by[size_t(i)]));
+      glm::vec2 q{float(bx[size_t(i)]), float(by[size_t(i)])};
       const glm::vec2 from = rest[size_t(i)];
       const float moved = glm::distance(q, from);
       if (moved > p.max_displacement) q = from + (q - from) * (p.max_displacement / moved);
