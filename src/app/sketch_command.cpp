@@ -131,6 +131,13 @@ LoadedInput load_model(const SketchOptions& o, StageTimer& timer) {
   return loaded;
 }
 
+// Each region's name and pencil, for report.json.
+std::vector<std::string> region_names(const std::vector<SketchRegion>& regions) {
+  std::vector<std::string> names;
+  for (const SketchRegion& region : regions) names.push_back(region.name + " (" + region.pencil + ")");
+  return names;
+}
+
 // The regions of --portrait (the face template on the picture, refined by the snake) and then --regions
 // (listed last, so they win where they overlap), given in the source's pixels and scaled to the sketch's
 // size, with their label image.
@@ -250,12 +257,6 @@ void run_sketch(const SketchOptions& options) {
   announce(options.common, "wrote " + options.output + "/{sketch.png,direction.png," +
                                (options.svg ? "strokes.svg," : "") + "report.json} (" +
                                std::to_string(sketch.counts.strokes) + " strokes)");
-}
-
-std::vector<std::string> region_names(const std::vector<SketchRegion>& regions) {
-  std::vector<std::string> names;
-  for (const SketchRegion& region : regions) names.push_back(region.name + " (" + region.pencil + ")");
-  return names;
 }
 
 std::vector<std::string> pencil_names() {
