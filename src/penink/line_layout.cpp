@@ -144,11 +144,13 @@ std::vector<HatchLine> layout_lines(const StretchTable& table, uint32_t chart, c
   if (table.rho_bar.empty()) return lines;
   if (params.constant) {
     const float step = params.spacing / float(table.rho_mean);
+    if (!(step > 0.0f) || !std::isfinite(step)) return lines;
     for (float s = table.s_min + 0.5f * step; s < table.s_max(); s += step)
       lines.push_back({chart, s, 0, table.at(s)});
     return lines;
   }
   for (float s : stepped_offsets(table, params)) lines.push_back({chart, s, 0, table.at(s)});
+  if (lines.empty()) return lines;  // a chart too small on screen for a line
   const std::vector<double> d = accumulated_distance(table);
   const int levels = max_filler_level(params.spreading);
   for (int level = 1; level <= levels; ++level) {

@@ -128,9 +128,10 @@ TEST(LoadHostile, EveryCorpusFileHasAnExpectation) {
   for (const auto& entry : fs::recursive_directory_iterator(corpus(""))) {
     if (!entry.is_regular_file() || entry.path().extension() == ".py") continue;
     const std::string name = fs::relative(entry.path(), corpus("")).generic_string();
-    // paint/, config/, relief/ and chart/ seed the other fuzz targets; this test covers the model readers.
+    // paint/, config/, relief/, chart/ and regions/ seed the other fuzz targets; this test covers the model
+    // readers.
     if (name.starts_with("paint/") || name.starts_with("config/") || name.starts_with("relief/") ||
-        name.starts_with("chart/"))
+        name.starts_with("chart/") || name.starts_with("regions/"))
       continue;
     const bool valid = name == "gltf/node_chain_100k.gltf" || name == "ply/two_face_elements_one_object.ply" ||
                        name == "gltf/image_uri_dotdot.gltf" ||

@@ -22,10 +22,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The UV sphere as an OBJ file, written once.
+// The UV sphere as an OBJ file, written once per test process (each test runs as a process of its own,
+// so each writes its own copy).
 const fs::path& sphere_obj() {
   static const fs::path path = [] {
-    const fs::path p = test::output_dir("penink_command_model") / "sphere.obj";
+    const fs::path p = test::output_dir(std::string("penink_command_model_") +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name()) /
+                       "sphere.obj";
     test::write_uv_obj(test::make_uv_sphere(), p);
     return p;
   }();

@@ -35,7 +35,7 @@ nlohmann::json report_of(const fs::path& dir) {
 }
 
 TEST(SketchCommand, DrawsAPhotographWithItsProducts) {
-  const fs::path dir = test::output_dir("sketch_command") / "photo";
+  const fs::path dir = test::output_dir("sketch_command_photo");
   const test::ProgramRun run = sketch(kCoffee, dir, {"--svg", "--size", "300"});
   ASSERT_EQ(run.code, 0) << run.err;
   const Image<Rgba8> picture = read_png_rgba(dir / "sketch.png");
@@ -60,7 +60,7 @@ TEST(SketchCommand, DrawsAPhotographWithItsProducts) {
 }
 
 TEST(SketchCommand, TheSameSeedGivesTheSameBytesAtAnyThreadCount) {
-  const fs::path base = test::output_dir("sketch_command") / "seed";
+  const fs::path base = test::output_dir("sketch_command_seed");
   const auto run_with = [&](const std::string& name, const std::string& threads, const std::string& seed) {
     const fs::path dir = base / name;
     const test::ProgramRun run = test::run_program_line(
@@ -78,7 +78,7 @@ TEST(SketchCommand, TheSameSeedGivesTheSameBytesAtAnyThreadCount) {
 }
 
 TEST(SketchCommand, DrawsAModelThroughItsCanvas) {
-  const fs::path dir = test::output_dir("sketch_command") / "model";
+  const fs::path dir = test::output_dir("sketch_command_model");
   const test::ProgramRun run = sketch(kSpot, dir, {"--size", "256", "--yaw", "150"});
   ASSERT_EQ(run.code, 0) << run.err;
   const Image<Rgba8> picture = read_png_rgba(dir / "sketch.png");
@@ -98,7 +98,9 @@ TEST(SketchCommand, DrawsAModelThroughItsCanvas) {
 }
 
 void expect_refused(const std::string& input, const std::vector<std::string>& extra, int code) {
-  const fs::path dir = test::output_dir("sketch_command") / "refused" / "out";
+  const fs::path dir = test::output_dir(std::string("sketch_command_refused_") +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name()) /
+                       "out";
   fs::remove_all(dir);
   fs::create_directories(dir.parent_path());
   const test::ProgramRun run = sketch(input, dir, extra);
@@ -110,7 +112,7 @@ void expect_refused(const std::string& input, const std::vector<std::string>& ex
 }
 
 TEST(SketchCommand, BadPicturesExitTwoAndWriteNothing) {
-  const fs::path dir = test::output_dir("sketch_command") / "bad";
+  const fs::path dir = test::output_dir("sketch_command_bad");
   fs::create_directories(dir);
   expect_refused((dir / "missing.png").string(), {}, 2);
   const std::vector<uint8_t> jpeg = read_file(kCoffee);  // truncated inside its header
@@ -151,7 +153,7 @@ double mean_darkness(const Image<Rgba8>& picture, int x0, int y0, int x1, int y1
 // The portrait template places its regions (reported with their pencils), and a regions file drawing the
 // left half with a hard pencil and few strokes lightens it against the same sketch without regions.
 TEST(SketchCommand, PortraitAndRegionsFilesSetTheirOwnPencils) {
-  const fs::path base = test::output_dir("sketch_command") / "regions";
+  const fs::path base = test::output_dir("sketch_command_regions");
   fs::remove_all(base);
   const test::ProgramRun portrait = sketch(kAstronaut, base / "portrait", {"--portrait", "224,127,225,91", "--size", "256"});
   ASSERT_EQ(portrait.code, 0) << portrait.err;
