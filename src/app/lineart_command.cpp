@@ -220,12 +220,7 @@ void run_lineart(const LineartOptions& options) {
       {"parameters", parameters_json(options, pipeline.canvas)},
       {"counts", lineart_counts_json(art.counts)},
       {"svg_bytes", svg.size()},
-      {"plotter", options.pen_mm > 0.0f ? nlohmann::json{{"pen_mm", options.pen_mm},
-                                                         {"paths", plan.paths.size()},
-                                                         {"pen_down_mm", plan.pen_down * mm_per_px},
-                                                         {"pen_up_mm_before", plan.pen_up_before * mm_per_px},
-                                                         {"pen_up_mm_after", plan.pen_up_after * mm_per_px}}
-                                        : nlohmann::json(nullptr)},
+      {"plotter", plotter_report_json(plan, options.pen_mm, mm_per_px)},
       {"relief", options.relief ? relief_json(ridges.report, engraved) : nlohmann::json(nullptr)},
       {"peak_memory_mib", peak_memory_mib()}};
   report["timings_ms"] = timer.json();

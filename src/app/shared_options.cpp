@@ -196,4 +196,13 @@ CLI::Option* add_style_option(CLI::App& command, std::string& style, const std::
   return command.add_option(name, style, help + ": " + style_list())->check(CLI::IsMember(style_names()));
 }
 
+nlohmann::json plotter_report_json(const PenPlan& plan, float pen_mm, float mm_per_px) {
+  if (!(pen_mm > 0.0f)) return nullptr;
+  return {{"pen_mm", pen_mm},
+          {"paths", plan.paths.size()},
+          {"pen_down_mm", plan.pen_down * mm_per_px},
+          {"pen_up_mm_before", plan.pen_up_before * mm_per_px},
+          {"pen_up_mm_after", plan.pen_up_after * mm_per_px}};
+}
+
 }  // namespace relievo

@@ -5,12 +5,14 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "canvas/render_canvas.h"
 #include "form/form_base.h"
 #include "relief/style.h"
+#include "vector/plotter.h"
 
 namespace relievo {
 
@@ -86,5 +88,9 @@ void add_albedo_options(CLI::App& command, AlbedoOptions& albedo, const std::str
 /// Adds --style NAME (or another option name), one of the registered styles (style_family.h).
 CLI::Option* add_style_option(CLI::App& command, std::string& style, const std::string& help,
                               const std::string& name = "--style");
+
+/// report.json's "plotter" of a line command: the pen, the paths and the pen-down / pen-up travel before
+/// and after ordering, in mm; null without a plotter output (pen_mm 0).
+nlohmann::json plotter_report_json(const PenPlan& plan, float pen_mm, float mm_per_px);
 
 }  // namespace relievo
