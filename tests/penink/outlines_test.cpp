@@ -227,6 +227,23 @@ TEST(Outlines, SelfOcclusionOfOneObjectIsADepthEdge) {
   EXPECT_TRUE(of_type(outlines, EdgeType::crease).empty());  // 7.5° and 3.75° facets are no creases
 }
 
+// Two overlapping objects, one folding in front of itself: a box standing before the left of a torus seen
+// from above gives all four outline types at once.
+TEST(Outlines, ABoxBeforeATorusGivesAllFourTypes) {
+  const glm::vec3 lo{-1.3f, -0.4f, 0.9f}, hi{-0.6f, 0.3f, 1.6f}, eye{0.0f, 2.2f, 5.0f};
+  Mesh scene;
+  test::add_object(&scene, test::make_flat_box(lo, hi), 0);
+  test::add_object(&scene, test::make_torus(1.0f, 0.35f), 1);
+  const Camera camera = look_from(eye, glm::vec3(0.0f), 512);
+  const CanvasResult canvas = render(scene, camera);
+  const std::vector<OutlinePath> outlines = extract_outlines(canvas.canvas, canvas.camera, scene);
+  write_typed_png(outlines, canvas.canvas, "box_and_torus");
+  EXPECT_GT(total_length(of_type(outlines, EdgeType::between_objects)), 30.0f);  // the box over the torus
+  EXPECT_GT(total_length(of_type(outlines, EdgeType::orientation)), 300.0f);     // both against the paper
+  EXPECT_GT(total_length(of_type(outlines, EdgeType::depth)), 30.0f);            // the tube before itself
+  EXPECT_GT(total_length(of_type(outlines, EdgeType::crease)), 30.0f);           // the box's inner edges
+}
+
 TEST(Outlines, BackFacesSeenInsideAnOpenBoxAreOrientationEdges) {
   const glm::vec3 lo(-1.0f, -0.6f, -1.0f), hi(1.0f, 0.6f, 1.0f), eye(0.4f, 4.5f, 4.0f);
   const Mesh box = test::make_flat_box(lo, hi, true);
