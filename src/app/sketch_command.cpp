@@ -118,7 +118,7 @@ LoadedInput load_model(const SketchOptions& o, StageTimer& timer) {
     if (outline.pixels[i]) input.luminance.pixels[i] = kOutline;
     if (canvas.object_id.pixels[i] == kBackground) continue;
     const glm::vec3 c = canvas.target.pixels[i];
-    const float luma = srgb_encode(0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b);
+    const float luma = srgb_encode(luminance(c));
     input.luminance.pixels[i] = outline.pixels[i] ? std::min(luma, kOutline) : luma;
     input.detail.pixels[i] = std::clamp(canvas.detail.pixels[i], 0.0f, 1.0f);
   }

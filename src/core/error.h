@@ -43,6 +43,14 @@ class InputError : public Error {
   int exit_code() const noexcept override { return kExitBadInput; }
 };
 
+/// Checks that a parameter lies in [lo, hi] (NaN never does).
+/// @throws InputError "<name> must lie in [lo, hi], got <value>"
+inline void check_range(float value, float lo, float hi, const std::string& name) {
+  if (!(value >= lo && value <= hi))
+    throw InputError(name + " must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                     std::to_string(value));
+}
+
 /// Reading or writing a file failed for a reason other than its content (permissions, disk full).
 class IoError : public Error {
  public:

@@ -15,6 +15,9 @@
 
 namespace relievo {
 
+/// Relative luminance of a linear RGB colour (Rec. 709 / sRGB primaries).
+inline float luminance(glm::vec3 linear) { return 0.2126f * linear.r + 0.7152f * linear.g + 0.0722f * linear.b; }
+
 /// Linear [0, 1] → sRGB-encoded [0, 1] (input clamped).
 inline float srgb_encode(float linear) {
   const float c = std::clamp(linear, 0.0f, 1.0f);

@@ -16,9 +16,7 @@ namespace relievo {
 namespace {
 
 void check(float value, float lo, float hi, const char* name) {
-  if (!(value >= lo && value <= hi))
-    throw InputError(std::string("lineart.") + name + " must lie in [" + std::to_string(lo) + ", " +
-                     std::to_string(hi) + "]");
+  check_range(value, lo, hi, std::string("lineart.") + name);
 }
 
 // Filter weight: the curvature anisotropy (|κ1| − |κ2|) / (|κ1| + |κ2|), floored so that umbilic

@@ -16,10 +16,8 @@ namespace relievo {
 
 namespace {
 
-void check_range(float value, float lo, float hi, const char* name) {
-  if (!(value >= lo && value <= hi))
-    throw InputError(std::string("outline parameter ") + name + " = " + std::to_string(value) +
-                     " lies outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+void check_param(float value, float lo, float hi, const char* name) {
+  check_range(value, lo, hi, std::string("outline parameter ") + name);
 }
 
 void validate(const Canvas& canvas, const Camera& camera, const InkOutlineParams& p, const Image<float>* tone) {
@@ -33,20 +31,20 @@ void validate(const Canvas& canvas, const Camera& camera, const InkOutlineParams
     throw InputError("outlines: the tone image is " + std::to_string(tone->width) + "x" +
                      std::to_string(tone->height) + ", the canvas " + std::to_string(canvas.width) + "x" +
                      std::to_string(canvas.height));
-  for (const InkOutlineTypeParams& t : p.types) check_range(t.width, 0.0f, 0.1f, "width");
-  check_range(p.tone_weight, 0.0f, 1.0f, "tone_weight");
-  check_range(p.contrast_weight, 0.0f, 1.0f, "contrast_weight");
-  check_range(p.tone_full, 1e-3f, 1.0f, "tone_full");
-  check_range(p.contrast_full, 1e-3f, 1.0f, "contrast_full");
-  check_range(p.crease_degrees, 0.0f, 180.0f, "crease_degrees");
-  check_range(p.crease_depth_tolerance, 0.0f, 1.0f, "crease_depth_tolerance");
-  check_range(p.crease_min_length, 0.0f, 1.0f, "crease_min_length");
-  check_range(p.depth_jump, 0.0f, 100.0f, "depth_jump");
-  check_range(p.slope_allowance, 0.0f, 1000.0f, "slope_allowance");
-  check_range(p.smoothing, 0.0f, 100.0f, "smoothing");
-  check_range(p.simplify, 0.0f, 100.0f, "simplify");
-  check_range(p.min_length, 0.0f, 1e6f, "min_length");
-  check_range(p.min_width, 0.0f, 1e3f, "min_width");
+  for (const InkOutlineTypeParams& t : p.types) check_param(t.width, 0.0f, 0.1f, "width");
+  check_param(p.tone_weight, 0.0f, 1.0f, "tone_weight");
+  check_param(p.contrast_weight, 0.0f, 1.0f, "contrast_weight");
+  check_param(p.tone_full, 1e-3f, 1.0f, "tone_full");
+  check_param(p.contrast_full, 1e-3f, 1.0f, "contrast_full");
+  check_param(p.crease_degrees, 0.0f, 180.0f, "crease_degrees");
+  check_param(p.crease_depth_tolerance, 0.0f, 1.0f, "crease_depth_tolerance");
+  check_param(p.crease_min_length, 0.0f, 1.0f, "crease_min_length");
+  check_param(p.depth_jump, 0.0f, 100.0f, "depth_jump");
+  check_param(p.slope_allowance, 0.0f, 1000.0f, "slope_allowance");
+  check_param(p.smoothing, 0.0f, 100.0f, "smoothing");
+  check_param(p.simplify, 0.0f, 100.0f, "simplify");
+  check_param(p.min_length, 0.0f, 1e6f, "min_length");
+  check_param(p.min_width, 0.0f, 1e3f, "min_width");
 }
 
 // Darkness per pixel: the given tone, or 1 - shade on covered pixels; the background is white paper.

@@ -203,9 +203,7 @@ void check_inputs(const Mesh& mesh, const Canvas& canvas, const SurfaceDomain& d
 
 void validate(const PeninkParams& p) {
   const auto in = [](float x, float lo, float hi, const char* name) {
-    if (!(x >= lo && x <= hi))
-      throw InputError(std::string("penink.") + name + " must lie in [" + std::to_string(lo) + ", " +
-                       std::to_string(hi) + "], got " + std::to_string(x));
+    check_range(x, lo, hi, std::string("penink.") + name);
   };
   in(p.thickness_max, 0.05f, 64.0f, "thickness_max");
   in(p.layout.spreading, 1.0f, 8.0f, "spreading");

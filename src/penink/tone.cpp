@@ -11,8 +11,6 @@ namespace relievo {
 
 namespace {
 
-float luminance(glm::vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
-
 // The light amount of the given lights at view-space point p with unit normal n.
 float light_amount(const ToneParams& params, glm::vec3 p, glm::vec3 n) {
   float lambert = 0.0f;

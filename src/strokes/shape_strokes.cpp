@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/report.h"
+#include "core/srgb.h"
 
 namespace relievo {
 
@@ -43,8 +44,6 @@ void validate(const Canvas& canvas, const ShapeParams& p) {
   if (!(p.streamline.max_turn_degrees > 0.0f && p.streamline.max_turn_degrees <= 180.0f))
     throw InputError("shape_strokes: streamline max_turn_degrees must be in (0, 180]");
 }
-
-float luminance(glm::vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
 
 // An axis as its doubled-angle vector (cos 2θ, sin 2θ)·|v|²: opposite signs map to the same vector, so
 // sums average axes without caring which way each points.
